@@ -1,0 +1,45 @@
+#include "daemon/api/command.hpp"
+
+namespace jointd::daemon {
+
+std::string_view to_string(CommandKind k) {
+  switch (k) {
+    case CommandKind::kEnable:
+      return "enable";
+    case CommandKind::kDisable:
+      return "disable";
+    case CommandKind::kMoveJoints:
+      return "move_joints";
+    case CommandKind::kJog:
+      return "jog";
+    case CommandKind::kStop:
+      return "stop";
+    case CommandKind::kQuickStop:
+      return "quick_stop";
+    case CommandKind::kResetFault:
+      return "reset_fault";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(AckCode c) {
+  switch (c) {
+    case AckCode::kAccepted:
+      return "accepted";
+    case AckCode::kBadShape:
+      return "bad_shape";
+    case AckCode::kOutsideLimits:
+      return "outside_limits";
+    case AckCode::kWrongState:
+      return "wrong_state";
+    case AckCode::kPlannerRefused:
+      return "planner_refused";
+    case AckCode::kBusy:
+      return "busy";
+    case AckCode::kFaultActive:
+      return "fault_active";
+  }
+  return "unknown";
+}
+
+}  // namespace jointd::daemon

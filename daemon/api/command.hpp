@@ -1,0 +1,64 @@
+// A command to the controller (jointd/command), as the real-time thread receives it: a plain
+// fixed-size struct that travels through an SPSC ring. The bridge validates the shape (counts,
+// finite numbers, limits) before the loop sees it; the loop checks what only it knows (state).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "control/planner/input_parameter.hpp"
+
+namespace jointd::daemon {
+
+using control::planner::JointArray;
+using control::planner::kMaxWaypoints;
+
+enum class CommandKind : std::uint8_t {
+  kEnable,      // kInactive → kEnabling → kActive (holding where the arm is)
+  kDisable,     // kActive → kInactive (jerk-limited stop first if moving)
+  kMoveJoints,  // plan to target positions (optionally through waypoints, to a moving target)
+  kJog,         // reach joint velocities (velocity interface); zero velocities = stop
+  kStop,        // jerk-limited stop, stay active
+  kQuickStop,   // drives' quick stop (CiA 402), controller → kFault(kQuickStop)
+  kResetFault,  // kFault → kInactive, when the cause is gone
+};
+std::string_view to_string(CommandKind k);
+
+enum class SyncMode : std::uint8_t { kTime, kPhase, kNone };
+
+struct Command {
+  std::uint64_t id = 0;  // chosen by the client; echoed in the ack
+  CommandKind kind = CommandKind::kStop;
+  int dofs = 0;             // entries used in the arrays (must equal the arm's joints)
+  JointArray positions{};   // kMoveJoints: target q (rad / m)
+  JointArray velocities{};  // kMoveJoints: target q̇ (optional), kJog: q̇ to reach
+  bool has_velocities = false;
+  double speed_scale = 1.0;  // (0, 1]: fraction of velocity, acceleration and jerk limits
+  SyncMode synchronization = SyncMode::kTime;
+  int waypoint_count = 0;  // kMoveJoints: passed through without stopping, in order
+  std::array<JointArray, kMaxWaypoints> waypoints{};
+};
+
+enum class AckCode : std::uint8_t {
+  kAccepted,
+  kBadShape,        // wrong joint count, NaN / inf, speed_scale outside (0, 1], too many waypoints
+  kOutsideLimits,   // a target / waypoint position or velocity outside the joint's limits
+  kWrongState,      // e.g. move while not active, enable while faulted
+  kPlannerRefused,  // the planner returned an error for this request
+  kBusy,            // the command ring was full
+  kFaultActive,     // reset_fault while the cause is still present
+};
+std::string_view to_string(AckCode c);
+
+struct CommandAck {
+  std::uint64_t id = 0;
+  AckCode code = AckCode::kAccepted;
+  int joint = -1;           // the joint the reason is about (−1: none)
+  double value = 0.0;       // the offending value, if any
+  std::uint8_t state = 0;   // ControllerState when the command was taken or refused
+  std::uint8_t detail = 0;  // kPlannerRefused: control::planner::Result; kWrongState: CommandKind
+  bool accepted() const { return code == AckCode::kAccepted; }
+};
+
+}  // namespace jointd::daemon

@@ -1,0 +1,146 @@
+#include "daemon/api/command_check.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "control/planner/result.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+CommandAck refuse(const Command& c, AckCode code, int joint = -1, double value = 0,
+                  std::uint8_t detail = 0) {
+  CommandAck a;
+  a.id = c.id;
+  a.code = code;
+  a.joint = joint;
+  a.value = value;
+  a.detail = detail;
+  return a;
+}
+
+// detail for kBadShape / kOutsideLimits: which quantity was wrong.
+enum Quantity : std::uint8_t {
+  kJointCount = 1,
+  kPosition,
+  kVelocity,
+  kSpeedScale,
+  kWaypointCount,
+  kWaypoint,
+};
+
+std::optional<CommandAck> check_positions(const Command& c, const JointArray& q,
+                                          const ControllerInfo& info, std::uint8_t what) {
+  for (int j = 0; j < c.dofs; ++j) {
+    if (!std::isfinite(q[j])) return refuse(c, AckCode::kBadShape, j, q[j], what);
+    if (q[j] < info.position_min[j] || q[j] > info.position_max[j])
+      return refuse(c, AckCode::kOutsideLimits, j, q[j], what);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& info) {
+  const bool needs_joints = c.kind == CommandKind::kMoveJoints || c.kind == CommandKind::kJog;
+  if (!needs_joints) return std::nullopt;
+  const int n = static_cast<int>(info.joint_names.size());
+  if (c.dofs != n) return refuse(c, AckCode::kBadShape, -1, c.dofs, kJointCount);
+  if (!(c.speed_scale > 0.0 && c.speed_scale <= 1.0))
+    return refuse(c, AckCode::kBadShape, -1, c.speed_scale, kSpeedScale);
+  if (c.kind == CommandKind::kMoveJoints) {
+    if (c.waypoint_count < 0 || c.waypoint_count > kMaxWaypoints)
+      return refuse(c, AckCode::kBadShape, -1, c.waypoint_count, kWaypointCount);
+    for (int w = 0; w < c.waypoint_count; ++w)
+      if (auto r =
+              check_positions(c, c.waypoints[w], info, kWaypoint)) {  // waypoint number in `state`
+        r->state = static_cast<std::uint8_t>(w);
+        return r;
+      }
+    if (auto r = check_positions(c, c.positions, info, kPosition)) return r;
+  }
+  if (c.kind == CommandKind::kJog || c.has_velocities) {
+    for (int j = 0; j < n; ++j) {
+      const double v = c.velocities[j];
+      if (!std::isfinite(v)) return refuse(c, AckCode::kBadShape, j, v, kVelocity);
+      if (std::abs(v) > info.max_velocity[j] * c.speed_scale)
+        return refuse(c, AckCode::kOutsideLimits, j, v, kVelocity);
+    }
+  }
+  return std::nullopt;
+}
+
+std::string describe(const CommandAck& a, const ControllerInfo& info) {
+  char buf[256];
+  const auto joint = [&](int j) {
+    std::string s = "joint " + std::to_string(j + 1);
+    if (j >= 0 && j < static_cast<int>(info.joint_names.size()))
+      s += " (" + info.joint_names[j] + ")";
+    return s;
+  };
+  const bool has_joint = a.joint >= 0 && a.joint < static_cast<int>(info.joint_names.size());
+  switch (a.code) {
+    case AckCode::kAccepted:
+      return "accepted";
+    case AckCode::kBusy:
+      return "command queue full: try again";
+    case AckCode::kWrongState:
+      std::snprintf(buf, sizeof buf, "%s is not possible in state %s",
+                    std::string(to_string(static_cast<CommandKind>(a.detail))).c_str(),
+                    std::string(to_string(static_cast<ControllerState>(a.state))).c_str());
+      return buf;
+    case AckCode::kFaultActive:
+      std::snprintf(buf, sizeof buf, "the fault is still present (%s)",
+                    std::string(to_string(static_cast<FaultKind>(a.detail))).c_str());
+      return has_joint ? std::string(buf) + " on " + joint(a.joint) : std::string(buf);
+    case AckCode::kPlannerRefused:
+      std::snprintf(
+          buf, sizeof buf, "the planner refused the move: %s",
+          std::string(control::planner::to_string(static_cast<control::planner::Result>(a.detail)))
+              .c_str());
+      return has_joint ? std::string(buf) + " (" + joint(a.joint) + ")" : std::string(buf);
+    case AckCode::kBadShape:
+    case AckCode::kOutsideLimits:
+      break;
+  }
+  const bool bad = a.code == AckCode::kBadShape;
+  switch (a.detail) {
+    case kJointCount:
+      std::snprintf(buf, sizeof buf, "expected %zu joint values, got %.0f", info.joint_names.size(),
+                    a.value);
+      return buf;
+    case kSpeedScale:
+      std::snprintf(buf, sizeof buf, "speed_scale %.6g outside (0, 1]", a.value);
+      return buf;
+    case kWaypointCount:
+      std::snprintf(buf, sizeof buf, "%.0f waypoints: at most %d", a.value, kMaxWaypoints);
+      return buf;
+    case kPosition:
+    case kWaypoint: {
+      const std::string what = a.detail == kWaypoint
+                                   ? "waypoint " + std::to_string(a.state + 1) + " position"
+                                   : std::string("target position");
+      if (bad || !has_joint)
+        std::snprintf(buf, sizeof buf, "%s: %s %.6g is not a finite number", joint(a.joint).c_str(),
+                      what.c_str(), a.value);
+      else
+        std::snprintf(buf, sizeof buf, "%s: %s %.6g outside [%.6g, %.6g]", joint(a.joint).c_str(),
+                      what.c_str(), a.value, info.position_min[a.joint],
+                      info.position_max[a.joint]);
+      return buf;
+    }
+    case kVelocity:
+      if (bad || !has_joint)
+        std::snprintf(buf, sizeof buf, "%s: velocity %.6g is not a finite number",
+                      joint(a.joint).c_str(), a.value);
+      else
+        std::snprintf(buf, sizeof buf, "%s: velocity %.6g above the limit %.6g (x speed_scale)",
+                      joint(a.joint).c_str(), a.value, info.max_velocity[a.joint]);
+      return buf;
+    default:
+      break;
+  }
+  return std::string(to_string(a.code));
+}
+
+}  // namespace jointd::daemon

@@ -1,0 +1,40 @@
+// What the non-real-time side (the DDS bridge, tests) can do with a running controller, without
+// touching the loop's data: read the newest status snapshot, drain events and acks, submit
+// commands. Every call is wait-free for the loop (triple buffer, SPSC rings underneath) and is
+// made from ONE non-real-time thread (the bridge thread).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "daemon/api/command.hpp"
+#include "daemon/api/event.hpp"
+#include "daemon/api/status.hpp"
+
+namespace jointd::daemon {
+
+// Constant facts about the controlled arm, for clients (names, limits, rates).
+struct ControllerInfo {
+  std::string robot;                     // the robot file's name:
+  std::vector<std::string> joint_names;  // one per joint, in order
+  std::vector<std::string> motor_names;  // one per motor (drive), in order
+  std::vector<double> position_min, position_max, max_velocity, max_acceleration, max_jerk;
+  double cycle_period_s = 0.004;
+};
+
+class ControllerPort {
+ public:
+  virtual ~ControllerPort() = default;
+  virtual const ControllerInfo& info() const = 0;
+  // The newest snapshot, if one was written since the last call (else false, out untouched).
+  virtual bool latest_status(Status& out) = 0;
+  virtual bool pop_event(Event& out) = 0;
+  // Validates the command's shape against info() and queues it for the loop. Returns an ack
+  // at once when the command is refused here (bad shape, outside limits, ring full); otherwise
+  // nullopt, and the loop's ack arrives later through pop_ack.
+  virtual std::optional<CommandAck> submit(const Command& command) = 0;
+  virtual bool pop_ack(CommandAck& out) = 0;
+};
+
+}  // namespace jointd::daemon
