@@ -38,32 +38,4 @@ std::string_view to_string(MotionState s) {
   return "unknown";
 }
 
-std::string_view to_string(FaultKind f) {
-  switch (f) {
-    case FaultKind::kNone:
-      return "none";
-    case FaultKind::kFollowingError:
-      return "following_error";
-    case FaultKind::kPositionLimit:
-      return "position_limit";
-    case FaultKind::kVelocityLimit:
-      return "velocity_limit";
-    case FaultKind::kDriveFault:
-      return "drive_fault";
-    case FaultKind::kCommunication:
-      return "communication";
-    case FaultKind::kEmergency:
-      return "emergency";
-    case FaultKind::kTransmission:
-      return "transmission";
-    case FaultKind::kOverrun:
-      return "overrun";
-    case FaultKind::kEnableTimeout:
-      return "enable_timeout";
-    case FaultKind::kQuickStop:
-      return "quick_stop";
-  }
-  return "unknown";
-}
-
 }  // namespace jointd::daemon

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "control/safety/fault_kind.hpp"
+
 namespace jointd::daemon {
 
 enum class ControllerState : std::uint8_t {
@@ -33,20 +35,8 @@ enum class MotionState : std::uint8_t {
 };
 std::string_view to_string(MotionState s);
 
-// Why the supervisor faulted the controller (the first cause; later ones are events).
-enum class FaultKind : std::uint8_t {
-  kNone,
-  kFollowingError,  // |q_d − q| above the joint's limit
-  kPositionLimit,   // measured joint position outside [min, max] (+ margin)
-  kVelocityLimit,   // measured joint velocity above its limit (+ margin)
-  kDriveFault,      // a drive reports CiA 402 fault / fault reaction active
-  kCommunication,   // heartbeat lost, TPDOs stale, node rebooted, bus off
-  kEmergency,       // an EMCY (other than "error reset") from a drive
-  kTransmission,    // motor → joint map failed (encoder not referenced, outside its range)
-  kOverrun,         // the cycle missed its deadline too many times in a row
-  kEnableTimeout,   // a drive did not reach "operation enabled" in time
-  kQuickStop,       // an operator quick stop (quick stop is a fault state: reset to go on)
-};
-std::string_view to_string(FaultKind f);
+// Why the supervisor faulted the controller (control/safety/fault_kind.hpp).
+using control::safety::FaultKind;
+using control::safety::to_string;
 
 }  // namespace jointd::daemon

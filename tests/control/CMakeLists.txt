@@ -1,3 +1,5 @@
 # tests/control/: one add_subdirectory per component.
 add_subdirectory(planner)
 add_subdirectory(pid)
+add_subdirectory(servo)
+add_subdirectory(safety)

@@ -25,6 +25,20 @@ inline VectorJ random_q(const kin::Model& m, std::mt19937_64& rng, double margin
   return q;
 }
 
+// Uniform in the joint box shrunk by margin, rejecting samples outside the coupled limits
+// (the configurations the arm can actually take, e.g. YG-1's parallelogram angles).
+inline VectorJ random_feasible_q(const kin::Model& m, std::mt19937_64& rng, double margin = 0.0) {
+  for (;;) {
+    const VectorJ q = random_q(m, rng, margin);
+    bool ok = true;
+    for (const kin::CoupledLimit& c : m.coupled_limits) {
+      const double v = c.coefficients.dot(q);
+      ok = ok && v >= c.min + margin && v <= c.max - margin;
+    }
+    if (ok) return q;
+  }
+}
+
 inline VectorJ random_vector(int n, std::mt19937_64& rng, double scale) {
   std::uniform_real_distribution<double> d(-scale, scale);
   VectorJ v(n);

@@ -8,24 +8,13 @@
 #include "kinematics/model.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
+#include "tests/support/robots.hpp"
 
 namespace jointd::transmission::test {
 
 // Uniform in the joint box, rejecting samples outside the coupled limits.
 inline VectorJ sample_joints(const kin::Model& model, std::mt19937_64& rng) {
-  for (;;) {
-    VectorJ q = VectorJ::Zero(model.nq);
-    for (int i = 0; i < model.nq; ++i) {
-      const auto& l = model.joints[static_cast<std::size_t>(i)].limits;
-      q[i] = std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng);
-    }
-    bool ok = true;
-    for (const kin::CoupledLimit& c : model.coupled_limits) {
-      const double v = c.coefficients.dot(q);
-      ok = ok && v >= c.min && v <= c.max;
-    }
-    if (ok) return q;
-  }
+  return jointd::test::random_feasible_q(model, rng);
 }
 
 inline VectorJ sample_in(const std::vector<Interval>& ranges, std::mt19937_64& rng) {

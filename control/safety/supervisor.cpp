@@ -1,0 +1,77 @@
+#include "control/safety/supervisor.hpp"
+
+#include <cmath>
+
+namespace jointd::control::safety {
+
+std::string_view to_string(FaultKind f) {
+  switch (f) {
+    case FaultKind::kNone:
+      return "none";
+    case FaultKind::kFollowingError:
+      return "following_error";
+    case FaultKind::kPositionLimit:
+      return "position_limit";
+    case FaultKind::kVelocityLimit:
+      return "velocity_limit";
+    case FaultKind::kDriveFault:
+      return "drive_fault";
+    case FaultKind::kCommunication:
+      return "communication";
+    case FaultKind::kEmergency:
+      return "emergency";
+    case FaultKind::kTransmission:
+      return "transmission";
+    case FaultKind::kOverrun:
+      return "overrun";
+    case FaultKind::kEnableTimeout:
+      return "enable_timeout";
+    case FaultKind::kQuickStop:
+      return "quick_stop";
+  }
+  return "unknown";
+}
+
+Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept {
+  const auto axis = [&](int j) -> const AxisHealth& {
+    return in.axes[static_cast<std::size_t>(j)];
+  };
+  if (in.bus_off) return {FaultKind::kCommunication, -1, 0};
+  for (int j = 0; j < m.n; ++j)
+    if (axis(j).comm_fault) return {FaultKind::kCommunication, j, 0};
+  for (int j = 0; j < m.n; ++j)
+    if (axis(j).drive_fault)
+      return {FaultKind::kDriveFault, j, static_cast<double>(axis(j).emcy_code)};
+  for (int j = 0; j < m.n; ++j)
+    if (axis(j).emergency)
+      return {FaultKind::kEmergency, j, static_cast<double>(axis(j).emcy_code)};
+  if (!in.transmission_ok || in.q == nullptr) return {FaultKind::kTransmission, -1, 0};
+  const VectorJ& q = *in.q;
+  for (int j = 0; j < m.n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    // NaN compares false everywhere: test the allowed range, not its complement.
+    if (!(q[j] >= m.position_min[k] - m.position_margin &&
+          q[j] <= m.position_max[k] + m.position_margin))
+      return {FaultKind::kPositionLimit, j, q[j]};
+  }
+  if (in.qd != nullptr) {
+    const VectorJ& qd = *in.qd;
+    for (int j = 0; j < m.n; ++j) {
+      const double limit = m.max_velocity[static_cast<std::size_t>(j)] * (1.0 + m.velocity_margin);
+      if (!(std::abs(qd[j]) <= limit)) return {FaultKind::kVelocityLimit, j, qd[j]};
+    }
+  }
+  if (in.q_setpoint != nullptr) {
+    const VectorJ& qs = *in.q_setpoint;
+    for (int j = 0; j < m.n; ++j) {
+      const double e = qs[j] - q[j];
+      if (!(std::abs(e) <= m.following_error[static_cast<std::size_t>(j)]))
+        return {FaultKind::kFollowingError, j, e};
+    }
+  }
+  if (m.max_consecutive_overruns > 0 && in.consecutive_overruns >= m.max_consecutive_overruns)
+    return {FaultKind::kOverrun, -1, static_cast<double>(in.consecutive_overruns)};
+  return {};
+}
+
+}  // namespace jointd::control::safety

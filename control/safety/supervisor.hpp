@@ -1,0 +1,54 @@
+// The safety supervisor: every cycle, before anything is sent, it checks what the arm does
+// against what it may do and names the first violation (kind, joint, value). It is a pure
+// function of a constant model and this cycle's observations, so it is tested without a bus;
+// the controller latches the verdict and runs the reaction (quick stop on every drive).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "control/safety/fault_kind.hpp"
+#include "kinematics/types.hpp"
+
+namespace jointd::control::safety {
+
+struct SupervisorModel {
+  int n = 0;
+  std::array<double, kMaxJoints> position_min{}, position_max{};  // the joints' limits
+  std::array<double, kMaxJoints> max_velocity{};
+  std::array<double, kMaxJoints> following_error{};  // |q_d − q| limit per joint (> 0)
+  double position_margin = 0.0;                      // allowed overshoot of [min, max] (rad / m)
+  double velocity_margin = 0.25;  // allowed overspeed, as a fraction of the limit
+  int max_consecutive_overruns = 3;
+};
+
+// Health of one axis as the bus and the drive report it this cycle.
+struct AxisHealth {
+  bool drive_fault = false;  // CiA 402 fault / fault reaction active
+  bool comm_fault = false;   // heartbeat lost, TPDOs stale, rebooted
+  bool emergency = false;    // an EMCY other than "error reset" is active
+  std::uint16_t emcy_code = 0;
+};
+
+struct SupervisorInput {
+  const VectorJ* q = nullptr;  // measured (null when the transmission map failed)
+  const VectorJ* qd = nullptr;
+  const VectorJ* q_setpoint = nullptr;  // null while not tracking (no following-error check)
+  std::array<AxisHealth, kMaxJoints> axes{};
+  bool bus_off = false;
+  bool transmission_ok = true;
+  int consecutive_overruns = 0;
+};
+
+struct Verdict {
+  FaultKind fault = FaultKind::kNone;
+  int joint = -1;    // the axis / joint concerned (−1: all)
+  double value = 0;  // the offending value (error, position, speed, EMCY code, overruns)
+  bool ok() const { return fault == FaultKind::kNone; }
+};
+
+// The first violation, checked in order of severity: communication, drive faults, emergencies,
+// transmission, position, velocity, following error, overruns.
+Verdict supervise(const SupervisorModel& model, const SupervisorInput& in) noexcept;
+
+}  // namespace jointd::control::safety

@@ -1,0 +1,2 @@
+jointd_library(jointd_servo servo_cycle.cpp)
+target_link_libraries(jointd_servo PUBLIC jointd_pid jointd_kinematics jointd_transmission)

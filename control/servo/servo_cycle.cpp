@@ -1,0 +1,107 @@
+#include "control/servo/servo_cycle.hpp"
+
+#include "kinematics/balancer.hpp"
+#include "kinematics/rnea.hpp"
+
+namespace jointd::control::servo {
+
+ServoData::ServoData(const ServoModel& model) : kin(*model.robot) {
+  const int n = model.n;
+  for (VectorJ* v :
+       {&motor.position, &motor.velocity, &motor.acceleration, &motor.effort, &joint.position,
+        &joint.velocity, &joint.acceleration, &joint.effort, &previous_motor_position,
+        &motor_velocity_estimate, &balancer_torque, &q, &qd, &tau, &tau_ff_joint, &tau_ff_motor})
+    v->setZero(n);
+}
+
+void reset(const ServoModel& model, ServoData& data) {
+  for (int i = 0; i < model.n; ++i) pid_reset(data.pid[static_cast<std::size_t>(i)]);
+  data.primed = false;
+  data.motor_velocity_estimate.setZero(model.n);
+}
+
+Result measure(const ServoModel& model, ServoData& data, const MotorFeedback& fb) {
+  const int n = model.n;
+  if (fb.position.size() != n || fb.torque.size() != n ||
+      (fb.has_velocity && fb.velocity.size() != n))
+    return Result::kSizeMismatch;
+  if (!fb.position.allFinite() || !fb.torque.allFinite()) return Result::kNotFinite;
+  if (fb.has_velocity) {
+    if (!fb.velocity.allFinite()) return Result::kNotFinite;
+    data.motor.velocity = fb.velocity;
+  } else {
+    if (data.primed) {
+      const double alpha =
+          model.velocity_filter > 0 ? model.period / (model.velocity_filter + model.period) : 1.0;
+      for (int i = 0; i < n; ++i) {
+        const double raw = (fb.position[i] - data.previous_motor_position[i]) / model.period;
+        data.motor_velocity_estimate[i] += alpha * (raw - data.motor_velocity_estimate[i]);
+      }
+    }
+    data.motor.velocity = data.motor_velocity_estimate;
+  }
+  data.previous_motor_position = fb.position;
+  data.primed = true;
+  data.motor.position = fb.position;
+  data.motor.effort = fb.torque;
+  data.motor.acceleration.resize(0);
+  const Result r = transmission::to_joint(*model.drive_train, data.motor, data.joint);
+  if (r != Result::kOk) return r;
+  data.q = data.joint.position;
+  data.qd = data.joint.velocity;
+  data.tau = data.joint.effort;
+  return Result::kOk;
+}
+
+Result command(const ServoModel& model, ServoData& data, const JointSetpoint& sp,
+               const MotorFeedback& fb, MotorCommand& out) {
+  const int n = model.n;
+  if (sp.position.size() != n || sp.velocity.size() != n || sp.acceleration.size() != n ||
+      fb.position.size() != n)
+    return Result::kSizeMismatch;
+  if (!sp.position.allFinite() || !sp.velocity.allFinite() || !sp.acceleration.allFinite())
+    return Result::kNotFinite;
+
+  if (model.dynamics_feedforward > 0.0) {
+    data.tau_ff_joint =
+        kin::rnea(*model.robot, data.kin, sp.position, sp.velocity, sp.acceleration);
+    if (model.robot->balancer) {
+      kin::balancer_torque(*model.robot, sp.position, data.balancer_torque);
+      data.tau_ff_joint -= data.balancer_torque;
+    }
+    data.tau_ff_joint *= model.dynamics_feedforward;
+  } else {
+    data.tau_ff_joint.setZero(n);
+  }
+  data.joint.position = sp.position;
+  data.joint.velocity = sp.velocity;
+  data.joint.acceleration = sp.acceleration;
+  data.joint.effort = data.tau_ff_joint;
+  const Result r = transmission::to_motor(*model.drive_train, data.joint, data.motor);
+  if (r != Result::kOk) return r;
+  data.tau_ff_motor = data.motor.effort;
+
+  out.position = data.motor.position;
+  out.velocity = data.motor.velocity;
+  out.torque = data.tau_ff_motor;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (model.mode[k] == AxisMode::kPosition) continue;
+    PidInput in;
+    in.command = data.motor.position[i];
+    in.feedback = fb.position[i];
+    in.has_velocities = true;
+    in.command_velocity = data.motor.velocity[i];
+    in.feedback_velocity = fb.has_velocity ? fb.velocity[i] : data.motor_velocity_estimate[i];
+    in.command_acceleration = data.motor.acceleration[i];
+    in.feedforward = model.mode[k] == AxisMode::kTorque ? data.tau_ff_motor[i] : 0.0;
+    const PidOutput o = pid_step(model.pid[k], data.pid[k], in, model.period);
+    if (model.mode[k] == AxisMode::kVelocity)
+      out.velocity[i] = o.output;
+    else
+      out.torque[i] = o.output;
+  }
+  return Result::kOk;
+}
+
+}  // namespace jointd::control::servo

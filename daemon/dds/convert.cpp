@@ -1,0 +1,277 @@
+#include "daemon/dds/convert.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "daemon/api/command_check.hpp"
+
+namespace jointd::dds {
+
+using daemon::AckCode;
+using daemon::CommandKind;
+
+jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info) {
+  jointd_msgs::ControllerInfo m;
+  m.robot(info.robot);
+  m.joint_names(info.joint_names);
+  m.motor_names(info.motor_names);
+  m.position_min(info.position_min);
+  m.position_max(info.position_max);
+  m.max_velocity(info.max_velocity);
+  m.max_acceleration(info.max_acceleration);
+  m.max_jerk(info.max_jerk);
+  m.cycle_period_s(info.cycle_period_s);
+  return m;
+}
+
+daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
+  daemon::ControllerInfo info;
+  info.robot = m.robot();
+  info.joint_names = m.joint_names();
+  info.motor_names = m.motor_names();
+  info.position_min = m.position_min();
+  info.position_max = m.position_max();
+  info.max_velocity = m.max_velocity();
+  info.max_acceleration = m.max_acceleration();
+  info.max_jerk = m.max_jerk();
+  info.cycle_period_s = m.cycle_period_s();
+  return info;
+}
+
+namespace {
+int joint_count(const daemon::Status& s) { return std::clamp(s.dofs, 0, kMaxJoints); }
+}  // namespace
+
+void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_msgs::Status& m) {
+  m.stamp_ns(s.stamp_ns);
+  m.sequence_number(s.sequence);
+  m.state(static_cast<std::uint8_t>(s.state));
+  m.motion(static_cast<std::uint8_t>(s.motion));
+  m.fault(static_cast<std::uint8_t>(s.fault));
+  m.fault_joint(s.fault_joint);
+  m.fault_value(s.fault_value);
+  m.last_command_id(s.last_command_id);
+  m.trajectory_time(s.trajectory_time);
+  m.trajectory_duration(s.trajectory_duration);
+
+  const int n = joint_count(s);
+  m.joints().resize(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const daemon::JointStatus& a = s.joints[j];
+    jointd_msgs::JointStatus& b = m.joints()[static_cast<std::size_t>(j)];
+    b.position(a.position);
+    b.velocity(a.velocity);
+    b.effort(a.effort);
+    b.setpoint_position(a.setpoint_position);
+    b.setpoint_velocity(a.setpoint_velocity);
+    b.setpoint_acceleration(a.setpoint_acceleration);
+    b.following_error(a.following_error);
+  }
+  const int motors = static_cast<int>(std::min<std::size_t>(info.motor_names.size(), kMaxJoints));
+  m.motors().resize(static_cast<std::size_t>(motors));
+  for (int k = 0; k < motors; ++k) {
+    const daemon::MotorStatus& a = s.motors[k];
+    jointd_msgs::MotorStatus& b = m.motors()[static_cast<std::size_t>(k)];
+    b.position(a.position);
+    b.velocity(a.velocity);
+    b.torque(a.torque);
+    b.command_position(a.command_position);
+    b.command_velocity(a.command_velocity);
+    b.command_torque(a.command_torque);
+    b.statusword(a.statusword);
+    b.drive_state(a.drive_state);
+    b.error_code(a.error_code);
+    b.comm_fault(a.comm_fault);
+  }
+  jointd_msgs::LoopStats& l = m.loop();
+  l.cycles(s.loop.cycles);
+  l.overruns(s.loop.overruns);
+  l.period_ns(s.loop.period_ns);
+  l.last_latency_ns(s.loop.last_latency_ns);
+  l.max_latency_ns(s.loop.max_latency_ns);
+  l.last_exec_ns(s.loop.last_exec_ns);
+  l.max_exec_ns(s.loop.max_exec_ns);
+}
+
+void to_joint_state(const daemon::Status& s, const daemon::ControllerInfo& info,
+                    std::int64_t stamp_offset_ns, sensor_msgs::msg::dds_::JointState_& m) {
+  const std::int64_t t = s.stamp_ns + stamp_offset_ns;
+  std::int64_t sec = t / 1'000'000'000;
+  std::int64_t nsec = t % 1'000'000'000;
+  if (nsec < 0) {
+    nsec += 1'000'000'000;
+    --sec;
+  }
+  m.header().stamp().sec(static_cast<std::int32_t>(sec));
+  m.header().stamp().nanosec(static_cast<std::uint32_t>(nsec));
+  const int n = std::min(joint_count(s), static_cast<int>(info.joint_names.size()));
+  const auto un = static_cast<std::size_t>(n);
+  if (m.name().size() != un) m.name().assign(info.joint_names.begin(), info.joint_names.begin() + n);
+  m.position().resize(un);
+  m.velocity().resize(un);
+  m.effort().resize(un);
+  for (std::size_t j = 0; j < un; ++j) {
+    m.position()[j] = s.joints[j].position;
+    m.velocity()[j] = s.joints[j].velocity;
+    m.effort()[j] = s.joints[j].effort;
+  }
+}
+
+jointd_msgs::Event to_msg(const daemon::Event& e) {
+  jointd_msgs::Event m;
+  m.stamp_ns(e.stamp_ns);
+  m.kind(static_cast<std::uint8_t>(e.kind));
+  m.from_state(static_cast<std::uint8_t>(e.from));
+  m.to_state(static_cast<std::uint8_t>(e.to));
+  m.fault(static_cast<std::uint8_t>(e.fault));
+  m.joint(e.joint);
+  m.value(e.value);
+  m.code(e.code);
+  m.command_id(e.command_id);
+  m.text(daemon::describe(e));
+  return m;
+}
+
+daemon::Event from_msg(const jointd_msgs::Event& m) {
+  daemon::Event e;
+  e.stamp_ns = m.stamp_ns();
+  e.kind = static_cast<daemon::EventKind>(m.kind());
+  e.from = static_cast<daemon::ControllerState>(m.from_state());
+  e.to = static_cast<daemon::ControllerState>(m.to_state());
+  e.fault = static_cast<daemon::FaultKind>(m.fault());
+  e.joint = m.joint();
+  e.value = m.value();
+  e.code = m.code();
+  e.command_id = m.command_id();
+  return e;
+}
+
+jointd_msgs::CommandAck to_msg(const daemon::CommandAck& a, const std::string& reason) {
+  jointd_msgs::CommandAck m;
+  m.id(a.id);
+  m.accepted(a.accepted());
+  m.code(static_cast<std::uint8_t>(a.code));
+  m.joint(a.joint);
+  m.value(a.value);
+  m.state(a.state);
+  m.detail(a.detail);
+  m.reason(reason);
+  return m;
+}
+
+jointd_msgs::Command to_msg(const daemon::Command& c) {
+  jointd_msgs::Command m;
+  const auto n = static_cast<std::size_t>(std::clamp(c.dofs, 0, kMaxJoints));
+  m.id(c.id);
+  m.kind(static_cast<std::uint8_t>(c.kind));
+  if (c.kind == CommandKind::kMoveJoints)
+    m.positions(std::vector<double>(c.positions.begin(), c.positions.begin() + n));
+  if (c.kind == CommandKind::kJog || (c.kind == CommandKind::kMoveJoints && c.has_velocities))
+    m.velocities(std::vector<double>(c.velocities.begin(), c.velocities.begin() + n));
+  m.speed_scale(c.speed_scale);
+  m.synchronization(static_cast<std::uint8_t>(c.synchronization));
+  if (c.kind == CommandKind::kMoveJoints) {
+    const int w = std::clamp(c.waypoint_count, 0, daemon::kMaxWaypoints);
+    for (int i = 0; i < w; ++i) {
+      jointd_msgs::Waypoint wp;
+      wp.positions(std::vector<double>(c.waypoints[i].begin(), c.waypoints[i].begin() + n));
+      m.waypoints().push_back(std::move(wp));
+    }
+  }
+  return m;
+}
+
+namespace {
+
+DecodedCommand refuse(const jointd_msgs::Command& m, std::string reason, double value = 0) {
+  DecodedCommand d;
+  d.refusal.id = m.id();
+  d.refusal.code = AckCode::kBadShape;
+  d.refusal.value = value;
+  d.reason = std::move(reason);
+  return d;
+}
+
+std::string count_mismatch(std::string_view what, std::size_t expected, std::size_t got) {
+  return std::string(what) + ": expected " + std::to_string(expected) + " values (one per joint), got " +
+         std::to_string(got);
+}
+
+}  // namespace
+
+DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
+  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kResetFault))
+    return refuse(m,
+                  "unknown command kind " + std::to_string(m.kind()) +
+                      " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
+                      "6 reset_fault)",
+                  m.kind());
+  const auto kind = static_cast<CommandKind>(m.kind());
+  const std::string name(daemon::to_string(kind));
+  const std::size_t n = info.joint_names.size();
+  daemon::Command c;
+  c.id = m.id();
+  c.kind = kind;
+  c.speed_scale = m.speed_scale();
+
+  if (kind == CommandKind::kMoveJoints) {
+    if (m.synchronization() > static_cast<std::uint8_t>(daemon::SyncMode::kNone))
+      return refuse(m,
+                    "unknown synchronization " + std::to_string(m.synchronization()) +
+                        " (known: 0 time, 1 phase, 2 none)",
+                    m.synchronization());
+    c.synchronization = static_cast<daemon::SyncMode>(m.synchronization());
+    if (m.positions().size() != n)
+      return refuse(m, count_mismatch(name + " positions", n, m.positions().size()),
+                    static_cast<double>(m.positions().size()));
+    if (!m.velocities().empty() && m.velocities().size() != n)
+      return refuse(m, count_mismatch(name + " velocities (or none)", n, m.velocities().size()),
+                    static_cast<double>(m.velocities().size()));
+    if (m.waypoints().size() > static_cast<std::size_t>(daemon::kMaxWaypoints))
+      return refuse(m,
+                    std::to_string(m.waypoints().size()) + " waypoints: at most " +
+                        std::to_string(daemon::kMaxWaypoints),
+                    static_cast<double>(m.waypoints().size()));
+    for (std::size_t w = 0; w < m.waypoints().size(); ++w) {
+      const auto& p = m.waypoints()[w].positions();
+      if (p.size() != n)
+        return refuse(m, count_mismatch("waypoint " + std::to_string(w + 1), n, p.size()),
+                      static_cast<double>(p.size()));
+      std::copy(p.begin(), p.end(), c.waypoints[w].begin());
+    }
+    c.waypoint_count = static_cast<int>(m.waypoints().size());
+    std::copy(m.positions().begin(), m.positions().end(), c.positions.begin());
+    c.has_velocities = !m.velocities().empty();
+    std::copy(m.velocities().begin(), m.velocities().end(), c.velocities.begin());
+    c.dofs = static_cast<int>(n);
+  } else if (kind == CommandKind::kJog) {
+    if (!m.positions().empty() || !m.waypoints().empty())
+      return refuse(m, "jog takes velocities only (got " + std::to_string(m.positions().size()) +
+                           " positions, " + std::to_string(m.waypoints().size()) + " waypoints)");
+    if (m.velocities().size() != n)
+      return refuse(m, count_mismatch("jog velocities", n, m.velocities().size()),
+                    static_cast<double>(m.velocities().size()));
+    std::copy(m.velocities().begin(), m.velocities().end(), c.velocities.begin());
+    c.has_velocities = true;
+    c.dofs = static_cast<int>(n);
+  } else {
+    if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())
+      return refuse(m, name + " takes no joint values (got " + std::to_string(m.positions().size()) +
+                           " positions, " + std::to_string(m.velocities().size()) +
+                           " velocities, " + std::to_string(m.waypoints().size()) +
+                           " waypoints)");
+  }
+  // What the port checks too (finite numbers, speed scale, limits): refused here with the same
+  // sentence, so a malformed sample never reaches the controller at all.
+  if (std::optional<daemon::CommandAck> r = daemon::check_command(c, info)) {
+    DecodedCommand d;
+    d.refusal = *r;
+    d.reason = daemon::describe(*r, info);
+    return d;
+  }
+  DecodedCommand d;
+  d.command = c;
+  return d;
+}
+
+}  // namespace jointd::dds

@@ -1,0 +1,48 @@
+// Translation between the controller's plain structs (daemon/api) and the DDS samples (idl/).
+// Pure functions, tested without sockets. Incoming commands are checked here: anything a client
+// can put in a sample (an unknown kind, wrong counts, NaN) becomes a refusal with a reason.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "daemon/api/command.hpp"
+#include "daemon/api/controller_port.hpp"
+#include "daemon/api/event.hpp"
+#include "daemon/api/status.hpp"
+#include "idl/jointd_msgs.h"
+#include "idl/ros2_joint_state.h"
+
+namespace jointd::dds {
+
+jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info);
+daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& msg);
+
+// `out` is reused between calls (its sequences keep their capacity). Joints: status.dofs;
+// motors: info.motor_names.size() (both capped at kMaxJoints).
+void to_msg(const daemon::Status& status, const daemon::ControllerInfo& info,
+            jointd_msgs::Status& out);
+// rt/joint_states: names from info, measured position / velocity / effort. The header stamp is
+// status.stamp_ns + stamp_offset_ns (the bridge maps the loop's monotonic clock to wall time,
+// which is what ROS 2 tools expect); frame_id stays empty.
+void to_joint_state(const daemon::Status& status, const daemon::ControllerInfo& info,
+                    std::int64_t stamp_offset_ns, sensor_msgs::msg::dds_::JointState_& out);
+
+jointd_msgs::Event to_msg(const daemon::Event& event);  // text = describe(event)
+daemon::Event from_msg(const jointd_msgs::Event& msg);
+
+jointd_msgs::CommandAck to_msg(const daemon::CommandAck& ack, const std::string& reason);
+
+// Client side: a command as it goes on the wire (dofs values of each array).
+jointd_msgs::Command to_msg(const daemon::Command& command);
+
+// Bridge side: the command for ControllerPort::submit, or the refusal and its reason.
+struct DecodedCommand {
+  std::optional<daemon::Command> command;
+  daemon::CommandAck refusal;  // when !command
+  std::string reason;          // when !command
+};
+DecodedCommand from_msg(const jointd_msgs::Command& msg, const daemon::ControllerInfo& info);
+
+}  // namespace jointd::dds

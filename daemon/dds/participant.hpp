@@ -1,0 +1,40 @@
+// Fast DDS participants for jointd and its clients: loopback only, no multicast, by default
+// (dds-loopback.md, measured on these machines). Widening that (another interface, multicast,
+// security) is a deliberate act: an XML profile file named on the command line.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace jointd::dds {
+
+struct ParticipantOptions {
+  int domain_id = 0;  // 0..232 (the RTPS port formula runs out above)
+  std::string name = "jointd";
+  // Optional Fast DDS XML profiles file: the participant is then created from the participant
+  // profile `profile_name` in it, and nothing of the loopback configuration below applies.
+  std::string profile_file;
+  std::string profile_name = "jointd";
+};
+
+// UDPv4 only (builtin transports off: no shared memory, no default 0.0.0.0 sockets), whitelist
+// 127.0.0.1, discovery by unicast to 127.0.0.1 (initial peers), empty multicast lists, 1 s
+// announcements so a late joiner matches within about 0.6 s.
+eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std::string& name);
+
+// Deletes the participant and everything it created.
+struct ParticipantDeleter {
+  void operator()(eprosima::fastdds::dds::DomainParticipant* p) const;
+};
+using ParticipantPtr = std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter>;
+
+// Throws std::runtime_error saying what was wrong (bad domain id, profile file not loadable,
+// unknown profile, ROS_DISCOVERY_SERVER set without a profile, Fast DDS refused).
+ParticipantPtr create_participant(const ParticipantOptions& options,
+                                  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+
+}  // namespace jointd::dds

@@ -1,0 +1,50 @@
+#include "daemon/dds/topics.hpp"
+
+namespace jointd::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+template <class Qos>
+void apply(Qos& q, TopicKind kind) {
+  switch (kind) {
+    case TopicKind::kStreaming:
+      q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      break;
+    case TopicKind::kEvents:
+    case TopicKind::kInfo:
+      q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = kind == TopicKind::kEvents ? kEventHistory : 1;
+      break;
+    case TopicKind::kCommands:
+      q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = kCommandHistory;
+      break;
+  }
+}
+
+}  // namespace
+
+fdds::DataWriterQos writer_qos(TopicKind kind) {
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  apply(q, kind);
+  // Writers never block the bridge thread for long when a reliable reader is slow.
+  q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  return q;
+}
+
+fdds::DataReaderQos reader_qos(TopicKind kind) {
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  apply(q, kind);
+  return q;
+}
+
+}  // namespace jointd::dds

@@ -1,0 +1,133 @@
+#include "control/safety/supervisor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace jointd::control::safety {
+namespace {
+
+struct Fixture {
+  Fixture() {
+    m.n = 3;
+    for (std::size_t j = 0; j < 3; ++j) {
+      m.position_min[j] = -1.0;
+      m.position_max[j] = 1.0;
+      m.max_velocity[j] = 2.0;
+      m.following_error[j] = 0.05;
+    }
+    m.position_margin = 0.01;
+    m.velocity_margin = 0.25;
+    q = VectorJ::Zero(3);
+    qd = VectorJ::Zero(3);
+    qs = VectorJ::Zero(3);
+    in.q = &q;
+    in.qd = &qd;
+    in.q_setpoint = &qs;
+  }
+  SupervisorModel m;
+  VectorJ q, qd, qs;
+  SupervisorInput in;
+};
+
+TEST(Supervisor, QuietArmPasses) {
+  Fixture f;
+  f.q << 0.99, -0.5, 0.2;
+  f.qs = f.q;
+  f.qs[1] += 0.049;
+  f.qd << 2.49, 0, -2.49;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());
+}
+
+TEST(Supervisor, NamesEachViolationWithJointAndValue) {
+  {
+    Fixture f;
+    f.q[2] = 1.02;
+    f.qs = f.q;
+    const Verdict v = supervise(f.m, f.in);
+    EXPECT_EQ(v.fault, FaultKind::kPositionLimit);
+    EXPECT_EQ(v.joint, 2);
+    EXPECT_EQ(v.value, 1.02);
+  }
+  {
+    Fixture f;
+    f.qd[1] = -2.6;
+    const Verdict v = supervise(f.m, f.in);
+    EXPECT_EQ(v.fault, FaultKind::kVelocityLimit);
+    EXPECT_EQ(v.joint, 1);
+    EXPECT_EQ(v.value, -2.6);
+  }
+  {
+    Fixture f;
+    f.qs[0] = 0.06;
+    const Verdict v = supervise(f.m, f.in);
+    EXPECT_EQ(v.fault, FaultKind::kFollowingError);
+    EXPECT_EQ(v.joint, 0);
+    EXPECT_DOUBLE_EQ(v.value, 0.06);
+  }
+  {
+    Fixture f;
+    f.in.axes[1].emergency = true;
+    f.in.axes[1].emcy_code = 0x2310;
+    const Verdict v = supervise(f.m, f.in);
+    EXPECT_EQ(v.fault, FaultKind::kEmergency);
+    EXPECT_EQ(v.joint, 1);
+    EXPECT_EQ(v.value, 0x2310);
+  }
+  {
+    Fixture f;
+    f.in.consecutive_overruns = 3;
+    EXPECT_EQ(supervise(f.m, f.in).fault, FaultKind::kOverrun);
+    f.in.consecutive_overruns = 2;
+    EXPECT_TRUE(supervise(f.m, f.in).ok());
+  }
+}
+
+TEST(Supervisor, NoFollowingErrorCheckWhileNotTracking) {
+  Fixture f;
+  f.qs[0] = 0.9;
+  EXPECT_EQ(supervise(f.m, f.in).fault, FaultKind::kFollowingError);
+  f.in.q_setpoint = nullptr;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());
+}
+
+// A NaN measurement is never "within limits".
+TEST(Supervisor, NotANumberIsAViolation) {
+  Fixture f;
+  f.q[1] = std::nan("");
+  EXPECT_EQ(supervise(f.m, f.in).fault, FaultKind::kPositionLimit);
+  Fixture g;
+  g.qd[0] = std::nan("");
+  EXPECT_EQ(supervise(g.m, g.in).fault, FaultKind::kVelocityLimit);
+  Fixture h;
+  h.qs[2] = std::nan("");
+  EXPECT_EQ(supervise(h.m, h.in).fault, FaultKind::kFollowingError);
+}
+
+// When several things are wrong the most fundamental is named: a lost drive explains its
+// position error, not the other way round.
+TEST(Supervisor, ReportsTheMostFundamentalCauseFirst) {
+  Fixture f;
+  f.q[0] = 5.0;
+  f.in.axes[2].drive_fault = true;
+  EXPECT_EQ(supervise(f.m, f.in).fault, FaultKind::kDriveFault);
+  f.in.axes[1].comm_fault = true;
+  const Verdict v = supervise(f.m, f.in);
+  EXPECT_EQ(v.fault, FaultKind::kCommunication);
+  EXPECT_EQ(v.joint, 1);
+  f.in.bus_off = true;
+  EXPECT_EQ(supervise(f.m, f.in).joint, -1);
+  Fixture g;
+  g.q[0] = 5.0;
+  g.in.transmission_ok = false;
+  EXPECT_EQ(supervise(g.m, g.in).fault, FaultKind::kTransmission);
+}
+
+TEST(Supervisor, NamesAreStable) {
+  EXPECT_EQ(to_string(FaultKind::kFollowingError), "following_error");
+  EXPECT_EQ(to_string(FaultKind::kCommunication), "communication");
+  EXPECT_EQ(to_string(FaultKind::kQuickStop), "quick_stop");
+}
+
+}  // namespace
+}  // namespace jointd::control::safety

@@ -1,0 +1,2 @@
+jointd_test(test_servo_cycle servo_cycle_test.cpp LIBS jointd_servo jointd_robot_config
+  jointd_transmission_config)

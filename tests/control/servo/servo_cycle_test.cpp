@@ -1,0 +1,190 @@
+#include "control/servo/servo_cycle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "config/robot_loader.hpp"
+#include "config/transmission_loader.hpp"
+#include "kinematics/balancer.hpp"
+#include "kinematics/rnea.hpp"
+#include "tests/support/alloc_counter.hpp"
+#include "tests/support/robots.hpp"
+
+namespace jointd::control::servo {
+namespace {
+
+struct Arm {
+  explicit Arm(const std::string& name)
+      : robot(test::shipped_robot(name)),
+        train(*config::load_transmission(
+            std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml", robot)) {
+    model.robot = &robot;
+    model.drive_train = &train;
+    model.n = robot.nq;
+    model.period = 0.004;
+  }
+  kin::Model robot;
+  transmission::Transmission train;
+  ServoModel model;
+};
+
+MotorFeedback feedback_at(const VectorJ& phi, const VectorJ& phid) {
+  MotorFeedback fb;
+  fb.position = phi;
+  fb.velocity = phid;
+  fb.torque = VectorJ::Zero(phi.size());
+  fb.has_velocity = true;
+  return fb;
+}
+
+class ShippedArm : public ::testing::TestWithParam<std::string> {};
+
+// command() maps a joint setpoint to the motors and measure() brings the motors back to the
+// same joint state: the two halves use one transmission, in opposite directions.
+TEST_P(ShippedArm, CommandThenMeasureRoundTrips) {
+  Arm arm(GetParam());
+  ServoData data(arm.model);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 200; ++k) {
+    JointSetpoint sp{test::random_feasible_q(arm.robot, rng, 0.05),
+                     test::random_vector(arm.model.n, rng, 0.5),
+                     test::random_vector(arm.model.n, rng, 2.0)};
+    MotorCommand out;
+    const MotorFeedback none = feedback_at(VectorJ::Zero(arm.model.n), VectorJ::Zero(arm.model.n));
+    ASSERT_EQ(command(arm.model, data, sp, none, out), Result::kOk);
+    ASSERT_EQ(measure(arm.model, data, feedback_at(out.position, out.velocity)), Result::kOk);
+    EXPECT_LT((data.q - sp.position).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((data.qd - sp.velocity).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+// The feed-forward is the inverse dynamics, carried to the motors power-consistently:
+// τ_φᵀ φ̇ = τ_qᵀ q̇, and on the joint side it equals RNEA − balancer.
+TEST_P(ShippedArm, FeedForwardIsInverseDynamicsOnTheMotors) {
+  Arm arm(GetParam());
+  ServoData data(arm.model);
+  kin::Data ref(arm.robot);
+  std::mt19937_64 rng(6);
+  for (int k = 0; k < 100; ++k) {
+    JointSetpoint sp{test::random_feasible_q(arm.robot, rng, 0.05),
+                     test::random_vector(arm.model.n, rng, 0.5),
+                     test::random_vector(arm.model.n, rng, 2.0)};
+    MotorCommand out;
+    const MotorFeedback none = feedback_at(VectorJ::Zero(arm.model.n), VectorJ::Zero(arm.model.n));
+    ASSERT_EQ(command(arm.model, data, sp, none, out), Result::kOk);
+    VectorJ tau = kin::rnea(arm.robot, ref, sp.position, sp.velocity, sp.acceleration);
+    if (arm.robot.balancer) {
+      VectorJ tb(arm.model.n);
+      kin::balancer_torque(arm.robot, sp.position, tb);
+      tau -= tb;
+    }
+    EXPECT_LT((data.tau_ff_joint - tau).cwiseAbs().maxCoeff(),
+              1e-9 * (1 + tau.cwiseAbs().maxCoeff()));
+    const double p_joint = tau.dot(sp.velocity), p_motor = out.torque.dot(out.velocity);
+    EXPECT_NEAR(p_motor, p_joint, 1e-9 * (1 + std::abs(p_joint)));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, ShippedArm, ::testing::Values("puma560", "yg1", "arcwelder5"));
+
+TEST(ServoCycle, FeedForwardFractionScalesAndZeroTurnsItOff) {
+  Arm arm("puma560");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  JointSetpoint sp{VectorJ::Constant(n, 0.2), VectorJ::Zero(n), VectorJ::Zero(n)};
+  const MotorFeedback none = feedback_at(VectorJ::Zero(n), VectorJ::Zero(n));
+  MotorCommand full, half, off;
+  ASSERT_EQ(command(arm.model, data, sp, none, full), Result::kOk);
+  ASSERT_GT(full.torque.cwiseAbs().maxCoeff(), 1e-3);  // gravity on the PUMA's shoulder
+  arm.model.dynamics_feedforward = 0.5;
+  ASSERT_EQ(command(arm.model, data, sp, none, half), Result::kOk);
+  EXPECT_LT((half.torque - 0.5 * full.torque).cwiseAbs().maxCoeff(), 1e-12);
+  arm.model.dynamics_feedforward = 0.0;
+  ASSERT_EQ(command(arm.model, data, sp, none, off), Result::kOk);
+  EXPECT_EQ(off.torque.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// Without drive velocities, q̇ comes from differencing φ: exact on a ramp once primed.
+TEST(ServoCycle, EstimatesVelocityFromPositionsWhenTheDriveSendsNone) {
+  Arm arm("puma560");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  const VectorJ rate = VectorJ::LinSpaced(n, -3.0, 4.0);  // motor rad/s
+  for (int k = 0; k < 5; ++k) {
+    MotorFeedback fb;
+    fb.position = rate * (k * arm.model.period);
+    fb.torque = VectorJ::Zero(n);
+    ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+    if (k == 0) {
+      EXPECT_EQ(data.qd.cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double k = arm.train.elements[static_cast<std::size_t>(i)].linear.speed_ratio;
+    EXPECT_NEAR(data.qd[i], k * rate[i], 1e-9) << "joint " << i;
+  }
+}
+
+// CST: the PID's torque pushes toward the setpoint, and the dynamics feed-forward rides on it.
+TEST(ServoCycle, TorqueModePidPushesTowardTheSetpoint) {
+  Arm arm("puma560");
+  const int n = arm.model.n;
+  for (int i = 0; i < n; ++i) {
+    arm.model.mode[static_cast<std::size_t>(i)] = AxisMode::kTorque;
+    arm.model.pid[static_cast<std::size_t>(i)].pgain = 2.0;
+  }
+  arm.model.dynamics_feedforward = 0.0;
+  ServoData data(arm.model);
+  JointSetpoint sp{VectorJ::Constant(n, 0.1), VectorJ::Zero(n), VectorJ::Zero(n)};
+  MotorCommand out;
+  const MotorFeedback at_zero = feedback_at(VectorJ::Zero(n), VectorJ::Zero(n));
+  ASSERT_EQ(command(arm.model, data, sp, at_zero, out), Result::kOk);
+  for (int i = 0; i < n; ++i) {
+    // φ_d − φ has the sign of the reducer ratio (q_d > 0); the torque follows it.
+    EXPECT_NEAR(out.torque[i], 2.0 * out.position[i], 1e-12) << i;
+    EXPECT_NE(out.torque[i], 0.0);
+  }
+}
+
+TEST(ServoCycle, RejectsWrongSizesAndNonFiniteInputsWithoutTouchingOutputs) {
+  Arm arm("puma560");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  MotorFeedback fb = feedback_at(VectorJ::Zero(n), VectorJ::Zero(n));
+  ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+  const VectorJ q_before = data.q;
+  fb.position[2] = std::nan("");
+  EXPECT_EQ(measure(arm.model, data, fb), Result::kNotFinite);
+  EXPECT_EQ(data.q, q_before);
+  fb.position = VectorJ::Zero(n - 1);
+  EXPECT_EQ(measure(arm.model, data, fb), Result::kSizeMismatch);
+  JointSetpoint sp{VectorJ::Zero(n), VectorJ::Zero(n), VectorJ::Zero(n)};
+  sp.velocity[0] = INFINITY;
+  MotorCommand out;
+  out.position = VectorJ::Constant(n, 7.0);
+  EXPECT_EQ(command(arm.model, data, sp, feedback_at(VectorJ::Zero(n), VectorJ::Zero(n)), out),
+            Result::kNotFinite);
+  EXPECT_EQ(out.position, VectorJ::Constant(n, 7.0));
+}
+
+TEST(ServoCycle, AllocatesNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  Arm arm("yg1");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  JointSetpoint sp{VectorJ::Constant(n, 0.05), VectorJ::Constant(n, 0.1), VectorJ::Zero(n)};
+  MotorFeedback fb = feedback_at(VectorJ::Zero(n), VectorJ::Zero(n));
+  MotorCommand out;
+  ASSERT_EQ(command(arm.model, data, sp, fb, out), Result::kOk);  // sizes the outputs once
+  test::AllocationCounter c;
+  for (int k = 0; k < 100; ++k) {
+    fb.position = out.position;
+    (void)measure(arm.model, data, fb);
+    (void)command(arm.model, data, sp, fb, out);
+  }
+  EXPECT_EQ(c.count(), 0u);
+}
+
+}  // namespace
+}  // namespace jointd::control::servo
