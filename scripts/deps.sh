@@ -5,6 +5,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config clang libclang-rt-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libsystemd-dev tshark
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -56,7 +56,7 @@ ParticipantPtr create_participant(const ParticipantOptions& o,
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* p = nullptr;
   if (!o.profile_file.empty()) {
-    if (factory->load_XML_profiles_file(o.profile_file) != fdds::ReturnCode_t::RETCODE_OK)
+    if (factory->load_XML_profiles_file(o.profile_file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profile file " + o.profile_file +
                                ": cannot be read or is not a Fast DDS XML profiles file");
     p = factory->create_participant_with_profile(o.domain_id, o.profile_name, listener);

@@ -1,0 +1,227 @@
+#include "daemon/dds/bridge.hpp"
+
+#include <ctime>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "daemon/api/command_check.hpp"
+#include "daemon/dds/convert.hpp"
+#include "daemon/dds/topics.hpp"
+#include "idl/jointd_msgsPubSubTypes.h"
+#include "idl/ros2_joint_statePubSubTypes.h"
+
+namespace jointd::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+std::int64_t now_ns(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
+                        fdds::TopicDataType* type) {
+  fdds::TypeSupport ts(type);
+  if (ts.register_type(&p) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("DDS: cannot register type " + ts.get_type_name());
+  fdds::Topic* t = p.create_topic(std::string(name), ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("DDS: cannot create topic " + std::string(name));
+  return t;
+}
+
+}  // namespace
+
+struct DdsBridge::Impl : fdds::DataReaderListener {
+  daemon::ControllerPort& port;
+  BridgeOptions options;
+  ParticipantPtr participant;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::DataWriter *joint_states = nullptr, *status = nullptr, *events = nullptr, *info = nullptr,
+                   *acks = nullptr;
+  fdds::DataReader* commands = nullptr;
+
+  std::thread thread;
+  std::mutex wake_mutex;
+  std::condition_variable wake;
+  bool woken = false;  // guarded by wake_mutex
+  std::atomic<bool> stopping{false};
+
+  // Bridge-thread data.
+  std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − CLOCK_MONOTONIC, for ROS 2 stamps
+  daemon::Status snapshot;
+  bool snapshot_pending = false;
+  std::chrono::steady_clock::time_point next_status_due{};
+  std::uint8_t last_state = 0;
+  jointd_msgs::Status status_msg;
+  sensor_msgs::msg::dds_::JointState_ joint_state_msg;
+
+  mutable std::mutex counters_mutex;
+  BridgeCounters counters;
+
+  Impl(daemon::ControllerPort& p, BridgeOptions o) : port(p), options(std::move(o)) {
+    participant = create_participant(options.participant);
+    fdds::DomainParticipant& dp = *participant;
+    auto* joint_states_topic =
+        make_topic(dp, kJointStatesTopic, new sensor_msgs::msg::dds_::JointState_PubSubType());
+    auto* status_topic = make_topic(dp, kStatusTopic, new jointd_msgs::StatusPubSubType());
+    auto* events_topic = make_topic(dp, kEventsTopic, new jointd_msgs::EventPubSubType());
+    auto* info_topic = make_topic(dp, kInfoTopic, new jointd_msgs::ControllerInfoPubSubType());
+    auto* command_topic = make_topic(dp, kCommandTopic, new jointd_msgs::CommandPubSubType());
+    auto* ack_topic = make_topic(dp, kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
+
+    publisher = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber = dp.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr)
+      throw std::runtime_error("DDS: cannot create publisher / subscriber");
+    const auto writer = [&](fdds::Topic* t, TopicKind k) {
+      fdds::DataWriter* w = publisher->create_datawriter(t, writer_qos(k));
+      if (w == nullptr) throw std::runtime_error("DDS: cannot create writer on " + t->get_name());
+      return w;
+    };
+    if (options.publish_joint_states) joint_states = writer(joint_states_topic, TopicKind::kStreaming);
+    status = writer(status_topic, TopicKind::kStreaming);
+    events = writer(events_topic, TopicKind::kEvents);
+    info = writer(info_topic, TopicKind::kInfo);
+    acks = writer(ack_topic, TopicKind::kCommands);
+    commands = subscriber->create_datareader(command_topic, reader_qos(TopicKind::kCommands), this,
+                                             fdds::StatusMask::data_available());
+    if (commands == nullptr) throw std::runtime_error("DDS: cannot create the command reader");
+    stamp_offset_ns = now_ns(CLOCK_REALTIME) - now_ns(CLOCK_MONOTONIC);
+  }
+
+  // Fast DDS thread: only wake the bridge thread.
+  void on_data_available(fdds::DataReader*) override {
+    {
+      std::lock_guard<std::mutex> l(wake_mutex);
+      woken = true;
+    }
+    wake.notify_one();
+  }
+
+  template <class F>
+  void count(F f) {
+    std::lock_guard<std::mutex> l(counters_mutex);
+    f(counters);
+  }
+
+  void publish_ack(const jointd_msgs::CommandAck& m) {
+    jointd_msgs::CommandAck copy = m;
+    acks->write(&copy);
+    count([&](BridgeCounters& c) {
+      ++c.acks_published;
+      if (!m.accepted()) ++c.commands_refused;
+    });
+  }
+
+  void handle(const jointd_msgs::Command& m) {
+    count([](BridgeCounters& c) { ++c.commands_received; });
+    DecodedCommand d = from_msg(m, port.info());
+    if (!d.command) {
+      d.refusal.state = last_state;
+      publish_ack(to_msg(d.refusal, d.reason));
+      return;
+    }
+    if (std::optional<daemon::CommandAck> r = port.submit(*d.command))
+      publish_ack(to_msg(*r, daemon::describe(*r, port.info())));
+  }
+
+  void publish_status() {
+    const daemon::ControllerInfo& ci = port.info();
+    to_msg(snapshot, ci, status_msg);
+    status->write(&status_msg);
+    if (joint_states != nullptr) {
+      to_joint_state(snapshot, ci, stamp_offset_ns, joint_state_msg);
+      joint_states->write(&joint_state_msg);
+    }
+    count([](BridgeCounters& c) { ++c.status_published; });
+  }
+
+  void spin_once() {
+    jointd_msgs::Command cmd;
+    fdds::SampleInfo si;
+    while (commands->take_next_sample(&cmd, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (si.valid_data) handle(cmd);
+    }
+    daemon::CommandAck ack;
+    while (port.pop_ack(ack)) publish_ack(to_msg(ack, daemon::describe(ack, port.info())));
+    daemon::Event event;
+    while (port.pop_event(event)) {
+      jointd_msgs::Event m = to_msg(event);
+      events->write(&m);
+      count([](BridgeCounters& c) { ++c.events_published; });
+    }
+    if (port.latest_status(snapshot)) {
+      snapshot_pending = true;
+      last_state = static_cast<std::uint8_t>(snapshot.state);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (snapshot_pending && now >= next_status_due) {
+      publish_status();
+      snapshot_pending = false;
+      if (options.max_status_rate_hz > 0)
+        next_status_due =
+            now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
+    }
+  }
+
+  void run() {
+    while (!stopping.load(std::memory_order_relaxed)) {
+      spin_once();
+      std::unique_lock<std::mutex> l(wake_mutex);
+      auto period = std::chrono::steady_clock::now() + options.poll_period;
+      wake.wait_until(l, period, [&] { return woken || stopping.load(); });
+      woken = false;
+    }
+    spin_once();  // what came in while stopping (acks, last events)
+  }
+};
+
+DdsBridge::DdsBridge(daemon::ControllerPort& port, BridgeOptions options)
+    : impl_(std::make_unique<Impl>(port, std::move(options))) {}
+
+DdsBridge::~DdsBridge() {
+  stop();
+  // Readers first: no listener call may reach a half-destroyed Impl.
+  impl_->participant.reset();
+}
+
+void DdsBridge::start() {
+  if (impl_->thread.joinable()) return;
+  impl_->stopping = false;
+  jointd_msgs::ControllerInfo m = to_msg(impl_->port.info());
+  impl_->info->write(&m);
+  impl_->thread = std::thread([this] { impl_->run(); });
+}
+
+void DdsBridge::stop() {
+  if (!impl_->thread.joinable()) return;
+  {
+    std::lock_guard<std::mutex> l(impl_->wake_mutex);
+    impl_->stopping = true;
+  }
+  impl_->wake.notify_one();
+  impl_->thread.join();
+}
+
+BridgeCounters DdsBridge::counters() const {
+  std::lock_guard<std::mutex> l(impl_->counters_mutex);
+  return impl_->counters;
+}
+
+eprosima::fastdds::dds::DomainParticipant& DdsBridge::participant() { return *impl_->participant; }
+
+}  // namespace jointd::dds
