@@ -127,10 +127,56 @@ int roots_recursive(const double* c, int degree, double lo, double hi, double* r
   return n;
 }
 
+// True if p provably has no root in [lo, hi]: on [0, 1] after x = lo + (hi - lo) s, p is a
+// convex combination of its Bernstein coefficients, so coefficients all clearly of one sign
+// (beyond rounding, and beyond the level at which the isolation below reports a touching root)
+// exclude a root. Most of the planner's quartics have none in their bracket; this costs a
+// Taylor shift and a few sums instead of the isolation.
+bool no_root_in(const double* c, int degree, double lo, double hi) {
+  double t[kMaxPolynomialDegree + 1];
+  for (int i = 0; i <= degree; ++i) t[i] = c[i];
+  // Taylor coefficients at lo (repeated synthetic division).
+  for (int k = 0; k < degree; ++k)
+    for (int i = degree - 1; i >= k; --i) t[i] += lo * t[i + 1];
+  const double w = hi - lo;
+  double a[kMaxPolynomialDegree + 1], wk = 1.0, scale = 0.0;
+  for (int i = 0; i <= degree; ++i) {
+    a[i] = t[i] * wk;
+    wk *= w;
+    scale += std::fabs(a[i]);
+  }
+  const double tol =
+      1e-12 * std::max(scale, std::max(term_scale(c, degree, lo), term_scale(c, degree, hi)));
+  bool pos = true, neg = true;
+  if (degree == 4) {  // the planner's case, unrolled
+    const double b[5] = {a[0], a[0] + 0.25 * a[1], a[0] + 0.5 * a[1] + a[2] * (1.0 / 6.0),
+                         a[0] + 0.75 * a[1] + 0.5 * a[2] + 0.25 * a[3],
+                         a[0] + a[1] + a[2] + a[3] + a[4]};
+    for (double x : b) {
+      pos = pos && x > tol;
+      neg = neg && x < -tol;
+    }
+    return pos || neg;
+  }
+  // b_i = sum_k C(i, k) / C(n, k) a_k.
+  for (int i = 0; i <= degree && (pos || neg); ++i) {
+    double b = 0.0, ratio = 1.0;  // C(i, k) / C(n, k), from k = 0
+    for (int k = 0; k <= i; ++k) {
+      b += ratio * a[k];
+      ratio *= static_cast<double>(i - k) / static_cast<double>(degree - k);
+    }
+    pos = pos && b > tol;
+    neg = neg && b < -tol;
+  }
+  return pos || neg;
+}
+
 }  // namespace
 
 int real_roots_in(const double* c, int degree, double lo, double hi, double* roots) {
   if (!(lo <= hi)) return 0;
+  if (degree >= 3 && std::isfinite(lo) && std::isfinite(hi) && no_root_in(c, degree, lo, hi))
+    return 0;
   return roots_recursive(c, degree, lo, hi, roots);
 }
 
