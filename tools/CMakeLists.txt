@@ -7,6 +7,12 @@ jointd_library(jointd_robot_calculators robot_input.cpp fk_command.cpp ik_comman
   jacobian_command.cpp dynamics_command.cpp)
 target_link_libraries(jointd_robot_calculators PUBLIC jointd_tools_core jointd_robot_config jointd_kinematics)
 
+# The DDS client subcommands (status, events, enable ... move, jog): a library so tests run them
+# in process against a bridge. The offline calculators above do not depend on DDS.
+jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cpp
+  events_command.cpp motion_commands.cpp)
+target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers)
+
 add_executable(jointctl jointctl.cpp commands.cpp)
 jointd_target_warnings(jointctl)
 # To add a subcommand: its source file to this list and its library to the next (one line each);
@@ -23,6 +29,7 @@ target_link_libraries(jointctl PRIVATE
   jointd_transmission_config jointd_robot_config jointd_robot_calculators
   jointd_planner
   jointd_drivers
+  jointd_dds_commands
 )
 set_source_files_properties(version_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "JOINTD_VERSION=\"${PROJECT_VERSION}\"")

@@ -75,6 +75,23 @@ std::optional<std::string> Args::option(std::string_view name) {
   return words_[i + 1];
 }
 
+std::vector<std::string> Args::repeated_option(std::string_view name) {
+  remember(name);
+  std::vector<std::string> values;
+  for (std::size_t i : occurrences(name)) {
+    taken_[i] = true;
+    if (words_[i] != name) {
+      values.push_back(words_[i].substr(name.size() + 1));
+      continue;
+    }
+    if (i + 1 >= end_of_options_ || taken_[i + 1] || is_option_word(words_[i + 1]))
+      throw UsageError(std::string(name) + " needs a value");
+    taken_[i + 1] = true;
+    values.push_back(words_[i + 1]);
+  }
+  return values;
+}
+
 std::string Args::required_option(std::string_view name) {
   std::optional<std::string> v = option(name);
   if (!v) throw UsageError("missing " + std::string(name) + " (required)");

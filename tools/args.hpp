@@ -36,6 +36,8 @@ class Args {
   bool flag(std::string_view name);
   // The option's value if present. UsageError if given twice or without a value.
   std::optional<std::string> option(std::string_view name);
+  // Every value of an option that may be repeated ("--waypoint A --waypoint B"), in order.
+  std::vector<std::string> repeated_option(std::string_view name);
   // As option(), but UsageError if absent.
   std::string required_option(std::string_view name);
   // A finite number (default_value if absent). UsageError if the value is not a number.

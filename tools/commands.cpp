@@ -40,6 +40,36 @@ constexpr Command kCommands[] = {
      "  URI: socketcan://can0, udp://127.0.0.1:15001?local=15000, loopback://NAME\n"
      "  T: u8 u16 u32 i8 i16 i32 string hex; scan reads 0x1000, 0x1008, 0x1018 of every node\n"
      "  exit status: 0 ok, 1 no node answered / SDO failed, 2 usage error\n"},
+    {"status", "a running jointd's status over DDS, one JSON object per snapshot", run_status,
+     "usage: jointctl status [--watch] [--count K] [--dds-domain N] [--dds-profile FILE]\n"
+     "                       [--timeout S]\n"
+     "  prints one status snapshot (K with --count; all until stopped with --watch) as JSON:\n"
+     "  state, motion, fault as names; joints and motors with their names; loop statistics\n"
+     "  exit status: 0 ok, 2 usage error or no jointd answered within the timeout (default 3 s)\n"},
+    {"events", "a running jointd's events (the last 100, then new ones with --follow)",
+     run_events,
+     "usage: jointctl events [--follow] [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
+     "  one JSON object per event: {\"stamp_ns\", \"kind\", \"text\", ...}\n"},
+    {"enable", "enable the drives (inactive -> active, holding where the arm is)", run_enable,
+     "usage: jointctl enable [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
+     "  prints the ack: {\"id\", \"accepted\", \"code\", \"reason\"}\n"
+     "  exit status: 0 accepted, 1 refused, 2 usage error or no answer within the timeout\n"},
+    {"disable", "disable the drives (a jerk-limited stop first if moving)", run_disable,
+     "usage: jointctl disable [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
+    {"stop", "jerk-limited stop, stay active", run_stop,
+     "usage: jointctl stop [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
+    {"quick-stop", "the drives' quick stop (a fault state: reset-fault to go on)", run_quick_stop,
+     "usage: jointctl quick-stop [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
+    {"reset-fault", "clear a fault whose cause is gone (fault -> inactive)", run_reset_fault,
+     "usage: jointctl reset-fault [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
+    {"move", "move the joints to target positions (jerk-limited, through waypoints)", run_move,
+     "usage: jointctl move --positions q1,q2,... [--speed-scale S] [--sync time|phase|none]\n"
+     "                     [--waypoint q1,q2,...]... [--wait] [--dds-domain N] [--timeout S]\n"
+     "  radians (metres for prismatic joints); prints the ack as JSON; with --wait also waits\n"
+     "  for the motion to finish (or a fault) and prints {\"id\", \"finished\", \"positions\"}\n"
+     "  exit status: 0 accepted (and finished), 1 refused or fault, 2 usage error / no answer\n"},
+    {"jog", "reach joint velocities (zero velocities: stop)", run_jog,
+     "usage: jointctl jog --velocities v1,v2,... [--speed-scale S] [--dds-domain N] [--timeout S]\n"},
     {"transmission", "motor angles <-> joint angles through the robot's drive train",
      run_transmission,
      "usage: jointctl transmission --robot FILE|NAME [--limits]\n"

@@ -39,6 +39,17 @@ int run_jacobian(Args& args, std::istream& in, std::ostream& out, std::ostream& 
 int run_dynamics(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_plan(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+// DDS clients of a running jointd (docs/dds.md): status_command.cpp, events_command.cpp,
+// motion_commands.cpp.
+int run_status(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_events(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_enable(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_disable(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_stop(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_quick_stop(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_reset_fault(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_move(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_jog(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 // All commands, in the order `jointctl --help` lists them.
 std::span<const Command> commands();

@@ -95,7 +95,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     status = writer(status_topic, TopicKind::kStreaming);
     events = writer(events_topic, TopicKind::kEvents);
     info = writer(info_topic, TopicKind::kInfo);
-    acks = writer(ack_topic, TopicKind::kCommands);
+    acks = writer(ack_topic, TopicKind::kAcks);
     commands = subscriber->create_datareader(command_topic, reader_qos(TopicKind::kCommands), this,
                                              fdds::StatusMask::data_available());
     if (commands == nullptr) throw std::runtime_error("DDS: cannot create the command reader");

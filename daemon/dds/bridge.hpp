@@ -5,7 +5,8 @@
 //   jointd/events       reliable, transient local, keep last 100 (late joiners get them)
 //   jointd/info         ControllerInfo, reliable, transient local, written once at start()
 //   jointd/command      in: reliable, keep last 10; decoded, checked, submitted
-//   jointd/command_ack  out: reliable; refusals at once, the loop's acks as pop_ack yields them
+//   jointd/command_ack  out: reliable, transient local (last 32); refusals at once, the loop's
+//                       acks as pop_ack yields them
 // All ControllerPort calls happen on the bridge thread (the port's contract). Fast DDS's own
 // threads only wake it when a command arrives.
 #pragma once

@@ -17,10 +17,13 @@ void apply(Qos& q, TopicKind kind) {
       break;
     case TopicKind::kEvents:
     case TopicKind::kInfo:
+    case TopicKind::kAcks:
       q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
       q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
       q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-      q.history().depth = kind == TopicKind::kEvents ? kEventHistory : 1;
+      q.history().depth = kind == TopicKind::kEvents ? kEventHistory
+                          : kind == TopicKind::kAcks ? kAckHistory
+                                                     : 1;
       break;
     case TopicKind::kCommands:
       q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;

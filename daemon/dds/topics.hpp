@@ -17,13 +17,17 @@ inline constexpr std::string_view kCommandTopic = "jointd/command";
 inline constexpr std::string_view kCommandAckTopic = "jointd/command_ack";
 
 inline constexpr int kEventHistory = 100;   // jointd/events: a late joiner gets the last 100
-inline constexpr int kCommandHistory = 10;  // jointd/command, jointd/command_ack
+inline constexpr int kCommandHistory = 10;  // jointd/command
+inline constexpr int kAckHistory = 32;      // jointd/command_ack
 
 enum class TopicKind {
   kStreaming,  // best effort, volatile, keep last 1 (status, joint states)
   kEvents,     // reliable, transient local, keep last kEventHistory
   kInfo,       // reliable, transient local, keep last 1
-  kCommands,   // reliable, volatile, keep last kCommandHistory (commands and acks)
+  kCommands,   // reliable, volatile, keep last kCommandHistory (a restarted daemon must
+               // never see an old command)
+  kAcks,       // reliable, transient local, keep last kAckHistory: an ack written before the
+               // daemon had matched the client's reader still reaches it (clients filter by id)
 };
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(TopicKind kind);

@@ -1,0 +1,165 @@
+#include "tools/dds_client.hpp"
+
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "daemon/dds/convert.hpp"
+#include "daemon/dds/topics.hpp"
+#include "idl/jointd_msgsPubSubTypes.h"
+
+namespace jointd::tools {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
+                        fdds::TopicDataType* type) {
+  fdds::TypeSupport ts(type);
+  if (ts.register_type(&p) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("DDS: cannot register type " + ts.get_type_name());
+  fdds::Topic* t = p.create_topic(std::string(name), ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("DDS: cannot create topic " + std::string(name));
+  return t;
+}
+
+// Waits for a sample on `r` until the deadline, in slices (wait_for_unread_message takes a
+// relative timeout).
+template <class T>
+bool take(fdds::DataReader* r, T& out, Clock::time_point deadline) {
+  for (;;) {
+    fdds::SampleInfo si;
+    while (r->take_next_sample(&out, &si) == ReturnCode_t::RETCODE_OK) {
+      if (si.valid_data) return true;
+    }
+    const auto left = deadline - Clock::now();
+    if (left <= Clock::duration::zero()) return false;
+    const auto slice = std::min<Clock::duration>(left, std::chrono::milliseconds(100));
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
+    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(
+        static_cast<std::int32_t>(ns / 1'000'000'000), static_cast<std::uint32_t>(ns % 1'000'000'000)));
+  }
+}
+
+}  // namespace
+
+struct DdsClient::Impl {
+  dds::ParticipantPtr participant;
+  fdds::DataReader *status = nullptr, *events = nullptr, *info = nullptr, *acks = nullptr;
+  fdds::DataWriter* commands = nullptr;
+  std::optional<daemon::ControllerInfo> controller;
+};
+
+DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_unique<Impl>()) {
+  dds::ParticipantOptions o = options;
+  if (o.name == "jointd") o.name = "jointctl";
+  impl_->participant = dds::create_participant(o);
+  fdds::DomainParticipant& p = *impl_->participant;
+  auto* status_topic = make_topic(p, dds::kStatusTopic, new jointd_msgs::StatusPubSubType());
+  auto* events_topic = make_topic(p, dds::kEventsTopic, new jointd_msgs::EventPubSubType());
+  auto* info_topic = make_topic(p, dds::kInfoTopic, new jointd_msgs::ControllerInfoPubSubType());
+  auto* command_topic = make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
+  auto* ack_topic = make_topic(p, dds::kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
+  fdds::Subscriber* sub = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  fdds::Publisher* pub = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");
+  // The ack reader before the command writer: the daemon then learns of it no later.
+  impl_->acks = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
+  impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
+  impl_->status = sub->create_datareader(status_topic, dds::reader_qos(dds::TopicKind::kStreaming));
+  impl_->events = sub->create_datareader(events_topic, dds::reader_qos(dds::TopicKind::kEvents));
+  impl_->commands = pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
+  if (!impl_->acks || !impl_->info || !impl_->status || !impl_->events || !impl_->commands)
+    throw std::runtime_error("DDS: cannot create readers / writers");
+}
+
+DdsClient::~DdsClient() = default;
+
+std::optional<daemon::ControllerInfo> DdsClient::wait_info(Clock::time_point deadline) {
+  if (impl_->controller) return impl_->controller;
+  jointd_msgs::ControllerInfo m;
+  if (!take(impl_->info, m, deadline)) return std::nullopt;
+  impl_->controller = dds::from_msg(m);
+  return impl_->controller;
+}
+
+const daemon::ControllerInfo* DdsClient::info() const {
+  return impl_->controller ? &*impl_->controller : nullptr;
+}
+
+bool DdsClient::wait_ready_for_commands(Clock::time_point deadline) {
+  if (!wait_info(deadline)) return false;
+  for (;;) {
+    fdds::PublicationMatchedStatus w;
+    fdds::SubscriptionMatchedStatus r;
+    impl_->commands->get_publication_matched_status(w);
+    impl_->acks->get_subscription_matched_status(r);
+    if (w.current_count > 0 && r.current_count > 0) return true;
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+bool DdsClient::next_status(jointd_msgs::Status& out, Clock::time_point deadline) {
+  return take(impl_->status, out, deadline);
+}
+
+bool DdsClient::next_event(jointd_msgs::Event& out, Clock::time_point deadline) {
+  return take(impl_->events, out, deadline);
+}
+
+bool DdsClient::events_matched() const {
+  fdds::SubscriptionMatchedStatus r;
+  impl_->events->get_subscription_matched_status(r);
+  return r.current_count > 0;
+}
+
+void DdsClient::send(const jointd_msgs::Command& command) {
+  jointd_msgs::Command copy = command;
+  impl_->commands->write(&copy);
+}
+
+std::optional<jointd_msgs::CommandAck> DdsClient::wait_ack(std::uint64_t id,
+                                                           Clock::time_point deadline) {
+  jointd_msgs::CommandAck a;
+  while (take(impl_->acks, a, deadline)) {
+    if (a.id() == id) return a;
+  }
+  return std::nullopt;
+}
+
+std::uint64_t fresh_command_id() {
+  static std::mt19937_64 rng{std::random_device{}() ^
+                             static_cast<std::uint64_t>(Clock::now().time_since_epoch().count())};
+  for (;;) {
+    const std::uint64_t id = rng() & ((std::uint64_t{1} << 53) - 1);
+    if (id != 0) return id;
+  }
+}
+
+Clock::time_point DdsCommandOptions::deadline() const {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+}
+
+std::string DdsCommandOptions::no_answer() const {
+  std::ostringstream s;
+  s << "no jointd on DDS domain " << participant.domain_id << " answered within " << timeout_s
+    << " s";
+  return s.str();
+}
+
+}  // namespace jointd::tools

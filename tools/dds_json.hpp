@@ -1,0 +1,21 @@
+// The DDS subcommands' shared pieces: their common options and the JSON they print (one object
+// per line; state names as strings, joints with their names).
+#pragma once
+
+#include "daemon/api/controller_port.hpp"
+#include "idl/jointd_msgs.h"
+#include "tools/args.hpp"
+#include "tools/dds_client.hpp"
+#include "tools/json.hpp"
+
+namespace jointd::tools {
+
+// --dds-domain N (0..232, default 0), --dds-profile FILE, --timeout S (> 0, default 3).
+DdsCommandOptions read_dds_options(Args& args);
+
+json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerInfo& info);
+json::Value event_json(const jointd_msgs::Event& e);
+// {"id", "accepted", "code", "reason"} (+ "joint" when the reason names one).
+json::Value ack_json(const jointd_msgs::CommandAck& a);
+
+}  // namespace jointd::tools

@@ -1,0 +1,203 @@
+// jointctl enable | disable | stop | quick-stop | reset-fault | move | jog: one command to the
+// daemon over DDS (jointd/command), its ack printed as JSON; `move --wait` also waits for the
+// motion to finish (or a fault) and prints the final joint positions.
+// Exit status: 0 accepted (and finished), 1 refused or faulted, 2 usage error or no answer.
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+#include "daemon/api/command.hpp"
+#include "daemon/dds/convert.hpp"
+#include "tools/commands.hpp"
+#include "tools/dds_json.hpp"
+
+namespace jointd::tools {
+
+namespace {
+
+using daemon::CommandKind;
+
+// "0.1,-0.2,1e-3" -> numbers; at most kMaxJoints.
+daemon::JointArray parse_list(std::string_view option, const std::string& text, int& count) {
+  daemon::JointArray a{};
+  count = 0;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    std::string_view item(text.data() + start,
+                          (comma == std::string::npos ? text.size() : comma) - start);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (item.starts_with('+')) item.remove_prefix(1);
+    double d = 0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(d))
+      throw UsageError(std::string(option) + ": value " + std::to_string(count + 1) +
+                       " is not a finite number in '" + text + "'");
+    if (count == kMaxJoints)
+      throw UsageError(std::string(option) + ": more than " + std::to_string(kMaxJoints) +
+                       " values");
+    a[static_cast<std::size_t>(count++)] = d;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return a;
+}
+
+daemon::SyncMode parse_sync(const std::string& s) {
+  if (s == "time") return daemon::SyncMode::kTime;
+  if (s == "phase") return daemon::SyncMode::kPhase;
+  if (s == "none") return daemon::SyncMode::kNone;
+  throw UsageError("--sync: expected time, phase or none, found '" + s + "'");
+}
+
+json::Value positions_json(const jointd_msgs::Status& s) {
+  json::Value a = json::Value::array();
+  for (const auto& j : s.joints()) a.push_back(j.position());
+  return a;
+}
+
+// Waits for the motion-finished event of `id`, a fault, or silence. Returns the exit status.
+int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t id,
+                    std::int64_t t0, jointd_msgs::Status last, std::ostream& out,
+                    std::ostream& err) {
+  const auto silence = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(o.timeout_s));
+  auto last_heard = Clock::now();
+  json::Value result = json::Value::object();
+  result["id"] = id;
+  for (;;) {
+    jointd_msgs::Event e;
+    while (client.next_event(e, Clock::now())) {
+      const auto kind = static_cast<daemon::EventKind>(e.kind());
+      if (kind == daemon::EventKind::kMotionFinished && e.command_id() == id) {
+        // One more snapshot, so the positions are those at rest, not of the cycle before.
+        client.next_status(last, Clock::now() + std::chrono::milliseconds(200));
+        result["finished"] = true;
+        result["positions"] = positions_json(last);
+        out << json::dump(result) << '\n';
+        return 0;
+      }
+      if (kind == daemon::EventKind::kFault && e.stamp_ns() >= t0) {
+        client.next_status(last, Clock::now() + std::chrono::milliseconds(200));
+        result["finished"] = false;
+        result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(e.fault()));
+        result["reason"] = e.text();
+        result["positions"] = positions_json(last);
+        out << json::dump(result) << '\n';
+        return 1;
+      }
+    }
+    if (client.next_status(last, Clock::now() + std::chrono::milliseconds(50))) {
+      last_heard = Clock::now();
+      if (static_cast<daemon::ControllerState>(last.state()) == daemon::ControllerState::kFault) {
+        result["finished"] = false;
+        result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(last.fault()));
+        result["reason"] = "controller in fault";
+        result["positions"] = positions_json(last);
+        out << json::dump(result) << '\n';
+        return 1;
+      }
+    } else if (Clock::now() - last_heard > silence) {
+      err << "jointctl: jointd on DDS domain " << o.participant.domain_id
+          << " stopped publishing status for " << o.timeout_s << " s while command " << id
+          << " was moving\n";
+      return 2;
+    }
+  }
+}
+
+int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_view name,
+                 std::ostream& out, std::ostream& err) {
+  DdsClient client(o.participant);
+  if (!client.wait_ready_for_commands(o.deadline())) {
+    err << "jointctl " << name << ": " << o.no_answer() << '\n';
+    return 2;
+  }
+  // The loop's clock now, so faults from before this command are not taken for its own.
+  jointd_msgs::Status before;
+  std::int64_t t0 = INT64_MIN;
+  if (wait) {
+    if (!client.next_status(before, o.deadline())) {
+      err << "jointctl " << name << ": " << o.no_answer() << " (no status)\n";
+      return 2;
+    }
+    t0 = before.stamp_ns();
+  }
+  c.id = fresh_command_id();
+  client.send(dds::to_msg(c));
+  const std::optional<jointd_msgs::CommandAck> ack = client.wait_ack(c.id, o.deadline());
+  if (!ack) {
+    err << "jointctl " << name << ": jointd on DDS domain " << o.participant.domain_id
+        << " did not answer command " << c.id << " within " << o.timeout_s << " s\n";
+    return 2;
+  }
+  out << json::dump(ack_json(*ack)) << '\n' << std::flush;
+  if (!ack->accepted()) return 1;
+  if (!wait) return 0;
+  return wait_for_motion(client, o, c.id, t0, before, out, err);
+}
+
+int simple(CommandKind kind, std::string_view name, Args& args, std::ostream& out,
+           std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  args.finish();
+  daemon::Command c;
+  c.kind = kind;
+  return send_command(c, o, false, name, out, err);
+}
+
+}  // namespace
+
+int run_enable(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+  return simple(CommandKind::kEnable, "enable", a, out, err);
+}
+int run_disable(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+  return simple(CommandKind::kDisable, "disable", a, out, err);
+}
+int run_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+  return simple(CommandKind::kStop, "stop", a, out, err);
+}
+int run_quick_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+  return simple(CommandKind::kQuickStop, "quick-stop", a, out, err);
+}
+int run_reset_fault(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+  return simple(CommandKind::kResetFault, "reset-fault", a, out, err);
+}
+
+int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  daemon::Command c;
+  c.kind = CommandKind::kMoveJoints;
+  c.positions = parse_list("--positions", args.required_option("--positions"), c.dofs);
+  c.speed_scale = args.number_option("--speed-scale", 1.0);
+  if (auto s = args.option("--sync")) c.synchronization = parse_sync(*s);
+  const std::vector<std::string> waypoints = args.repeated_option("--waypoint");
+  if (waypoints.size() > static_cast<std::size_t>(daemon::kMaxWaypoints))
+    throw UsageError(std::to_string(waypoints.size()) + " --waypoint: at most " +
+                     std::to_string(daemon::kMaxWaypoints));
+  for (const std::string& w : waypoints) {
+    int n = 0;
+    c.waypoints[static_cast<std::size_t>(c.waypoint_count)] = parse_list("--waypoint", w, n);
+    if (n != c.dofs)
+      throw UsageError("--waypoint " + std::to_string(c.waypoint_count + 1) + ": " +
+                       std::to_string(n) + " values, --positions has " + std::to_string(c.dofs));
+    ++c.waypoint_count;
+  }
+  const bool wait = args.flag("--wait");
+  args.finish();
+  return send_command(c, o, wait, "move", out, err);
+}
+
+int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  daemon::Command c;
+  c.kind = CommandKind::kJog;
+  c.velocities = parse_list("--velocities", args.required_option("--velocities"), c.dofs);
+  c.has_velocities = true;
+  c.speed_scale = args.number_option("--speed-scale", 1.0);
+  args.finish();
+  return send_command(c, o, false, "jog", out, err);
+}
+
+}  // namespace jointd::tools
