@@ -6,5 +6,5 @@ add_subdirectory(tools)
 
 # jointsim: the rig as a program (lands in build/bin/).
 add_executable(jointsim jointsim.cpp)
-target_link_libraries(jointsim PRIVATE jointd_rig_sim jointd_rig_config jointd_plant_config)
+target_link_libraries(jointsim PRIVATE jointd_configured_rig)
 jointd_target_warnings(jointsim)

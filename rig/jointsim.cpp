@@ -18,19 +18,15 @@
 #include <deque>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/diagnostics.hpp"
-#include "config/plant_loader.hpp"
 #include "config/rig_loader.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
-#include "rig/sim/rig.hpp"
-
-#include <yaml-cpp/yaml.h>
+#include "rig/sim/configured_rig.hpp"
 
 namespace {
 
@@ -162,7 +158,7 @@ bool parse_args(int argc, char** argv, Args* a, std::string* error) {
 struct ServedBus {
   std::unique_ptr<can::Bus> bus;
   std::unique_ptr<QueueBus> queue;
-  std::unique_ptr<rig::Rig> rig;
+  rig::Rig* rig = nullptr;  // owned by the ConfiguredRig
   std::size_t logged = 0;
 };
 
@@ -197,9 +193,10 @@ int main(int argc, char** argv) {
     }
     faults.push_back(*f);
   }
-  config::RigConfig cfg;
+  // Open the buses first (the rig serves on them), then build the rig the file describes.
+  std::size_t bus_count = 0;
   try {
-    cfg = config::load_rig(args.config);
+    bus_count = rig::configured_bus_count(args.config);
   } catch (const config::ConfigError& e) {
     std::cerr << "jointsim: " << e.what() << "\n";
     return 2;
@@ -207,59 +204,20 @@ int main(int argc, char** argv) {
     std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
     return 2;
   }
-  // A robot description with `drives: plants:` gives one coupled arm plant (ArmAxes) for the
-  // drives named after its joints; other drives keep their single-axis plants.
-  kin::Model arm_model;
-  std::optional<config::PlantConfig> arm_config;
-  try {
-    const YAML::Node root = YAML::LoadFile(args.config);
-    if (root.IsMap() && root["drives"] && root["drives"]["plants"])
-      arm_config = config::load_plant_config(args.config, &arm_model);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "jointsim: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
-    return 2;
-  }
-  std::unique_ptr<rig::ArmPlant> arm_plant;
-  std::unique_ptr<rig::ArmAxes> arm_axes;
-  if (arm_config) {
-    for (const auto& a : arm_config->axes)
-      if (a.kind != config::PlantKind::kElectric) {
-        std::cerr << "jointsim: " << args.config << ": joint '" << a.joint
-                  << "' is hydraulic; jointsim serves electric arm plants only (so far)\n";
-        return 2;
-      }
-    arm_plant = std::make_unique<rig::ArmPlant>(arm_model);
-    config::apply_plant_config(*arm_config, *arm_plant);
-    arm_plant->substep = arm_config->substep;
-    arm_axes = std::make_unique<rig::ArmAxes>(
-        *arm_plant, rig::make_arm_state(*arm_plant, VectorJ::Zero(arm_model.nq)));
-  }
-  auto arm_axis_of = [&](const std::string& name) -> int {
-    if (!arm_config) return -1;
-    for (std::size_t i = 0; i < arm_config->axes.size(); ++i)
-      if (arm_config->axes[i].joint == name) return static_cast<int>(i);
-    return -1;
-  };
-  if (cfg.canopen.buses.empty()) {
+  if (bus_count == 0) {
     std::cerr << "jointsim: " << args.config << ": canopen: has no buses\n";
     return 2;
   }
-  if (!args.bus.empty() && cfg.canopen.buses.size() != 1) {
+  if (!args.bus.empty() && bus_count != 1) {
     std::cerr << "jointsim: --bus overrides the bus of a single-bus config; " << args.config
-              << " has " << cfg.canopen.buses.size() << " buses\n";
+              << " has " << bus_count << " buses\n";
     return 2;
   }
-  double cycle = args.cycle;
-  if (cycle <= 0) cycle = cfg.canopen.cycle_rate_hz > 0 ? 1.0 / cfg.canopen.cycle_rate_hz : 0.002;
-
+  const config::RigConfig cfg = config::load_rig(args.config);
   std::vector<ServedBus> served;
-  int arm_bus = -1;
-  for (std::size_t b = 0; b < cfg.canopen.buses.size(); ++b) {
-    const auto& bc = cfg.canopen.buses[b];
-    const std::string uri = args.bus.empty() ? bc.uri : args.bus;
+  std::vector<can::Bus*> rig_buses;
+  for (std::size_t b = 0; b < bus_count; ++b) {
+    const std::string uri = args.bus.empty() ? cfg.canopen.buses[b].uri : args.bus;
     ServedBus s;
     s.bus = can::open_bus(uri, &error);
     if (!s.bus) {
@@ -267,71 +225,21 @@ int main(int argc, char** argv) {
       return 2;
     }
     s.queue = std::make_unique<QueueBus>(*s.bus);
-    try {
-      s.rig = std::make_unique<rig::Rig>(*s.queue, rig::RigOptions{cfg.step_s, 1 + b});
-      for (const config::RigDrive& d : cfg.drives) {
-        if (d.bus != b) continue;
-        const auto& node = bc.nodes[d.node];
-        const auto& dc = cfg.canopen.drives[b][d.node];
-        rig::DriveNodeOptions o;
-        o.node = node.id;
-        o.device_name = "jointsim " + node.name;
-        o.serial = node.id;
-        o.counts_per_rev = static_cast<std::int64_t>(
-            std::llround(dc.scaling.counts_per_rad * 2 * std::numbers::pi));
-        o.velocity_units_per_rad_s = dc.scaling.velocity_units_per_rad_s;
-        o.rated_torque_nm = dc.scaling.rated_torque_nm;
-        o.max_torque_nm = d.max_torque;
-        o.position_loop.pgain = d.position_p;
-        o.velocity_loop.pgain = d.velocity_p;
-        o.velocity_loop.igain = d.velocity_i;
-        o.encoder.noise_counts = d.encoder_noise;
-        o.encoder.seed = node.id;
-        if (const int axis = arm_axis_of(node.name); axis >= 0) {
-          // Loops sized on the rotor (the arm behind the flexspline is seen through i²).
-          const auto& m = arm_plant->axes[static_cast<std::size_t>(axis)].motor;
-          o.max_torque_nm = m.torque_constant * m.current_limit;
-          o.velocity_loop.pgain = 200.0 * m.rotor_inertia;
-          o.velocity_loop.igain = 20.0 * o.velocity_loop.pgain;
-          o.position_loop.pgain = 30.0;
-          s.rig->add_node(o, arm_axes->axis(axis));
-          if (arm_bus < 0) {
-            arm_bus = static_cast<int>(b);
-            s.rig->add_shared_plant(*arm_axes);  // advanced once per step by this bus' rig
-          } else if (arm_bus != static_cast<int>(b)) {
-            throw std::invalid_argument("the arm's drives must share one bus (" + node.name + ")");
-          }
-          continue;
-        }
-        std::unique_ptr<rig::AxisPlant> plant;
-        if (d.plant == config::RigDrive::Plant::kHydraulic)
-          plant = std::make_unique<rig::HydraulicAxis>(d.hydraulic);
-        else
-          plant = std::make_unique<rig::DcMotorAxis>(d.motor, d.current_loop, d.load_torque);
-        s.rig->add_node(o, std::move(plant));
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
-      return 2;
-    }
+    rig_buses.push_back(s.queue.get());
     served.push_back(std::move(s));
   }
-  // Faults name nodes; each goes to the bus that has the node (wire faults to every bus).
-  for (const rig::FaultSpec& f : faults) {
-    bool placed = false;
-    for (ServedBus& s : served) {
-      const bool wire_fault = f.node == 0;
-      if (wire_fault || s.rig->find_node(f.node)) {
-        s.rig->add_fault(f);
-        placed = true;
-      }
-    }
-    if (!placed) {
-      std::cerr << "jointsim: --fault '" << f.text << "': no node " << int(f.node) << " in "
-                << args.config << "\n";
-      return 2;
-    }
+  std::unique_ptr<rig::ConfiguredRig> configured;
+  try {
+    configured = std::make_unique<rig::ConfiguredRig>(args.config, rig_buses, faults);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "jointsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
+    return 2;
   }
+  for (std::size_t b = 0; b < served.size(); ++b) served[b].rig = &configured->rig(b);
+  const double cycle = args.cycle > 0 ? args.cycle : configured->cycle();
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;

@@ -1,0 +1,127 @@
+#include "rig/sim/configured_rig.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "config/plant_loader.hpp"
+#include "config/robot_loader.hpp"
+#include "config/transmission_loader.hpp"
+
+namespace jointd::rig {
+
+ConfiguredRig::~ConfiguredRig() = default;
+
+std::size_t configured_bus_count(const std::string& config_file) {
+  return config::load_rig(config_file).canopen.buses.size();
+}
+
+double ConfiguredRig::cycle() const {
+  return config_.canopen.cycle_rate_hz > 0 ? 1.0 / config_.canopen.cycle_rate_hz : 0.002;
+}
+
+ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus*>& buses,
+                             const std::vector<FaultSpec>& faults) {
+  config_ = config::load_rig(file);
+  if (buses.size() != config_.canopen.buses.size())
+    throw std::invalid_argument(std::to_string(config_.canopen.buses.size()) +
+                                " buses configured, " + std::to_string(buses.size()) + " given");
+  // A robot description with `drives: plants:` gives one coupled arm plant (ArmAxes) for the
+  // drives named after its joints; other drives keep their single-axis plants.
+  std::optional<config::PlantConfig> arm_config;
+  const YAML::Node root = YAML::LoadFile(file);
+  if (root.IsMap() && root["drives"] && root["drives"]["plants"]) {
+    arm_config = config::load_plant_config(file, &arm_model_);
+    for (const auto& a : arm_config->axes)
+      if (a.kind != config::PlantKind::kElectric)
+        throw std::invalid_argument(
+            "joint '" + a.joint +
+            "' is hydraulic; the rig serves electric arm plants only (so far)");
+    arm_plant_ = std::make_unique<ArmPlant>(arm_model_);
+    config::apply_plant_config(*arm_config, *arm_plant_);
+    arm_plant_->substep = arm_config->substep;
+    // The motors turn the joints through the file's drive train (ball screws, couplings), as
+    // the controller assumes.
+    if (auto t = config::load_transmission(file, arm_model_)) {
+      drive_train_ = std::make_unique<transmission::Transmission>(*t);
+      arm_plant_->transmission = drive_train_.get();
+    }
+    arm_axes_ = std::make_unique<ArmAxes>(
+        *arm_plant_, make_arm_state(*arm_plant_, VectorJ::Zero(arm_model_.nq)));
+  }
+  // A drive belongs to arm axis i when it is named for joint i or for motor i.
+  const auto arm_axis_of = [&](const std::string& name) -> int {
+    if (!arm_config) return -1;
+    for (std::size_t i = 0; i < arm_config->axes.size(); ++i) {
+      if (arm_config->axes[i].joint == name) return static_cast<int>(i);
+      if (drive_train_ && i < drive_train_->motors.size() && drive_train_->motors[i].name == name)
+        return static_cast<int>(i);
+    }
+    return -1;
+  };
+
+  int arm_bus = -1;
+  for (std::size_t b = 0; b < config_.canopen.buses.size(); ++b) {
+    const auto& bc = config_.canopen.buses[b];
+    rigs_.push_back(std::make_unique<Rig>(*buses[b], RigOptions{config_.step_s, 1 + b}));
+    Rig& rig = *rigs_.back();
+    for (const config::RigDrive& d : config_.drives) {
+      if (d.bus != b) continue;
+      const auto& node = bc.nodes[d.node];
+      const auto& dc = config_.canopen.drives[b][d.node];
+      DriveNodeOptions o;
+      o.node = node.id;
+      o.device_name = "jointsim " + node.name;
+      o.serial = node.id;
+      o.counts_per_rev =
+          static_cast<std::int64_t>(std::llround(dc.scaling.counts_per_rad * 2 * std::numbers::pi));
+      o.velocity_units_per_rad_s = dc.scaling.velocity_units_per_rad_s;
+      o.rated_torque_nm = dc.scaling.rated_torque_nm;
+      o.max_torque_nm = d.max_torque;
+      o.position_loop.pgain = d.position_p;
+      o.velocity_loop.pgain = d.velocity_p;
+      o.velocity_loop.igain = d.velocity_i;
+      o.encoder.noise_counts = d.encoder_noise;
+      o.encoder.seed = node.id;
+      if (const int axis = arm_axis_of(node.name); axis >= 0) {
+        // Loops sized on the rotor (the arm behind the flexspline is seen through i²).
+        const auto& m = arm_plant_->axes[static_cast<std::size_t>(axis)].motor;
+        o.max_torque_nm = m.torque_constant * m.current_limit;
+        o.velocity_loop.pgain = 200.0 * m.rotor_inertia;
+        o.velocity_loop.igain = 20.0 * o.velocity_loop.pgain;
+        o.position_loop.pgain = 30.0;
+        rig.add_node(o, arm_axes_->axis(axis));
+        if (arm_bus < 0) {
+          arm_bus = static_cast<int>(b);
+          rig.add_shared_plant(*arm_axes_);  // advanced once per step by this bus' rig
+        } else if (arm_bus != static_cast<int>(b)) {
+          throw std::invalid_argument("the arm's drives must share one bus (" + node.name + ")");
+        }
+        continue;
+      }
+      std::unique_ptr<AxisPlant> plant;
+      if (d.plant == config::RigDrive::Plant::kHydraulic)
+        plant = std::make_unique<HydraulicAxis>(d.hydraulic);
+      else
+        plant = std::make_unique<DcMotorAxis>(d.motor, d.current_loop, d.load_torque);
+      rig.add_node(o, std::move(plant));
+    }
+  }
+  // Faults name nodes; each goes to the bus that has the node (wire faults to every bus).
+  for (const FaultSpec& f : faults) {
+    bool placed = false;
+    for (auto& rig : rigs_) {
+      if (f.node == 0 || rig->find_node(f.node)) {
+        rig->add_fault(f);
+        placed = true;
+      }
+    }
+    if (!placed)
+      throw std::invalid_argument("fault '" + f.text + "': no node " + std::to_string(f.node) +
+                                  " in " + file);
+  }
+}
+
+}  // namespace jointd::rig

@@ -1,0 +1,50 @@
+// The rig a robot file describes: per CANopen bus a Rig with the file's drives as CiA 402 nodes,
+// the drives named after the arm's joints (or motors) sharing one coupled arm plant (the chain's
+// dynamics through the file's transmission), the others on single-axis plants; faults placed
+// on the bus that has their node. Used by jointsim and by jointd's in-process rig.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/rig_loader.hpp"
+#include "kinematics/model.hpp"
+#include "kinematics/transmission/transmission.hpp"
+#include "rig/node/arm_axes.hpp"
+#include "rig/plants/arm_plant.hpp"
+#include "rig/sim/fault.hpp"
+#include "rig/sim/rig.hpp"
+
+namespace jointd::rig {
+
+class ConfiguredRig {
+ public:
+  // Reads the file (config::ConfigError on a bad one). `buses`: one per canopen bus, in order,
+  // not owned. Throws std::invalid_argument naming what does not fit (a fault's node, hydraulic
+  // arm axes, arm drives split over buses).
+  ConfiguredRig(const std::string& config_file, const std::vector<can::Bus*>& buses,
+                const std::vector<FaultSpec>& faults = {});
+  ~ConfiguredRig();
+
+  std::size_t bus_count() const { return rigs_.size(); }
+  Rig& rig(std::size_t b) { return *rigs_[b]; }
+  const config::RigConfig& config() const { return config_; }
+  // 1 / canopen.cycle_rate (0.002 when the file gives none).
+  double cycle() const;
+  // The coupled arm (null when the file has no `drives: plants:`).
+  const ArmAxes* arm() const { return arm_axes_.get(); }
+
+ private:
+  config::RigConfig config_;
+  kin::Model arm_model_;
+  std::unique_ptr<transmission::Transmission> drive_train_;
+  std::unique_ptr<ArmPlant> arm_plant_;
+  std::unique_ptr<ArmAxes> arm_axes_;
+  std::vector<std::unique_ptr<Rig>> rigs_;
+};
+
+// Number of buses the file's canopen: section has (for opening them before constructing).
+std::size_t configured_bus_count(const std::string& config_file);
+
+}  // namespace jointd::rig
