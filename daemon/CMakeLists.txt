@@ -8,6 +8,13 @@ jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_robot_config jointd_transmission_config
   jointd_canopen_config jointd_drivers)
 
+jointd_library(jointd_controller controller_config.cpp controller.cpp)
+target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
+  jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config)
+
+jointd_library(jointd_in_process_rig in_process_rig.cpp)
+target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_drivers)
+
 add_executable(jointd jointd_main.cpp)
 target_link_libraries(jointd PRIVATE jointd_check_config jointd_tools_core)
 jointd_target_warnings(jointd)

@@ -19,7 +19,8 @@ constexpr double kDeg = 180.0 / M_PI;
 
 void print_joint_limits(std::ostream& out, const kin::Model& model) {
   out << "robot " << model.name << ": " << model.nq << " joints\n";
-  out << "  joint            range                      velocity   acceleration  jerk        effort\n";
+  out << "  joint            range                      velocity   acceleration  jerk        "
+         "effort\n";
   for (const kin::Joint& j : model.joints) {
     const bool rev = j.type == kin::JointType::kRevolute;
     const double s = rev ? kDeg : 1.0;
@@ -47,8 +48,8 @@ void print_motor_limits(std::ostream& out, const kin::Model& model,
     const double s = j.type == kin::JointType::kRevolute ? kDeg : 1.0;
     const double v = derived->velocity[i], e = derived->effort[i];
     out << "  " << std::left << std::setw(16) << j.name << std::right << std::setw(9)
-        << j.limits.velocity * s << " / " << std::setw(9) << v * s
-        << "         " << std::setw(9) << j.limits.effort << " / " << std::setw(9) << e << '\n';
+        << j.limits.velocity * s << " / " << std::setw(9) << v * s << "         " << std::setw(9)
+        << j.limits.effort << " / " << std::setw(9) << e << '\n';
     if (j.limits.velocity > v * (1 + 1e-9)) {
       err << "joint " << j.name << ": velocity limit " << j.limits.velocity * s
           << " exceeds what its motors deliver (" << v * s << ")\n";

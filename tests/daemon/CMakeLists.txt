@@ -1,1 +1,2 @@
 jointd_test(test_check_config check_config_test.cpp LIBS jointd_check_config)
+jointd_test(test_controller controller_test.cpp LIBS jointd_controller jointd_in_process_rig)

@@ -1,0 +1,611 @@
+#include "daemon/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "daemon/api/command_check.hpp"
+
+namespace jointd::daemon {
+
+namespace planner = control::planner;
+namespace safety = control::safety;
+using cia402::DriveRequest;
+using cia402::PowerState;
+
+namespace {
+constexpr std::int64_t kResetWindowNs = 500'000'000;  // a fault reset may take this long
+std::int64_t seconds_to_ns(double s) {
+  return static_cast<std::int64_t>(std::llround(s * 1e9));
+}
+}  // namespace
+
+Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
+    : config_(std::move(config)),
+      buses_(std::move(buses)),
+      planner_(config_.period),
+      probe_(config_.period) {
+  if (buses_.size() != config_.canopen.buses.size())
+    throw std::invalid_argument("controller: " + std::to_string(config_.canopen.buses.size()) +
+                                " buses configured, " + std::to_string(buses_.size()) + " given");
+  const int n = config_.robot.nq;
+  servo_model_.robot = &config_.robot;
+  servo_model_.drive_train = &config_.drive_train;
+  servo_model_.n = n;
+  servo_model_.period = config_.period;
+  servo_model_.mode = config_.mode;
+  servo_model_.pid = config_.pid;
+  servo_model_.dynamics_feedforward = config_.feedforward;
+  servo_model_.velocity_filter = config_.velocity_filter;
+  servo_ = std::make_unique<control::servo::ServoData>(servo_model_);
+  for (VectorJ* v : {&feedback_.position, &feedback_.velocity, &feedback_.torque,
+                     &setpoint_.position, &setpoint_.velocity, &setpoint_.acceleration,
+                     &motor_command_.position, &motor_command_.velocity, &motor_command_.torque})
+    v->setZero(n);
+  for (const DriveBinding& d : config_.drives)
+    drives_.emplace_back(config_.canopen.drives[d.bus][d.node]);
+
+  info_.robot = config_.robot.name;
+  info_.cycle_period_s = config_.period;
+  for (int j = 0; j < n; ++j) {
+    const kin::Joint& joint = config_.robot.joints[static_cast<std::size_t>(j)];
+    const DriveBinding& d = config_.drives[static_cast<std::size_t>(j)];
+    info_.joint_names.push_back(joint.name);
+    info_.motor_names.push_back(config_.canopen.buses[d.bus].nodes[d.node].name);
+    info_.position_min.push_back(joint.limits.position_min);
+    info_.position_max.push_back(joint.limits.position_max);
+    info_.max_velocity.push_back(joint.limits.velocity);
+    info_.max_acceleration.push_back(joint.limits.acceleration);
+    info_.max_jerk.push_back(joint.limits.jerk);
+  }
+
+  input_.dofs = n;
+  input_.has_position_limits = true;
+  for (int j = 0; j < n; ++j) {
+    input_.position_min[static_cast<std::size_t>(j)] =
+        info_.position_min[static_cast<std::size_t>(j)];
+    input_.position_max[static_cast<std::size_t>(j)] =
+        info_.position_max[static_cast<std::size_t>(j)];
+  }
+  set_limits(1.0);
+  status_.dofs = n;
+  loop_.period_ns = seconds_to_ns(config_.period);
+}
+
+Controller::~Controller() = default;
+
+// --- start-up -----------------------------------------------------------------------------
+
+void Controller::start_boot(std::int64_t now_ns) {
+  boots_.clear();
+  masters_.clear();
+  for (const canopen::BusConfig& b : config_.canopen.buses) {
+    boots_.push_back(std::make_unique<canopen::BootSequence>(b));
+    boots_.back()->start(now_ns);
+  }
+  boot_ok_ = false;
+  boot_report_.clear();
+  enter(ControllerState::kBooting, now_ns);
+}
+
+bool Controller::boot_step(std::int64_t now_ns) {
+  if (state_ != ControllerState::kBooting) return true;
+  bool finished = true;
+  for (std::size_t b = 0; b < boots_.size(); ++b) {
+    can::CanFrame f;
+    while (buses_[b]->receive(f, now_ns) == can::BusResult::kOk) boots_[b]->on_frame(f, now_ns);
+    boots_[b]->step(now_ns, *buses_[b]);
+    buses_[b]->flush();
+    finished = finished && boots_[b]->finished();
+  }
+  if (!finished) return false;
+  boot_ok_ = true;
+  for (std::size_t b = 0; b < boots_.size(); ++b) {
+    boot_ok_ = boot_ok_ && boots_[b]->all_ok();
+    boot_report_ += boots_[b]->report_text();
+  }
+  if (!boot_ok_) {
+    enter(ControllerState::kUnconfigured, now_ns);
+    return true;
+  }
+  for (std::size_t b = 0; b < boots_.size(); ++b)
+    masters_.push_back(
+        std::make_unique<canopen::Master>(config_.canopen.buses[b], *buses_[b], config_.period));
+  boots_.clear();
+  enter(ControllerState::kInactive, now_ns);
+  return true;
+}
+
+// --- the port -----------------------------------------------------------------------------
+
+std::optional<CommandAck> Controller::submit(const Command& command) {
+  if (auto refused = check_command(command, info_)) return refused;
+  if (!commands_.push(command)) {
+    CommandAck a;
+    a.id = command.id;
+    a.code = AckCode::kBusy;
+    return a;
+  }
+  return std::nullopt;
+}
+
+// --- the cycle ----------------------------------------------------------------------------
+
+void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
+  if (masters_.empty()) return;  // not booted
+  for (auto& m : masters_) m->process_rx(now_ns);
+  read_drives();
+  measure_result_ = control::servo::measure(servo_model_, *servo_, feedback_);
+  Command c;
+  while (commands_.pop(c)) handle(c, now_ns);
+  step_lifecycle(now_ns);
+  supervise(timing, now_ns);
+  plan_setpoint(now_ns);
+  write_drives();
+  for (auto& m : masters_) m->send_cycle(now_ns);
+  publish(now_ns, timing);
+}
+
+void Controller::shutdown() {
+  enter(ControllerState::kShutdown, status_.stamp_ns);
+}
+
+void Controller::read_drives() {
+  feedback_seen_ = true;
+  for (std::size_t m = 0; m < drives_.size(); ++m) {
+    const DriveBinding& d = config_.drives[m];
+    canopen::Master& master = *masters_[d.bus];
+    const canopen::NodeStatus& ns = master.status(d.node);
+    cia402::DriveFeedback& fb = drive_feedback_[m];
+    fb = drives_[m].read(master.feedback(d.node));
+    const int i = static_cast<int>(m);
+    feedback_.position[i] = fb.position;
+    feedback_.velocity[i] = fb.velocity;
+    feedback_.torque[i] = fb.torque;
+    feedback_seen_ = feedback_seen_ && ns.tpdos_received > 0;
+    safety::AxisHealth& h = health_[m];
+    h.drive_fault = ns.tpdos_received > 0 && (fb.state == PowerState::kFault ||
+                                              fb.state == PowerState::kFaultReactionActive);
+    h.comm_fault = ns.comm_fault();
+    h.emergency = ns.emcy_active;
+    h.emcy_code = ns.emcy_active ? ns.last_emcy.error_code : fb.error_code;
+  }
+  feedback_.has_velocity = std::all_of(config_.drives.begin(), config_.drives.end(),
+                                       [](const DriveBinding& d) { return d.has_velocity; });
+}
+
+bool Controller::tracking() const {
+  return state_ == ControllerState::kActive || state_ == ControllerState::kStopping;
+}
+
+void Controller::set_limits(double s) {
+  const int n = config_.robot.nq;
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const kin::JointLimits& l = config_.robot.joints[k].limits;
+    input_.max_velocity[k] = l.velocity * s;
+    input_.max_acceleration[k] = l.acceleration * s;
+    input_.max_jerk[k] = l.jerk * s;
+  }
+}
+
+void Controller::hold_here() {
+  const int n = config_.robot.nq;
+  setpoint_.position = servo_->q;
+  setpoint_.velocity.setZero(n);
+  setpoint_.acceleration.setZero(n);
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    // Inside the limits by construction: the planner refuses a start outside them.
+    const double q = std::clamp(servo_->q[j], input_.position_min[k], input_.position_max[k]);
+    input_.current_position[k] = q;
+    input_.target_position[k] = q;
+    setpoint_.position[j] = q;
+    input_.current_velocity[k] = input_.current_acceleration[k] = 0;
+    input_.target_velocity[k] = input_.target_acceleration[k] = 0;
+  }
+  input_.control_interface = planner::ControlInterface::kPosition;
+  input_.waypoint_count = 0;
+  planner_.reset();
+  motion_ = MotionState::kIdle;
+}
+
+void Controller::ack(const Command& c, AckCode code, int joint, double value, std::uint8_t detail) {
+  CommandAck a;
+  a.id = c.id;
+  a.code = code;
+  a.joint = joint;
+  a.value = value;
+  a.state = static_cast<std::uint8_t>(state_);
+  a.detail = code == AckCode::kWrongState ? static_cast<std::uint8_t>(c.kind) : detail;
+  last_command_id_ = c.id;
+  (void)acks_.push(a);  // a client that never drains acks loses them, the loop goes on
+}
+
+void Controller::start_stop(bool then_disable) {
+  disable_after_stop_ = then_disable;
+  if (motion_ == MotionState::kIdle) return;
+  input_.control_interface = planner::ControlInterface::kVelocity;
+  input_.target_velocity.fill(0.0);
+  input_.target_acceleration.fill(0.0);
+  input_.waypoint_count = 0;
+  motion_ = MotionState::kStopping;
+  state_ = ControllerState::kStopping;
+}
+
+void Controller::handle(const Command& c, std::int64_t now_ns) {
+  const int n = config_.robot.nq;
+  switch (c.kind) {
+    case CommandKind::kEnable:
+      if (state_ != ControllerState::kInactive) return ack(c, AckCode::kWrongState);
+      control::servo::reset(servo_model_, *servo_);
+      enable_deadline_ns_ = now_ns + seconds_to_ns(config_.enable_timeout);
+      enter(ControllerState::kEnabling, now_ns);
+      return ack(c, AckCode::kAccepted);
+    case CommandKind::kDisable:
+      if (state_ == ControllerState::kEnabling) {
+        enter(ControllerState::kInactive, now_ns);
+        return ack(c, AckCode::kAccepted);
+      }
+      if (!tracking()) return ack(c, AckCode::kWrongState);
+      if (motion_ == MotionState::kIdle)
+        enter(ControllerState::kInactive, now_ns);
+      else
+        start_stop(true);
+      return ack(c, AckCode::kAccepted);
+    case CommandKind::kStop:
+      if (!tracking()) return ack(c, AckCode::kWrongState);
+      start_stop(false);
+      return ack(c, AckCode::kAccepted);
+    case CommandKind::kQuickStop:
+      if (state_ == ControllerState::kUnconfigured || state_ == ControllerState::kShutdown)
+        return ack(c, AckCode::kWrongState);
+      fault({safety::FaultKind::kQuickStop, -1, 0}, now_ns);
+      return ack(c, AckCode::kAccepted);
+    case CommandKind::kResetFault:
+      if (state_ != ControllerState::kFault) return ack(c, AckCode::kWrongState);
+      for (std::size_t m = 0; m < drives_.size(); ++m)
+        if (health_[m].drive_fault) drives_[m].request_fault_reset();
+      reset_deadline_ns_ = now_ns + kResetWindowNs;
+      return ack(c, AckCode::kAccepted);
+    case CommandKind::kMoveJoints:
+    case CommandKind::kJog: {
+      if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
+      if (c.dofs != n) return ack(c, AckCode::kBadShape, -1, c.dofs);
+      planner::InputParameter next = input_;
+      for (int j = 0; j < n; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        const kin::JointLimits& l = config_.robot.joints[k].limits;
+        next.max_velocity[k] = l.velocity * c.speed_scale;
+        next.max_acceleration[k] = l.acceleration * c.speed_scale;
+        next.max_jerk[k] = l.jerk * c.speed_scale;
+      }
+      next.synchronization =
+          c.synchronization == SyncMode::kPhase  ? planner::Synchronization::kPhase
+          : c.synchronization == SyncMode::kNone ? planner::Synchronization::kNone
+                                                 : planner::Synchronization::kTime;
+      if (c.kind == CommandKind::kMoveJoints) {
+        next.control_interface = planner::ControlInterface::kPosition;
+        next.target_position = c.positions;
+        if (c.has_velocities)
+          next.target_velocity = c.velocities;
+        else
+          next.target_velocity.fill(0.0);
+        next.target_acceleration.fill(0.0);
+        next.waypoint_count = c.waypoint_count;
+        next.waypoints = c.waypoints;
+      } else {
+        next.control_interface = planner::ControlInterface::kVelocity;
+        next.target_velocity = c.velocities;
+        next.target_acceleration.fill(0.0);
+        next.waypoint_count = 0;
+      }
+      const planner::Result r = probe_.calculate(next, probe_trajectory_);
+      if (planner::is_error(r))
+        return ack(c, AckCode::kPlannerRefused, probe_.failed_joint(), 0,
+                   static_cast<std::uint8_t>(r));
+      input_ = next;
+      motion_ = c.kind == CommandKind::kJog ? MotionState::kJogging : MotionState::kMoving;
+      motion_command_ = c.id;
+      disable_after_stop_ = false;
+      return ack(c, AckCode::kAccepted);
+    }
+  }
+}
+
+void Controller::enter(ControllerState s, std::int64_t now_ns) {
+  if (s == state_) return;
+  Event e;
+  e.stamp_ns = now_ns;
+  e.kind = EventKind::kStateChanged;
+  e.from = state_;
+  e.to = s;
+  state_ = s;
+  state_since_ns_ = now_ns;
+  if (s == ControllerState::kInactive || s == ControllerState::kEnabling ||
+      s == ControllerState::kFault || s == ControllerState::kShutdown)
+    motion_ = MotionState::kIdle;
+  emit(e);
+}
+
+void Controller::emit(const Event& e) {
+  if (events_lost_ > 0) {
+    Event lost;
+    lost.stamp_ns = e.stamp_ns;
+    lost.kind = EventKind::kEventsLost;
+    lost.value = static_cast<double>(events_lost_);
+    if (!events_.push(lost)) {
+      ++events_lost_;
+      return;
+    }
+    events_lost_ = 0;
+  }
+  if (!events_.push(e)) ++events_lost_;
+}
+
+void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
+  if (state_ == ControllerState::kFault) return;  // the first cause stays latched
+  fault_ = v;
+  Event e;
+  e.stamp_ns = now_ns;
+  e.kind = EventKind::kFault;
+  e.fault = v.fault;
+  e.joint = v.joint;
+  e.value = v.value;
+  if (v.fault == safety::FaultKind::kEmergency || v.fault == safety::FaultKind::kDriveFault)
+    e.code = static_cast<std::uint32_t>(v.value);
+  reset_deadline_ns_ = -1;
+  enter(ControllerState::kFault, now_ns);
+  emit(e);
+}
+
+void Controller::step_lifecycle(std::int64_t now_ns) {
+  switch (state_) {
+    case ControllerState::kEnabling: {
+      bool all = feedback_seen_;
+      for (std::size_t m = 0; m < drives_.size(); ++m)
+        all = all && drive_feedback_[m].state == PowerState::kOperationEnabled;
+      if (all) {
+        enter(ControllerState::kActive, now_ns);
+        hold_here();
+      } else if (now_ns > enable_deadline_ns_) {
+        int late = -1;
+        for (std::size_t m = 0; m < drives_.size() && late < 0; ++m)
+          if (drive_feedback_[m].state != PowerState::kOperationEnabled) late = static_cast<int>(m);
+        fault(
+            {safety::FaultKind::kEnableTimeout, late,
+             late >= 0 ? static_cast<double>(drive_feedback_[static_cast<std::size_t>(late)].state)
+                       : 0.0},
+            now_ns);
+      }
+      break;
+    }
+    case ControllerState::kFault:
+      if (reset_deadline_ns_ >= 0) {
+        // The cause must be gone: no drive in fault, the bus healthy, nothing in an EMCY.
+        bool clear = feedback_seen_ && fault_.fault != safety::FaultKind::kCommunication;
+        for (std::size_t m = 0; m < drives_.size(); ++m)
+          clear = clear && !health_[m].drive_fault && !health_[m].comm_fault;
+        for (std::size_t m = 0; m < drives_.size(); ++m) clear = clear && !health_[m].emergency;
+        if (clear ||
+            (fault_.fault == safety::FaultKind::kCommunication &&
+             std::none_of(health_.begin(), health_.begin() + static_cast<long>(drives_.size()),
+                          [](const safety::AxisHealth& h) { return h.comm_fault; }))) {
+          Event e;
+          e.stamp_ns = now_ns;
+          e.kind = EventKind::kFaultCleared;
+          e.fault = fault_.fault;
+          e.joint = fault_.joint;
+          reset_deadline_ns_ = -1;
+          fault_ = {};
+          enter(ControllerState::kInactive, now_ns);
+          emit(e);
+        } else if (now_ns > reset_deadline_ns_) {
+          reset_deadline_ns_ = -1;
+          Event e;  // the reset did not take: say what still holds
+          e.stamp_ns = now_ns;
+          e.kind = EventKind::kFault;
+          e.fault = fault_.fault;
+          e.joint = fault_.joint;
+          e.value = fault_.value;
+          emit(e);
+        }
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
+  consecutive_overruns_ = timing.overrun ? consecutive_overruns_ + 1 : 0;
+  if (state_ == ControllerState::kFault || state_ == ControllerState::kShutdown ||
+      state_ == ControllerState::kUnconfigured || state_ == ControllerState::kBooting)
+    return;
+  safety::SupervisorInput in;
+  in.axes = health_;
+  in.transmission_ok = measure_result_ == transmission::Result::kOk;
+  bool bus_off = false;
+  for (can::Bus* b : buses_) bus_off = bus_off || b->state() == can::BusState::kBusOff;
+  in.bus_off = bus_off;
+  if (state_ == ControllerState::kInactive) {
+    // Power off: only what makes enabling impossible (bus, drives) is a fault; where the arm
+    // stands and how the loop keeps time are not yet.
+    safety::SupervisorModel m = config_.supervisor;
+    for (std::size_t j = 0; j < kMaxJoints; ++j) {
+      m.position_min[j] = -INFINITY;
+      m.position_max[j] = INFINITY;
+      m.max_velocity[j] = INFINITY;
+    }
+    m.max_consecutive_overruns = 0;
+    in.q = &servo_->q;
+    const safety::Verdict v = safety::supervise(m, in);
+    if (!v.ok() && v.fault != safety::FaultKind::kTransmission) fault(v, now_ns);
+    return;
+  }
+  in.q = &servo_->q;
+  in.qd = &servo_->qd;
+  in.q_setpoint = tracking() ? &setpoint_.position : nullptr;
+  in.consecutive_overruns = consecutive_overruns_;
+  const safety::Verdict v = safety::supervise(config_.supervisor, in);
+  if (!v.ok()) fault(v, now_ns);
+}
+
+void Controller::plan_setpoint(std::int64_t now_ns) {
+  const int n = config_.robot.nq;
+  if (!tracking()) {
+    // Not following a plan: command where the arm is, so enabling never jumps.
+    if (state_ != ControllerState::kEnabling) hold_here();
+    return;
+  }
+  if (motion_ == MotionState::kIdle) return;  // holding setpoint_
+  if (motion_ == MotionState::kJogging) {
+    // Stop in time before a position limit: the braking distance at the current speed.
+    for (int j = 0; j < n; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const double v = input_.current_velocity[k], a = input_.max_acceleration[k];
+      const double brake = v * v / (2 * a) + std::abs(v) * a / input_.max_jerk[k];
+      const double q = input_.current_position[k];
+      if ((v > 0 && q + brake >= input_.position_max[k]) ||
+          (v < 0 && q - brake <= input_.position_min[k])) {
+        start_stop(false);
+        break;
+      }
+    }
+  }
+  const planner::Result r = planner_.update(input_, output_);
+  if (planner::is_error(r)) {
+    // Accepted requests were checked; a failure here means the state left the planner's
+    // domain. Hold still where the last setpoint was and say so.
+    fault({safety::FaultKind::kFollowingError, planner_.failed_joint(), 0}, now_ns);
+    return;
+  }
+  output_.pass_to_input(input_);
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    setpoint_.position[j] = output_.new_position[k];
+    setpoint_.velocity[j] = output_.new_velocity[k];
+    setpoint_.acceleration[j] = output_.new_acceleration[k];
+  }
+  if (r == planner::Result::kFinished) {
+    if (motion_ == MotionState::kStopping) {
+      // At rest (the velocity interface ends within rounding of zero): hold here, exactly
+      // still, with the position interface.
+      input_.current_velocity.fill(0.0);
+      input_.current_acceleration.fill(0.0);
+      setpoint_.velocity.setZero(n);
+      setpoint_.acceleration.setZero(n);
+      input_.control_interface = planner::ControlInterface::kPosition;
+      input_.target_position = input_.current_position;
+      input_.target_velocity.fill(0.0);
+      input_.target_acceleration.fill(0.0);
+      motion_ = MotionState::kIdle;
+      if (disable_after_stop_) {
+        disable_after_stop_ = false;
+        enter(ControllerState::kInactive, now_ns);
+      } else {
+        enter(ControllerState::kActive, now_ns);
+      }
+    } else if (motion_ == MotionState::kMoving) {
+      motion_ = MotionState::kIdle;
+      Event e;
+      e.stamp_ns = now_ns;
+      e.kind = EventKind::kMotionFinished;
+      e.command_id = motion_command_;
+      emit(e);
+    }
+  }
+}
+
+void Controller::write_drives() {
+  const bool follow = tracking() || state_ == ControllerState::kEnabling;
+  transmission::Result r = transmission::Result::kOk;
+  if (follow)
+    r = control::servo::command(servo_model_, *servo_, setpoint_, feedback_, motor_command_);
+  DriveRequest request = DriveRequest::kDisabled;
+  switch (state_) {
+    case ControllerState::kEnabling:
+    case ControllerState::kActive:
+    case ControllerState::kStopping:
+      request = DriveRequest::kOperationEnabled;
+      break;
+    case ControllerState::kFault:
+      request = DriveRequest::kQuickStop;
+      break;
+    default:
+      request = DriveRequest::kDisabled;
+      break;
+  }
+  for (std::size_t m = 0; m < drives_.size(); ++m) {
+    const int i = static_cast<int>(m);
+    cia402::DriveCommand dc;
+    dc.request = request;
+    if (follow && r == transmission::Result::kOk) {
+      dc.position = motor_command_.position[i];
+      dc.velocity = motor_command_.velocity[i];
+      dc.torque = motor_command_.torque[i];
+    } else {
+      // Not following (or the map failed): stay where the motor is, no feed-forward.
+      dc.position = feedback_.position[i];
+      dc.velocity = 0;
+      dc.torque = 0;
+      motor_command_.position[i] = dc.position;
+      motor_command_.velocity[i] = 0;
+      motor_command_.torque[i] = 0;
+    }
+    const DriveBinding& d = config_.drives[m];
+    canopen::Master& master = *masters_[d.bus];
+    drives_[m].write(dc, master.feedback(d.node), master.command(d.node));
+  }
+}
+
+void Controller::publish(std::int64_t now_ns, const CycleTiming& timing) {
+  const int n = config_.robot.nq;
+  loop_.cycles += 1;
+  if (timing.overrun) loop_.overruns += 1;
+  loop_.last_latency_ns = timing.latency_ns;
+  loop_.max_latency_ns = std::max(loop_.max_latency_ns, timing.latency_ns);
+  loop_.last_exec_ns = timing.exec_ns;
+  loop_.max_exec_ns = std::max(loop_.max_exec_ns, timing.exec_ns);
+
+  Status& s = status_;
+  s.stamp_ns = now_ns;
+  s.sequence += 1;
+  s.state = state_;
+  s.motion = motion_;
+  s.fault = fault_.fault;
+  s.fault_joint = fault_.joint;
+  s.fault_value = fault_.value;
+  s.last_command_id = last_command_id_;
+  s.trajectory_time = tracking() ? output_.time : 0.0;
+  s.trajectory_duration = tracking() ? output_.duration : 0.0;
+  s.dofs = n;
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    JointStatus& js = s.joints[k];
+    js.position = servo_->q[j];
+    js.velocity = servo_->qd[j];
+    js.effort = servo_->tau[j];
+    js.setpoint_position = setpoint_.position[j];
+    js.setpoint_velocity = setpoint_.velocity[j];
+    js.setpoint_acceleration = setpoint_.acceleration[j];
+    js.following_error = setpoint_.position[j] - servo_->q[j];
+    MotorStatus& ms = s.motors[k];
+    const cia402::DriveFeedback& fb = drive_feedback_[k];
+    ms.position = fb.position;
+    ms.velocity = servo_->motor.velocity[j];
+    ms.torque = fb.torque;
+    ms.command_position = motor_command_.position[j];
+    ms.command_velocity = motor_command_.velocity[j];
+    ms.command_torque = motor_command_.torque[j];
+    ms.statusword = fb.statusword;
+    ms.drive_state = static_cast<std::uint8_t>(fb.state);
+    ms.error_code = health_[k].emcy_code;
+    ms.comm_fault = health_[k].comm_fault;
+  }
+  s.loop = loop_;
+  snapshots_.write_slot() = s;
+  snapshots_.publish();
+}
+
+}  // namespace jointd::daemon

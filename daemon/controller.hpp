@@ -1,0 +1,137 @@
+// The controller: one arm on its CANopen buses. Start-up (not real-time) boots every bus — NMT,
+// SDO configuration, operational — then cycle() runs the control cycle of architecture.md once
+// per period:
+//   CAN rx → drive feedback → joints (transmission) → commands from clients → lifecycle
+//   → safety supervisor → setpoint (planner) → motors (transmission⁻¹, feed-forward, PID)
+//   → CiA 402 drive commands → CAN tx + SYNC → status snapshot, events, acks.
+// cycle() allocates nothing, takes no lock, throws nothing; time is injected (now_ns), so tests
+// and the in-process rig run it in virtual time, lock-step and deterministic.
+// The non-real-time side talks to it only through ControllerPort (one thread: the DDS bridge).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/planner/planner.hpp"
+#include "control/safety/supervisor.hpp"
+#include "control/servo/servo_cycle.hpp"
+#include "daemon/api/controller_port.hpp"
+#include "daemon/controller_config.hpp"
+#include "drivers/can/bus.hpp"
+#include "drivers/canopen/boot_sequence.hpp"
+#include "drivers/canopen/master.hpp"
+#include "drivers/cia402/drive.hpp"
+#include "drivers/util/spsc_ring.hpp"
+#include "drivers/util/triple_buffer.hpp"
+
+namespace jointd::daemon {
+
+// What the loop runner measured about this cycle's timing.
+struct CycleTiming {
+  std::int64_t latency_ns = 0;  // wake-up lateness
+  std::int64_t exec_ns = 0;     // compute time of the previous cycle
+  bool overrun = false;         // the deadline had passed before the cycle started
+};
+
+class Controller final : public ControllerPort {
+ public:
+  // The buses in the order of config.canopen.buses; not owned, must outlive the controller.
+  Controller(ControllerConfig config, std::vector<can::Bus*> buses);
+  ~Controller() override;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  // --- start-up, not real-time ---
+  void start_boot(std::int64_t now_ns);
+  // Drives the boot; true once it has finished (then boot_ok() says how). On success the
+  // controller is kInactive and cycle() may run.
+  bool boot_step(std::int64_t now_ns);
+  bool boot_ok() const { return boot_ok_; }
+  const std::string& boot_report() const { return boot_report_; }
+
+  // --- the real-time cycle ---
+  void cycle(std::int64_t now_ns, const CycleTiming& timing = {});
+  // From the loop's thread: disable the drives and enter kShutdown (keep cycling a few periods
+  // so the drives see it).
+  void shutdown();
+
+  ControllerState state() const { return state_; }
+  const Status& status() const { return status_; }  // the loop thread's copy
+  const ControllerConfig& config() const { return config_; }
+  double period() const { return config_.period; }
+
+  // --- ControllerPort (the non-real-time side) ---
+  const ControllerInfo& info() const override { return info_; }
+  bool latest_status(Status& out) override { return snapshots_.take(out); }
+  bool pop_event(Event& out) override { return events_.pop(out); }
+  std::optional<CommandAck> submit(const Command& command) override;
+  bool pop_ack(CommandAck& out) override { return acks_.pop(out); }
+
+ private:
+  void read_drives();
+  void handle(const Command& c, std::int64_t now_ns);
+  void step_lifecycle(std::int64_t now_ns);
+  void supervise(const CycleTiming& timing, std::int64_t now_ns);
+  void plan_setpoint(std::int64_t now_ns);
+  void write_drives();
+  void publish(std::int64_t now_ns, const CycleTiming& timing);
+
+  void enter(ControllerState s, std::int64_t now_ns);
+  void fault(control::safety::Verdict v, std::int64_t now_ns);
+  void emit(const Event& e);
+  void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
+           std::uint8_t detail = 0);
+  bool tracking() const;
+  void hold_here();  // setpoint := measured joint state, at rest
+  void set_limits(double speed_scale);
+  void start_stop(bool then_disable);
+
+  ControllerConfig config_;
+  ControllerInfo info_;
+  std::vector<can::Bus*> buses_;
+  std::vector<std::unique_ptr<canopen::BootSequence>> boots_;
+  std::vector<std::unique_ptr<canopen::Master>> masters_;
+  std::vector<cia402::Drive> drives_;  // one per motor
+  bool boot_ok_ = false;
+  std::string boot_report_;
+
+  control::servo::ServoModel servo_model_;
+  std::unique_ptr<control::servo::ServoData> servo_;
+  control::servo::MotorFeedback feedback_;
+  control::servo::JointSetpoint setpoint_;
+  control::servo::MotorCommand motor_command_;
+  transmission::Result measure_result_ = transmission::Result::kOk;
+  std::array<control::safety::AxisHealth, kMaxJoints> health_{};
+  std::array<cia402::DriveFeedback, kMaxJoints> drive_feedback_{};
+  bool feedback_seen_ = false;  // every drive has sent a TPDO
+
+  control::planner::Planner planner_;
+  control::planner::InputParameter input_;
+  control::planner::OutputParameter output_;
+  control::planner::Planner probe_;  // checks a new request before it replaces the current one
+  control::planner::Trajectory probe_trajectory_;
+  std::uint64_t motion_command_ = 0;
+  bool disable_after_stop_ = false;
+
+  ControllerState state_ = ControllerState::kUnconfigured;
+  MotionState motion_ = MotionState::kIdle;
+  control::safety::Verdict fault_;
+  std::int64_t state_since_ns_ = 0;
+  std::int64_t enable_deadline_ns_ = 0;
+  std::int64_t reset_deadline_ns_ = -1;  // a fault reset is being tried until then
+  int consecutive_overruns_ = 0;
+  std::uint64_t last_command_id_ = 0;
+  std::uint64_t events_lost_ = 0;
+
+  Status status_;
+  LoopStats loop_;
+  util::TripleBuffer<Status> snapshots_;
+  util::SpscRing<Command, 32> commands_;
+  util::SpscRing<CommandAck, 64> acks_;
+  util::SpscRing<Event, 256> events_;
+};
+
+}  // namespace jointd::daemon

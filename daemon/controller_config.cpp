@@ -1,0 +1,258 @@
+#include "daemon/controller_config.hpp"
+
+#include <cmath>
+
+#include "config/robot_loader.hpp"
+#include "config/transmission_loader.hpp"
+#include "drivers/can/bus_uri.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+using control::servo::AxisMode;
+
+bool maps(const std::vector<canopen::PdoConfig>& pdos, std::uint16_t index) {
+  for (const auto& p : pdos)
+    for (const auto& e : p.entries)
+      if (e.index == index) return true;
+  return false;
+}
+
+// controller.pid.<drive>: LinuxCNC's pid names.
+control::PidParameters read_pid(const config::YamlNode& node) {
+  control::PidParameters p;
+  config::MapReader r(node);
+  const auto num = [&](std::string_view key, double& out, bool non_negative) {
+    if (auto v = r.optional(key)) out = non_negative ? v->non_negative() : v->number();
+  };
+  num("Pgain", p.pgain, false);
+  num("Igain", p.igain, false);
+  num("Dgain", p.dgain, false);
+  num("bias", p.bias, false);
+  num("FF0", p.ff0, false);
+  num("FF1", p.ff1, false);
+  num("FF2", p.ff2, false);
+  num("deadband", p.deadband, true);
+  num("maxerror", p.maxerror, true);
+  num("maxerrorI", p.maxerror_i, true);
+  num("maxerrorD", p.maxerror_d, true);
+  num("maxcmdD", p.maxcmd_d, true);
+  num("maxcmdDD", p.maxcmd_dd, true);
+  num("maxoutput", p.maxoutput, true);
+  r.finish();
+  return p;
+}
+
+void read_controller(const config::YamlNode& node, ControllerConfig& c,
+                     std::vector<std::pair<std::string, config::YamlNode>>& pid_nodes) {
+  config::MapReader r(node);
+  if (auto v = r.optional("feedforward")) c.feedforward = v->number_in(0.0, 1.0);
+  if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->non_negative();
+  if (auto v = r.optional("enable_timeout")) c.enable_timeout = v->positive();
+  if (auto v = r.optional("pid")) {
+    if (v->is_map()) {
+      for (const auto& kv : v->raw())
+        pid_nodes.emplace_back(
+            kv.first.as<std::string>(),
+            config::YamlNode(kv.second, v->path() + "." + kv.first.as<std::string>(), nullptr));
+    } else {
+      (void)v->element(0);  // reports "expected a map"
+    }
+  }
+  r.finish();
+}
+
+void read_safety(const config::YamlNode& node, ControllerConfig& c) {
+  config::MapReader r(node);
+  auto& s = c.supervisor;
+  if (auto v = r.optional("following_error")) {
+    if (v->is_sequence()) {
+      const std::vector<double> e = v->numbers(static_cast<std::size_t>(c.robot.nq));
+      for (std::size_t j = 0; j < e.size() && j < kMaxJoints; ++j) s.following_error[j] = e[j];
+    } else {
+      const double e = v->positive();
+      for (int j = 0; j < c.robot.nq; ++j) s.following_error[static_cast<std::size_t>(j)] = e;
+    }
+  }
+  if (auto v = r.optional("position_margin")) s.position_margin = v->non_negative();
+  if (auto v = r.optional("velocity_margin")) s.velocity_margin = v->non_negative();
+  if (auto v = r.optional("max_consecutive_overruns"))
+    s.max_consecutive_overruns = static_cast<int>(v->integer(0, 1'000'000));
+  r.finish();
+}
+
+}  // namespace
+
+ControllerConfig load_controller_config(const std::string& file_or_name,
+                                        const std::optional<std::string>& bus_uri) {
+  ControllerConfig c;
+  c.file = config::resolve_robot_path(file_or_name);
+  c.robot = config::load_robot_model(c.file);
+  const int n = c.robot.nq;
+  if (auto t = config::load_transmission(c.file, c.robot))
+    c.drive_train = *t;
+  else
+    c.drive_train = transmission::identity_transmission(n);
+
+  // Defaults the safety section may override: a following error of 0.1 rad (0.01 m), the
+  // joints' own limits, a small overshoot allowance.
+  auto& s = c.supervisor;
+  s.n = n;
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const kin::Joint& joint = c.robot.joints[k];
+    s.position_min[k] = joint.limits.position_min;
+    s.position_max[k] = joint.limits.position_max;
+    s.max_velocity[k] = joint.limits.velocity;
+    s.following_error[k] = joint.type == kin::JointType::kRevolute ? 0.1 : 0.01;
+  }
+  s.position_margin = 0.01;
+  s.velocity_margin = 0.25;
+  s.max_consecutive_overruns = 10;
+
+  config::Diagnostics diag(c.file);
+  const std::optional<YAML::Node> root = config::parse_yaml_file(c.file, diag);
+  diag.throw_if_any();
+  const auto top = [&](const char* key) -> std::optional<config::YamlNode> {
+    if (!root || !root->IsMap() || !(*root)[key]) return std::nullopt;
+    return config::YamlNode((*root)[key], key, &diag);
+  };
+  const auto problem = [&](const config::YamlNode& at, std::string expected, std::string found) {
+    diag.add(at.line(), at.column(), at.path(), std::move(expected), std::move(found));
+  };
+
+  const auto can_node = top("canopen");
+  if (!can_node) {
+    diag.add(1, 1, "canopen", "a canopen: section (the drives jointd controls)", "none");
+    diag.throw_if_any();
+  }
+  c.canopen = config::read_canopen(*can_node);
+  diag.throw_if_any();
+  if (bus_uri) {
+    std::string why;
+    if (c.canopen.buses.size() != 1)
+      diag.add(can_node->line(), can_node->column(), "canopen.buses",
+               "one bus (--bus overrides the bus of a single-bus config)",
+               std::to_string(c.canopen.buses.size()) + " buses");
+    else if (!can::parse_bus_uri(*bus_uri, &why))
+      diag.add(0, 0, "--bus", "a bus URI", *bus_uri + " (" + why + ")");
+    else
+      c.canopen.buses[0].uri = *bus_uri;
+    diag.throw_if_any();
+  }
+  c.period = c.canopen.cycle_rate_hz > 0 ? 1.0 / c.canopen.cycle_rate_hz : 0.004;
+
+  // Bind drives to motors by name: the motor's own name, else the joint of the same index.
+  c.drives.assign(static_cast<std::size_t>(n), DriveBinding{});
+  std::vector<std::string> bound_by(static_cast<std::size_t>(n));
+  for (std::size_t b = 0; b < c.canopen.buses.size(); ++b) {
+    const auto& bus = c.canopen.buses[b];
+    for (std::size_t k = 0; k < bus.nodes.size(); ++k) {
+      const auto& node = bus.nodes[k];
+      const std::string path =
+          "canopen.buses[" + std::to_string(b) + "].drives[" + std::to_string(k) + "]";
+      int motor = -1;
+      for (int m = 0; m < n; ++m) {
+        const auto mk = static_cast<std::size_t>(m);
+        const std::string motor_name =
+            mk < c.drive_train.motors.size() ? c.drive_train.motors[mk].name : std::string();
+        if ((!motor_name.empty() && motor_name == node.name) ||
+            c.robot.joints[mk].name == node.name)
+          motor = m;
+      }
+      if (motor < 0) {
+        diag.add(can_node->line(), can_node->column(), path + ".name",
+                 "the name of a motor or joint of " + c.robot.name, node.name);
+        continue;
+      }
+      const auto mk = static_cast<std::size_t>(motor);
+      if (!bound_by[mk].empty()) {
+        diag.add(can_node->line(), can_node->column(), path + ".name", "one drive per motor",
+                 node.name + " (motor " + std::to_string(motor + 1) + " is already driven by " +
+                     bound_by[mk] + ")");
+        continue;
+      }
+      bound_by[mk] = node.name;
+      DriveBinding& d = c.drives[mk];
+      d.bus = b;
+      d.node = k;
+      d.has_velocity = maps(node.tpdos, 0x606C);
+      const cia402::DriveConfig& dc = c.canopen.drives[b][k];
+      const auto need = [&](std::uint16_t index, const char* what) {
+        if (!maps(node.rpdos, index))
+          diag.add(can_node->line(), can_node->column(), path + ".rpdo",
+                   std::string("a mapping with ") + what + " (mode " +
+                       std::string(cia402::to_string(dc.mode)) + ")",
+                   "none");
+      };
+      need(0x6040, "controlword");
+      if (!maps(node.tpdos, 0x6041))
+        diag.add(can_node->line(), can_node->column(), path + ".tpdo", "a mapping with statusword",
+                 "none");
+      if (!maps(node.tpdos, 0x6064))
+        diag.add(can_node->line(), can_node->column(), path + ".tpdo",
+                 "a mapping with position_actual", "none");
+      switch (dc.mode) {
+        case cia402::Mode::kCyclicPosition:
+          c.mode[mk] = AxisMode::kPosition;
+          need(0x607A, "target_position");
+          break;
+        case cia402::Mode::kCyclicVelocity:
+          c.mode[mk] = AxisMode::kVelocity;
+          need(0x60FF, "target_velocity");
+          c.pid[mk].pgain = 20.0;  // 1/s: a 50 ms position time constant over the drive's loop
+          c.pid[mk].ff1 = 1.0;
+          break;
+        case cia402::Mode::kCyclicTorque:
+          c.mode[mk] = AxisMode::kTorque;
+          need(0x6071, "target_torque");
+          break;
+        default:
+          diag.add(can_node->line(), can_node->column(), path + ".mode",
+                   "a cyclic mode jointd closes a loop through (csp, csv, cst)",
+                   std::string(cia402::to_string(dc.mode)));
+      }
+    }
+  }
+  for (int m = 0; m < n; ++m)
+    if (bound_by[static_cast<std::size_t>(m)].empty()) {
+      const auto mk = static_cast<std::size_t>(m);
+      const std::string motor_name =
+          mk < c.drive_train.motors.size() ? c.drive_train.motors[mk].name : std::string();
+      diag.add(can_node->line(), can_node->column(), "canopen.buses", "a drive for every motor",
+               "none for motor " + std::to_string(m + 1) +
+                   (motor_name.empty() ? "" : " (" + motor_name + ")") + " / joint " +
+                   c.robot.joints[mk].name);
+    }
+
+  std::vector<std::pair<std::string, config::YamlNode>> pid_nodes;
+  if (auto node = top("controller")) read_controller(*node, c, pid_nodes);
+  for (const auto& [name, raw] : pid_nodes) {
+    const config::YamlNode node(raw.raw(), raw.path(), &diag);
+    int motor = -1;
+    for (int m = 0; m < n; ++m) {
+      const auto& d = c.drives[static_cast<std::size_t>(m)];
+      if (!bound_by[static_cast<std::size_t>(m)].empty() &&
+          c.canopen.buses[d.bus].nodes[d.node].name == name)
+        motor = m;
+    }
+    if (motor < 0) {
+      problem(node, "the name of a drive", name);
+      continue;
+    }
+    c.pid[static_cast<std::size_t>(motor)] = read_pid(node);
+    const char* bad = control::pid_parameter_problem(c.pid[static_cast<std::size_t>(motor)]);
+    if (*bad != '\0') problem(node, "usable PID parameters", bad);
+  }
+  for (int m = 0; m < n; ++m) {
+    const auto mk = static_cast<std::size_t>(m);
+    if (c.mode[mk] == AxisMode::kTorque && c.pid[mk].pgain == 0.0 && !bound_by[mk].empty())
+      diag.add(can_node->line(), can_node->column(), "controller.pid." + bound_by[mk],
+               "gains for a cst drive (jointd closes its position loop): at least Pgain", "none");
+  }
+  if (auto node = top("safety")) read_safety(*node, c);
+  diag.throw_if_any();
+  return c;
+}
+
+}  // namespace jointd::daemon

@@ -1,0 +1,51 @@
+// Everything the controller runs on, read and checked once from the robot file: the arm, its
+// transmission, the CANopen buses, which drive turns which motor, the servo and the safety
+// settings. Throws config::ConfigError listing every problem (file:line:col, key path), so a
+// daemon never starts half-configured.
+//
+// Sections read here (docs/controller.md):
+//   controller: {feedforward, velocity_filter, enable_timeout, pid: {<drive>: {Pgain, ...}}}
+//   safety: {following_error (one value or one per joint), position_margin, velocity_margin,
+//            max_consecutive_overruns}
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/canopen_loader.hpp"
+#include "control/safety/supervisor.hpp"
+#include "control/servo/servo_model.hpp"
+#include "kinematics/model.hpp"
+#include "kinematics/transmission/transmission.hpp"
+
+namespace jointd::daemon {
+
+// Which drive turns motor m: bus b, node k of that bus (the drive is named for the motor, or
+// for the joint of the same index).
+struct DriveBinding {
+  std::size_t bus = 0, node = 0;
+  bool has_velocity = false;  // the drive's TPDOs carry velocity_actual (else it is estimated)
+};
+
+struct ControllerConfig {
+  std::string file;
+  kin::Model robot;
+  transmission::Transmission drive_train;
+  config::CanopenConfig canopen;
+  std::vector<DriveBinding> drives;  // one per motor, in motor order
+  double period = 0.004;             // 1 / canopen.cycle_rate
+  // servo (control/servo): modes from the drives, gains from controller.pid
+  std::array<control::servo::AxisMode, kMaxJoints> mode{};
+  std::array<control::PidParameters, kMaxJoints> pid{};
+  double feedforward = 1.0;
+  double velocity_filter = 0.0;
+  double enable_timeout = 2.0;  // s for every drive to reach "operation enabled"
+  control::safety::SupervisorModel supervisor;
+};
+
+// bus_uri overrides the bus of a single-bus configuration (jointd --bus).
+ControllerConfig load_controller_config(const std::string& file,
+                                        const std::optional<std::string>& bus_uri = std::nullopt);
+
+}  // namespace jointd::daemon

@@ -1,0 +1,333 @@
+// The controller against the rig the robot file describes, in virtual time, lock-step: boot,
+// enable, move, stop, faults and their reset, what clients are told, and that the cycle
+// allocates nothing.
+#include "daemon/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "daemon/api/command_check.hpp"
+#include "daemon/in_process_rig.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+std::string robot_file(const std::string& name) {
+  return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
+}
+
+struct Arm {
+  explicit Arm(const std::string& name, const std::vector<rig::FaultSpec>& faults = {})
+      : rig(robot_file(name), faults),
+        controller(load_controller_config(robot_file(name)), rig.controller_buses()) {}
+
+  bool boot() {
+    controller.start_boot(rig.now_ns());
+    for (int k = 0; k < 5000; ++k) {
+      if (controller.boot_step(rig.now_ns())) return controller.boot_ok();
+      rig.step(0.001);
+    }
+    return false;
+  }
+  void cycle() {
+    controller.cycle(rig.now_ns());
+    rig.step(controller.period());
+    drain();
+  }
+  // Cycles until pred holds (true) or n cycles passed (false).
+  bool run_until(const std::function<bool()>& pred, int n) {
+    for (int k = 0; k < n; ++k) {
+      if (pred()) return true;
+      cycle();
+    }
+    return pred();
+  }
+  void drain() {
+    Event e;
+    while (controller.pop_event(e)) events.push_back(e);
+    CommandAck a;
+    while (controller.pop_ack(a)) acks.push_back(a);
+  }
+  // Submits and cycles once; returns the ack (immediate or the loop's).
+  CommandAck send(Command c) {
+    c.id = ++next_id;
+    if (auto refused = controller.submit(c)) return *refused;
+    for (int k = 0; k < 3; ++k) {
+      cycle();
+      for (const CommandAck& a : acks)
+        if (a.id == c.id) return a;
+    }
+    ADD_FAILURE() << "no ack for command " << c.id;
+    return {};
+  }
+  Command kind(CommandKind k) const {
+    Command c;
+    c.kind = k;
+    c.dofs = controller.config().robot.nq;
+    return c;
+  }
+  Command move_to(const VectorJ& q, double scale = 1.0) const {
+    Command c = kind(CommandKind::kMoveJoints);
+    for (int j = 0; j < q.size(); ++j) c.positions[static_cast<std::size_t>(j)] = q[j];
+    c.speed_scale = scale;
+    return c;
+  }
+  bool enable() {
+    if (!send(kind(CommandKind::kEnable)).accepted()) return false;
+    return run_until([&] { return controller.state() == ControllerState::kActive; }, 500);
+  }
+  VectorJ measured() const {
+    const Status& s = controller.status();
+    VectorJ q(s.dofs);
+    for (int j = 0; j < s.dofs; ++j) q[j] = s.joints[static_cast<std::size_t>(j)].position;
+    return q;
+  }
+  bool saw(EventKind k, ControllerState to = ControllerState::kUnconfigured) const {
+    for (const Event& e : events)
+      if (e.kind == k && (k != EventKind::kStateChanged || e.to == to)) return true;
+    return false;
+  }
+
+  InProcessRig rig;
+  Controller controller;
+  std::vector<Event> events;
+  std::vector<CommandAck> acks;
+  std::uint64_t next_id = 0;
+};
+
+TEST(Controller, BootsEveryDriveAndWaitsInactive) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  EXPECT_EQ(arm.controller.state(), ControllerState::kInactive);
+  for (int k = 0; k < 20; ++k) arm.cycle();
+  const Status& s = arm.controller.status();
+  EXPECT_EQ(s.state, ControllerState::kInactive);
+  EXPECT_EQ(s.dofs, 6);
+  for (int j = 0; j < 6; ++j)
+    EXPECT_EQ(s.motors[static_cast<std::size_t>(j)].drive_state,
+              static_cast<std::uint8_t>(cia402::PowerState::kSwitchOnDisabled))
+        << j;
+  EXPECT_TRUE(arm.saw(EventKind::kStateChanged, ControllerState::kInactive));
+}
+
+// Through a real drive train (reducers with negative ratios on the PUMA, ball screws and a
+// parallelogram coupling on YG-1): the arm's TRUE joint angles in the rig end on the target,
+// so no sign or ratio is wrong anywhere between the planner and the plant.
+class MovesShippedArm : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MovesShippedArm, EnablesMovesAndEndsOnTheTargetInTheRig) {
+  Arm arm(GetParam());
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  ASSERT_TRUE(arm.enable());
+  const int n = arm.controller.config().robot.nq;
+  VectorJ target = arm.measured();
+  for (int j = 0; j < n; ++j) {
+    const auto& l = arm.controller.config().robot.joints[static_cast<std::size_t>(j)].limits;
+    target[j] += (j % 2 == 0 ? 0.3 : -0.2) * std::min(1.0, 0.5 * (l.position_max - l.position_min));
+    target[j] = std::clamp(target[j], l.position_min + 0.05, l.position_max - 0.05);
+  }
+  const CommandAck a = arm.send(arm.move_to(target, 0.5));
+  ASSERT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  double worst_following = 0;
+  const bool done = arm.run_until(
+      [&] {
+        for (int j = 0; j < n; ++j)
+          worst_following = std::max(
+              worst_following,
+              std::abs(
+                  arm.controller.status().joints[static_cast<std::size_t>(j)].following_error));
+        return arm.saw(EventKind::kMotionFinished);
+      },
+      5000);
+  ASSERT_TRUE(done) << "state " << to_string(arm.controller.state());
+  for (int k = 0; k < 250; ++k) arm.cycle();  // settle (1 s)
+  EXPECT_EQ(arm.controller.state(), ControllerState::kActive);
+  const VectorJ q = arm.measured();
+  const VectorJ truth = arm.rig.rig().arm()->state().q;
+  for (int j = 0; j < n; ++j) {
+    EXPECT_NEAR(q[j], target[j], 5e-3) << "joint " << j << " (measured through the transmission)";
+    EXPECT_NEAR(truth[j], target[j], 5e-3) << "joint " << j << " (the rig's true angle)";
+  }
+  EXPECT_LT(worst_following, 0.1);
+  EXPECT_FALSE(arm.saw(EventKind::kFault));
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, MovesShippedArm, ::testing::Values("puma560", "yg1"));
+
+TEST(Controller, RefusesWhatItCannotDoAndSaysWhy) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  // Not enabled yet.
+  CommandAck a = arm.send(arm.move_to(VectorJ::Zero(6)));
+  EXPECT_EQ(a.code, AckCode::kWrongState);
+  EXPECT_EQ(describe(a, arm.controller.info()), "move_joints is not possible in state inactive");
+  // Outside the joint's range: refused before it reaches the loop.
+  VectorJ far = VectorJ::Zero(6);
+  far[2] = 4.0;
+  a = arm.send(arm.move_to(far));
+  EXPECT_EQ(a.code, AckCode::kOutsideLimits);
+  EXPECT_EQ(a.joint, 2);
+  EXPECT_NE(describe(a, arm.controller.info()).find("joint 3 (j3): target position 4 outside"),
+            std::string::npos)
+      << describe(a, arm.controller.info());
+  // Wrong joint count, NaN, speed scale.
+  Command c = arm.move_to(VectorJ::Zero(6));
+  c.dofs = 5;
+  EXPECT_EQ(arm.send(c).code, AckCode::kBadShape);
+  c = arm.move_to(VectorJ::Zero(6));
+  c.positions[1] = std::nan("");
+  EXPECT_EQ(arm.send(c).code, AckCode::kBadShape);
+  c = arm.move_to(VectorJ::Zero(6), 0.0);
+  EXPECT_EQ(arm.send(c).code, AckCode::kBadShape);
+  EXPECT_EQ(arm.send(arm.kind(CommandKind::kResetFault)).code, AckCode::kWrongState);
+  EXPECT_EQ(arm.controller.state(), ControllerState::kInactive);  // nothing half-applied
+}
+
+TEST(Controller, StopBrakesToRestAndStaysActive) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  const VectorJ start = arm.measured();
+  VectorJ target = start;
+  target[0] += 1.5;
+  ASSERT_TRUE(arm.send(arm.move_to(target, 0.2)).accepted());
+  for (int k = 0; k < 150; ++k) arm.cycle();  // 0.6 s into the move
+  ASSERT_EQ(arm.controller.status().motion, MotionState::kMoving);
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kStop)).accepted());
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.status().motion == MotionState::kIdle; }, 2000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  const Status& s = arm.controller.status();
+  EXPECT_EQ(s.state, ControllerState::kActive);
+  EXPECT_GT(s.joints[0].position, start[0] + 0.05);
+  EXPECT_LT(s.joints[0].position, target[0] - 0.05);
+  EXPECT_EQ(s.joints[0].setpoint_velocity, 0.0);
+  EXPECT_FALSE(arm.saw(EventKind::kMotionFinished));  // a stopped move did not finish
+  // Disable from rest: inactive, drives switched off.
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kDisable)).accepted());
+  EXPECT_TRUE(arm.run_until(
+      [&] {
+        return arm.controller.status().motors[0].drive_state ==
+               static_cast<std::uint8_t>(cia402::PowerState::kSwitchOnDisabled);
+      },
+      100));
+  EXPECT_EQ(arm.controller.state(), ControllerState::kInactive);
+}
+
+TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
+  std::string why;
+  const auto f = rig::parse_fault("drive_fault:node=2:t=3:code=0x2310:for=0.1", &why);
+  ASSERT_TRUE(f) << why;
+  Arm arm("puma560", {*f});
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+  const Status& s = arm.controller.status();
+  // The drive's EMCY usually arrives before the statusword that shows the fault.
+  EXPECT_TRUE(s.fault == FaultKind::kDriveFault || s.fault == FaultKind::kEmergency)
+      << to_string(s.fault);
+  EXPECT_EQ(s.fault_joint, 1);
+  EXPECT_EQ(s.fault_value, 0x2310);
+  bool fault_event = false;
+  for (const Event& e : arm.events)
+    if (e.kind == EventKind::kFault) {
+      fault_event = true;
+      EXPECT_EQ(e.joint, 1);
+      EXPECT_NE(describe(e).find("joint 2"), std::string::npos) << describe(e);
+    }
+  EXPECT_TRUE(fault_event);
+  // Every other drive was told to quick-stop: none is left enabled.
+  for (int k = 0; k < 50; ++k) arm.cycle();
+  for (int j = 0; j < 6; ++j)
+    EXPECT_NE(arm.controller.status().motors[static_cast<std::size_t>(j)].drive_state,
+              static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled))
+        << j;
+  // Moving is refused while faulted; reset clears it once the drive's fault is reset.
+  EXPECT_EQ(arm.send(arm.move_to(VectorJ::Zero(6))).code, AckCode::kWrongState);
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  EXPECT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kInactive; }, 200));
+  EXPECT_TRUE(arm.saw(EventKind::kFaultCleared));
+  EXPECT_TRUE(arm.enable());
+}
+
+TEST(Controller, SilentNodeIsACommunicationFault) {
+  std::string why;
+  const auto f = rig::parse_fault("silent:node=4:t=3", &why);
+  ASSERT_TRUE(f) << why;
+  Arm arm("puma560", {*f});
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+  EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
+  EXPECT_EQ(arm.controller.status().fault_joint, 3);
+  // The node stays silent: a reset is refused by the facts (the fault stays).
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  for (int k = 0; k < 200; ++k) arm.cycle();
+  EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
+}
+
+TEST(Controller, QuickStopIsAFaultUntilReset) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kQuickStop)).accepted());
+  EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
+  EXPECT_EQ(arm.controller.status().fault, FaultKind::kQuickStop);
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  EXPECT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kInactive; }, 200));
+}
+
+TEST(Controller, CycleAllocatesNothingWhileMoving) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  Arm arm("yg1");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  VectorJ target = arm.measured();
+  target[0] += 0.5;
+  target[1] += 0.1;
+  Command c = arm.move_to(target);
+  c.id = 99;
+  ASSERT_FALSE(arm.controller.submit(c).has_value());
+  std::size_t allocations = 0;
+  for (int k = 0; k < 500; ++k) {
+    {
+      test::AllocationCounter counter;
+      arm.controller.cycle(arm.rig.now_ns());
+      allocations += counter.count();
+    }
+    arm.rig.step(arm.controller.period());
+    arm.drain();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(arm.saw(EventKind::kMotionFinished));
+}
+
+// Identical inputs, identical outputs: two runs of the same script agree bit for bit.
+TEST(Controller, IsDeterministic) {
+  const auto run = [] {
+    Arm arm("puma560");
+    EXPECT_TRUE(arm.boot());
+    EXPECT_TRUE(arm.enable());
+    VectorJ target = VectorJ::Zero(6);
+    target << 0.4, -0.3, 0.2, 0.5, -0.4, 0.3;
+    EXPECT_TRUE(arm.send(arm.move_to(target)).accepted());
+    std::vector<double> trace;
+    for (int k = 0; k < 400; ++k) {
+      arm.cycle();
+      for (int j = 0; j < 6; ++j)
+        trace.push_back(arm.controller.status().joints[static_cast<std::size_t>(j)].position);
+    }
+    return trace;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace jointd::daemon
