@@ -32,6 +32,11 @@ struct CruiseFamily {
     e.residual = e.f.displacement + vc * tc + e.l.displacement - D;
     return e;
   }
+  // eval(vc).slack without the displacements (the feasibility searches need only times).
+  double slack(double vc) const {
+    return T - time_optimal_velocity_change_duration(v0, a0, vc, 0.0, lim) -
+           time_optimal_velocity_change_duration(vc, 0.0, vf, af, lim);
+  }
 };
 
 bool build(const Profile& base, const CruiseEval& e, const JointState& target,
@@ -52,10 +57,13 @@ bool build(const Profile& base, const CruiseEval& e, const JointState& target,
   return true;
 }
 
-// Root of a function between x0 and x1 (values of opposite signs) by the Illinois variant of
-// regula falsi: bracketed, superlinear, down to a bracket of width xtol.
+// Root of a function between x0 and x1 (values of opposite signs) by regula falsi with the
+// Anderson-Bjorck weighting of the retained end (bracketed, superlinear): stops once the bracket
+// is xtol wide, or, with ftol > 0, at the first point with |f| <= ftol (returned; otherwise the
+// last point tried).
 template <class Fn>
-double illinois(const Fn& f, double x0, double f0, double x1, double f1, double xtol) {
+double regula_falsi(const Fn& f, double x0, double f0, double x1, double f1, double xtol,
+                    double ftol = 0.0) {
   int side = 0;
   double x = x0;
   for (int it = 0; it < 60; ++it) {
@@ -64,16 +72,26 @@ double illinois(const Fn& f, double x0, double f0, double x1, double f1, double 
     // Adjacent doubles: no new point left to try.
     if (x == x0 || x == x1) break;
     const double fx = f(x);
-    if (fx == 0.0 || std::fabs(x1 - x0) <= xtol + 4e-16 * (std::fabs(x0) + std::fabs(x1))) break;
+    if (fx == 0.0 || std::fabs(fx) <= ftol ||
+        std::fabs(x1 - x0) <= xtol + 4e-16 * (std::fabs(x0) + std::fabs(x1)))
+      break;
     if ((fx < 0.0) == (f0 < 0.0)) {
+      // x replaces x0; if x1 is kept a second time, scale its value down (Anderson-Bjorck:
+      // by 1 - fx/f0, or half when that is not positive).
+      if (side == -1) {
+        const double m = 1.0 - fx / f0;
+        f1 *= m > 0.0 ? m : 0.5;
+      }
       x0 = x;
       f0 = fx;
-      if (side == -1) f1 *= 0.5;
       side = -1;
     } else {
+      if (side == 1) {
+        const double m = 1.0 - fx / f1;
+        f0 *= m > 0.0 ? m : 0.5;
+      }
       x1 = x;
       f1 = fx;
-      if (side == 1) f0 *= 0.5;
       side = 1;
     }
   }
@@ -98,7 +116,7 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   // Ramp directions switch at these cruise velocities.
   const double v_first = std::clamp(fam.v0 + fam.a0 * std::fabs(fam.a0) / (2.0 * J), lo, hi);
   const double v_last = std::clamp(fam.vf - fam.af * std::fabs(fam.af) / (2.0 * J), lo, hi);
-  auto slack = [&](double vc) { return fam.eval(vc).slack; };  // T - G(vc)
+  auto slack = [&](double vc) { return fam.slack(vc); };  // T - G(vc)
   const double xtol = 1e-16 * (hi - lo);
   double knots[4] = {lo, std::min(v_first, v_last), std::max(v_first, v_last), hi};
   // Feasible intervals, ascending.
@@ -135,27 +153,30 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
         add(x0, x1);
         continue;
       }
-      if (s0 >= 0.0) add(x0, s0 == 0.0 ? x0 : illinois(slack, x0, s0, m, sm, xtol));
-      if (s1 >= 0.0) add(s1 == 0.0 ? x1 : illinois(slack, m, sm, x1, s1, xtol), x1);
+      if (s0 >= 0.0) add(x0, s0 == 0.0 ? x0 : regula_falsi(slack, x0, s0, m, sm, xtol));
+      if (s1 >= 0.0) add(s1 == 0.0 ? x1 : regula_falsi(slack, m, sm, x1, s1, xtol), x1);
     } else {
       // Monotone G on this piece.
       if (s0 >= 0.0 && s1 >= 0.0) {
         add(x0, x1);
       } else if (s0 >= 0.0) {
-        add(x0, illinois(slack, x0, s0, x1, s1, xtol));
+        add(x0, regula_falsi(slack, x0, s0, x1, s1, xtol));
       } else if (s1 >= 0.0) {
-        add(illinois(slack, x0, s0, x1, s1, xtol), x1);
+        add(regula_falsi(slack, x0, s0, x1, s1, xtol), x1);
       }
     }
   }
   auto residual = [&](double vc) { return fam.eval(vc).residual; };
+  // End-position error small enough to stop: a thousandth of what build() accepts.
+  const double ftol =
+      1e-15 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
   for (int i = 0; i < n_iv; ++i) {
     const double x0 = iv[i][0], x1 = iv[i][1];
     CruiseEval e0 = fam.eval(x0), e1 = fam.eval(x1);
     if (e0.residual == 0.0 && build(base, e0, target, lim, out)) return true;
     if (e1.residual == 0.0 && build(base, e1, target, lim, out)) return true;
     if ((e0.residual < 0.0) == (e1.residual < 0.0)) continue;
-    const double x = illinois(residual, x0, e0.residual, x1, e1.residual, xtol);
+    const double x = regula_falsi(residual, x0, e0.residual, x1, e1.residual, xtol, ftol);
     if (build(base, fam.eval(x), target, lim, out)) return true;
   }
   return false;

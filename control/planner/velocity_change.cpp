@@ -22,10 +22,12 @@ void finish(VelocityChange& c, double v, double a) {
 
 }  // namespace
 
-VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
-                                            const JointLimits& lim) {
+namespace {
+
+// Phase times and jerks of the time-optimal change (duration and displacement left to finish).
+inline void optimal_change_phases(double v, double a, double vf, double af, const JointLimits& lim,
+                                  VelocityChange& c) {
   const double J = lim.max_jerk;
-  VelocityChange c;
   // Velocity reached by ramping straight from a to af: above it we must go up first.
   const double v_direct = v + std::fabs(af - a) * (a + af) / (2.0 * J);
   if (vf >= v_direct) {
@@ -60,8 +62,26 @@ VelocityChange time_optimal_velocity_change(double v, double a, double vf, doubl
     c.j[0] = -J;
     c.j[2] = J;
   }
+}
+
+}  // namespace
+
+VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
+                                            const JointLimits& lim) {
+  VelocityChange c;
+  optimal_change_phases(v, a, vf, af, lim, c);
   finish(c, v, a);
   return c;
+}
+
+double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
+                                             const JointLimits& lim) {
+  VelocityChange c;
+  optimal_change_phases(v, a, vf, af, lim, c);
+  // Summed in the same order as finish(), so it equals time_optimal_velocity_change().duration.
+  double d = 0.0;
+  for (int k = 0; k < 3; ++k) d += c.t[k];
+  return d;
 }
 
 bool velocity_change_in_duration(double v, double a, double vf, double af, double T,

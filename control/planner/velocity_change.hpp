@@ -19,6 +19,11 @@ struct VelocityChange {
 VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
                                             const JointLimits& limits);
 
+// Its duration only (bit-identical to time_optimal_velocity_change(...).duration), for searches
+// that need the time but not the displacement.
+double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
+                                             const JointLimits& lim);
+
 // From (v, a) to (vf, af) in exactly duration T (ramp, hold at a peak below the limit, ramp).
 // Returns false if no such two-ramp profile exists.
 bool velocity_change_in_duration(double v, double a, double vf, double af, double T,
