@@ -22,6 +22,7 @@ fdds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
   tr.use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back("127.0.0.1");
+  udp->maxInitialPeersRange = kDiscoveryPeers;  // the daemon, a few jointctl, ROS 2 nodes
   tr.user_transports.clear();
   tr.user_transports.push_back(udp);
 
@@ -70,7 +71,9 @@ ParticipantPtr create_participant(const ParticipantOptions& o,
       throw std::runtime_error(
           std::string("ROS_DISCOVERY_SERVER is set (") + s +
           "): unset it, or name an XML profile file to use a discovery server deliberately");
-    p = factory->create_participant(o.domain_id, loopback_participant_qos(o.name), listener);
+    fdds::DomainParticipantQos q = loopback_participant_qos(o.name);
+    q.wire_protocol().participant_id = o.participant_id;
+    p = factory->create_participant(o.domain_id, q, listener);
     if (p == nullptr)
       throw std::runtime_error("Fast DDS could not create a participant on domain " +
                                std::to_string(o.domain_id));

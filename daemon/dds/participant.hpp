@@ -15,6 +15,9 @@ namespace jointd::dds {
 struct ParticipantOptions {
   int domain_id = 0;  // 0..232 (the RTPS port formula runs out above)
   std::string name = "jointd";
+  // RTPS participant id (its unicast ports); -1: the first free one. Fast DDS 2.9 never reuses an
+  // id within a process, so a process that creates many participants (tests) sets it.
+  int participant_id = -1;
   // Optional Fast DDS XML profiles file: the participant is then created from the participant
   // profile `profile_name` in it, and nothing of the loopback configuration below applies.
   std::string profile_file;
@@ -23,7 +26,9 @@ struct ParticipantOptions {
 
 // UDPv4 only (builtin transports off: no shared memory, no default 0.0.0.0 sockets), whitelist
 // 127.0.0.1, discovery by unicast to 127.0.0.1 (initial peers), empty multicast lists, 1 s
-// announcements so a late joiner matches within about 0.6 s.
+// announcements so a late joiner matches within about 0.6 s. Unicast discovery reaches the
+// first kDiscoveryPeers participant ids of the domain on this host (Fast DDS's default is 4).
+inline constexpr int kDiscoveryPeers = 16;
 eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std::string& name);
 
 // Deletes the participant and everything it created.

@@ -1,0 +1,258 @@
+// daemon/dds/bridge: a bridge on a fake controller and clients in the same process, over real
+// Fast DDS participants (loopback UDP, a domain of its own per test).
+#include "daemon/dds/bridge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "daemon/dds/convert.hpp"
+#include "daemon/dds/topics.hpp"
+#include "idl/ros2_joint_statePubSubTypes.h"
+#include "tests/daemon/dds/fake_port.hpp"
+#include "tools/dds_client.hpp"
+
+namespace jointd::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+using tools::Clock;
+using tools::DdsClient;
+
+Clock::time_point in(double s) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+struct BridgeFixture : ::testing::Test {
+  test::FakePort port;
+  BridgeOptions options;
+  std::unique_ptr<DdsBridge> bridge;
+  void SetUp() override {
+    options.participant.domain_id = test::unique_domain();
+    options.participant.participant_id = 0;
+    bridge = std::make_unique<DdsBridge>(port, options);
+    bridge->start();
+  }
+  void TearDown() override {
+    bridge.reset();
+    port.stop_ticking();
+  }
+  ParticipantOptions client_options(int participant_id = 1) const {
+    ParticipantOptions o;
+    o.domain_id = options.participant.domain_id;
+    o.participant_id = participant_id;
+    return o;
+  }
+  jointd_msgs::CommandAck round_trip(DdsClient& c, const jointd_msgs::Command& m) {
+    c.send(m);
+    std::optional<jointd_msgs::CommandAck> a = c.wait_ack(m.id(), in(5));
+    EXPECT_TRUE(a) << "no ack for command " << m.id();
+    return a.value_or(jointd_msgs::CommandAck{});
+  }
+};
+
+TEST_F(BridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
+  port.start_ticking(std::chrono::milliseconds(5));
+  DdsClient client(client_options());
+  const auto info = client.wait_info(in(5));
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->joint_names, port.info().joint_names);
+  EXPECT_EQ(info->position_max, port.info().position_max);
+
+  jointd_msgs::Status s;
+  ASSERT_TRUE(client.next_status(s, in(5)));
+  ASSERT_EQ(s.joints().size(), 3u);
+  ASSERT_EQ(s.motors().size(), 3u);
+  // numbered_status(0) advanced by the ticker: positions unchanged, sequence counting.
+  const daemon::Status ref = test::numbered_status(0);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_DOUBLE_EQ(s.joints()[j].position(), ref.joints[j].position);
+    EXPECT_DOUBLE_EQ(s.joints()[j].velocity(), ref.joints[j].velocity);
+    EXPECT_DOUBLE_EQ(s.motors()[j].position(), ref.motors[j].position);
+  }
+  EXPECT_EQ(s.state(), static_cast<std::uint8_t>(daemon::ControllerState::kActive));
+  EXPECT_GT(s.sequence_number(), 0u);
+  jointd_msgs::Status later;
+  ASSERT_TRUE(client.next_status(later, in(5)));
+  EXPECT_GT(later.sequence_number(), s.sequence_number());
+
+  // rt/joint_states, read as a ROS 2 node would: its type name and the joint names.
+  fdds::DomainParticipant& p = bridge->participant();
+  ParticipantPtr ros = create_participant(client_options(2));
+  fdds::TypeSupport type(new sensor_msgs::msg::dds_::JointState_PubSubType());
+  EXPECT_EQ(type.get_type_name(), "sensor_msgs::msg::dds_::JointState_");
+  type.register_type(ros.get());
+  fdds::Topic* topic = ros->create_topic(std::string(kJointStatesTopic), type.get_type_name(),
+                                         fdds::TOPIC_QOS_DEFAULT);
+  fdds::DataReader* r = ros->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
+                            ->create_datareader(topic, reader_qos(TopicKind::kStreaming));
+  ASSERT_NE(r, nullptr);
+  sensor_msgs::msg::dds_::JointState_ js;
+  fdds::SampleInfo si;
+  bool got = false;
+  for (const auto deadline = in(5); !got && Clock::now() < deadline;) {
+    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    got = r->take_next_sample(&js, &si) == ReturnCode_t::RETCODE_OK && si.valid_data;
+  }
+  ASSERT_TRUE(got) << "no rt/joint_states sample";
+  EXPECT_EQ(js.name(), port.info().joint_names);
+  ASSERT_EQ(js.position().size(), 3u);
+  EXPECT_DOUBLE_EQ(js.position()[1], ref.joints[1].position);
+  EXPECT_DOUBLE_EQ(js.effort()[2], ref.joints[2].effort);
+  // Wall-clock stamp (ROS 2 tools expect it): within a day of now.
+  EXPECT_NEAR(js.header().stamp().sec(), static_cast<double>(std::time(nullptr)), 86400.0);
+  (void)p;
+}
+
+TEST_F(BridgeFixture, CommandsReachSubmitIntactAndLoopAcksComeBack) {
+  test::accept_everything(port);
+  DdsClient client(client_options());
+  ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
+  daemon::Command c;
+  c.id = tools::fresh_command_id();
+  c.kind = daemon::CommandKind::kMoveJoints;
+  c.dofs = 3;
+  c.positions = {0.5, -0.25, 1.0};
+  c.speed_scale = 0.75;
+  c.synchronization = daemon::SyncMode::kNone;
+  c.waypoint_count = 1;
+  c.waypoints[0] = {0.1, 0.2, 0.3};
+  const jointd_msgs::CommandAck a = round_trip(client, to_msg(c));
+  EXPECT_TRUE(a.accepted()) << a.reason();
+  EXPECT_EQ(a.reason(), "accepted");
+  const std::vector<daemon::Command> got = port.submitted();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, c.id);
+  EXPECT_EQ(got[0].kind, c.kind);
+  EXPECT_EQ(got[0].dofs, 3);
+  EXPECT_EQ(got[0].positions, c.positions);
+  EXPECT_EQ(got[0].speed_scale, 0.75);
+  EXPECT_EQ(got[0].synchronization, daemon::SyncMode::kNone);
+  ASSERT_EQ(got[0].waypoint_count, 1);
+  EXPECT_EQ(got[0].waypoints[0], c.waypoints[0]);
+}
+
+TEST_F(BridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
+  port.on_submit([this](const daemon::Command& c) {
+    daemon::CommandAck a;
+    a.id = c.id;
+    a.code = daemon::AckCode::kWrongState;
+    a.state = static_cast<std::uint8_t>(daemon::ControllerState::kInactive);
+    a.detail = static_cast<std::uint8_t>(c.kind);
+    port.push_ack(a);
+  });
+  DdsClient client(client_options());
+  ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
+  daemon::Command c;
+  c.id = 77;
+  c.kind = daemon::CommandKind::kJog;
+  c.dofs = 3;
+  c.velocities = {0.1, 0, -0.1};
+  c.has_velocities = true;
+  const jointd_msgs::CommandAck a = round_trip(client, to_msg(c));
+  EXPECT_FALSE(a.accepted());
+  EXPECT_EQ(a.code(), static_cast<std::uint8_t>(daemon::AckCode::kWrongState));
+  EXPECT_EQ(a.reason(), "jog is not possible in state inactive");
+}
+
+TEST_F(BridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted) {
+  test::accept_everything(port);
+  DdsClient client(client_options());
+  ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
+  jointd_msgs::Command bad_kind;
+  bad_kind.id(1001);
+  bad_kind.kind(200);
+  jointd_msgs::Command short_move;
+  short_move.id(1002);
+  short_move.kind(static_cast<std::uint8_t>(daemon::CommandKind::kMoveJoints));
+  short_move.positions({0.1});
+  short_move.speed_scale(1);
+  jointd_msgs::Command nan_move = short_move;
+  nan_move.id(1003);
+  nan_move.positions({0, std::numeric_limits<double>::quiet_NaN(), 0});
+  jointd_msgs::Command huge = short_move;
+  huge.id(1004);
+  huge.positions(std::vector<double>(1000, 0.0));
+  const std::pair<jointd_msgs::Command, std::string> cases[] = {
+      {bad_kind, "unknown command kind 200"},
+      {short_move, "expected 3 values (one per joint), got 1"},
+      {nan_move, "joint 2 (shoulder): target position nan is not a finite number"},
+      {huge, "got 1000"},
+  };
+  for (const auto& [m, reason] : cases) {
+    const jointd_msgs::CommandAck a = round_trip(client, m);
+    EXPECT_FALSE(a.accepted()) << reason;
+    EXPECT_EQ(a.code(), static_cast<std::uint8_t>(daemon::AckCode::kBadShape));
+    EXPECT_NE(a.reason().find(reason), std::string::npos) << a.reason();
+  }
+  EXPECT_TRUE(port.submitted().empty());
+  // And the bridge still works.
+  jointd_msgs::Command ok;
+  ok.id(1005);
+  ok.kind(static_cast<std::uint8_t>(daemon::CommandKind::kEnable));
+  EXPECT_TRUE(round_trip(client, ok).accepted());
+  EXPECT_EQ(bridge->counters().commands_refused, 4u);
+}
+
+TEST_F(BridgeFixture, EventsAreTransientLocalForALateJoiner) {
+  for (int i = 0; i < 3; ++i) {
+    daemon::Event e;
+    e.stamp_ns = 100 + i;
+    e.kind = daemon::EventKind::kFault;
+    e.fault = daemon::FaultKind::kFollowingError;
+    e.joint = i;
+    e.value = 0.01 * (i + 1);
+    port.push_event(e);
+  }
+  for (const auto deadline = in(5); bridge->counters().events_published < 3 && Clock::now() < deadline;)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(bridge->counters().events_published, 3u);
+  // Only now does the client exist.
+  DdsClient late(client_options());
+  std::vector<jointd_msgs::Event> got;
+  jointd_msgs::Event e;
+  while (got.size() < 3 && late.next_event(e, in(5))) got.push_back(e);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].stamp_ns(), 100);
+  EXPECT_EQ(got[2].text(), "fault following_error joint 3 value 0.03");
+}
+
+TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
+  test::FakePort port;
+  BridgeOptions o;
+  o.participant.domain_id = test::unique_domain();
+  o.participant.participant_id = 0;
+  o.max_status_rate_hz = 1;  // at most one a second
+  DdsBridge bridge(port, o);
+  bridge.start();
+  ParticipantOptions p;
+  p.domain_id = o.participant.domain_id;
+  p.participant_id = 1;
+  DdsClient client(p);
+  ASSERT_TRUE(client.wait_info(in(5)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the status reader matched too
+  // 5 snapshots in 0.1 s: the first goes out at once, the newest (5) when due, none between.
+  for (std::uint64_t k = 1; k <= 5; ++k) {
+    port.push_status(test::numbered_status(k));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  jointd_msgs::Status s;
+  ASSERT_TRUE(client.next_status(s, in(3)));
+  EXPECT_EQ(s.sequence_number(), 1u);
+  ASSERT_TRUE(client.next_status(s, in(3)));
+  EXPECT_EQ(s.sequence_number(), 5u);
+  bridge.stop();
+  EXPECT_EQ(bridge.counters().status_published, 2u);
+}
+
+}  // namespace
+}  // namespace jointd::dds
