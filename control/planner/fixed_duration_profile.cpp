@@ -98,6 +98,42 @@ double regula_falsi(const Fn& f, double x0, double f0, double x1, double f1, dou
   return x;
 }
 
+// The cruise velocity in [x0, x1] (end-position errors e0, e1 of opposite signs) where the end
+// position is the target, by Newton steps kept inside the shrinking bracket (regula falsi
+// where a step would leave it). The derivative is exact and cheap: raising v_c stretches the
+// first change's last ramp and the last change's first ramp (both at full jerk, or their holds),
+// and the end position grows by the time between those two ramps' midpoints,
+// d/dv_c = t_cruise + (first change's last ramp + last change's first ramp) / 2.
+CruiseEval end_position_root(const CruiseFamily& fam, double x0, const CruiseEval& e0, double x1,
+                             const CruiseEval& e1, double xtol, double ftol) {
+  double lo = x0, hi = x1, flo = e0.residual, fhi = e1.residual;
+  double x = (lo * fhi - hi * flo) / (fhi - flo);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+  CruiseEval e = fam.eval(x);
+  for (int it = 0; it < 60; ++it) {
+    const double f = e.residual;
+    if (f == 0.0 || std::fabs(f) <= ftol) break;
+    if ((f < 0.0) == (flo < 0.0)) {
+      lo = x;
+      flo = f;
+    } else {
+      hi = x;
+      fhi = f;
+    }
+    if (hi - lo <= xtol + 4e-16 * (std::fabs(lo) + std::fabs(hi))) break;
+    const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
+    double next = d > 0.0 ? x - f / d : lo - 1.0;
+    if (!(next > lo && next < hi)) {
+      next = (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    }
+    if (next == x) break;
+    x = next;
+    e = fam.eval(x);
+  }
+  return e;
+}
+
 // The cruise family: time-optimal change to (v_c, 0), cruise, time-optimal change to the
 // target. Its duration G(v_c) = ramps' time is V-shaped around the two "direct" velocities and
 // concave between breakpoints (each ramp time grows like the square root of the velocity
@@ -166,18 +202,37 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
       }
     }
   }
-  auto residual = [&](double vc) { return fam.eval(vc).residual; };
-  // End-position error small enough to stop: a thousandth of what build() accepts.
+  // End-position error small enough to stop: a hundredth of what build() accepts.
   const double ftol =
-      1e-15 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
+      1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
+  // One interval (the usual case): Newton from the mean velocity, kept inside the interval, is
+  // tried first; converging there proves the root without evaluating the interval's ends.
+  if (n_iv == 1) {
+    const double x0 = iv[0][0], x1 = iv[0][1];
+    double x = std::clamp(fam.D / T, x0, x1);
+    int clamped = 0;
+    for (int it = 0; it < 8 && clamped < 2; ++it) {
+      const CruiseEval e = fam.eval(x);
+      if (std::fabs(e.residual) <= ftol) {
+        if (build(base, e, target, lim, out)) return true;
+        break;
+      }
+      const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
+      if (!(d > 0.0)) break;
+      const double next = std::clamp(x - e.residual / d, x0, x1);
+      if (next == x) break;
+      clamped += next == x0 || next == x1;
+      x = next;
+    }
+  }
   for (int i = 0; i < n_iv; ++i) {
     const double x0 = iv[i][0], x1 = iv[i][1];
     CruiseEval e0 = fam.eval(x0), e1 = fam.eval(x1);
     if (e0.residual == 0.0 && build(base, e0, target, lim, out)) return true;
     if (e1.residual == 0.0 && build(base, e1, target, lim, out)) return true;
     if ((e0.residual < 0.0) == (e1.residual < 0.0)) continue;
-    const double x = regula_falsi(residual, x0, e0.residual, x1, e1.residual, xtol, ftol);
-    if (build(base, fam.eval(x), target, lim, out)) return true;
+    if (build(base, end_position_root(fam, x0, e0, x1, e1, xtol, ftol), target, lim, out))
+      return true;
   }
   return false;
 }
