@@ -15,7 +15,11 @@ target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jo
 jointd_library(jointd_in_process_rig in_process_rig.cpp)
 target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_drivers)
 
+jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
+target_link_libraries(jointd_daemon_run PUBLIC jointd_controller jointd_in_process_rig
+  jointd_dds_bridge jointd_drivers PkgConfig::systemd Threads::Threads)
+
 add_executable(jointd jointd_main.cpp)
-target_link_libraries(jointd PRIVATE jointd_check_config jointd_tools_core)
+target_link_libraries(jointd PRIVATE jointd_check_config jointd_daemon_run jointd_tools_core)
 jointd_target_warnings(jointd)
 install(TARGETS jointd RUNTIME DESTINATION bin)

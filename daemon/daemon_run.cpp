@@ -1,0 +1,206 @@
+#include "daemon/daemon_run.hpp"
+
+#include <poll.h>
+#include <systemd/sd-daemon.h>
+
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "config/diagnostics.hpp"
+#include "daemon/controller.hpp"
+#include "daemon/dds/bridge.hpp"
+#include "daemon/in_process_rig.hpp"
+#include "daemon/logging_port.hpp"
+#include "drivers/can/bus_uri.hpp"
+#include "drivers/trace/trace_recorder.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+void say(const std::string& s) {
+  std::fprintf(stderr, "jointd: %s\n", s.c_str());
+  std::fflush(stderr);
+}
+
+// What the real-time thread shares with the rest: plain atomics, written by it only.
+struct LoopShared {
+  std::atomic<std::uint64_t> cycles{0};
+  std::atomic<std::uint8_t> state{0};
+  std::atomic<bool> finished{false};
+};
+
+}  // namespace
+
+int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
+  const std::string config_name = o.config.value_or("puma560");
+  const bool in_process =
+      o.in_process_rig || !o.config || (o.bus_uri && o.bus_uri->rfind("loopback://", 0) == 0);
+  ControllerConfig config;
+  try {
+    config = load_controller_config(config_name, in_process ? std::nullopt : o.bus_uri);
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    say(config_name + ": " + e.what());
+    return 2;
+  }
+
+  // Buses: the in-process rig's, or the file's (jointsim over UDP, a SocketCAN interface).
+  std::unique_ptr<InProcessRig> rig;
+  std::vector<std::unique_ptr<can::Bus>> opened;
+  std::vector<can::Bus*> buses;
+  try {
+    if (in_process) {
+      rig = std::make_unique<InProcessRig>(config.file);
+      buses = rig->controller_buses();
+      say("in-process rig: " + config.robot.name + " (" + std::to_string(rig->rig().bus_count()) +
+          " bus, virtual time locked to the loop)");
+    } else {
+      for (const auto& b : config.canopen.buses) {
+        std::string error;
+        auto bus = can::open_bus(b.uri, &error);
+        if (!bus) {
+          say("bus " + b.name + " '" + b.uri + "': " + error);
+          return 1;
+        }
+        buses.push_back(bus.get());
+        opened.push_back(std::move(bus));
+      }
+    }
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    say("rig: " + std::string(e.what()));
+    return 2;
+  }
+  trace::TraceRecorder recorder;
+  std::vector<std::unique_ptr<trace::TracingBus>> traced;
+  if (!o.can_trace.empty()) {
+    trace::TraceOptions to;
+    to.pcap_path = o.can_trace;
+    std::string error;
+    if (!recorder.start(to, &error)) {
+      say("--can-trace " + o.can_trace + ": " + error);
+      return 2;
+    }
+    for (can::Bus*& b : buses) {
+      traced.push_back(std::make_unique<trace::TracingBus>(*b, recorder));
+      b = traced.back().get();
+    }
+  }
+
+  Controller controller(config, buses);
+  const auto clock_now = [&]() { return rig ? rig->now_ns() : monotonic_now_ns(); };
+
+  // Boot (not real-time): NMT, SDO configuration, operational.
+  controller.start_boot(clock_now());
+  while (!controller.boot_step(clock_now())) {
+    if (stop.load()) return 0;
+    if (rig) {
+      rig->step(0.001);
+    } else {
+      pollfd fd{buses[0]->wait_fd(), POLLIN, 0};
+      if (fd.fd >= 0) poll(&fd, 1, 1);
+    }
+  }
+  std::fprintf(stderr, "%s", controller.boot_report().c_str());
+  if (!controller.boot_ok()) {
+    say("boot failed; not starting the loop");
+    return 1;
+  }
+  say("booted " + std::to_string(config.robot.nq) + " drives; " + config.robot.name +
+      " inactive, cycle " + std::to_string(config.period * 1e3) + " ms");
+
+  // DDS: the bridge is the port's one reader; events also go to the journal.
+  LoggingPort port(controller, stderr);
+  std::unique_ptr<dds::DdsBridge> bridge;
+  if (o.dds) {
+    try {
+      dds::BridgeOptions bo;
+      bo.participant.domain_id = o.dds_domain;
+      bo.participant.profile_file = o.dds_profile;
+      bridge = std::make_unique<dds::DdsBridge>(port, bo);
+      bridge->start();
+      say("DDS domain " + std::to_string(o.dds_domain) +
+          (o.dds_profile.empty() ? " (loopback only)" : " (profile " + o.dds_profile + ")"));
+    } catch (const std::exception& e) {
+      say("DDS: " + std::string(e.what()));
+      return 1;
+    }
+  }
+
+  // The real-time thread.
+  LoopShared shared;
+  std::string rt_notes;
+  std::atomic<bool> rt_ready{false};
+  std::thread rt([&] {
+    const RealtimeSetup setup = make_thread_realtime(o.realtime);
+    rt_notes = setup.notes;
+    rt_ready.store(true);
+    Pacer pacer(static_cast<std::int64_t>(config.period * 1e9));
+    const std::int64_t start = monotonic_now_ns();
+    int shutdown_cycles = -1;  // counting down once stopping
+    for (;;) {
+      const CycleTiming timing = pacer.wait();
+      const bool time_up = o.duration >= 0 && monotonic_now_ns() - start >= o.duration * 1e9;
+      if (shutdown_cycles < 0 && (stop.load(std::memory_order_relaxed) || time_up)) {
+        controller.shutdown();
+        shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
+      }
+      controller.cycle(clock_now(), timing);
+      if (rig) rig->step(config.period);
+      pacer.done();
+      shared.cycles.store(controller.status().loop.cycles, std::memory_order_relaxed);
+      shared.state.store(static_cast<std::uint8_t>(controller.state()), std::memory_order_relaxed);
+      if (shutdown_cycles >= 0 && --shutdown_cycles < 0) break;
+    }
+    shared.finished.store(true);
+  });
+  while (!rt_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  say(rt_notes.empty() ? "real-time thread: SCHED_FIFO, memory locked"
+                       : "real-time thread running without: " + rt_notes);
+
+  // systemd: ready now; the watchdog is fed only while the loop makes progress.
+  sd_notify(0, "READY=1\nSTATUS=inactive");
+  std::uint64_t watchdog_usec = 0;
+  const bool watchdog = sd_watchdog_enabled(0, &watchdog_usec) > 0;
+  std::uint64_t last_cycles = 0;
+  std::uint8_t last_state = 255;
+  while (!shared.finished.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(
+        watchdog ? std::min<std::uint64_t>(100, watchdog_usec / 4000) : 100));
+    const std::uint64_t cycles = shared.cycles.load();
+    if (watchdog && cycles != last_cycles) sd_notify(0, "WATCHDOG=1");
+    last_cycles = cycles;
+    const std::uint8_t state = shared.state.load();
+    if (state != last_state) {
+      last_state = state;
+      const std::string s = "STATUS=" + std::string(to_string(static_cast<ControllerState>(state)));
+      sd_notify(0, s.c_str());
+    }
+  }
+  rt.join();
+  sd_notify(0, "STOPPING=1");
+  if (bridge) bridge->stop();
+  // Events of the last cycles (the bridge has stopped: drain them here).
+  Event e;
+  while (port.pop_event(e)) {
+  }
+  if (!o.can_trace.empty()) {
+    recorder.stop();
+    say("CAN trace: " + std::to_string(recorder.written()) + " frames written to " + o.can_trace +
+        (recorder.dropped() ? " (" + std::to_string(recorder.dropped()) + " dropped)" : ""));
+  }
+  const Status& s = controller.status();
+  say("stopped after " + std::to_string(s.loop.cycles) + " cycles, " +
+      std::to_string(s.loop.overruns) + " overruns, max latency " +
+      std::to_string(s.loop.max_latency_ns / 1000) + " us, max compute " +
+      std::to_string(s.loop.max_exec_ns / 1000) + " us");
+  return 0;
+}
+
+}  // namespace jointd::daemon
