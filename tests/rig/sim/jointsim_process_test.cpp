@@ -23,86 +23,17 @@
 #include "drivers/canopen/scanner.hpp"
 #include "drivers/cia402/drive.hpp"
 #include "tests/rig/support/rig_harness.hpp"
-
-extern char** environ;
+#include "tests/support/child_process.hpp"
 
 namespace jointd::rig {
 namespace {
 
+using test::Child;
+using test::wall_ns;
+
 const std::string kJointsim = std::string(JOINTD_BINARY_DIR) + "/bin/jointsim";
 const std::string kConfig =
     std::string(JOINTD_SOURCE_DIR) + "/tests/rig/sim/data/rig_two_drives.yaml";
-
-std::int64_t wall_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
-
-// A child process with its stderr on a pipe.
-struct Child {
-  pid_t pid = -1;
-  int err_fd = -1;
-  std::string err;
-  bool start(const std::vector<std::string>& args) {
-    int p[2];
-    if (pipe(p) != 0) return false;
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, p[1], 2);
-    posix_spawn_file_actions_addclose(&fa, p[0]);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    close(p[1]);
-    err_fd = p[0];
-    fcntl(err_fd, F_SETFL, O_NONBLOCK);
-    return rc == 0;
-  }
-  void read_err() {
-    char buf[4096];
-    ssize_t n;
-    while ((n = read(err_fd, buf, sizeof buf)) > 0) err.append(buf, static_cast<std::size_t>(n));
-  }
-  bool wait_for(const std::string& text, double seconds) {
-    const std::int64_t end = wall_ns() + static_cast<std::int64_t>(seconds * 1e9);
-    while (wall_ns() < end) {
-      read_err();
-      if (err.find(text) != std::string::npos) return true;
-      pollfd pf{err_fd, POLLIN, 0};
-      poll(&pf, 1, 20);
-    }
-    return false;
-  }
-  // Waits for exit (kills after `seconds`); returns the exit status or -1.
-  int wait_exit(double seconds) {
-    const std::int64_t end = wall_ns() + static_cast<std::int64_t>(seconds * 1e9);
-    int status = 0;
-    while (wall_ns() < end) {
-      const pid_t r = waitpid(pid, &status, WNOHANG);
-      read_err();
-      if (r == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      usleep(5000);
-    }
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    pid = -1;
-    return -1;
-  }
-  ~Child() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      int s;
-      waitpid(pid, &s, 0);
-    }
-    if (err_fd >= 0) close(err_fd);
-  }
-};
 
 std::string uri(int remote, int local) {
   return "udp://127.0.0.1:" + std::to_string(remote) + "?local=" + std::to_string(local);
@@ -253,7 +184,8 @@ class JointsimServesShippedArm : public ::testing::TestWithParam<ShippedArm> {};
 
 TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
   const ShippedArm arm = GetParam();
-  const std::string robot_file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + arm.robot + ".yaml";
+  const std::string robot_file =
+      std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + arm.robot + ".yaml";
   const kin::Model model = config::load_robot_model(robot_file);
   const int axes = model.nq;
   const auto un = static_cast<std::size_t>(axes);
@@ -268,20 +200,20 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
   }
   // The shipped files carry their canopen: section; a file without one gets it here.
   if (text.find("\ncanopen:") == std::string::npos) {
-  text +=
-      "\ncanopen:\n  cycle_rate: 500\n  buses:\n    - name: can0\n      uri: loopback://x\n"
-      "      master_heartbeat: 0.01\n      drives:\n";
-  for (int i = 0; i < axes; ++i)
-    text += std::string("        - name: ") + model.joints[static_cast<std::size_t>(i)].name +
-            "\n          node: " + std::to_string(i + 1) +
-            "\n          mode: csp\n"
-            "          heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}\n"
-            "          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, "
-            "rated_torque: 1.0}\n"
-            "          rpdo:\n            - {number: 1, transmission_type: 1, map: [controlword, "
-            "target_position]}\n"
-            "          tpdo:\n            - {number: 1, transmission_type: 1, map: [statusword, "
-            "position_actual, torque_actual]}\n";
+    text +=
+        "\ncanopen:\n  cycle_rate: 500\n  buses:\n    - name: can0\n      uri: loopback://x\n"
+        "      master_heartbeat: 0.01\n      drives:\n";
+    for (int i = 0; i < axes; ++i)
+      text += std::string("        - name: ") + model.joints[static_cast<std::size_t>(i)].name +
+              "\n          node: " + std::to_string(i + 1) +
+              "\n          mode: csp\n"
+              "          heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}\n"
+              "          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, "
+              "rated_torque: 1.0}\n"
+              "          rpdo:\n            - {number: 1, transmission_type: 1, map: [controlword, "
+              "target_position]}\n"
+              "          tpdo:\n            - {number: 1, transmission_type: 1, map: [statusword, "
+              "position_actual, torque_actual]}\n";
   }
   const std::string file =
       "/tmp/jointsim_" + std::string(arm.robot) + "_" + std::to_string(getpid()) + ".yaml";
@@ -350,9 +282,11 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, JointsimServesShippedArm,
-                         ::testing::Values(ShippedArm{"arcwelder5", 26141}, ShippedArm{"puma560", 26151},
-                                           ShippedArm{"yg1", 26161}),
-                         [](const ::testing::TestParamInfo<ShippedArm>& p) { return std::string(p.param.robot); });
+                         ::testing::Values(ShippedArm{"arcwelder5", 26141},
+                                           ShippedArm{"puma560", 26151}, ShippedArm{"yg1", 26161}),
+                         [](const ::testing::TestParamInfo<ShippedArm>& p) {
+                           return std::string(p.param.robot);
+                         });
 
 TEST(JointsimProcess, BadArgumentsExitWith2AndSayWhy) {
   struct Case {

@@ -1,0 +1,144 @@
+// jointd as a program, driven by jointctl over DDS (loopback only, a domain of its own): the
+// default arm (PUMA 560 on the in-process rig) and the PUMA served by jointsim in a third
+// process over udp://127.0.0.1 — enable, move, refusals with reasons, SIGTERM; bad
+// configurations and flags exit 2, a bus nobody answers exits 1 naming the nodes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/child_process.hpp"
+#include "tools/json.hpp"
+
+namespace jointd::test {
+namespace {
+
+const std::string kBin = std::string(JOINTD_BINARY_DIR) + "/bin/";
+
+// Unique per test process and test, so parallel ctest runs never share a DDS domain or a port.
+int unique(int base, int span) {
+  return base + (getpid() * 7 + span) % 90;
+}
+
+RunResult jointctl(const std::vector<std::string>& words, int domain) {
+  std::vector<std::string> args{kBin + "jointctl"};
+  args.insert(args.end(), words.begin(), words.end());
+  args.push_back("--dds-domain");
+  args.push_back(std::to_string(domain));
+  return run_program(args, 60);
+}
+
+json::Value last_line(const std::string& out) {
+  std::istringstream in(out);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  auto v = json::parse(last, nullptr);
+  return v ? *v : json::Value();
+}
+
+void move_and_check(int domain) {
+  RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  r = jointctl({"move", "--positions", "0.3,-0.2,0.25,0.1,-0.1,0.2", "--speed-scale", "0.5",
+                "--wait", "--timeout", "20"},
+               domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const json::Value done = last_line(r.out);
+  const json::Value* q = done.find("positions");
+  ASSERT_TRUE(q && q->is_array()) << r.out;
+  const double target[] = {0.3, -0.2, 0.25, 0.1, -0.1, 0.2};
+  ASSERT_EQ(q->as_array().size(), 6u);
+  for (std::size_t j = 0; j < 6; ++j)
+    EXPECT_NEAR(q->as_array()[j].as_number(), target[j], 2e-3) << "joint " << j + 1;
+  // Refused with the reason, exit 1; nothing moved.
+  r = jointctl({"move", "--positions", "0.3,-0.2,9,0.1,-0.1,0.2"}, domain);
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.out.find("joint 3 (j3): target position 9 outside"), std::string::npos) << r.out;
+  r = jointctl({"status", "--count", "1"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json::Value s = last_line(r.out);
+  ASSERT_TRUE(s.find("state"));
+  EXPECT_EQ(s.find("state")->as_string(), "active");
+}
+
+TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
+  const int domain = unique(100, 1);
+  Child jd;
+  ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
+                        "120", "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+  move_and_check(domain);
+  kill(jd.pid, SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  EXPECT_NE(jd.err.find("state active -> shutdown"), std::string::npos) << jd.err;
+  EXPECT_NE(jd.err.find("motion finished"), std::string::npos) << jd.err;
+  EXPECT_NE(jd.err.find("stopped after"), std::string::npos) << jd.err;
+}
+
+TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
+  const int domain = unique(100, 2);
+  const int port = 20000 + 2 * unique(0, 3) + 200 * (getpid() % 40);
+  const std::string trace =
+      std::string(JOINTD_BINARY_DIR) + "/jointd-test-" + std::to_string(getpid()) + ".pcap";
+  Child sim, jd;
+  ASSERT_TRUE(
+      sim.start({kBin + "jointsim", "--config",
+                 std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
+                 "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(port + 1),
+                 "--realtime"}));
+  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+  ASSERT_TRUE(jd.start(
+      {kBin + "jointd", "--config", "puma560", "--bus",
+       "udp://127.0.0.1:" + std::to_string(port + 1) + "?local=" + std::to_string(port),
+       "--dds-domain", std::to_string(domain), "--can-trace", trace, "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  move_and_check(domain);
+  kill(jd.pid, SIGINT);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  EXPECT_NE(jd.err.find("frames written to " + trace), std::string::npos) << jd.err;
+  std::ifstream f(trace, std::ios::binary | std::ios::ate);
+  ASSERT_TRUE(f.good());
+  EXPECT_GT(static_cast<long>(f.tellg()), 24 + 1000 * 16);  // pcap header + many frames
+  std::remove(trace.c_str());
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(sim.wait_exit(10), 0);
+}
+
+TEST(JointdProcess, BadConfigurationOrFlagsExit2AndSayWhere) {
+  const std::string bad =
+      std::string(JOINTD_BINARY_DIR) + "/jointd-bad-" + std::to_string(getpid()) + ".yaml";
+  {
+    std::ifstream in(std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::ofstream out(bad);
+    out << text.str() << "safety:\n  following_eror: 0.1\n";
+  }
+  RunResult r = run_program({kBin + "jointd", "--config", bad, "--no-dds"}, 30);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("safety.following_eror"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("following_error"), std::string::npos) << r.err;  // the hint
+  std::remove(bad.c_str());
+  r = run_program({kBin + "jointd", "--dds-domain", "x"}, 10);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("--dds-domain"), std::string::npos) << r.err;
+  r = run_program({kBin + "jointd", "--frobnicate"}, 10);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
+}
+
+TEST(JointdProcess, NobodyOnTheBusExits1NamingTheNodes) {
+  const int port = 21000 + 2 * unique(0, 4) + 200 * (getpid() % 40);
+  const RunResult r =
+      run_program({kBin + "jointd", "--config", "puma560", "--bus",
+                   "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(port + 1),
+                   "--no-dds"},
+                  60);
+  EXPECT_EQ(r.exit_status, 1) << r.err;
+  EXPECT_NE(r.err.find("node 1 (j1): failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("boot failed"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace jointd::test
