@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "daemon/api/command.hpp"
+#include "daemon/api/event.hpp"
 #include "daemon/dds/convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
@@ -93,7 +94,12 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
       if (static_cast<daemon::ControllerState>(last.state()) == daemon::ControllerState::kFault) {
         result["finished"] = false;
         result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(last.fault()));
-        result["reason"] = "controller in fault";
+        daemon::Event as_event;  // the same sentence the fault event carries
+        as_event.kind = daemon::EventKind::kFault;
+        as_event.fault = static_cast<daemon::FaultKind>(last.fault());
+        as_event.joint = last.fault_joint();
+        as_event.value = last.fault_value();
+        result["reason"] = daemon::describe(as_event);
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 1;

@@ -26,3 +26,11 @@ jointd_test(test_robot_calculators robot_calculators_test.cpp LIBS jointd_robot_
 # jointctl plan, in process.
 jointd_test(test_plan_command plan_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/plan_command.cpp
   LIBS jointd_tools_core jointd_planner)
+
+# jointctl's DDS subcommands, in process, against a stand-in jointd in another process.
+if(TARGET dds_bridge_helper)
+  jointd_test(test_dds_commands dds_commands_test.cpp LIBS jointd_dds_commands)
+  add_dependencies(test_dds_commands dds_bridge_helper)
+  target_compile_definitions(test_dds_commands PRIVATE
+    DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
+endif()

@@ -75,6 +75,18 @@ class FakePort : public daemon::ControllerPort {
       }
     });
   }
+  // Writes current() as the newest snapshot (for a loop driven from outside); false once
+  // close() was called.
+  bool publish_current() {
+    std::lock_guard<std::mutex> l(m_);
+    if (closed_) return false;
+    status_ = current_;
+    return true;
+  }
+  void close() {
+    std::lock_guard<std::mutex> l(m_);
+    closed_ = true;
+  }
   void stop_ticking() {
     ticking_ = false;
     if (ticker_.joinable()) ticker_.join();
@@ -144,6 +156,7 @@ class FakePort : public daemon::ControllerPort {
   daemon::ControllerInfo info_;
   mutable std::mutex m_;
   daemon::Status current_ = numbered_status(0);
+  bool closed_ = false;
   std::atomic<bool> ticking_{false};
   std::thread ticker_;
   std::optional<daemon::Status> status_;

@@ -1,0 +1,162 @@
+// jointctl's DDS subcommands (status, events, enable, move, jog, ...) run in process against a
+// stand-in jointd in another process (dds_bridge_helper: a DdsBridge on a fake controller).
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "tests/daemon/dds/fake_port.hpp"
+#include "tests/tools/command_runner.hpp"
+#include "tests/tools/subprocess.hpp"
+#include "tools/args.hpp"
+#include "tools/commands.hpp"
+
+namespace jointd::test {
+namespace {
+
+// One stand-in daemon per helper flag set, started on first use, on a domain of its own.
+struct Daemon {
+  int domain = unique_domain();
+  std::unique_ptr<Subprocess> process;
+  explicit Daemon(std::vector<std::string> flags) {
+    flags.insert(flags.begin(), std::to_string(domain));
+    process = std::make_unique<Subprocess>(DDS_BRIDGE_HELPER_PATH, flags);
+    EXPECT_EQ(process->read_line(std::chrono::seconds(10)), std::optional<std::string>("ready"));
+  }
+  std::vector<std::string> with(std::vector<std::string> words) const {
+    words.push_back("--dds-domain");
+    words.push_back(std::to_string(domain));
+    return words;
+  }
+};
+
+Daemon& daemon_accepting() {
+  static Daemon d({});
+  return d;
+}
+
+TEST(JointctlDds, StatusPrintsStateNamesAndJointNames) {
+  const Daemon& d = daemon_accepting();
+  CommandOutput r = run_command(tools::run_status, d.with({"--count", "2"}), "");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.lines.size(), 2u) << r.raw;
+  json::Value s = r.lines[1];
+  EXPECT_EQ(s["state"].as_string(), "active");
+  EXPECT_EQ(s["motion"].as_string(), "moving");
+  EXPECT_EQ(s["fault"].as_string(), "none");
+  ASSERT_EQ(s["joints"].as_array().size(), 3u);
+  EXPECT_EQ(s["joints"][0]["name"].as_string(), "waist");
+  EXPECT_EQ(s["joints"][2]["name"].as_string(), "elbow");
+  EXPECT_DOUBLE_EQ(s["joints"][2]["position"].as_number(), numbered_status(0).joints[2].position);
+  EXPECT_EQ(s["motors"][1]["name"].as_string(), "m_shoulder");
+  EXPECT_EQ(s["motors"][1]["drive_state"].as_string(), "operation enabled");
+  EXPECT_GT(s["sequence"].as_number(), r.lines[0]["sequence"].as_number());
+}
+
+TEST(JointctlDds, EnablePrintsTheAck) {
+  CommandOutput r = run_command(tools::run_enable, daemon_accepting().with({}), "");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
+  EXPECT_EQ(r.lines[0]["code"].as_string(), "accepted");
+  EXPECT_EQ(r.lines[0]["reason"].as_string(), "accepted");
+  EXPECT_GT(r.lines[0]["id"].as_number(), 0);
+}
+
+TEST(JointctlDds, MoveOutsideTheLimitsIsRefusedWithTheReason) {
+  CommandOutput r =
+      run_command(tools::run_move, daemon_accepting().with({"--positions", "0,0,3"}), "");
+  EXPECT_EQ(r.code, 1) << r.err;
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_FALSE(r.lines[0]["accepted"].as_bool());
+  EXPECT_EQ(r.lines[0]["code"].as_string(), "outside_limits");
+  EXPECT_EQ(r.lines[0]["reason"].as_string(),
+            "joint 3 (elbow): target position 3 outside [-2.5, 2.5]");
+}
+
+TEST(JointctlDds, JogWithTheWrongCountIsRefused) {
+  CommandOutput r =
+      run_command(tools::run_jog, daemon_accepting().with({"--velocities", "0.1"}), "");
+  EXPECT_EQ(r.code, 1);
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_EQ(r.lines[0]["reason"].as_string(),
+            "jog velocities: expected 3 values (one per joint), got 1");
+}
+
+TEST(JointctlDds, MoveWaitPrintsTheFinalPositionsAndEventsHaveTheFinish) {
+  const Daemon& d = daemon_accepting();
+  CommandOutput r = run_command(
+      tools::run_move,
+      d.with({"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.1,0.1", "--waypoint",
+              "0.2,0.2,0.2", "--speed-scale", "0.5", "--sync", "phase", "--wait"}),
+      "");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.lines.size(), 2u) << r.raw;
+  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
+  const double id = r.lines[0]["id"].as_number();
+  EXPECT_EQ(r.lines[1]["id"].as_number(), id);
+  EXPECT_TRUE(r.lines[1]["finished"].as_bool());
+  EXPECT_EQ(numbers(r.lines[1]["positions"]), (std::vector<double>{0.5, 0.25, -0.5}));
+
+  CommandOutput ev = run_command(tools::run_events, d.with({}), "");
+  ASSERT_EQ(ev.code, 0) << ev.err;
+  bool seen = false;
+  for (json::Value e : ev.lines)
+    seen |= e["kind"].as_string() == "motion_finished" && e["command_id"].as_number() == id;
+  EXPECT_TRUE(seen) << ev.raw;
+}
+
+TEST(JointctlDds, MoveWaitReportsAFault) {
+  Daemon faulty({"--fault-on-move"});
+  CommandOutput r =
+      run_command(tools::run_move, faulty.with({"--positions", "0.1,0.1,0.1", "--wait"}), "");
+  EXPECT_EQ(r.code, 1) << r.err;
+  ASSERT_EQ(r.lines.size(), 2u) << r.raw;
+  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
+  EXPECT_FALSE(r.lines[1]["finished"].as_bool());
+  EXPECT_EQ(r.lines[1]["fault"].as_string(), "following_error");
+  EXPECT_EQ(r.lines[1]["reason"].as_string(), "fault following_error joint 2 value 0.05");
+}
+
+TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
+  const std::string domain = std::to_string(unique_domain());
+  CommandOutput r = run_command(
+      tools::run_status, {"--dds-domain", domain, "--timeout", "0.5"}, "");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no jointd on DDS domain " + domain + " answered within 0.5 s"),
+            std::string::npos)
+      << r.err;
+  CommandOutput m = run_command(
+      tools::run_move, {"--positions", "0,0,0", "--dds-domain", domain, "--timeout", "0.5"}, "");
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find("no jointd on DDS domain " + domain), std::string::npos) << m.err;
+}
+
+TEST(JointctlDds, UsageErrorsNameTheProblem) {
+  const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
+    try {
+      run_command(fn, std::move(words), "");
+    } catch (const tools::UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no usage error");
+  };
+  EXPECT_EQ(usage(tools::run_move, {"--positions", "0,x,0"}),
+            "--positions: value 2 is not a finite number in '0,x,0'");
+  EXPECT_EQ(usage(tools::run_move, {"--positions", "0,0,0", "--sync", "fast"}),
+            "--sync: expected time, phase or none, found 'fast'");
+  EXPECT_EQ(usage(tools::run_move, {"--positions", "0,0,0", "--waypoint", "1,1"}),
+            "--waypoint 1: 2 values, --positions has 3");
+  EXPECT_EQ(usage(tools::run_move, {"--positions", "0,0,0,0,0,0,0,0,0"}),
+            "--positions: more than 8 values");
+  EXPECT_EQ(usage(tools::run_move, {}), "missing --positions (required)");
+  EXPECT_EQ(usage(tools::run_status, {"--dds-domain", "300"}),
+            "--dds-domain: expected an integer in 0..232, found 300");
+  EXPECT_EQ(usage(tools::run_status, {"--count", "1.5"}),
+            "--count: expected a whole number >= 0 (0 with --watch: until stopped)");
+  EXPECT_EQ(usage(tools::run_enable, {"--positions", "1"}).substr(0, 28),
+            "unknown option '--positions'");
+}
+
+}  // namespace
+}  // namespace jointd::test
