@@ -118,6 +118,19 @@ bool polish(double& x, double step_scale, const Times& times, const CandidateSin
   return true;
 }
 
+// Narrows the bracket [lo, hi] to where x^2 >= s2 (a hold time >= 0, up to rounding): at most
+// two pieces, kept as the whole bracket when both exist. Returns false if nothing is left, so
+// the case needs no polynomial at all.
+bool restrict_to_square_at_least(double s2, double s2_scale, double& lo, double& hi) {
+  s2 -= 1e-9 * s2_scale;
+  if (!(s2 > 0.0)) return lo <= hi;
+  const double s = std::sqrt(s2);
+  const bool below = lo <= std::min(hi, -s), above = std::max(lo, s) <= hi;
+  if (below && !above) hi = std::min(hi, -s);
+  if (above && !below) lo = std::max(lo, s);
+  return below || above;
+}
+
 void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D;
   const double V = q.V, A = q.A, B = q.B, J = q.J;
@@ -207,7 +220,12 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
         12.0;
     const double c[5] = {c0, -2 * A * (2 * J * vf - af2), A2 + 2 * J * vf - af2, -2 * A, 1.0};
     double roots[4];
-    const int n = real_roots_in(c, 4, -B - bracket, std::min(A, af) + bracket, roots);
+    // The hold t[1] >= 0 needs w^2 >= A^2 + J (v0 - vf) - a0^2/2 + af^2/2.
+    double lo = -B - bracket, hi = std::min(A, af) + bracket;
+    const int n = restrict_to_square_at_least(A2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2,
+                                              A2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
+                      ? real_roots_in(c, 4, lo, hi, roots)
+                      : 0;
     for (int i = 0; i < n; ++i) {
       double w = roots[i];
       if (!polish(w, A + B, times, sink, sign)) continue;
@@ -233,7 +251,12 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
         12.0;
     const double c[5] = {c0, 2 * B * (2 * J * v0 - a02), B2 + 2 * J * v0 - a02, 2 * B, 1.0};
     double roots[4];
-    const int n = real_roots_in(c, 4, std::max(a0, -B) - bracket, A + bracket, roots);
+    // The hold t[5] >= 0 needs u^2 >= B^2 - J (v0 - vf) + a0^2/2 - af^2/2.
+    double lo = std::max(a0, -B) - bracket, hi = A + bracket;
+    const int n = restrict_to_square_at_least(B2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2,
+                                              B2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
+                      ? real_roots_in(c, 4, lo, hi, roots)
+                      : 0;
     for (int i = 0; i < n; ++i) {
       double u = roots[i];
       if (!polish(u, A + B, times, sink, sign)) continue;
@@ -255,7 +278,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
     // eliminating w with w^2 = u^2 - K gives a quartic in u.
     const double c[5] = {p0 * p0 + K * q0 * q0, 2 * p1 * p0, K * K, 2 * p0, -K};
     double roots[6];
-    const int n_poly = real_roots_in(c, 4, a0 - bracket, A + bracket, roots);
+    // w is real only where u^2 >= K.
+    double lo = a0 - bracket, hi = A + bracket;
+    const int n_poly = restrict_to_square_at_least(K, std::fabs(J * (vf - v0)) + a02 + af2, lo, hi)
+                           ? real_roots_in(c, 4, lo, hi, roots)
+                           : 0;
     int n = n_poly;
     // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
     roots[n++] = a0;

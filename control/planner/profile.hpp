@@ -58,7 +58,7 @@ bool profile_reaches(const Profile& profile, double pf, double vf, double af);
 
 // Integrate one constant-jerk phase.
 inline void integrate_phase(double t, double j, double& p, double& v, double& a) {
-  p += t * (v + t * (0.5 * a + t * j / 6.0));
+  p += t * (v + t * (0.5 * a + t * j * (1.0 / 6.0)));
   v += t * (a + 0.5 * j * t);
   a += j * t;
 }
