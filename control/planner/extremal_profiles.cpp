@@ -40,6 +40,7 @@ class CandidateSink {
     const double J = sign * lim_.max_jerk;
     for (int k = 0; k < 7; ++k) {
       const double t = std::max(main_t[k], 0.0), j = kPattern[k] * J, a_start = a;
+      if (t == 0.0) continue;  // leaves the state as it is
       integrate_phase(t, j, p, v, a);
       // The same snap of a ramp's rounding residue as Profile::finalize.
       if (std::fabs(a) <= 1e-13 * (std::fabs(a_start) + std::fabs(j) * t)) a = 0.0;

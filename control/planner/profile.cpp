@@ -33,12 +33,16 @@ void Profile::finalize(double p0, double v0, double a0) {
   v[0] = v0;
   a[0] = a0;
   double sum = 0.0;
+  double pp = p0, vv = v0, aa = a0;
   for (int k = 0; k < kPhases; ++k) {
-    double pp = p[k], vv = v[k], aa = a[k];
-    integrate_phase(t[k], j[k], pp, vv, aa);
-    // A ramp meant to end at zero acceleration leaves a rounding residue that a long cruise
-    // would integrate into velocity drift; snap it.
-    if (std::fabs(aa) <= 1e-13 * (std::fabs(a[k]) + std::fabs(j[k]) * t[k])) aa = 0.0;
+    // An empty phase leaves the state exactly as it is (what integrating zero time gives).
+    if (t[k] != 0.0) {
+      const double a_start = aa;
+      integrate_phase(t[k], j[k], pp, vv, aa);
+      // A ramp meant to end at zero acceleration leaves a rounding residue that a long cruise
+      // would integrate into velocity drift; snap it.
+      if (std::fabs(aa) <= 1e-13 * (std::fabs(a_start) + std::fabs(j[k]) * t[k])) aa = 0.0;
+    }
     p[k + 1] = pp;
     v[k + 1] = vv;
     a[k + 1] = aa;

@@ -12,6 +12,7 @@ void finish(VelocityChange& c, double v, double a) {
   c.duration = 0.0;
   for (int k = 0; k < 3; ++k) {
     const double t = c.t[k], j = c.j[k];
+    if (t == 0.0) continue;  // leaves the state as it is
     p += t * (v + t * (0.5 * a + t * j * (1.0 / 6.0)));
     v += t * (a + 0.5 * j * t);
     a += j * t;
