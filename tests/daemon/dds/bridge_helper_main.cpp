@@ -1,7 +1,7 @@
 // A stand-in jointd for the cross-process tests and the latency measurement: a DdsBridge on a
 // FakePort whose "loop" writes a snapshot every 2 ms and accepts every command (moves finish at
 // once). Prints "ready" when the bridge runs; exits when stdin closes.
-//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap]
+//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]
 //   --fault-on-move  a move is accepted, then faults (following error on joint 2)
 #include <time.h>
 
@@ -23,7 +23,7 @@ std::int64_t monotonic_ns() {
 int main(int argc, char** argv) {
   using namespace jointd;
   if (argc < 2) {
-    std::cerr << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap]\n";
+    std::cerr << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]\n";
     return 2;
   }
   bool fault_on_move = false;
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
       fault_on_move = true;
     } else if (a == "--no-rate-cap") {
       o.max_status_rate_hz = 0;
+    } else if (a == "--poll-us" && i + 1 < argc) {
+      o.poll_period = std::chrono::microseconds(std::atoi(argv[++i]));
     } else {
       std::cerr << "dds_bridge_helper: unknown option " << a << '\n';
       return 2;
