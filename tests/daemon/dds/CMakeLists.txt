@@ -15,3 +15,9 @@ jointd_test(test_dds_bridge_process bridge_process_test.cpp LIBS jointd_dds_comm
 add_dependencies(test_dds_bridge_process dds_bridge_helper)
 target_compile_definitions(test_dds_bridge_process PRIVATE
   DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
+
+# Optional wire check (SKIPPED without tshark / capture rights): zero non-loopback packets.
+jointd_test(test_dds_loopback_capture loopback_capture_test.cpp LIBS jointd_dds_commands)
+add_dependencies(test_dds_loopback_capture dds_bridge_helper)
+target_compile_definitions(test_dds_loopback_capture PRIVATE
+  DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
