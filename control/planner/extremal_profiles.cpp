@@ -135,6 +135,8 @@ bool restrict_to_square_at_least(double s2, double s2_scale, double& lo, double&
 void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D;
   const double V = q.V, A = q.A, B = q.B, J = q.J;
+  // Reciprocals once: the phase-time lambdas run for every root and polishing step.
+  const double iJ = 1.0 / J, iAJ = 1.0 / (A * J), iBJ = 1.0 / (B * J);
   JointLimits lim{V, q.Vmin, A, -B, J};
 
   // --- cruise at V: time-optimal velocity changes to (V, 0) and from it (all *_VEL cases).
@@ -167,14 +169,14 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   {
     auto times = [&](double h1, double* t) {
       const double h2 =
-          (A * A - B * B + J * (A * h1 + v0 - vf) - 0.5 * a0 * a0 + 0.5 * af * af) / (B * J);
-      t[0] = (A - a0) / J;
+          (A * A - B * B + J * (A * h1 + v0 - vf) - 0.5 * a0 * a0 + 0.5 * af * af) * iBJ;
+      t[0] = (A - a0) * iJ;
       t[1] = h1;
-      t[2] = (A + B) / J;
+      t[2] = (A + B) * iJ;
       t[3] = 0.0;
       t[4] = 0.0;
       t[5] = h2;
-      t[6] = (af + B) / J;
+      t[6] = (af + B) * iJ;
     };
     const double c2 = 0.5 * A * J * J * (A + B);
     const double c1 = 0.5 * J * (A + B) * (2 * A * A + A * B + 2 * J * v0 - a0 * a0);
@@ -209,11 +211,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   // --- ACC0: a0 -> A, hold h1, A -> w, w -> af. Quartic in w.
   {
     auto times = [&](double w, double* t) {
-      t[0] = (A - a0) / J;
-      t[1] = (-A2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2 + w * w) / (A * J);
-      t[2] = (A - w) / J;
+      t[0] = (A - a0) * iJ;
+      t[1] = (-A2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2 + w * w) * iAJ;
+      t[2] = (A - w) * iJ;
       t[3] = t[4] = t[5] = 0.0;
-      t[6] = (af - w) / J;
+      t[6] = (af - w) * iJ;
     };
     const double c0 =
         -(-12 * A2 * J * v0 - 12 * A2 * J * vf + 6 * A2 * a02 + 6 * A2 * af2 + 24 * A * D * J * J +
@@ -239,12 +241,12 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   // --- ACC1: a0 -> u, u -> -B, hold h2, -B -> af. Quartic in u.
   {
     auto times = [&](double u, double* t) {
-      t[0] = (u - a0) / J;
+      t[0] = (u - a0) * iJ;
       t[1] = 0.0;
-      t[2] = (u + B) / J;
+      t[2] = (u + B) * iJ;
       t[3] = t[4] = 0.0;
-      t[5] = (-B2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2 + u * u) / (B * J);
-      t[6] = (af + B) / J;
+      t[5] = (-B2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2 + u * u) * iBJ;
+      t[6] = (af + B) * iJ;
     };
     const double c0 =
         (12 * B2 * J * v0 + 12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
@@ -314,11 +316,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
             w = x;
             u = su * std::sqrt(std::max(w * w + K, 0.0));
           }
-          t[0] = (u - a0) / J;
+          t[0] = (u - a0) * iJ;
           t[1] = 0.0;
-          t[2] = (u - w) / J;
+          t[2] = (u - w) * iJ;
           t[3] = t[4] = t[5] = 0.0;
-          t[6] = (af - w) / J;
+          t[6] = (af - w) * iJ;
         };
         double x = by_u ? u0 : ws;
         if (!polish(x, A + B, times, sink, sign)) continue;

@@ -28,9 +28,9 @@ namespace {
 // Phase times and jerks of the time-optimal change (duration and displacement left to finish).
 inline void optimal_change_phases(double v, double a, double vf, double af, const JointLimits& lim,
                                   VelocityChange& c) {
-  const double J = lim.max_jerk;
+  const double J = lim.max_jerk, inv_j = 1.0 / J;
   // Velocity reached by ramping straight from a to af: above it we must go up first.
-  const double v_direct = v + std::fabs(af - a) * (a + af) / (2.0 * J);
+  const double v_direct = v + std::fabs(af - a) * (a + af) * (0.5 * inv_j);
   if (vf >= v_direct) {
     // Up: a -> peak (+J), hold, peak -> af (-J).  dv = (2 peak^2 - a^2 - af^2) / 2J.
     const double peak2 = J * (vf - v) + 0.5 * (a * a + af * af);
@@ -39,12 +39,12 @@ inline void optimal_change_phases(double v, double a, double vf, double af, cons
     double hold = 0.0;
     if (peak > lim.max_acceleration) {
       peak = lim.max_acceleration;
-      hold = (vf - v - (2.0 * peak * peak - a * a - af * af) / (2.0 * J)) / peak;
+      hold = (vf - v - (2.0 * peak * peak - a * a - af * af) * (0.5 * inv_j)) / peak;
       hold = std::max(hold, 0.0);
     }
-    c.t[0] = std::max((peak - a) / J, 0.0);
+    c.t[0] = std::max((peak - a) * inv_j, 0.0);
     c.t[1] = hold;
-    c.t[2] = std::max((peak - af) / J, 0.0);
+    c.t[2] = std::max((peak - af) * inv_j, 0.0);
     c.j[0] = J;
     c.j[2] = -J;
   } else {
@@ -54,12 +54,12 @@ inline void optimal_change_phases(double v, double a, double vf, double af, cons
     double hold = 0.0;
     if (peak < lim.min_acceleration) {
       peak = lim.min_acceleration;
-      hold = (vf - v + (2.0 * peak * peak - a * a - af * af) / (2.0 * J)) / peak;
+      hold = (vf - v + (2.0 * peak * peak - a * a - af * af) * (0.5 * inv_j)) / peak;
       hold = std::max(hold, 0.0);
     }
-    c.t[0] = std::max((a - peak) / J, 0.0);
+    c.t[0] = std::max((a - peak) * inv_j, 0.0);
     c.t[1] = hold;
-    c.t[2] = std::max((af - peak) / J, 0.0);
+    c.t[2] = std::max((af - peak) * inv_j, 0.0);
     c.j[0] = -J;
     c.j[2] = J;
   }
