@@ -97,7 +97,8 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   const auto clock_now = [&]() { return rig ? rig->now_ns() : monotonic_now_ns(); };
 
   // Boot (not real-time): NMT, SDO configuration, operational.
-  controller.start_boot(clock_now());
+  const std::int64_t origin_ns = clock_now();
+  controller.start_boot(origin_ns);
   while (!controller.boot_step(clock_now())) {
     if (stop.load()) return 0;
     if (rig) {
@@ -116,7 +117,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       " inactive, cycle " + std::to_string(config.period * 1e3) + " ms");
 
   // DDS: the bridge is the port's one reader; events also go to the journal.
-  LoggingPort port(controller, stderr);
+  LoggingPort port(controller, stderr, origin_ns);
   std::unique_ptr<dds::DdsBridge> bridge;
   if (o.dds) {
     try {

@@ -2,6 +2,7 @@
 // bridge drains it, so the journal and DDS clients see the same events, from one reader.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 
 #include "daemon/api/controller_port.hpp"
@@ -10,7 +11,9 @@ namespace jointd::daemon {
 
 class LoggingPort final : public ControllerPort {
  public:
-  LoggingPort(ControllerPort& inner, std::FILE* log) : inner_(inner), log_(log) {}
+  // Event times are printed in seconds since origin_ns (the daemon's start).
+  LoggingPort(ControllerPort& inner, std::FILE* log, std::int64_t origin_ns = 0)
+      : inner_(inner), log_(log), origin_ns_(origin_ns) {}
   const ControllerInfo& info() const override { return inner_.info(); }
   bool latest_status(Status& out) override { return inner_.latest_status(out); }
   bool pop_event(Event& out) override;
@@ -20,6 +23,7 @@ class LoggingPort final : public ControllerPort {
  private:
   ControllerPort& inner_;
   std::FILE* log_;
+  std::int64_t origin_ns_;
 };
 
 }  // namespace jointd::daemon

@@ -82,7 +82,8 @@ void usage(std::ostream& out) {
   out << "usage: jointsim --config FILE [--bus URI] [--fault SPEC]... [--realtime]\n"
          "                [--cycle S] [--duration S] [--quiet]\n"
          "  --config FILE  robot YAML with a canopen: section (and optional rig: plants)\n"
-         "  --bus URI      serve on this bus instead of the config's (single-bus configs):\n"
+         "  --bus URI      serve on this bus (single-bus configs); default: the other end of\n"
+         "                 the config's (udp ports swapped: the file names jointd's end):\n"
          "                 udp://127.0.0.1:PORT?local=PORT, loopback://NAME, socketcan://can0\n"
          "  --fault SPEC   inject a fault, e.g. drive_fault:node=2:t=1.5:code=0x2310,\n"
          "                 silent:node=3:t=2, frame_loss:p=0.01, frame_delay:ms=3,\n"
@@ -217,7 +218,17 @@ int main(int argc, char** argv) {
   std::vector<ServedBus> served;
   std::vector<can::Bus*> rig_buses;
   for (std::size_t b = 0; b < bus_count; ++b) {
-    const std::string uri = args.bus.empty() ? cfg.canopen.buses[b].uri : args.bus;
+    // The file names the controller's end of each bus; jointsim serves the other end.
+    std::string uri = args.bus;
+    if (uri.empty()) {
+      const auto parsed = can::parse_bus_uri(cfg.canopen.buses[b].uri, &error);
+      if (!parsed) {
+        std::cerr << "jointsim: " << args.config << ": bus '" << cfg.canopen.buses[b].uri
+                  << "': " << error << "\n";
+        return 2;
+      }
+      uri = can::mirrored_uri(*parsed);
+    }
     ServedBus s;
     s.bus = can::open_bus(uri, &error);
     if (!s.bus) {

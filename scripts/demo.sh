@@ -1,16 +1,97 @@
 #!/usr/bin/env bash
-# Builds jointd and shows what it computes on the shipped robots: forward and inverse
-# kinematics, Jacobian, dynamics, the drive train (motor <-> joint), a jerk-limited plan.
-# (Later stages run the daemon against the rig here.)
+# Builds everything, starts the rig (jointsim: six simulated CiA 402 servo amplifiers with the
+# PUMA 560's DC motors and arm dynamics) and the daemon (jointd) on a CAN bus carried over
+# udp://127.0.0.1, moves the arm with jointctl over DDS (loopback only), shows what happened —
+# status, events, a refused command, a quick stop and its reset, the CAN trace decoded by
+# tshark — then the offline calculators on the shipped robots.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${JOINTD_BUILD_DIR:-$root/build}
 "$root/scripts/build.sh" >/dev/null
 jointctl="$build/bin/jointctl"
-have() { "$jointctl" --help 2>&1 | grep -qE "^ +$1 "; }
 say() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
-run() { printf '$ %s\n' "$*" >&2; }
+show() { printf '$ %s\n' "$*"; "$@"; }
 
+work=$(mktemp -d)
+domain=${JOINTD_DEMO_DOMAIN:-$((40 + RANDOM % 50))}
+cleanup() {
+  [ -n "${jd:-}" ] && kill "$jd" 2>/dev/null || true
+  [ -n "${sim:-}" ] && kill "$sim" 2>/dev/null || true
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+ctl() { "$jointctl" "$@" --dds-domain "$domain"; }
+# The status, cut down to what a person reads: state, and per joint position / following error.
+brief() {
+  ctl status --count 1 | python3 -c '
+import json, sys
+s = json.loads(sys.stdin.readline())
+print("state", s["state"], "motion", s["motion"], "fault", s["fault"])
+for j in s["joints"]:
+    print("  %-4s q = %+.4f rad   setpoint %+.4f   following error %+.2e   effort %+7.2f N m"
+          % (j["name"], j["position"], j["setpoint_position"], j["following_error"], j["effort"]))
+loop = s["loop"]
+print("  loop: %d cycles, %d overruns, max wake-up latency %.0f us, max compute %.0f us"
+      % (loop["cycles"], loop["overruns"], loop["max_latency_ns"] / 1e3, loop["max_exec_ns"] / 1e3))'
+}
+
+say "The rig: jointsim serves the PUMA 560's six drives on udp://127.0.0.1 (virtual time, SYNC-locked)"
+"$build/bin/jointsim" --config "$root/config/robots/puma560.yaml" 2>"$work/jointsim.log" &
+sim=$!
+for _ in $(seq 100); do grep -q "jointsim: ready" "$work/jointsim.log" && break; sleep 0.1; done
+cat "$work/jointsim.log"
+
+say "The daemon: jointd boots the drives (NMT, SDO), runs the 250 Hz loop, DDS domain $domain"
+"$build/bin/jointd" --config puma560 --dds-domain "$domain" --can-trace "$work/can0.pcap" \
+  2>"$work/jointd.log" &
+jd=$!
+for _ in $(seq 200); do grep -q "real-time thread" "$work/jointd.log" && break; sleep 0.1; done
+cat "$work/jointd.log"
+brief
+
+say "Enable, then a jerk-limited move through a waypoint (jointctl waits for the motion to finish)"
+show ctl enable
+show ctl move --positions 0.6,-0.5,0.7,0.3,-0.4,0.5 --waypoint 0.3,-0.2,0.3,0.1,-0.2,0.2 \
+  --speed-scale 0.6 --wait
+brief
+
+say "A target outside joint 3's range is refused with the reason (exit status 1), nothing moves"
+ctl move --positions 0,0,4,0,0,0 || echo "(exit status $?)"
+
+say "Quick stop (a fault state until reset), reset, enable, and home to zero"
+show ctl quick-stop
+brief
+show ctl reset-fault
+sleep 0.3
+show ctl enable
+show ctl move --positions 0,0,0,0,0,0 --wait
+brief
+
+say "What the daemon told every client (jointd/events: reliable, transient local)"
+ctl events | python3 -c '
+import json, sys
+events = [json.loads(line) for line in sys.stdin]
+for e in events:
+    print("  t=%7.3f s  %s" % ((e["stamp_ns"] - events[0]["stamp_ns"]) / 1e9, e["text"]))'
+
+say "Stop the daemon (SIGTERM: drives disabled first)"
+kill -TERM "$jd"; wait "$jd" || true; jd=
+tail -3 "$work/jointd.log"
+kill -TERM "$sim"; wait "$sim" || true; sim=
+
+if command -v tshark >/dev/null; then
+  say "The CAN trace, decoded independently by tshark (CANopen dissector): frames by kind"
+  tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" -T fields -e canopen.function_code 2>/dev/null |
+    sort | uniq -c | sort -rn | awk '{
+      n = strtonum($2)
+      k = (n == 0) ? "NMT" : (n == 1) ? "SYNC (EMCY shares the code)" : (n == 3) ? "TPDO1 (drives: statusword, position, torque)" :
+          (n == 4) ? "RPDO1 (jointd: controlword, target position)" : (n == 11) ? "SDO responses" :
+          (n == 12) ? "SDO requests" : (n == 14) ? "heartbeats / boot-up" : "function code " n
+      printf "  %8d  %s\n", $1, k }' || true
+  tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" 2>/dev/null | sed -n '1,6p' | sed 's/^/  /' || true
+fi
+
+say "Offline calculators (jointctl: JSON Lines in, JSON Lines out)"
 say "PUMA 560: forward kinematics at q = 0 and at a working pose (tool pose, 4x4, metres)"
 printf '%s\n' '{"q": [0, 0, 0, 0, 0, 0]}' '{"q": [0.3, -0.6, 0.9, 0.2, 0.7, -0.4]}' |
   "$jointctl" fk --robot puma560
@@ -37,17 +118,11 @@ say "Bad input is answered line by line (exit status 1: some line failed)"
 printf '%s\n' '{"q": [0, 0, 0]}' 'not json' '{"q": [0,0,0,0,0,0], "qq": 1}' |
   "$jointctl" fk --robot puma560 || echo "(exit status $?)"
 
-if have transmission; then
-  say "YG-1 drive train: motor angles -> joint angles (ball screws, parallelogram, wrist differential)"
-  echo '{"joint": [0.1, 0.2, -0.1, 0.3, 0.0]}' | "$jointctl" transmission --robot yg1 | sed 's/,"/,\n  "/g' || true
-fi
-if have plan; then
-  say "A jerk-limited, time-optimal, synchronized move of 3 joints"
-  echo '{"current_position":[0,0,0],"current_velocity":[0,0,0],"current_acceleration":[0,0,0],"target_position":[1,-0.5,0.2],"target_velocity":[0,0,0],"target_acceleration":[0,0,0],"max_velocity":[1,1,1],"max_acceleration":[2,2,2],"max_jerk":[10,10,10]}' |
-    "$jointctl" plan || true
-fi
-if [ -x "$build/bin/jointd" ]; then
-  say "jointd --check-config: the YG-1 configuration, its joint limits and what its motors deliver"
-  "$build/bin/jointd" --check-config --config yg1 || true
-fi
+say "YG-1 drive train: motor angles -> joint angles (ball screws, parallelogram, wrist differential)"
+echo '{"joint": [0.1, 0.2, -0.1, 0.3, 0.0]}' | "$jointctl" transmission --robot yg1 | sed 's/,"/,\n  "/g' || true
+say "A jerk-limited, time-optimal, synchronized move of 3 joints"
+echo '{"current_position":[0,0,0],"current_velocity":[0,0,0],"current_acceleration":[0,0,0],"target_position":[1,-0.5,0.2],"target_velocity":[0,0,0],"target_acceleration":[0,0,0],"max_velocity":[1,1,1],"max_acceleration":[2,2,2],"max_jerk":[10,10,10]}' |
+  "$jointctl" plan || true
+say "jointd --check-config: the YG-1 configuration, its joint limits and what its motors deliver"
+"$build/bin/jointd" --check-config --config yg1 || true
 say "More: $jointctl --help, docs/, and scripts/test.sh"

@@ -1,6 +1,7 @@
 #include "drivers/can/bus_uri.hpp"
 
 #include <charconv>
+#include <cstdio>
 
 #include "drivers/can/loopback_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
@@ -121,6 +122,17 @@ std::unique_ptr<Bus> open_bus(std::string_view uri, std::string* error) {
   const auto parsed = parse_bus_uri(uri, error);
   if (!parsed) return nullptr;
   return open_bus(*parsed, error);
+}
+
+std::string mirrored_uri(const BusUri& uri) {
+  if (uri.kind != BusUri::Kind::kUdp) return uri.text;
+  char buf[320];
+  const std::size_t fd = uri.text.find("fd=");
+  std::snprintf(buf, sizeof buf, "udp://%s:%u?local=%u%s%s", uri.name.c_str(),
+                static_cast<unsigned>(uri.local_port), static_cast<unsigned>(uri.remote_port),
+                fd != std::string::npos ? "&" : "",
+                fd != std::string::npos ? uri.text.substr(fd, 4).c_str() : "");
+  return buf;
 }
 
 }  // namespace jointd::can

@@ -25,6 +25,10 @@ struct BusUri {
 
 std::optional<BusUri> parse_bus_uri(std::string_view uri, std::string* error);
 
+// The other end of the same bus: a udp:// URI with its ports swapped (what the controller's file
+// names for jointd, jointsim serves as its mirror image); other kinds are shared as they are.
+std::string mirrored_uri(const BusUri& uri);
+
 // Opens the back-end; nullptr with *error on failure (e.g. "socketcan://can0: kernel has no CAN
 // support (EAFNOSUPPORT)").
 std::unique_ptr<Bus> open_bus(const BusUri& uri, std::string* error);

@@ -19,10 +19,11 @@ void ArmAxes::View::step(const AxisCommand& c, double) {
     amp.mode = AmplifierMode::kCurrent;
     amp.value = torque_to_current(m, c.torque);
   } else {
-    // Amplifier off. (The arm then sags under gravity: real arms hold it with brakes.)
+    // Amplifier off, holding brake closed (as a real arm's drive does), so the arm stays up.
     amp.mode = AmplifierMode::kVoltage;
     amp.value = 0.0;
   }
+  owner->command_.brake[static_cast<std::size_t>(index)] = !c.enabled || locked_;
 }
 
 void ArmAxes::measure_all() {

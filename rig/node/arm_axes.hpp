@@ -35,6 +35,8 @@ class ArmAxes final : public SharedPlant {
    public:
     void step(const AxisCommand& command, double h) override;
     AxisMeasurement measure() const override { return measured_; }
+    void set_locked(bool locked) override { locked_ = locked; }  // stuck brake / locked rotor
+    bool locked_ = false;
     ArmAxes* owner = nullptr;
     int index = 0;
     AxisMeasurement measured_;

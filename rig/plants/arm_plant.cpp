@@ -134,7 +134,8 @@ void holding_currents(ArmPlant& plant, const VectorJ& q, ArmCommand& cmd) {
 }
 
 PlantResult arm_mechanical_derivative(ArmPlant& plant, const StateVector& x,
-                                      const VectorJ& motor_current, StateVector& dx) {
+                                      const VectorJ& motor_current, StateVector& dx,
+                                      const std::array<bool, kMaxJoints>* brake) {
   const kin::Model& m = *plant.model;
   const int n = m.nq;
   const VectorJ q = x.segment(0, n);
@@ -145,6 +146,11 @@ PlantResult arm_mechanical_derivative(ArmPlant& plant, const StateVector& x,
   if (r != PlantResult::kOk) return r;
   for (int j = 0; j < n; ++j) {
     const AxisDriveParams& a = plant.axes[static_cast<std::size_t>(j)];
+    if (brake != nullptr && (*brake)[static_cast<std::size_t>(j)]) {
+      dx[2 * n + j] = 0.0;  // the brake holds the rotor
+      dx[3 * n + j] = 0.0;
+      continue;
+    }
     dx[2 * n + j] = x[3 * n + j];
     dx[3 * n + j] = (a.motor.torque_constant * motor_current[j] -
                      a.motor.viscous_friction * x[3 * n + j] - tau_phi[j]) /
@@ -175,10 +181,12 @@ PlantResult arm_plant_substep(ArmPlant& plant, ArmPlantState& s, const ArmComman
     current[j] = advance_armature(a.motor, s.electrical[k], u, s.motor_velocity[j], h);
   }
   StateVector x(4 * n);
+  for (int j = 0; j < n; ++j)
+    if (cmd.brake[static_cast<std::size_t>(j)]) s.motor_velocity[j] = 0.0;  // brake closes
   x << s.q, s.qd, s.motor_angle, s.motor_velocity;
   PlantResult result = PlantResult::kOk;
   rk4_step(x, h, [&](const StateVector& y, StateVector& dy) {
-    const PlantResult r = arm_mechanical_derivative(plant, y, current, dy);
+    const PlantResult r = arm_mechanical_derivative(plant, y, current, dy, &cmd.brake);
     if (r != PlantResult::kOk) {
       result = r;
       dy.setZero();

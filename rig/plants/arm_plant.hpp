@@ -61,6 +61,10 @@ struct ArmPlantState {
 
 struct ArmCommand {
   std::array<AmplifierCommand, kMaxJoints> amplifier{};
+  // Holding brake on the motor shaft engaged (a real arm's drives close it whenever the power
+  // stage is off, so the arm does not fall): the rotor is held still, the elastic element and
+  // the links still move.
+  std::array<bool, kMaxJoints> brake{};
 };
 
 // What a drive reads back for its axis.
@@ -89,7 +93,8 @@ ArmAxisMeasurement measure_axis(const ArmPlant& plant, ArmPlantState& s, int axi
 
 // ẋ of the mechanical state [q, q̇, θ_m, ω_m] for given mean currents (for the eigenvalue check).
 PlantResult arm_mechanical_derivative(ArmPlant& plant, const StateVector& x,
-                                      const VectorJ& motor_current, StateVector& dx);
+                                      const VectorJ& motor_current, StateVector& dx,
+                                      const std::array<bool, kMaxJoints>* brake = nullptr);
 
 // Total mechanical energy: links (½q̇ᵀHq̇ + potential), rotors, flexsplines, balancer spring.
 double arm_plant_energy(ArmPlant& plant, const ArmPlantState& s);

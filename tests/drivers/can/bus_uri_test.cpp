@@ -71,3 +71,27 @@ TEST(BusUri, OpensLoopbackAndUdp) {
 
 }  // namespace
 }  // namespace jointd::can
+
+namespace jointd::can {
+namespace {
+
+// jointsim serves the other end of the bus a controller's file names.
+TEST(BusUri, MirrorSwapsUdpPortsAndKeepsOthers) {
+  std::string e;
+  const auto u = parse_bus_uri("udp://127.0.0.1:15001?local=15000", &e);
+  ASSERT_TRUE(u) << e;
+  EXPECT_EQ(mirrored_uri(*u), "udp://127.0.0.1:15000?local=15001");
+  const auto m = parse_bus_uri(mirrored_uri(*u), &e);
+  ASSERT_TRUE(m) << e;
+  EXPECT_EQ(m->remote_port, 15000);
+  EXPECT_EQ(m->local_port, 15001);
+  const auto fd = parse_bus_uri("udp://127.0.0.1:2?local=1&fd=0", &e);
+  ASSERT_TRUE(fd) << e;
+  EXPECT_EQ(mirrored_uri(*fd), "udp://127.0.0.1:1?local=2&fd=0");
+  const auto l = parse_bus_uri("loopback://rig", &e);
+  ASSERT_TRUE(l) << e;
+  EXPECT_EQ(mirrored_uri(*l), "loopback://rig");
+}
+
+}  // namespace
+}  // namespace jointd::can

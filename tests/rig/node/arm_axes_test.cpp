@@ -74,3 +74,39 @@ TEST(ArmAxes, MasterHoldsAndMovesTheArcWelderThroughTheRig) {
 
 }  // namespace
 }  // namespace jointd::rig
+
+namespace jointd::rig {
+namespace {
+
+// With every amplifier off the holding brakes keep the PUMA up; the rotor of an axis whose
+// amplifier is on but gives no torque turns, and that joint falls.
+TEST(ArmAxes, HoldingBrakesKeepTheArmUpWhileTheAmplifiersAreOff) {
+  kin::Model model;
+  const auto pc = config::load_plant_config(
+      std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", &model);
+  ArmPlant plant(model);
+  config::apply_plant_config(pc, plant);
+  plant.substep = pc.substep;
+  VectorJ q0 = VectorJ::Zero(model.nq);
+  q0[1] = -0.5;  // shoulder out of balance: gravity loads joints 2 and 3
+  ArmAxes axes(plant, make_arm_state(plant, q0));
+  const auto run = [&](bool shoulder_enabled) {
+    for (int k = 0; k < 4000; ++k) {  // 1 s
+      for (int i = 0; i < model.nq; ++i) {
+        AxisCommand c;
+        c.enabled = shoulder_enabled && i == 1;
+        c.torque = 0.0;
+        axes.axis(i).step(c, 2.5e-4);
+      }
+      axes.advance(2.5e-4);
+    }
+  };
+  run(false);
+  EXPECT_EQ(axes.last_result(), PlantResult::kOk);
+  EXPECT_LT((axes.state().q - q0).cwiseAbs().maxCoeff(), 2e-3) << axes.state().q.transpose();
+  run(true);
+  EXPECT_GT(std::abs(axes.state().q[1] - q0[1]), 0.05) << "the unbraked shoulder must fall";
+}
+
+}  // namespace
+}  // namespace jointd::rig
