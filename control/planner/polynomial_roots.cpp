@@ -132,7 +132,36 @@ int roots_recursive(const double* c, int degree, double lo, double hi, double* r
 // (beyond rounding, and beyond the level at which the isolation below reports a touching root)
 // exclude a root. Most of the planner's quartics have none in their bracket; this costs a
 // Taylor shift and a few sums instead of the isolation.
+bool no_root_in_quartic(const double* c, double lo, double hi) {
+  // Taylor coefficients at lo (synthetic division repeated), times powers of the width.
+  const double x = lo, w = hi - lo, t4 = c[4];
+  double t0 = c[0], t1 = c[1], t2 = c[2], t3 = c[3];
+  t3 += x * t4;
+  t2 += x * t3;
+  t1 += x * t2;
+  t0 += x * t1;  // t0 = p(lo)
+  t3 += x * t4;
+  t2 += x * t3;
+  t1 += x * t2;
+  t3 += x * t4;
+  t2 += x * t3;
+  t3 += x * t4;
+  const double w2 = w * w;
+  const double a0 = t0, a1 = t1 * w, a2 = t2 * w2, a3 = t3 * (w2 * w), a4 = t4 * (w2 * w2);
+  const double scale =
+      std::fabs(a0) + std::fabs(a1) + std::fabs(a2) + std::fabs(a3) + std::fabs(a4);
+  // term_scale grows with |x|: its value at the larger end bounds both ends'.
+  const double tol =
+      1e-12 * std::max(scale, term_scale(c, 4, std::max(std::fabs(lo), std::fabs(hi))));
+  const double b1 = a0 + 0.25 * a1, b2 = a0 + 0.5 * a1 + a2 * (1.0 / 6.0),
+               b3 = a0 + 0.75 * a1 + 0.5 * a2 + 0.25 * a3, b4 = a0 + a1 + a2 + a3 + a4;
+  const bool pos = a0 > tol && b1 > tol && b2 > tol && b3 > tol && b4 > tol;
+  const bool neg = a0 < -tol && b1 < -tol && b2 < -tol && b3 < -tol && b4 < -tol;
+  return pos || neg;
+}
+
 bool no_root_in(const double* c, int degree, double lo, double hi) {
+  if (degree == 4) return no_root_in_quartic(c, lo, hi);
   double t[kMaxPolynomialDegree + 1];
   for (int i = 0; i <= degree; ++i) t[i] = c[i];
   // Taylor coefficients at lo (repeated synthetic division).
@@ -148,16 +177,6 @@ bool no_root_in(const double* c, int degree, double lo, double hi) {
   const double tol =
       1e-12 * std::max(scale, std::max(term_scale(c, degree, lo), term_scale(c, degree, hi)));
   bool pos = true, neg = true;
-  if (degree == 4) {  // the planner's case, unrolled
-    const double b[5] = {a[0], a[0] + 0.25 * a[1], a[0] + 0.5 * a[1] + a[2] * (1.0 / 6.0),
-                         a[0] + 0.75 * a[1] + 0.5 * a[2] + 0.25 * a[3],
-                         a[0] + a[1] + a[2] + a[3] + a[4]};
-    for (double x : b) {
-      pos = pos && x > tol;
-      neg = neg && x < -tol;
-    }
-    return pos || neg;
-  }
   // b_i = sum_k C(i, k) / C(n, k) a_k.
   for (int i = 0; i <= degree && (pos || neg); ++i) {
     double b = 0.0, ratio = 1.0;  // C(i, k) / C(n, k), from k = 0
