@@ -49,8 +49,9 @@ bool take(fdds::DataReader* r, T& out, Clock::time_point deadline) {
     if (left <= Clock::duration::zero()) return false;
     const auto slice = std::min<Clock::duration>(left, std::chrono::milliseconds(100));
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(slice).count();
-    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(
-        static_cast<std::int32_t>(ns / 1'000'000'000), static_cast<std::uint32_t>(ns % 1'000'000'000)));
+    r->wait_for_unread_message(
+        eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                       static_cast<std::uint32_t>(ns % 1'000'000'000)));
   }
 }
 
@@ -81,7 +82,8 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_u
   impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
   impl_->status = sub->create_datareader(status_topic, dds::reader_qos(dds::TopicKind::kStreaming));
   impl_->events = sub->create_datareader(events_topic, dds::reader_qos(dds::TopicKind::kEvents));
-  impl_->commands = pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
+  impl_->commands =
+      pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
   if (!impl_->acks || !impl_->info || !impl_->status || !impl_->events || !impl_->commands)
     throw std::runtime_error("DDS: cannot create readers / writers");
 }
@@ -151,8 +153,8 @@ std::uint64_t fresh_command_id() {
 }
 
 Clock::time_point DdsCommandOptions::deadline() const {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(timeout_s));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
 }
 
 std::string DdsCommandOptions::no_answer() const {

@@ -62,8 +62,8 @@ json::Value positions_json(const jointd_msgs::Status& s) {
 int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t id,
                     std::int64_t t0, jointd_msgs::Status last, std::ostream& out,
                     std::ostream& err) {
-  const auto silence = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(o.timeout_s));
+  const auto silence =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s));
   auto last_heard = Clock::now();
   json::Value result = json::Value::object();
   result["id"] = id;

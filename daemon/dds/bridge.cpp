@@ -91,7 +91,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
       if (w == nullptr) throw std::runtime_error("DDS: cannot create writer on " + t->get_name());
       return w;
     };
-    if (options.publish_joint_states) joint_states = writer(joint_states_topic, TopicKind::kStreaming);
+    if (options.publish_joint_states)
+      joint_states = writer(joint_states_topic, TopicKind::kStreaming);
     status = writer(status_topic, TopicKind::kStreaming);
     events = writer(events_topic, TopicKind::kEvents);
     info = writer(info_topic, TopicKind::kInfo);
@@ -152,7 +153,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   void spin_once() {
     jointd_msgs::Command cmd;
     fdds::SampleInfo si;
-    while (commands->take_next_sample(&cmd, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (commands->take_next_sample(&cmd, &si) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (si.valid_data) handle(cmd);
     }
     daemon::CommandAck ack;
@@ -222,6 +224,8 @@ BridgeCounters DdsBridge::counters() const {
   return impl_->counters;
 }
 
-eprosima::fastdds::dds::DomainParticipant& DdsBridge::participant() { return *impl_->participant; }
+eprosima::fastdds::dds::DomainParticipant& DdsBridge::participant() {
+  return *impl_->participant;
+}
 
 }  // namespace jointd::dds

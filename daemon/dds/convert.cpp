@@ -39,7 +39,9 @@ daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
 }
 
 namespace {
-int joint_count(const daemon::Status& s) { return std::clamp(s.dofs, 0, kMaxJoints); }
+int joint_count(const daemon::Status& s) {
+  return std::clamp(s.dofs, 0, kMaxJoints);
+}
 }  // namespace
 
 void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_msgs::Status& m) {
@@ -106,7 +108,8 @@ void to_joint_state(const daemon::Status& s, const daemon::ControllerInfo& info,
   m.header().stamp().nanosec(static_cast<std::uint32_t>(nsec));
   const int n = std::min(joint_count(s), static_cast<int>(info.joint_names.size()));
   const auto un = static_cast<std::size_t>(n);
-  if (m.name().size() != un) m.name().assign(info.joint_names.begin(), info.joint_names.begin() + n);
+  if (m.name().size() != un)
+    m.name().assign(info.joint_names.begin(), info.joint_names.begin() + n);
   m.position().resize(un);
   m.velocity().resize(un);
   m.effort().resize(un);
@@ -193,8 +196,8 @@ DecodedCommand refuse(const jointd_msgs::Command& m, std::string reason, double 
 }
 
 std::string count_mismatch(std::string_view what, std::size_t expected, std::size_t got) {
-  return std::string(what) + ": expected " + std::to_string(expected) + " values (one per joint), got " +
-         std::to_string(got);
+  return std::string(what) + ": expected " + std::to_string(expected) +
+         " values (one per joint), got " + std::to_string(got);
 }
 
 }  // namespace
@@ -256,10 +259,10 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
     c.dofs = static_cast<int>(n);
   } else {
     if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())
-      return refuse(m, name + " takes no joint values (got " + std::to_string(m.positions().size()) +
-                           " positions, " + std::to_string(m.velocities().size()) +
-                           " velocities, " + std::to_string(m.waypoints().size()) +
-                           " waypoints)");
+      return refuse(m, name + " takes no joint values (got " +
+                           std::to_string(m.positions().size()) + " positions, " +
+                           std::to_string(m.velocities().size()) + " velocities, " +
+                           std::to_string(m.waypoints().size()) + " waypoints)");
   }
   // What the port checks too (finite numbers, speed scale, limits): refused here with the same
   // sentence, so a malformed sample never reaches the controller at all.

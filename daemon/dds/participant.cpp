@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 namespace jointd::dds {
 
@@ -52,12 +52,12 @@ void ParticipantDeleter::operator()(fdds::DomainParticipant* p) const {
 ParticipantPtr create_participant(const ParticipantOptions& o,
                                   fdds::DomainParticipantListener* listener) {
   if (o.domain_id < 0 || o.domain_id > 232)
-    throw std::runtime_error("DDS domain id " + std::to_string(o.domain_id) +
-                             " outside 0..232");
+    throw std::runtime_error("DDS domain id " + std::to_string(o.domain_id) + " outside 0..232");
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* p = nullptr;
   if (!o.profile_file.empty()) {
-    if (factory->load_XML_profiles_file(o.profile_file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    if (factory->load_XML_profiles_file(o.profile_file) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profile file " + o.profile_file +
                                ": cannot be read or is not a Fast DDS XML profiles file");
     p = factory->create_participant_with_profile(o.domain_id, o.profile_name, listener);

@@ -35,11 +35,13 @@ eprosima::fastdds::dds::DomainParticipantQos loopback_participant_qos(const std:
 struct ParticipantDeleter {
   void operator()(eprosima::fastdds::dds::DomainParticipant* p) const;
 };
-using ParticipantPtr = std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter>;
+using ParticipantPtr =
+    std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter>;
 
 // Throws std::runtime_error saying what was wrong (bad domain id, profile file not loadable,
 // unknown profile, ROS_DISCOVERY_SERVER set without a profile, Fast DDS refused).
-ParticipantPtr create_participant(const ParticipantOptions& options,
-                                  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+ParticipantPtr create_participant(
+    const ParticipantOptions& options,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 }  // namespace jointd::dds

@@ -85,11 +85,11 @@ TEST(JointctlDds, JogWithTheWrongCountIsRefused) {
 
 TEST(JointctlDds, MoveWaitPrintsTheFinalPositionsAndEventsHaveTheFinish) {
   const Daemon& d = daemon_accepting();
-  CommandOutput r = run_command(
-      tools::run_move,
-      d.with({"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.1,0.1", "--waypoint",
-              "0.2,0.2,0.2", "--speed-scale", "0.5", "--sync", "phase", "--wait"}),
-      "");
+  CommandOutput r =
+      run_command(tools::run_move,
+                  d.with({"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.1,0.1", "--waypoint",
+                          "0.2,0.2,0.2", "--speed-scale", "0.5", "--sync", "phase", "--wait"}),
+                  "");
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(r.lines.size(), 2u) << r.raw;
   EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
@@ -120,8 +120,8 @@ TEST(JointctlDds, MoveWaitReportsAFault) {
 
 TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
   const std::string domain = std::to_string(unique_domain());
-  CommandOutput r = run_command(
-      tools::run_status, {"--dds-domain", domain, "--timeout", "0.5"}, "");
+  CommandOutput r =
+      run_command(tools::run_status, {"--dds-domain", domain, "--timeout", "0.5"}, "");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no jointd on DDS domain " + domain + " answered within 0.5 s"),
             std::string::npos)

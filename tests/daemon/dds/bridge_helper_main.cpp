@@ -23,7 +23,8 @@ std::int64_t monotonic_ns() {
 int main(int argc, char** argv) {
   using namespace jointd;
   if (argc < 2) {
-    std::cerr << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]\n";
+    std::cerr
+        << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]\n";
     return 2;
   }
   bool fault_on_move = false;

@@ -29,10 +29,11 @@ using tools::Clock;
 using tools::DdsClient;
 
 Clock::time_point in(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
-struct BridgeFixture : ::testing::Test {
+struct DdsBridgeFixture : ::testing::Test {
   test::FakePort port;
   BridgeOptions options;
   std::unique_ptr<DdsBridge> bridge;
@@ -60,7 +61,7 @@ struct BridgeFixture : ::testing::Test {
   }
 };
 
-TEST_F(BridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
+TEST_F(DdsBridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
   port.start_ticking(std::chrono::milliseconds(5));
   DdsClient client(client_options());
   const auto info = client.wait_info(in(5));
@@ -113,7 +114,7 @@ TEST_F(BridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
   (void)p;
 }
 
-TEST_F(BridgeFixture, CommandsReachSubmitIntactAndLoopAcksComeBack) {
+TEST_F(DdsBridgeFixture, CommandsReachSubmitIntactAndLoopAcksComeBack) {
   test::accept_everything(port);
   DdsClient client(client_options());
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
@@ -141,7 +142,7 @@ TEST_F(BridgeFixture, CommandsReachSubmitIntactAndLoopAcksComeBack) {
   EXPECT_EQ(got[0].waypoints[0], c.waypoints[0]);
 }
 
-TEST_F(BridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
+TEST_F(DdsBridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
   port.on_submit([this](const daemon::Command& c) {
     daemon::CommandAck a;
     a.id = c.id;
@@ -164,7 +165,7 @@ TEST_F(BridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
   EXPECT_EQ(a.reason(), "jog is not possible in state inactive");
 }
 
-TEST_F(BridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted) {
+TEST_F(DdsBridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted) {
   test::accept_everything(port);
   DdsClient client(client_options());
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
@@ -203,7 +204,7 @@ TEST_F(BridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted) {
   EXPECT_EQ(bridge->counters().commands_refused, 4u);
 }
 
-TEST_F(BridgeFixture, EventsAreTransientLocalForALateJoiner) {
+TEST_F(DdsBridgeFixture, EventsAreTransientLocalForALateJoiner) {
   for (int i = 0; i < 3; ++i) {
     daemon::Event e;
     e.stamp_ns = 100 + i;
@@ -213,7 +214,8 @@ TEST_F(BridgeFixture, EventsAreTransientLocalForALateJoiner) {
     e.value = 0.01 * (i + 1);
     port.push_event(e);
   }
-  for (const auto deadline = in(5); bridge->counters().events_published < 3 && Clock::now() < deadline;)
+  for (const auto deadline = in(5);
+       bridge->counters().events_published < 3 && Clock::now() < deadline;)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_EQ(bridge->counters().events_published, 3u);
   // Only now does the client exist.

@@ -126,7 +126,8 @@ TEST(DdsConvert, MalformedCommandsAreRefusedWithAReason) {
   jointd_msgs::Command unknown = wire(CommandKind::kStop);
   unknown.kind(17);
   expect_refused(unknown, "unknown command kind 17");
-  expect_refused(wire(CommandKind::kMoveJoints, {0.1, 0.2}), "expected 3 values (one per joint), got 2");
+  expect_refused(wire(CommandKind::kMoveJoints, {0.1, 0.2}),
+                 "expected 3 values (one per joint), got 2");
   expect_refused(wire(CommandKind::kMoveJoints, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0}), "got 10");
   expect_refused(wire(CommandKind::kMoveJoints, {0, 0, 0}, {1}), "velocities (or none)");
   expect_refused(wire(CommandKind::kMoveJoints, {0, nan, 0}),

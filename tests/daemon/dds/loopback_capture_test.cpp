@@ -24,9 +24,10 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
   const int domain = test::unique_domain();
   const int first_port = 7400 + 250 * domain;  // RTPS: every port of the domain is in here
   test::Subprocess capture(
-      kTshark, {"-i", "any", "-n", "-f",
-                "udp portrange " + std::to_string(first_port) + "-" + std::to_string(first_port + 249),
-                "-T", "fields", "-e", "ip.src", "-e", "ip.dst", "-a", "duration:5"});
+      kTshark,
+      {"-i", "any", "-n", "-f",
+       "udp portrange " + std::to_string(first_port) + "-" + std::to_string(first_port + 249), "-T",
+       "fields", "-e", "ip.src", "-e", "ip.dst", "-a", "duration:5"});
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // tshark starting up
   {
     test::Subprocess helper(DDS_BRIDGE_HELPER_PATH, {std::to_string(domain)});
@@ -60,8 +61,8 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
       other.push_back(line);
   }
   EXPECT_GT(loopback, 10) << "the capture did not see the DDS traffic:\n" << r.err;
-  EXPECT_TRUE(other.empty()) << other.size() << " packets with a non-loopback end, first: "
-                             << other.front();
+  EXPECT_TRUE(other.empty()) << other.size()
+                             << " packets with a non-loopback end, first: " << other.front();
 }
 
 }  // namespace

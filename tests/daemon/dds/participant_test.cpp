@@ -66,9 +66,8 @@ struct Recorder : fdds::DomainParticipantListener {
   }
   bool wait_for(const std::string& name) {
     std::unique_lock<std::mutex> l(m);
-    return cv.wait_for(l, std::chrono::seconds(5), [&] {
-      return std::find(names.begin(), names.end(), name) != names.end();
-    });
+    return cv.wait_for(l, std::chrono::seconds(5),
+                       [&] { return std::find(names.begin(), names.end(), name) != names.end(); });
   }
 };
 
@@ -83,8 +82,8 @@ void expect_announces_loopback_only(const ParticipantOptions& announcer) {
   const std::string name = p->get_qos().name().to_string();
   ASSERT_TRUE(rec.wait_for(name)) << "the observer never discovered " << name;
   std::lock_guard<std::mutex> l(rec.m);
-  EXPECT_TRUE(rec.multicast.empty()) << rec.multicast.size() << " multicast locators, first "
-                                     << rec.multicast.front();
+  EXPECT_TRUE(rec.multicast.empty())
+      << rec.multicast.size() << " multicast locators, first " << rec.multicast.front();
   ASSERT_FALSE(rec.unicast.empty());
   for (const rtps::Locator_t& loc : rec.unicast) EXPECT_TRUE(is_loopback_unicast(loc)) << loc;
 }
@@ -116,8 +115,7 @@ TEST(DdsParticipant, BadProfileFileOrNameIsAClearError) {
     create_participant(o);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/jointd.xml"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/jointd.xml"), std::string::npos) << e.what();
   }
   o.profile_file = JOINTD_SOURCE_DIR "/daemon/dds/profiles/loopback.xml";
   o.profile_name = "nosuch";
