@@ -152,6 +152,28 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   // Ramp directions switch at these cruise velocities.
   const double v_first = std::clamp(fam.v0 + fam.a0 * std::fabs(fam.a0) / (2.0 * J), lo, hi);
   const double v_last = std::clamp(fam.vf - fam.af * std::fabs(fam.af) / (2.0 * J), lo, hi);
+  // End-position error small enough to stop: a hundredth of what build() accepts.
+  const double ftol =
+      1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
+  // Usually Newton from the mean velocity converges straight to a cruise velocity that is
+  // feasible (the two changes fit in T): any such root is a solution, and the feasible
+  // intervals below are not needed. Infeasible iterates (cruise time clamped at zero) keep a
+  // positive slope, so the iteration goes on through them.
+  {
+    double x = std::clamp(fam.D / T, lo, hi);
+    for (int it = 0; it < 8; ++it) {
+      const CruiseEval e = fam.eval(x);
+      if (std::fabs(e.residual) <= ftol) {
+        if (e.slack >= 0.0 && build(base, e, target, lim, out)) return true;
+        break;
+      }
+      const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
+      if (!(d > 0.0)) break;
+      const double next = std::clamp(x - e.residual / d, lo, hi);
+      if (next == x) break;
+      x = next;
+    }
+  }
   auto slack = [&](double vc) { return fam.slack(vc); };  // T - G(vc)
   const double xtol = 1e-16 * (hi - lo);
   double knots[4] = {lo, std::min(v_first, v_last), std::max(v_first, v_last), hi};
@@ -200,29 +222,6 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
       } else if (s1 >= 0.0) {
         add(regula_falsi(slack, x0, s0, x1, s1, xtol), x1);
       }
-    }
-  }
-  // End-position error small enough to stop: a hundredth of what build() accepts.
-  const double ftol =
-      1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
-  // One interval (the usual case): Newton from the mean velocity, kept inside the interval, is
-  // tried first; converging there proves the root without evaluating the interval's ends.
-  if (n_iv == 1) {
-    const double x0 = iv[0][0], x1 = iv[0][1];
-    double x = std::clamp(fam.D / T, x0, x1);
-    int clamped = 0;
-    for (int it = 0; it < 8 && clamped < 2; ++it) {
-      const CruiseEval e = fam.eval(x);
-      if (std::fabs(e.residual) <= ftol) {
-        if (build(base, e, target, lim, out)) return true;
-        break;
-      }
-      const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
-      if (!(d > 0.0)) break;
-      const double next = std::clamp(x - e.residual / d, x0, x1);
-      if (next == x) break;
-      clamped += next == x0 || next == x1;
-      x = next;
     }
   }
   for (int i = 0; i < n_iv; ++i) {
