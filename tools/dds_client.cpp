@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "daemon/dds/convert.hpp"
+#include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/topics.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 
@@ -69,11 +70,15 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_u
   if (o.name == "jointd") o.name = "jointctl";
   impl_->participant = dds::create_participant(o);
   fdds::DomainParticipant& p = *impl_->participant;
-  auto* status_topic = make_topic(p, dds::kStatusTopic, new jointd_msgs::StatusPubSubType());
-  auto* events_topic = make_topic(p, dds::kEventsTopic, new jointd_msgs::EventPubSubType());
-  auto* info_topic = make_topic(p, dds::kInfoTopic, new jointd_msgs::ControllerInfoPubSubType());
+  auto* status_topic =
+      make_topic(p, dds::kStatusTopic, new dds::SafeType<jointd_msgs::StatusPubSubType>());
+  auto* events_topic =
+      make_topic(p, dds::kEventsTopic, new dds::SafeType<jointd_msgs::EventPubSubType>());
+  auto* info_topic =
+      make_topic(p, dds::kInfoTopic, new dds::SafeType<jointd_msgs::ControllerInfoPubSubType>());
   auto* command_topic = make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
-  auto* ack_topic = make_topic(p, dds::kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
+  auto* ack_topic =
+      make_topic(p, dds::kCommandAckTopic, new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
   fdds::Subscriber* sub = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   fdds::Publisher* pub = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");

@@ -15,6 +15,7 @@
 
 #include "daemon/api/command_check.hpp"
 #include "daemon/dds/convert.hpp"
+#include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/topics.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "idl/ros2_joint_statePubSubTypes.h"
@@ -79,7 +80,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     auto* status_topic = make_topic(dp, kStatusTopic, new jointd_msgs::StatusPubSubType());
     auto* events_topic = make_topic(dp, kEventsTopic, new jointd_msgs::EventPubSubType());
     auto* info_topic = make_topic(dp, kInfoTopic, new jointd_msgs::ControllerInfoPubSubType());
-    auto* command_topic = make_topic(dp, kCommandTopic, new jointd_msgs::CommandPubSubType());
+    auto* command_topic =
+        make_topic(dp, kCommandTopic, new SafeType<jointd_msgs::CommandPubSubType>());
     auto* ack_topic = make_topic(dp, kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
 
     publisher = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

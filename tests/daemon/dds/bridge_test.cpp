@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <thread>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -202,6 +206,71 @@ TEST_F(DdsBridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted
   ok.kind(static_cast<std::uint8_t>(daemon::CommandKind::kEnable));
   EXPECT_TRUE(round_trip(client, ok).accepted());
   EXPECT_EQ(bridge->counters().commands_refused, 4u);
+}
+
+// A peer that writes arbitrary bytes as "jointd_msgs::Command" (what a broken or hostile client
+// could put on the wire).
+class RawBytesType : public fdds::TopicDataType {
+ public:
+  RawBytesType() {
+    setName("jointd_msgs::Command");
+    m_typeSize = 64;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<const std::vector<std::uint8_t>*>(data);
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] {
+      return static_cast<std::uint32_t>(static_cast<std::vector<std::uint8_t>*>(data)->size());
+    };
+  }
+  void* createData() override { return new std::vector<std::uint8_t>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<std::uint8_t>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+TEST_F(DdsBridgeFixture, UndecodableSamplesAreDroppedAndTheBridgeGoesOn) {
+  test::accept_everything(port);
+  ParticipantPtr rogue = create_participant(client_options(2));
+  fdds::TypeSupport type(new RawBytesType());
+  ASSERT_EQ(type.register_type(rogue.get()), ReturnCode_t::RETCODE_OK);
+  fdds::Topic* topic = rogue->create_topic(std::string(kCommandTopic), type.get_type_name(),
+                                           fdds::TOPIC_QOS_DEFAULT);
+  fdds::DataWriter* w = rogue->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
+                            ->create_datawriter(topic, writer_qos(TopicKind::kCommands));
+  ASSERT_NE(w, nullptr);
+  for (const auto deadline = in(5); Clock::now() < deadline;) {
+    fdds::PublicationMatchedStatus st;
+    w->get_publication_matched_status(st);
+    if (st.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  // An unknown encapsulation kind (fastcdr throws BadParamException), a truncated sample
+  // (NotEnoughMemoryException), a sequence length far beyond the payload.
+  std::vector<std::vector<std::uint8_t>> samples = {
+      {0x3c, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8},
+      {0x00, 0x01, 0, 0, 7, 0, 0, 0},
+      {0x00, 0x01, 0, 0, 7, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0xff, 0xff, 0xff, 0x7f},
+  };
+  for (auto& bytes : samples) ASSERT_TRUE(w->write(&bytes));
+  ASSERT_EQ(w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)),
+            ReturnCode_t::RETCODE_OK);
+  // The bridge thread survived them, and serves the next command.
+  DdsClient client(client_options(1));
+  ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
+  jointd_msgs::Command ok;
+  ok.id(4242);
+  ok.kind(static_cast<std::uint8_t>(daemon::CommandKind::kStop));
+  const jointd_msgs::CommandAck a = round_trip(client, ok);
+  EXPECT_TRUE(a.accepted()) << a.reason();
+  EXPECT_EQ(bridge->counters().commands_received, 1u);
+  ASSERT_EQ(port.submitted().size(), 1u);
+  EXPECT_EQ(port.submitted()[0].id, 4242u);
 }
 
 TEST_F(DdsBridgeFixture, EventsAreTransientLocalForALateJoiner) {

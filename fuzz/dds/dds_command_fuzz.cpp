@@ -1,0 +1,77 @@
+// libFuzzer: the bytes of a jointd/command sample as they come off the network (CDR, with the
+// 4-byte encapsulation header) -> the generated deserializer -> daemon/dds from_msg. Never a
+// crash or an unbounded allocation; a decoded command is either refused with a reason or fully
+// within the arm's shape and limits.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "daemon/dds/convert.hpp"
+#include "daemon/dds/safe_type.hpp"
+#include "idl/jointd_msgsPubSubTypes.h"
+
+namespace {
+
+const jointd::daemon::ControllerInfo& info() {
+  static const jointd::daemon::ControllerInfo i = [] {
+    jointd::daemon::ControllerInfo c;
+    c.joint_names = {"a", "b", "c"};
+    c.motor_names = {"ma", "mb", "mc"};
+    c.position_min = {-2, -1.5, -2.5};
+    c.position_max = {2, 1.5, 2.5};
+    c.max_velocity = {1, 1, 2};
+    c.max_acceleration = {5, 5, 5};
+    c.max_jerk = {50, 50, 50};
+    return c;
+  }();
+  return i;
+}
+
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace jointd;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  dds::SafeType<jointd_msgs::CommandPubSubType> type;  // as the bridge reads it
+  jointd_msgs::Command m;
+  bool decoded = false;
+  try {
+    decoded = type.deserialize(&payload, &m);
+  } catch (const std::exception&) {
+    std::abort();  // escaping the deserializer would end Fast DDS's (or the bridge's) thread
+  }
+  if (!decoded) return 0;
+  const dds::DecodedCommand d = dds::from_msg(m, info());
+  if (!d.command) {
+    check(!d.reason.empty());
+    check(d.refusal.id == m.id());
+    check(!d.refusal.accepted());
+    return 0;
+  }
+  const daemon::Command& c = *d.command;
+  check(c.id == m.id());
+  check(static_cast<std::uint8_t>(c.kind) <=
+        static_cast<std::uint8_t>(daemon::CommandKind::kResetFault));
+  if (c.kind == daemon::CommandKind::kMoveJoints || c.kind == daemon::CommandKind::kJog) {
+    check(c.dofs == 3);
+    check(c.speed_scale > 0 && c.speed_scale <= 1);
+    for (int j = 0; j < 3; ++j) {
+      if (c.kind == daemon::CommandKind::kMoveJoints) {
+        check(c.positions[j] >= info().position_min[j] && c.positions[j] <= info().position_max[j]);
+        for (int w = 0; w < c.waypoint_count; ++w) check(std::isfinite(c.waypoints[w][j]));
+      }
+      if (c.has_velocities) check(std::abs(c.velocities[j]) <= info().max_velocity[j]);
+    }
+    check(c.waypoint_count >= 0 && c.waypoint_count <= daemon::kMaxWaypoints);
+  }
+  return 0;
+}
