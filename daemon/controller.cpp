@@ -59,6 +59,13 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     info_.max_jerk.push_back(joint.limits.jerk);
   }
 
+  for (const kin::CoupledLimit& l : config_.robot.coupled_limits) {
+    CoupledLimitInfo c{l.name,
+                       std::vector<double>(l.coefficients.data(), l.coefficients.data() + n), l.min,
+                       l.max};
+    info_.coupled_limits.push_back(std::move(c));
+  }
+
   input_.dofs = n;
   input_.has_position_limits = true;
   for (int j = 0; j < n; ++j) {
@@ -304,6 +311,10 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       if (planner::is_error(r))
         return ack(c, AckCode::kPlannerRefused, probe_.failed_joint(), 0,
                    static_cast<std::uint8_t>(r));
+      if (c.kind == CommandKind::kMoveJoints && c.waypoint_count == 0) {
+        const int bad = first_coupled_violation(probe_trajectory_);
+        if (bad >= 0) return ack(c, AckCode::kPathOutsideLimits, bad, 0);
+      }
       input_ = next;
       motion_ = c.kind == CommandKind::kJog ? MotionState::kJogging : MotionState::kMoving;
       motion_command_ = c.id;
@@ -311,6 +322,28 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       return ack(c, AckCode::kAccepted);
     }
   }
+}
+
+int Controller::first_coupled_violation(const planner::Trajectory& t) const {
+  // The joints move on different schedules (time synchronization), so a path between two
+  // allowed poses may cut across a coupled limit: sample it (a few hundred points, no
+  // allocation) and refuse a path that leaves the region.
+  const auto& m = config_.supervisor;
+  if (m.coupled_count == 0) return -1;
+  constexpr int kSamples = 256;
+  planner::JointArray p{}, v{}, a{}, j{};
+  for (int i = 0; i <= kSamples; ++i) {
+    t.at_time(t.duration * i / kSamples, p, v, a, j);
+    for (int k = 0; k < m.coupled_count; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      double value = 0;
+      for (int q = 0; q < m.n; ++q)
+        value += m.coupled_coefficients[kk][static_cast<std::size_t>(q)] *
+                 p[static_cast<std::size_t>(q)];
+      if (value < m.coupled_min[kk] - 1e-9 || value > m.coupled_max[kk] + 1e-9) return k;
+    }
+  }
+  return -1;
 }
 
 void Controller::enter(ControllerState s, std::int64_t now_ns) {
@@ -471,6 +504,16 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
         start_stop(false);
         break;
       }
+      jog_stop_point_[k] = q + (v > 0 ? brake : v < 0 ? -brake : 0.0);
+    }
+    const auto& m = config_.supervisor;
+    for (int k = 0; k < m.coupled_count && motion_ == MotionState::kJogging; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      double value = 0;
+      for (int j = 0; j < n; ++j)
+        value += m.coupled_coefficients[kk][static_cast<std::size_t>(j)] *
+                 jog_stop_point_[static_cast<std::size_t>(j)];
+      if (value <= m.coupled_min[kk] || value >= m.coupled_max[kk]) start_stop(false);
     }
   }
   const planner::Result r = planner_.update(input_, output_);

@@ -88,6 +88,8 @@ class Controller final : public ControllerPort {
   void hold_here();  // setpoint := measured joint state, at rest
   void set_limits(double speed_scale);
   void start_stop(bool then_disable);
+  // Index of the first coupled limit the planned path leaves (−1: none).
+  int first_coupled_violation(const control::planner::Trajectory& t) const;
 
   ControllerConfig config_;
   ControllerInfo info_;
@@ -115,6 +117,7 @@ class Controller final : public ControllerPort {
   control::planner::Trajectory probe_trajectory_;
   std::uint64_t motion_command_ = 0;
   bool disable_after_stop_ = false;
+  control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
 
   ControllerState state_ = ControllerState::kUnconfigured;
   MotionState motion_ = MotionState::kIdle;

@@ -1,6 +1,7 @@
 #include "daemon/controller_config.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
@@ -105,6 +106,16 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
     s.position_max[k] = joint.limits.position_max;
     s.max_velocity[k] = joint.limits.velocity;
     s.following_error[k] = joint.type == kin::JointType::kRevolute ? 0.1 : 0.01;
+  }
+  if (c.robot.coupled_limits.size() > static_cast<std::size_t>(s.kMaxCoupled))
+    throw std::invalid_argument(c.file + ": more than " + std::to_string(s.kMaxCoupled) +
+                                " coupled limits");
+  for (const kin::CoupledLimit& l : c.robot.coupled_limits) {
+    const auto k = static_cast<std::size_t>(s.coupled_count++);
+    for (int j = 0; j < n; ++j)
+      s.coupled_coefficients[k][static_cast<std::size_t>(j)] = l.coefficients[j];
+    s.coupled_min[k] = l.min;
+    s.coupled_max[k] = l.max;
   }
   s.position_margin = 0.01;
   s.velocity_margin = 0.25;

@@ -20,6 +20,11 @@ struct SupervisorModel {
   double position_margin = 0.0;                      // allowed overshoot of [min, max] (rad / m)
   double velocity_margin = 0.25;  // allowed overspeed, as a fraction of the limit
   int max_consecutive_overruns = 3;
+  // Linear limits on several joints (min <= c·q <= max), checked with position_margin.
+  static constexpr int kMaxCoupled = 8;
+  int coupled_count = 0;
+  std::array<std::array<double, kMaxJoints>, kMaxCoupled> coupled_coefficients{};
+  std::array<double, kMaxCoupled> coupled_min{}, coupled_max{};
 };
 
 // Health of one axis as the bus and the drive report it this cycle.
@@ -42,8 +47,9 @@ struct SupervisorInput {
 
 struct Verdict {
   FaultKind fault = FaultKind::kNone;
-  int joint = -1;    // the axis / joint concerned (−1: all)
+  int joint = -1;    // the axis / joint concerned (−1: all, or a coupled limit)
   double value = 0;  // the offending value (error, position, speed, EMCY code, overruns)
+  int coupled = -1;  // kPositionLimit of a coupled limit: its index
   bool ok() const { return fault == FaultKind::kNone; }
 };
 

@@ -34,6 +34,8 @@ std::string_view to_string(AckCode c) {
       return "wrong_state";
     case AckCode::kPlannerRefused:
       return "planner_refused";
+    case AckCode::kPathOutsideLimits:
+      return "path_outside_limits";
     case AckCode::kBusy:
       return "busy";
     case AckCode::kFaultActive:

@@ -46,8 +46,9 @@ enum class AckCode : std::uint8_t {
   kOutsideLimits,   // a target / waypoint position or velocity outside the joint's limits
   kWrongState,      // e.g. move while not active, enable while faulted
   kPlannerRefused,  // the planner returned an error for this request
-  kBusy,            // the command ring was full
-  kFaultActive,     // reset_fault while the cause is still present
+  kPathOutsideLimits,  // the planned path leaves a coupled limit (joint = the limit's index)
+  kBusy,               // the command ring was full
+  kFaultActive,        // reset_fault while the cause is still present
 };
 std::string_view to_string(AckCode c);
 

@@ -27,7 +27,20 @@ enum Quantity : std::uint8_t {
   kSpeedScale,
   kWaypointCount,
   kWaypoint,
+  kCoupledTarget,    // joint = the coupled limit's index
+  kCoupledWaypoint,  // joint = the coupled limit's index, state = the waypoint
 };
+
+std::optional<CommandAck> check_coupled(const Command& c, const JointArray& q,
+                                        const ControllerInfo& info, std::uint8_t what) {
+  for (std::size_t k = 0; k < info.coupled_limits.size(); ++k) {
+    const CoupledLimitInfo& l = info.coupled_limits[k];
+    const double v = coupled_value(l, q);
+    if (!(v >= l.min && v <= l.max))
+      return refuse(c, AckCode::kOutsideLimits, static_cast<int>(k), v, what);
+  }
+  return std::nullopt;
+}
 
 std::optional<CommandAck> check_positions(const Command& c, const JointArray& q,
                                           const ControllerInfo& info, std::uint8_t what) {
@@ -40,6 +53,13 @@ std::optional<CommandAck> check_positions(const Command& c, const JointArray& q,
 }
 
 }  // namespace
+
+double coupled_value(const CoupledLimitInfo& c, const JointArray& q) {
+  double v = 0;
+  for (std::size_t j = 0; j < c.coefficients.size() && j < q.size(); ++j)
+    v += c.coefficients[j] * q[j];
+  return v;
+}
 
 std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& info) {
   const bool needs_joints = c.kind == CommandKind::kMoveJoints || c.kind == CommandKind::kJog;
@@ -58,6 +78,12 @@ std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& 
         return r;
       }
     if (auto r = check_positions(c, c.positions, info, kPosition)) return r;
+    for (int w = 0; w < c.waypoint_count; ++w)
+      if (auto r = check_coupled(c, c.waypoints[w], info, kCoupledWaypoint)) {
+        r->state = static_cast<std::uint8_t>(w);
+        return r;
+      }
+    if (auto r = check_coupled(c, c.positions, info, kCoupledTarget)) return r;
   }
   if (c.kind == CommandKind::kJog || c.has_velocities) {
     for (int j = 0; j < n; ++j) {
@@ -99,6 +125,16 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
           std::string(control::planner::to_string(static_cast<control::planner::Result>(a.detail)))
               .c_str());
       return has_joint ? std::string(buf) + " (" + joint(a.joint) + ")" : std::string(buf);
+    case AckCode::kPathOutsideLimits:
+      if (a.joint >= 0 && a.joint < static_cast<int>(info.coupled_limits.size())) {
+        const CoupledLimitInfo& l = info.coupled_limits[static_cast<std::size_t>(a.joint)];
+        std::snprintf(buf, sizeof buf,
+                      "the joints' path to the target leaves the coupled limit %s [%.6g, %.6g] "
+                      "on the way (try --sync phase for a straight line, or a waypoint)",
+                      l.name.c_str(), l.min, l.max);
+        return buf;
+      }
+      return "the planned path leaves a coupled limit";
     case AckCode::kBadShape:
     case AckCode::kOutsideLimits:
       break;
@@ -137,6 +173,17 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
         std::snprintf(buf, sizeof buf, "%s: velocity %.6g above the limit %.6g (x speed_scale)",
                       joint(a.joint).c_str(), a.value, info.max_velocity[a.joint]);
       return buf;
+    case kCoupledTarget:
+    case kCoupledWaypoint: {
+      if (a.joint < 0 || a.joint >= static_cast<int>(info.coupled_limits.size())) break;
+      const CoupledLimitInfo& l = info.coupled_limits[static_cast<std::size_t>(a.joint)];
+      const std::string what = a.detail == kCoupledWaypoint
+                                   ? "waypoint " + std::to_string(a.state + 1)
+                                   : std::string("target");
+      std::snprintf(buf, sizeof buf, "%s violates the coupled limit %s: %.6g outside [%.6g, %.6g]",
+                    what.c_str(), l.name.c_str(), a.value, l.min, l.max);
+      return buf;
+    }
     default:
       break;
   }

@@ -14,14 +14,25 @@
 
 namespace jointd::daemon {
 
+// A linear limit on several joints: min <= coefficients · q <= max (e.g. a parallelogram's angle).
+struct CoupledLimitInfo {
+  std::string name;
+  std::vector<double> coefficients;  // one per joint
+  double min = 0, max = 0;
+};
+
 // Constant facts about the controlled arm, for clients (names, limits, rates).
 struct ControllerInfo {
   std::string robot;                     // the robot file's name:
   std::vector<std::string> joint_names;  // one per joint, in order
   std::vector<std::string> motor_names;  // one per motor (drive), in order
   std::vector<double> position_min, position_max, max_velocity, max_acceleration, max_jerk;
+  std::vector<CoupledLimitInfo> coupled_limits;
   double cycle_period_s = 0.004;
 };
+
+// coefficients · q for a joint array of the arm's size.
+double coupled_value(const CoupledLimitInfo& c, const JointArray& q);
 
 class ControllerPort {
  public:

@@ -3,3 +3,4 @@ jointd_test(test_controller controller_test.cpp LIBS jointd_controller jointd_in
 # Runs the programs: needs jointd, jointsim and jointctl built first.
 jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)
 add_dependencies(test_jointd_process jointd jointsim jointctl)
+jointd_test(test_command_check api/command_check_test.cpp LIBS jointd_daemon_api)

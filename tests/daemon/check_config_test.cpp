@@ -34,7 +34,8 @@ std::string read(const std::string& path) {
 
 // A shipped robot without its own canopen: section, to attach test buses to.
 std::string robot_only(const char* name) {
-  const std::string text = read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml");
+  const std::string text =
+      read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml");
   return text.substr(0, text.find("\ncanopen:")) + "\n";
 }
 
@@ -43,11 +44,14 @@ std::string canopen_section(int rate_hz) {
   std::string s = "canopen:\n  cycle_rate: " + std::to_string(rate_hz) +
                   "\n  buses:\n    - name: can0\n      uri: loopback://check\n      drives:\n";
   for (int n = 1; n <= 6; ++n)
-    s += "        - name: joint" + std::to_string(n) + "\n          node: " + std::to_string(n) +
-         "\n          mode: csp\n"
-         "          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}\n"
-         "          rpdo:\n            - {number: 1, transmission_type: 1, map: [target_position]}\n"
-         "          tpdo:\n            - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}\n";
+    s +=
+        "        - name: joint" + std::to_string(n) + "\n          node: " + std::to_string(n) +
+        "\n          mode: csp\n"
+        "          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: "
+        "1.0}\n"
+        "          rpdo:\n            - {number: 1, transmission_type: 1, map: [target_position]}\n"
+        "          tpdo:\n            - {number: 1, transmission_type: 1, map: [statusword, "
+        "position_actual, torque_actual]}\n";
   return s;
 }
 
@@ -85,7 +89,8 @@ TEST(CheckConfig, JointLimitsBeyondTheMotorsAndBadYamlAreRefused) {
   std::string yg1 = read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/yg1.yaml");
   const std::string from = "velocity: 20 deg, acceleration: 100 deg, jerk: 1000 deg, effort: 300";
   ASSERT_NE(yg1.find(from), std::string::npos);
-  yg1.replace(yg1.find(from), from.size(), "velocity: 60 deg, acceleration: 100 deg, jerk: 1000 deg, effort: 300");
+  yg1.replace(yg1.find(from), from.size(),
+              "velocity: 60 deg, acceleration: 100 deg, jerk: 1000 deg, effort: 300");
   const Outcome fast = check(write("check_yg1_fast.yaml", yg1));
   EXPECT_EQ(fast.status, 2);
   EXPECT_NE(fast.err.find("lower_arm: velocity limit"), std::string::npos) << fast.err;

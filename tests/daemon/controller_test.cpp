@@ -331,3 +331,49 @@ TEST(Controller, IsDeterministic) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// YG-1's parallelogram limits α = θ2 + θ3: a target outside is refused by the check, and a path
+// that would cut across the limit on the way (each joint on its own schedule) is refused by the
+// planner's probe — the same move as a straight line (phase synchronization) is accepted.
+TEST(Controller, RespectsCoupledLimitsOnTheTargetAndOnTheWay) {
+  Arm arm("yg1");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  VectorJ q = VectorJ::Zero(5);
+  q[1] = 0.6;
+  q[2] = 0.6;  // α = 1.2 rad > 40°
+  CommandAck a = arm.send(arm.move_to(q));
+  EXPECT_EQ(a.code, AckCode::kOutsideLimits);
+  EXPECT_NE(
+      describe(a, arm.controller.info()).find("violates the coupled limit upper_arm_to_horizontal"),
+      std::string::npos)
+      << describe(a, arm.controller.info());
+  q << 0, 0.39, 0.3, 0, 0;  // α = 0.69 rad, just inside 40° = 0.698
+  ASSERT_TRUE(arm.send(arm.move_to(q)).accepted());
+  ASSERT_TRUE(arm.run_until([&] { return arm.saw(EventKind::kMotionFinished); }, 3000));
+  q << 0, 0.09, 0.6, 0, 0;  // α = 0.69 again; θ3 alone is faster than θ2 alone
+  Command c = arm.move_to(q);
+  c.synchronization = SyncMode::kNone;
+  a = arm.send(c);
+  EXPECT_EQ(a.code, AckCode::kPathOutsideLimits) << describe(a, arm.controller.info());
+  EXPECT_NE(describe(a, arm.controller.info()).find("--sync phase"), std::string::npos);
+  c.synchronization = SyncMode::kPhase;
+  a = arm.send(c);
+  EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  double worst = 0;
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        const Status& s = arm.controller.status();
+        worst = std::max(worst, s.joints[1].setpoint_position + s.joints[2].setpoint_position);
+        return s.motion == MotionState::kIdle;
+      },
+      3000));
+  EXPECT_LE(worst, 40.0 * M_PI / 180.0);
+  EXPECT_FALSE(arm.saw(EventKind::kFault));
+}
+
+}  // namespace
+}  // namespace jointd::daemon

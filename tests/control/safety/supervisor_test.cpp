@@ -131,3 +131,27 @@ TEST(Supervisor, NamesAreStable) {
 
 }  // namespace
 }  // namespace jointd::control::safety
+
+namespace jointd::control::safety {
+namespace {
+
+TEST(Supervisor, ChecksCoupledLimitsWithTheMargin) {
+  Fixture f;
+  f.m.coupled_count = 1;
+  f.m.coupled_coefficients[0] = {0, 1, 1};
+  f.m.coupled_min[0] = -0.3;
+  f.m.coupled_max[0] = 0.7;
+  f.q << 0, 0.4, 0.305;
+  f.qs = f.q;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());  // 0.705: inside the 0.01 margin
+  f.q[2] = 0.32;
+  f.qs = f.q;
+  const Verdict v = supervise(f.m, f.in);
+  EXPECT_EQ(v.fault, FaultKind::kPositionLimit);
+  EXPECT_EQ(v.coupled, 0);
+  EXPECT_EQ(v.joint, -1);
+  EXPECT_DOUBLE_EQ(v.value, 0.72);
+}
+
+}  // namespace
+}  // namespace jointd::control::safety

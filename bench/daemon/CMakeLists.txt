@@ -1,0 +1,2 @@
+jointd_bench(bench_controller controller_bench.cpp LIBS jointd_controller jointd_in_process_rig)
+target_compile_definitions(bench_controller PRIVATE JOINTD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

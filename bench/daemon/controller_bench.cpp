@@ -1,0 +1,130 @@
+// The controller's cycle (CAN rx → joints → supervisor → planner → motors → CAN tx → status),
+// timed alone — the in-process rig that answers on the bus is stepped outside the timing. Per
+// robot and situation: holding still, following a long move, a new target every 100 cycles
+// (re-planning, including the probe that checks a request), and a quick stop + reset + enable
+// sequence. Reports mean (the benchmark's time), p50, p99 and max per cycle as counters.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "daemon/controller.hpp"
+#include "daemon/in_process_rig.hpp"
+
+namespace {
+
+using namespace jointd;
+using namespace jointd::daemon;
+
+enum class Situation { kHold, kMoving, kNewTargetEvery100, kQuickStopCycle };
+
+std::string robot_file(const std::string& name) {
+  return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
+}
+
+struct Arm {
+  explicit Arm(const std::string& name)
+      : rig(robot_file(name)),
+        controller(load_controller_config(robot_file(name)), rig.controller_buses()) {
+    controller.start_boot(rig.now_ns());
+    while (!controller.boot_step(rig.now_ns())) rig.step(0.001);
+  }
+  void cycle() {
+    controller.cycle(rig.now_ns());
+    rig.step(controller.period());
+    Event e;
+    while (controller.pop_event(e)) {
+    }
+    CommandAck a;
+    while (controller.pop_ack(a)) {
+    }
+  }
+  void send(CommandKind k, double offset = 0.0) {
+    Command c;
+    c.id = ++id;
+    c.kind = k;
+    c.dofs = controller.config().robot.nq;
+    for (int j = 0; j < c.dofs; ++j) {
+      const auto& l = controller.config().robot.joints[static_cast<std::size_t>(j)].limits;
+      c.positions[static_cast<std::size_t>(j)] =
+          std::clamp(offset, l.position_min + 0.01, l.position_max - 0.01);
+    }
+    (void)controller.submit(c);
+  }
+  InProcessRig rig;
+  Controller controller;
+  std::uint64_t id = 0;
+};
+
+void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situation s) {
+  Arm arm(robot);
+  arm.send(CommandKind::kEnable);
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  std::vector<double> samples;
+  samples.reserve(1 << 20);
+  std::uint64_t k = 0;
+  for (auto _ : state) {
+    // What this cycle will see (commands are queued before it; the rig answered the last one).
+    switch (s) {
+      case Situation::kHold: break;
+      case Situation::kMoving:
+        if (arm.controller.status().motion == MotionState::kIdle)
+          arm.send(CommandKind::kMoveJoints, (k / 1000) % 2 == 0 ? 0.4 : -0.4);
+        break;
+      case Situation::kNewTargetEvery100:
+        if (k % 100 == 0) arm.send(CommandKind::kMoveJoints, (k / 100) % 2 == 0 ? 0.3 : -0.3);
+        break;
+      case Situation::kQuickStopCycle: {
+        const std::uint64_t phase = k % 200;
+        if (phase == 0) arm.send(CommandKind::kQuickStop);
+        if (phase == 50) arm.send(CommandKind::kResetFault);
+        if (phase == 150) arm.send(CommandKind::kEnable);
+        break;
+      }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    arm.controller.cycle(arm.rig.now_ns());
+    const auto t1 = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(dt);
+    samples.push_back(dt);
+    arm.rig.step(arm.controller.period());
+    Event e;
+    while (arm.controller.pop_event(e)) {
+    }
+    CommandAck a;
+    while (arm.controller.pop_ack(a)) {
+    }
+    ++k;
+  }
+  std::sort(samples.begin(), samples.end());
+  const auto at = [&](double p) {
+    return samples[std::min(samples.size() - 1, static_cast<std::size_t>(p * samples.size()))];
+  };
+  state.counters["p50_us"] = at(0.5) * 1e6;
+  state.counters["p99_us"] = at(0.99) * 1e6;
+  state.counters["max_us"] = samples.back() * 1e6;
+  state.counters["period_us"] = arm.controller.period() * 1e6;
+}
+
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_hold, std::string("puma560"), Situation::kHold)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_moving, std::string("puma560"), Situation::kMoving)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_new_target_every_100, std::string("puma560"),
+                  Situation::kNewTargetEvery100)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_quick_stop_reset_enable, std::string("puma560"),
+                  Situation::kQuickStopCycle)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, yg1_moving, std::string("yg1"), Situation::kMoving)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, yg1_new_target_every_100, std::string("yg1"),
+                  Situation::kNewTargetEvery100)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
