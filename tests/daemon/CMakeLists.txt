@@ -4,3 +4,20 @@ jointd_test(test_controller controller_test.cpp LIBS jointd_controller jointd_in
 jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)
 add_dependencies(test_jointd_process jointd jointsim jointctl)
 jointd_test(test_command_check api/command_check_test.cpp LIBS jointd_daemon_api)
+
+# Eigen's own heap check around the controller's cycle: the arm's libraries (kinematics,
+# transmission, servo, controller) compiled again with assertions and EIGEN_RUNTIME_NO_MALLOC.
+set(eigen_checked_sources)
+foreach(lib jointd_kinematics jointd_transmission jointd_servo jointd_controller)
+  get_target_property(srcs ${lib} SOURCES)
+  get_target_property(dir ${lib} SOURCE_DIR)
+  foreach(s ${srcs})
+    list(APPEND eigen_checked_sources ${dir}/${s})
+  endforeach()
+endforeach()
+jointd_test(test_controller_eigen_no_malloc controller_eigen_no_malloc_test.cpp
+  ${eigen_checked_sources} LIBS jointd_in_process_rig jointd_daemon_api jointd_planner
+  jointd_pid jointd_safety jointd_drivers jointd_robot_config jointd_transmission_config
+  jointd_canopen_config)
+target_compile_definitions(test_controller_eigen_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_controller_eigen_no_malloc PRIVATE -UNDEBUG)
