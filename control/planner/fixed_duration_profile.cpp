@@ -236,16 +236,30 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   return false;
 }
 
-// Near the minimum duration: lower the jerk limit until the time-optimal profile takes T. The
-// minimum duration falls monotonically with the jerk limit; the root is bracketed by halving
-// and then found by Illinois steps on log(jerk) (a handful of step-1 solves).
-bool reduced_jerk(const JointState& start, const JointState& target, const JointLimits& lim,
-                  double T, Profile& out) {
+// Which limit a fallback lowers: the jerk, or both acceleration limits together.
+enum class Lowered { kJerk, kAcceleration };
+
+// Near the minimum duration: lower a limit (by the factor e^x, x <= 0) until the time-optimal
+// profile takes T. The minimum duration falls monotonically with the limit; the root is
+// bracketed by halving and then found by Illinois steps on x (a handful of step-1 solves).
+// Lowering the jerk keeps every shape that never passes through zero acceleration; lowering
+// the accelerations turns a profile with free peaks into one that holds them, for the profiles
+// that do pass through zero (the cruise family misses those shapes next to t_min).
+bool reduced_limit(const JointState& start, const JointState& target, const JointLimits& lim,
+                   double T, Lowered which, Profile& out) {
   ExtremalProfiles ep;
   JointLimits l = lim;
-  auto excess = [&](double log_jerk) -> double {  // t_min(jerk) - T, NaN if step 1 fails
-    l.max_jerk = std::exp(log_jerk);
+  auto excess = [&](double x) -> double {  // t_min(lowered limit) - T, NaN if step 1 fails
+    const double f = std::exp(x);
+    if (which == Lowered::kJerk) {
+      l.max_jerk = lim.max_jerk * f;
+    } else {
+      l.max_acceleration = lim.max_acceleration * f;
+      l.min_acceleration = lim.min_acceleration * f;
+    }
     if (!extremal_profiles(start, target, l, ep)) return NAN;
+    // A brake into the lowered limits is not a profile under the real ones.
+    if (ep.optimal.brake_duration() > 0.0 && lim.max_acceleration != l.max_acceleration) return NAN;
     return ep.min_duration() - T;
   };
   Profile best;
@@ -257,16 +271,25 @@ bool reduced_jerk(const JointState& start, const JointState& target, const Joint
     }
   };
   const double tol = 1e-13 * T;
-  double x1 = std::log(lim.max_jerk);  // excess <= 0 at the full jerk limit
+  double x1 = 0.0;  // excess <= 0 at the full limit
   double f1 = excess(x1);
   if (!std::isfinite(f1) || f1 > 0.0) return false;  // shorter than this joint's minimum
   keep(f1);
+  // The accelerations cannot go below the start's and the target's own (that would need a
+  // brake): the bracket search stops at that floor.
+  double x_floor = -INFINITY;
+  if (which == Lowered::kAcceleration) {
+    double need = 0.0;
+    for (double a : {start.acceleration, target.acceleration})
+      need = std::max(need, a > 0.0 ? a / lim.max_acceleration : a / lim.min_acceleration);
+    if (need > 0.0) x_floor = std::log(need) + 1e-12;
+  }
   double x0 = x1, f0 = f1;
   for (int k = 0; f0 < 0.0; ++k) {
-    if (k == 40) return false;
+    if (k == 40 || x0 <= x_floor) return false;
     x1 = x0;
     f1 = f0;
-    x0 -= std::log(2.0);
+    x0 = std::max(x0 - std::log(2.0), x_floor);
     f0 = excess(x0);
     if (!std::isfinite(f0)) return false;
     keep(f0);
@@ -312,7 +335,23 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
   const double T = duration - brake.duration();
   if (!(T >= 0.0)) return false;
   if (cruise_family(base, target, lim, T, out)) return true;
-  return reduced_jerk(start, target, lim, duration, out);
+  if (reduced_limit(start, target, lim, duration, Lowered::kJerk, out)) return true;
+  // Lowered accelerations after the brake (the brake itself is that of the real limits).
+  const int b = Profile::kBrakePhases;
+  Profile main;
+  if (!reduced_limit({base.p[b], base.v[b], base.a[b]}, target, lim, T, Lowered::kAcceleration,
+                     main))
+    return false;
+  for (int k = 0; k < b; ++k) {
+    main.t[k] = base.t[k];
+    main.j[k] = base.j[k];
+  }
+  main.finalize(start.position, start.velocity, start.acceleration);
+  if (!profile_within_limits(main, lim) ||
+      !profile_reaches(main, target.position, target.velocity, target.acceleration))
+    return false;
+  out = main;
+  return true;
 }
 
 }  // namespace jointd::control::planner

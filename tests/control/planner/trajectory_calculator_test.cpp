@@ -85,7 +85,9 @@ TEST(TrajectoryCalculator, SynchronizedDurationIsSmallestFeasible) {
               fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), T, p);
         }
         // Known gap: when step 2 cannot realize a candidate duration for a joint the
-        // synchronizer steps to a slightly longer one. Measured: 1 of 3 000 on this seed.
+        // synchronizer steps to a slightly longer one. Measured: 1 of 3 000 on this seed (a
+        // joint after a 109 s brake whose cruise family has no root for main durations
+        // 123.1-141.3 s, and neither lowered jerk nor lowered accelerations stretch it).
         if (all) {
           ++suboptimal;
           break;
