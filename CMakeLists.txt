@@ -87,7 +87,7 @@ function(jointd_library name)
 endfunction()
 
 # Folders join the build as they are filled (architecture.md's layout).
-foreach(dir kinematics control drivers config rig idl daemon daemon/dds tools)
+foreach(dir kinematics control drivers config rig idl daemon daemon/dds tools systemd)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
