@@ -5,6 +5,7 @@
 
 #include "control/planner/brake.hpp"
 #include "control/planner/extremal_profiles.hpp"
+#include "control/planner/trajectory.hpp"
 #include "control/planner/velocity_change.hpp"
 
 namespace jointd::control::planner {
@@ -39,8 +40,15 @@ struct CruiseFamily {
   }
 };
 
+bool inside(const Profile& p, const PositionRange* range) {
+  if (range == nullptr) return true;
+  const PositionExtrema e = profile_position_extrema(p, p.duration);
+  const double tol = 1e-12 * (1.0 + range->max - range->min);
+  return e.min >= range->min - tol && e.max <= range->max + tol;
+}
+
 bool build(const Profile& base, const CruiseEval& e, const JointState& target,
-           const JointLimits& lim, Profile& out) {
+           const JointLimits& lim, const PositionRange* range, Profile& out) {
   Profile p = base;
   const double tc = std::max(e.slack, 0.0);
   const double t[7] = {e.f.t[0], e.f.t[1], e.f.t[2], tc, e.l.t[0], e.l.t[1], e.l.t[2]};
@@ -53,6 +61,7 @@ bool build(const Profile& base, const CruiseEval& e, const JointState& target,
   p.limits = ReachedLimits::kFixedDuration;
   if (!profile_within_limits(p, lim)) return false;
   if (!profile_reaches(p, target.position, target.velocity, target.acceleration)) return false;
+  if (!inside(p, range)) return false;
   out = p;
   return true;
 }
@@ -142,7 +151,7 @@ CruiseEval end_position_root(const CruiseFamily& fam, double x0, const CruiseEva
 // the end position grows monotonically with v_c (the velocity curve rises pointwise), so the
 // root of the end-position residual is bracketed by interval ends.
 bool cruise_family(const Profile& base, const JointState& target, const JointLimits& lim, double T,
-                   Profile& out) {
+                   const PositionRange* range, Profile& out) {
   const int b = Profile::kBrakePhases;
   const CruiseFamily fam{
       base.v[b], base.a[b], target.velocity, target.acceleration, target.position - base.p[b],
@@ -164,7 +173,7 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
     for (int it = 0; it < 8; ++it) {
       const CruiseEval e = fam.eval(x);
       if (std::fabs(e.residual) <= ftol) {
-        if (e.slack >= 0.0 && build(base, e, target, lim, out)) return true;
+        if (e.slack >= 0.0 && build(base, e, target, lim, range, out)) return true;
         break;
       }
       const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
@@ -227,10 +236,10 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   for (int i = 0; i < n_iv; ++i) {
     const double x0 = iv[i][0], x1 = iv[i][1];
     CruiseEval e0 = fam.eval(x0), e1 = fam.eval(x1);
-    if (e0.residual == 0.0 && build(base, e0, target, lim, out)) return true;
-    if (e1.residual == 0.0 && build(base, e1, target, lim, out)) return true;
+    if (e0.residual == 0.0 && build(base, e0, target, lim, range, out)) return true;
+    if (e1.residual == 0.0 && build(base, e1, target, lim, range, out)) return true;
     if ((e0.residual < 0.0) == (e1.residual < 0.0)) continue;
-    if (build(base, end_position_root(fam, x0, e0, x1, e1, xtol, ftol), target, lim, out))
+    if (build(base, end_position_root(fam, x0, e0, x1, e1, xtol, ftol), target, lim, range, out))
       return true;
   }
   return false;
@@ -324,7 +333,8 @@ bool reduced_limit(const JointState& start, const JointState& target, const Join
 }  // namespace
 
 bool fixed_duration_profile(const JointState& start, const JointState& target,
-                            const JointLimits& lim, double duration, Profile& out) {
+                            const JointLimits& lim, double duration, Profile& out,
+                            const PositionRange* range) {
   Profile base;
   const Brake brake = brake_profile(start.velocity, start.acceleration, lim);
   for (int k = 0; k < 2; ++k) {
@@ -334,8 +344,9 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
   base.finalize(start.position, start.velocity, start.acceleration);
   const double T = duration - brake.duration();
   if (!(T >= 0.0)) return false;
-  if (cruise_family(base, target, lim, T, out)) return true;
-  if (reduced_limit(start, target, lim, duration, Lowered::kJerk, out)) return true;
+  if (cruise_family(base, target, lim, T, range, out)) return true;
+  if (reduced_limit(start, target, lim, duration, Lowered::kJerk, out) && inside(out, range))
+    return true;
   // Lowered accelerations after the brake (the brake itself is that of the real limits).
   const int b = Profile::kBrakePhases;
   Profile main;
@@ -348,7 +359,8 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
   }
   main.finalize(start.position, start.velocity, start.acceleration);
   if (!profile_within_limits(main, lim) ||
-      !profile_reaches(main, target.position, target.velocity, target.acceleration))
+      !profile_reaches(main, target.position, target.velocity, target.acceleration) ||
+      !inside(main, range))
     return false;
   out = main;
   return true;

@@ -13,7 +13,15 @@
 
 namespace jointd::control::planner {
 
+// Joint position limits a step-2 profile has to respect (all of it, not only its ends).
+struct PositionRange {
+  double min = 0.0, max = 0.0;
+};
+
+// With `range`, a profile leaving it is not returned: the next solution of the family is
+// tried, and false means none of them stays inside.
 bool fixed_duration_profile(const JointState& start, const JointState& target,
-                            const JointLimits& limits, double duration, Profile& out);
+                            const JointLimits& limits, double duration, Profile& out,
+                            const PositionRange* range = nullptr);
 
 }  // namespace jointd::control::planner

@@ -22,7 +22,10 @@ void Trajectory::at_time(double t, JointArray& pos, JointArray& vel, JointArray&
 }
 
 PositionExtrema Trajectory::position_extrema(int joint) const {
-  const Profile& p = profiles[joint];
+  return profile_position_extrema(profiles[joint], duration);
+}
+
+PositionExtrema profile_position_extrema(const Profile& p, double duration) {
   PositionExtrema e{p.p[0], 0.0, p.p[0], 0.0};
   auto consider = [&](double x, double t) {
     if (x < e.min) {

@@ -21,10 +21,12 @@ struct Trajectory {
 
   // State at time t. Before 0 the start state; past a joint's profile end the motion continues
   // with zero jerk from the end state (a target at rest stays put).
-  void at_time(double t, JointArray& pos, JointArray& vel, JointArray& acc,
-               JointArray& jerk) const;
+  void at_time(double t, JointArray& pos, JointArray& vel, JointArray& acc, JointArray& jerk) const;
   // Extrema over [0, duration].
   PositionExtrema position_extrema(int joint) const;
 };
+
+// One profile's position extrema over [0, duration] (continuing at zero jerk past its end).
+PositionExtrema profile_position_extrema(const Profile& profile, double duration);
 
 }  // namespace jointd::control::planner

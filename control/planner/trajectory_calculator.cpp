@@ -98,6 +98,9 @@ time_sync:
     // step 1 misses); after the candidates, durations grow geometrically.
     double floor = t_lower;
     bool strict = false;
+    constexpr int kPositionRetries = 8;
+    int position_retries = 0;
+    bool last_outside = false;
     for (int attempt = 0; attempt < 64; ++attempt) {
       double best = INFINITY;
       auto try_candidate = [&](double T) {
@@ -110,7 +113,12 @@ time_sync:
         try_candidate(t_min[i]);
         for (int b = 0; b < step1_[i].blocked_count; ++b) try_candidate(step1_[i].blocked[b].upper);
       }
-      if (strict) try_candidate(floor * (1.0 + 1e-6 * std::ldexp(1.0, attempt)) + 1e-12);
+      // Past a step-2 miss a hair longer; past a position-limit violation a tenth longer per
+      // retry (the profile has to change visibly).
+      if (strict)
+        try_candidate(floor * (1.0 + (last_outside ? 0.1 * position_retries
+                                                   : 1e-6 * std::ldexp(1.0, attempt))) +
+                      1e-12);
       if (!std::isfinite(best)) continue;
       traj.duration = best;
       int failed = -1;
@@ -126,26 +134,46 @@ time_sync:
             traj.profiles[i] = ep.upper_profiles[b];
             done = true;
           }
-        if (!done && !fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i),
-                                             best, traj.profiles[i]))
+        if (done) continue;
+        if (!fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
+                                    traj.profiles[i])) {
           failed = i;
+        } else if (!within_position_limits(in, traj, i)) {
+          // Another solution of this duration may stay inside (left as it is otherwise: the
+          // check below reports it).
+          const PositionRange range{in.position_min[i], in.position_max[i]};
+          Profile inside;
+          if (fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
+                                     inside, &range))
+            traj.profiles[i] = inside;
+        }
       }
       if (failed >= 0) {
         floor = best;
         strict = true;
+        last_outside = false;
         failed_joint_ = failed;
         continue;
       }
-      for (int i = 0; i < n; ++i)
-        if (!within_position_limits(in, traj, i)) {
-          failed_joint_ = i;
-          return Result::kErrorPositionLimits;
-        }
+      // A synchronized joint's profile must stay inside its position limits too. One that
+      // leaves them at this duration may not at a longer one (its cruise is slower): a few
+      // longer durations are tried before the target is declared unreachable within them.
+      int outside = -1;
+      for (int i = 0; i < n && outside < 0; ++i)
+        if (!within_position_limits(in, traj, i)) outside = i;
+      if (outside >= 0) {
+        failed_joint_ = outside;
+        if (++position_retries > kPositionRetries) return Result::kErrorPositionLimits;
+        floor = best;
+        strict = true;
+        last_outside = true;
+        continue;
+      }
       failed_joint_ = -1;
       out = traj;
       return Result::kWorking;
     }
-    return Result::kErrorSynchronization;
+    return position_retries > 0 ? Result::kErrorPositionLimits : Result::kErrorSynchronization;
   }
 }
 

@@ -267,6 +267,50 @@ TEST(TrajectoryCalculator, PositionLimitsAvoidOvershoot) {
   EXPECT_EQ(calc.calculate(in, limited), Result::kErrorPositionLimits);
 }
 
+// Synchronized joints with position limits just around their start and target: either every
+// joint's whole profile (step 2 included) stays inside, or the result says the target is
+// unreachable within them.
+TEST(TrajectoryCalculator, SynchronizedProfilesRespectPositionLimits) {
+  Rng rng(61);
+  TrajectoryCalculator calc;
+  int working = 0, unreachable = 0, lengthened = 0;
+  for (int k = 0; k < 3000; ++k) {
+    InputParameter in = test::random_request(rng, 2 + k % 4, k % 2 == 0);
+    Trajectory free_traj;
+    ASSERT_EQ(calc.calculate(in, free_traj), Result::kWorking);
+    in.has_position_limits = true;
+    for (int i = 0; i < in.dofs; ++i) {
+      const double lo = std::min(in.current_position[i], in.target_position[i]);
+      const double hi = std::max(in.current_position[i], in.target_position[i]);
+      const double margin = rng.coin() ? 0.0 : rng.uniform(0.0, 0.2) * (hi - lo + 1e-3);
+      in.position_min[i] = lo - margin;
+      in.position_max[i] = hi + margin;
+    }
+    Trajectory traj;
+    const Result r = calc.calculate(in, traj);
+    if (r != Result::kWorking) {
+      ASSERT_EQ(r, Result::kErrorPositionLimits) << k << " " << test::describe(in);
+      ++unreachable;
+      continue;
+    }
+    ++working;
+    lengthened += traj.duration > free_traj.duration * (1 + 1e-9);
+    ASSERT_EQ(test::check_trajectory(in, traj, 0.0), "") << k << " " << test::describe(in);
+    for (int i = 0; i < in.dofs; ++i) {
+      const PositionExtrema e = traj.position_extrema(i);
+      const double tol = 1e-9 * (1.0 + in.position_max[i] - in.position_min[i]);
+      ASSERT_GE(e.min, in.position_min[i] - tol) << k << " joint " << i;
+      ASSERT_LE(e.max, in.position_max[i] + tol) << k << " joint " << i;
+    }
+  }
+  RecordProperty("working", working);
+  RecordProperty("unreachable", unreachable);
+  RecordProperty("lengthened_by_limits", lengthened);
+  // Both outcomes occur on this seed, so the test exercises each.
+  EXPECT_GT(working, 300);
+  EXPECT_GT(unreachable, 30);
+}
+
 TEST(TrajectoryCalculator, PositionExtremaMatchDenseSampling) {
   Rng rng(51);
   TrajectoryCalculator calc;
