@@ -1,5 +1,6 @@
 jointd_test(test_check_config check_config_test.cpp LIBS jointd_check_config)
-jointd_test(test_controller controller_test.cpp controller_config_test.cpp LIBS jointd_controller
+jointd_test(test_controller controller_test.cpp controller_config_test.cpp
+  controller_threads_test.cpp LIBS jointd_controller
   jointd_in_process_rig)
 # Runs the programs: needs jointd, jointsim and jointctl built first.
 jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)

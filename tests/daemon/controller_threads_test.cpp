@@ -1,0 +1,83 @@
+// The controller's two sides on two threads, as in jointd: the loop thread cycles (with the
+// in-process rig) while a client thread submits commands, takes snapshots, drains events and
+// acks through ControllerPort. Every command is answered exactly once, snapshots are never torn
+// (each is one cycle's: its sequence equals its cycle count) and only move forward. Run it under
+// ThreadSanitizer with -DJOINTD_TSAN=ON (scripts/sanitizers.sh).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <map>
+#include <thread>
+
+#include "daemon/controller.hpp"
+#include "daemon/in_process_rig.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
+  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml";
+  InProcessRig rig(file);
+  Controller c(load_controller_config(file), rig.controller_buses());
+  c.start_boot(rig.now_ns());
+  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
+  ASSERT_TRUE(c.boot_ok());
+
+  std::atomic<bool> done{false};
+  std::thread loop([&] {
+    for (int k = 0; k < 6000 && !done.load(); ++k) {
+      c.cycle(rig.now_ns());
+      rig.step(c.period());
+      if (k % 8 == 0) std::this_thread::yield();  // let the client interleave
+    }
+    done.store(true);
+  });
+
+  std::map<std::uint64_t, int> acks;
+  std::uint64_t next_id = 0, last_sequence = 0, snapshots = 0, torn = 0, backwards = 0;
+  int events = 0;
+  const auto submit = [&](CommandKind k, double q) {
+    Command cmd;
+    cmd.id = ++next_id;
+    cmd.kind = k;
+    cmd.dofs = 6;
+    cmd.positions.fill(q);
+    cmd.speed_scale = 0.8;
+    acks[cmd.id];  // expected
+    if (auto refused = c.submit(cmd)) ++acks[refused->id];
+  };
+  submit(CommandKind::kEnable, 0);
+  int phase = 0;
+  while (!done.load()) {
+    Status s;
+    if (c.latest_status(s)) {
+      ++snapshots;
+      if (s.sequence != s.loop.cycles) ++torn;
+      if (s.sequence <= last_sequence) ++backwards;
+      last_sequence = s.sequence;
+      // A command now and then, whatever the state: some are refused, all are answered.
+      if (snapshots % 200 == 0 && phase < 40) {
+        ++phase;
+        submit(phase % 5 == 0 ? CommandKind::kStop : CommandKind::kMoveJoints,
+               phase % 2 ? 0.3 : -0.3);
+      }
+    }
+    Event e;
+    while (c.pop_event(e)) ++events;
+    CommandAck a;
+    while (c.pop_ack(a)) ++acks[a.id];
+    std::this_thread::yield();
+  }
+  loop.join();
+  CommandAck a;
+  while (c.pop_ack(a)) ++acks[a.id];
+  EXPECT_GT(snapshots, 100u);
+  EXPECT_EQ(torn, 0u);
+  EXPECT_EQ(backwards, 0u);
+  EXPECT_GT(events, 2);
+  for (const auto& [id, count] : acks) EXPECT_EQ(count, 1) << "command " << id;
+  EXPECT_EQ(acks.size(), next_id);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
