@@ -28,8 +28,11 @@ struct Problem {
 class CandidateSink {
  public:
   CandidateSink(const Profile& brake_template, const JointState& target, const JointLimits& lim,
-                ExtremalProfiles& out)
-      : base_(brake_template), target_(target), lim_(lim), out_(out) {}
+                ExtremalProfiles& out, bool first_only)
+      : base_(brake_template), target_(target), lim_(lim), out_(out), first_only_(first_only) {}
+
+  // The one profile that exists has been found: the remaining cases need not run.
+  bool done() const { return first_only_ && out_.candidate_count > 0; }
 
   // main_t: 7 phase times of the UDDU pattern (mirrored by sign). End-position residual,
   // integrated from the brake's end state without building a profile (polishing only).
@@ -91,6 +94,7 @@ class CandidateSink {
   const JointState& target_;
   const JointLimits& lim_;
   ExtremalProfiles& out_;
+  bool first_only_;
 };
 
 // Refines x with secant-Newton steps on the exact (integrated) end-position residual. Roots
@@ -165,6 +169,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
 
   const double bracket = 1e-9 * (A + B);
 
+  if (sink.done()) return;
   // --- ACC0_ACC1: a0 -> A, hold h1, A -> -B, hold h2, -B -> af. Quadratic in h1.
   {
     auto times = [&](double h1, double* t) {
@@ -200,6 +205,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
         double t[7];
         times(h1, t);
         sink.offer(t, sign, ReachedLimits::kAcc0Acc1);
+        if (sink.done()) return;
       }
     }
   }
@@ -208,6 +214,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
   const double X = 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a02 * v0 +
                    12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2;
 
+  if (sink.done()) return;
   // --- ACC0: a0 -> A, hold h1, A -> w, w -> af. Quartic in w.
   {
     auto times = [&](double w, double* t) {
@@ -235,9 +242,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
       double t[7];
       times(w, t);
       sink.offer(t, sign, ReachedLimits::kAcc0);
+      if (sink.done()) return;
     }
   }
 
+  if (sink.done()) return;
   // --- ACC1: a0 -> u, u -> -B, hold h2, -B -> af. Quartic in u.
   {
     auto times = [&](double u, double* t) {
@@ -266,9 +275,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
       double t[7];
       times(u, t);
       sink.offer(t, sign, ReachedLimits::kAcc1);
+      if (sink.done()) return;
     }
   }
 
+  if (sink.done()) return;
   // --- NONE: a0 -> u (+J), u -> w (-J), w -> af (+J), with u^2 - w^2 = K.
   {
     const double K = J * (vf - v0) + 0.5 * (a02 - af2);
@@ -327,6 +338,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
         double t[7];
         times(x, t);
         sink.offer(t, sign, ReachedLimits::kNone);
+        if (sink.done()) return;
       }
     }
   }
@@ -335,7 +347,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
 }  // namespace
 
 bool extremal_profiles(const JointState& start, const JointState& target, const JointLimits& lim,
-                       ExtremalProfiles& out) {
+                       ExtremalProfiles& out, Enumeration enumeration) {
   out.candidate_count = 0;
   out.blocked_count = 0;
   Profile base;
@@ -348,7 +360,9 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
   const int bend = Profile::kBrakePhases;
   const double p0 = base.p[bend], v0 = base.v[bend], a0 = base.a[bend];
 
-  CandidateSink sink(base, target, lim, out);
+  const bool first_only =
+      enumeration == Enumeration::kAuto && target.velocity == 0.0 && target.acceleration == 0.0;
+  CandidateSink sink(base, target, lim, out, first_only);
   // Already there (after the brake): the empty profile.
   {
     const double t[7] = {0, 0, 0, 0, 0, 0, 0};
@@ -364,7 +378,11 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
                    lim.max_acceleration,
                    -lim.min_acceleration,
                    lim.max_jerk};
-  solve_uddu(up, 1.0, sink);
+  // For a target at rest, the direction it lies in beyond the stopping point first.
+  const bool down_first =
+      first_only &&
+      target.position - p0 < time_optimal_velocity_change(v0, a0, 0.0, 0.0, lim).displacement;
+  if (!down_first) solve_uddu(up, 1.0, sink);
   const JointLimits m = lim.mirrored();
   const Problem down{-v0,
                      -a0,
@@ -376,7 +394,8 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
                      m.max_acceleration,
                      -m.min_acceleration,
                      m.max_jerk};
-  solve_uddu(down, -1.0, sink);
+  if (!sink.done()) solve_uddu(down, -1.0, sink);
+  if (down_first && !sink.done()) solve_uddu(up, 1.0, sink);
 
   int n = out.candidate_count;
   if (n == 0) return false;

@@ -35,10 +35,17 @@ struct ExtremalProfiles {
   }
 };
 
+// How many extremal profiles to look for. A target at rest has exactly one valid extremal
+// profile (no blocked intervals: every longer duration can be reached by arriving more
+// slowly), so kAuto stops at the first one found for it, trying first the direction the
+// target lies in beyond the stopping point; moving targets get every profile. kAll always
+// enumerates everything (the tests compare the two).
+enum class Enumeration { kAuto, kAll };
+
 // Position interface, full state target. Includes the brake when the start is outside the
 // limits. Returns false only if no valid profile was found (a bug or invalid input).
-bool extremal_profiles(const JointState& start, const JointState& target,
-                       const JointLimits& limits, ExtremalProfiles& out);
+bool extremal_profiles(const JointState& start, const JointState& target, const JointLimits& limits,
+                       ExtremalProfiles& out, Enumeration enumeration = Enumeration::kAuto);
 
 // Sets brake phases (0-1) and main phases (2-8) from times with the UDDU jerk pattern scaled
 // by sign (+1 up, -1 down), then finalizes from start.

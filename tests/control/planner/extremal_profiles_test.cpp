@@ -59,6 +59,32 @@ TEST(ExtremalProfiles, RandomSweepMovingTargets) {
   sweep(2002, true);
 }
 
+// A target at rest has exactly one valid extremal profile, so step 1 stops at the first it
+// finds (kAuto). Checked against the full enumeration (kAll): the same minimum every time, and
+// the full enumeration indeed finds no second profile (no blocked interval).
+TEST(ExtremalProfiles, TargetAtRestFirstProfileIsTheOnlyOne) {
+  for (double decades : {1.5, 3.0}) {
+    Rng rng(decades > 2 ? 6007 : 6006);
+    int several = 0;
+    for (int k = 0; k < 25000; ++k) {
+      const InputParameter in = test::random_request(rng, 1, false, decades);
+      const JointLimits l = joint_limits(in, 0);
+      const JointState s{in.current_position[0], in.current_velocity[0],
+                         in.current_acceleration[0]};
+      const JointState t{in.target_position[0], 0.0, 0.0};
+      ExtremalProfiles first, all;
+      ASSERT_TRUE(extremal_profiles(s, t, l, first, Enumeration::kAuto));
+      ASSERT_TRUE(extremal_profiles(s, t, l, all, Enumeration::kAll));
+      ASSERT_NEAR(first.min_duration(), all.min_duration(), 1e-12 * (1 + all.min_duration()))
+          << k << " " << test::describe(in);
+      EXPECT_EQ(all.blocked_count, 0) << k << " " << test::describe(in);
+      several += all.candidate_count > 1;
+    }
+    // Two profiles only as one near-tangent profile found twice (within 1e-8 of each other).
+    EXPECT_LE(several, 5) << "decades " << decades;
+  }
+}
+
 // Textbook S-curve (rest to rest, symmetric limits), computed from the peak velocity by
 // bisection on the travelled distance: an independent reference for the minimum duration.
 double s_curve_duration(double D, double V, double A, double J) {
