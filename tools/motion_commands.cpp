@@ -59,6 +59,14 @@ json::Value positions_json(const jointd_msgs::Status& s) {
 }
 
 // Waits for the motion-finished event of `id`, a fault, or silence. Returns the exit status.
+// The first snapshot taken at or after the loop time `stamp` (the positions when an event
+// happened, not those of a sample still queued from before); `last` if none comes soon.
+void snapshot_since(DdsClient& client, std::int64_t stamp, jointd_msgs::Status& last) {
+  const auto deadline = Clock::now() + std::chrono::seconds(1);
+  jointd_msgs::Status s;
+  while (last.stamp_ns() < stamp && client.next_status(s, deadline)) last = s;
+}
+
 int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t id,
                     std::int64_t t0, jointd_msgs::Status last, std::ostream& out,
                     std::ostream& err) {
@@ -72,15 +80,14 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
     while (client.next_event(e, Clock::now())) {
       const auto kind = static_cast<daemon::EventKind>(e.kind());
       if (kind == daemon::EventKind::kMotionFinished && e.command_id() == id) {
-        // One more snapshot, so the positions are those at rest, not of the cycle before.
-        client.next_status(last, Clock::now() + std::chrono::milliseconds(200));
+        snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = true;
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 0;
       }
       if (kind == daemon::EventKind::kFault && e.stamp_ns() >= t0) {
-        client.next_status(last, Clock::now() + std::chrono::milliseconds(200));
+        snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = false;
         result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(e.fault()));
         result["reason"] = e.text();
@@ -175,7 +182,10 @@ int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   daemon::Command c;
   c.kind = CommandKind::kMoveJoints;
-  c.positions = parse_list("--positions", args.required_option("--positions"), c.dofs);
+  // Read before finish() but complained about after it, so a typo ("--position") is reported
+  // as such, with its "did you mean", rather than as a missing --positions.
+  const std::optional<std::string> positions = args.option("--positions");
+  if (positions) c.positions = parse_list("--positions", *positions, c.dofs);
   c.speed_scale = args.number_option("--speed-scale", 1.0);
   if (auto s = args.option("--sync")) c.synchronization = parse_sync(*s);
   const std::vector<std::string> waypoints = args.repeated_option("--waypoint");
@@ -192,6 +202,7 @@ int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   }
   const bool wait = args.flag("--wait");
   args.finish();
+  if (!positions) throw UsageError("missing --positions (required)");
   return send_command(c, o, wait, "move", out, err);
 }
 
@@ -199,10 +210,12 @@ int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   daemon::Command c;
   c.kind = CommandKind::kJog;
-  c.velocities = parse_list("--velocities", args.required_option("--velocities"), c.dofs);
+  const std::optional<std::string> velocities = args.option("--velocities");
+  if (velocities) c.velocities = parse_list("--velocities", *velocities, c.dofs);
   c.has_velocities = true;
   c.speed_scale = args.number_option("--speed-scale", 1.0);
   args.finish();
+  if (!velocities) throw UsageError("missing --velocities (required)");
   return send_command(c, o, false, "jog", out, err);
 }
 

@@ -31,7 +31,7 @@ jointd_test(test_plan_command plan_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/
 if(TARGET dds_bridge_helper)
   jointd_test(test_dds_commands dds_commands_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/daemon/dds/asan_options.cpp LIBS jointd_dds_commands)
-  add_dependencies(test_dds_commands dds_bridge_helper)
+  add_dependencies(test_dds_commands dds_bridge_helper jointctl)
   target_compile_definitions(test_dds_commands PRIVATE
-    DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
+    DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 endif()

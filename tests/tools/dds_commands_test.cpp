@@ -132,6 +132,20 @@ TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
   EXPECT_NE(m.err.find("no jointd on DDS domain " + domain), std::string::npos) << m.err;
 }
 
+// The built program: what the shell sees (exit status, stderr) when nobody answers and on a typo.
+TEST(JointctlDds, ProgramExitsWith2AndSaysWhy) {
+  const std::string domain = std::to_string(unique_domain());
+  Subprocess none(JOINTCTL_PATH, {"enable", "--dds-domain", domain, "--timeout", "0.3"});
+  const auto r = none.finish("", std::chrono::seconds(10));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "jointctl enable: no jointd on DDS domain " + domain + " answered within 0.3 s\n");
+  EXPECT_EQ(r.out, "");
+  Subprocess typo(JOINTCTL_PATH, {"move", "--position", "0,0,0"});
+  const auto t = typo.finish("", std::chrono::seconds(10));
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_NE(t.err.find("did you mean '--positions'"), std::string::npos) << t.err;
+}
+
 TEST(JointctlDds, UsageErrorsNameTheProblem) {
   const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
     try {
