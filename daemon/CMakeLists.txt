@@ -5,8 +5,8 @@ jointd_library(jointd_daemon_api api/controller_state.cpp api/command.cpp api/ev
 target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety)
 
 jointd_library(jointd_check_config check_config.cpp)
-target_link_libraries(jointd_check_config PUBLIC jointd_robot_config jointd_transmission_config
-  jointd_canopen_config jointd_drivers)
+target_link_libraries(jointd_check_config PUBLIC jointd_controller jointd_robot_config
+  jointd_transmission_config jointd_canopen_config jointd_drivers)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety

@@ -7,6 +7,7 @@
 #include "config/canopen_loader.hpp"
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
+#include "daemon/controller_config.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/bus_budget.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
@@ -63,6 +64,36 @@ void print_motor_limits(std::ostream& out, const kin::Model& model,
   }
 }
 
+// The controller's view: which drive turns which motor in which mode, and the safety limits.
+// Throws config::ConfigError on a bad controller: / safety: section.
+void print_controller(std::ostream& out, const std::string& path,
+                      const std::optional<std::string>& bus_uri) {
+  const ControllerConfig c = load_controller_config(path, bus_uri);
+  out << "controller: cycle " << c.period * 1e3 << " ms, feed-forward " << c.feedforward
+      << ", enable timeout " << c.enable_timeout << " s\n";
+  out << "  motor            drive (bus, node)            mode   following error limit\n";
+  for (int m = 0; m < c.robot.nq; ++m) {
+    const auto k = static_cast<std::size_t>(m);
+    const DriveBinding& d = c.drives[k];
+    const auto& node = c.canopen.buses[d.bus].nodes[d.node];
+    const std::string motor =
+        k < c.drive_train.motors.size() && !c.drive_train.motors[k].name.empty()
+            ? c.drive_train.motors[k].name
+            : c.robot.joints[k].name;
+    const char* mode = c.mode[k] == control::servo::AxisMode::kPosition   ? "csp"
+                       : c.mode[k] == control::servo::AxisMode::kVelocity ? "csv"
+                                                                          : "cst";
+    const bool rev = c.robot.joints[k].type == kin::JointType::kRevolute;
+    out << "  " << std::left << std::setw(16) << motor << std::setw(29)
+        << (node.name + " (" + c.canopen.buses[d.bus].name + ", " + std::to_string(node.id) + ")")
+        << std::setw(7) << mode << std::right << std::setprecision(3)
+        << c.supervisor.following_error[k] * (rev ? kDeg : 1.0) << (rev ? " deg" : " m") << '\n';
+  }
+  out << "  position margin " << c.supervisor.position_margin << ", velocity margin "
+      << c.supervisor.velocity_margin * 100 << " %, " << c.supervisor.max_consecutive_overruns
+      << " consecutive overruns fault\n";
+}
+
 }  // namespace
 
 int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostream& err) {
@@ -105,6 +136,7 @@ int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostr
       diag.throw_if_any();
       out << "no canopen: section (no CAN buses to budget)\n";
     }
+    if (root && root->IsMap() && (*root)["canopen"]) print_controller(out, path, options.bus_uri);
     if (problems > 0) {
       err << "configuration refused: " << problems << " problem(s)\n";
       return 2;

@@ -24,7 +24,8 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     : config_(std::move(config)),
       buses_(std::move(buses)),
       planner_(config_.period),
-      probe_(config_.period) {
+      probe_(config_.period),
+      supervisor_(config_.supervisor) {
   if (buses_.size() != config_.canopen.buses.size())
     throw std::invalid_argument("controller: " + std::to_string(config_.canopen.buses.size()) +
                                 " buses configured, " + std::to_string(buses_.size()) + " given");
@@ -203,8 +204,14 @@ void Controller::hold_here() {
   setpoint_.acceleration.setZero(n);
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    // Inside the limits by construction: the planner refuses a start outside them.
-    const double q = std::clamp(servo_->q[j], input_.position_min[k], input_.position_max[k]);
+    // An arm parked outside a joint's range holds where it is: that joint's limit is widened to
+    // here (planner and supervisor) until a move has brought it back inside.
+    const double q = servo_->q[j];
+    const kin::JointLimits& l = config_.robot.joints[k].limits;
+    input_.position_min[k] = std::min(l.position_min, q);
+    input_.position_max[k] = std::max(l.position_max, q);
+    supervisor_.position_min[k] = input_.position_min[k];
+    supervisor_.position_max[k] = input_.position_max[k];
     input_.current_position[k] = q;
     input_.target_position[k] = q;
     setpoint_.position[j] = q;
@@ -215,6 +222,22 @@ void Controller::hold_here() {
   input_.waypoint_count = 0;
   planner_.reset();
   motion_ = MotionState::kIdle;
+}
+
+void Controller::restore_limits() {
+  for (int j = 0; j < config_.robot.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const kin::JointLimits& l = config_.robot.joints[k].limits;
+    const double q = input_.current_position[k];
+    if (input_.position_min[k] < l.position_min && q >= l.position_min) {
+      input_.position_min[k] = l.position_min;
+      supervisor_.position_min[k] = l.position_min;
+    }
+    if (input_.position_max[k] > l.position_max && q <= l.position_max) {
+      input_.position_max[k] = l.position_max;
+      supervisor_.position_max[k] = l.position_max;
+    }
+  }
 }
 
 void Controller::ack(const Command& c, AckCode code, int joint, double value, std::uint8_t detail) {
@@ -246,6 +269,7 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
     case CommandKind::kEnable:
       if (state_ != ControllerState::kInactive) return ack(c, AckCode::kWrongState);
       control::servo::reset(servo_model_, *servo_);
+      hold_here();  // this cycle's pose: limits widened to it before the supervisor looks
       enable_deadline_ns_ = now_ns + seconds_to_ns(config_.enable_timeout);
       enter(ControllerState::kEnabling, now_ns);
       return ack(c, AckCode::kAccepted);
@@ -464,7 +488,7 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   if (state_ == ControllerState::kInactive) {
     // Power off: only what makes enabling impossible (bus, drives) is a fault; where the arm
     // stands and how the loop keeps time are not yet.
-    safety::SupervisorModel m = config_.supervisor;
+    safety::SupervisorModel m = supervisor_;
     for (std::size_t j = 0; j < kMaxJoints; ++j) {
       m.position_min[j] = -INFINITY;
       m.position_max[j] = INFINITY;
@@ -480,7 +504,7 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   in.qd = &servo_->qd;
   in.q_setpoint = tracking() ? &setpoint_.position : nullptr;
   in.consecutive_overruns = consecutive_overruns_;
-  const safety::Verdict v = safety::supervise(config_.supervisor, in);
+  const safety::Verdict v = safety::supervise(supervisor_, in);
   if (!v.ok()) fault(v, now_ns);
 }
 
@@ -488,9 +512,10 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
   const int n = config_.robot.nq;
   if (!tracking()) {
     // Not following a plan: command where the arm is, so enabling never jumps.
-    if (state_ != ControllerState::kEnabling) hold_here();
+    hold_here();
     return;
   }
+  restore_limits();
   if (motion_ == MotionState::kIdle) return;  // holding setpoint_
   if (motion_ == MotionState::kJogging) {
     // Stop in time before a position limit: the braking distance at the current speed.

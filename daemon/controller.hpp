@@ -85,7 +85,8 @@ class Controller final : public ControllerPort {
   void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
            std::uint8_t detail = 0);
   bool tracking() const;
-  void hold_here();  // setpoint := measured joint state, at rest
+  void hold_here();       // setpoint := measured joint state, at rest
+  void restore_limits();  // a joint back inside its range gets its own limits again
   void set_limits(double speed_scale);
   void start_stop(bool then_disable);
   // Index of the first coupled limit the planned path leaves (−1: none).
@@ -115,6 +116,8 @@ class Controller final : public ControllerPort {
   control::planner::OutputParameter output_;
   control::planner::Planner probe_;  // checks a new request before it replaces the current one
   control::planner::Trajectory probe_trajectory_;
+  control::safety::SupervisorModel supervisor_;  // the config's, with limits widened to a
+                                                 // pose parked outside them (until back inside)
   std::uint64_t motion_command_ = 0;
   bool disable_after_stop_ = false;
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now

@@ -107,22 +107,23 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
     s.max_velocity[k] = joint.limits.velocity;
     s.following_error[k] = joint.type == kin::JointType::kRevolute ? 0.1 : 0.01;
   }
-  if (c.robot.coupled_limits.size() > static_cast<std::size_t>(s.kMaxCoupled))
-    throw std::invalid_argument(c.file + ": more than " + std::to_string(s.kMaxCoupled) +
-                                " coupled limits");
-  for (const kin::CoupledLimit& l : c.robot.coupled_limits) {
-    const auto k = static_cast<std::size_t>(s.coupled_count++);
-    for (int j = 0; j < n; ++j)
-      s.coupled_coefficients[k][static_cast<std::size_t>(j)] = l.coefficients[j];
-    s.coupled_min[k] = l.min;
-    s.coupled_max[k] = l.max;
-  }
   s.position_margin = 0.01;
   s.velocity_margin = 0.25;
   s.max_consecutive_overruns = 10;
 
   config::Diagnostics diag(c.file);
   const std::optional<YAML::Node> root = config::parse_yaml_file(c.file, diag);
+  if (c.robot.coupled_limits.size() > static_cast<std::size_t>(s.kMaxCoupled))
+    diag.add(1, 1, "coupled_limits", "at most " + std::to_string(s.kMaxCoupled) + " coupled limits",
+             std::to_string(c.robot.coupled_limits.size()));
+  for (const kin::CoupledLimit& l : c.robot.coupled_limits) {
+    if (s.coupled_count == s.kMaxCoupled) break;
+    const auto k = static_cast<std::size_t>(s.coupled_count++);
+    for (int j = 0; j < n; ++j)
+      s.coupled_coefficients[k][static_cast<std::size_t>(j)] = l.coefficients[j];
+    s.coupled_min[k] = l.min;
+    s.coupled_max[k] = l.max;
+  }
   diag.throw_if_any();
   const auto top = [&](const char* key) -> std::optional<config::YamlNode> {
     if (!root || !root->IsMap() || !(*root)[key]) return std::nullopt;

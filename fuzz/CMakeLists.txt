@@ -16,7 +16,7 @@ function(jointd_fuzz name)
   jointd_target_warnings(${name})
 endfunction()
 
-foreach(dir tools drivers config rig dds)
+foreach(dir tools drivers config rig dds daemon)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

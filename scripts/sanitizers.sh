@@ -24,7 +24,7 @@ for kind in "${kinds[@]}"; do
   for t in test_controller test_command_check test_supervisor test_servo_cycle; do
     # The allocation counter's hook and the sanitizers' allocators do not mix: those tests skip.
     if "$build/tests/$t" --gtest_brief=1 >"$build/$t.log" 2>&1; then
-      echo "$kind $t: ok ($(grep -c '^\[       OK' "$build/$t.log" || true) passed)"
+      echo "$kind $t: ok ($(grep -o "PASSED.*" "$build/$t.log"))"
     else
       echo "$kind $t: FAILED (see $build/$t.log)"; status=1
     fi

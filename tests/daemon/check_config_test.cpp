@@ -39,17 +39,18 @@ std::string robot_only(const char* name) {
   return text.substr(0, text.find("\ncanopen:")) + "\n";
 }
 
-// Six CSP drives with a 4-byte RPDO and an 8-byte TPDO each on one 1 Mbit/s bus (can-wire.md).
+// Six CSP drives with a 6-byte RPDO (controlword + target) and an 8-byte TPDO each on one
+// 1 Mbit/s bus.
 std::string canopen_section(int rate_hz) {
   std::string s = "canopen:\n  cycle_rate: " + std::to_string(rate_hz) +
                   "\n  buses:\n    - name: can0\n      uri: loopback://check\n      drives:\n";
   for (int n = 1; n <= 6; ++n)
     s +=
-        "        - name: joint" + std::to_string(n) + "\n          node: " + std::to_string(n) +
+        "        - name: j" + std::to_string(n) + "\n          node: " + std::to_string(n) +
         "\n          mode: csp\n"
         "          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: "
         "1.0}\n"
-        "          rpdo:\n            - {number: 1, transmission_type: 1, map: [target_position]}\n"
+        "          rpdo:\n            - {number: 1, transmission_type: 1, map: [controlword, target_position]}\n"
         "          tpdo:\n            - {number: 1, transmission_type: 1, map: [statusword, "
         "position_actual, torque_actual]}\n";
   return s;
@@ -97,6 +98,29 @@ TEST(CheckConfig, JointLimitsBeyondTheMotorsAndBadYamlAreRefused) {
   const Outcome broken = check(write("check_broken.yaml", "name: x\njoints: 3\n"));
   EXPECT_EQ(broken.status, 2);
   EXPECT_NE(broken.err.find("joints"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// --check-config runs the controller's own checks too, so the service's ExecStartPre catches
+// what would stop jointd (a typo in safety:, a drive bound to no motor).
+TEST(CheckConfig, AlsoChecksTheControllerSections) {
+  std::ostringstream out, err;
+  CheckConfigOptions o;
+  o.config_file = "puma560";
+  EXPECT_EQ(check_config(o, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("following error limit"), std::string::npos) << out.str();
+  const std::string text =
+      read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml") +
+      "safety:\n  velocity_marg: 0.3\n";
+  o.config_file = write("check_safety_typo.yaml", text);
+  std::ostringstream out2, err2;
+  EXPECT_EQ(check_config(o, out2, err2), 2);
+  EXPECT_NE(err2.str().find("safety.velocity_marg"), std::string::npos) << err2.str();
 }
 
 }  // namespace

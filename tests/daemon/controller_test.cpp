@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "daemon/api/command_check.hpp"
 #include "daemon/in_process_rig.hpp"
@@ -373,6 +375,74 @@ TEST(Controller, RespectsCoupledLimitsOnTheTargetAndOnTheWay) {
       3000));
   EXPECT_LE(worst, 40.0 * M_PI / 180.0);
   EXPECT_FALSE(arm.saw(EventKind::kFault));
+}
+
+}  // namespace
+}  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// An arm parked outside a joint's range (here: the PUMA's joint 1 range moved to [0.1, 2] while
+// the rig starts at 0) can be enabled without a fault or a jump, and moved back inside; once
+// inside, the joint's own limits hold again.
+TEST(Controller, ArmParkedOutsideItsRangeIsEnabledAndMovedBack) {
+  std::ifstream in(robot_file("puma560"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "limits: {min: -160 deg, max: 160 deg,";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "limits: {min: 0.1, max: 2.0,");
+  const std::string path = std::string(JOINTD_BINARY_DIR) + "/parked-outside.yaml";
+  std::ofstream(path) << yaml;
+  InProcessRig rig(path);
+  Controller c(load_controller_config(path), rig.controller_buses());
+  c.start_boot(rig.now_ns());
+  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
+  ASSERT_TRUE(c.boot_ok());
+  std::vector<CommandAck> acks;
+  bool finished = false, faulted = false;
+  const auto cycles = [&](int k) {
+    for (; k > 0; --k) {
+      c.cycle(rig.now_ns());
+      rig.step(c.period());
+      Event e;
+      while (c.pop_event(e)) {
+        finished = finished || e.kind == EventKind::kMotionFinished;
+        faulted = faulted || e.kind == EventKind::kFault;
+      }
+      CommandAck a;
+      while (c.pop_ack(a)) acks.push_back(a);
+    }
+  };
+  Command cmd;
+  cmd.id = 1;
+  cmd.kind = CommandKind::kEnable;
+  ASSERT_FALSE(c.submit(cmd));
+  cycles(100);
+  ASSERT_EQ(c.state(), ControllerState::kActive)
+      << to_string(c.status().fault) << " joint " << c.status().fault_joint << " value "
+      << c.status().fault_value;
+  const double start = c.status().joints[0].position;
+  EXPECT_LT(start, 0.1);
+  EXPECT_NEAR(c.status().joints[0].setpoint_position, start, 1e-3);  // no jump
+  cmd.id = 2;
+  cmd.kind = CommandKind::kMoveJoints;
+  cmd.dofs = 6;
+  cmd.positions = {0.5, 0, 0, 0, 0, 0};
+  ASSERT_FALSE(c.submit(cmd));
+  cycles(1500);
+  EXPECT_TRUE(finished);
+  EXPECT_FALSE(faulted);
+  EXPECT_NEAR(c.status().joints[0].position, 0.5, 5e-3);
+  cmd.id = 3;
+  cmd.positions = {0.05, 0, 0, 0, 0, 0};
+  const auto refused = c.submit(cmd);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->code, AckCode::kOutsideLimits);
+  for (const CommandAck& a : acks) EXPECT_TRUE(a.accepted()) << a.id;
+  std::remove(path.c_str());
 }
 
 }  // namespace

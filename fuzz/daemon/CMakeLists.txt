@@ -1,0 +1,2 @@
+jointd_fuzz(controller_config_fuzz controller_config_fuzz.cpp LIBS jointd_controller)
+target_compile_definitions(controller_config_fuzz PRIVATE JOINTD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
