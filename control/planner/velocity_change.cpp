@@ -5,86 +5,6 @@
 
 namespace jointd::control::planner {
 
-namespace {
-
-void finish(VelocityChange& c, double v, double a) {
-  double p = 0.0;
-  c.duration = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double t = c.t[k], j = c.j[k];
-    if (t == 0.0) continue;  // leaves the state as it is
-    p += t * (v + t * (0.5 * a + t * j * (1.0 / 6.0)));
-    v += t * (a + 0.5 * j * t);
-    a += j * t;
-    c.duration += t;
-  }
-  c.displacement = p;
-}
-
-}  // namespace
-
-namespace {
-
-// Phase times and jerks of the time-optimal change (duration and displacement left to finish).
-inline void optimal_change_phases(double v, double a, double vf, double af, const JointLimits& lim,
-                                  VelocityChange& c) {
-  const double J = lim.max_jerk, inv_j = 1.0 / J;
-  // Velocity reached by ramping straight from a to af: above it we must go up first.
-  const double v_direct = v + std::fabs(af - a) * (a + af) * (0.5 * inv_j);
-  if (vf >= v_direct) {
-    // Up: a -> peak (+J), hold, peak -> af (-J).  dv = (2 peak^2 - a^2 - af^2) / 2J.
-    const double peak2 = J * (vf - v) + 0.5 * (a * a + af * af);
-    double peak = std::sqrt(std::max(peak2, 0.0));
-    peak = std::max(peak, std::max(a, af));
-    double hold = 0.0;
-    if (peak > lim.max_acceleration) {
-      peak = lim.max_acceleration;
-      hold = (vf - v - (2.0 * peak * peak - a * a - af * af) * (0.5 * inv_j)) / peak;
-      hold = std::max(hold, 0.0);
-    }
-    c.t[0] = std::max((peak - a) * inv_j, 0.0);
-    c.t[1] = hold;
-    c.t[2] = std::max((peak - af) * inv_j, 0.0);
-    c.j[0] = J;
-    c.j[2] = -J;
-  } else {
-    const double peak2 = J * (v - vf) + 0.5 * (a * a + af * af);
-    double peak = -std::sqrt(std::max(peak2, 0.0));
-    peak = std::min(peak, std::min(a, af));
-    double hold = 0.0;
-    if (peak < lim.min_acceleration) {
-      peak = lim.min_acceleration;
-      hold = (vf - v + (2.0 * peak * peak - a * a - af * af) * (0.5 * inv_j)) / peak;
-      hold = std::max(hold, 0.0);
-    }
-    c.t[0] = std::max((a - peak) * inv_j, 0.0);
-    c.t[1] = hold;
-    c.t[2] = std::max((af - peak) * inv_j, 0.0);
-    c.j[0] = -J;
-    c.j[2] = J;
-  }
-}
-
-}  // namespace
-
-VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
-                                            const JointLimits& lim) {
-  VelocityChange c;
-  optimal_change_phases(v, a, vf, af, lim, c);
-  finish(c, v, a);
-  return c;
-}
-
-double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
-                                             const JointLimits& lim) {
-  VelocityChange c;
-  optimal_change_phases(v, a, vf, af, lim, c);
-  // Summed in the same order as finish(), so it equals time_optimal_velocity_change().duration.
-  double d = 0.0;
-  for (int k = 0; k < 3; ++k) d += c.t[k];
-  return d;
-}
-
 bool velocity_change_in_duration(double v, double a, double vf, double af, double T,
                                  const JointLimits& lim, VelocityChange& out) {
   const double J = lim.max_jerk;
@@ -136,7 +56,7 @@ bool velocity_change_in_duration(double v, double a, double vf, double af, doubl
       const double tol = 1e-12 * (T + 1e-300);
       if (c.t[0] < -tol || c.t[1] < -tol || c.t[2] < -tol) continue;
       for (double& t : c.t) t = std::max(t, 0.0);
-      finish(c, v, a);
+      detail::finish(c, v, a);
       out = c;
       return true;
     }
