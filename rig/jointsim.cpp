@@ -156,6 +156,21 @@ bool parse_args(int argc, char** argv, Args* a, std::string* error) {
   return true;
 }
 
+// Runs a configuration step; on an error prints it (config errors carry file:line themselves)
+// and returns false.
+template <typename F>
+bool say_config_errors(const std::string& config, F&& step) {
+  try {
+    step();
+    return true;
+  } catch (const config::ConfigError& e) {
+    std::cerr << "jointsim: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "jointsim: " << config << ": " << e.what() << "\n";
+  }
+  return false;
+}
+
 struct ServedBus {
   std::unique_ptr<can::Bus> bus;
   std::unique_ptr<QueueBus> queue;
@@ -196,15 +211,8 @@ int main(int argc, char** argv) {
   }
   // Open the buses first (the rig serves on them), then build the rig the file describes.
   std::size_t bus_count = 0;
-  try {
-    bus_count = rig::configured_bus_count(args.config);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "jointsim: " << e.what() << "\n";
+  if (!say_config_errors(args.config, [&] { bus_count = rig::configured_bus_count(args.config); }))
     return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
-    return 2;
-  }
   if (bus_count == 0) {
     std::cerr << "jointsim: " << args.config << ": canopen: has no buses\n";
     return 2;
@@ -240,15 +248,10 @@ int main(int argc, char** argv) {
     served.push_back(std::move(s));
   }
   std::unique_ptr<rig::ConfiguredRig> configured;
-  try {
-    configured = std::make_unique<rig::ConfiguredRig>(args.config, rig_buses, faults);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "jointsim: " << e.what() << "\n";
+  if (!say_config_errors(args.config, [&] {
+        configured = std::make_unique<rig::ConfiguredRig>(args.config, rig_buses, faults);
+      }))
     return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "jointsim: " << args.config << ": " << e.what() << "\n";
-    return 2;
-  }
   for (std::size_t b = 0; b < served.size(); ++b) served[b].rig = &configured->rig(b);
   const double cycle = args.cycle > 0 ? args.cycle : configured->cycle();
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <sstream>
 
 #include "daemon/api/command_check.hpp"
@@ -219,15 +220,23 @@ TEST(Controller, StopBrakesToRestAndStaysActive) {
   EXPECT_EQ(arm.controller.state(), ControllerState::kInactive);
 }
 
-TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
+// The PUMA with a rig fault scheduled at t = 3 s, enabled and cycled until the controller faults.
+std::unique_ptr<Arm> faulted_puma(const std::string& fault) {
   std::string why;
-  const auto f = rig::parse_fault("drive_fault:node=2:t=3:code=0x2310:for=0.1", &why);
-  ASSERT_TRUE(f) << why;
-  Arm arm("puma560", {*f});
-  ASSERT_TRUE(arm.boot());
-  ASSERT_TRUE(arm.enable());
-  ASSERT_TRUE(
-      arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+  const auto f = rig::parse_fault(fault, &why);
+  EXPECT_TRUE(f) << why;
+  auto arm = std::make_unique<Arm>("puma560", std::vector<rig::FaultSpec>{*f});
+  EXPECT_TRUE(arm->boot());
+  EXPECT_TRUE(arm->enable());
+  EXPECT_TRUE(
+      arm->run_until([&] { return arm->controller.state() == ControllerState::kFault; }, 1500));
+  return arm;
+}
+
+TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
+  const auto owner = faulted_puma("drive_fault:node=2:t=3:code=0x2310:for=0.1");
+  Arm& arm = *owner;
+  ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
   const Status& s = arm.controller.status();
   // The drive's EMCY usually arrives before the statusword that shows the fault.
   EXPECT_TRUE(s.fault == FaultKind::kDriveFault || s.fault == FaultKind::kEmergency)
@@ -258,14 +267,9 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
 }
 
 TEST(Controller, SilentNodeIsACommunicationFault) {
-  std::string why;
-  const auto f = rig::parse_fault("silent:node=4:t=3", &why);
-  ASSERT_TRUE(f) << why;
-  Arm arm("puma560", {*f});
-  ASSERT_TRUE(arm.boot());
-  ASSERT_TRUE(arm.enable());
-  ASSERT_TRUE(
-      arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+  const auto owner = faulted_puma("silent:node=4:t=3");
+  Arm& arm = *owner;
+  ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
   EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
   EXPECT_EQ(arm.controller.status().fault_joint, 3);
   // The node stays silent: a reset is refused by the facts (the fault stays).
