@@ -138,11 +138,13 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   LoopShared shared;
   std::string rt_notes;
   std::atomic<bool> rt_ready{false};
+  // Made here (its histogram is 9 kB) and read after the thread has joined.
+  auto pacer_owner = std::make_unique<Pacer>(static_cast<std::int64_t>(config.period * 1e9));
   std::thread rt([&] {
     const RealtimeSetup setup = make_thread_realtime(o.realtime);
     rt_notes = setup.notes;
     rt_ready.store(true);
-    Pacer pacer(static_cast<std::int64_t>(config.period * 1e9));
+    Pacer& pacer = *pacer_owner;
     const std::int64_t start = monotonic_now_ns();
     int shutdown_cycles = -1;  // counting down once stopping
     for (;;) {
@@ -197,10 +199,17 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
         (recorder.dropped() ? " (" + std::to_string(recorder.dropped()) + " dropped)" : ""));
   }
   const Status& s = controller.status();
-  say("stopped after " + std::to_string(s.loop.cycles) + " cycles, " +
-      std::to_string(s.loop.overruns) + " overruns, max latency " +
-      std::to_string(s.loop.max_latency_ns / 1000) + " us, max compute " +
-      std::to_string(s.loop.max_exec_ns / 1000) + " us");
+  char line[256];
+  std::snprintf(
+      line, sizeof line,
+      "stopped after %llu cycles, %llu overruns; wake-up latency p50 %.0f us, p99 %.0f us, "
+      "p99.9 %.0f us, max %lld us; max compute %lld us",
+      static_cast<unsigned long long>(s.loop.cycles),
+      static_cast<unsigned long long>(s.loop.overruns), pacer_owner->latency_quantile_us(0.5),
+      pacer_owner->latency_quantile_us(0.99), pacer_owner->latency_quantile_us(0.999),
+      static_cast<long long>(s.loop.max_latency_ns / 1000),
+      static_cast<long long>(s.loop.max_exec_ns / 1000));
+  say(line);
   return 0;
 }
 

@@ -5,7 +5,9 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 namespace jointd::daemon {
@@ -67,7 +69,25 @@ CycleTiming Pacer::wait() {
   started_ns_ = monotonic_now_ns();
   t.latency_ns = started_ns_ - next_ns_;
   next_ns_ += period_ns_;
+  const std::int64_t us = std::max<std::int64_t>(0, t.latency_ns / 1000);
+  const std::int64_t bin = us < kFineBins ? us : kFineBins + (us - kFineBins) / 100;
+  ++histogram_[static_cast<std::size_t>(std::min<std::int64_t>(bin, kFineBins + kCoarseBins))];
+  ++cycles_;
   return t;
+}
+
+double Pacer::latency_quantile_us(double q) const {
+  if (cycles_ == 0) return 0;
+  const auto need = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(cycles_)));
+  std::uint64_t seen = 0;
+  for (std::size_t b = 0; b < histogram_.size(); ++b) {
+    seen += histogram_[b];
+    if (seen >= need && seen > 0) {
+      const auto i = static_cast<double>(b);
+      return b < kFineBins ? i + 1 : kFineBins + (i - kFineBins + 1) * 100;
+    }
+  }
+  return kFineBins + kCoarseBins * 100.0;
 }
 
 void Pacer::done() {

@@ -4,6 +4,7 @@
 // absolute CLOCK_MONOTONIC deadlines and measures wake-up latency, compute time and overruns.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -37,8 +38,15 @@ class Pacer {
   CycleTiming wait();
   void done();
   std::int64_t period_ns() const { return period_ns_; }
+  // Wake-up latency distribution: 1 µs bins up to 1 ms, then 100 µs bins up to 10 ms, the last
+  // bin open. Quantile q in [0, 1] in µs (the bin's upper edge), 0 before any cycle.
+  double latency_quantile_us(double q) const;
+  std::uint64_t cycles() const { return cycles_; }
 
  private:
+  static constexpr int kFineBins = 1000, kCoarseBins = 90;
+  std::array<std::uint64_t, kFineBins + kCoarseBins + 1> histogram_{};
+  std::uint64_t cycles_ = 0;
   std::int64_t period_ns_;
   std::int64_t next_ns_ = 0;
   std::int64_t started_ns_ = 0;

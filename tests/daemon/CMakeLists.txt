@@ -6,6 +6,7 @@ jointd_test(test_controller controller_test.cpp controller_config_test.cpp
 jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)
 add_dependencies(test_jointd_process jointd jointsim jointctl)
 jointd_test(test_command_check api/command_check_test.cpp LIBS jointd_daemon_api)
+jointd_test(test_realtime_loop realtime_loop_test.cpp LIBS jointd_daemon_run)
 
 # Eigen's own heap check around the controller's cycle: the arm's libraries (kinematics,
 # transmission, servo, controller) compiled again with assertions and EIGEN_RUNTIME_NO_MALLOC.
