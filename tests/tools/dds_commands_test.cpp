@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <set>
 #include <string>
+#include <thread>
 
+#include "daemon/dds/bridge.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/tools/command_runner.hpp"
 #include "tests/tools/subprocess.hpp"
@@ -19,8 +22,9 @@ struct Daemon {
   int domain = unique_domain();
   std::unique_ptr<Subprocess> process;
   explicit Daemon(std::vector<std::string> flags) {
-    flags.insert(flags.begin(), std::to_string(domain));
-    process = std::make_unique<Subprocess>(DDS_BRIDGE_HELPER_PATH, flags);
+    std::vector<std::string> words{std::to_string(domain)};
+    for (std::string& f : flags) words.push_back(std::move(f));
+    process = std::make_unique<Subprocess>(DDS_BRIDGE_HELPER_PATH, words);
     EXPECT_EQ(process->read_line(std::chrono::seconds(10)), std::optional<std::string>("ready"));
   }
   std::vector<std::string> with(std::vector<std::string> words) const {
@@ -132,13 +136,76 @@ TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
   EXPECT_NE(m.err.find("no jointd on DDS domain " + domain), std::string::npos) << m.err;
 }
 
+// Each subcommand sends its kind with what the command line gave, intact (a bridge in this
+// process, on a fake controller that records what reached submit()).
+TEST(JointctlDds, EachCommandReachesTheControllerAsTyped) {
+  FakePort port;
+  accept_everything(port);
+  dds::BridgeOptions o;
+  o.participant.domain_id = unique_domain();
+  o.participant.participant_id = 0;  // low, so clients created late in this process find it
+  dds::DdsBridge bridge(port, o);
+  bridge.start();
+  const std::vector<std::string> domain = {"--dds-domain", std::to_string(o.participant.domain_id)};
+  const auto run = [&](tools::CommandFn fn, std::vector<std::string> words) {
+    words.insert(words.end(), domain.begin(), domain.end());
+    const CommandOutput r = run_command(fn, words, "");
+    EXPECT_EQ(r.code, 0) << r.err << r.raw;
+  };
+  run(tools::run_enable, {});
+  run(tools::run_disable, {});
+  run(tools::run_stop, {});
+  run(tools::run_quick_stop, {});
+  run(tools::run_reset_fault, {});
+  run(tools::run_jog, {"--velocities", "0.1,-0.2,0.3", "--speed-scale", "0.5"});
+  run(tools::run_move, {"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.2,0.3", "--sync",
+                        "none", "--speed-scale", "0.25"});
+  const std::vector<daemon::Command> got = port.submitted();
+  ASSERT_EQ(got.size(), 7u);
+  using K = daemon::CommandKind;
+  const K kinds[] = {K::kEnable,     K::kDisable, K::kStop,      K::kQuickStop,
+                     K::kResetFault, K::kJog,     K::kMoveJoints};
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].kind, kinds[i]) << i;
+  EXPECT_EQ(got[5].dofs, 3);
+  EXPECT_EQ(got[5].velocities[1], -0.2);
+  EXPECT_EQ(got[5].speed_scale, 0.5);
+  EXPECT_EQ(got[6].positions[2], -0.5);
+  EXPECT_EQ(got[6].speed_scale, 0.25);
+  EXPECT_EQ(got[6].synchronization, daemon::SyncMode::kNone);
+  ASSERT_EQ(got[6].waypoint_count, 1);
+  EXPECT_EQ(got[6].waypoints[0][1], 0.2);
+  std::set<std::uint64_t> ids;
+  for (const daemon::Command& c : got) ids.insert(c.id);
+  EXPECT_EQ(ids.size(), 7u) << "every command gets a fresh id";
+}
+
+// events --follow keeps printing: a move's finish shows up while it runs.
+TEST(JointctlDds, EventsFollowPrintsNewEvents) {
+  const Daemon& d = daemon_accepting();
+  Subprocess follow(JOINTCTL_PATH, d.with({"events", "--follow"}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CommandOutput m = run_command(tools::run_move, d.with({"--positions", "0.3,0.3,0.3"}), "");
+  ASSERT_EQ(m.code, 0) << m.err;
+  ASSERT_EQ(m.lines.size(), 1u);
+  const std::string wanted = "\"command_id\":" + json::dump(m.lines[0]["id"]);
+  bool seen = false;
+  for (int i = 0; i < 200 && !seen; ++i) {
+    const std::string line = follow.read_line(std::chrono::seconds(3)).value_or("");
+    if (line.empty()) break;
+    seen = line.find("\"motion_finished\"") != std::string::npos &&
+           line.find(wanted) != std::string::npos;
+  }
+  EXPECT_TRUE(seen) << "no motion_finished with " << wanted;
+}
+
 // The built program: what the shell sees (exit status, stderr) when nobody answers and on a typo.
 TEST(JointctlDds, ProgramExitsWith2AndSaysWhy) {
   const std::string domain = std::to_string(unique_domain());
   Subprocess none(JOINTCTL_PATH, {"enable", "--dds-domain", domain, "--timeout", "0.3"});
   const auto r = none.finish("", std::chrono::seconds(10));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "jointctl enable: no jointd on DDS domain " + domain + " answered within 0.3 s\n");
+  EXPECT_EQ(r.err,
+            "jointctl enable: no jointd on DDS domain " + domain + " answered within 0.3 s\n");
   EXPECT_EQ(r.out, "");
   Subprocess typo(JOINTCTL_PATH, {"move", "--position", "0,0,0"});
   const auto t = typo.finish("", std::chrono::seconds(10));

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
         s.fault = daemon::FaultKind::kFollowingError;
         s.fault_joint = 1;
         s.fault_value = 0.05;
+        s.stamp_ns += 1;
         e.stamp_ns = s.stamp_ns;
       });
       e.kind = daemon::EventKind::kFault;

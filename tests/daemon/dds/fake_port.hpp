@@ -181,6 +181,7 @@ inline void accept_everything(FakePort& port) {
       s.last_command_id = c.id;
       s.motion = daemon::MotionState::kIdle;
       for (int j = 0; j < c.dofs; ++j) s.joints[j].position = c.positions[j];
+      s.stamp_ns += 1;  // a new loop time: the snapshot of that time shows the arm at the target
       stamp = s.stamp_ns;
     });
     daemon::Event e;
