@@ -28,7 +28,7 @@ namespace test = jointd::test;
 namespace dds = jointd::dds;
 
 struct Remote {
-  int domain = 100 + static_cast<int>(getpid() % 100);
+  int domain = 1 + static_cast<int>(getpid() % 9);  // 1..9: the tests use 10..99
   std::unique_ptr<test::Subprocess> helper;
   std::unique_ptr<tools::DdsClient> client;
   Remote() {

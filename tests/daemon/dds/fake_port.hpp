@@ -193,10 +193,11 @@ inline void accept_everything(FakePort& port) {
 }
 
 // A domain id of its own for every call in this run (pid-derived base), so parallel runs and
-// leftovers of a killed run do not meet. 10..229.
+// leftovers of a killed run do not meet. 10..99: their RTPS ports (7400 + 250 d ...) stay below
+// Linux's ephemeral range (32768+), where another socket could already hold them.
 inline int unique_domain() {
   static std::atomic<int> next{0};
-  return 10 + static_cast<int>((static_cast<unsigned>(getpid()) * 7u + next++) % 220u);
+  return 10 + static_cast<int>((static_cast<unsigned>(getpid()) * 7u + next++) % 90u);
 }
 
 }  // namespace jointd::test
