@@ -75,7 +75,10 @@ class CandidateSink {
     const double scale = 1e-12 * (1.0 + base_.duration);
     for (int k = 0; k < 7; ++k)
       if (!(main_t[k] >= -scale) || !std::isfinite(main_t[k])) return;
-    Profile p = base_;
+    if (out_.candidate_count >= ExtremalProfiles::kMaxCandidates) return;
+    // Built in the next free slot (kept only by counting it).
+    Profile& p = out_.candidates[out_.candidate_count];
+    p = base_;
     set_main_phases(p, main_t, sign, lim_.max_jerk);
     p.finalize(base_.p[0], base_.v[0], base_.a[0]);
     p.limits = limits;
@@ -85,8 +88,7 @@ class CandidateSink {
     // Same boundary profile found by two neighbouring cases: keep one.
     for (int i = 0; i < out_.candidate_count; ++i)
       if (std::fabs(out_.candidates[i].duration - p.duration) <= 1e-12 * (1.0 + p.duration)) return;
-    if (out_.candidate_count < ExtremalProfiles::kMaxCandidates)
-      out_.candidates[out_.candidate_count++] = p;
+    ++out_.candidate_count;
   }
 
  private:

@@ -27,6 +27,13 @@ bool within_position_limits(const InputParameter& in, const Trajectory& traj, in
   return e.min >= in.position_min[i] - tol && e.max <= in.position_max[i] + tol;
 }
 
+// Copies the joints in use (the rest of out is not read: every query stops at dofs).
+void copy_used(const Trajectory& from, Trajectory& to) {
+  to.dofs = from.dofs;
+  to.duration = from.duration;
+  for (int i = 0; i < from.dofs; ++i) to.profiles[i] = from.profiles[i];
+}
+
 bool same_duration(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * (1.0 + a);
 }
@@ -48,7 +55,9 @@ Result TrajectoryCalculator::calculate(const InputParameter& in, Trajectory& out
 
 Result TrajectoryCalculator::calculate_position(const InputParameter& in, Trajectory& out) {
   const int n = in.dofs;
-  Trajectory traj;
+  // The workspace trajectory (not a local: no zeroing of every joint's profile per call); out
+  // gets the joints in use once the plan is complete.
+  Trajectory& traj = work_;
   traj.dofs = n;
   // Step 1 per joint; with position limits, the fastest extremal profile that stays inside.
   std::array<double, kMaxDofs> t_min{};
@@ -80,13 +89,13 @@ Result TrajectoryCalculator::calculate_position(const InputParameter& in, Trajec
   }
   if (in.synchronization == Synchronization::kNone || n == 1) {
     traj.duration = *std::max_element(t_min.begin(), t_min.begin() + n);
-    out = traj;
+    copy_used(traj, out);
     return Result::kWorking;
   }
   if (in.synchronization == Synchronization::kPhase && phase_synchronize(in, traj)) {
     for (int i = 0; i < n; ++i)
       if (!within_position_limits(in, traj, i)) goto time_sync;
-    out = traj;
+    copy_used(traj, out);
     return Result::kWorking;
   }
 time_sync:
@@ -170,7 +179,7 @@ time_sync:
         continue;
       }
       failed_joint_ = -1;
-      out = traj;
+      copy_used(traj, out);
       return Result::kWorking;
     }
     return position_retries > 0 ? Result::kErrorPositionLimits : Result::kErrorSynchronization;

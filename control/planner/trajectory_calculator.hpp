@@ -26,6 +26,7 @@ class TrajectoryCalculator {
   bool phase_synchronize(const InputParameter& in, Trajectory& out);
 
   std::array<ExtremalProfiles, kMaxDofs> step1_{};
+  Trajectory work_{};
   int failed_joint_ = -1;
 };
 
