@@ -106,24 +106,24 @@ bool profile_within_limits(const Profile& profile, const JointLimits& lim) {
     if (!(profile.t[k] >= 0.0)) return false;
   }
   // The brake phases may start outside the limits; check from the main part on, and the
-  // brake's own end.
-  for (int k = Profile::kBrakePhases; k <= Profile::kPhases; ++k) {
+  // brake's own end. An empty phase leaves the state exactly as it is (finalize), so only the
+  // ends of non-empty phases need checking.
+  auto state_inside = [&](int k) {
     const double a = profile.a[k], v = profile.v[k];
-    if (a > lim.max_acceleration + atol || a < lim.min_acceleration - atol) return false;
-    if (v > lim.max_velocity + vtol || v < lim.min_velocity - vtol) {
-      return false;
-    }
-  }
+    return !(a > lim.max_acceleration + atol || a < lim.min_acceleration - atol ||
+             v > lim.max_velocity + vtol || v < lim.min_velocity - vtol);
+  };
+  if (!state_inside(Profile::kBrakePhases)) return false;
   for (int k = Profile::kBrakePhases; k < Profile::kPhases; ++k) {
     const double t = profile.t[k], j = profile.j[k], a = profile.a[k];
-    if (t <= 0.0 || j == 0.0) continue;
+    if (t <= 0.0) continue;
+    if (!state_inside(k + 1)) return false;
+    if (j == 0.0) continue;
     // Velocity extremum where the acceleration crosses zero inside the phase.
     const double tz = -a / j;
     if (tz > 0.0 && tz < t) {
       const double vz = profile.v[k] + a * tz + 0.5 * j * tz * tz;
-      if (vz > lim.max_velocity + vtol || vz < lim.min_velocity - vtol) {
-        return false;
-      }
+      if (vz > lim.max_velocity + vtol || vz < lim.min_velocity - vtol) return false;
     }
   }
   return true;
