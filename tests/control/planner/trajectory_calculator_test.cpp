@@ -16,7 +16,7 @@ using test::Rng;
 
 int sweep_cases() {
   const char* env = std::getenv("JOINTD_PLANNER_SWEEP");
-  return env ? std::atoi(env) : 10000;
+  return env ? std::atoi(env) : 25000;  // 4 families: 100 000 requests of 1-7 joints
 }
 
 JointState start_of(const InputParameter& in, int i) {
