@@ -36,17 +36,38 @@ class CandidateSink {
 
   // main_t: 7 phase times of the UDDU pattern (mirrored by sign). End-position residual,
   // integrated from the brake's end state without building a profile (polishing only).
-  double residual(const double* main_t, double sign) const {
+  //
+  // With times_h (the phase times at the parameter x + h), also its slope d/dx in the same pass:
+  // lengthening phase k by dt (its jerk j_k) moves the end position by
+  // (v_k + a_k R_k + j_k R_k^2 / 2) dt, with (v_k, a_k) the state at the phase's end and R_k
+  // the time after it; the phase times' own slopes come from the cheap difference quotient.
+  double residual(const double* main_t, double sign, const double* times_h = nullptr,
+                  double h = 0.0, double* slope = nullptr) const {
     static constexpr double kPattern[7] = {1, 0, -1, 0, -1, 0, 1};
     const int b = Profile::kBrakePhases;
     double p = base_.p[b], v = base_.v[b], a = base_.a[b];
     const double J = sign * lim_.max_jerk;
+    double v_end[7], a_end[7], t_used[7];
     for (int k = 0; k < 7; ++k) {
       const double t = std::max(main_t[k], 0.0), j = kPattern[k] * J, a_start = a;
-      if (t == 0.0) continue;  // leaves the state as it is
-      integrate_phase(t, j, p, v, a);
-      // The same snap of a ramp's rounding residue as Profile::finalize.
-      if (std::fabs(a) <= 1e-13 * (std::fabs(a_start) + std::fabs(j) * t)) a = 0.0;
+      t_used[k] = t;
+      if (t != 0.0) {  // an empty phase leaves the state as it is
+        integrate_phase(t, j, p, v, a);
+        // The same snap of a ramp's rounding residue as Profile::finalize.
+        if (std::fabs(a) <= 1e-13 * (std::fabs(a_start) + std::fabs(j) * t)) a = 0.0;
+      }
+      v_end[k] = v;
+      a_end[k] = a;
+    }
+    if (times_h != nullptr) {
+      double d = 0.0, rest = 0.0;
+      for (int k = 6; k >= 0; --k) {
+        const double dt = std::max(times_h[k], 0.0) - t_used[k];
+        if (dt != 0.0)
+          d += (v_end[k] + rest * (a_end[k] + 0.5 * kPattern[k] * J * rest)) * (dt / h);
+        rest += t_used[k];
+      }
+      *slope = d;
     }
     return p - target_.position;
   }
@@ -104,23 +125,29 @@ class CandidateSink {
 template <class Times>
 bool polish(double& x, double step_scale, const Times& times, const CandidateSink& sink,
             double sign) {
-  double t[7];
+  double t[7], th[7];
   times(x, t);
   if (!sink.plausible(t)) return false;
-  double r = sink.residual(t, sign);
   const double settled = sink.settle_tolerance();
+  double d = 0.0;
+  double r = sink.residual(t, sign);
+  if (!(std::fabs(r) > settled)) return true;
+  auto step = [&](double at) { return 1e-7 * (std::fabs(at) + step_scale); };
+  double h = step(x);
+  times(x + h, th);
+  r = sink.residual(t, sign, th, h, &d);
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
-    const double h = 1e-7 * (std::fabs(x) + step_scale);
-    times(x + h, t);
-    const double r2 = sink.residual(t, sign);
-    const double d = (r2 - r) / h;
     if (d == 0.0 || !std::isfinite(d)) break;
     const double xn = x - r / d;
     times(xn, t);
-    const double rn = sink.residual(t, sign);
+    h = step(xn);
+    times(xn + h, th);
+    double dn = 0.0;
+    const double rn = sink.residual(t, sign, th, h, &dn);
     if (!(std::fabs(rn) < std::fabs(r))) break;
     x = xn;
     r = rn;
+    d = dn;
   }
   return true;
 }
