@@ -14,7 +14,7 @@ jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cp
 target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers)
 
 add_executable(jointctl jointctl.cpp commands.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/asan_options.cpp)  # Fast DDS under JOINTD_ASAN
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp)  # Fast DDS under JOINTD_ASAN
 jointd_target_warnings(jointctl)
 # To add a subcommand: its source file to this list and its library to the next (one line each);
 # the declaration and table row go in commands.hpp / commands.cpp.

@@ -30,7 +30,7 @@ jointd_test(test_plan_command plan_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/
 # jointctl's DDS subcommands, in process, against a stand-in jointd in another process.
 if(TARGET dds_bridge_helper)
   jointd_test(test_dds_commands dds_commands_test.cpp
-    ${PROJECT_SOURCE_DIR}/daemon/dds/asan_options.cpp LIBS jointd_dds_commands jointd_dds_bridge)
+    ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands jointd_dds_bridge)
   add_dependencies(test_dds_commands dds_bridge_helper jointctl)
   target_compile_definitions(test_dds_commands PRIVATE
     DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")

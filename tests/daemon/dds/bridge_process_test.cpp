@@ -66,8 +66,11 @@ TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
                  e.command_id() == c.id;
     EXPECT_TRUE(finished);
     EXPECT_EQ(e.text(), "motion finished (command " + std::to_string(c.id) + ")");
+    // The first snapshot of the event's loop time or later (an older one may still be queued).
     jointd_msgs::Status s;
-    ASSERT_TRUE(client.next_status(s, deadline));
+    do {
+      ASSERT_TRUE(client.next_status(s, deadline));
+    } while (s.stamp_ns() < e.stamp_ns());
     EXPECT_EQ(s.last_command_id(), c.id);
     EXPECT_DOUBLE_EQ(s.joints()[1].position(), 0.25);
 
