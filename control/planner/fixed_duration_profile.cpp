@@ -49,7 +49,14 @@ bool inside(const Profile& p, const PositionRange* range) {
 
 bool build(const Profile& base, const CruiseEval& e, const JointState& target,
            const JointLimits& lim, const PositionRange* range, Profile& out) {
-  Profile p = base;
+  // Built in place (out is unspecified when this fails): the brake phases from base, then the
+  // family's seven.
+  Profile& p = out;
+  for (int k = 0; k < Profile::kBrakePhases; ++k) {
+    p.t[k] = base.t[k];
+    p.j[k] = base.j[k];
+  }
+  p.direction = base.direction;
   const double tc = std::max(e.slack, 0.0);
   const double t[7] = {e.f.t[0], e.f.t[1], e.f.t[2], tc, e.l.t[0], e.l.t[1], e.l.t[2]};
   const double j[7] = {e.f.j[0], 0.0, e.f.j[2], 0.0, e.l.j[0], 0.0, e.l.j[2]};
@@ -61,9 +68,7 @@ bool build(const Profile& base, const CruiseEval& e, const JointState& target,
   p.limits = ReachedLimits::kFixedDuration;
   if (!profile_within_limits(p, lim)) return false;
   if (!profile_reaches(p, target.position, target.velocity, target.acceleration)) return false;
-  if (!inside(p, range)) return false;
-  out = p;
-  return true;
+  return inside(p, range);
 }
 
 // Root of a function between x0 and x1 (values of opposite signs) by regula falsi with the

@@ -19,7 +19,7 @@ struct PositionRange {
 };
 
 // With `range`, a profile leaving it is not returned: the next solution of the family is
-// tried, and false means none of them stays inside.
+// tried, and false means none of them stays inside. On false, out is unspecified.
 bool fixed_duration_profile(const JointState& start, const JointState& target,
                             const JointLimits& limits, double duration, Profile& out,
                             const PositionRange* range = nullptr);

@@ -118,8 +118,10 @@ bool profile_within_limits(const Profile& profile, const JointLimits& lim) {
     const double t = profile.t[k], j = profile.j[k], a = profile.a[k];
     if (t <= 0.0) continue;
     if (!state_inside(k + 1)) return false;
-    if (j == 0.0) continue;
-    // Velocity extremum where the acceleration crosses zero inside the phase.
+    // Velocity extremum where the acceleration crosses zero inside the phase: a and j of
+    // opposite signs and |a| < |j| t (tested before dividing).
+    if (!((a > 0.0 && j < 0.0) || (a < 0.0 && j > 0.0)) || !(std::fabs(a) < std::fabs(j) * t))
+      continue;
     const double tz = -a / j;
     if (tz > 0.0 && tz < t) {
       const double vz = profile.v[k] + a * tz + 0.5 * j * tz * tz;
