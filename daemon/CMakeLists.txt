@@ -19,7 +19,8 @@ jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.c
 target_link_libraries(jointd_daemon_run PUBLIC jointd_controller jointd_in_process_rig
   jointd_dds_bridge jointd_drivers PkgConfig::systemd Threads::Threads)
 
-add_executable(jointd jointd_main.cpp)
+# sanitizer_options.cpp: Fast DDS 2.9.1 under ASan/TSan (it only works linked into the program).
+add_executable(jointd jointd_main.cpp dds/sanitizer_options.cpp)
 target_link_libraries(jointd PRIVATE jointd_check_config jointd_daemon_run jointd_tools_core)
 jointd_target_warnings(jointd)
 install(TARGETS jointd RUNTIME DESTINATION bin)

@@ -39,9 +39,10 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
   servo_model_.dynamics_feedforward = config_.feedforward;
   servo_model_.velocity_filter = config_.velocity_filter;
   servo_ = std::make_unique<control::servo::ServoData>(servo_model_);
-  for (VectorJ* v : {&feedback_.position, &feedback_.velocity, &feedback_.torque,
-                     &setpoint_.position, &setpoint_.velocity, &setpoint_.acceleration,
-                     &motor_command_.position, &motor_command_.velocity, &motor_command_.torque})
+  for (VectorJ* v :
+       {&feedback_.position, &feedback_.velocity, &feedback_.torque, &setpoint_.position,
+        &setpoint_.velocity, &setpoint_.acceleration, &motor_command_.position,
+        &motor_command_.velocity, &motor_command_.torque, &feedback_.sample_interval})
     v->setZero(n);
   for (const DriveBinding& d : config_.drives)
     drives_.emplace_back(config_.canopen.drives[d.bus][d.node]);
@@ -152,6 +153,16 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
   write_drives();
   for (auto& m : masters_) m->send_cycle(now_ns);
   publish(now_ns, timing);
+  // A wake-up more than two periods late is worth a line (at most one a second): the drives
+  // held their last setpoint that long.
+  if (timing.latency_ns > 2 * loop_.period_ns && now_ns - last_late_event_ns_ >= 1'000'000'000) {
+    last_late_event_ns_ = now_ns;
+    Event e;
+    e.stamp_ns = now_ns;
+    e.kind = EventKind::kLateCycle;
+    e.value = static_cast<double>(timing.latency_ns) * 1e-9;
+    emit(e);
+  }
 }
 
 void Controller::shutdown() {
@@ -171,6 +182,18 @@ void Controller::read_drives() {
     feedback_.velocity[i] = fb.velocity;
     feedback_.torque[i] = fb.torque;
     feedback_seen_ = feedback_seen_ && ns.tpdos_received > 0;
+    // A new sample stands for the drive's motion over the cycles since the previous one: one
+    // period per SYNC the loop sent (a lost TPDO spans two; a late one arriving with the next is
+    // superseded by it) — never the wall time between arrivals, which a lagging rig or bus
+    // compresses into bursts.
+    ++cycles_since_sample_[m];
+    if (ns.tpdos_received != tpdo_count_[m]) {
+      tpdo_count_[m] = ns.tpdos_received;
+      feedback_.sample_interval[i] = static_cast<double>(cycles_since_sample_[m]) * config_.period;
+      cycles_since_sample_[m] = 0;
+    } else {
+      feedback_.sample_interval[i] = 0.0;
+    }
     safety::AxisHealth& h = health_[m];
     h.drive_fault = ns.tpdos_received > 0 && (fb.state == PowerState::kFault ||
                                               fb.state == PowerState::kFaultReactionActive);

@@ -109,7 +109,9 @@ class Controller final : public ControllerPort {
   transmission::Result measure_result_ = transmission::Result::kOk;
   std::array<control::safety::AxisHealth, kMaxJoints> health_{};
   std::array<cia402::DriveFeedback, kMaxJoints> drive_feedback_{};
-  bool feedback_seen_ = false;  // every drive has sent a TPDO
+  bool feedback_seen_ = false;                          // every drive has sent a TPDO
+  std::array<std::uint64_t, kMaxJoints> tpdo_count_{};  // TPDOs seen per motor's node
+  std::array<std::uint32_t, kMaxJoints> cycles_since_sample_{};
 
   control::planner::Planner planner_;
   control::planner::InputParameter input_;
@@ -131,6 +133,7 @@ class Controller final : public ControllerPort {
   int consecutive_overruns_ = 0;
   std::uint64_t last_command_id_ = 0;
   std::uint64_t events_lost_ = 0;
+  std::int64_t last_late_event_ns_ = -2'000'000'000;
 
   Status status_;
   LoopStats loop_;

@@ -1,56 +1,12 @@
 #include "daemon/realtime_loop.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-#include <sys/mman.h>
 #include <time.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 
 namespace jointd::daemon {
-
-std::int64_t monotonic_now_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
-
-RealtimeSetup make_thread_realtime(const RealtimeOptions& o) {
-  RealtimeSetup s;
-  const auto note = [&](const std::string& what, int err) {
-    if (!s.notes.empty()) s.notes += "; ";
-    s.notes += what + ": " + std::strerror(err);
-  };
-  if (o.lock_memory) {
-    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0)
-      s.locked = true;
-    else
-      note("mlockall", errno);
-  }
-  if (o.priority > 0) {
-    sched_param p{};
-    p.sched_priority = o.priority;
-    const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
-    if (err == 0)
-      s.fifo = true;
-    else
-      note("SCHED_FIFO " + std::to_string(o.priority), err);
-  }
-  if (o.cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(o.cpu, &set);
-    const int err = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-    if (err == 0)
-      s.pinned = true;
-    else
-      note("CPU " + std::to_string(o.cpu), err);
-  }
-  return s;
-}
 
 Pacer::Pacer(std::int64_t period_ns) : period_ns_(period_ns) {
   next_ns_ = monotonic_now_ns() + period_ns_;
@@ -68,7 +24,9 @@ CycleTiming Pacer::wait() {
   }
   started_ns_ = monotonic_now_ns();
   t.latency_ns = started_ns_ - next_ns_;
-  next_ns_ += period_ns_;
+  // The next deadline a full period after the previous one; deadlines already missed by a late
+  // wake-up are skipped, not run back to back (a burst of cycles helps no drive).
+  next_ns_ += period_ns_ * (1 + t.latency_ns / period_ns_);
   const std::int64_t us = std::max<std::int64_t>(0, t.latency_ns / 1000);
   const std::int64_t bin = us < kFineBins ? us : kFineBins + (us - kFineBins) / 100;
   ++histogram_[static_cast<std::size_t>(std::min<std::int64_t>(bin, kFineBins + kCoarseBins))];

@@ -1,32 +1,20 @@
-// The real-time thread's setup and pacing (architecture.md, threads): SCHED_FIFO at a given
-// priority, memory locked, pinned to a CPU — each best effort, so an unprivileged run (tests, a
-// developer's shell) still works and says what it could not get — and a pacer that sleeps to
-// absolute CLOCK_MONOTONIC deadlines and measures wake-up latency, compute time and overruns.
+// The real-time loop's pacing (architecture.md, threads): a pacer that sleeps to absolute
+// CLOCK_MONOTONIC deadlines and measures wake-up latency, compute time and overruns. The
+// thread's setup (SCHED_FIFO, mlockall, CPU pin; best effort) is drivers/util/realtime_thread.
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <string>
 
 #include "daemon/controller.hpp"
+#include "drivers/util/realtime_thread.hpp"
 
 namespace jointd::daemon {
 
-struct RealtimeOptions {
-  int priority = 80;        // SCHED_FIFO priority; 0: stay SCHED_OTHER
-  int cpu = -1;             // pin the thread to this CPU; −1: don't
-  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE)
-};
-
-struct RealtimeSetup {
-  bool fifo = false, locked = false, pinned = false;
-  std::string notes;  // what was refused and why ("SCHED_FIFO 80: Operation not permitted")
-};
-
-// Applies the options to the calling thread.
-RealtimeSetup make_thread_realtime(const RealtimeOptions& options);
-
-std::int64_t monotonic_now_ns();
+using util::make_thread_realtime;
+using util::monotonic_now_ns;
+using util::RealtimeOptions;
+using util::RealtimeSetup;
 
 // Absolute-deadline pacing: wait() sleeps until the next deadline and reports the cycle's
 // timing; done() marks the end of the cycle's work (for the compute time). A cycle that starts

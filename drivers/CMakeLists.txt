@@ -12,6 +12,7 @@ jointd_library(jointd_drivers
   trace/pcap_writer.cpp
   trace/candump_writer.cpp
   trace/trace_recorder.cpp
+  util/realtime_thread.cpp
   canopen/cob_id.cpp
   canopen/nmt.cpp
   canopen/heartbeat.cpp

@@ -5,8 +5,8 @@
 // Time: with --realtime the rig is paced by the wall clock (clock_nanosleep on absolute
 // deadlines, 1 ms cycles). Without it the rig runs in virtual time locked to the master: every
 // SYNC received advances it by one --cycle; while no SYNC comes (boot, configuration, a dead
-// master) it follows the wall clock, so SDO, NMT, heartbeats and the heartbeat consumer work in
-// both modes.
+// master, silence over 250 ms) it follows the wall clock, so SDO, NMT, heartbeats and the
+// heartbeat consumer work in both modes; between SYNCs that come closer than that it waits.
 #include <poll.h>
 #include <signal.h>
 #include <time.h>
@@ -26,6 +26,7 @@
 #include "config/rig_loader.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
+#include "drivers/util/realtime_thread.hpp"
 #include "rig/sim/configured_rig.hpp"
 
 namespace {
@@ -53,7 +54,7 @@ class QueueBus final : public can::Bus {
     int syncs = 0;
     can::CanFrame f;
     while (queue_.size() < 4096 && bus_.receive(f, now_ns) == can::BusResult::kOk) {
-      if (!f.error() && !f.extended() && f.id == canopen::kSyncCobId) ++syncs;
+      if (is_sync(f)) ++syncs;
       queue_.push_back(f);
     }
     return syncs;
@@ -61,10 +62,18 @@ class QueueBus final : public can::Bus {
   can::BusResult send(const can::CanFrame& f) override { return bus_.send(f); }
   can::BusResult flush() override { return bus_.flush(); }
   can::BusResult receive(can::CanFrame& out, std::int64_t) override {
-    if (queue_.empty()) return can::BusResult::kWouldBlock;
+    if (queue_.empty() || syncs_allowed_ == 0) return can::BusResult::kWouldBlock;
     out = queue_.front();
     queue_.pop_front();
+    if (syncs_allowed_ > 0 && is_sync(out)) --syncs_allowed_;
     return can::BusResult::kOk;
+  }
+  // Lock-step: let the rig see frames up to and including the next n SYNCs, then nothing until
+  // allowed again, so each rig cycle answers its own SYNC with the state after the previous
+  // cycle — also when several SYNCs queued up while jointsim was not scheduled. −1: no gate.
+  void allow_syncs(int n) { syncs_allowed_ = n; }
+  static bool is_sync(const can::CanFrame& f) {
+    return !f.error() && !f.extended() && f.id == canopen::kSyncCobId;
   }
   bool set_filters(std::span<const can::CanFilter> f) override { return bus_.set_filters(f); }
   can::BusState state() const override { return bus_.state(); }
@@ -76,11 +85,12 @@ class QueueBus final : public can::Bus {
  private:
   can::Bus& bus_;
   std::deque<can::CanFrame> queue_;
+  int syncs_allowed_ = -1;
 };
 
 void usage(std::ostream& out) {
   out << "usage: jointsim --config FILE [--bus URI] [--fault SPEC]... [--realtime]\n"
-         "                [--cycle S] [--duration S] [--quiet]\n"
+         "                [--cycle S] [--duration S] [--rt-priority N] [--quiet]\n"
          "  --config FILE  robot YAML with a canopen: section (and optional rig: plants)\n"
          "  --bus URI      serve on this bus (single-bus configs); default: the other end of\n"
          "                 the config's (udp ports swapped: the file names jointd's end):\n"
@@ -91,6 +101,8 @@ void usage(std::ostream& out) {
          "                 locked_rotor:node=2:t=1, valve_saturation:node=4:t=1 (repeatable)\n"
          "  --realtime     pace by the wall clock (default: virtual time locked to SYNC)\n"
          "  --cycle S      virtual time per SYNC (default: 1/canopen.cycle_rate)\n"
+         "  --rt-priority N  run the rig SCHED_FIFO at N with memory locked (like the drives'\n"
+         "                 firmware: a descheduled rig looks like drives whose TPDOs stopped)\n"
          "  --duration S   stop after S seconds of rig time\n";
 }
 
@@ -98,6 +110,7 @@ struct Args {
   std::string config, bus;
   std::vector<std::string> faults;
   bool realtime = false, quiet = false;
+  int rt_priority = 0;
   double cycle = 0, duration = -1;
 };
 
@@ -140,6 +153,15 @@ bool parse_args(int argc, char** argv, Args* a, std::string* error) {
       a->realtime = true;
     } else if (arg == "--quiet") {
       a->quiet = true;
+    } else if (arg == "--rt-priority") {
+      if (!value(&v)) return false;
+      char* end = nullptr;
+      const long p = std::strtol(v, &end, 10);
+      if (end == v || *end != '\0' || p < 0 || p > 99) {
+        error->assign("--rt-priority wants an integer 0..99, got '").append(v).append("'");
+        return false;
+      }
+      a->rt_priority = static_cast<int>(p);
     } else if (arg == "--cycle") {
       if (!value(&v) || !parse_seconds(arg, v, &a->cycle, error)) return false;
     } else if (arg == "--duration") {
@@ -271,12 +293,22 @@ int main(int argc, char** argv) {
                  std::string(served[b].bus->name()).c_str(),
                  args.realtime ? "realtime" : "virtual time locked to SYNC");
   }
+  if (args.rt_priority > 0) {
+    const util::RealtimeSetup rt = util::make_thread_realtime({args.rt_priority, -1, true});
+    std::fprintf(stderr, "jointsim: %s\n",
+                 rt.notes.empty() ? ("SCHED_FIFO " + std::to_string(args.rt_priority)).c_str()
+                                  : ("running without: " + rt.notes).c_str());
+  }
   std::fprintf(stderr, "jointsim: ready\n");
   std::fflush(stderr);
 
   const std::int64_t period_ns = 1'000'000;  // realtime cycle; wall-clock fallback granularity
   const std::int64_t start_ns = monotonic_ns();
   std::int64_t last_step_wall = start_ns, last_sync_wall = start_ns - 1'000'000'000;
+  // While SYNCs come (at most this far apart) time is theirs alone: a late master pauses the
+  // plant instead of letting the drives hold a stale setpoint. Longer silence (boot, a dead
+  // master): the wall clock drives the rig, so heartbeats and timeouts run.
+  constexpr std::int64_t kSyncLockNs = 250'000'000;
   std::uint64_t cycles = 0, overruns = 0;
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
@@ -320,8 +352,14 @@ int main(int argc, char** argv) {
       const int syncs = s.queue->pull(s.rig->now_ns());
       if (syncs > 0) {
         last_sync_wall = wall;
-        for (int k = 0; k < syncs; ++k) s.rig->step(cycle);
-      } else if (wall - last_sync_wall > 20'000'000 && wall - last_step_wall >= period_ns) {
+        for (int k = 0; k < syncs; ++k) {
+          s.queue->allow_syncs(1);
+          s.rig->step(cycle);
+        }
+        s.queue->allow_syncs(-1);
+      } else if (wall - last_sync_wall < kSyncLockNs) {
+        continue;  // cyclic operation: the rig waits for the next SYNC, however late it is
+      } else if (wall - last_step_wall >= period_ns) {
         s.rig->step(static_cast<double>(wall - last_step_wall) *
                     1e-9);  // no master cycle: wall clock
       } else {

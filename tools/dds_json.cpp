@@ -118,6 +118,9 @@ json::Value event_json(const jointd_msgs::Event& e) {
     case EventKind::kEventsLost:
       v["lost"] = e.value();
       break;
+    case EventKind::kLateCycle:
+      v["late_s"] = e.value();
+      break;
   }
   return v;
 }

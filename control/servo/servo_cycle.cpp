@@ -16,7 +16,7 @@ ServoData::ServoData(const ServoModel& model) : kin(*model.robot) {
 
 void reset(const ServoModel& model, ServoData& data) {
   for (int i = 0; i < model.n; ++i) pid_reset(data.pid[static_cast<std::size_t>(i)]);
-  data.primed = false;
+  data.primed.fill(false);
   data.motor_velocity_estimate.setZero(model.n);
 }
 
@@ -30,18 +30,24 @@ Result measure(const ServoModel& model, ServoData& data, const MotorFeedback& fb
     if (!fb.velocity.allFinite()) return Result::kNotFinite;
     data.motor.velocity = fb.velocity;
   } else {
-    if (data.primed) {
-      const double alpha =
-          model.velocity_filter > 0 ? model.period / (model.velocity_filter + model.period) : 1.0;
-      for (int i = 0; i < n; ++i) {
-        const double raw = (fb.position[i] - data.previous_motor_position[i]) / model.period;
+    // Differences between samples over the time between them: a cycle without a new sample
+    // (a late or lost TPDO) keeps the estimate, and the next sample is not taken as one
+    // period's motion.
+    const bool timed = fb.sample_interval.size() == n;
+    for (int i = 0; i < n; ++i) {
+      const double dt = timed ? fb.sample_interval[i] : model.period;
+      if (!(dt > 0)) continue;  // no new sample for this motor
+      if (data.primed[static_cast<std::size_t>(i)]) {
+        const double tau = model.velocity_filter;
+        const double alpha = tau > 0 ? dt / (tau + dt) : 1.0;
+        const double raw = (fb.position[i] - data.previous_motor_position[i]) / dt;
         data.motor_velocity_estimate[i] += alpha * (raw - data.motor_velocity_estimate[i]);
       }
+      data.previous_motor_position[i] = fb.position[i];
+      data.primed[static_cast<std::size_t>(i)] = true;
     }
     data.motor.velocity = data.motor_velocity_estimate;
   }
-  data.previous_motor_position = fb.position;
-  data.primed = true;
   data.motor.position = fb.position;
   data.motor.effort = fb.torque;
   data.motor.acceleration.resize(0);

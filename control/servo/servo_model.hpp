@@ -35,6 +35,9 @@ struct ServoModel {
 struct MotorFeedback {
   VectorJ position, velocity, torque;
   bool has_velocity = false;  // velocity comes from the drives (else estimated)
+  // Without drive velocities: per motor the time since its previous sample (s), 0 when no new
+  // sample came this cycle. Empty: every cycle brings one sample per motor, one period apart.
+  VectorJ sample_interval;
 };
 
 // The setpoint of this cycle (joint side, from the planner).
@@ -55,7 +58,7 @@ struct ServoData {
   transmission::JointState joint;
   std::array<PidState, kMaxJoints> pid{};
   VectorJ previous_motor_position, motor_velocity_estimate, balancer_torque;
-  bool primed = false;  // previous_motor_position holds a sample
+  std::array<bool, kMaxJoints> primed{};  // previous_motor_position[i] holds a sample
   // Measured joint state of the last measure() (q, q̇, τ).
   VectorJ q, qd, tau;
   // Feed-forward of the last command(): joint and motor side.

@@ -18,6 +18,8 @@ std::string_view to_string(EventKind k) {
       return "motion_finished";
     case EventKind::kEventsLost:
       return "events_lost";
+    case EventKind::kLateCycle:
+      return "late_cycle";
   }
   return "unknown";
 }
@@ -49,6 +51,9 @@ std::string describe(const Event& e) {
       break;
     case EventKind::kEventsLost:
       std::snprintf(buf, sizeof buf, "%.0f events lost (ring full)", e.value);
+      break;
+    case EventKind::kLateCycle:
+      std::snprintf(buf, sizeof buf, "late cycle: woke %.1f ms after its deadline", e.value * 1e3);
       break;
   }
   return buf;

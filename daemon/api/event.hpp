@@ -17,6 +17,7 @@ enum class EventKind : std::uint8_t {
   kEmergency,       // a drive's EMCY: joint, code
   kMotionFinished,  // a move reached its target
   kEventsLost,      // the ring was full: `value` events were dropped
+  kLateCycle,       // a cycle woke `value` s after its deadline (more than two periods)
 };
 std::string_view to_string(EventKind k);
 

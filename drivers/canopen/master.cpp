@@ -93,6 +93,7 @@ void Master::process_rx(std::int64_t now_ns) {
             if (decode_pdo(n->tpdo[k], f, n->feedback) == PdoResult::kOk) {
               ++n->status.tpdos_received;
               n->status.last_tpdo_ns = now_ns;
+              n->syncs_at_last_tpdo = sync_.sent();
             } else {
               ++n->status.tpdo_errors;
             }
@@ -134,10 +135,11 @@ void Master::process_rx(std::int64_t now_ns) {
     }
   }
   for (Node& n : nodes_) {
-    // TPDOs answer every SYNC: silence for more than 3 cycles (after they started) is a fault
-    // even while heartbeats still arrive (a drive that lost SYNC, a mapping gone wrong).
+    // TPDOs answer every SYNC: more than 3 SYNCs without an answer (after they started) is a
+    // fault even while heartbeats still arrive (a drive that lost SYNC, a mapping gone wrong).
+    // Counted in SYNCs, not time: a late master sent no SYNC, so no TPDO was owed.
     if (n.tpdo_count == 0 || n.status.last_tpdo_ns < 0 || n.status.tpdo_stale) continue;
-    if (now_ns - n.status.last_tpdo_ns > 3 * cycle_ns_) {
+    if (sync_.sent() - n.syncs_at_last_tpdo > 3) {
       n.status.tpdo_stale = true;
       ++n.status.tpdo_stalls;
     }

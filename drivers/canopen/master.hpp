@@ -37,7 +37,7 @@ struct NodeStatus {
   std::uint64_t emcy_count = 0;
   EmcyMessage last_emcy;
   bool emcy_active = false;  // last EMCY was not "error reset"
-  bool tpdo_stale = false;   // TPDOs stopped for more than 3 cycles after they started
+  bool tpdo_stale = false;   // more than 3 SYNCs unanswered by TPDOs after they started
   std::uint64_t tpdo_stalls = 0;
   // The axis on this node must not be trusted: fault it (and re-boot the node to recover).
   bool comm_fault() const { return heartbeat_lost || tpdo_stale || rebooted; }
@@ -92,6 +92,7 @@ class Master {
     ProcessData command, feedback;
     NodeStatus status;
     SdoClient sdo;
+    std::uint64_t syncs_at_last_tpdo = 0;  // SYNCs sent when the last TPDO arrived
   };
   Node* find(std::uint8_t id);
 

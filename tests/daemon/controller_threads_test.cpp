@@ -25,7 +25,7 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
 
   std::atomic<bool> done{false};
   std::thread loop([&] {
-    for (int k = 0; k < 6000 && !done.load(); ++k) {
+    for (int k = 0; k < 100000 && !done.load(); ++k) {
       c.cycle(rig.now_ns());
       rig.step(c.period());
       if (k % 8 == 0) std::this_thread::yield();  // let the client interleave
@@ -48,7 +48,13 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
   };
   submit(CommandKind::kEnable, 0);
   int phase = 0;
-  while (!done.load()) {
+  const auto all_answered = [&] {
+    for (const auto& [id, count] : acks)
+      if (count == 0) return false;
+    return true;
+  };
+  // Until every command was sent and answered (the loop keeps cycling meanwhile).
+  while (!done.load() && !(phase == 40 && all_answered())) {
     Status s;
     if (c.latest_status(s)) {
       ++snapshots;
@@ -68,6 +74,7 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
     while (c.pop_ack(a)) ++acks[a.id];
     std::this_thread::yield();
   }
+  done.store(true);
   loop.join();
   CommandAck a;
   while (c.pop_ack(a)) ++acks[a.id];

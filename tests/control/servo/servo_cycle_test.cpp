@@ -188,3 +188,35 @@ TEST(ServoCycle, AllocatesNothing) {
 
 }  // namespace
 }  // namespace jointd::control::servo
+
+namespace jointd::control::servo {
+namespace {
+
+// A TPDO that comes late (no sample one cycle, two periods' motion the next) must not look
+// like a doubling of speed: the interval between samples is what divides.
+TEST(ServoCycle, LateSamplesDoNotLookLikeSpeed) {
+  Arm arm("puma560");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  const double T = arm.model.period, rate = 10.0;  // motor rad/s
+  MotorFeedback fb;
+  fb.torque = VectorJ::Zero(n);
+  fb.sample_interval = VectorJ::Constant(n, T);
+  double t = 0;
+  for (int k = 0; k < 3; ++k, t += T) {
+    fb.position = VectorJ::Constant(n, rate * t);
+    ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+  }
+  const VectorJ before = data.motor.velocity;
+  fb.sample_interval.setZero(n);  // this cycle: no new sample (position is the old one)
+  ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+  EXPECT_EQ(data.motor.velocity, before);
+  t += T;
+  fb.position = VectorJ::Constant(n, rate * t);  // the late sample: two periods of motion
+  fb.sample_interval = VectorJ::Constant(n, 2 * T);
+  ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(data.motor.velocity[i], rate, 1e-9) << i;
+}
+
+}  // namespace
+}  // namespace jointd::control::servo
