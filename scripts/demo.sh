@@ -36,7 +36,7 @@ print("  loop: %d cycles, %d overruns, max wake-up latency %.0f us, max compute 
 }
 
 say "The rig: jointsim serves the PUMA 560's six drives on udp://127.0.0.1 (virtual time, SYNC-locked)"
-"$build/bin/jointsim" --config "$root/config/robots/puma560.yaml" 2>"$work/jointsim.log" &
+"$build/bin/jointsim" --config "$root/config/robots/puma560.yaml" --rt-priority 70 2>"$work/jointsim.log" &
 sim=$!
 for _ in $(seq 100); do grep -q "jointsim: ready" "$work/jointsim.log" && break; sleep 0.1; done
 cat "$work/jointsim.log"
