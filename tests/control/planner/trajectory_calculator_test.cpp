@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 
 #include "control/planner/fixed_duration_profile.hpp"
 #include "control/planner/velocity_change.hpp"
@@ -98,6 +100,38 @@ TEST(TrajectoryCalculator, SynchronizedDurationIsSmallestFeasible) {
   RecordProperty("cases_with_blocked_gap", with_gap);
   RecordProperty("suboptimal_sync", suboptimal);
   EXPECT_LE(suboptimal, 1) << "of 3000";
+}
+
+// The calculator keeps workspaces (step 1's profiles, the trajectory being built, step 2 builds
+// in place): a result must not depend on what was calculated before, bit for bit.
+TEST(TrajectoryCalculator, ResultIndependentOfEarlierRequests) {
+  Rng rng(71);
+  std::vector<InputParameter> requests;
+  for (int k = 0; k < 300; ++k) {
+    InputParameter in = test::random_request(rng, 1 + k % 7, k % 3 != 0);
+    if (k % 5 == 0) {  // some with position limits (often unreachable: errors in between)
+      in.has_position_limits = true;
+      for (int i = 0; i < in.dofs; ++i) {
+        in.position_min[i] = std::min(in.current_position[i], in.target_position[i]);
+        in.position_max[i] = std::max(in.current_position[i], in.target_position[i]);
+      }
+    }
+    requests.push_back(in);
+  }
+  TrajectoryCalculator used;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    Trajectory after_others, fresh_result;
+    const Result r1 = used.calculate(requests[k], after_others);
+    TrajectoryCalculator fresh;
+    const Result r2 = fresh.calculate(requests[k], fresh_result);
+    ASSERT_EQ(r1, r2) << k;
+    if (r1 != Result::kWorking) continue;
+    ASSERT_EQ(std::memcmp(&after_others.duration, &fresh_result.duration, sizeof(double)), 0) << k;
+    for (int i = 0; i < requests[k].dofs; ++i)
+      ASSERT_EQ(std::memcmp(&after_others.profiles[i], &fresh_result.profiles[i], sizeof(Profile)),
+                0)
+          << k << " joint " << i;
+  }
 }
 
 TEST(TrajectoryCalculator, PhaseSyncGivesStraightLine) {
