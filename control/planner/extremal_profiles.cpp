@@ -329,7 +329,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
     int n = n_poly;
     // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
     roots[n++] = a0;
-    if (af >= a0) roots[n++] = af;
+    if (af > a0) roots[n++] = af;  // af == a0 would be the same seed again
     for (int i = 0; i < n; ++i) {
       const double u0 = roots[i];
       const double den = u0 * u0 + q0;
@@ -340,7 +340,7 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
         w_candidates[nw++] = (u0 * u0 * u0 + p1 * u0 + p0) / den;
       } else if (w2 >= -1e-12 * (u0 * u0 + std::fabs(K))) {
         w_candidates[nw++] = std::sqrt(std::max(w2, 0.0));
-        w_candidates[nw++] = -std::sqrt(std::max(w2, 0.0));
+        if (w2 > 0.0) w_candidates[nw++] = -w_candidates[0];  // w = 0 only once
       }
       for (int k = 0; k < nw; ++k) {
         const double ws = w_candidates[k];
