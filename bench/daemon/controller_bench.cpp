@@ -48,10 +48,12 @@ struct Arm {
     c.dofs = controller.config().robot.nq;
     for (int j = 0; j < c.dofs; ++j) {
       const auto& l = controller.config().robot.joints[static_cast<std::size_t>(j)].limits;
+      // Alternating signs keep YG-1's parallelogram angle θ2 + θ3 near zero (coupled limit).
+      const double q = j % 2 == 0 ? offset : -offset;
       c.positions[static_cast<std::size_t>(j)] =
-          std::clamp(offset, l.position_min + 0.01, l.position_max - 0.01);
+          std::clamp(q, l.position_min + 0.01, l.position_max - 0.01);
     }
-    (void)controller.submit(c);
+    (void)controller.submit(c);  // refusals are counted by the loop's acks (see moves_accepted)
   }
   InProcessRig rig;
   Controller controller;
@@ -64,14 +66,19 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
   for (int k = 0; k < 100; ++k) arm.cycle();
   std::vector<double> samples;
   samples.reserve(1 << 20);
-  std::uint64_t k = 0;
+  std::uint64_t k = 0, accepted = 0, next_move = 0;
+  double target = 0.4;
   for (auto _ : state) {
     // What this cycle will see (commands are queued before it; the rig answered the last one).
     switch (s) {
       case Situation::kHold: break;
       case Situation::kMoving:
-        if (arm.controller.status().motion == MotionState::kIdle)
-          arm.send(CommandKind::kMoveJoints, (k / 1000) % 2 == 0 ? 0.4 : -0.4);
+        // Back and forth: a new far target whenever the last one was reached.
+        if (arm.controller.status().motion == MotionState::kIdle && k >= next_move) {
+          arm.send(CommandKind::kMoveJoints, target);
+          target = -target;
+          next_move = k + 2;  // the status shows the move from the next cycle on
+        }
         break;
       case Situation::kNewTargetEvery100:
         if (k % 100 == 0) arm.send(CommandKind::kMoveJoints, (k / 100) % 2 == 0 ? 0.3 : -0.3);
@@ -95,8 +102,7 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
     while (arm.controller.pop_event(e)) {
     }
     CommandAck a;
-    while (arm.controller.pop_ack(a)) {
-    }
+    while (arm.controller.pop_ack(a)) accepted += a.accepted() ? 1 : 0;
     ++k;
   }
   std::sort(samples.begin(), samples.end());
@@ -107,6 +113,7 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
   state.counters["p99_us"] = at(0.99) * 1e6;
   state.counters["max_us"] = samples.back() * 1e6;
   state.counters["period_us"] = arm.controller.period() * 1e6;
+  state.counters["commands_accepted"] = static_cast<double>(accepted);
 }
 
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_hold, std::string("puma560"), Situation::kHold)
