@@ -42,15 +42,17 @@ class CandidateSink {
   // (v_k + a_k R_k + j_k R_k^2 / 2) dt, with (v_k, a_k) the state at the phase's end and R_k
   // the time after it; the phase times' own slopes come from the cheap difference quotient.
   double residual(const double* main_t, double sign, const double* times_h = nullptr,
-                  double h = 0.0, double* slope = nullptr) const {
+                  double h = 0.0, double* slope = nullptr, double* path = nullptr) const {
     static constexpr double kPattern[7] = {1, 0, -1, 0, -1, 0, 1};
     const int b = Profile::kBrakePhases;
     double p = base_.p[b], v = base_.v[b], a = base_.a[b];
     const double J = sign * lim_.max_jerk;
     double v_end[7], a_end[7], t_used[7];
+    double sp = 0.0;
     for (int k = 0; k < 7; ++k) {
       const double t = std::max(main_t[k], 0.0), j = kPattern[k] * J, a_start = a;
       t_used[k] = t;
+      sp += std::fabs(v) * t;
       if (t != 0.0) {  // an empty phase leaves the state as it is
         integrate_phase(t, j, p, v, a);
         // The same snap of a ramp's rounding residue as Profile::finalize.
@@ -69,6 +71,7 @@ class CandidateSink {
       }
       *slope = d;
     }
+    if (path != nullptr) *path = sp;
     return p - target_.position;
   }
 
@@ -92,7 +95,18 @@ class CandidateSink {
     return 1e-14 * (1.0 + std::fabs(target_.position) + std::fabs(base_.p[Profile::kBrakePhases]));
   }
 
-  void offer(const double* main_t, double sign, ReachedLimits limits) {
+  // residual / path: the end-position residual of main_t and the main phases' sum of |v| t
+  // (from residual()). A residual clearly beyond profile_reaches' position tolerance (twice
+  // it, far above any rounding difference between the two integrations) cannot be accepted,
+  // so the profile is not built.
+  void offer(const double* main_t, double sign, ReachedLimits limits, double residual = 0.0,
+             double path = 0.0) {
+    {
+      const int b = Profile::kBrakePhases;
+      double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + path;
+      for (int k = 0; k < b; ++k) sp += std::fabs(base_.v[k]) * base_.t[k];
+      if (std::fabs(residual) > 2.0 * (1e-9 + 1e-12 * sp)) return;
+    }
     const double scale = 1e-12 * (1.0 + base_.duration);
     for (int k = 0; k < 7; ++k)
       if (!(main_t[k] >= -scale) || !std::isfinite(main_t[k])) return;
@@ -124,30 +138,36 @@ class CandidateSink {
 // whose times are clearly negative are not polished (returns false).
 template <class Times>
 bool polish(double& x, double step_scale, const Times& times, const CandidateSink& sink,
-            double sign) {
+            double sign, double& r_out, double& path_out) {
   double t[7], th[7];
   times(x, t);
   if (!sink.plausible(t)) return false;
   const double settled = sink.settle_tolerance();
-  double d = 0.0;
-  double r = sink.residual(t, sign);
+  double d = 0.0, path = 0.0;
+  double r = sink.residual(t, sign, nullptr, 0.0, nullptr, &path);
+  r_out = r;
+  path_out = path;
   if (!(std::fabs(r) > settled)) return true;
   auto step = [&](double at) { return 1e-7 * (std::fabs(at) + step_scale); };
   double h = step(x);
   times(x + h, th);
-  r = sink.residual(t, sign, th, h, &d);
+  r = sink.residual(t, sign, th, h, &d, &path);
+  r_out = r;
+  path_out = path;
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
     if (d == 0.0 || !std::isfinite(d)) break;
     const double xn = x - r / d;
     times(xn, t);
     h = step(xn);
     times(xn + h, th);
-    double dn = 0.0;
-    const double rn = sink.residual(t, sign, th, h, &dn);
+    double dn = 0.0, pn = 0.0;
+    const double rn = sink.residual(t, sign, th, h, &dn, &pn);
     if (!(std::fabs(rn) < std::fabs(r))) break;
     x = xn;
     r = rn;
     d = dn;
+    r_out = rn;
+    path_out = pn;
   }
   return true;
 }
@@ -183,7 +203,8 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
       };
       // Polishing the cruise absorbs the rounding of the ramps' velocity over a long cruise.
       double tc = (D - f.displacement - l.displacement) / V;
-      if (polish(tc, 1.0 / J, times, sink, sign)) {
+      double res, path;
+      if (polish(tc, 1.0 / J, times, sink, sign, res, path)) {
         double t[7];
         times(tc, t);
         const bool acc0 = f.t[1] > 0.0, acc1 = l.t[1] > 0.0;
@@ -191,7 +212,8 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
                    acc0 && acc1 ? ReachedLimits::kAcc0Acc1Vel
                    : acc1       ? ReachedLimits::kAcc1Vel
                    : acc0       ? ReachedLimits::kAcc0Vel
-                                : ReachedLimits::kVel);
+                                : ReachedLimits::kVel,
+                   res, path);
       }
     }
   }
@@ -230,10 +252,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
       for (double h1 : roots) {
         if (!std::isfinite(h1) || h1 < -1e-9 * (A + B) / J) continue;
         h1 = std::max(h1, 0.0);
-        if (!polish(h1, A / J, times, sink, sign)) continue;
+        double res, path;
+        if (!polish(h1, A / J, times, sink, sign, res, path)) continue;
         double t[7];
         times(h1, t);
-        sink.offer(t, sign, ReachedLimits::kAcc0Acc1);
+        sink.offer(t, sign, ReachedLimits::kAcc0Acc1, res, path);
         if (sink.done()) return;
       }
     }
@@ -267,10 +290,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
                       : 0;
     for (int i = 0; i < n; ++i) {
       double w = roots[i];
-      if (!polish(w, A + B, times, sink, sign)) continue;
+      double res, path;
+      if (!polish(w, A + B, times, sink, sign, res, path)) continue;
       double t[7];
       times(w, t);
-      sink.offer(t, sign, ReachedLimits::kAcc0);
+      sink.offer(t, sign, ReachedLimits::kAcc0, res, path);
       if (sink.done()) return;
     }
   }
@@ -300,10 +324,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
                       : 0;
     for (int i = 0; i < n; ++i) {
       double u = roots[i];
-      if (!polish(u, A + B, times, sink, sign)) continue;
+      double res, path;
+      if (!polish(u, A + B, times, sink, sign, res, path)) continue;
       double t[7];
       times(u, t);
-      sink.offer(t, sign, ReachedLimits::kAcc1);
+      sink.offer(t, sign, ReachedLimits::kAcc1, res, path);
       if (sink.done()) return;
     }
   }
@@ -363,10 +388,11 @@ void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
           t[6] = (af - w) * iJ;
         };
         double x = by_u ? u0 : ws;
-        if (!polish(x, A + B, times, sink, sign)) continue;
+        double res, path;
+        if (!polish(x, A + B, times, sink, sign, res, path)) continue;
         double t[7];
         times(x, t);
-        sink.offer(t, sign, ReachedLimits::kNone);
+        sink.offer(t, sign, ReachedLimits::kNone, res, path);
         if (sink.done()) return;
       }
     }
@@ -395,7 +421,7 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
   // Already there (after the brake): the empty profile.
   {
     const double t[7] = {0, 0, 0, 0, 0, 0, 0};
-    sink.offer(t, 1.0, ReachedLimits::kNone);
+    sink.offer(t, 1.0, ReachedLimits::kNone, p0 - target.position, 0.0);
   }
   const Problem up{v0,
                    a0,
