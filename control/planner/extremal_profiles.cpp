@@ -143,17 +143,15 @@ bool polish(double& x, double step_scale, const Times& times, const CandidateSin
   times(x, t);
   if (!sink.plausible(t)) return false;
   const double settled = sink.settle_tolerance();
-  double d = 0.0, path = 0.0;
-  double r = sink.residual(t, sign, nullptr, 0.0, nullptr, &path);
-  r_out = r;
-  path_out = path;
-  if (!(std::fabs(r) > settled)) return true;
+  // The residual and its slope in one integration (the slope is unused if already settled).
   auto step = [&](double at) { return 1e-7 * (std::fabs(at) + step_scale); };
   double h = step(x);
   times(x + h, th);
-  r = sink.residual(t, sign, th, h, &d, &path);
+  double d = 0.0, path = 0.0;
+  double r = sink.residual(t, sign, th, h, &d, &path);
   r_out = r;
   path_out = path;
+  if (!(std::fabs(r) > settled)) return true;
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
     if (d == 0.0 || !std::isfinite(d)) break;
     const double xn = x - r / d;
