@@ -383,10 +383,7 @@ int Controller::first_coupled_violation(const planner::Trajectory& t) const {
     t.at_time(t.duration * i / kSamples, p, v, a, j);
     for (int k = 0; k < m.coupled_count; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      double value = 0;
-      for (int q = 0; q < m.n; ++q)
-        value += m.coupled_coefficients[kk][static_cast<std::size_t>(q)] *
-                 p[static_cast<std::size_t>(q)];
+      const double value = safety::coupled_value(m, k, p);
       if (value < m.coupled_min[kk] - 1e-9 || value > m.coupled_max[kk] + 1e-9) return k;
     }
   }
@@ -557,10 +554,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
     const auto& m = config_.supervisor;
     for (int k = 0; k < m.coupled_count && motion_ == MotionState::kJogging; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      double value = 0;
-      for (int j = 0; j < n; ++j)
-        value += m.coupled_coefficients[kk][static_cast<std::size_t>(j)] *
-                 jog_stop_point_[static_cast<std::size_t>(j)];
+      const double value = safety::coupled_value(m, k, jog_stop_point_);
       if (value <= m.coupled_min[kk] || value >= m.coupled_max[kk]) start_stop(false);
     }
   }

@@ -56,9 +56,7 @@ Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept 
   }
   for (int k = 0; k < m.coupled_count; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    double v = 0;
-    for (int j = 0; j < m.n; ++j)
-      v += m.coupled_coefficients[kk][static_cast<std::size_t>(j)] * q[j];
+    const double v = coupled_value(m, k, q);
     if (!(v >= m.coupled_min[kk] - m.position_margin && v <= m.coupled_max[kk] + m.position_margin))
       return {FaultKind::kPositionLimit, -1, v, k};
   }

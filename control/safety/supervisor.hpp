@@ -27,6 +27,15 @@ struct SupervisorModel {
   std::array<double, kMaxCoupled> coupled_min{}, coupled_max{};
 };
 
+// c_k · q of coupled limit k, for any joint container indexable by int (VectorJ, JointArray).
+template <typename Joints>
+double coupled_value(const SupervisorModel& m, int k, const Joints& q) noexcept {
+  const auto& c = m.coupled_coefficients[static_cast<std::size_t>(k)];
+  double v = 0;
+  for (int j = 0; j < m.n; ++j) v += c[static_cast<std::size_t>(j)] * q[j];
+  return v;
+}
+
 // Health of one axis as the bus and the drive report it this cycle.
 struct AxisHealth {
   bool drive_fault = false;  // CiA 402 fault / fault reaction active
