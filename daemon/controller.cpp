@@ -459,15 +459,16 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
     }
     case ControllerState::kFault:
       if (reset_deadline_ns_ >= 0) {
-        // The cause must be gone: no drive in fault, the bus healthy, nothing in an EMCY.
-        bool clear = feedback_seen_ && fault_.fault != safety::FaultKind::kCommunication;
-        for (std::size_t m = 0; m < drives_.size(); ++m)
-          clear = clear && !health_[m].drive_fault && !health_[m].comm_fault;
-        for (std::size_t m = 0; m < drives_.size(); ++m) clear = clear && !health_[m].emergency;
-        if (clear ||
-            (fault_.fault == safety::FaultKind::kCommunication &&
-             std::none_of(health_.begin(), health_.begin() + static_cast<long>(drives_.size()),
-                          [](const safety::AxisHealth& h) { return h.comm_fault; }))) {
+        // The cause must be gone: for a communication fault the bus answering again; for any
+        // other, every drive heard from, none in fault or an EMCY, the bus healthy.
+        bool comm_ok = true, drives_ok = feedback_seen_;
+        for (std::size_t m = 0; m < drives_.size(); ++m) {
+          comm_ok = comm_ok && !health_[m].comm_fault;
+          drives_ok = drives_ok && !health_[m].drive_fault && !health_[m].emergency;
+        }
+        const bool gone =
+            fault_.fault == safety::FaultKind::kCommunication ? comm_ok : comm_ok && drives_ok;
+        if (gone) {
           Event e;
           e.stamp_ns = now_ns;
           e.kind = EventKind::kFaultCleared;
