@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"
 #include "tools/json.hpp"
 
@@ -15,9 +16,10 @@ namespace {
 
 const std::string kBin = std::string(JOINTD_BINARY_DIR) + "/bin/";
 
-// Unique per test process and test, so parallel ctest runs never share a DDS domain or a port.
-int unique(int base, int span) {
-  return base + (getpid() * 7 + span) % 90;
+// A DDS domain of this test process: each test draws from its own range (ctest runs the tests
+// in parallel processes), pid-derived so parallel runs of the suite rarely meet.
+int domain_for(int test) {
+  return 100 + 45 * test + getpid() % 45;
 }
 
 RunResult jointctl(const std::vector<std::string>& words, int domain) {
@@ -63,7 +65,7 @@ void move_and_check(int domain) {
 }
 
 TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
-  const int domain = unique(100, 1);
+  const int domain = domain_for(0);
   Child jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
                         "120", "--rt-priority", "0"}));
@@ -77,20 +79,20 @@ TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
 }
 
 TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
-  const int domain = unique(100, 2);
-  const int port = 20000 + 2 * unique(0, 3) + 200 * (getpid() % 40);
+  const int domain = domain_for(1);
+  const int sim_port = free_udp_port(), jd_port = free_udp_port();
   const std::string trace =
       std::string(JOINTD_BINARY_DIR) + "/jointd-test-" + std::to_string(getpid()) + ".pcap";
   Child sim, jd;
-  ASSERT_TRUE(
-      sim.start({kBin + "jointsim", "--config",
-                 std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
-                 "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(port + 1),
-                 "--realtime"}));
+  ASSERT_TRUE(sim.start(
+      {kBin + "jointsim", "--config",
+       std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
+       "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
+       "--realtime"}));
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
   ASSERT_TRUE(jd.start(
       {kBin + "jointd", "--config", "puma560", "--bus",
-       "udp://127.0.0.1:" + std::to_string(port + 1) + "?local=" + std::to_string(port),
+       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
        "--dds-domain", std::to_string(domain), "--can-trace", trace, "--rt-priority", "0"}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   move_and_check(domain);
@@ -129,12 +131,11 @@ TEST(JointdProcess, BadConfigurationOrFlagsExit2AndSayWhere) {
 }
 
 TEST(JointdProcess, NobodyOnTheBusExits1NamingTheNodes) {
-  const int port = 21000 + 2 * unique(0, 4) + 200 * (getpid() % 40);
-  const RunResult r =
-      run_program({kBin + "jointd", "--config", "puma560", "--bus",
-                   "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(port + 1),
-                   "--no-dds"},
-                  60);
+  const int port = free_udp_port(), other = free_udp_port();  // nobody listens on `port`
+  const RunResult r = run_program(
+      {kBin + "jointd", "--config", "puma560", "--bus",
+       "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(other), "--no-dds"},
+      60);
   EXPECT_EQ(r.exit_status, 1) << r.err;
   EXPECT_NE(r.err.find("node 1 (j1): failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("boot failed"), std::string::npos) << r.err;
