@@ -141,6 +141,8 @@ CanopenConfig read_canopen(const YamlNode& section) {
     }
     if (auto v = m.optional("master_heartbeat")) bus.master_heartbeat_s = v->number_in(0, 65.535);
     if (auto v = m.optional("load_ceiling")) bus.load_ceiling = v->number_in(0.01, 1.0);
+    if (auto v = m.optional("tpdo_timeout_syncs"))
+      bus.tpdo_timeout_syncs = static_cast<std::uint32_t>(v->integer(1, 1000));
     std::vector<cia402::DriveConfig> drives;
     std::set<long> ids;
     for (const YamlNode& d : m.required("drives").elements()) {

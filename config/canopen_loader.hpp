@@ -13,6 +13,7 @@
 //       sync_counter: 0                 # optional SYNC counter overflow (0 = none, 2..240)
 //       master_heartbeat: 0.05          # optional, s (0 = off)
 //       load_ceiling: 0.8               # optional, refuse configs above this bus load
+//       tpdo_timeout_syncs: 3           # optional, SYNCs a drive's TPDOs may miss in a row
 //       drives:
 //         - name: joint1
 //           node: 1

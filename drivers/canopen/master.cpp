@@ -60,6 +60,7 @@ Master::Master(BusConfig config_in, can::Bus& bus, double cycle_period_s)
                                 problems.substr(0, problems.size() - 2));
   cycle_ns_ = to_ns(cycle_period_s);
   sync_ = SyncProducer(cycle_ns_, config.sync_counter_overflow);
+  tpdo_timeout_syncs_ = config.tpdo_timeout_syncs;
   heartbeat_ = HeartbeatProducer(config.master_node_id, to_ns(config.master_heartbeat_s));
 }
 
@@ -135,11 +136,12 @@ void Master::process_rx(std::int64_t now_ns) {
     }
   }
   for (Node& n : nodes_) {
-    // TPDOs answer every SYNC: more than 3 SYNCs without an answer (after they started) is a
-    // fault even while heartbeats still arrive (a drive that lost SYNC, a mapping gone wrong).
+    // TPDOs answer every SYNC: more than tpdo_timeout_syncs SYNCs without an answer (after they
+    // started) is a fault even while heartbeats still arrive (a drive that lost SYNC, a mapping
+    // gone wrong).
     // Counted in SYNCs, not time: a late master sent no SYNC, so no TPDO was owed.
     if (n.tpdo_count == 0 || n.status.last_tpdo_ns < 0 || n.status.tpdo_stale) continue;
-    if (sync_.sent() - n.syncs_at_last_tpdo > 3) {
+    if (sync_.sent() - n.syncs_at_last_tpdo > tpdo_timeout_syncs_) {
       n.status.tpdo_stale = true;
       ++n.status.tpdo_stalls;
     }

@@ -37,7 +37,7 @@ struct NodeStatus {
   std::uint64_t emcy_count = 0;
   EmcyMessage last_emcy;
   bool emcy_active = false;  // last EMCY was not "error reset"
-  bool tpdo_stale = false;   // more than 3 SYNCs unanswered by TPDOs after they started
+  bool tpdo_stale = false;   // tpdo_timeout_syncs SYNCs unanswered after TPDOs started
   std::uint64_t tpdo_stalls = 0;
   // The axis on this node must not be trusted: fault it (and re-boot the node to recover).
   bool comm_fault() const { return heartbeat_lost || tpdo_stale || rebooted; }
@@ -108,6 +108,7 @@ class Master {
   MasterStats stats_;
   bool rpdo_enabled_ = true;
   std::int64_t cycle_ns_ = 1'000'000;
+  std::uint32_t tpdo_timeout_syncs_ = 3;
 };
 
 }  // namespace jointd::canopen

@@ -45,6 +45,9 @@ struct BusConfig {
   std::uint8_t sync_counter_overflow = 0;  // 0 = SYNC without counter
   double master_heartbeat_s = 0.05;        // master's heartbeat producer
   double load_ceiling = 0.80;              // refuse configurations above this bus load
+  // A drive whose TPDOs miss more than this many SYNCs in a row (once they flowed) is a
+  // communication fault: CiA 402 drives answer every SYNC, so a few is already abnormal.
+  std::uint32_t tpdo_timeout_syncs = 3;
   std::vector<NodeConfig> nodes;
 };
 

@@ -16,6 +16,7 @@ canopen:
     - name: can0
       uri: udp://127.0.0.1:15001?local=15000
       sync_counter: 16
+      tpdo_timeout_syncs: 5
       drives:
         - name: joint1
           node: 1
@@ -44,6 +45,7 @@ TEST(CanopenLoader, ReadsBusesDrivesPdosAndBootTimeouts) {
   const canopen::BusConfig& b = c.buses[0];
   EXPECT_EQ(b.uri, "udp://127.0.0.1:15001?local=15000");
   EXPECT_EQ(b.sync_counter_overflow, 16);
+  EXPECT_EQ(b.tpdo_timeout_syncs, 5u);
   ASSERT_EQ(b.nodes.size(), 2u);
   const canopen::NodeConfig& n = b.nodes[0];
   EXPECT_EQ(n.id, 1);
@@ -83,6 +85,7 @@ canopen:
   buses:
     - name: can0
       uri: udp://10.1.1.1:15001?local=15000
+      tpdo_timeout_syncs: 0
       drives:
         - name: joint1
           node: 1
@@ -100,6 +103,7 @@ canopen:
   EXPECT_NE(e.find("robot.yaml:6"), std::string::npos) << e;
   EXPECT_NE(e.find("127.0.0.0/8"), std::string::npos) << e;
   EXPECT_NE(e.find("quick_stop_option"), std::string::npos) << e;
+  EXPECT_NE(e.find("tpdo_timeout_syncs"), std::string::npos) << e;
   EXPECT_NE(e.find("heartbeat.timeout longer than heartbeat.producer"), std::string::npos) << e;
   EXPECT_NE(e.find("target_positoin"), std::string::npos) << e;
   EXPECT_NE(e.find("a node id used once per bus"), std::string::npos) << e;

@@ -15,15 +15,12 @@
 #include "tools/args.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"
+#include "tests/support/cycle_clock.hpp"
 
 namespace jointd {
 namespace {
 
-std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+using test::mono_ns;
 
 [[noreturn]] void serve_slaves(std::uint16_t local, std::uint16_t remote) {
   test::UdpSlaveServerOptions o;

@@ -13,15 +13,12 @@
 
 #include "drivers/can/bus_uri.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/support/cycle_clock.hpp"
 
 namespace jointd::can {
 namespace {
 
-std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+using test::mono_ns;
 
 // Child: echo until a frame with id 0x7FF arrives or 5 s pass.
 [[noreturn]] void run_echo(std::uint16_t my_port, std::uint16_t peer_port) {

@@ -17,15 +17,12 @@
 #include "drivers/canopen/master.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/support/cycle_clock.hpp"
 
 namespace jointd::canopen {
 namespace {
 
-std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+using test::mono_ns;
 
 class Jointsim : public ::testing::Test {
  protected:
@@ -37,8 +34,10 @@ class Jointsim : public ::testing::Test {
     std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     config_path_ = std::string(JOINTD_BINARY_DIR) + "/jointsim_interop_" + name + ".yaml";
     std::ofstream y(config_path_);
+    // tpdo_timeout_syncs 25 (50 ms): on a loaded 2-core CI machine the other process can be
+    // descheduled for tens of ms; this test is about the protocol (the count is master_test's).
     y << "canopen:\n  cycle_rate: 500\n  buses:\n    - name: can0\n      uri: " << uri_sim_
-      << "\n      master_heartbeat: 0.05\n      drives:\n";
+      << "\n      master_heartbeat: 0.05\n      tpdo_timeout_syncs: 25\n      drives:\n";
     for (int n = 1; n <= 3; ++n)
       y << "        - name: joint" << n << "\n          node: " << n
         << "\n          mode: csp\n          quick_stop_option: 2\n"
@@ -114,12 +113,9 @@ TEST_F(Jointsim, BootsByItsConfigAndTakesCspSetpoints) {
   Master master(cfg.buses[0], *bus_, 0.002);
   std::vector<cia402::Drive> drives;
   for (const auto& d : cfg.drives[0]) drives.emplace_back(d);
-  std::int64_t next = mono_ns();
+  test::CycleClock clock(2'000'000);
   for (int k = 0; k < 600; ++k) {
-    next += 2'000'000;
-    std::this_thread::sleep_until(
-        std::chrono::steady_clock::time_point(std::chrono::nanoseconds(next)));
-    const std::int64_t now = mono_ns();
+    const std::int64_t now = clock.wait();
     master.process_rx(now);
     for (std::size_t i = 0; i < drives.size(); ++i) {
       cia402::DriveCommand c;

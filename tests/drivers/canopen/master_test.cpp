@@ -156,6 +156,32 @@ TEST_F(MasterRig, BusOffStopsSendingAndRecoveryResumesTraffic) {
   EXPECT_EQ(rig_->master_bus.counters().restarts, 1u);
 }
 
+// TPDOs that stop while the node stays alive: a fault after exactly tpdo_timeout_syncs
+// unanswered SYNCs, not one earlier; the bus's setting, not a constant.
+TEST_F(MasterRig, TpdoTimeoutCountsUnansweredSyncs) {
+  for (const std::uint32_t limit : {3u, 7u}) {
+    boot("master-tpdo-timeout-" + std::to_string(limit), 1);
+    cfg_.tpdo_timeout_syncs = limit;
+    master_ = std::make_unique<Master>(cfg_, rig_->master_bus, 0.001);
+    for (int k = 0; k < 10; ++k) cycle();
+    ASSERT_FALSE(master_->status(0).comm_fault());
+    // The slave hears nothing for a while (no pump): SYNCs go out, no TPDO comes back.
+    const auto mute_cycle = [&] {
+      master_->process_rx(rig_->now);
+      master_->send_cycle(rig_->now);
+      rig_->now += kMs;
+    };
+    mute_cycle();  // the SYNC of the last pumped cycle is still owed one answer
+    for (std::uint32_t k = 0; k < limit; ++k) mute_cycle();
+    EXPECT_FALSE(master_->status(0).tpdo_stale) << limit << " SYNCs unanswered is allowed";
+    mute_cycle();
+    master_->process_rx(rig_->now);
+    EXPECT_TRUE(master_->status(0).tpdo_stale) << limit + 1 << " unanswered is a fault";
+    EXPECT_FALSE(master_->status(0).heartbeat_lost) << "the node itself is still alive";
+    EXPECT_EQ(master_->status(0).tpdo_stalls, 1u);
+  }
+}
+
 TEST_F(MasterRig, LateSyncIsCounted) {
   boot("master-latesync", 1);
   for (int k = 0; k < 5; ++k) cycle();

@@ -14,15 +14,12 @@
 #include "tests/drivers/support/fixtures.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/drivers/support/udp_slave_server.hpp"
+#include "tests/support/cycle_clock.hpp"
 
 namespace jointd::canopen {
 namespace {
 
-std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+using test::mono_ns;
 
 TEST(MasterOverUdp, BootsAndCyclesAgainstSlavesInAnotherProcess) {
   const std::uint16_t master_port = test::free_udp_port(), slave_port = test::free_udp_port();
@@ -66,11 +63,9 @@ TEST(MasterOverUdp, BootsAndCyclesAgainstSlavesInAnotherProcess) {
   ASSERT_TRUE(seq.all_ok()) << seq.report_text();
   Master master(cfg, *bus, 0.001);
   std::vector<cia402::Drive> drives(3);
-  std::int64_t next = mono_ns();
+  test::CycleClock clock(1'000'000);
   for (int k = 0; k < 300; ++k) {
-    next += 1'000'000;
-    std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(next)));
-    const std::int64_t now = mono_ns();
+    const std::int64_t now = clock.wait();
     master.process_rx(now);
     for (std::size_t i = 0; i < 3; ++i) {
       cia402::DriveCommand c;

@@ -24,6 +24,7 @@
 #include "drivers/cia402/drive.hpp"
 #include "tests/rig/support/rig_harness.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/cycle_clock.hpp"
 
 namespace jointd::rig {
 namespace {
@@ -134,9 +135,9 @@ TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
   double worst = 0;
   const std::int64_t t_start = wall_ns();
   int cycles = 0;
-  std::int64_t next = wall_ns();
+  test::CycleClock clock(2'000'000);
   for (; cycles < 1500 && !(emcy_seen && cycles > 900); ++cycles) {
-    const std::int64_t now = wall_ns();
+    const std::int64_t now = clock.wait();
     master.process_rx(now);
     const double t = cycles * 0.002;
     for (std::size_t i = 0; i < 2; ++i) {
@@ -157,8 +158,6 @@ TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
     }
     if (master.status(1).emcy_count > 0 && master.status(1).last_emcy.error_code == 0x4310)
       emcy_seen = true;
-    next += 2'000'000;
-    while (wall_ns() < next) usleep(200);
   }
   (void)t_start;
   EXPECT_TRUE(enabled) << sim.err;
@@ -245,9 +244,9 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
   std::vector<double> hold(un, 0.0), last(un, 0.0);
   bool have_hold = false;
   int enabled_cycles = 0;
-  std::int64_t next = wall_ns();
+  test::CycleClock clock(2'000'000);
   for (int cycle = 0; cycle < 600; ++cycle) {
-    const std::int64_t now = wall_ns();
+    const std::int64_t now = clock.wait();
     master.process_rx(now);
     if (!have_hold && cycle == 20)
       for (std::size_t i = 0; i < un; ++i) {
@@ -267,8 +266,6 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
     }
     if (all_enabled) ++enabled_cycles;
     master.send_cycle(now);
-    next += 2'000'000;
-    while (wall_ns() < next) usleep(200);
   }
   EXPECT_GT(enabled_cycles, 400) << sim.err;
   // Held: every motor within 0.05 rad of where it started (the arm hangs in gravity, its motors
