@@ -4,6 +4,7 @@ jointd_library(jointd_planner
   velocity_change.cpp
   brake.cpp
   extremal_profiles.cpp
+  four_ramp_family.cpp
   fixed_duration_profile.cpp
   trajectory.cpp
   input_validation.cpp

@@ -5,6 +5,8 @@
 
 #include "control/planner/brake.hpp"
 #include "control/planner/extremal_profiles.hpp"
+#include "control/planner/four_ramp_family.hpp"
+#include "control/planner/regula_falsi.hpp"
 #include "control/planner/trajectory.hpp"
 #include "control/planner/velocity_change.hpp"
 
@@ -47,8 +49,11 @@ bool inside(const Profile& p, const PositionRange* range) {
   return e.min >= range->min - tol && e.max <= range->max + tol;
 }
 
-bool build(const Profile& base, const CruiseEval& e, const JointState& target,
+bool build(const Profile& base, const CruiseEval& e, double T, const JointState& target,
            const JointLimits& lim, const PositionRange* range, Profile& out) {
+  // The two changes must fit in T: a point past the feasible interval's end (where a root
+  // search can stop) would give a longer profile than asked for.
+  if (!(e.slack >= -1e-12 * T)) return false;
   // Built in place (out is unspecified when this fails): the brake phases from base, then the
   // family's seven.
   Profile& p = out;
@@ -69,47 +74,6 @@ bool build(const Profile& base, const CruiseEval& e, const JointState& target,
   if (!profile_within_limits(p, lim)) return false;
   if (!profile_reaches(p, target.position, target.velocity, target.acceleration)) return false;
   return inside(p, range);
-}
-
-// Root of a function between x0 and x1 (values of opposite signs) by regula falsi with the
-// Anderson-Bjorck weighting of the retained end (bracketed, superlinear): stops once the bracket
-// is xtol wide, or, with ftol > 0, at the first point with |f| <= ftol (returned; otherwise the
-// last point tried).
-template <class Fn>
-double regula_falsi(const Fn& f, double x0, double f0, double x1, double f1, double xtol,
-                    double ftol = 0.0) {
-  int side = 0;
-  double x = x0;
-  for (int it = 0; it < 60; ++it) {
-    x = (x0 * f1 - x1 * f0) / (f1 - f0);
-    if (!(x > std::min(x0, x1) && x < std::max(x0, x1))) x = 0.5 * (x0 + x1);
-    // Adjacent doubles: no new point left to try.
-    if (x == x0 || x == x1) break;
-    const double fx = f(x);
-    if (fx == 0.0 || std::fabs(fx) <= ftol ||
-        std::fabs(x1 - x0) <= xtol + 4e-16 * (std::fabs(x0) + std::fabs(x1)))
-      break;
-    if ((fx < 0.0) == (f0 < 0.0)) {
-      // x replaces x0; if x1 is kept a second time, scale its value down (Anderson-Bjorck:
-      // by 1 - fx/f0, or half when that is not positive).
-      if (side == -1) {
-        const double m = 1.0 - fx / f0;
-        f1 *= m > 0.0 ? m : 0.5;
-      }
-      x0 = x;
-      f0 = fx;
-      side = -1;
-    } else {
-      if (side == 1) {
-        const double m = 1.0 - fx / f1;
-        f0 *= m > 0.0 ? m : 0.5;
-      }
-      x1 = x;
-      f1 = fx;
-      side = 1;
-    }
-  }
-  return x;
 }
 
 // The cruise velocity in [x0, x1] (end-position errors e0, e1 of opposite signs) where the end
@@ -178,7 +142,7 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
     for (int it = 0; it < 8; ++it) {
       const CruiseEval e = fam.eval(x);
       if (std::fabs(e.residual) <= ftol) {
-        if (e.slack >= 0.0 && build(base, e, target, lim, range, out)) return true;
+        if (e.slack >= 0.0 && build(base, e, T, target, lim, range, out)) return true;
         break;
       }
       const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
@@ -241,10 +205,10 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   for (int i = 0; i < n_iv; ++i) {
     const double x0 = iv[i][0], x1 = iv[i][1];
     CruiseEval e0 = fam.eval(x0), e1 = fam.eval(x1);
-    if (e0.residual == 0.0 && build(base, e0, target, lim, range, out)) return true;
-    if (e1.residual == 0.0 && build(base, e1, target, lim, range, out)) return true;
+    if (e0.residual == 0.0 && build(base, e0, T, target, lim, range, out)) return true;
+    if (e1.residual == 0.0 && build(base, e1, T, target, lim, range, out)) return true;
     if ((e0.residual < 0.0) == (e1.residual < 0.0)) continue;
-    if (build(base, end_position_root(fam, x0, e0, x1, e1, xtol, ftol), target, lim, range, out))
+    if (build(base, end_position_root(fam, x0, e0, x1, e1, xtol, ftol), T, target, lim, range, out))
       return true;
   }
   return false;
@@ -350,6 +314,17 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
   const double T = duration - brake.duration();
   if (!(T >= 0.0)) return false;
   if (cruise_family(base, target, lim, T, range, out)) return true;
+  {
+    constexpr int kMax = 4;
+    Profile ramps[kMax];
+    const int n = four_ramp_profiles(base, target, lim, T, ramps, kMax);
+    for (int i = 0; i < n; ++i) {
+      if (inside(ramps[i], range)) {
+        out = ramps[i];
+        return true;
+      }
+    }
+  }
   if (reduced_limit(start, target, lim, duration, Lowered::kJerk, out) && inside(out, range))
     return true;
   // Lowered accelerations after the brake (the brake itself is that of the real limits).

@@ -167,18 +167,15 @@ TEST(ExtremalProfiles, NoShorterProfileExists) {
       if (fixed_duration_profile(s, t, l, above, p)) {
         EXPECT_NEAR(p.duration, above, 1e-9 * above);
       } else {
-        // Known gap: step 2's families (cruise, lowered jerk, lowered accelerations) miss a
-        // narrow band next to a blocked interval (t_min 2.410, blocked from 2.438: durations
-        // 2.42-2.438 need a free second plateau); the synchronizer then moves on to a slightly
-        // longer common duration. Measured: 1 of 2 527 on this seed (was 2 before the
-        // lowered-acceleration family).
+        // Was 1 of 2 527 before the four-ramp family (durations 2.42-2.438 next to a blocked
+        // interval: tests/control/planner/four_ramp_family_test.cpp keeps that case).
         ++missed;
       }
     }
   }
   RecordProperty("step2_missed", missed);
   RecordProperty("step2_checked", checked);
-  EXPECT_LE(missed, 1) << missed << " of " << checked;
+  EXPECT_EQ(missed, 0) << missed << " of " << checked;
   EXPECT_GT(checked, 1000);
 }
 

@@ -86,10 +86,8 @@ TEST(TrajectoryCalculator, SynchronizedDurationIsSmallestFeasible) {
           all =
               fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), T, p);
         }
-        // Known gap: when step 2 cannot realize a candidate duration for a joint the
-        // synchronizer steps to a slightly longer one. Measured: 1 of 3 000 on this seed (a
-        // joint after a 109 s brake whose cruise family has no root for main durations
-        // 123.1-141.3 s, and neither lowered jerk nor lowered accelerations stretch it).
+        // Was 1 of 3 000 before the four-ramp family (a joint after a 109 s brake whose
+        // cruise family has no root for 231.7-249.9 s; four_ramp_family_test.cpp keeps it).
         if (all) {
           ++suboptimal;
           break;
@@ -99,7 +97,7 @@ TEST(TrajectoryCalculator, SynchronizedDurationIsSmallestFeasible) {
   }
   RecordProperty("cases_with_blocked_gap", with_gap);
   RecordProperty("suboptimal_sync", suboptimal);
-  EXPECT_LE(suboptimal, 1) << "of 3000";
+  EXPECT_EQ(suboptimal, 0) << "of 3000";
 }
 
 // The calculator keeps workspaces (step 1's profiles, the trajectory being built, step 2 builds
