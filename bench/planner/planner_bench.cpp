@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "control/planner/four_ramp_family.hpp"
 #include "control/planner/planner.hpp"
 #include "control/planner/trajectory_calculator.hpp"
 
@@ -92,5 +93,18 @@ void BM_Update(benchmark::State& state) {
 BENCHMARK(BM_Update)->Arg(0)->Arg(1)->ArgName("new_target_every_100");
 
 }  // namespace
+
+// Step 2's four-ramp fallback when it finds nothing (a duration below the joint's minimum): its
+// bounded worst case, every curve sampled and every valid stretch's ends bisected.
+void BM_FourRampWorstCase(benchmark::State& state) {
+  using namespace jointd::control::planner;
+  const JointLimits lim{1.0, -1.0, 1.0, -1.0, 1.0};
+  Profile base;
+  base.finalize(0.0, 0.3, 0.2);
+  const JointState target{2.0, -0.2, 0.1};
+  Profile out[1];
+  for (auto _ : state) benchmark::DoNotOptimize(four_ramp_profiles(base, target, lim, 1.0, out, 1));
+}
+BENCHMARK(BM_FourRampWorstCase);
 
 BENCHMARK_MAIN();

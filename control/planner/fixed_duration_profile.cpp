@@ -315,9 +315,10 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
   if (!(T >= 0.0)) return false;
   if (cruise_family(base, target, lim, T, range, out)) return true;
   {
+    // Without a position range the first profile found will do.
     constexpr int kMax = 4;
     Profile ramps[kMax];
-    const int n = four_ramp_profiles(base, target, lim, T, ramps, kMax);
+    const int n = four_ramp_profiles(base, target, lim, T, ramps, range ? kMax : 1);
     for (int i = 0; i < n; ++i) {
       if (inside(ramps[i], range)) {
         out = ramps[i];

@@ -191,7 +191,7 @@ int four_ramp_profiles(const Profile& base, const JointState& target, const Join
           if (std::isnan(prev_r) != std::isnan(r)) {
             // Bisect to the edge of the valid side.
             double in = std::isnan(prev_r) ? x : prev_x, outx = std::isnan(prev_r) ? prev_x : x;
-            for (int it = 0; it < 48; ++it) {
+            for (int it = 0; it < 32; ++it) {
               const double m = 0.5 * (in + outx);
               if (std::isnan(res(m))) outx = m; else in = m;
             }
