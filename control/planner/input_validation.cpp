@@ -5,6 +5,13 @@
 
 namespace jointd::control::planner {
 
+JointState start_of(const InputParameter& in, int i) {
+  return JointState{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]};
+}
+JointState target_of(const InputParameter& in, int i) {
+  return JointState{in.target_position[i], in.target_velocity[i], in.target_acceleration[i]};
+}
+
 JointLimits joint_limits(const InputParameter& in, int i) {
   JointLimits l;
   l.max_velocity = in.max_velocity[i];

@@ -17,5 +17,8 @@ ValidationError validate_input(const InputParameter& in);
 
 // The planner's view of joint i's limits (lower limits default to the negated upper ones).
 JointLimits joint_limits(const InputParameter& in, int i);
+// Joint i's current state and target state from the request.
+JointState start_of(const InputParameter& in, int i);
+JointState target_of(const InputParameter& in, int i);
 
 }  // namespace jointd::control::planner

@@ -13,13 +13,6 @@ namespace jointd::control::planner {
 
 namespace {
 
-JointState start_of(const InputParameter& in, int i) {
-  return JointState{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]};
-}
-JointState target_of(const InputParameter& in, int i) {
-  return JointState{in.target_position[i], in.target_velocity[i], in.target_acceleration[i]};
-}
-
 bool within_position_limits(const InputParameter& in, const Trajectory& traj, int i) {
   if (!in.has_position_limits) return true;
   const PositionExtrema e = traj.position_extrema(i);

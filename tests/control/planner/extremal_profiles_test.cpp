@@ -34,8 +34,8 @@ void sweep(std::uint64_t seed, bool moving) {
   int sampled = 0;
   for (int k = 0; k < n; ++k) {
     const InputParameter in = test::random_request(rng, 1, moving);
-    const JointState s{in.current_position[0], in.current_velocity[0], in.current_acceleration[0]};
-    const JointState t{in.target_position[0], in.target_velocity[0], in.target_acceleration[0]};
+    const JointState s = start_of(in, 0);
+    const JointState t = target_of(in, 0);
     ExtremalProfiles ep;
     ASSERT_TRUE(extremal_profiles(s, t, joint_limits(in, 0), ep)) << k << " " << test::describe(in);
     // 1 ms sampling where the trajectory is short enough to sample cheaply.
@@ -69,8 +69,7 @@ TEST(ExtremalProfiles, TargetAtRestFirstProfileIsTheOnlyOne) {
     for (int k = 0; k < 25000; ++k) {
       const InputParameter in = test::random_request(rng, 1, false, decades);
       const JointLimits l = joint_limits(in, 0);
-      const JointState s{in.current_position[0], in.current_velocity[0],
-                         in.current_acceleration[0]};
+      const JointState s = start_of(in, 0);
       const JointState t{in.target_position[0], 0.0, 0.0};
       ExtremalProfiles first, all;
       ASSERT_TRUE(extremal_profiles(s, t, l, first, Enumeration::kAuto));
@@ -123,8 +122,8 @@ TEST(ExtremalProfiles, TimeReversalGivesSameMinimum) {
   for (int k = 0; k < 20000; ++k) {
     const InputParameter in = test::random_request(rng, 1, true);
     const JointLimits l = joint_limits(in, 0);
-    const JointState s{in.current_position[0], in.current_velocity[0], in.current_acceleration[0]};
-    const JointState t{in.target_position[0], in.target_velocity[0], in.target_acceleration[0]};
+    const JointState s = start_of(in, 0);
+    const JointState t = target_of(in, 0);
     // Reversal is only a symmetry without a brake (the brake is not time-reversible).
     if (!state_inside_limits(s.velocity, s.acceleration, l)) continue;
     const JointLimits rl{-l.min_velocity, -l.max_velocity, l.max_acceleration, l.min_acceleration,
@@ -148,8 +147,8 @@ TEST(ExtremalProfiles, NoShorterProfileExists) {
   for (int k = 0; k < 3000; ++k) {
     const InputParameter in = test::random_request(rng, 1, rng.coin());
     const JointLimits l = joint_limits(in, 0);
-    const JointState s{in.current_position[0], in.current_velocity[0], in.current_acceleration[0]};
-    const JointState t{in.target_position[0], in.target_velocity[0], in.target_acceleration[0]};
+    const JointState s = start_of(in, 0);
+    const JointState t = target_of(in, 0);
     // Optimality is defined for starts inside the limits (a brake is a recovery, not a race).
     if (!state_inside_limits(s.velocity, s.acceleration, l)) continue;
     ExtremalProfiles ep;

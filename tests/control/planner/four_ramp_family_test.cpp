@@ -95,8 +95,8 @@ TEST(FourRampFamily, NothingBelowTheMinimumDuration) {
   for (int k = 0; k < 3000; ++k) {
     const InputParameter in = test::random_request(rng, 1, rng.coin());
     const JointLimits l = joint_limits(in, 0);
-    const JointState s{in.current_position[0], in.current_velocity[0], in.current_acceleration[0]};
-    const JointState t{in.target_position[0], in.target_velocity[0], in.target_acceleration[0]};
+    const JointState s = start_of(in, 0);
+    const JointState t = target_of(in, 0);
     if (!state_inside_limits(s.velocity, s.acceleration, l)) continue;
     ExtremalProfiles ep;
     ASSERT_TRUE(extremal_profiles(s, t, l, ep));
@@ -122,8 +122,8 @@ TEST(FourRampFamily, StepTwoReachesEveryUnblockedDuration) {
   for (int k = 0; k < 20000; ++k) {
     const InputParameter in = test::random_request(rng, 1, rng.coin());
     const JointLimits l = joint_limits(in, 0);
-    const JointState s{in.current_position[0], in.current_velocity[0], in.current_acceleration[0]};
-    const JointState t{in.target_position[0], in.target_velocity[0], in.target_acceleration[0]};
+    const JointState s = start_of(in, 0);
+    const JointState t = target_of(in, 0);
     ExtremalProfiles ep;
     ASSERT_TRUE(extremal_profiles(s, t, l, ep, Enumeration::kAll));
     const double t_min = ep.min_duration();

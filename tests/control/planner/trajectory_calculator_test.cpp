@@ -21,13 +21,6 @@ int sweep_cases() {
   return env ? std::atoi(env) : 25000;  // 4 families: 100 000 requests of 1-7 joints
 }
 
-JointState start_of(const InputParameter& in, int i) {
-  return {in.current_position[i], in.current_velocity[i], in.current_acceleration[i]};
-}
-JointState target_of(const InputParameter& in, int i) {
-  return {in.target_position[i], in.target_velocity[i], in.target_acceleration[i]};
-}
-
 void sweep(std::uint64_t seed, bool moving, Synchronization sync) {
   Rng rng(seed);
   TrajectoryCalculator calc;
