@@ -461,8 +461,14 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
       if (reset_deadline_ns_ >= 0) {
         // The cause must be gone: for a communication fault the bus answering again; for any
         // other, every drive heard from, none in fault or an EMCY, the bus healthy.
+        // TPDOs that stalled and flow again are forgiven here, on the operator's reset (a
+        // lost heartbeat or a reboot still needs the node booted again).
         bool comm_ok = true, drives_ok = feedback_seen_;
         for (std::size_t m = 0; m < drives_.size(); ++m) {
+          if (health_[m].comm_fault) {
+            const DriveBinding& d = config_.drives[m];
+            health_[m].comm_fault = !masters_[d.bus]->clear_tpdo_stale(d.node);
+          }
           comm_ok = comm_ok && !health_[m].comm_fault;
           drives_ok = drives_ok && !health_[m].drive_fault && !health_[m].emergency;
         }

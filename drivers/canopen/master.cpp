@@ -187,6 +187,15 @@ void Master::clear_comm_fault(std::size_t i) {
   s.last_tpdo_ns = -1;
 }
 
+bool Master::clear_tpdo_stale(std::size_t i) {
+  Node& n = nodes_[i];
+  NodeStatus& s = n.status;
+  if (s.heartbeat_lost || s.rebooted) return false;
+  if (s.tpdo_stale && sync_.sent() - n.syncs_at_last_tpdo <= tpdo_timeout_syncs_)
+    s.tpdo_stale = false;
+  return !s.comm_fault();
+}
+
 std::size_t Master::emcy_log_size() const {
   return emcy_total_ < kEmcyLogSize ? static_cast<std::size_t>(emcy_total_) : kEmcyLogSize;
 }

@@ -72,6 +72,10 @@ class Master {
   void set_rpdo_enabled(bool enabled) { rpdo_enabled_ = enabled; }
   // After the node was booted again: forget the faults (heartbeat loss, stale TPDOs, reboot).
   void clear_comm_fault(std::size_t i);
+  // A stall that is over (the node never stopped its heartbeat, never rebooted, and its TPDOs
+  // answer the recent SYNCs again): forget the stale flag. Returns whether the node's
+  // communication is now without fault; nothing changes otherwise.
+  bool clear_tpdo_stale(std::size_t i);
 
   // EMCYs received, oldest first; the log keeps the newest kEmcyLogSize.
   std::size_t emcy_log_size() const;

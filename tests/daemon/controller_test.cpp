@@ -278,6 +278,25 @@ TEST(Controller, SilentNodeIsACommunicationFault) {
   EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
 }
 
+// A drive whose TPDOs stalled for a moment (30 ms: 7 SYNCs unanswered at 250 Hz, its heartbeat
+// never lost) is a communication fault; once it answers again, the operator's reset clears it.
+TEST(Controller, TpdoStallIsResetOnceTheDriveAnswersAgain) {
+  const auto owner = faulted_puma("silent:node=4:t=3:for=0.03");
+  Arm& arm = *owner;
+  ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
+  EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
+  EXPECT_EQ(arm.controller.status().fault_joint, 3);
+  EXPECT_TRUE(arm.controller.status().motors[3].comm_fault);
+  // Still latched a while later: only a reset forgives it.
+  for (int k = 0; k < 50; ++k) arm.cycle();
+  EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  EXPECT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kInactive; }, 200));
+  EXPECT_FALSE(arm.controller.status().motors[3].comm_fault);
+  EXPECT_TRUE(arm.enable());
+}
+
 TEST(Controller, QuickStopIsAFaultUntilReset) {
   Arm arm("puma560");
   ASSERT_TRUE(arm.boot());

@@ -179,6 +179,12 @@ TEST_F(MasterRig, TpdoTimeoutCountsUnansweredSyncs) {
     EXPECT_TRUE(master_->status(0).tpdo_stale) << limit + 1 << " unanswered is a fault";
     EXPECT_FALSE(master_->status(0).heartbeat_lost) << "the node itself is still alive";
     EXPECT_EQ(master_->status(0).tpdo_stalls, 1u);
+    // Forgiven only once TPDOs answer again, and then the node is without fault.
+    EXPECT_FALSE(master_->clear_tpdo_stale(0)) << "still stalled";
+    EXPECT_TRUE(master_->status(0).tpdo_stale);
+    for (int k = 0; k < 3; ++k) cycle();
+    EXPECT_TRUE(master_->clear_tpdo_stale(0));
+    EXPECT_FALSE(master_->status(0).comm_fault());
   }
 }
 
