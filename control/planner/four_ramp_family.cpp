@@ -160,7 +160,10 @@ bool build(const Profile& base, const Frame& f, double sign, int mask, int branc
 
 int four_ramp_profiles(const Profile& base, const JointState& target, const JointLimits& lim,
                        double T, Profile* out, int capacity) {
+  if (capacity <= 0) return 0;
   const int b = Profile::kBrakePhases;
+  const double ftol = 1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) +
+                               (lim.max_velocity - lim.min_velocity) * T);
   int found = 0;
   for (const double sign : {1.0, -1.0}) {
     const Frame f = sign > 0.0
@@ -170,9 +173,6 @@ int four_ramp_profiles(const Profile& base, const JointState& target, const Join
                         : Frame{-base.v[b], -base.a[b], -target.velocity, -target.acceleration,
                                 -(target.position - base.p[b]), T, lim.max_jerk,
                                 -lim.min_acceleration, -lim.max_acceleration};
-    const double ftol =
-        1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) +
-                 (lim.max_velocity - lim.min_velocity) * T);
     for (int mask = 0; mask < 8; ++mask) {
       const bool split = mask == 5 || mask == 7;
       const double lo = split ? 0.0 : f.amin, hi = split ? 1.0 : f.amax;
@@ -185,43 +185,34 @@ int four_ramp_profiles(const Profile& base, const JointState& target, const Join
         double prev_x = lo, prev_r = res(lo);
         for (int i = 1; i < kSamples; ++i) {
           const double x = lo + (hi - lo) * i / (kSamples - 1);
-          double r = res(x);
-          double seg_x[3] = {prev_x, x, x}, seg_r[3] = {prev_r, r, r};
-          int n = 2;
-          if (std::isnan(prev_r) != std::isnan(r)) {
-            // Bisect to the edge of the valid side.
-            double in = std::isnan(prev_r) ? x : prev_x, outx = std::isnan(prev_r) ? prev_x : x;
+          const double r = res(x);
+          // The stretch [x0, x1] between this sample and the previous one, its invalid end
+          // (if one is) moved by bisection to the edge of the valid side.
+          double x0 = prev_x, r0 = prev_r, x1 = x, r1 = r;
+          if (std::isnan(r0) != std::isnan(r1)) {
+            const bool low_invalid = std::isnan(r0);
+            double in = low_invalid ? x1 : x0, out_x = low_invalid ? x0 : x1;
             for (int it = 0; it < 32; ++it) {
-              const double m = 0.5 * (in + outx);
-              if (std::isnan(res(m))) outx = m; else in = m;
+              const double m = 0.5 * (in + out_x);
+              if (std::isnan(res(m))) out_x = m; else in = m;
             }
-            const double re = res(in);
-            if (std::isnan(prev_r)) {
-              seg_x[0] = in;
-              seg_r[0] = re;
+            if (low_invalid) {
+              x0 = in;
+              r0 = res(in);
             } else {
-              seg_x[1] = in;
-              seg_r[1] = re;
-            }
-          }
-          for (int s = 0; s + 1 < n; ++s) {
-            const double x0 = seg_x[s], x1 = seg_x[s + 1], r0 = seg_r[s], r1 = seg_r[s + 1];
-            if (std::isnan(r0) || std::isnan(r1)) continue;
-            double root;
-            if (r0 == 0.0) {
-              root = x0;
-            } else if ((r0 < 0.0) == (r1 < 0.0)) {
-              continue;
-            } else {
-              root = regula_falsi(res, x0, r0, x1, r1, 1e-16 * (hi - lo), ftol);
-            }
-            if (found < capacity &&
-                build(base, f, sign, mask, branch, root, target, lim, out[found])) {
-              if (++found == capacity) return found;
+              x1 = in;
+              r1 = res(in);
             }
           }
           prev_x = x;
           prev_r = r;
+          if (std::isnan(r0) || std::isnan(r1)) continue;
+          if (r0 != 0.0 && (r0 < 0.0) == (r1 < 0.0)) continue;
+          const double root =
+              r0 == 0.0 ? x0 : regula_falsi(res, x0, r0, x1, r1, 1e-16 * (hi - lo), ftol);
+          if (build(base, f, sign, mask, branch, root, target, lim, out[found]) &&
+              ++found == capacity)
+            return found;
         }
       }
     }

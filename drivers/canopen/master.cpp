@@ -60,7 +60,6 @@ Master::Master(BusConfig config_in, can::Bus& bus, double cycle_period_s)
                                 problems.substr(0, problems.size() - 2));
   cycle_ns_ = to_ns(cycle_period_s);
   sync_ = SyncProducer(cycle_ns_, config.sync_counter_overflow);
-  tpdo_timeout_syncs_ = config.tpdo_timeout_syncs;
   heartbeat_ = HeartbeatProducer(config.master_node_id, to_ns(config.master_heartbeat_s));
 }
 
@@ -141,7 +140,7 @@ void Master::process_rx(std::int64_t now_ns) {
     // gone wrong).
     // Counted in SYNCs, not time: a late master sent no SYNC, so no TPDO was owed.
     if (n.tpdo_count == 0 || n.status.last_tpdo_ns < 0 || n.status.tpdo_stale) continue;
-    if (sync_.sent() - n.syncs_at_last_tpdo > tpdo_timeout_syncs_) {
+    if (sync_.sent() - n.syncs_at_last_tpdo > config_.tpdo_timeout_syncs) {
       n.status.tpdo_stale = true;
       ++n.status.tpdo_stalls;
     }
@@ -191,7 +190,7 @@ bool Master::clear_tpdo_stale(std::size_t i) {
   Node& n = nodes_[i];
   NodeStatus& s = n.status;
   if (s.heartbeat_lost || s.rebooted) return false;
-  if (s.tpdo_stale && sync_.sent() - n.syncs_at_last_tpdo <= tpdo_timeout_syncs_)
+  if (s.tpdo_stale && sync_.sent() - n.syncs_at_last_tpdo <= config_.tpdo_timeout_syncs)
     s.tpdo_stale = false;
   return !s.comm_fault();
 }

@@ -112,7 +112,6 @@ class Master {
   MasterStats stats_;
   bool rpdo_enabled_ = true;
   std::int64_t cycle_ns_ = 1'000'000;
-  std::uint32_t tpdo_timeout_syncs_ = 3;
 };
 
 }  // namespace jointd::canopen
