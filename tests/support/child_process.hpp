@@ -15,15 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cycle_clock.hpp"
+
 extern char** environ;
 
 namespace jointd::test {
-
-inline std::int64_t wall_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
 
 // A child process with its stderr on a pipe.
 struct Child {
@@ -53,8 +49,8 @@ struct Child {
     while ((n = read(err_fd, buf, sizeof buf)) > 0) err.append(buf, static_cast<std::size_t>(n));
   }
   bool wait_for(const std::string& text, double seconds) {
-    const std::int64_t end = wall_ns() + static_cast<std::int64_t>(seconds * 1e9);
-    while (wall_ns() < end) {
+    const std::int64_t end = mono_ns() + static_cast<std::int64_t>(seconds * 1e9);
+    while (mono_ns() < end) {
       read_err();
       if (err.find(text) != std::string::npos) return true;
       pollfd pf{err_fd, POLLIN, 0};
@@ -64,9 +60,9 @@ struct Child {
   }
   // Waits for exit (kills after `seconds`); returns the exit status or -1.
   int wait_exit(double seconds) {
-    const std::int64_t end = wall_ns() + static_cast<std::int64_t>(seconds * 1e9);
+    const std::int64_t end = mono_ns() + static_cast<std::int64_t>(seconds * 1e9);
     int status = 0;
-    while (wall_ns() < end) {
+    while (mono_ns() < end) {
       const pid_t r = waitpid(pid, &status, WNOHANG);
       read_err();
       if (r == pid) {
@@ -124,9 +120,9 @@ inline RunResult run_program(const std::vector<std::string>& args, double second
   }
   if (!input.empty()) (void)!write(in[1], input.data(), input.size());
   close(in[1]);
-  const std::int64_t end = wall_ns() + static_cast<std::int64_t>(seconds * 1e9);
+  const std::int64_t end = mono_ns() + static_cast<std::int64_t>(seconds * 1e9);
   bool open_out = true, open_err = true;
-  while ((open_out || open_err) && wall_ns() < end) {
+  while ((open_out || open_err) && mono_ns() < end) {
     pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
     poll(fds, 2, 20);
     char buf[4096];

@@ -30,7 +30,7 @@ namespace jointd::rig {
 namespace {
 
 using test::Child;
-using test::wall_ns;
+using test::mono_ns;
 
 const std::string kJointsim = std::string(JOINTD_BINARY_DIR) + "/bin/jointsim";
 const std::string kConfig =
@@ -65,12 +65,12 @@ void boot_timeouts(canopen::BusConfig& cfg) {
 // node booted, else the sequence's report.
 std::string boot_all(const canopen::BusConfig& cfg, can::Bus& bus) {
   canopen::BootSequence seq(cfg);
-  seq.start(wall_ns());
-  const std::int64_t end = wall_ns() + 10'000'000'000;
-  while (!seq.finished() && wall_ns() < end) {
+  seq.start(mono_ns());
+  const std::int64_t end = mono_ns() + 10'000'000'000;
+  while (!seq.finished() && mono_ns() < end) {
     can::CanFrame f;
-    while (bus.receive(f, wall_ns()) == can::BusResult::kOk) seq.on_frame(f, wall_ns());
-    seq.step(wall_ns(), bus);
+    while (bus.receive(f, mono_ns()) == can::BusResult::kOk) seq.on_frame(f, mono_ns());
+    seq.step(mono_ns(), bus);
     bus.flush();
     usleep(1000);
   }
@@ -88,11 +88,11 @@ TEST(JointsimProcess, ScannerFindsTheCia402Drives) {
   so.nodes = {1, 2, 3};
   so.timing = {200'000'000, 0};
   canopen::Scanner scanner(so);
-  const std::int64_t end = wall_ns() + 5'000'000'000;
-  while (!scanner.finished() && wall_ns() < end) {
+  const std::int64_t end = mono_ns() + 5'000'000'000;
+  while (!scanner.finished() && mono_ns() < end) {
     can::CanFrame f;
-    while (bus->receive(f, wall_ns()) == can::BusResult::kOk) scanner.on_frame(f, wall_ns());
-    scanner.step(wall_ns(), *bus);
+    while (bus->receive(f, mono_ns()) == can::BusResult::kOk) scanner.on_frame(f, mono_ns());
+    scanner.step(mono_ns(), *bus);
     bus->flush();
     usleep(1000);
   }
@@ -133,7 +133,7 @@ TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
   std::vector<cia402::Drive> drives(2, cia402::Drive(dc));
   bool enabled = false, emcy_seen = false;
   double worst = 0;
-  const std::int64_t t_start = wall_ns();
+  const std::int64_t t_start = mono_ns();
   int cycles = 0;
   test::CycleClock clock(2'000'000);
   for (; cycles < 1500 && !(emcy_seen && cycles > 900); ++cycles) {
@@ -321,16 +321,16 @@ TEST(JointsimProcess, RealtimeModeServesAndStopsOnSigterm) {
   // The boot-up went out before we listened; ask for a heartbeat instead: set 0x1017 = 20 ms.
   canopen::SdoClient sdo(1, canopen::SdoTiming{200'000'000, 2});
   const std::uint8_t ms[2] = {20, 0};
-  sdo.download(0x1017, 0, ms, wall_ns());
+  sdo.download(0x1017, 0, ms, mono_ns());
   int heartbeats = 0;
   std::int64_t first = -1, last = -1;
-  const std::int64_t end = wall_ns() + 1'000'000'000;
-  while (wall_ns() < end) {
+  const std::int64_t end = mono_ns() + 1'000'000'000;
+  while (mono_ns() < end) {
     can::CanFrame f;
-    while (sdo.poll(wall_ns(), &f)) bus->send(f);
+    while (sdo.poll(mono_ns(), &f)) bus->send(f);
     bus->flush();
-    while (bus->receive(f, wall_ns()) == can::BusResult::kOk) {
-      sdo.on_frame(f, wall_ns());
+    while (bus->receive(f, mono_ns()) == can::BusResult::kOk) {
+      sdo.on_frame(f, mono_ns());
       if (f.id == 0x701) {
         ++heartbeats;
         if (first < 0) first = f.timestamp_ns;
