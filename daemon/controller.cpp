@@ -77,6 +77,14 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
         info_.position_max[static_cast<std::size_t>(j)];
   }
   set_limits(1.0);
+  path_stop_limits_.dofs = n;
+  for (int j = 0; j < n; ++j) {
+    const kin::JointLimits& l = config_.robot.joints[static_cast<std::size_t>(j)].limits;
+    path_stop_limits_.max_acceleration[static_cast<std::size_t>(j)] = l.acceleration;
+    path_stop_limits_.max_jerk[static_cast<std::size_t>(j)] = l.jerk;
+  }
+  for (VectorJ& q : q_history_) q.setZero(n);
+  qd_supervised_.setZero(n);
   status_.dofs = n;
   loop_.period_ns = seconds_to_ns(config_.period);
 }
@@ -145,14 +153,36 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
   for (auto& m : masters_) m->process_rx(now_ns);
   read_drives();
   measure_result_ = control::servo::measure(servo_model_, *servo_, feedback_);
+  // The supervisor's speed: the slope over the last kVelocityWindow cycles (one sample's
+  // timing error on the drive's grid is spread over the window).
+  q_history_[static_cast<std::size_t>(q_history_count_ % kVelocityWindow)] = servo_->q;
+  ++q_history_count_;
+  if (q_history_count_ > kVelocityWindow) {
+    const VectorJ& oldest =
+        q_history_[static_cast<std::size_t>(q_history_count_ % kVelocityWindow)];
+    qd_supervised_ = (servo_->q - oldest) / (config_.period * (kVelocityWindow - 1));
+  } else {
+    qd_supervised_ = servo_->qd;
+  }
   Command c;
   while (commands_.pop(c)) handle(c, now_ns);
+  if (shutdown_requested_ && state_ != ControllerState::kShutdown) {
+    // A service stop is a controlled stop: a motion in progress stops on its path first.
+    if (state_ == ControllerState::kFault && fault_stop_ == FaultStop::kPath) {
+      // the fault's own stop finishes first
+    } else if (tracking() && motion_ != MotionState::kIdle) {
+      start_path_stop(true);
+    } else {
+      enter(ControllerState::kShutdown, now_ns);
+    }
+  }
   step_lifecycle(now_ns);
   supervise(timing, now_ns);
   plan_setpoint(now_ns);
   write_drives();
   for (auto& m : masters_) m->send_cycle(now_ns);
   publish(now_ns, timing);
+  last_cycle_ns_ = now_ns;
   // A wake-up more than two periods late is worth a line (at most one a second): the drives
   // held their last setpoint that long.
   if (timing.latency_ns > 2 * loop_.period_ns && now_ns - last_late_event_ns_ >= 1'000'000'000) {
@@ -163,10 +193,6 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
     e.value = static_cast<double>(timing.latency_ns) * 1e-9;
     emit(e);
   }
-}
-
-void Controller::shutdown() {
-  enter(ControllerState::kShutdown, status_.stamp_ns);
 }
 
 void Controller::read_drives() {
@@ -275,15 +301,23 @@ void Controller::ack(const Command& c, AckCode code, int joint, double value, st
   (void)acks_.push(a);  // a client that never drains acks loses them, the loop goes on
 }
 
-void Controller::start_stop(bool then_disable) {
-  disable_after_stop_ = then_disable;
+void Controller::start_path_stop(bool then_disable) {
+  disable_after_stop_ = disable_after_stop_ || then_disable;
+  if (motion_ == MotionState::kIdle || path_stopping_) return;
+  // The trajectory keeps its request; only its clock slows (path_stop.hpp), so input_ stays
+  // as it is until the arm is at rest.
+  path_stop_ = {};
+  path_stopping_ = true;
+  motion_ = MotionState::kStopping;
+}
+
+void Controller::start_velocity_stop() {
   if (motion_ == MotionState::kIdle) return;
   input_.control_interface = planner::ControlInterface::kVelocity;
   input_.target_velocity.fill(0.0);
   input_.target_acceleration.fill(0.0);
   input_.waypoint_count = 0;
   motion_ = MotionState::kStopping;
-  state_ = ControllerState::kStopping;
 }
 
 void Controller::handle(const Command& c, std::int64_t now_ns) {
@@ -302,14 +336,19 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
         return ack(c, AckCode::kAccepted);
       }
       if (!tracking()) return ack(c, AckCode::kWrongState);
-      if (motion_ == MotionState::kIdle)
+      if (motion_ == MotionState::kIdle) {
         enter(ControllerState::kInactive, now_ns);
-      else
-        start_stop(true);
+      } else {
+        start_path_stop(true);
+        enter(ControllerState::kStopping, now_ns);
+      }
       return ack(c, AckCode::kAccepted);
     case CommandKind::kStop:
       if (!tracking()) return ack(c, AckCode::kWrongState);
-      start_stop(false);
+      if (motion_ != MotionState::kIdle) {
+        start_path_stop(false);
+        enter(ControllerState::kStopping, now_ns);
+      }
       return ack(c, AckCode::kAccepted);
     case CommandKind::kQuickStop:
       if (state_ == ControllerState::kUnconfigured || state_ == ControllerState::kShutdown)
@@ -318,14 +357,24 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       return ack(c, AckCode::kAccepted);
     case CommandKind::kResetFault:
       if (state_ != ControllerState::kFault) return ack(c, AckCode::kWrongState);
-      for (std::size_t m = 0; m < drives_.size(); ++m)
-        if (health_[m].drive_fault) drives_[m].request_fault_reset();
+      if (fault_stop_ == FaultStop::kPath) return ack(c, AckCode::kStillStopping);
+      if (reset_deadline_ns_ >= 0) finish_reset(fault_);  // the newer reset replaces it
+      reset_sent_.fill(false);  // each drive found in fault during the window is reset once
       reset_deadline_ns_ = now_ns + kResetWindowNs;
-      return ack(c, AckCode::kAccepted);
+      pending_reset_ = c;  // answered when the reset took, or with what still holds
+      last_command_id_ = c.id;
+      return;
     case CommandKind::kMoveJoints:
     case CommandKind::kJog: {
       if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
       if (c.dofs != n) return ack(c, AckCode::kBadShape, -1, c.dofs);
+      if (c.kind == CommandKind::kJog && motion_ == MotionState::kJogging &&
+          c.velocities == input_.target_velocity && c.speed_scale == jog_speed_scale_) {
+        // The same jog again: the client is still there (deadman renewal), nothing to plan.
+        jog_deadline_ns_ = now_ns + seconds_to_ns(config_.jog_timeout);
+        motion_command_ = c.id;
+        return ack(c, AckCode::kAccepted);
+      }
       planner::InputParameter next = input_;
       for (int j = 0; j < n; ++j) {
         const auto k = static_cast<std::size_t>(j);
@@ -354,16 +403,16 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
         next.target_acceleration.fill(0.0);
         next.waypoint_count = 0;
       }
-      const planner::Result r = probe_.calculate(next, probe_trajectory_);
-      if (planner::is_error(r))
+      const PathCheck check = check_path(next);
+      if (planner::is_error(check.result))
         return ack(c, AckCode::kPlannerRefused, probe_.failed_joint(), 0,
-                   static_cast<std::uint8_t>(r));
-      if (c.kind == CommandKind::kMoveJoints && c.waypoint_count == 0) {
-        const int bad = first_coupled_violation(probe_trajectory_);
-        if (bad >= 0) return ack(c, AckCode::kPathOutsideLimits, bad, 0);
-      }
+                   static_cast<std::uint8_t>(check.result));
+      if (c.kind == CommandKind::kMoveJoints && check.coupled >= 0)
+        return ack(c, AckCode::kPathOutsideLimits, check.coupled, 0);
       input_ = next;
       motion_ = c.kind == CommandKind::kJog ? MotionState::kJogging : MotionState::kMoving;
+      jog_speed_scale_ = c.speed_scale;
+      jog_deadline_ns_ = now_ns + seconds_to_ns(config_.jog_timeout);
       motion_command_ = c.id;
       disable_after_stop_ = false;
       return ack(c, AckCode::kAccepted);
@@ -371,10 +420,39 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
   }
 }
 
+Controller::PathCheck Controller::check_path(const planner::InputParameter& in) {
+  // The path as the online planner will run it: segment by segment through the waypoints,
+  // each from the previous one's end state. The joints move on different schedules (time
+  // synchronization), so a segment between two allowed poses may cut across a coupled limit:
+  // sample each (a few hundred points, no allocation) and refuse a path that leaves the region.
+  PathCheck check;
+  planner::InputParameter segment = in;
+  segment.waypoint_count = 0;
+  for (int w = 0; w <= in.waypoint_count; ++w) {
+    if (w < in.waypoint_count) {
+      segment.target_position = in.waypoints[static_cast<std::size_t>(w)];
+      planner::waypoint_pass_velocity(in, w, segment.target_velocity);
+      segment.target_acceleration.fill(0.0);
+    } else {
+      segment.target_position = in.target_position;
+      segment.target_velocity = in.target_velocity;
+      segment.target_acceleration = in.target_acceleration;
+    }
+    check.result = probe_.calculate(segment, probe_trajectory_);
+    if (planner::is_error(check.result)) return check;
+    if (check.coupled < 0) check.coupled = first_coupled_violation(probe_trajectory_);
+    if (w < in.waypoint_count) {
+      planner::JointArray p{}, v{}, a{}, j{};
+      probe_trajectory_.at_time(probe_trajectory_.duration, p, v, a, j);
+      segment.current_position = p;
+      segment.current_velocity = v;
+      segment.current_acceleration = a;
+    }
+  }
+  return check;
+}
+
 int Controller::first_coupled_violation(const planner::Trajectory& t) const {
-  // The joints move on different schedules (time synchronization), so a path between two
-  // allowed poses may cut across a coupled limit: sample it (a few hundred points, no
-  // allocation) and refuse a path that leaves the region.
   const auto& m = config_.supervisor;
   if (m.coupled_count == 0) return -1;
   constexpr int kSamples = 256;
@@ -400,8 +478,10 @@ void Controller::enter(ControllerState s, std::int64_t now_ns) {
   state_ = s;
   state_since_ns_ = now_ns;
   if (s == ControllerState::kInactive || s == ControllerState::kEnabling ||
-      s == ControllerState::kFault || s == ControllerState::kShutdown)
+      s == ControllerState::kShutdown) {
     motion_ = MotionState::kIdle;
+    path_stopping_ = false;
+  }
   emit(e);
 }
 
@@ -423,17 +503,53 @@ void Controller::emit(const Event& e) {
 void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   if (state_ == ControllerState::kFault) return;  // the first cause stays latched
   fault_ = v;
+  reaction_ = config_.reactions[v.fault];
+  const bool moving = tracking() && motion_ != MotionState::kIdle;
+  if (reaction_.category == 0) {
+    fault_stop_ = FaultStop::kPowerOff;
+  } else if (!reaction_.path || (moving && !path_stopping_ && motion_ == MotionState::kStopping)) {
+    // The drives' own quick stop: asked for, or a jog already braking joint by joint.
+    fault_stop_ = FaultStop::kDrives;
+  } else if (moving) {
+    start_path_stop(false);
+    fault_stop_ = FaultStop::kPath;
+  } else if (tracking()) {
+    fault_stop_ = reaction_.category == 1 ? FaultStop::kPowerOff : FaultStop::kHold;
+  } else {
+    fault_stop_ = FaultStop::kPowerOff;  // not enabled yet: nothing to hold
+  }
+  if (fault_stop_ != FaultStop::kPath) {
+    motion_ = MotionState::kIdle;
+    path_stopping_ = false;
+  }
+  drives_at_rest_cycles_ = 0;
+  disable_after_stop_ = false;
   Event e;
   e.stamp_ns = now_ns;
   e.kind = EventKind::kFault;
   e.fault = v.fault;
   e.joint = v.joint;
   e.value = v.value;
-  if (v.fault == safety::FaultKind::kEmergency || v.fault == safety::FaultKind::kDriveFault)
-    e.code = static_cast<std::uint32_t>(v.value);
-  reset_deadline_ns_ = -1;
+  e.coupled = v.coupled;
+  e.category = reaction_.category;
+  e.path = fault_stop_ == FaultStop::kPath;
+  if (v.fault == safety::FaultKind::kDriveFault) e.code = static_cast<std::uint32_t>(v.value);
   enter(ControllerState::kFault, now_ns);
   emit(e);
+}
+
+void Controller::finish_reset(const std::optional<safety::Verdict>& still) {
+  reset_deadline_ns_ = -1;
+  if (!still)
+    ack(pending_reset_, AckCode::kAccepted);
+  else
+    ack(pending_reset_, AckCode::kFaultActive, still->joint, still->value,
+        static_cast<std::uint8_t>(still->fault));
+}
+
+bool Controller::commandable(std::size_t m) const {
+  return !health_[m].comm_fault && !health_[m].drive_fault && !health_[m].emergency &&
+         drive_feedback_[m].state == PowerState::kOperationEnabled;
 }
 
 void Controller::step_lifecycle(std::int64_t now_ns) {
@@ -459,41 +575,67 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
     }
     case ControllerState::kFault:
       if (reset_deadline_ns_ >= 0) {
-        // The cause must be gone: for a communication fault the bus answering again; for any
-        // other, every drive heard from, none in fault or an EMCY, the bus healthy.
-        // TPDOs that stalled and flow again are forgiven here, on the operator's reset (a
-        // lost heartbeat or a reboot still needs the node booted again).
+        // Every cause must be gone, whatever was latched first (a silent node also faults its
+        // drive's own heartbeat watch: one reset clears both, or says what still holds): the
+        // bus answering, every drive heard from, none in fault or an EMCY. TPDOs that stalled
+        // and flow again are forgiven here, on the operator's reset.
         bool comm_ok = true, drives_ok = feedback_seen_;
         for (std::size_t m = 0; m < drives_.size(); ++m) {
           if (health_[m].comm_fault) {
             const DriveBinding& d = config_.drives[m];
             health_[m].comm_fault = !masters_[d.bus]->clear_tpdo_stale(d.node);
           }
+          if (health_[m].drive_fault && !reset_sent_[m]) {
+            drives_[m].request_fault_reset();  // one edge: a drive that faulted later included
+            reset_sent_[m] = true;
+          }
           comm_ok = comm_ok && !health_[m].comm_fault;
           drives_ok = drives_ok && !health_[m].drive_fault && !health_[m].emergency;
         }
-        const bool gone =
-            fault_.fault == safety::FaultKind::kCommunication ? comm_ok : comm_ok && drives_ok;
-        if (gone) {
+        for (can::Bus* b : buses_) comm_ok = comm_ok && b->state() != can::BusState::kBusOff;
+        if (comm_ok && drives_ok) {
           Event e;
           e.stamp_ns = now_ns;
           e.kind = EventKind::kFaultCleared;
           e.fault = fault_.fault;
           e.joint = fault_.joint;
-          reset_deadline_ns_ = -1;
           fault_ = {};
+          finish_reset(std::nullopt);
           enter(ControllerState::kInactive, now_ns);
           emit(e);
         } else if (now_ns > reset_deadline_ns_) {
-          reset_deadline_ns_ = -1;
-          Event e;  // the reset did not take: say what still holds
+          // The reset did not take: the client is told what still holds, and so is everyone.
+          safety::Verdict still = fault_;
+          for (std::size_t m = 0; m < drives_.size(); ++m) {
+            const safety::AxisHealth& h = health_[m];
+            if (h.comm_fault || h.drive_fault || h.emergency) {
+              still = {h.comm_fault ? safety::FaultKind::kCommunication
+                                    : safety::FaultKind::kDriveFault,
+                       static_cast<int>(m), h.comm_fault ? 0.0 : static_cast<double>(h.emcy_code)};
+              break;
+            }
+          }
+          finish_reset(still);
+          Event e;
           e.stamp_ns = now_ns;
           e.kind = EventKind::kFault;
-          e.fault = fault_.fault;
-          e.joint = fault_.joint;
-          e.value = fault_.value;
+          e.fault = still.fault;
+          e.joint = still.joint;
+          e.value = still.value;
+          e.category = reaction_.category;
+          if (still.fault == safety::FaultKind::kDriveFault)
+            e.code = static_cast<std::uint32_t>(still.value);
           emit(e);
         }
+      }
+      if (fault_stop_ == FaultStop::kDrives && reaction_.category == 1) {
+        // The drives' own ramps: power off once every joint is at rest.
+        bool rest = true;
+        for (int j = 0; j < config_.robot.nq; ++j)
+          rest = rest && std::abs(qd_supervised_[j]) <=
+                             1e-3 * config_.robot.joints[static_cast<std::size_t>(j)].limits.velocity;
+        drives_at_rest_cycles_ = rest ? drives_at_rest_cycles_ + 1 : 0;
+        if (drives_at_rest_cycles_ * config_.period >= 0.05) fault_stop_ = FaultStop::kPowerOff;
       }
       break;
     default:
@@ -503,8 +645,8 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
 
 void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   consecutive_overruns_ = timing.overrun ? consecutive_overruns_ + 1 : 0;
-  if (state_ == ControllerState::kFault || state_ == ControllerState::kShutdown ||
-      state_ == ControllerState::kUnconfigured || state_ == ControllerState::kBooting)
+  if (state_ == ControllerState::kShutdown || state_ == ControllerState::kUnconfigured ||
+      state_ == ControllerState::kBooting)
     return;
   safety::SupervisorInput in;
   in.axes = health_;
@@ -512,6 +654,7 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   bool bus_off = false;
   for (can::Bus* b : buses_) bus_off = bus_off || b->state() == can::BusState::kBusOff;
   in.bus_off = bus_off;
+  in.q = &servo_->q;
   if (state_ == ControllerState::kInactive) {
     // Power off: only what makes enabling impossible (bus, drives) is a fault; where the arm
     // stands and how the loop keeps time are not yet.
@@ -522,29 +665,67 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
       m.max_velocity[j] = INFINITY;
     }
     m.max_consecutive_overruns = 0;
-    in.q = &servo_->q;
+    m.max_cycle_gap = 0;
     const safety::Verdict v = safety::supervise(m, in);
     if (!v.ok() && v.fault != safety::FaultKind::kTransmission) fault(v, now_ns);
     return;
   }
-  in.q = &servo_->q;
-  in.qd = &servo_->qd;
-  in.q_setpoint = tracking() ? &setpoint_.position : nullptr;
+  const bool stopping_on_fault =
+      state_ == ControllerState::kFault &&
+      (fault_stop_ == FaultStop::kPath || fault_stop_ == FaultStop::kHold);
+  if (state_ == ControllerState::kFault && !stopping_on_fault) return;
+  in.qd = &qd_supervised_;
+  in.q_setpoint = tracking() || stopping_on_fault ? &setpoint_.position : nullptr;
+  in.qd_setpoint = &setpoint_.velocity;
   in.consecutive_overruns = consecutive_overruns_;
+  in.cycle_gap = last_cycle_ns_ < 0 ? 0.0 : static_cast<double>(now_ns - last_cycle_ns_) * 1e-9;
   const safety::Verdict v = safety::supervise(supervisor_, in);
-  if (!v.ok()) fault(v, now_ns);
+  if (v.ok()) return;
+  if (!stopping_on_fault) {
+    fault(v, now_ns);
+    return;
+  }
+  // While the fault's stop runs on the path, only what demands power off now changes it; a
+  // drive lost meanwhile falls back to its own quick stop (write_drives) and the others go on.
+  if (config_.reactions[v.fault].category == 0) {
+    fault_stop_ = FaultStop::kPowerOff;
+    motion_ = MotionState::kIdle;
+    path_stopping_ = false;
+    Event e;
+    e.stamp_ns = now_ns;
+    e.kind = EventKind::kFault;
+    e.fault = v.fault;
+    e.joint = v.joint;
+    e.value = v.value;
+    e.coupled = v.coupled;
+    e.category = 0;
+    emit(e);
+  }
 }
 
 void Controller::plan_setpoint(std::int64_t now_ns) {
   const int n = config_.robot.nq;
-  if (!tracking()) {
+  const bool fault_follows = state_ == ControllerState::kFault &&
+                             (fault_stop_ == FaultStop::kPath || fault_stop_ == FaultStop::kHold);
+  if (!tracking() && !fault_follows) {
     // Not following a plan: command where the arm is, so enabling never jumps.
     hold_here();
+    return;
+  }
+  if (path_stopping_) {
+    step_path_stop(now_ns);
     return;
   }
   restore_limits();
   if (motion_ == MotionState::kIdle) return;  // holding setpoint_
   if (motion_ == MotionState::kJogging) {
+    if (now_ns > jog_deadline_ns_) {
+      // Deadman: the client stopped renewing its jog (gone, or let go): stop on the path.
+      start_path_stop(false);
+      enter(ControllerState::kStopping, now_ns);
+      step_path_stop(now_ns);
+      return;
+    }
     // Stop in time before a position limit: the braking distance at the current speed.
     for (int j = 0; j < n; ++j) {
       const auto k = static_cast<std::size_t>(j);
@@ -553,7 +734,8 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
       const double q = input_.current_position[k];
       if ((v > 0 && q + brake >= input_.position_max[k]) ||
           (v < 0 && q - brake <= input_.position_min[k])) {
-        start_stop(false);
+        start_velocity_stop();
+        enter(ControllerState::kStopping, now_ns);
         break;
       }
       jog_stop_point_[k] = q + (v > 0 ? brake : v < 0 ? -brake : 0.0);
@@ -562,14 +744,17 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
     for (int k = 0; k < m.coupled_count && motion_ == MotionState::kJogging; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       const double value = safety::coupled_value(m, k, jog_stop_point_);
-      if (value <= m.coupled_min[kk] || value >= m.coupled_max[kk]) start_stop(false);
+      if (value <= m.coupled_min[kk] || value >= m.coupled_max[kk]) {
+        start_velocity_stop();
+        enter(ControllerState::kStopping, now_ns);
+      }
     }
   }
   const planner::Result r = planner_.update(input_, output_);
   if (planner::is_error(r)) {
     // Accepted requests were checked; a failure here means the state left the planner's
-    // domain. Hold still where the last setpoint was and say so.
-    fault({safety::FaultKind::kFollowingError, planner_.failed_joint(), 0}, now_ns);
+    // domain: there is no path left to stop on.
+    fault({safety::FaultKind::kPlanner, planner_.failed_joint(), static_cast<double>(r)}, now_ns);
     return;
   }
   output_.pass_to_input(input_);
@@ -581,23 +766,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
   }
   if (r == planner::Result::kFinished) {
     if (motion_ == MotionState::kStopping) {
-      // At rest (the velocity interface ends within rounding of zero): hold here, exactly
-      // still, with the position interface.
-      input_.current_velocity.fill(0.0);
-      input_.current_acceleration.fill(0.0);
-      setpoint_.velocity.setZero(n);
-      setpoint_.acceleration.setZero(n);
-      input_.control_interface = planner::ControlInterface::kPosition;
-      input_.target_position = input_.current_position;
-      input_.target_velocity.fill(0.0);
-      input_.target_acceleration.fill(0.0);
-      motion_ = MotionState::kIdle;
-      if (disable_after_stop_) {
-        disable_after_stop_ = false;
-        enter(ControllerState::kInactive, now_ns);
-      } else {
-        enter(ControllerState::kActive, now_ns);
-      }
+      stopped_on_path(now_ns);  // the velocity stop at rest: the same hold
     } else if (motion_ == MotionState::kMoving) {
       motion_ = MotionState::kIdle;
       Event e;
@@ -609,8 +778,60 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
   }
 }
 
+void Controller::step_path_stop(std::int64_t now_ns) {
+  const int n = config_.robot.nq;
+  const planner::PathDerivatives at{output_.new_velocity, output_.new_acceleration,
+                                    output_.new_jerk};
+  const planner::PathStopStep step =
+      planner::path_stop_step(path_stop_limits_, at, config_.period, path_stop_);
+  const planner::Result r = planner_.update(input_, output_, step.time_step);
+  if (planner::is_error(r)) {
+    fault({safety::FaultKind::kPlanner, planner_.failed_joint(), static_cast<double>(r)}, now_ns);
+    fault_stop_ = FaultStop::kDrives;  // no path to stop on: the drives' own ramps
+    path_stopping_ = false;
+    motion_ = MotionState::kIdle;
+    return;
+  }
+  planner::JointArray v{}, a{};
+  planner::scaled_motion(path_stop_, n, output_.new_velocity, output_.new_acceleration, v, a);
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    setpoint_.position[j] = output_.new_position[k];
+    setpoint_.velocity[j] = v[k];
+    setpoint_.acceleration[j] = a[k];
+  }
+  if (path_stop_.done) stopped_on_path(now_ns);
+}
+
+void Controller::stopped_on_path(std::int64_t now_ns) {
+  // At rest: hold here, exactly still, with the position interface.
+  const int n = config_.robot.nq;
+  for (int j = 0; j < n; ++j) input_.current_position[static_cast<std::size_t>(j)] = setpoint_.position[j];
+  input_.current_velocity.fill(0.0);
+  input_.current_acceleration.fill(0.0);
+  setpoint_.velocity.setZero(n);
+  setpoint_.acceleration.setZero(n);
+  input_.control_interface = planner::ControlInterface::kPosition;
+  input_.target_position = input_.current_position;
+  input_.target_velocity.fill(0.0);
+  input_.target_acceleration.fill(0.0);
+  input_.waypoint_count = 0;
+  motion_ = MotionState::kIdle;
+  path_stopping_ = false;
+  if (state_ == ControllerState::kFault) {
+    fault_stop_ = reaction_.category == 1 ? FaultStop::kPowerOff : FaultStop::kHold;
+  } else if (disable_after_stop_) {
+    disable_after_stop_ = false;
+    enter(ControllerState::kInactive, now_ns);
+  } else {
+    enter(ControllerState::kActive, now_ns);
+  }
+}
+
 void Controller::write_drives() {
-  const bool follow = tracking() || state_ == ControllerState::kEnabling;
+  const bool fault_follows = state_ == ControllerState::kFault &&
+                             (fault_stop_ == FaultStop::kPath || fault_stop_ == FaultStop::kHold);
+  const bool follow = tracking() || state_ == ControllerState::kEnabling || fault_follows;
   transmission::Result r = transmission::Result::kOk;
   if (follow)
     r = control::servo::command(servo_model_, *servo_, setpoint_, feedback_, motor_command_);
@@ -622,7 +843,9 @@ void Controller::write_drives() {
       request = DriveRequest::kOperationEnabled;
       break;
     case ControllerState::kFault:
-      request = DriveRequest::kQuickStop;
+      request = fault_follows                        ? DriveRequest::kOperationEnabled
+                : fault_stop_ == FaultStop::kDrives ? DriveRequest::kQuickStop
+                                                     : DriveRequest::kDisabled;
       break;
     default:
       request = DriveRequest::kDisabled;
@@ -632,7 +855,11 @@ void Controller::write_drives() {
     const int i = static_cast<int>(m);
     cia402::DriveCommand dc;
     dc.request = request;
-    if (follow && r == transmission::Result::kOk) {
+    // A drive that can no longer follow (silent, in fault, fallen out of operation) stops on
+    // its own quick-stop ramp; the others go on stopping on the path.
+    const bool own_stop = fault_follows && !commandable(m);
+    if (own_stop) dc.request = DriveRequest::kQuickStop;
+    if (follow && !own_stop && r == transmission::Result::kOk) {
       dc.position = motor_command_.position[i];
       dc.velocity = motor_command_.velocity[i];
       dc.torque = motor_command_.torque[i];

@@ -12,10 +12,13 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "control/planner/path_stop.hpp"
 #include "control/planner/planner.hpp"
+#include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_cycle.hpp"
 #include "daemon/api/controller_port.hpp"
@@ -54,9 +57,10 @@ class Controller final : public ControllerPort {
 
   // --- the real-time cycle ---
   void cycle(std::int64_t now_ns, const CycleTiming& timing = {});
-  // From the loop's thread: disable the drives and enter kShutdown (keep cycling a few periods
-  // so the drives see it).
-  void shutdown();
+  // From the loop's thread: leave in a controlled way — a motion in progress stops on its path,
+  // then the drives are disabled and the controller enters kShutdown (keep cycling until
+  // state() is kShutdown, then a few periods more so the drives see it).
+  void shutdown() { shutdown_requested_ = true; }
 
   ControllerState state() const { return state_; }
   const Status& status() const { return status_; }  // the loop thread's copy
@@ -88,8 +92,24 @@ class Controller final : public ControllerPort {
   void hold_here();       // setpoint := measured joint state, at rest
   void restore_limits();  // a joint back inside its range gets its own limits again
   void set_limits(double speed_scale);
-  void start_stop(bool then_disable);
-  // Index of the first coupled limit the planned path leaves (−1: none).
+  // A stop that keeps to the planned path (path_stop.hpp); then_disable: inactive once at rest.
+  void start_path_stop(bool then_disable);
+  // Each joint braked on its own (velocity interface): a jog reaching a limit.
+  void start_velocity_stop();
+  void step_path_stop(std::int64_t now_ns);
+  void stopped_on_path(std::int64_t now_ns);
+  // The drive of motor m still follows commands (heard from, not in fault, enabled).
+  bool commandable(std::size_t m) const;
+  // Answers the pending reset_fault: accepted (nullopt), or refused with what still holds.
+  void finish_reset(const std::optional<control::safety::Verdict>& still);
+  // A request's whole path (every waypoint segment): the planner's verdict, and the first
+  // coupled limit it leaves (−1: none).
+  struct PathCheck {
+    control::planner::Result result = control::planner::Result::kWorking;
+    int coupled = -1;
+  };
+  PathCheck check_path(const control::planner::InputParameter& in);
+  // Index of the first coupled limit the planned trajectory leaves (−1: none).
   int first_coupled_violation(const control::planner::Trajectory& t) const;
 
   ControllerConfig config_;
@@ -122,15 +142,35 @@ class Controller final : public ControllerPort {
                                                  // pose parked outside them (until back inside)
   std::uint64_t motion_command_ = 0;
   bool disable_after_stop_ = false;
+  control::planner::PathStopLimits path_stop_limits_;  // the joints' own acceleration and jerk limits
+  control::planner::PathStopState path_stop_;
+  bool path_stopping_ = false;    // motion_ kStopping on the path (else the velocity stop)
+  bool shutdown_requested_ = false;
+  std::int64_t jog_deadline_ns_ = 0;  // a jog not renewed by then stops (deadman)
+  double jog_speed_scale_ = 1.0;
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
 
   ControllerState state_ = ControllerState::kUnconfigured;
   MotionState motion_ = MotionState::kIdle;
   control::safety::Verdict fault_;
+  // What the latched fault does to the drives: the stop it runs, then power off or hold.
+  enum class FaultStop : std::uint8_t { kPath, kDrives, kHold, kPowerOff };
+  control::safety::Reaction reaction_;
+  FaultStop fault_stop_ = FaultStop::kPowerOff;
+  int drives_at_rest_cycles_ = 0;  // kDrives, category 1: at rest this long → power off
+  Command pending_reset_;          // answered once the reset took or the window closed
+  std::array<bool, kMaxJoints> reset_sent_{};
   std::int64_t state_since_ns_ = 0;
   std::int64_t enable_deadline_ns_ = 0;
   std::int64_t reset_deadline_ns_ = -1;  // a fault reset is being tried until then
   int consecutive_overruns_ = 0;
+  std::int64_t last_cycle_ns_ = -1;
+  // Joint positions of the last kVelocityWindow cycles: the supervisor's speed is their slope
+  // over the window, so a position sampled early or late by the drive is no overspeed.
+  static constexpr int kVelocityWindow = 8;
+  std::array<VectorJ, kVelocityWindow> q_history_;
+  int q_history_count_ = 0;
+  VectorJ qd_supervised_;
   std::uint64_t last_command_id_ = 0;
   std::uint64_t events_lost_ = 0;
   std::int64_t last_late_event_ns_ = -2'000'000'000;

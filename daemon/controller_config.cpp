@@ -50,6 +50,7 @@ void read_controller(const config::YamlNode& node, ControllerConfig& c,
   if (auto v = r.optional("feedforward")) c.feedforward = v->number_in(0.0, 1.0);
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->non_negative();
   if (auto v = r.optional("enable_timeout")) c.enable_timeout = v->positive();
+  if (auto v = r.optional("jog_timeout")) c.jog_timeout = v->positive();
   if (auto v = r.optional("pid")) {
     if (v->is_map()) {
       for (const auto& kv : v->raw())
@@ -63,22 +64,75 @@ void read_controller(const config::YamlNode& node, ControllerConfig& c,
   r.finish();
 }
 
+// One value for every joint, or a list of one per joint; each > 0.
+void read_per_joint(const config::YamlNode& v, int n, std::array<double, kMaxJoints>& out) {
+  if (v.is_sequence()) {
+    const std::vector<double> e = v.numbers(static_cast<std::size_t>(n));
+    for (std::size_t j = 0; j < e.size() && j < kMaxJoints; ++j) out[j] = e[j];
+    for (std::size_t j = 0; j < e.size() && j < v.size(); ++j)
+      if (!(e[j] > 0)) (void)v.element(j).positive();  // reports the element
+  } else {
+    const double e = v.positive();
+    for (int j = 0; j < n; ++j) out[static_cast<std::size_t>(j)] = e;
+  }
+}
+
+// safety.reactions.<fault kind>: {category: 0|1|2, path: bool}
+void read_reactions(const config::YamlNode& node, control::safety::ReactionTable& t) {
+  if (!node.is_map()) {
+    (void)node.element(0);  // reports "expected a map"
+    return;
+  }
+  std::vector<std::string> names;
+  for (std::size_t k = 1; k < control::safety::kFaultKindCount; ++k)
+    names.emplace_back(control::safety::to_string(static_cast<control::safety::FaultKind>(k)));
+  config::MapReader kinds(node);
+  for (const std::string& name : names) {
+    auto v = kinds.optional(name);
+    if (!v) continue;
+    control::safety::FaultKind kind{};
+    control::safety::fault_kind_from_string(name, kind);
+    control::safety::Reaction& r = t[kind];
+    config::MapReader rr(*v);
+    if (auto c = rr.optional("category")) r.category = static_cast<std::uint8_t>(c->integer(0, 2));
+    if (auto p = rr.optional("path")) {
+      r.path = p->boolean();
+      if (r.path && r.category == 0)
+        p->problem("path: false with category 0 (power is removed at once: no stop to shape)",
+                   "path: true");
+    } else if (r.category == 0) {
+      r.path = false;
+    }
+    rr.finish();
+  }
+  kinds.finish();
+}
+
 void read_safety(const config::YamlNode& node, ControllerConfig& c) {
   config::MapReader r(node);
   auto& s = c.supervisor;
-  if (auto v = r.optional("following_error")) {
-    if (v->is_sequence()) {
-      const std::vector<double> e = v->numbers(static_cast<std::size_t>(c.robot.nq));
-      for (std::size_t j = 0; j < e.size() && j < kMaxJoints; ++j) s.following_error[j] = e[j];
-    } else {
-      const double e = v->positive();
-      for (int j = 0; j < c.robot.nq; ++j) s.following_error[static_cast<std::size_t>(j)] = e;
+  const int n = c.robot.nq;
+  bool min_given = false;
+  if (auto v = r.optional("following_error")) read_per_joint(*v, n, s.following_error);
+  if (auto v = r.optional("min_following_error")) {
+    read_per_joint(*v, n, s.min_following_error);
+    min_given = true;
+    for (int j = 0; j < n; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      if (s.min_following_error[k] > s.following_error[k])
+        v->problem("min_following_error <= following_error (the limit at rest is the smaller)",
+                   std::to_string(s.min_following_error[k]) + " > " +
+                       std::to_string(s.following_error[k]) + " on joint " +
+                       std::to_string(j + 1));
     }
   }
+  if (!min_given) s.min_following_error = s.following_error;
   if (auto v = r.optional("position_margin")) s.position_margin = v->non_negative();
   if (auto v = r.optional("velocity_margin")) s.velocity_margin = v->non_negative();
   if (auto v = r.optional("max_consecutive_overruns"))
     s.max_consecutive_overruns = static_cast<int>(v->integer(0, 1'000'000));
+  if (auto v = r.optional("max_cycle_gap")) s.max_cycle_gap = v->non_negative();
+  if (auto v = r.optional("reactions")) read_reactions(*v, c.reactions);
   r.finish();
 }
 
@@ -107,6 +161,7 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
     s.max_velocity[k] = joint.limits.velocity;
     s.following_error[k] = joint.type == kin::JointType::kRevolute ? 0.1 : 0.01;
   }
+  s.min_following_error = s.following_error;
   s.position_margin = 0.01;
   s.velocity_margin = 0.25;
   s.max_consecutive_overruns = 10;

@@ -5,8 +5,9 @@
 //
 // Sections read here (docs/controller.md):
 //   controller: {feedforward, velocity_filter, enable_timeout, pid: {<drive>: {Pgain, ...}}}
-//   safety: {following_error (one value or one per joint), position_margin, velocity_margin,
-//            max_consecutive_overruns}
+//   safety: {following_error, min_following_error (one value or one per joint),
+//            position_margin, velocity_margin, max_consecutive_overruns, max_cycle_gap,
+//            reactions: {<fault kind>: {category: 0|1|2, path: bool}}}
 #pragma once
 
 #include <optional>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "config/canopen_loader.hpp"
+#include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_model.hpp"
 #include "kinematics/model.hpp"
@@ -41,7 +43,9 @@ struct ControllerConfig {
   double feedforward = 1.0;
   double velocity_filter = 0.0;
   double enable_timeout = 2.0;  // s for every drive to reach "operation enabled"
+  double jog_timeout = 0.2;     // s a jog runs without being renewed (deadman)
   control::safety::SupervisorModel supervisor;
+  control::safety::ReactionTable reactions = control::safety::default_reactions();
 };
 
 // bus_uri overrides the bus of a single-bus configuration (jointd --bus).

@@ -7,7 +7,7 @@ namespace jointd::daemon {
 bool LoggingPort::pop_event(Event& out) {
   if (!inner_.pop_event(out)) return false;
   std::fprintf(log_, "jointd: t=%.3f %s\n", static_cast<double>(out.stamp_ns - origin_ns_) * 1e-9,
-               describe(out).c_str());
+               describe(out, inner_.info()).c_str());
   std::fflush(log_);
   return true;
 }

@@ -106,7 +106,8 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
         as_event.fault = static_cast<daemon::FaultKind>(last.fault());
         as_event.joint = last.fault_joint();
         as_event.value = last.fault_value();
-        result["reason"] = daemon::describe(as_event);
+        static const daemon::ControllerInfo kNoNames;
+        result["reason"] = daemon::describe(as_event, client.info() ? *client.info() : kNoNames);
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 1;

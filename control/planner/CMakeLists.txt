@@ -10,5 +10,6 @@ jointd_library(jointd_planner
   input_validation.cpp
   trajectory_calculator.cpp
   planner.cpp
+  path_stop.cpp
   result.cpp)
 target_link_libraries(jointd_planner PUBLIC Eigen3::Eigen)

@@ -50,7 +50,7 @@ Result Planner::plan_segment(const InputParameter& in, const JointArray& p, cons
   return calculator_.calculate(segment_, trajectory_);
 }
 
-Result Planner::update(const InputParameter& in, OutputParameter& out) {
+Result Planner::update(const InputParameter& in, OutputParameter& out, double time_step) {
   out.dofs = in.dofs;
   out.new_calculation = false;
   if (!have_plan_ || !same_request(in, request_)) {
@@ -66,7 +66,7 @@ Result Planner::update(const InputParameter& in, OutputParameter& out) {
     time_ = 0.0;
     out.new_calculation = true;
   }
-  time_ += cycle_time_;
+  time_ += time_step;
   // Segment done and waypoints left: continue from the segment's end state, carrying the
   // leftover time so the sampling stays uniform.
   while (time_ >= trajectory_.duration && waypoint_ < request_.waypoint_count) {

@@ -19,7 +19,13 @@ class Planner {
   // Offline: the whole trajectory to the target (waypoints ignored).
   Result calculate(const InputParameter& in, Trajectory& trajectory);
   // Online: the state one cycle later. kWorking while moving, kFinished once at the target.
-  Result update(const InputParameter& in, OutputParameter& out);
+  Result update(const InputParameter& in, OutputParameter& out) {
+    return update(in, out, cycle_time_);
+  }
+  // The same with the trajectory's clock advanced by time_step instead of one cycle: a
+  // time-scaled evaluation (path_stop.hpp slows it to bring the arm to rest on the path). The
+  // output's derivatives stay those of the trajectory's own time.
+  Result update(const InputParameter& in, OutputParameter& out, double time_step);
   void reset() { have_plan_ = false; }
 
   const Trajectory& trajectory() const { return trajectory_; }

@@ -1,5 +1,6 @@
 #include "control/safety/supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace jointd::control::safety {
@@ -18,8 +19,8 @@ std::string_view to_string(FaultKind f) {
       return "drive_fault";
     case FaultKind::kCommunication:
       return "communication";
-    case FaultKind::kEmergency:
-      return "emergency";
+    case FaultKind::kPlanner:
+      return "planner";
     case FaultKind::kTransmission:
       return "transmission";
     case FaultKind::kOverrun:
@@ -32,6 +33,22 @@ std::string_view to_string(FaultKind f) {
   return "unknown";
 }
 
+bool fault_kind_from_string(std::string_view s, FaultKind& out) {
+  for (std::size_t k = 0; k < kFaultKindCount; ++k)
+    if (to_string(static_cast<FaultKind>(k)) == s) {
+      out = static_cast<FaultKind>(k);
+      return true;
+    }
+  return false;
+}
+
+double following_error_limit(const SupervisorModel& m, int j, double qd_setpoint) noexcept {
+  const auto k = static_cast<std::size_t>(j);
+  const double vmax = m.max_velocity[k];
+  const double f = vmax > 0 ? std::min(1.0, std::abs(qd_setpoint) / vmax) : 1.0;
+  return m.min_following_error[k] + f * (m.following_error[k] - m.min_following_error[k]);
+}
+
 Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept {
   const auto axis = [&](int j) -> const AxisHealth& {
     return in.axes[static_cast<std::size_t>(j)];
@@ -40,11 +57,8 @@ Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept 
   for (int j = 0; j < m.n; ++j)
     if (axis(j).comm_fault) return {FaultKind::kCommunication, j, 0};
   for (int j = 0; j < m.n; ++j)
-    if (axis(j).drive_fault)
+    if (axis(j).drive_fault || axis(j).emergency)
       return {FaultKind::kDriveFault, j, static_cast<double>(axis(j).emcy_code)};
-  for (int j = 0; j < m.n; ++j)
-    if (axis(j).emergency)
-      return {FaultKind::kEmergency, j, static_cast<double>(axis(j).emcy_code)};
   if (!in.transmission_ok || in.q == nullptr) return {FaultKind::kTransmission, -1, 0};
   const VectorJ& q = *in.q;
   for (int j = 0; j < m.n; ++j) {
@@ -71,10 +85,13 @@ Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept 
     const VectorJ& qs = *in.q_setpoint;
     for (int j = 0; j < m.n; ++j) {
       const double e = qs[j] - q[j];
-      if (!(std::abs(e) <= m.following_error[static_cast<std::size_t>(j)]))
+      const double speed = in.qd_setpoint != nullptr ? (*in.qd_setpoint)[j] : 0.0;
+      if (!(std::abs(e) <= following_error_limit(m, j, speed)))
         return {FaultKind::kFollowingError, j, e};
     }
   }
+  if (m.max_cycle_gap > 0 && in.cycle_gap > m.max_cycle_gap)
+    return {FaultKind::kOverrun, -1, in.cycle_gap};
   if (m.max_consecutive_overruns > 0 && in.consecutive_overruns >= m.max_consecutive_overruns)
     return {FaultKind::kOverrun, -1, static_cast<double>(in.consecutive_overruns)};
   return {};

@@ -1,7 +1,7 @@
 // The safety supervisor: every cycle, before anything is sent, it checks what the arm does
 // against what it may do and names the first violation (kind, joint, value). It is a pure
 // function of a constant model and this cycle's observations, so it is tested without a bus;
-// the controller latches the verdict and runs the reaction (quick stop on every drive).
+// the controller latches the verdict and runs the fault's reaction (reaction.hpp).
 #pragma once
 
 #include <array>
@@ -16,10 +16,16 @@ struct SupervisorModel {
   int n = 0;
   std::array<double, kMaxJoints> position_min{}, position_max{};  // the joints' limits
   std::array<double, kMaxJoints> max_velocity{};
-  std::array<double, kMaxJoints> following_error{};  // |q_d − q| limit per joint (> 0)
+  // |q_d − q| limit per joint as LinuxCNC's ferror / min_ferror: following_error at the
+  // joint's maximum velocity, min_following_error at rest, linear in |q̇_d| in between.
+  std::array<double, kMaxJoints> following_error{};      // (> 0)
+  std::array<double, kMaxJoints> min_following_error{};  // (> 0, <= following_error)
   double position_margin = 0.0;                      // allowed overshoot of [min, max] (rad / m)
   double velocity_margin = 0.25;  // allowed overspeed, as a fraction of the limit
   int max_consecutive_overruns = 3;
+  // Longest time between two cycles (s) before the loop is too late to be trusted: the drives
+  // held their last setpoint that long. 0: not checked.
+  double max_cycle_gap = 0.05;
   // Linear limits on several joints (min <= c·q <= max), checked with position_margin.
   static constexpr int kMaxCoupled = 8;
   int coupled_count = 0;
@@ -47,23 +53,30 @@ struct AxisHealth {
 struct SupervisorInput {
   const VectorJ* q = nullptr;  // measured (null when the transmission map failed)
   const VectorJ* qd = nullptr;
-  const VectorJ* q_setpoint = nullptr;  // null while not tracking (no following-error check)
+  const VectorJ* q_setpoint = nullptr;   // null while not tracking (no following-error check)
+  const VectorJ* qd_setpoint = nullptr;  // the setpoint's velocity (null: the at-rest limit)
   std::array<AxisHealth, kMaxJoints> axes{};
   bool bus_off = false;
   bool transmission_ok = true;
   int consecutive_overruns = 0;
+  double cycle_gap = 0;  // s since the previous cycle started
 };
+
+// The following-error limit of joint j at setpoint speed |q̇_d|.
+double following_error_limit(const SupervisorModel& m, int j, double qd_setpoint) noexcept;
 
 struct Verdict {
   FaultKind fault = FaultKind::kNone;
   int joint = -1;    // the axis / joint concerned (−1: all, or a coupled limit)
-  double value = 0;  // the offending value (error, position, speed, EMCY code, overruns)
+  double value = 0;  // the offending value (error, position, speed, EMCY code, gap / overruns)
   int coupled = -1;  // kPositionLimit of a coupled limit: its index
   bool ok() const { return fault == FaultKind::kNone; }
 };
 
-// The first violation, checked in order of severity: communication, drive faults, emergencies,
-// transmission, position, velocity, following error, overruns.
+// The first violation, checked in order of severity: communication, drive faults (a CiA 402
+// fault state, or an active EMCY, which usually arrives a cycle before the statusword shows
+// the fault: both are the drive's fault, with its code), transmission, position, velocity,
+// following error, the loop's timing.
 Verdict supervise(const SupervisorModel& model, const SupervisorInput& in) noexcept;
 
 }  // namespace jointd::control::safety

@@ -40,6 +40,8 @@ std::string_view to_string(AckCode c) {
       return "busy";
     case AckCode::kFaultActive:
       return "fault_active";
+    case AckCode::kStillStopping:
+      return "still_stopping";
   }
   return "unknown";
 }

@@ -49,6 +49,7 @@ enum class AckCode : std::uint8_t {
   kPathOutsideLimits,  // the planned path leaves a coupled limit (joint = the limit's index)
   kBusy,               // the command ring was full
   kFaultActive,        // reset_fault while the cause is still present
+  kStillStopping,      // reset_fault while the fault's stop is still bringing the arm to rest
 };
 std::string_view to_string(AckCode c);
 

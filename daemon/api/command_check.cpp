@@ -119,6 +119,8 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
       std::snprintf(buf, sizeof buf, "the fault is still present (%s)",
                     std::string(to_string(static_cast<FaultKind>(a.detail))).c_str());
       return has_joint ? std::string(buf) + " on " + joint(a.joint) : std::string(buf);
+    case AckCode::kStillStopping:
+      return "the arm is still stopping on its path: reset once it is at rest";
     case AckCode::kPlannerRefused:
       std::snprintf(
           buf, sizeof buf, "the planner refused the move: %s",

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "daemon/api/controller_port.hpp"
+
 namespace jointd::daemon {
 
 std::string_view to_string(EventKind k) {
@@ -24,7 +26,88 @@ std::string_view to_string(EventKind k) {
   return "unknown";
 }
 
-std::string describe(const Event& e) {
+namespace {
+
+// CiA 301's error-code classes, by the code's high byte (interim: to move to drivers/canopen).
+const char* emcy_class_name(std::uint32_t code) {
+  switch (code >> 12) {
+    case 0x1: return "generic";
+    case 0x2: return "current";
+    case 0x3: return "voltage";
+    case 0x4: return "temperature";
+    case 0x5: return "device hardware";
+    case 0x6: return "device software";
+    case 0x7: return "additional modules";
+    case 0x8: return (code >> 8) == 0x81 ? "communication" : "monitoring";
+    case 0x9: return "external";
+    case 0xF: return (code >> 8) == 0xFF ? "device specific" : "additional functions";
+    default: return code == 0 ? "no error" : "unknown";
+  }
+}
+
+std::string joint_name(int j, const ControllerInfo& info) {
+  std::string s = "joint " + std::to_string(j + 1);
+  if (j >= 0 && j < static_cast<int>(info.joint_names.size()))
+    s += " (" + info.joint_names[static_cast<std::size_t>(j)] + ")";
+  return s;
+}
+
+std::string stop_text(const Event& e) {
+  if (e.category == kNoCategory) return "";
+  if (e.category == 0) return ", stop category 0 (power off)";
+  return ", stop category " + std::to_string(e.category) +
+         (e.path ? " on the path" : " by the drives' quick stop");
+}
+
+std::string fault_text(const Event& e, const ControllerInfo& info) {
+  char buf[200];
+  std::string s = "fault " + std::string(to_string(e.fault));
+  if (e.fault == FaultKind::kPositionLimit && e.coupled >= 0 &&
+      e.coupled < static_cast<int>(info.coupled_limits.size())) {
+    const CoupledLimitInfo& l = info.coupled_limits[static_cast<std::size_t>(e.coupled)];
+    std::snprintf(buf, sizeof buf, ": coupled limit %s %.6g outside [%.6g, %.6g]", l.name.c_str(),
+                  e.value, l.min, l.max);
+    return s + buf;
+  }
+  if (e.joint >= 0) s += " on " + joint_name(e.joint, info);
+  switch (e.fault) {
+    case FaultKind::kDriveFault:
+      std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
+                    emcy_class_name(e.code));
+      return s + buf;
+    case FaultKind::kPositionLimit:
+      if (e.joint >= 0 && e.joint < static_cast<int>(info.position_min.size())) {
+        const auto j = static_cast<std::size_t>(e.joint);
+        std::snprintf(buf, sizeof buf, ": %.6g outside [%.6g, %.6g]", e.value,
+                      info.position_min[j], info.position_max[j]);
+        return s + buf;
+      }
+      break;
+    case FaultKind::kVelocityLimit:
+      if (e.joint >= 0 && e.joint < static_cast<int>(info.max_velocity.size())) {
+        std::snprintf(buf, sizeof buf, ": speed %.6g, limit %.6g", e.value,
+                      info.max_velocity[static_cast<std::size_t>(e.joint)]);
+        return s + buf;
+      }
+      break;
+    case FaultKind::kOverrun:
+      std::snprintf(buf, sizeof buf, e.value < 1.0 ? ": %.3f s without a cycle" : ": %.0f late cycles in a row",
+                    e.value);
+      return s + buf;
+    case FaultKind::kCommunication:
+    case FaultKind::kQuickStop:
+    case FaultKind::kNone:
+      return s;
+    default:
+      break;
+  }
+  std::snprintf(buf, sizeof buf, ": %.6g", e.value);
+  return s + buf;
+}
+
+}  // namespace
+
+std::string describe(const Event& e, const ControllerInfo& info) {
   char buf[160];
   switch (e.kind) {
     case EventKind::kStateChanged:
@@ -32,19 +115,14 @@ std::string describe(const Event& e) {
                     std::string(to_string(e.to)).c_str());
       break;
     case EventKind::kFault:
-      if (e.joint >= 0)
-        std::snprintf(buf, sizeof buf, "fault %s joint %d value %.6g",
-                      std::string(to_string(e.fault)).c_str(), e.joint + 1, e.value);
-      else
-        std::snprintf(buf, sizeof buf, "fault %s", std::string(to_string(e.fault)).c_str());
-      break;
+      return fault_text(e, info) + stop_text(e);
     case EventKind::kFaultCleared:
       std::snprintf(buf, sizeof buf, "fault %s cleared", std::string(to_string(e.fault)).c_str());
       break;
     case EventKind::kEmergency:
-      std::snprintf(buf, sizeof buf, "emergency joint %d code 0x%04X", e.joint + 1,
-                    static_cast<unsigned>(e.code));
-      break;
+      std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
+                    emcy_class_name(e.code));
+      return "emergency on " + joint_name(e.joint, info) + buf;
     case EventKind::kMotionFinished:
       std::snprintf(buf, sizeof buf, "motion finished (command %llu)",
                     static_cast<unsigned long long>(e.command_id));

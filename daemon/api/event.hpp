@@ -21,6 +21,8 @@ enum class EventKind : std::uint8_t {
 };
 std::string_view to_string(EventKind k);
 
+inline constexpr std::uint8_t kNoCategory = 0xFF;  // a fault seen in a status, not its event
+
 struct Event {
   std::int64_t stamp_ns = 0;
   EventKind kind = EventKind::kStateChanged;
@@ -30,9 +32,17 @@ struct Event {
   double value = 0;
   std::uint32_t code = 0;
   std::uint64_t command_id = 0;
+  int coupled = -1;           // kFault of a coupled limit: its index (ControllerInfo)
+  std::uint8_t category = kNoCategory;  // kFault: the stop category taken (0, 1, 2)
+  bool path = false;          // kFault: the stop keeps to the path
 };
 
-// One line for people: "fault following_error joint 2 value 0.0312", "state inactive -> active".
-std::string describe(const Event& e);
+struct ControllerInfo;
+
+// One line for people, with the arm's names: "fault following_error on joint 2 (j2): 0.0312,
+// stop category 1 on the path", "fault drive_fault on joint 2 (j2): code 0x2310 (current)",
+// "fault position_limit: coupled limit upper_arm_to_horizontal 0.7101 outside [-0.349, 0.698]",
+// "state inactive -> active".
+std::string describe(const Event& e, const ControllerInfo& info);
 
 }  // namespace jointd::daemon

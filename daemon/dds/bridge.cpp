@@ -163,7 +163,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     while (port.pop_ack(ack)) publish_ack(to_msg(ack, daemon::describe(ack, port.info())));
     daemon::Event event;
     while (port.pop_event(event)) {
-      jointd_msgs::Event m = to_msg(event);
+      jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));
       events->write(&m);
       count([](BridgeCounters& c) { ++c.events_published; });
     }

@@ -120,7 +120,7 @@ void to_joint_state(const daemon::Status& s, const daemon::ControllerInfo& info,
   }
 }
 
-jointd_msgs::Event to_msg(const daemon::Event& e) {
+jointd_msgs::Event to_msg(const daemon::Event& e, const std::string& text) {
   jointd_msgs::Event m;
   m.stamp_ns(e.stamp_ns);
   m.kind(static_cast<std::uint8_t>(e.kind));
@@ -131,7 +131,7 @@ jointd_msgs::Event to_msg(const daemon::Event& e) {
   m.value(e.value);
   m.code(e.code);
   m.command_id(e.command_id);
-  m.text(daemon::describe(e));
+  m.text(text);
   return m;
 }
 

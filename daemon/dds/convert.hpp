@@ -29,7 +29,8 @@ void to_msg(const daemon::Status& status, const daemon::ControllerInfo& info,
 void to_joint_state(const daemon::Status& status, const daemon::ControllerInfo& info,
                     std::int64_t stamp_offset_ns, sensor_msgs::msg::dds_::JointState_& out);
 
-jointd_msgs::Event to_msg(const daemon::Event& event);  // text = describe(event)
+jointd_msgs::Event to_msg(const daemon::Event& event,
+                          const std::string& text);  // text: describe(event, info)
 daemon::Event from_msg(const jointd_msgs::Event& msg);
 
 jointd_msgs::CommandAck to_msg(const daemon::CommandAck& ack, const std::string& reason);

@@ -54,11 +54,11 @@ struct Arm {
     CommandAck a;
     while (controller.pop_ack(a)) acks.push_back(a);
   }
-  // Submits and cycles once; returns the ack (immediate or the loop's).
+  // Submits and cycles until its ack (a reset_fault is answered once it took or failed).
   CommandAck send(Command c) {
     c.id = ++next_id;
     if (auto refused = controller.submit(c)) return *refused;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 300; ++k) {
       cycle();
       for (const CommandAck& a : acks)
         if (a.id == c.id) return a;
@@ -238,9 +238,9 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
   Arm& arm = *owner;
   ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
   const Status& s = arm.controller.status();
-  // The drive's EMCY usually arrives before the statusword that shows the fault.
-  EXPECT_TRUE(s.fault == FaultKind::kDriveFault || s.fault == FaultKind::kEmergency)
-      << to_string(s.fault);
+  // The drive's EMCY usually arrives before the statusword that shows the fault: both are
+  // its drive fault, with the EMCY's code.
+  EXPECT_EQ(s.fault, FaultKind::kDriveFault) << to_string(s.fault);
   EXPECT_EQ(s.fault_joint, 1);
   EXPECT_EQ(s.fault_value, 0x2310);
   bool fault_event = false;
@@ -248,7 +248,9 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
     if (e.kind == EventKind::kFault) {
       fault_event = true;
       EXPECT_EQ(e.joint, 1);
-      EXPECT_NE(describe(e).find("joint 2"), std::string::npos) << describe(e);
+      const std::string text = describe(e, arm.controller.info());
+      EXPECT_NE(text.find("drive_fault on joint 2 (j2): code 0x2310 (current)"), std::string::npos)
+          << text;
     }
   EXPECT_TRUE(fault_event);
   // Every other drive was told to quick-stop: none is left enabled.
@@ -259,7 +261,8 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
         << j;
   // Moving is refused while faulted; reset clears it once the drive's fault is reset.
   EXPECT_EQ(arm.send(arm.move_to(VectorJ::Zero(6))).code, AckCode::kWrongState);
-  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  const CommandAck reset = arm.send(arm.kind(CommandKind::kResetFault));
+  ASSERT_TRUE(reset.accepted()) << describe(reset, arm.controller.info());
   EXPECT_TRUE(
       arm.run_until([&] { return arm.controller.state() == ControllerState::kInactive; }, 200));
   EXPECT_TRUE(arm.saw(EventKind::kFaultCleared));
@@ -272,8 +275,11 @@ TEST(Controller, SilentNodeIsACommunicationFault) {
   ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
   EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
   EXPECT_EQ(arm.controller.status().fault_joint, 3);
-  // The node stays silent: a reset is refused by the facts (the fault stays).
-  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted());
+  // The node stays silent: the reset is answered with what still holds, and the fault stays.
+  const CommandAck reset = arm.send(arm.kind(CommandKind::kResetFault));
+  EXPECT_EQ(reset.code, AckCode::kFaultActive);
+  EXPECT_EQ(describe(reset, arm.controller.info()),
+            "the fault is still present (communication) on joint 4 (j4)");
   for (int k = 0; k < 200; ++k) arm.cycle();
   EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
 }

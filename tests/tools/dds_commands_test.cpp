@@ -119,7 +119,7 @@ TEST(JointctlDds, MoveWaitReportsAFault) {
   EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
   EXPECT_FALSE(r.lines[1]["finished"].as_bool());
   EXPECT_EQ(r.lines[1]["fault"].as_string(), "following_error");
-  EXPECT_EQ(r.lines[1]["reason"].as_string(), "fault following_error joint 2 value 0.05");
+  EXPECT_EQ(r.lines[1]["reason"].as_string(), "fault following_error on joint 2 (shoulder): 0.05");
 }
 
 TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {

@@ -15,6 +15,7 @@ struct Fixture {
       m.position_max[j] = 1.0;
       m.max_velocity[j] = 2.0;
       m.following_error[j] = 0.05;
+      m.min_following_error[j] = 0.05;
     }
     m.position_margin = 0.01;
     m.velocity_margin = 0.25;
@@ -69,8 +70,8 @@ TEST(Supervisor, NamesEachViolationWithJointAndValue) {
     Fixture f;
     f.in.axes[1].emergency = true;
     f.in.axes[1].emcy_code = 0x2310;
-    const Verdict v = supervise(f.m, f.in);
-    EXPECT_EQ(v.fault, FaultKind::kEmergency);
+    const Verdict v = supervise(f.m, f.in);  // the EMCY comes before the statusword's fault
+    EXPECT_EQ(v.fault, FaultKind::kDriveFault);
     EXPECT_EQ(v.joint, 1);
     EXPECT_EQ(v.value, 0x2310);
   }
@@ -81,6 +82,36 @@ TEST(Supervisor, NamesEachViolationWithJointAndValue) {
     f.in.consecutive_overruns = 2;
     EXPECT_TRUE(supervise(f.m, f.in).ok());
   }
+}
+
+// LinuxCNC's ferror / min_ferror: the allowed following error grows linearly with the
+// setpoint's speed, from min_following_error at rest to following_error at the joint's limit.
+TEST(Supervisor, FollowingErrorLimitGrowsWithSpeed) {
+  Fixture f;
+  f.m.min_following_error[0] = 0.01;  // following_error 0.05 at 2 rad/s
+  VectorJ qds = VectorJ::Zero(3);
+  f.in.qd_setpoint = &qds;
+  EXPECT_DOUBLE_EQ(following_error_limit(f.m, 0, 0.0), 0.01);
+  EXPECT_DOUBLE_EQ(following_error_limit(f.m, 0, -1.0), 0.03);
+  EXPECT_DOUBLE_EQ(following_error_limit(f.m, 0, 5.0), 0.05);
+  f.qs[0] = 0.02;
+  EXPECT_EQ(supervise(f.m, f.in).fault, FaultKind::kFollowingError);  // 0.02 at rest
+  qds[0] = 1.0;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());  // 0.02 < 0.03 at half speed
+}
+
+// A loop that stalled is judged by the time since its last cycle, not by late wake-ups in a
+// row: one 120 ms freeze is a fault although only one cycle was late.
+TEST(Supervisor, ACycleGapLongerThanAllowedIsAnOverrun) {
+  Fixture f;
+  f.m.max_cycle_gap = 0.05;
+  f.in.consecutive_overruns = 1;
+  f.in.cycle_gap = 0.12;
+  const Verdict v = supervise(f.m, f.in);
+  EXPECT_EQ(v.fault, FaultKind::kOverrun);
+  EXPECT_DOUBLE_EQ(v.value, 0.12);
+  f.in.cycle_gap = 0.004;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());
 }
 
 TEST(Supervisor, NoFollowingErrorCheckWhileNotTracking) {
@@ -127,6 +158,13 @@ TEST(Supervisor, NamesAreStable) {
   EXPECT_EQ(to_string(FaultKind::kFollowingError), "following_error");
   EXPECT_EQ(to_string(FaultKind::kCommunication), "communication");
   EXPECT_EQ(to_string(FaultKind::kQuickStop), "quick_stop");
+  for (std::size_t k = 0; k < kFaultKindCount; ++k) {
+    FaultKind back = FaultKind::kNone;
+    ASSERT_TRUE(fault_kind_from_string(to_string(static_cast<FaultKind>(k)), back));
+    EXPECT_EQ(back, static_cast<FaultKind>(k));
+  }
+  FaultKind none;
+  EXPECT_FALSE(fault_kind_from_string("folowing_error", none));
 }
 
 }  // namespace

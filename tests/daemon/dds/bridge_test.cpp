@@ -294,7 +294,7 @@ TEST_F(DdsBridgeFixture, EventsAreTransientLocalForALateJoiner) {
   while (got.size() < 3 && late.next_event(e, in(5))) got.push_back(e);
   ASSERT_EQ(got.size(), 3u);
   EXPECT_EQ(got[0].stamp_ns(), 100);
-  EXPECT_EQ(got[2].text(), "fault following_error joint 3 value 0.03");
+  EXPECT_EQ(got[2].text(), "fault following_error on joint 3 (elbow): 0.03");
 }
 
 TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {

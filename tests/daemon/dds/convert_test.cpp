@@ -65,14 +65,13 @@ TEST(DdsConvert, JointStateHasNamesAndWallClockStamp) {
   EXPECT_DOUBLE_EQ(m.effort()[2], s.joints[2].effort);
 }
 
-TEST(DdsConvert, EventTextIsDescribe) {
+TEST(DdsConvert, EventCarriesTheGivenText) {
   daemon::Event e;
   e.kind = daemon::EventKind::kStateChanged;
   e.from = daemon::ControllerState::kInactive;
   e.to = daemon::ControllerState::kEnabling;
-  const jointd_msgs::Event m = to_msg(e);
-  EXPECT_EQ(m.text(), daemon::describe(e));
-  EXPECT_EQ(m.text(), "state inactive -> enabling");
+  const jointd_msgs::Event m = to_msg(e, "the text");
+  EXPECT_EQ(m.text(), "the text");
   const daemon::Event back = from_msg(m);
   EXPECT_EQ(back.to, daemon::ControllerState::kEnabling);
 }

@@ -1,0 +1,52 @@
+// A stop on the path: brings a planned trajectory to rest without leaving it, by slowing the
+// trajectory's own clock τ instead of braking each joint on its own. Joint positions stay
+// p(τ) exactly — coupled joints (a parallelogram, a differential wrist) stop together, and a
+// path that respected the joint and coupled limits still does — while the time scaling s = τ(t)
+// goes from ṡ = 1 to 0 as fast as every joint's acceleration and jerk limits allow.
+//
+// With p', p'', p''' the trajectory's derivatives in its own time, the joints move with
+//   q̇ = p'·ṡ,   q̈ = p''·ṡ² + p'·s̈,   q⃛ = p'''·ṡ³ + 3·p''·ṡ·s̈ + p'·s⃛.
+// Each cycle picks the end-of-cycle s̈ (s⃛ constant over the cycle) as the most negative value
+// for which every joint's q̈ and q⃛ stay inside [−A, A] and [−J, J] — both are linear in it —
+// and which still lets s̈ return to 0 as ṡ reaches 0 (s̈ ≥ −√(2·k·ṡ), k the time-scaling jerk
+// the joints allow at rest, k = min J/|p'|). Greedy in time, so the stop is as short as the
+// limits allow for its start; ṡ never exceeds 1 (|q̇| ≤ |p'| ≤ the planned speed). A joint
+// already braking at its limit leaves no room at first: the scaling then grows as the room
+// does, never beyond the limit. Past the trajectory's end (target at rest) there is nothing to
+// stop. No allocation; O(joints) per cycle.
+#pragma once
+
+#include "control/planner/input_parameter.hpp"
+
+namespace jointd::control::planner {
+
+struct PathStopLimits {
+  int dofs = 0;
+  JointArray max_acceleration{}, max_jerk{};  // the joints' own limits (> 0)
+};
+
+// The time scaling's state: rate of the trajectory's clock and its derivative.
+struct PathStopState {
+  double sdot = 1.0;   // dτ/dt
+  double sddot = 0.0;  // d²τ/dt²
+  bool done = false;   // ṡ reached 0: the arm is at rest on the path
+};
+
+// The trajectory's derivatives at the current τ (its own time).
+struct PathDerivatives {
+  JointArray d1{}, d2{}, d3{};  // p', p'', p'''
+};
+
+struct PathStopStep {
+  double time_step = 0.0;  // Δτ to advance the trajectory's clock over this cycle
+};
+
+// One cycle of length dt: updates the state to the end of the cycle and returns Δτ.
+PathStopStep path_stop_step(const PathStopLimits& limits, const PathDerivatives& at,
+                            double dt, PathStopState& state) noexcept;
+
+// Joint velocity and acceleration on the scaled path: q̇ = p'·ṡ, q̈ = p''·ṡ² + p'·s̈.
+void scaled_motion(const PathStopState& state, int dofs, const JointArray& d1,
+                   const JointArray& d2, JointArray& velocity, JointArray& acceleration) noexcept;
+
+}  // namespace jointd::control::planner
