@@ -99,6 +99,8 @@ void usage(std::ostream& out) {
          "                 silent:node=3:t=2, frame_loss:p=0.01, frame_delay:ms=3,\n"
          "                 bus_off:t=1:for=0.5, encoder_jump:node=1:t=1:counts=1000,\n"
          "                 locked_rotor:node=2:t=1, valve_saturation:node=4:t=1 (repeatable)\n"
+         "                 ranges: t, for [0, 86400] s; p [0, 1]; ms (0, 1000]; node [1, 127];\n"
+         "                 code [0x0001, 0xFFFF]; counts ±2147483647, not 0\n"
          "  --realtime     pace by the wall clock (default: virtual time locked to SYNC)\n"
          "  --cycle S      virtual time per SYNC (default: 1/canopen.cycle_rate)\n"
          "  --rt-priority N  run the rig SCHED_FIFO at N with memory locked (like the drives'\n"

@@ -32,17 +32,19 @@ std::string_view to_string(FaultKind k) {
 }
 
 namespace {
+// Non-finite values parse too (as inf/nan) so the range check below names them.
 bool parse_number(std::string_view s, double* out) {
   if (s.empty()) return false;
   std::string tmp(s);
   char* end = nullptr;
   const double v = std::strtod(tmp.c_str(), &end);
-  if (end != tmp.c_str() + tmp.size() || !std::isfinite(v)) return false;
+  if (end != tmp.c_str() + tmp.size()) return false;
   *out = v;
   return true;
 }
-bool parse_integer(std::string_view s, std::int64_t* out) {
-  if (s.empty()) return false;
+enum class IntParse { kOk, kNotInteger, kTooLarge };
+IntParse parse_integer(std::string_view s, std::int64_t* out) {
+  if (s.empty()) return IntParse::kNotInteger;
   bool neg = false;
   if (s[0] == '-' || s[0] == '+') {
     neg = s[0] == '-';
@@ -55,9 +57,11 @@ bool parse_integer(std::string_view s, std::int64_t* out) {
   }
   std::int64_t v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, base);
-  if (ec != std::errc() || p != s.data() + s.size()) return false;
+  if (p != s.data() + s.size() || p == s.data()) return IntParse::kNotInteger;
+  if (ec == std::errc::result_out_of_range) return IntParse::kTooLarge;
+  if (ec != std::errc()) return IntParse::kNotInteger;
   *out = neg ? -v : v;
-  return true;
+  return IntParse::kOk;
 }
 // Concatenation without operator+ chains (GCC 12 -Wrestrict false positives on them).
 std::string cat(std::initializer_list<std::string_view> parts) {
@@ -69,7 +73,7 @@ std::string cat(std::initializer_list<std::string_view> parts) {
 
 std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) {
   auto fail = [&](const std::string& why) -> std::optional<FaultSpec> {
-    if (error) *error = cat({"--fault '", text, "': ", why});
+    if (error) *error = cat({"--fault ", text, ": ", why});
     return std::nullopt;
   };
   std::vector<std::string_view> parts;
@@ -138,31 +142,41 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
       return fail(cat({to_string(f.kind), " takes no key '", key, "' (keys: ", list, ")"}));
     }
     if (!seen.insert(key).second) return fail(cat({"key '", key, "' given twice"}));
-    double d = 0;
-    std::int64_t n = 0;
+    // Each key's accepted range; out-of-range values are refused, never clamped.
+    const auto out_of_range = [&](std::string_view range) {
+      return fail(cat({key, " must be in ", range, ", got ", value}));
+    };
     if (key == "t" || key == "for" || key == "p" || key == "ms") {
+      double d = 0;
       if (!parse_number(value, &d)) return fail(cat({key, "=", value, " is not a number"}));
-      if (d < 0) return fail(cat({key, " must not be negative"}));
-      if (key == "t")
-        f.t = d;
-      else if (key == "for")
-        f.duration = d;
-      else if (key == "p") {
-        if (d > 1) return fail("p must be a probability 0..1");
+      if (key == "t" || key == "for") {
+        if (!(d >= 0 && d <= kMaxFaultTimeS)) return out_of_range("[0, 86400] s");
+        (key == "t" ? f.t : f.duration) = d;
+      } else if (key == "p") {
+        if (!(d >= 0 && d <= 1)) return out_of_range("[0, 1] (a probability)");
         f.probability = d;
-      } else
-        f.delay_ms = d;
-    } else {
-      if (!parse_integer(value, &n)) return fail(cat({key, "=", value, " is not an integer"}));
-      if (key == "node") {
-        if (n < 1 || n > 127) return fail("node must be 1..127");
-        f.node = static_cast<std::uint8_t>(n);
-      } else if (key == "code") {
-        if (n < 0 || n > 0xFFFF) return fail("code must be a 16-bit EMCY error code");
-        f.code = static_cast<std::uint16_t>(n);
       } else {
-        f.counts = n;
+        if (!(d > 0 && d <= kMaxFrameDelayMs)) return out_of_range("(0, 1000]");
+        f.delay_ms = d;
       }
+      continue;
+    }
+    std::int64_t n = 0;
+    const IntParse r = parse_integer(value, &n);
+    if (r == IntParse::kNotInteger) return fail(cat({key, "=", value, " is not an integer"}));
+    const bool big = r == IntParse::kTooLarge;
+    if (key == "node") {
+      if (big || n < 1 || n > 127) return out_of_range("[1, 127]");
+      f.node = static_cast<std::uint8_t>(n);
+    } else if (key == "code") {
+      if (big || n < 1 || n > 0xFFFF)
+        return out_of_range("[0x0001, 0xFFFF] (a 16-bit EMCY error code; 0x0000 means no error)");
+      f.code = static_cast<std::uint16_t>(n);
+    } else {
+      // 0x6064 is INTEGER32: a jump beyond it would wrap the reading, a jump of 0 is no fault.
+      if (big || n == 0 || n < -kMaxEncoderJump || n > kMaxEncoderJump)
+        return out_of_range("[-2147483647, 2147483647] and not 0");
+      f.counts = n;
     }
   }
   for (const auto& r : required)

@@ -37,7 +37,15 @@ struct FaultSpec {
   std::string text;  // as given (for the log)
 };
 
-// Parses one --fault string; nullopt with *error saying which part was wrong.
+// Accepted ranges (parse_fault refuses anything outside, naming the spec, key, range and value):
+// t, for in [0, 86400] s; p in [0, 1]; ms in (0, 1000]; node in [1, 127]; code in
+// [0x0001, 0xFFFF]; counts in ±(2³¹ − 1), not 0.
+inline constexpr double kMaxFaultTimeS = 86400.0;
+inline constexpr double kMaxFrameDelayMs = 1000.0;
+inline constexpr std::int64_t kMaxEncoderJump = 2147483647;
+
+// Parses one --fault string; nullopt with *error saying which part was wrong, e.g.
+// "--fault frame_delay:ms=1e9: ms must be in (0, 1000], got 1e9".
 std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error);
 
 }  // namespace jointd::rig

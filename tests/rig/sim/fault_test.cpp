@@ -43,16 +43,11 @@ TEST(ParseFault, ErrorsSayWhatWasWrong) {
   const Case cases[] = {
       {"sillent:node=1", "unknown fault 'sillent'"},
       {"silent", "silent needs node="},
-      {"silent:node=0", "node must be 1..127"},
-      {"silent:node=200", "node must be 1..127"},
       {"silent:node=x", "node=x is not an integer"},
-      {"silent:node=1:t=-1", "t must not be negative"},
       {"silent:node=1:t=abc", "t=abc is not a number"},
       {"silent:node=1:code=5", "silent takes no key 'code'"},
       {"silent:node=1:node=2", "key 'node' given twice"},
       {"silent:node", "'node' is not key=value"},
-      {"frame_loss:p=1.5", "p must be a probability"},
-      {"drive_fault:node=1:code=0x10000", "16-bit"},
       {"encoder_jump:node=1", "encoder_jump needs counts="},
   };
   for (const Case& c : cases) {
@@ -61,6 +56,62 @@ TEST(ParseFault, ErrorsSayWhatWasWrong) {
     EXPECT_NE(e.find(c.says), std::string::npos) << c.text << " → " << e;
     EXPECT_NE(e.find(c.text), std::string::npos) << "names the spec: " << e;
   }
+}
+
+// Every key of every kind refuses what lies outside its range, in one sentence naming the spec,
+// the key, the range and the value.
+TEST(ParseFault, OutOfRangeValuesAreRefusedWithSpecKeyRangeAndValue) {
+  struct Case {
+    const char* text;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"frame_delay:ms=1e9", "--fault frame_delay:ms=1e9: ms must be in (0, 1000], got 1e9"},
+      {"frame_delay:ms=0", "ms must be in (0, 1000], got 0"},
+      {"frame_delay:ms=-3", "ms must be in (0, 1000], got -3"},
+      {"frame_delay:ms=inf", "ms must be in (0, 1000], got inf"},
+      {"frame_delay:ms=nan", "ms must be in (0, 1000], got nan"},
+      {"encoder_jump:node=1:counts=99999999999999",
+       "counts must be in [-2147483647, 2147483647] and not 0, got 99999999999999"},
+      {"encoder_jump:node=1:counts=-2147483648", "counts must be in"},
+      {"encoder_jump:node=1:counts=99999999999999999999999", "got 99999999999999999999999"},
+      {"encoder_jump:node=1:counts=0", "and not 0, got 0"},
+      {"frame_loss:p=1.5", "p must be in [0, 1] (a probability), got 1.5"},
+      {"frame_loss:p=-0.1", "p must be in [0, 1] (a probability), got -0.1"},
+      {"silent:node=0", "node must be in [1, 127], got 0"},
+      {"silent:node=200", "node must be in [1, 127], got 200"},
+      {"locked_rotor:node=128", "node must be in [1, 127], got 128"},
+      {"valve_saturation:node=-1", "node must be in [1, 127], got -1"},
+      {"encoder_jump:node=999999999999999999999:counts=5", "node must be in [1, 127]"},
+      {"drive_fault:node=1:code=0x10000", "code must be in [0x0001, 0xFFFF] (a 16-bit EMCY"},
+      {"drive_fault:node=1:code=0", "code must be in [0x0001, 0xFFFF]"},
+      {"silent:node=1:t=-1", "t must be in [0, 86400] s, got -1"},
+      {"silent:node=1:t=1e300", "t must be in [0, 86400] s, got 1e300"},
+      {"bus_off:t=1:for=1e999", "for must be in [0, 86400] s, got 1e999"},
+      {"bus_off:for=-0.5", "for must be in [0, 86400] s, got -0.5"},
+  };
+  for (const Case& c : cases) {
+    std::string e;
+    EXPECT_FALSE(parse_fault(c.text, &e)) << c.text;
+    EXPECT_NE(e.find(c.says), std::string::npos) << c.text << " → " << e;
+    EXPECT_EQ(e.rfind(std::string("--fault ") + c.text + ": ", 0), 0u) << e;
+  }
+}
+
+TEST(ParseFault, RangeEdgesAreAccepted) {
+  std::string e;
+  auto f = parse_fault("frame_delay:ms=1000", &e);
+  ASSERT_TRUE(f) << e;
+  EXPECT_DOUBLE_EQ(f->delay_ms, 1000);
+  ASSERT_TRUE(parse_fault("frame_loss:p=0", &e)) << e;
+  ASSERT_TRUE(parse_fault("frame_loss:p=1", &e)) << e;
+  ASSERT_TRUE(parse_fault("silent:node=127:t=86400:for=0", &e)) << e;
+  f = parse_fault("encoder_jump:node=1:counts=-2147483647", &e);
+  ASSERT_TRUE(f) << e;
+  EXPECT_EQ(f->counts, -2147483647);
+  f = parse_fault("drive_fault:node=1:code=0xFFFF", &e);
+  ASSERT_TRUE(f) << e;
+  EXPECT_EQ(f->code, 0xFFFF);
 }
 
 }  // namespace
