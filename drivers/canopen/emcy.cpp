@@ -137,30 +137,83 @@ std::string_view emcy_code_text(std::uint16_t code) {
     default:
       break;
   }
-  switch (code >> 12) {
+  return to_string(emcy_class(code));
+}
+
+EmcyClass emcy_class(std::uint16_t code) {
+  const unsigned high = code >> 8;
+  switch (high >> 4) {
+    case 0x0:
+      return high == 0 ? EmcyClass::kNoError : EmcyClass::kReserved;
     case 0x1:
-      return "generic error (0x1xxx)";
+      return EmcyClass::kGeneric;
     case 0x2:
-      return "current (0x2xxx)";
+      return EmcyClass::kCurrent;
     case 0x3:
-      return "voltage (0x3xxx)";
+      return EmcyClass::kVoltage;
     case 0x4:
-      return "temperature (0x4xxx)";
+      return EmcyClass::kTemperature;
     case 0x5:
-      return "device hardware (0x5xxx)";
+      return EmcyClass::kDeviceHardware;
     case 0x6:
-      return "device software (0x6xxx)";
+      return EmcyClass::kDeviceSoftware;
     case 0x7:
-      return "additional modules (0x7xxx)";
+      return EmcyClass::kAdditionalModules;
     case 0x8:
-      return "monitoring / communication (0x8xxx)";
+      if (high == 0x81) return EmcyClass::kCommunication;
+      if (high == 0x82) return EmcyClass::kProtocol;
+      return EmcyClass::kMonitoring;
     case 0x9:
-      return "external error (0x9xxx)";
+      return EmcyClass::kExternal;
     case 0xF:
-      return (code >> 8) == 0xFF ? "device specific (0xFFxx)" : "additional functions (0xF0xx)";
+      if (high == 0xF0) return EmcyClass::kAdditionalFunctions;
+      if (high == 0xFF) return EmcyClass::kDeviceSpecific;
+      return EmcyClass::kReserved;
     default:
-      return "unknown error code";
+      return EmcyClass::kReserved;
   }
+}
+
+std::string_view to_string(EmcyClass c) {
+  switch (c) {
+    case EmcyClass::kNoError:
+      return "error reset or no error (0x00xx)";
+    case EmcyClass::kGeneric:
+      return "generic error (0x1xxx)";
+    case EmcyClass::kCurrent:
+      return "current (0x2xxx)";
+    case EmcyClass::kVoltage:
+      return "voltage (0x3xxx)";
+    case EmcyClass::kTemperature:
+      return "temperature (0x4xxx)";
+    case EmcyClass::kDeviceHardware:
+      return "device hardware (0x5xxx)";
+    case EmcyClass::kDeviceSoftware:
+      return "device software (0x6xxx)";
+    case EmcyClass::kAdditionalModules:
+      return "additional modules (0x7xxx)";
+    case EmcyClass::kMonitoring:
+      return "monitoring (0x8xxx)";
+    case EmcyClass::kCommunication:
+      return "communication (0x81xx)";
+    case EmcyClass::kProtocol:
+      return "protocol error (0x82xx)";
+    case EmcyClass::kExternal:
+      return "external error (0x9xxx)";
+    case EmcyClass::kAdditionalFunctions:
+      return "additional functions (0xF0xx)";
+    case EmcyClass::kDeviceSpecific:
+      return "device specific (0xFFxx)";
+    case EmcyClass::kReserved:
+      break;
+  }
+  return "unknown error code";
+}
+
+bool emcy_active_after(bool active_before, const EmcyMessage& m) {
+  if (m.is_reset() || m.error_register == 0) return false;
+  if (m.error_code == kEmcyRecoveredFromBusOff) return active_before;
+  return true;
 }
 
 std::string error_register_text(std::uint8_t reg) {

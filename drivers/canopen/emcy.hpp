@@ -21,6 +21,35 @@ struct EmcyMessage {
   bool is_reset() const { return error_code == 0x0000; }  // "error reset / no error"
 };
 
+// CiA 301 EMCY code classes, from the code's high byte (table 21).
+enum class EmcyClass : std::uint8_t {
+  kNoError,              // 0x00xx error reset / no error
+  kGeneric,              // 0x1xxx
+  kCurrent,              // 0x2xxx
+  kVoltage,              // 0x3xxx
+  kTemperature,          // 0x4xxx
+  kDeviceHardware,       // 0x5xxx
+  kDeviceSoftware,       // 0x6xxx
+  kAdditionalModules,    // 0x7xxx
+  kMonitoring,           // 0x8xxx other than 0x81xx, 0x82xx
+  kCommunication,        // 0x81xx
+  kProtocol,             // 0x82xx
+  kExternal,             // 0x9xxx
+  kAdditionalFunctions,  // 0xF0xx
+  kDeviceSpecific,       // 0xFFxx
+  kReserved,             // anything else (0x01xx..0x0Fxx, 0xAxxx..0xExxx, 0xF1xx..0xFExx)
+};
+EmcyClass emcy_class(std::uint16_t code);
+// "voltage (0x3xxx)", "communication (0x81xx)", ...
+std::string_view to_string(EmcyClass c);
+
+// 0x8140 "recovered from bus off": the node is back, nothing new is wrong.
+inline constexpr std::uint16_t kEmcyRecoveredFromBusOff = 0x8140;
+// Whether a node has an active emergency after EMCY m, given whether it had one before:
+// code 0x0000 (error reset) or error register 0 (no error any more) clears it; the
+// informational 0x8140 leaves it as it was; any other EMCY makes it active.
+bool emcy_active_after(bool active_before, const EmcyMessage& m);
+
 DecodeResult decode_emcy(const can::CanFrame& f, EmcyMessage* out);
 can::CanFrame make_emcy(std::uint8_t node, std::uint16_t code, std::uint8_t error_register,
                         std::array<std::uint8_t, 5> manufacturer = {}, std::int64_t now_ns = 0);

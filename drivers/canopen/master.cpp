@@ -120,7 +120,7 @@ void Master::process_rx(std::int64_t now_ns) {
           if (n) {
             ++n->status.emcy_count;
             n->status.last_emcy = m;
-            n->status.emcy_active = !m.is_reset();
+            n->status.emcy_active = emcy_active_after(n->status.emcy_active, m);
           }
         }
         break;

@@ -36,8 +36,11 @@ struct NodeStatus {
   NmtState nmt = NmtState::kUnknown;
   std::uint64_t emcy_count = 0;
   EmcyMessage last_emcy;
-  bool emcy_active = false;  // last EMCY was not "error reset"
-  bool tpdo_stale = false;   // tpdo_timeout_syncs SYNCs unanswered after TPDOs started
+  // An emergency is active (canopen::emcy_active_after): the latest EMCY with a non-zero error
+  // register and a code other than 0x0000 / 0x8140 set it, one with register 0 or code 0x0000
+  // cleared it. last_emcy is the latest of any kind, for reporting.
+  bool emcy_active = false;
+  bool tpdo_stale = false;  // tpdo_timeout_syncs SYNCs unanswered after TPDOs started
   std::uint64_t tpdo_stalls = 0;
   // The axis on this node must not be trusted: fault it (and re-boot the node to recover).
   bool comm_fault() const { return heartbeat_lost || tpdo_stale || rebooted; }

@@ -30,6 +30,65 @@ TEST(Emcy, KnownCodesAndClasses) {
   EXPECT_EQ(error_register_text(0x91), "generic, communication, manufacturer");
 }
 
+TEST(Emcy, ClassFromTheHighByte) {
+  struct Case {
+    std::uint16_t code;
+    EmcyClass c;
+  };
+  const Case cases[] = {
+      {0x0000, EmcyClass::kNoError},
+      {0x00FF, EmcyClass::kNoError},
+      {0x0100, EmcyClass::kReserved},
+      {0x1000, EmcyClass::kGeneric},
+      {0x2310, EmcyClass::kCurrent},
+      {0x3210, EmcyClass::kVoltage},
+      {0x4310, EmcyClass::kTemperature},
+      {0x5441, EmcyClass::kDeviceHardware},
+      {0x6100, EmcyClass::kDeviceSoftware},
+      {0x7305, EmcyClass::kAdditionalModules},
+      {0x8000, EmcyClass::kMonitoring},
+      {0x8611, EmcyClass::kMonitoring},
+      {0x8130, EmcyClass::kCommunication},
+      {0x8140, EmcyClass::kCommunication},
+      {0x81FF, EmcyClass::kCommunication},
+      {0x8210, EmcyClass::kProtocol},
+      {0x9000, EmcyClass::kExternal},
+      {0xA000, EmcyClass::kReserved},
+      {0xF001, EmcyClass::kAdditionalFunctions},
+      {0xF100, EmcyClass::kReserved},
+      {0xFE00, EmcyClass::kReserved},
+      {0xFF00, EmcyClass::kDeviceSpecific},
+      {0xFFFF, EmcyClass::kDeviceSpecific},
+  };
+  for (const Case& c : cases)
+    EXPECT_EQ(emcy_class(c.code), c.c)
+        << std::hex << c.code << " " << to_string(emcy_class(c.code));
+  EXPECT_EQ(to_string(EmcyClass::kCommunication), "communication (0x81xx)");
+  EXPECT_EQ(to_string(EmcyClass::kProtocol), "protocol error (0x82xx)");
+  EXPECT_EQ(to_string(EmcyClass::kReserved), "unknown error code");
+  // Codes without their own text are named by their class.
+  EXPECT_EQ(emcy_code_text(0x8199), "communication (0x81xx)");
+  EXPECT_EQ(emcy_code_text(0x8699), "monitoring (0x8xxx)");
+}
+
+TEST(Emcy, ActiveEmergencyFollowsCodeAndErrorRegister) {
+  auto m = [](std::uint16_t code, std::uint8_t reg) {
+    EmcyMessage e;
+    e.error_code = code;
+    e.error_register = reg;
+    return e;
+  };
+  EXPECT_TRUE(emcy_active_after(false, m(0x2310, 0x03)));
+  EXPECT_FALSE(emcy_active_after(true, m(0x0000, 0x00))) << "error reset";
+  EXPECT_FALSE(emcy_active_after(true, m(0x0000, 0x01))) << "code 0 is no error, whatever else";
+  EXPECT_FALSE(emcy_active_after(true, m(0x2310, 0x00))) << "register 0: nothing active any more";
+  // Recovered from bus off: informational; clears with register 0, else keeps what was.
+  EXPECT_FALSE(emcy_active_after(false, m(0x8140, 0x11)));
+  EXPECT_TRUE(emcy_active_after(true, m(0x8140, 0x03)));
+  EXPECT_FALSE(emcy_active_after(true, m(0x8140, 0x00)));
+  EXPECT_TRUE(emcy_active_after(false, m(0x8130, 0x11)));
+}
+
 TEST(Emcy, RejectsMalformed) {
   EmcyMessage m;
   can::CanFrame f = make_emcy(3, 0x1000, 1);

@@ -132,6 +132,29 @@ TEST_F(MasterRig, EmcyIsLoggedAndDecoded) {
   EXPECT_EQ(fb.state, cia402::PowerState::kFault);
 }
 
+// CiA 301: 0x8140 "recovered from bus off" says the node is back, 0x0000 or an error register of
+// 0 that nothing is wrong any more; neither is an active emergency. last_emcy still reports it.
+TEST_F(MasterRig, EmcyActiveIgnoresRecoveredFromBusOffAndClearsOnRegisterZero) {
+  boot("master-emcy-active", 1);
+  for (int k = 0; k < 5; ++k) cycle();
+  auto emcy_in = [&](std::uint16_t code, std::uint8_t reg) {
+    rig_->slave_bus.send(make_emcy(1, code, reg, {}, rig_->now));
+    rig_->slave_bus.flush();
+    cycle();
+    EXPECT_EQ(master_->status(0).last_emcy.error_code, code);
+    return master_->status(0).emcy_active;
+  };
+  EXPECT_FALSE(emcy_in(0x8140, 0x11)) << "recovered from bus off, nothing active before";
+  EXPECT_TRUE(emcy_in(0x2310, 0x03));
+  EXPECT_TRUE(emcy_in(0x8140, 0x03)) << "the over-current is still there";
+  EXPECT_FALSE(emcy_in(0x8140, 0x00)) << "register 0: nothing active any more";
+  EXPECT_TRUE(emcy_in(0x4310, 0x09));
+  EXPECT_FALSE(emcy_in(0x0000, 0x00)) << "error reset";
+  EXPECT_TRUE(emcy_in(0x3210, 0x05));
+  EXPECT_FALSE(emcy_in(0x3210, 0x00)) << "same code, register 0: the error has gone";
+  EXPECT_EQ(master_->status(0).emcy_count, 8u);
+}
+
 TEST_F(MasterRig, BusOffStopsSendingAndRecoveryResumesTraffic) {
   boot("master-busoff", 2);
   for (int k = 0; k < 10; ++k) cycle();
