@@ -25,26 +25,23 @@ bool is_mapping(std::uint16_t i) {
 bool is_pdo_comm(std::uint16_t i) {
   return (i >= 0x1400 && i <= 0x1403) || (i >= 0x1800 && i <= 0x1803);
 }
-// Error register 0x1001 bits for an EMCY code's class (CiA 301 table 48).
+// Error register 0x1001 bits for an EMCY code's class (CiA 301 table 48): generic, plus current,
+// voltage, temperature or communication.
 std::uint8_t register_bits(std::uint16_t code) {
-  std::uint8_t r = 0x01;  // generic
-  switch (code >> 12) {
-    case 0x2:
-      r |= 0x02;
-      break;  // current
-    case 0x3:
-      r |= 0x04;
-      break;  // voltage
-    case 0x4:
-      r |= 0x08;
-      break;  // temperature
-    case 0x8:
-      r |= 0x10;
-      break;  // communication
+  using canopen::EmcyClass;
+  switch (canopen::emcy_class(code)) {
+    case EmcyClass::kCurrent:
+      return 0x03;
+    case EmcyClass::kVoltage:
+      return 0x05;
+    case EmcyClass::kTemperature:
+      return 0x09;
+    case EmcyClass::kCommunication:
+    case EmcyClass::kProtocol:
+      return 0x11;
     default:
-      break;
+      return 0x01;
   }
-  return r;
 }
 }  // namespace
 
@@ -207,6 +204,13 @@ void DriveNode::emcy(std::uint16_t code, std::uint8_t extra, std::int64_t now_ns
   }
   if (nmt_ == NmtState::kStopped) return;  // EMCY is not sent in stopped (CiA 301 table 55)
   send(out, canopen::make_emcy(options_.node, code, reg, {}, now_ns));
+  ++stats_.emcys;
+}
+
+void DriveNode::report_emcy(std::uint16_t code, std::int64_t now_ns, can::Bus& out) {
+  if (!booted_ || silent_ || nmt_ == NmtState::kStopped) return;
+  send(out, canopen::make_emcy(options_.node, code, static_cast<std::uint8_t>(od_.get(0x1001, 0)),
+                               {}, now_ns));
   ++stats_.emcys;
 }
 

@@ -76,10 +76,10 @@ class DriveNode {
   void add_encoder_offset(std::int64_t counts) { encoder_offset_ += counts; }
   // Re-reads the plant into the actual-value objects (after a shared plant moved).
   void refresh_actuals() { update_actuals(); }
-  // An EMCY that is not a drive fault (e.g. 0x8140 recovered from bus-off).
-  void report_emcy(std::uint16_t code, std::int64_t now_ns, can::Bus& out) {
-    if (booted_ && !silent_) emcy(code, 0, now_ns, out);
-  }
+  // An informational EMCY that is not a drive fault (0x8140 recovered from bus-off): it carries
+  // the error register as it stands (0 when nothing else is wrong) and changes neither 0x1001
+  // nor the error history.
+  void report_emcy(std::uint16_t code, std::int64_t now_ns, can::Bus& out);
 
   std::uint8_t node() const { return options_.node; }
   canopen::NmtState nmt() const { return nmt_; }

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "drivers/canopen/emcy.hpp"
+
 namespace jointd::rig {
 
 namespace {
@@ -156,7 +158,8 @@ void Rig::apply(const FaultSpec& f, bool begin) {
       tap_->bus_off_ = begin;
       // CiA 301: a node back from bus-off says so (EMCY 0x8140 "recovered from bus off").
       if (!begin)
-        for (auto& s : nodes_) s.node->report_emcy(0x8140, now_ns_, *tap_);
+        for (auto& s : nodes_)
+          s.node->report_emcy(canopen::kEmcyRecoveredFromBusOff, now_ns_, *tap_);
       break;
     case FaultKind::kEncoderJump:
       if (begin) n->add_encoder_offset(f.counts);

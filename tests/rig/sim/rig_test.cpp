@@ -215,9 +215,44 @@ TEST_F(RigTest, BusOffSilencesTheRigThenEmcy8140AndHeartbeatLoss) {
                   static_cast<std::uint16_t>(tpdo.back().data[0] | (tpdo.back().data[1] << 8))),
               PowerState::kFault);
     EXPECT_EQ(h.rig.node(n - 1u).od().get(0x603F), 0x8130);
+    // 0x8140 is informational: no active emergency on the master (the fault shows in the
+    // statusword and the heartbeat loss), though it is the EMCY the master last saw.
+    EXPECT_EQ(h.master->status(n - 1u).last_emcy.error_code, 0x8140);
+    EXPECT_FALSE(h.master->status(n - 1u).emcy_active) << int(n);
   }
   EXPECT_EQ(h.rig.fault_log().size(), 2u);
   EXPECT_TRUE(h.master->status(0).heartbeat_losses > 0);
+}
+
+// With consumer times longer than the bus-off, the drives ride through it: after 100 ms off the
+// bus they report "recovered from bus off" with error register 0, keep running, and the master
+// has no active emergency.
+TEST_F(RigTest, BusOffOf100msThenRecoveryLeavesNoActiveEmergency) {
+  add_inertias(2);
+  cia402::DriveConfig dc;
+  dc.quick_stop_option = 2;
+  dc.fault_reaction_option = 2;
+  auto cfg = test::rig_bus_config(2, Mode::kCyclicVelocity, dc);
+  for (auto& n : cfg.nodes) n.master_timeout_s = n.heartbeat_timeout_s = 0.5;
+  std::string report;
+  ASSERT_TRUE(h.boot(cfg, &report)) << report;
+  dc.mode = Mode::kCyclicVelocity;
+  h.drives = {cia402::Drive(dc), cia402::Drive(dc)};
+  ASSERT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 40, run(10.0)));
+  h.rig.add_fault(fault(at("bus_off:t=@:for=0.1")));
+  cycles_until(t0 + 0.2);
+  ASSERT_EQ(h.rig.fault_log().size(), 2u);
+  for (std::uint8_t n : {1, 2}) {
+    auto emcy = h.frames(RigHarness::id_is(0x80u + n), from_time(t0 + 0.1));
+    ASSERT_EQ(emcy.size(), 1u) << int(n);
+    EXPECT_EQ(emcy[0].data[0] | (emcy[0].data[1] << 8), 0x8140);
+    EXPECT_EQ(emcy[0].data[2], 0x00) << "error register: nothing wrong";
+    EXPECT_EQ(h.rig.node(n - 1u).power(), PowerState::kOperationEnabled);
+    EXPECT_EQ(h.rig.node(n - 1u).od().get(0x1001), 0);
+    EXPECT_EQ(h.master->status(n - 1u).last_emcy.error_code, 0x8140);
+    EXPECT_FALSE(h.master->status(n - 1u).emcy_active) << int(n);
+    EXPECT_FALSE(h.master->status(n - 1u).heartbeat_lost);
+  }
 }
 
 TEST_F(RigTest, EncoderJumpShowsInPositionActual) {
