@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <string>
+
 namespace jointd::rig {
 namespace {
 
@@ -35,12 +38,22 @@ TEST(ParseFault, EveryKindFromTheIssue) {
   EXPECT_EQ(parse_fault("valve_saturation:node=4:t=1", &e)->text, "valve_saturation:node=4:t=1");
 }
 
+struct Refused {
+  const char* text;
+  const char* says;
+};
+// Each spec is refused with one sentence that starts with the spec and says what is wrong.
+void expect_refused(std::initializer_list<Refused> cases) {
+  for (const Refused& c : cases) {
+    std::string e;
+    EXPECT_FALSE(parse_fault(c.text, &e)) << c.text;
+    EXPECT_NE(e.find(c.says), std::string::npos) << c.text << " → " << e;
+    EXPECT_EQ(e.rfind(std::string("--fault ") + c.text + ": ", 0), 0u) << "names the spec: " << e;
+  }
+}
+
 TEST(ParseFault, ErrorsSayWhatWasWrong) {
-  struct Case {
-    const char* text;
-    const char* says;
-  };
-  const Case cases[] = {
+  expect_refused({
       {"sillent:node=1", "unknown fault 'sillent'"},
       {"silent", "silent needs node="},
       {"silent:node=x", "node=x is not an integer"},
@@ -49,23 +62,13 @@ TEST(ParseFault, ErrorsSayWhatWasWrong) {
       {"silent:node=1:node=2", "key 'node' given twice"},
       {"silent:node", "'node' is not key=value"},
       {"encoder_jump:node=1", "encoder_jump needs counts="},
-  };
-  for (const Case& c : cases) {
-    std::string e;
-    EXPECT_FALSE(parse_fault(c.text, &e)) << c.text;
-    EXPECT_NE(e.find(c.says), std::string::npos) << c.text << " → " << e;
-    EXPECT_NE(e.find(c.text), std::string::npos) << "names the spec: " << e;
-  }
+  });
 }
 
 // Every key of every kind refuses what lies outside its range, in one sentence naming the spec,
 // the key, the range and the value.
 TEST(ParseFault, OutOfRangeValuesAreRefusedWithSpecKeyRangeAndValue) {
-  struct Case {
-    const char* text;
-    const char* says;
-  };
-  const Case cases[] = {
+  expect_refused({
       {"frame_delay:ms=1e9", "--fault frame_delay:ms=1e9: ms must be in (0, 1000], got 1e9"},
       {"frame_delay:ms=0", "ms must be in (0, 1000], got 0"},
       {"frame_delay:ms=-3", "ms must be in (0, 1000], got -3"},
@@ -89,13 +92,7 @@ TEST(ParseFault, OutOfRangeValuesAreRefusedWithSpecKeyRangeAndValue) {
       {"silent:node=1:t=1e300", "t must be in [0, 86400] s, got 1e300"},
       {"bus_off:t=1:for=1e999", "for must be in [0, 86400] s, got 1e999"},
       {"bus_off:for=-0.5", "for must be in [0, 86400] s, got -0.5"},
-  };
-  for (const Case& c : cases) {
-    std::string e;
-    EXPECT_FALSE(parse_fault(c.text, &e)) << c.text;
-    EXPECT_NE(e.find(c.says), std::string::npos) << c.text << " → " << e;
-    EXPECT_EQ(e.rfind(std::string("--fault ") + c.text + ": ", 0), 0u) << e;
-  }
+  });
 }
 
 TEST(ParseFault, RangeEdgesAreAccepted) {
