@@ -1,5 +1,6 @@
 #include "drivers/cia402/drive.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,47 @@ std::vector<canopen::SdoWrite> drive_boot_writes(const DriveConfig& c) {
     w.push_back(canopen::sdo_write_value(0x605E, 0, u16(*c.fault_reaction_option), 2,
                                          "fault reaction option code (0x605E)"));
   }
+  // Rates in velocity units (per second), as the drive counts them.
+  auto rate = [&](double v, const char* name, std::uint16_t index, std::uint8_t sub) {
+    if (!std::isfinite(v) || v <= 0)
+      throw std::invalid_argument(std::string(name) + " must be positive, got " +
+                                  std::to_string(v));
+    const auto units = velocity_to_units(c.scaling, v);
+    if (units <= 0)
+      throw std::invalid_argument(std::string(name) +
+                                  " is below one velocity unit: " + std::to_string(v));
+    return canopen::sdo_write_value(index, sub, static_cast<std::uint32_t>(units), 4, name);
+  };
+  if (c.quick_stop_deceleration)
+    w.push_back(rate(*c.quick_stop_deceleration, "quick-stop deceleration (0x6085)",
+                     obj::kQuickStopDeceleration, 0));
+  if (c.homing) {
+    const HomingConfig& h = *c.homing;
+    w.push_back(canopen::sdo_write_value(obj::kHomingMethod, 0, static_cast<std::uint8_t>(h.method),
+                                         1, "homing method (0x6098)"));
+    w.push_back(rate(h.switch_speed, "homing speed during search for switch (0x6099:1)",
+                     obj::kHomingSpeeds, obj::kHomingSpeedSwitch));
+    w.push_back(rate(h.zero_speed, "homing speed during search for zero (0x6099:2)",
+                     obj::kHomingSpeeds, obj::kHomingSpeedZero));
+    w.push_back(rate(h.acceleration, "homing acceleration (0x609A)", obj::kHomingAcceleration, 0));
+    w.push_back(canopen::sdo_write_value(
+        obj::kHomeOffset, 0, static_cast<std::uint32_t>(h.home_offset), 4, "home offset (0x607C)"));
+  }
+  if (c.position_limits) {
+    const PositionLimits& l = *c.position_limits;
+    if (!(l.min <= l.max))
+      throw std::invalid_argument("software position limits 0x607D need min <= max, got " +
+                                  std::to_string(l.min) + " > " + std::to_string(l.max));
+    // Max first: from the default full range, each write then keeps min <= max on the drive.
+    w.push_back(
+        canopen::sdo_write_value(obj::kSoftwarePositionLimit, 2,
+                                 static_cast<std::uint32_t>(position_to_counts(c.scaling, l.max)),
+                                 4, "max position limit (0x607D:2)"));
+    w.push_back(
+        canopen::sdo_write_value(obj::kSoftwarePositionLimit, 1,
+                                 static_cast<std::uint32_t>(position_to_counts(c.scaling, l.min)),
+                                 4, "min position limit (0x607D:1)"));
+  }
   if (c.rated_torque_mnm)
     w.push_back(
         canopen::sdo_write_value(0x6076, 0, *c.rated_torque_mnm, 4, "rated torque (0x6076)"));
@@ -56,8 +98,8 @@ DriveFeedback Drive::read(const ProcessData& fb) const {
   f.target_reached = f.statusword & sw::kTargetReached;
   const bool homing = f.mode_display == Mode::kHoming;
   f.following_error = !homing && (f.statusword & sw::kOpMode13);
-  f.homing_attained = homing && (f.statusword & sw::kOpMode12);
-  f.homing_error = homing && (f.statusword & sw::kOpMode13);
+  f.homing_attained = homing && (f.statusword & sw::kHomingAttained);
+  f.homing_error = homing && (f.statusword & sw::kHomingError);
   f.error_code = static_cast<std::uint16_t>(fb[slot::kErrorCode]);
   return f;
 }

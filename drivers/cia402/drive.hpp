@@ -11,10 +11,25 @@
 #include "drivers/canopen/process_data.hpp"
 #include "drivers/canopen/sdo_write.hpp"
 #include "drivers/cia402/modes.hpp"
+#include "drivers/cia402/objects.hpp"
 #include "drivers/cia402/power_state.hpp"
 #include "drivers/cia402/scaling.hpp"
 
 namespace jointd::cia402 {
+
+// Homing mode (6) settings, SI at the motor: written to 0x6098, 0x6099:1/2, 0x609A, 0x607C.
+struct HomingConfig {
+  std::int8_t method = homing_method::kCurrentPosition;  // 0x6098
+  double switch_speed = 0.0;                             // rad/s, 0x6099:1 (> 0)
+  double zero_speed = 0.0;                               // rad/s, 0x6099:2 (> 0)
+  double acceleration = 0.0;                             // rad/s², 0x609A (> 0)
+  std::int32_t home_offset = 0;  // 0x607C, counts: 0x6064 reads this at the home position
+};
+
+// Software position limits 0x607D (rad, through the scaling); min <= max.
+struct PositionLimits {
+  double min = 0.0, max = 0.0;
+};
 
 struct DriveConfig {
   Mode mode = Mode::kCyclicPosition;
@@ -23,9 +38,13 @@ struct DriveConfig {
   std::optional<std::int16_t> fault_reaction_option;    // 0x605E (0..4)
   std::optional<std::int16_t> abort_connection_option;  // 0x6007 (reaction to host loss)
   std::optional<std::uint16_t> rated_torque_mnm;        // written to 0x6076 if set
+  std::optional<double> quick_stop_deceleration;        // rad/s² (> 0), 0x6085 in velocity units/s
+  std::optional<HomingConfig> homing;
+  std::optional<PositionLimits> position_limits;
 };
 
-// The SDO writes that put this configuration on the drive (checked: option codes in range).
+// The SDO writes that put this configuration on the drive (checked: option codes in range,
+// speeds and decelerations positive and finite, limits ordered).
 // Throws std::invalid_argument naming the bad value (configuration time only).
 std::vector<canopen::SdoWrite> drive_boot_writes(const DriveConfig& config);
 

@@ -36,6 +36,8 @@ inline constexpr std::uint16_t kTargetReached = 1u << 10;
 inline constexpr std::uint16_t kInternalLimit = 1u << 11;
 inline constexpr std::uint16_t kOpMode12 = 1u << 12;  // CSP: target ignored; homing: attained
 inline constexpr std::uint16_t kOpMode13 = 1u << 13;  // CSP: following error; homing: error
+inline constexpr std::uint16_t kHomingAttained = kOpMode12;  // in homing mode (6)
+inline constexpr std::uint16_t kHomingError = kOpMode13;     // in homing mode (6)
 // The statusword a drive reports in each state (for test slaves and the rig).
 std::uint16_t for_state(PowerState s);
 }  // namespace sw

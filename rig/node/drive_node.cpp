@@ -7,6 +7,7 @@
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
+#include "drivers/cia402/objects.hpp"
 #include "rig/node/drive_state_machine.hpp"
 
 namespace jointd::rig {
@@ -15,6 +16,8 @@ using canopen::NmtState;
 using cia402::Mode;
 using cia402::PowerState;
 namespace ab = canopen::sdo_abort;
+namespace obj = cia402::obj;
+namespace hm = cia402::homing_method;
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
@@ -52,6 +55,10 @@ DriveNode::DriveNode(DriveNodeOptions options, AxisPlant& plant)
   scaling_.rated_torque_nm = options_.rated_torque_nm;
   options_.encoder.counts_per_rev = options_.counts_per_rev;
   encoder_state_ = make_encoder_state(options_.encoder);
+  // An incremental encoder reads from wherever its counter stood at power-on until homed.
+  referenced_ = !options_.encoder.incremental;
+  scaling_.position_offset_counts = encoder_power_on_offset(options_.encoder);
+  index_seen_position_ = plant_.measure().position;
   install_objects();
   od_.set_validator(&DriveNode::validate, this);
   update_actuals();
@@ -111,14 +118,28 @@ void DriveNode::install_objects() {
   od_.add(0x6077, 0, T::kI16, A::kRo, 0, true);
   od_.add(0x6078, 0, T::kI16, A::kRo, 0, true);
   od_.add(0x607A, 0, T::kI32, A::kRw, 0, true);
+  od_.add(obj::kHomeOffset, 0, T::kI32, A::kRw, 0);
+  // Software position limits: the full INTEGER32 range is "no limit" (the default).
+  od_.add(obj::kSoftwarePositionLimit, 0, T::kU8, A::kConst, 2);
+  od_.add(obj::kSoftwarePositionLimit, 1, T::kI32, A::kRw, INT32_MIN);
+  od_.add(obj::kSoftwarePositionLimit, 2, T::kI32, A::kRw, INT32_MAX);
   od_.add_ranged(0x6084, 0, T::kU32, A::kRw, decel, 1, 0xFFFFFFFFll);
-  od_.add_ranged(0x6085, 0, T::kU32, A::kRw, 4 * decel, 1, 0xFFFFFFFFll);
+  od_.add_ranged(obj::kQuickStopDeceleration, 0, T::kU32, A::kRw, 4 * decel, 1, 0xFFFFFFFFll);
+  od_.add(obj::kHomingMethod, 0, T::kI8, A::kRw, hm::kNone);
+  od_.add(obj::kHomingSpeeds, 0, T::kU8, A::kConst, 2);
+  const std::int64_t half_rev_s = cia402::velocity_to_units(scaling_, kTwoPi / 2);
+  od_.add_ranged(obj::kHomingSpeeds, obj::kHomingSpeedSwitch, T::kU32, A::kRw, 2 * half_rev_s, 1,
+                 0xFFFFFFFFll);
+  od_.add_ranged(obj::kHomingSpeeds, obj::kHomingSpeedZero, T::kU32, A::kRw, half_rev_s, 1,
+                 0xFFFFFFFFll);
+  od_.add_ranged(obj::kHomingAcceleration, 0, T::kU32, A::kRw, decel, 1, 0xFFFFFFFFll);
   od_.add(0x60B1, 0, T::kI32, A::kRw, 0, true);
   od_.add(0x60B2, 0, T::kI16, A::kRw, 0, true);
   od_.add(0x60F4, 0, T::kI32, A::kRo, 0, true);
   od_.add(0x60FD, 0, T::kU32, A::kRo, 0, true);
   od_.add(0x60FF, 0, T::kI32, A::kRw, 0, true);
-  od_.add(0x6502, 0, T::kU32, A::kConst, (1u << 7) | (1u << 8) | (1u << 9));  // CSP, CSV, CST
+  od_.add(obj::kSupportedDriveModes, 0, T::kU32, A::kConst,
+          (1u << 5) | (1u << 7) | (1u << 8) | (1u << 9));  // homing, CSP, CSV, CST
 }
 
 std::uint32_t DriveNode::validate(void* self, const ObjectEntry& e, std::int64_t v) {
@@ -174,11 +195,20 @@ std::uint32_t DriveNode::validate_write(const ObjectEntry& e, std::int64_t v) {
       for (std::uint8_t s = 1; s <= 8; ++s) od_.put(0x1003, s, 0);
       return 0;
     }
-    case 0x6060:
-      if (v != 0 && v != static_cast<int>(Mode::kCyclicPosition) &&
+    case obj::kModesOfOperation:
+      if (v != 0 && v != static_cast<int>(Mode::kHoming) &&
+          v != static_cast<int>(Mode::kCyclicPosition) &&
           v != static_cast<int>(Mode::kCyclicVelocity) &&
           v != static_cast<int>(Mode::kCyclicTorque))
-        return ab::kValueRange;  // this drive supports CSP, CSV and CST only (0x6502)
+        return ab::kValueRange;  // this drive supports homing, CSP, CSV and CST only (0x6502)
+      return 0;
+    case obj::kSoftwarePositionLimit:  // min <= max after every write
+      if (e.sub == 1 ? v > od_.get(e.index, 2) : v < od_.get(e.index, 1)) return ab::kValueRange;
+      return 0;
+    case obj::kHomingMethod:
+      if (v != hm::kNone && v != hm::kIndexNegative && v != hm::kIndexPositive &&
+          v != hm::kCurrentPositionOld && v != hm::kCurrentPosition)
+        return ab::kValueRange;  // no limit or home switches: index and current-position methods
       return 0;
     case 0x6076:
       scaling_.rated_torque_nm = static_cast<double>(v) / 1000.0;
@@ -400,7 +430,15 @@ void DriveNode::on_sync(std::int64_t now_ns, can::Bus& out) {
   // Latch the targets: CSP targets become a ramp to the new point over one SYNC period.
   if (last_sync_ns_ >= 0) sync_period_ns_ = now_ns - last_sync_ns_;
   last_sync_ns_ = now_ns;
-  const double p = cia402::counts_to_position(scaling_, od_.get(0x607A, 0));
+  // CSP targets beyond the software limits are clamped to them (once the position means
+  // something: absolute, or homed).
+  const std::int64_t target_counts = od_.get(0x607A, 0);
+  std::int64_t clamped = target_counts;
+  if (referenced_)
+    clamped = std::clamp(clamped, od_.get(obj::kSoftwarePositionLimit, 1),
+                         od_.get(obj::kSoftwarePositionLimit, 2));
+  if (mode_ == Mode::kCyclicPosition) limit_active_ = clamped != target_counts;
+  const double p = cia402::counts_to_position(scaling_, clamped);
   if (!have_target_)
     previous_target_position_ = p;
   else
@@ -499,6 +537,7 @@ bool DriveNode::stopping_done(std::int64_t now_ns) const {
 void DriveNode::run_state_machine(std::int64_t now_ns, can::Bus& out) {
   const auto cw = static_cast<std::uint16_t>(od_.get(0x6040, 0));
   const bool reset_edge = (cw & 0x80) && !(last_cw_ & 0x80);
+  const std::uint16_t previous_cw = last_cw_;
   last_cw_ = cw;
   const PowerState before = power_;
   if (power_ == PowerState::kFaultReactionActive) {
@@ -524,6 +563,7 @@ void DriveNode::run_state_machine(std::int64_t now_ns, can::Bus& out) {
     control::pid_reset(position_pid_);
     control::pid_reset(velocity_pid_);
     stop_ = Stop::kNone;
+    hold_position_ = measured_.position;
     const auto pos_counts = od_.get(0x6064, 0);
     if (mode_ == Mode::kCyclicPosition && od_.get(0x607A, 0) != pos_counts && !have_target_) {
       target_position_ = previous_target_position_ =
@@ -531,6 +571,96 @@ void DriveNode::run_state_machine(std::int64_t now_ns, can::Bus& out) {
       target_rate_ = 0.0;
     }
   }
+  update_homing(cw, previous_cw, now_ns);
+}
+
+// Controlword bit 4 in homing mode: a rising edge starts the method in 0x6098, a falling edge
+// while searching interrupts it. Leaving operation enabled or the mode abandons the search.
+void DriveNode::update_homing(std::uint16_t cw, std::uint16_t previous_cw, std::int64_t now_ns) {
+  const bool running = homing_ == Homing::kSearch || homing_ == Homing::kStop;
+  if (mode_ != Mode::kHoming || power_ != PowerState::kOperationEnabled) {
+    if (running) homing_ = Homing::kIdle;
+    return;
+  }
+  const bool start = (cw & cia402::cw::kHomingStart) && !(previous_cw & cia402::cw::kHomingStart);
+  if (!(cw & cia402::cw::kHomingStart)) {
+    if (homing_ == Homing::kSearch) homing_ = Homing::kStop;  // interrupted: stop, not attained
+    return;
+  }
+  if (!start) return;
+  homing_attained_ = homing_error_ = false;
+  homing_started_ns_ = now_ns;
+  homing_start_position_ = measured_.position;
+  homing_ramp_ = measured_.velocity;
+  control::pid_reset(velocity_pid_);
+  switch (od_.get(obj::kHomingMethod, 0)) {
+    case hm::kIndexNegative:
+    case hm::kIndexPositive:
+      homing_direction_ = od_.get(obj::kHomingMethod, 0) == hm::kIndexPositive ? 1.0 : -1.0;
+      index_seen_position_ = measured_.position;
+      homing_ = Homing::kSearch;
+      break;
+    case hm::kCurrentPositionOld:
+    case hm::kCurrentPosition:
+      homing_reference_at(measured_.position);
+      homing_ = Homing::kStop;  // done once standing still
+      break;
+    default:  // 0: no method chosen
+      homing_error_ = true;
+      homing_ = Homing::kStop;
+      break;
+  }
+}
+
+// The home position is `angle` (the index pulse's, latched exactly as an encoder's hardware
+// does): from now on 0x6064 reads the home offset there (CiA 402: the zero position lies the
+// home offset away from home), and readings jumped by a fault are set right.
+void DriveNode::homing_reference_at(double angle) {
+  EncoderParams exact = options_.encoder;
+  exact.noise_counts = 0.0;
+  EncoderState unused;
+  const std::int64_t raw = encoder_counts(exact, unused, angle);
+  scaling_.position_offset_counts = od_.get(obj::kHomeOffset, 0) - raw;
+  encoder_offset_ = 0;
+  referenced_ = true;
+  homing_attained_ = true;
+}
+
+// Search: ramp to the zero-search speed 0x6099:2 at 0x609A in the method's direction until the
+// index pulse (update_actuals latches it) or the search limits; stop: ramp to zero. Returns the
+// velocity reference (rad/s) while moving.
+double DriveNode::homing_velocity(double h) {
+  const double accel = cia402::units_to_velocity(scaling_, od_.get(obj::kHomingAcceleration, 0));
+  double goal = 0.0;
+  if (homing_ == Homing::kSearch) {
+    goal = homing_direction_ *
+           cia402::units_to_velocity(scaling_, od_.get(obj::kHomingSpeeds, obj::kHomingSpeedZero));
+    const double travelled = std::abs(measured_.position - homing_start_position_);
+    const double elapsed = static_cast<double>(now_ns_ - homing_started_ns_) * 1e-9;
+    if (travelled > options_.homing_max_revolutions * kTwoPi ||
+        elapsed > options_.homing_timeout_s) {
+      homing_error_ = true;  // no index pulse where there must have been one
+      homing_ = Homing::kStop;
+      goal = 0.0;
+    }
+  }
+  const double dv = accel * h;
+  homing_ramp_ = std::clamp(goal, homing_ramp_ - dv, homing_ramp_ + dv);
+  if (homing_ == Homing::kStop && homing_ramp_ == 0.0 &&
+      std::abs(measured_.velocity) < options_.stop_velocity) {
+    homing_ = Homing::kDone;
+    hold_position_ = measured_.position;
+  }
+  return homing_ramp_;
+}
+
+// CSV/CST: at or beyond a software limit, a command further out is not followed (CiA 402 lets
+// the drive stop there; real servos hold zero velocity and keep accepting commands back in).
+bool DriveNode::beyond_limit(double command) const {
+  if (!referenced_) return false;
+  const std::int64_t p = od_.get(0x6064, 0);
+  return (command > 0 && p >= od_.get(obj::kSoftwarePositionLimit, 2)) ||
+         (command < 0 && p <= od_.get(obj::kSoftwarePositionLimit, 1));
 }
 
 double DriveNode::control(double h) {
@@ -565,12 +695,29 @@ double DriveNode::control(double h) {
     default:
       return 0.0;
   }
+  const double torque_ff = cia402::per_mille_to_torque(scaling_, od_.get(0x60B2, 0));
+  auto position_loop = [&](double ref, double v_ff, double t_ff) {
+    control::PidInput in;
+    in.command = ref;
+    in.feedback = measured_.position;
+    const double v_ref =
+        control::pid_step(options_.position_loop, position_pid_, in, h).output + v_ff;
+    return velocity_loop(v_ref, t_ff);
+  };
+  if (mode_ != Mode::kCyclicPosition) limit_active_ = false;
   switch (mode_) {
     case Mode::kCyclicTorque:
+      if (beyond_limit(target_torque_)) {
+        limit_active_ = true;
+        return velocity_loop(0.0, 0.0);
+      }
       return std::clamp(target_torque_, -max_torque, max_torque);
     case Mode::kCyclicVelocity:
-      return velocity_loop(target_velocity_ + 0.0,
-                           cia402::per_mille_to_torque(scaling_, od_.get(0x60B2, 0)));
+      if (beyond_limit(target_velocity_)) {
+        limit_active_ = true;
+        return velocity_loop(0.0, 0.0);
+      }
+      return velocity_loop(target_velocity_, torque_ff);
     case Mode::kCyclicPosition: {
       // The reference moves from the previous target to the new one over one SYNC period.
       double ref = target_position_;
@@ -582,20 +729,19 @@ double DriveNode::control(double h) {
         ref = previous_target_position_ + a * (target_position_ - previous_target_position_);
         rate = a < 1.0 ? target_rate_ : 0.0;
       }
-      control::PidInput in;
-      in.command = ref;
-      in.feedback = measured_.position;
       const double v_ff = rate + cia402::units_to_velocity(scaling_, od_.get(0x60B1, 0));
-      const double v_ref =
-          control::pid_step(options_.position_loop, position_pid_, in, h).output + v_ff;
       const double window = static_cast<double>(od_.get(0x6065, 0));
       const double err_counts = std::abs(ref - measured_.position) * scaling_.counts_per_rad;
       od_.put(0x60F4, 0,
               static_cast<std::int64_t>(
                   std::lround((ref - measured_.position) * scaling_.counts_per_rad)));
       following_error_ = od_.get(0x6065, 0) != 0xFFFFFFFFll && err_counts > window;
-      return velocity_loop(v_ref, cia402::per_mille_to_torque(scaling_, od_.get(0x60B2, 0)));
+      return position_loop(ref, v_ff, torque_ff);
     }
+    case Mode::kHoming:
+      if (homing_ == Homing::kSearch || homing_ == Homing::kStop)
+        return velocity_loop(homing_velocity(h), 0.0);
+      return position_loop(hold_position_, 0.0, 0.0);  // standing where homing left the axis
     default:
       return 0.0;
   }
@@ -604,7 +750,15 @@ double DriveNode::control(double h) {
 std::uint16_t DriveNode::statusword() const {
   std::uint16_t extra = 0;
   if (following_error_) extra |= cia402::sw::kOpMode13;
-  if (power_ == PowerState::kOperationEnabled) {
+  if (limit_active_) extra |= cia402::sw::kInternalLimit;
+  if (mode_ == Mode::kHoming) {
+    // CiA 402 homing: 12 attained, 13 error; 10 once the axis stands (done, failed or halted).
+    if (homing_attained_) extra |= cia402::sw::kHomingAttained;
+    if (homing_error_) extra |= cia402::sw::kHomingError;
+    if (power_ == PowerState::kOperationEnabled && homing_ != Homing::kSearch &&
+        homing_ != Homing::kStop)
+      extra |= cia402::sw::kTargetReached;
+  } else if (power_ == PowerState::kOperationEnabled) {
     if (mode_ == Mode::kCyclicPosition || mode_ == Mode::kCyclicVelocity)
       extra |= cia402::sw::kOpMode12;  // CSP/CSV: target value followed (drive follows the command)
     const double e =
@@ -619,10 +773,20 @@ std::uint16_t DriveNode::statusword() const {
 
 void DriveNode::update_actuals() {
   measured_ = plant_.measure();
+  // The index pulse is latched wherever the shaft passed it since the last look (a shared arm
+  // plant moves between the nodes' steps).
+  double mark = 0.0;
+  if (homing_ == Homing::kSearch && !index_lost_ &&
+      encoder_index_crossed(options_.encoder, index_seen_position_, measured_.position, &mark)) {
+    homing_reference_at(mark);
+    homing_ = Homing::kStop;
+  }
+  index_seen_position_ = measured_.position;
   od_.put(0x6041, 0, statusword());
   od_.put(0x6061, 0, static_cast<std::int8_t>(mode_));
   const std::int64_t counts = encoder_counts(options_.encoder, encoder_state_, measured_.position);
-  od_.put(0x6064, 0, static_cast<std::int32_t>(counts + encoder_offset_));
+  od_.put(0x6064, 0,
+          static_cast<std::int32_t>(counts + scaling_.position_offset_counts + encoder_offset_));
   od_.put(0x606C, 0, cia402::velocity_to_units(scaling_, measured_.velocity));
   od_.put(0x6077, 0, cia402::torque_to_per_mille(scaling_, measured_.torque));
   od_.put(0x6078, 0, cia402::torque_to_per_mille(scaling_, measured_.torque));
@@ -648,6 +812,7 @@ void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
     control::pid_reset(position_pid_);
     control::pid_reset(velocity_pid_);
     have_target_ = false;
+    hold_position_ = measured_.position;
   }
   run_state_machine(now_ns, out);
   torque_command_ = control(h);

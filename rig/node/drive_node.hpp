@@ -3,8 +3,9 @@
 // master goes silent the drive reacts by 0x6007 — by default a fault, stopped by its 0x605E
 // reaction — and sends EMCY 0x8130), PDOs from the mapping objects (synchronous RPDOs latched at
 // SYNC, synchronous TPDOs after SYNC, event-driven ones on change), the power state machine with
-// quick stop and fault reaction, and the cyclic modes CST, CSV, CSP closed by the drive's own
-// inner loops (PID, control/pid) around an AxisPlant.
+// quick stop and fault reaction, the cyclic modes CST, CSV, CSP closed by the drive's own
+// inner loops (PID, control/pid) around an AxisPlant, software position limits (0x607D) and
+// homing (mode 6: methods 33/34 on the encoder's index pulse, 35/37 on the current position).
 //
 // Time is injected: on_frame(now) and step(now, h). Frames go out on the Bus given to each call.
 // Everything after construction runs without allocation, except rebuilding the PDO layouts after
@@ -51,6 +52,9 @@ struct DriveNodeOptions {
   double fault_reaction_min_s =
       0.002;                // the reaction lasts at least this long (visible on the wire)
   EncoderParams encoder{};  // counts_per_rev is taken from above
+  // Homing gives up with homing error (statusword bit 13) after searching this far or long.
+  double homing_max_revolutions = 2.0;
+  double homing_timeout_s = 30.0;
 };
 
 struct DriveNodeStats {
@@ -74,6 +78,10 @@ class DriveNode {
   void set_silent(bool silent) { silent_ = silent; }
   bool silent() const { return silent_; }
   void add_encoder_offset(std::int64_t counts) { encoder_offset_ += counts; }
+  // Encoder fault: the index pulse stops (homing on it then fails).
+  void set_index_pulse_lost(bool lost) { index_lost_ = lost; }
+  // Whether 0x6064 is referenced to the shaft (absolute encoder, or homed).
+  bool referenced() const { return referenced_; }
   // Re-reads the plant into the actual-value objects (after a shared plant moved).
   void refresh_actuals() { update_actuals(); }
   // An informational EMCY that is not a drive fault (0x8140 recovered from bus-off): it carries
@@ -111,6 +119,10 @@ class DriveNode {
   void master_lost(std::int64_t now_ns, can::Bus& out);
   void run_state_machine(std::int64_t now_ns, can::Bus& out);
   void start_stop(int option, std::int64_t now_ns);
+  void update_homing(std::uint16_t cw, std::uint16_t previous_cw, std::int64_t now_ns);
+  void homing_reference_at(double angle);
+  double homing_velocity(double h);
+  bool beyond_limit(double command) const;
   double control(double h);
   bool stopping_done(std::int64_t now_ns) const;
   void update_actuals();
@@ -156,6 +168,17 @@ class DriveNode {
   std::int64_t stop_started_ns_ = 0;
   bool quick_stop_stays_ = false;
   bool following_error_ = false;
+  bool limit_active_ = false;  // 0x607D clamped or stopped the command (statusword bit 11)
+  // Homing: search (ramp to the zero-search speed until the index), stop (ramp down at 0x609A),
+  // then done (holding). Attained/error are the statusword's bits 12/13 in mode 6.
+  enum class Homing : std::uint8_t { kIdle, kSearch, kStop, kDone } homing_ = Homing::kIdle;
+  bool homing_attained_ = false, homing_error_ = false;
+  double homing_direction_ = 1.0, homing_ramp_ = 0.0;
+  double homing_start_position_ = 0.0, hold_position_ = 0.0;
+  std::int64_t homing_started_ns_ = 0;
+  bool referenced_ = true;
+  bool index_lost_ = false;
+  double index_seen_position_ = 0.0;  // shaft angle up to which index pulses were looked for
   // Latched setpoints (SI) and the interpolation of CSP targets between SYNCs.
   double target_position_ = 0.0, target_velocity_ = 0.0, target_torque_ = 0.0;
   double previous_target_position_ = 0.0, target_rate_ = 0.0;

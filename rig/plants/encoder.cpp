@@ -38,6 +38,28 @@ std::int64_t encoder_counts(const EncoderParams& p, EncoderState& s, double angl
   return static_cast<std::int64_t>(std::floor(counts + noise));
 }
 
+std::int64_t encoder_power_on_offset(const EncoderParams& p) {
+  if (!p.incremental) return 0;
+  std::uint64_t x = p.seed ^ 0x5DEECE66Dull;  // a stream apart from the noise's
+  constexpr std::int64_t kSpan = std::int64_t{1} << 25;
+  return static_cast<std::int64_t>(splitmix64(x) % static_cast<std::uint64_t>(kSpan)) - kSpan / 2;
+}
+
+bool encoder_index_crossed(const EncoderParams& p, double from, double to, double* mark) {
+  constexpr double kRev = 2.0 * std::numbers::pi;
+  const double k_from = std::floor((from - p.index_angle) / kRev);
+  const double k_to = std::floor((to - p.index_angle) / kRev);
+  if (k_to > k_from) {
+    *mark = p.index_angle + kRev * (k_from + 1.0);
+    return true;
+  }
+  if (k_to < k_from) {
+    *mark = p.index_angle + kRev * k_from;
+    return true;
+  }
+  return false;
+}
+
 double encoder_angle(const EncoderParams& p, std::int64_t counts) {
   if (p.counts_per_rev <= 0) return static_cast<double>(counts) * 1e-6;
   return static_cast<double>(counts) * 2.0 * std::numbers::pi /

@@ -10,6 +10,10 @@ struct EncoderParams {
   std::int64_t counts_per_rev = 0;  // 0: ideal (no quantisation)
   double noise_counts = 0.0;        // standard deviation of the reading noise, counts
   std::uint64_t seed = 1;
+  // Incremental (A/B + index): counts from an unknown value at power-on, one index pulse per
+  // revolution at index_angle + 2πk. Absolute: counts from the shaft's zero.
+  bool incremental = false;
+  double index_angle = 0.0;  // rad
 };
 
 struct EncoderState {
@@ -24,6 +28,14 @@ std::int64_t encoder_counts(const EncoderParams& p, EncoderState& s, double angl
 
 // The angle a count reading stands for (the lower edge of the count's interval).
 double encoder_angle(const EncoderParams& p, std::int64_t counts);
+
+// The count an incremental encoder's counter is off by from power-on (unknown to the drive,
+// fixed by the seed, within ±2²⁴ counts); 0 for an absolute encoder.
+std::int64_t encoder_power_on_offset(const EncoderParams& p);
+
+// Whether the shaft passed an index pulse moving from angle `from` to `to` (either direction);
+// *mark is the pulse's angle (the nearest to `from` when it passed several).
+bool encoder_index_crossed(const EncoderParams& p, double from, double to, double* mark);
 
 // A standard normal deviate from the state (exposed for tests).
 double encoder_gaussian(EncoderState& s);

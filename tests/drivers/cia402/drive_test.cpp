@@ -196,5 +196,43 @@ TEST(DriveConfig, OptionCodesAreRangeChecked) {
   EXPECT_EQ(w[2].data, (std::vector<std::uint8_t>{8}));
 }
 
+TEST(DriveBootWrites, QuickStopDecelerationHomingAndLimitsInDriveUnits) {
+  DriveConfig c;
+  c.scaling.counts_per_rad = 1000.0;
+  c.scaling.velocity_units_per_rad_s = 100.0;
+  c.quick_stop_deceleration = 50.0;
+  c.homing = HomingConfig{homing_method::kIndexPositive, 2.0, 0.5, 20.0, -300};
+  c.position_limits = PositionLimits{-1.5, 2.0};
+  const auto w = drive_boot_writes(c);
+  auto find = [&](std::uint16_t i, std::uint8_t s) {
+    for (const auto& x : w)
+      if (x.index == i && x.sub == s) return x.data;
+    ADD_FAILURE() << std::hex << i << ":" << int(s) << " not written";
+    return std::vector<std::uint8_t>{};
+  };
+  auto le32 = [](std::int32_t v) {
+    const auto u = static_cast<std::uint32_t>(v);
+    return std::vector<std::uint8_t>{
+        static_cast<std::uint8_t>(u), static_cast<std::uint8_t>(u >> 8),
+        static_cast<std::uint8_t>(u >> 16), static_cast<std::uint8_t>(u >> 24)};
+  };
+  EXPECT_EQ(find(0x6085, 0), le32(5000)) << "velocity units per second";
+  EXPECT_EQ(find(0x6098, 0), (std::vector<std::uint8_t>{34}));
+  EXPECT_EQ(find(0x6099, 1), le32(200));
+  EXPECT_EQ(find(0x6099, 2), le32(50));
+  EXPECT_EQ(find(0x609A, 0), le32(2000));
+  EXPECT_EQ(find(0x607C, 0), le32(-300));
+  EXPECT_EQ(find(0x607D, 1), le32(-1500));
+  EXPECT_EQ(find(0x607D, 2), le32(2000));
+  c.position_limits = PositionLimits{2.0, 1.0};
+  EXPECT_THROW(drive_boot_writes(c), std::invalid_argument);
+  c.position_limits.reset();
+  c.homing->zero_speed = 0.0;
+  EXPECT_THROW(drive_boot_writes(c), std::invalid_argument);
+  c.homing.reset();
+  c.quick_stop_deceleration = -1.0;
+  EXPECT_THROW(drive_boot_writes(c), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace jointd::cia402

@@ -9,7 +9,9 @@
 
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
+#include "drivers/cia402/objects.hpp"
 #include "tests/rig/support/rig_harness.hpp"
+#include "tests/support/alloc_counter.hpp"
 
 namespace jointd::rig {
 namespace {
@@ -340,6 +342,317 @@ TEST_F(NodeTest, DcMotorPlantFollowsCsp) {
     if (k > 250) worst = std::max(worst, std::abs(h.rig.node(0).measured().position - expected));
   }
   EXPECT_LT(worst, 0.01) << "rad";
+}
+
+// ---- Software position limits (0x607D) ----
+
+TEST_F(NodeTest, SoftwareLimitsDefaultOffAndRefuseMinAboveMax) {
+  add(1);
+  h.advance(0.001);
+  EXPECT_EQ(h.rig.node(0).od().get(cia402::obj::kSoftwarePositionLimit, 1), INT32_MIN);
+  EXPECT_EQ(h.rig.node(0).od().get(cia402::obj::kSoftwarePositionLimit, 2), INT32_MAX);
+  ASSERT_EQ(h.sdo(1, false, 0x607D, 2, RigHarness::le(100, 4)).state, canopen::SdoState::kDone);
+  EXPECT_EQ(h.sdo(1, false, 0x607D, 1, RigHarness::le(101, 4)).abort, ab::kValueRange);
+  ASSERT_EQ(h.sdo(1, false, 0x607D, 1, RigHarness::le(static_cast<std::uint32_t>(-100), 4)).state,
+            canopen::SdoState::kDone);
+  EXPECT_EQ(h.sdo(1, false, 0x607D, 2, RigHarness::le(static_cast<std::uint32_t>(-101), 4)).abort,
+            ab::kValueRange);
+  EXPECT_EQ(h.rig.node(0).od().get(0x607D, 1), -100);
+  EXPECT_EQ(h.rig.node(0).od().get(0x607D, 2), 100);
+}
+
+TEST_F(NodeTest, CspTargetsAreClampedIntoTheSoftwareLimits) {
+  test::Inertia& plant = add(1);
+  boot(Mode::kCyclicPosition);
+  // ±2048 counts = ±π rad at 4096 counts per revolution.
+  ASSERT_EQ(h.sdo(1, false, 0x607D, 1, RigHarness::le(static_cast<std::uint32_t>(-2048), 4)).state,
+            canopen::SdoState::kDone);
+  ASSERT_EQ(h.sdo(1, false, 0x607D, 2, RigHarness::le(2048, 4)).state, canopen::SdoState::kDone);
+  ASSERT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 30,
+                            request(DriveRequest::kOperationEnabled, 0.0)));
+  const double count = 2 * M_PI / 4096;
+  auto ramp_to = [&](double goal) {
+    const double start = plant.position_;
+    for (int k = 0; k <= 500; ++k)
+      h.cycle(request(DriveRequest::kOperationEnabled, start + (goal - start) * k / 500.0));
+    for (int k = 0; k < 250; ++k) h.cycle(request(DriveRequest::kOperationEnabled, goal));
+  };
+  ramp_to(5.0);
+  EXPECT_NEAR(plant.position_, M_PI, 3 * count);
+  EXPECT_TRUE(h.rig.node(0).statusword() & cia402::sw::kInternalLimit);
+  ramp_to(-5.0);
+  EXPECT_NEAR(plant.position_, -M_PI, 3 * count);
+  ramp_to(1.0);  // inside: followed, no limit
+  EXPECT_NEAR(plant.position_, 1.0, 3 * count);
+  EXPECT_FALSE(h.rig.node(0).statusword() & cia402::sw::kInternalLimit);
+}
+
+struct LimitStopTest : NodeTest, ::testing::WithParamInterface<Mode> {};
+
+// At a limit a command further out is not followed: velocity to zero, as a servo does; a command
+// back inside is.
+TEST_P(LimitStopTest, CsvAndCstStopAtASoftwareLimitAndLeaveItInward) {
+  const Mode mode = GetParam();
+  test::Inertia& plant = add(1);
+  boot(mode);
+  ASSERT_EQ(h.sdo(1, false, 0x607D, 2, RigHarness::le(4096, 4)).state, canopen::SdoState::kDone);
+  const double out = mode == Mode::kCyclicVelocity ? 20.0 : 0.002;  // rad/s or N·m
+  ASSERT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 30,
+                            request(DriveRequest::kOperationEnabled, out)));
+  for (int k = 0; k < 1000; ++k) h.cycle(request(DriveRequest::kOperationEnabled, out));
+  // Stopped just past one revolution (the overshoot of a stop by the velocity loop), held there.
+  EXPECT_GE(plant.position_, 2 * M_PI);
+  EXPECT_LT(plant.position_, 2 * M_PI + 0.2);
+  EXPECT_LT(std::abs(plant.velocity_), 0.05);
+  EXPECT_TRUE(h.rig.node(0).statusword() & cia402::sw::kInternalLimit);
+  for (int k = 0; k < 200; ++k) h.cycle(request(DriveRequest::kOperationEnabled, -out));
+  EXPECT_LT(plant.velocity_, -0.5);
+  EXPECT_LT(plant.position_, 2 * M_PI);
+  EXPECT_FALSE(h.rig.node(0).statusword() & cia402::sw::kInternalLimit);
+}
+INSTANTIATE_TEST_SUITE_P(Modes, LimitStopTest,
+                         ::testing::Values(Mode::kCyclicVelocity, Mode::kCyclicTorque),
+                         [](const auto& p) {
+                           return p.param == Mode::kCyclicVelocity ? std::string("csv")
+                                                                   : std::string("cst");
+                         });
+
+// ---- Quick stop: 0x6085 in velocity units per second, distance v²/(2a) ----
+
+TEST_F(NodeTest, QuickStopRampEndsAfterVSquaredOverTwoA) {
+  test::Inertia& plant = add(1);
+  const double a = 400.0;  // rad/s²: the master writes it in velocity units per second
+  cia402::DriveConfig dc;
+  dc.quick_stop_deceleration = a;
+  boot(Mode::kCyclicVelocity, 1, dc);
+  EXPECT_EQ(h.rig.node(0).od().get(0x6085), cia402::velocity_to_units(h.rig.node(0).scaling(), a));
+  ASSERT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 30,
+                            request(DriveRequest::kOperationEnabled, 40)));
+  for (int k = 0; k < 200; ++k) h.cycle(request(DriveRequest::kOperationEnabled, 40.0));
+  // Cycle by hand to see the node step by step: where the ramp begins and where it ends.
+  double before = plant.position_, start = 0, v0 = 0;
+  bool stopping = false, stopped = false;
+  for (int k = 0; k < 200 && !stopped; ++k) {
+    h.master->process_rx(h.now());
+    h.drives[0].write(request(DriveRequest::kQuickStop)(0), h.master->feedback(0),
+                      h.master->command(0));
+    h.master->send_cycle(h.now());
+    for (int s = 0; s < 4 && !stopped; ++s) {
+      const double v_before = plant.velocity_;
+      h.advance(0.0005);
+      const bool in_stop = h.rig.node(0).power() == PowerState::kQuickStopActive;
+      if (in_stop && !stopping) {
+        stopping = true;
+        start = before;
+        v0 = v_before;
+      }
+      stopped = stopping && !in_stop;
+      before = plant.position_;
+    }
+  }
+  ASSERT_TRUE(stopped);
+  EXPECT_EQ(h.rig.node(0).power(), PowerState::kSwitchOnDisabled);
+  const double expected = v0 * v0 / (2 * a);  // 2 rad
+  EXPECT_NEAR(v0, 40.0, 0.5);
+  EXPECT_NEAR(plant.position_ - start, expected, 0.02 * expected) << "v0 " << v0;
+}
+
+// ---- Homing (mode 6) on an incremental encoder ----
+
+struct HomingTest : NodeTest {
+  // One node on an inertia standing at `start` rad, incremental encoder with its index pulse at
+  // motor angle 0 (the shaft's true zero).
+  test::Inertia& add_incremental(double start, std::uint64_t seed = 5) {
+    auto p = std::make_unique<test::Inertia>();
+    p->position_ = start;
+    auto* raw = p.get();
+    DriveNodeOptions o;
+    o.node = 1;
+    o.encoder.incremental = true;
+    o.encoder.seed = seed;
+    h.rig.add_node(o, std::move(p));
+    return *raw;
+  }
+  static std::int64_t true_counts(const test::Inertia& p) {
+    return static_cast<std::int64_t>(std::floor(p.position_ * 4096 / (2 * M_PI)));
+  }
+  void write(std::uint16_t index, std::uint8_t sub, std::int64_t v, int bytes) {
+    ASSERT_EQ(
+        h.sdo(1, false, index, sub, RigHarness::le(static_cast<std::uint32_t>(v), bytes)).state,
+        canopen::SdoState::kDone)
+        << std::hex << index;
+  }
+  void configure(std::int8_t method, double zero_speed, std::int32_t home_offset) {
+    const auto& sc = h.rig.node(0).scaling();
+    write(cia402::obj::kHomingMethod, 0, method, 1);
+    write(cia402::obj::kHomingSpeeds, cia402::obj::kHomingSpeedZero,
+          cia402::velocity_to_units(sc, zero_speed), 4);
+    write(cia402::obj::kHomingAcceleration, 0, cia402::velocity_to_units(sc, 50.0), 4);
+    write(cia402::obj::kHomeOffset, 0, home_offset, 4);
+  }
+  static std::function<DriveCommand(std::size_t)> homing(bool start) {
+    return [=](std::size_t) {
+      DriveCommand c;
+      c.request = DriveRequest::kOperationEnabled;
+      c.mode = Mode::kHoming;
+      c.start_homing = start;
+      return c;
+    };
+  }
+  // Enables in homing mode, then holds bit 4 until the drive reports it finished (bit 10 with
+  // 12 or 13) as the master reads it; the plant's velocity each cycle into *v.
+  cia402::DriveFeedback run_homing(int max_cycles, std::vector<double>* v) {
+    EXPECT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 30, homing(false)));
+    cia402::DriveFeedback fb;
+    for (int k = 0; k < max_cycles; ++k) {
+      h.cycle(homing(true));
+      v->push_back(h.rig.node(0).measured().velocity);
+      h.master->process_rx(h.now());
+      fb = h.drives[0].read(h.master->feedback(0));
+      if (fb.target_reached && (fb.homing_attained || fb.homing_error)) break;
+    }
+    return fb;
+  }
+  void homes_on_the_index(std::int8_t method, double start) {
+    test::Inertia& plant = add_incremental(start);
+    cia402::DriveConfig dc;  // configured by the master's boot writes
+    dc.homing = cia402::HomingConfig{method, 4.0, 2.0, 50.0, 100};
+    boot(Mode::kHoming, 1, dc);
+    ASSERT_FALSE(h.rig.node(0).referenced());
+    std::vector<double> v;
+    const auto fb = run_homing(3000, &v);
+    EXPECT_TRUE(fb.homing_attained);
+    EXPECT_FALSE(fb.homing_error);
+    EXPECT_TRUE(fb.target_reached);
+    EXPECT_EQ(fb.mode_display, Mode::kHoming);
+    EXPECT_TRUE(h.rig.node(0).referenced());
+    // Moved the method's way only, at the zero-search speed.
+    const double dir = method == cia402::homing_method::kIndexPositive ? 1.0 : -1.0;
+    for (double vk : v) EXPECT_GT(dir * vk, -0.05);
+    EXPECT_NEAR(*std::max_element(v.begin(), v.end(),
+                                  [&](double x, double y) { return dir * x < dir * y; }) *
+                    dir,
+                2.0, 0.1);
+    // Homed on the index at the true zero: reads the true position + home offset, to a count.
+    for (int k = 0; k < 20; ++k) h.cycle(homing(true));
+    h.master->process_rx(h.now());
+    EXPECT_NEAR(static_cast<double>(h.master->feedback(0)[canopen::slot::kPositionActual]),
+                static_cast<double>(true_counts(plant) + 100), 1.0);
+    EXPECT_NEAR(static_cast<double>(h.rig.node(0).od().get(0x6064)),
+                static_cast<double>(true_counts(plant) + 100), 1.0);
+    // ... and keeps doing so in CSP.
+    for (int k = 0; k < 100; ++k)
+      h.cycle([&](std::size_t) {
+        DriveCommand c;
+        c.request = DriveRequest::kOperationEnabled;
+        c.mode = Mode::kCyclicPosition;
+        c.position = cia402::counts_to_position(h.drives[0].config().scaling, 100) + 0.5;
+        return c;
+      });
+    EXPECT_NEAR(plant.position_, 0.5, 0.01);
+  }
+  void homes_where_it_stands(std::int8_t method) {
+    test::Inertia& plant = add_incremental(0.7);
+    boot(Mode::kHoming);
+    configure(method, 2.0, -250);
+    std::vector<double> v;
+    const auto fb = run_homing(100, &v);
+    EXPECT_TRUE(fb.homing_attained);
+    EXPECT_FALSE(fb.homing_error);
+    EXPECT_TRUE(h.rig.node(0).referenced());
+    EXPECT_NEAR(plant.position_, 0.7, 0.01) << "did not move";
+    EXPECT_NEAR(static_cast<double>(h.rig.node(0).od().get(0x6064)), -250.0, 3.0);
+  }
+};
+
+TEST_F(HomingTest, IncrementalEncoderReadsAnUnknownSeededOffsetUntilHomed) {
+  test::Inertia& plant = add_incremental(0.0);
+  h.advance(0.001);
+  EXPECT_FALSE(h.rig.node(0).referenced());
+  const std::int64_t offset = h.rig.node(0).od().get(0x6064) - true_counts(plant);
+  EXPECT_NE(offset, 0);
+  RigHarness again(test::unique_hub("again"));
+  DriveNodeOptions o;
+  o.encoder.incremental = true;
+  o.encoder.seed = 5;
+  again.rig.add_node(o, std::make_unique<test::Inertia>());
+  again.advance(0.001);
+  EXPECT_EQ(again.rig.node(0).od().get(0x6064), offset) << "same seed, same offset";
+  EXPECT_EQ(h.rig.node(0).od().get(0x6502) & (1u << 5), 1u << 5) << "homing supported";
+}
+
+TEST_F(HomingTest, Method34FindsTheIndexInThePositiveDirection) {
+  homes_on_the_index(cia402::homing_method::kIndexPositive, -1.0);
+}
+
+TEST_F(HomingTest, Method33FindsTheIndexInTheNegativeDirection) {
+  homes_on_the_index(cia402::homing_method::kIndexNegative, 1.0);
+}
+
+TEST_F(HomingTest, Method37MakesTheCurrentPositionHome) {
+  homes_where_it_stands(cia402::homing_method::kCurrentPosition);
+}
+
+TEST_F(HomingTest, Method35IsTheOlderNumberOf37) {
+  homes_where_it_stands(cia402::homing_method::kCurrentPositionOld);
+}
+
+TEST_F(HomingTest, WithoutAnIndexPulseHomingFailsAfterTwoRevolutions) {
+  test::Inertia& plant = add_incremental(0.0);
+  h.rig.node(0).set_index_pulse_lost(true);  // encoder fault
+  boot(Mode::kHoming);
+  configure(cia402::homing_method::kIndexPositive, 5.0, 0);
+  const std::int64_t before = h.rig.node(0).od().get(0x6064);
+  std::vector<double> v;
+  const auto fb = run_homing(3000, &v);
+  EXPECT_TRUE(fb.homing_error);
+  EXPECT_FALSE(fb.homing_attained);
+  EXPECT_TRUE(fb.target_reached) << "stopped";
+  EXPECT_FALSE(h.rig.node(0).referenced());
+  EXPECT_GT(plant.position_, 2 * 2 * M_PI) << "searched two revolutions forward";
+  EXPECT_LT(plant.position_, 2 * 2 * M_PI + 1.0);
+  for (int k = 0; k < 50; ++k) h.cycle(homing(true));
+  EXPECT_LT(std::abs(plant.velocity_), 0.01) << "holds where it stopped";
+  EXPECT_EQ(h.rig.node(0).od().get(0x6064) - before, true_counts(plant))
+      << "still the unreferenced reading";
+}
+
+TEST_F(HomingTest, MethodZeroAndUnsupportedMethods) {
+  add_incremental(0.0);
+  boot(Mode::kHoming);
+  EXPECT_EQ(h.sdo(1, false, 0x6098, 0, {1}).abort, ab::kValueRange) << "needs a limit switch";
+  EXPECT_EQ(h.sdo(1, false, 0x6098, 0, {19}).abort, ab::kValueRange) << "needs a home switch";
+  EXPECT_EQ(h.sdo(1, false, 0x6099, 2, RigHarness::le(0, 4)).abort, ab::kValueRange);
+  std::vector<double> v;
+  const auto fb = run_homing(50, &v);  // 0x6098 = 0: nothing to home on
+  EXPECT_TRUE(fb.homing_error);
+  EXPECT_FALSE(h.rig.node(0).referenced());
+}
+
+TEST_F(HomingTest, HomingAndLimitsAllocateNothingInTheCycle) {
+  if (!test::allocation_counting_available())
+    GTEST_SKIP() << "allocation counting unavailable (sanitizer)";
+  add_incremental(-1.0);
+  cia402::DriveConfig dc;
+  dc.homing = cia402::HomingConfig{cia402::homing_method::kIndexPositive, 4.0, 2.0, 50.0, 0};
+  dc.position_limits = cia402::PositionLimits{-3.0, 3.0};
+  boot(Mode::kHoming, 1, dc);
+  ASSERT_TRUE(h.cycle_until(PowerState::kOperationEnabled, 30, homing(false)));
+  const DriveCommand c = homing(true)(0);
+  std::size_t allocations = 0;
+  {
+    test::AllocationCounter counter;
+    for (int k = 0; k < 600; ++k) {  // search, index, stop, hold
+      h.master->process_rx(h.now());
+      h.drives[0].write(c, h.master->feedback(0), h.master->command(0));
+      h.master->send_cycle(h.now());
+      h.rig.step(h.cycle_s);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(h.rig.node(0).referenced());
+  EXPECT_TRUE(h.rig.node(0).statusword() & cia402::sw::kHomingAttained);
 }
 
 }  // namespace

@@ -25,6 +25,36 @@ TEST(Encoder, QuantisesToCountsPerRevolution) {
   }
 }
 
+TEST(Encoder, IncrementalStartsAtASeededUnknownCount) {
+  EncoderParams p{4096, 0.0, 3};
+  EXPECT_EQ(encoder_power_on_offset(p), 0) << "absolute";
+  p.incremental = true;
+  const std::int64_t a = encoder_power_on_offset(p);
+  EXPECT_EQ(encoder_power_on_offset(p), a) << "deterministic";
+  EXPECT_NE(a, 0);
+  EXPECT_LE(std::abs(a), std::int64_t{1} << 24);
+  p.seed = 4;
+  EXPECT_NE(encoder_power_on_offset(p), a) << "another seed, another offset";
+}
+
+TEST(Encoder, IndexPulseOncePerRevolutionAtItsAngle) {
+  EncoderParams p{4096, 0.0, 1};
+  p.incremental = true;
+  p.index_angle = 0.5;
+  const double rev = 2.0 * std::numbers::pi;
+  double mark = 0;
+  EXPECT_FALSE(encoder_index_crossed(p, 0.6, 0.5 + rev - 1e-9, &mark));
+  ASSERT_TRUE(encoder_index_crossed(p, 0.6, 0.5 + rev + 1e-9, &mark));
+  EXPECT_NEAR(mark, 0.5 + rev, 1e-12);
+  ASSERT_TRUE(encoder_index_crossed(p, 0.6, 0.4, &mark)) << "moving negative";
+  EXPECT_NEAR(mark, 0.5, 1e-12);
+  ASSERT_TRUE(encoder_index_crossed(p, -3 * rev + 0.6, -3 * rev + 0.4, &mark));
+  EXPECT_NEAR(mark, -3 * rev + 0.5, 1e-9);
+  ASSERT_TRUE(encoder_index_crossed(p, 0.4, 0.4 + 3 * rev, &mark)) << "the nearest of several";
+  EXPECT_NEAR(mark, 0.5, 1e-12);
+  EXPECT_FALSE(encoder_index_crossed(p, 0.7, 0.7, &mark));
+}
+
 TEST(Encoder, NoiseIsSeededAndHasTheConfiguredSpread) {
   const EncoderParams p{1 << 20, 3.0, 42};
   EncoderState a = make_encoder_state(p), b = make_encoder_state(p);
