@@ -106,6 +106,8 @@ RigConfig read_rig(const YAML::Node& root, Diagnostics& diag) {
     MapReader m(section);
     if (m.valid()) {
       if (auto s = m.optional("step")) cfg.step_s = s->number_in(1e-6, 0.01);
+      if (auto e = m.optional("incremental_encoders"))
+        cfg.incremental_unreferenced = e->choice({"homed", "unreferenced"}) == 1;
       if (auto drives = m.optional("drives"))
         for (const YamlNode& d : drives->elements()) read_drive(d, cfg);
     }

@@ -5,6 +5,9 @@
 //
 // rig:
 //   step: 0.0005                 # s, the drives' inner-loop and plant step (optional)
+//   incremental_encoders: homed  # homed (default): every encoder reads referenced from power-on;
+//                                # unreferenced: those the transmission section calls incremental
+//                                # count from an unknown value until the drive is homed (mode 6)
 //   drives:
 //     - name: joint1             # a drive named in canopen: buses: drives:
 //       plant: dc_motor          # dc_motor | hydraulic
@@ -49,6 +52,7 @@ struct RigDrive {
 struct RigConfig {
   CanopenConfig canopen;
   double step_s = 0.0005;
+  bool incremental_unreferenced = false;  // rig: incremental_encoders: unreferenced
   std::vector<RigDrive> drives;  // one per canopen drive, in bus/node order
 };
 

@@ -92,9 +92,11 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
         o.velocity_loop.pgain = 200.0 * m.rotor_inertia;
         o.velocity_loop.igain = 20.0 * o.velocity_loop.pgain;
         o.position_loop.pgain = 30.0;
-        // `transmission: motors: - encoder: {type: incremental, home_position: φ}`: the drive
-        // counts from an unknown value until homed; its index pulse is at the home mark φ.
-        if (drive_train_ && static_cast<std::size_t>(axis) < drive_train_->motors.size()) {
+        // `transmission: motors: - encoder: {type: incremental, home_position: φ}` with
+        // `rig: incremental_encoders: unreferenced`: the drive counts from an unknown value until
+        // homed; its index pulse is at the home mark φ.
+        if (config_.incremental_unreferenced && drive_train_ &&
+            static_cast<std::size_t>(axis) < drive_train_->motors.size()) {
           const transmission::Encoder& e =
               drive_train_->motors[static_cast<std::size_t>(axis)].encoder;
           if (e.kind == transmission::EncoderKind::kIncremental) {
