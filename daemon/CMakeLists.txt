@@ -2,7 +2,7 @@
 # loop, the DDS bridge and jointctl.
 jointd_library(jointd_daemon_api api/controller_state.cpp api/command.cpp api/event.cpp
   api/command_check.cpp)
-target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety)
+target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety jointd_drivers)
 
 jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_controller jointd_robot_config

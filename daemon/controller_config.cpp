@@ -133,7 +133,70 @@ void read_safety(const config::YamlNode& node, ControllerConfig& c) {
     s.max_consecutive_overruns = static_cast<int>(v->integer(0, 1'000'000));
   if (auto v = r.optional("max_cycle_gap")) s.max_cycle_gap = v->non_negative();
   if (auto v = r.optional("reactions")) read_reactions(*v, c.reactions);
+  if (auto v = r.optional("drive_position_limits")) c.drive_position_limits = v->boolean();
   r.finish();
+}
+
+// The drives' own stop, derived from the file's joint limits where the drive's entry does not
+// set it: a quick-stop ramp (0x6085) at least as steep as the steepest motor deceleration the
+// planner's limits imply, so a drive braking alone from any planned state stops no later than
+// the planner would have; software position limits (0x607D) at the image of the joint box
+// widened by twice the supervisor's position margin, so the drive itself never carries a
+// joint far past its range; quick-stop option 6 (ramp, then stay in quick stop active: the
+// controller decides when power goes off). The position limits only with
+// safety.drive_position_limits: true — a drive clamps its target into them, so an arm parked
+// outside its range (which jointd lets the operator move back) would be pulled to the limit.
+void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
+  const int n = c.robot.nq;
+  const double margin = 2.0 * c.supervisor.position_margin;
+  VectorJ lo(n), hi(n);
+  for (int j = 0; j < n; ++j) {
+    const kin::JointLimits& l = c.robot.joints[static_cast<std::size_t>(j)].limits;
+    lo[j] = l.position_min - margin;
+    hi[j] = l.position_max + margin;
+  }
+  // Corners of the joint box (and its centre): the motor map is linear or monotone per joint
+  // (reducers, couplings, linkages), so its extremes over the box are at corners.
+  const int corners = n <= 10 ? 1 << n : 1;
+  VectorJ phi_min = VectorJ::Constant(n, INFINITY), phi_max = VectorJ::Constant(n, -INFINITY);
+  VectorJ decel = VectorJ::Zero(n);
+  VectorJ q(n), phi(n), phi_h(n);
+  for (int k = 0; k <= corners; ++k) {
+    for (int j = 0; j < n; ++j)
+      q[j] = k == corners ? 0.5 * (lo[j] + hi[j]) : ((k >> j) & 1) ? hi[j] : lo[j];
+    if (transmission::motor_position(c.drive_train, q, phi) != transmission::Result::kOk) continue;
+    phi_min = phi_min.cwiseMin(phi);
+    phi_max = phi_max.cwiseMax(phi);
+    // Motor deceleration for every joint braking at its limit: Σ_j |∂φ_m/∂q_j|·A_j, the
+    // steepest over the samples (a linkage's ratio changes along its stroke).
+    VectorJ here = VectorJ::Zero(n);
+    for (int j = 0; j < n; ++j) {
+      const double h = 1e-6 * std::max(1.0, hi[j] - lo[j]);
+      VectorJ qh = q;
+      qh[j] += q[j] + h <= hi[j] ? h : -h;
+      if (transmission::motor_position(c.drive_train, qh, phi_h) != transmission::Result::kOk)
+        continue;
+      const double a = c.robot.joints[static_cast<std::size_t>(j)].limits.acceleration;
+      here += ((phi_h - phi) / h).cwiseAbs() * a;
+    }
+    decel = decel.cwiseMax(here);
+  }
+  for (int m = 0; m < n; ++m) {
+    const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
+    if (d.bus >= c.canopen.drives.size() || d.node >= c.canopen.drives[d.bus].size()) continue;
+    cia402::DriveConfig& dc = c.canopen.drives[d.bus][d.node];
+    if (!dc.quick_stop_option) dc.quick_stop_option = 6;
+    if (!dc.quick_stop_deceleration && decel[m] > 0) dc.quick_stop_deceleration = decel[m];
+    if (c.drive_position_limits && !dc.position_limits && phi_min[m] <= phi_max[m])
+      dc.position_limits = cia402::PositionLimits{phi_min[m], phi_max[m]};
+    try {
+      c.canopen.buses[d.bus].nodes[d.node].extra_writes = cia402::drive_boot_writes(dc);
+    } catch (const std::invalid_argument& e) {
+      diag.add(1, 1, "canopen.buses[" + std::to_string(d.bus) + "].drives[" +
+                         std::to_string(d.node) + "]",
+               "quick-stop ramp and position limits the drive can take", e.what());
+    }
+  }
 }
 
 }  // namespace
@@ -318,6 +381,8 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
                "gains for a cst drive (jointd closes its position loop): at least Pgain", "none");
   }
   if (auto node = top("safety")) read_safety(*node, c);
+  diag.throw_if_any();
+  derive_drive_stops(c, diag);
   diag.throw_if_any();
   return c;
 }

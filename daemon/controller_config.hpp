@@ -46,6 +46,7 @@ struct ControllerConfig {
   double jog_timeout = 0.2;     // s a jog runs without being renewed (deadman)
   control::safety::SupervisorModel supervisor;
   control::safety::ReactionTable reactions = control::safety::default_reactions();
+  bool drive_position_limits = false;  // write the joint box as the drives' 0x607D
 };
 
 // bus_uri overrides the bus of a single-bus configuration (jointd --bus).

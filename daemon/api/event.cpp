@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "daemon/api/controller_port.hpp"
+#include "drivers/canopen/emcy.hpp"
 
 namespace jointd::daemon {
 
@@ -27,23 +28,6 @@ std::string_view to_string(EventKind k) {
 }
 
 namespace {
-
-// CiA 301's error-code classes, by the code's high byte (interim: to move to drivers/canopen).
-const char* emcy_class_name(std::uint32_t code) {
-  switch (code >> 12) {
-    case 0x1: return "generic";
-    case 0x2: return "current";
-    case 0x3: return "voltage";
-    case 0x4: return "temperature";
-    case 0x5: return "device hardware";
-    case 0x6: return "device software";
-    case 0x7: return "additional modules";
-    case 0x8: return (code >> 8) == 0x81 ? "communication" : "monitoring";
-    case 0x9: return "external";
-    case 0xF: return (code >> 8) == 0xFF ? "device specific" : "additional functions";
-    default: return code == 0 ? "no error" : "unknown";
-  }
-}
 
 std::string joint_name(int j, const ControllerInfo& info) {
   std::string s = "joint " + std::to_string(j + 1);
@@ -73,7 +57,7 @@ std::string fault_text(const Event& e, const ControllerInfo& info) {
   switch (e.fault) {
     case FaultKind::kDriveFault:
       std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
-                    emcy_class_name(e.code));
+                    std::string(canopen::to_string(canopen::emcy_class(static_cast<std::uint16_t>(e.code)))).c_str());
       return s + buf;
     case FaultKind::kPositionLimit:
       if (e.joint >= 0 && e.joint < static_cast<int>(info.position_min.size())) {
@@ -121,7 +105,7 @@ std::string describe(const Event& e, const ControllerInfo& info) {
       break;
     case EventKind::kEmergency:
       std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
-                    emcy_class_name(e.code));
+                    std::string(canopen::to_string(canopen::emcy_class(static_cast<std::uint16_t>(e.code)))).c_str());
       return "emergency on " + joint_name(e.joint, info) + buf;
     case EventKind::kMotionFinished:
       std::snprintf(buf, sizeof buf, "motion finished (command %llu)",

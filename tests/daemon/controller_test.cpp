@@ -249,7 +249,7 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
       fault_event = true;
       EXPECT_EQ(e.joint, 1);
       const std::string text = describe(e, arm.controller.info());
-      EXPECT_NE(text.find("drive_fault on joint 2 (j2): code 0x2310 (current)"), std::string::npos)
+      EXPECT_NE(text.find("drive_fault on joint 2 (j2): code 0x2310 (current (0x2xxx))"), std::string::npos)
           << text;
     }
   EXPECT_TRUE(fault_event);
