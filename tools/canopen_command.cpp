@@ -3,9 +3,7 @@
 // SdoClient) from a plain poll loop on the steady clock.
 #include <poll.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,6 +20,7 @@
 #include "drivers/trace/trace_recorder.hpp"
 #include "tools/args.hpp"
 #include "tools/commands.hpp"
+#include "tools/interrupt.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::tools {
@@ -46,11 +45,6 @@ std::string hex(std::uint32_t v, int digits) {
   char b[16];
   std::snprintf(b, sizeof b, "0x%0*X", digits, v);
   return b;
-}
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) {
-  g_interrupted.store(true);
 }
 
 // The bus named by --bus, optionally recorded with --trace (pcap; candump log if it ends in .log).
@@ -280,7 +274,7 @@ std::string transfer_error(const canopen::SdoClient& c) {
 // Runs one transfer to completion.
 void run_transfer(Session& s, canopen::SdoClient& c) {
   can::Bus& bus = s.bus();
-  while (!c.finished() && !g_interrupted.load()) {
+  while (!c.finished() && !InterruptScope::requested()) {
     const std::int64_t now = steady_ns();
     can::CanFrame f;
     while (bus.receive(f, now) == can::BusResult::kOk) c.on_frame(f, now);
@@ -307,7 +301,7 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
   s.open();
   canopen::Scanner scan(o);
   can::Bus& bus = s.bus();
-  while (!scan.finished() && !g_interrupted.load()) {
+  while (!scan.finished() && !InterruptScope::requested()) {
     const std::int64_t now = steady_ns();
     can::CanFrame f;
     while (bus.receive(f, now) == can::BusResult::kOk) scan.on_frame(f, now);
@@ -403,7 +397,8 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
   const std::string where =
       "node " + std::to_string(node) + " " + hex(index, 4) + ":" + std::to_string(sub);
   if (c.state() != canopen::SdoState::kDone) {
-    const std::string why = g_interrupted.load() ? std::string("interrupted") : transfer_error(c);
+    const std::string why =
+        InterruptScope::requested() ? std::string("interrupted") : transfer_error(c);
     if (as_json) {
       json::Value r = json::Value::object();
       r["error"] = where + ": " + why;
@@ -452,7 +447,8 @@ int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
   const std::int64_t start = steady_ns();
   const std::int64_t end = duration > 0 ? start + static_cast<std::int64_t>(duration * 1e9) : -1;
   std::uint64_t n = 0;
-  while (!g_interrupted.load() && (end < 0 || steady_ns() < end) && (count == 0 || n < count)) {
+  while (!InterruptScope::requested() && (end < 0 || steady_ns() < end) &&
+         (count == 0 || n < count)) {
     can::CanFrame f;
     const std::int64_t now = steady_ns();
     bool any = false;
@@ -492,8 +488,7 @@ int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
 
 int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   (void)in;
-  g_interrupted.store(false);
-  std::signal(SIGINT, on_sigint);
+  const InterruptScope interrupt;  // Ctrl-C ends a scan or a monitor cleanly
   const auto sub = args.positional(0);
   if (!sub)
     throw UsageError(

@@ -139,10 +139,14 @@ void DdsClient::send(const jointd_msgs::Command& command) {
   impl_->commands->write(&copy);
 }
 
+bool DdsClient::next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadline) {
+  return take(impl_->acks, out, deadline);
+}
+
 std::optional<jointd_msgs::CommandAck> DdsClient::wait_ack(std::uint64_t id,
                                                            Clock::time_point deadline) {
   jointd_msgs::CommandAck a;
-  while (take(impl_->acks, a, deadline)) {
+  while (next_ack(a, deadline)) {
     if (a.id() == id) return a;
   }
   return std::nullopt;

@@ -35,6 +35,8 @@ class DdsClient {
   bool events_matched() const;
 
   void send(const jointd_msgs::Command& command);
+  // The next jointd/command_ack sample, whatever its id.
+  bool next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadline);
   // The ack with this id (acks of other ids are skipped).
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
