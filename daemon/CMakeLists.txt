@@ -21,6 +21,7 @@ target_link_libraries(jointd_daemon_run PUBLIC jointd_controller jointd_in_proce
 
 # sanitizer_options.cpp: Fast DDS 2.9.1 under ASan/TSan (it only works linked into the program).
 add_executable(jointd jointd_main.cpp dds/sanitizer_options.cpp)
+target_compile_definitions(jointd PRIVATE JOINTD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jointd PRIVATE jointd_check_config jointd_daemon_run jointd_tools_core)
 jointd_target_warnings(jointd)
 install(TARGETS jointd RUNTIME DESTINATION bin)

@@ -141,10 +141,11 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   // Made here (its histogram is 9 kB) and read after the thread has joined.
   auto pacer_owner = std::make_unique<Pacer>(static_cast<std::int64_t>(config.period * 1e9));
   std::thread rt([&] {
-    const RealtimeSetup setup = make_thread_realtime(o.realtime);
-    rt_notes = setup.notes;
-    rt_ready.store(true);
     Pacer& pacer = *pacer_owner;
+    // mlockall, prefault and the first deadline one period after them (not after the Pacer's
+    // construction: the first cycles were 25-37 ms late on every start).
+    rt_notes = describe(o.realtime, prepare_loop_thread(o.realtime, pacer));
+    rt_ready.store(true);
     const std::int64_t start = monotonic_now_ns();
     int shutdown_cycles = -1;  // counting down once stopping
     for (;;) {
@@ -164,8 +165,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     shared.finished.store(true);
   });
   while (!rt_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  say(rt_notes.empty() ? "real-time thread: SCHED_FIFO, memory locked"
-                       : "real-time thread running without: " + rt_notes);
+  say(rt_notes);
 
   // systemd: ready now; the watchdog is fed only while the loop makes progress.
   sd_notify(0, "READY=1\nSTATUS=inactive");

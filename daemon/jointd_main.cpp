@@ -1,19 +1,24 @@
 // jointd: the joint servo daemon (docs/architecture.md). Parses the command line (interfaces.md)
 // and runs either --check-config or the daemon until SIGINT/SIGTERM.
-#include <signal.h>
+#include <unistd.h>
 
-#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "daemon/check_config.hpp"
 #include "daemon/daemon_run.hpp"
+#include "drivers/can/bus_uri.hpp"
 #include "tools/args.hpp"
+#include "tools/interrupt.hpp"
 
 namespace {
 constexpr const char* kUsage =
     "usage: jointd [--config FILE|NAME] [--bus URI] [--in-process-rig] [--can-trace FILE.pcap]\n"
     "              [--dds-domain N] [--dds-profile FILE] [--no-dds] [--duration S]\n"
-    "              [--rt-priority N] [--cpu N] [--check-config]\n"
+    "              [--rt-priority N] [--cpu N] [--check-config] [--version]\n"
     "  --config        robot YAML (transmission:, canopen:, controller:, safety: sections);\n"
     "                  default: the shipped puma560 on the in-process rig\n"
     "  --bus URI       override the bus of a single-bus config (socketcan://can0,\n"
@@ -23,15 +28,24 @@ constexpr const char* kUsage =
     "  --dds-domain N  DDS domain id (default 0); DDS is loopback-only unless --dds-profile\n"
     "  --dds-profile F Fast DDS XML profiles file (participant profile \"jointd\")\n"
     "  --no-dds        no DDS interface (the journal still gets events)\n"
-    "  --duration S    stop after S seconds (demos, tests)\n"
-    "  --rt-priority N SCHED_FIFO priority of the loop (default 80; 0: normal scheduling)\n"
-    "  --cpu N         pin the loop to CPU N\n"
-    "  --check-config  validate, print the derived limits and the bus-load budget, exit\n";
+    "  --duration S    stop after S >= 0 seconds (demos, tests); default: until SIGINT/SIGTERM\n"
+    "  --rt-priority N SCHED_FIFO priority 1..99 of the loop (default 80); 0: no real-time\n"
+    "                  scheduling (the loop runs SCHED_OTHER, memory still locked)\n"
+    "  --cpu N         pin the loop to CPU N (0..CPUs-1)\n"
+    "  --check-config  validate, print the derived limits and the bus-load budget, exit\n"
+    "  --version       print the version, exit\n";
 
-std::atomic<bool> g_stop{false};
-void on_signal(int) {
-  g_stop.store(true);
+// "3.5", "-5", "120": the number as the user would write it.
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
 }
+
+bool is_integer(double v) {
+  return v == std::floor(v);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,41 +56,79 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
+    if (args.flag("--version")) {
+      if (args.words().size() > 1) throw tools::UsageError("--version takes no other options");
+      std::cout << "jointd " << JOINTD_VERSION << '\n';
+      return 0;
+    }
     daemon::DaemonOptions o;
     o.config = args.option("--config");
     o.bus_uri = args.option("--bus");
     const bool check = args.flag("--check-config");
     o.in_process_rig = args.flag("--in-process-rig");
-    o.can_trace = args.option("--can-trace").value_or("");
+    const std::optional<std::string> trace = args.option("--can-trace");
     const double domain = args.number_option("--dds-domain", 0);
-    if (domain < 0 || domain > 232 || domain != static_cast<int>(domain))
-      throw tools::UsageError("--dds-domain wants an integer 0..232, got " +
-                              std::to_string(domain));
-    o.dds_domain = static_cast<int>(domain);
-    o.dds_profile = args.option("--dds-profile").value_or("");
+    const std::optional<std::string> profile = args.option("--dds-profile");
     o.dds = !args.flag("--no-dds");
-    o.duration = args.number_option("--duration", -1);
+    // NaN: not given (number_option refuses a NaN the user types).
+    const double duration = args.number_option("--duration", NAN);
     const double prio = args.number_option("--rt-priority", 80);
-    if (prio < 0 || prio > 99 || prio != static_cast<int>(prio))
-      throw tools::UsageError("--rt-priority wants an integer 0..99");
-    o.realtime.priority = static_cast<int>(prio);
-    const double cpu = args.number_option("--cpu", -1);
-    if (cpu != static_cast<int>(cpu) || cpu < -1)
-      throw tools::UsageError("--cpu wants a CPU number");
-    o.realtime.cpu = static_cast<int>(cpu);
+    const double cpu = args.number_option("--cpu", NAN);
     args.finish();
+
+    if (o.bus_uri) {
+      std::string why;
+      if (!can::parse_bus_uri(*o.bus_uri, &why))
+        throw tools::UsageError("--bus '" + *o.bus_uri + "': " + why);
+      const bool loopback = o.bus_uri->rfind("loopback://", 0) == 0;
+      if (!loopback && !o.config && !check)
+        throw tools::UsageError("--bus " + *o.bus_uri +
+                                " needs --config: without one jointd runs the shipped puma560 on "
+                                "its in-process rig and would not use the bus");
+      if (!loopback && o.in_process_rig)
+        throw tools::UsageError("--in-process-rig and --bus " + *o.bus_uri +
+                                " contradict each other: the in-process rig is the bus");
+    }
+    if (trace) {
+      if (trace->empty()) throw tools::UsageError("--can-trace needs a file name, got ''");
+      o.can_trace = *trace;
+    }
+    if (domain < 0 || domain > 232 || !is_integer(domain))
+      throw tools::UsageError("--dds-domain wants an integer 0..232, got " + number_text(domain));
+    o.dds_domain = static_cast<int>(domain);
+    if (profile) {
+      if (profile->empty()) throw tools::UsageError("--dds-profile needs a file name, got ''");
+      if (access(profile->c_str(), R_OK) != 0)
+        throw tools::UsageError("--dds-profile " + *profile + ": " + std::strerror(errno));
+      o.dds_profile = *profile;
+    }
+    if (!std::isnan(duration)) {
+      if (duration < 0)
+        throw tools::UsageError("--duration wants seconds >= 0, got " + number_text(duration) +
+                                " (leave it out to run until SIGINT/SIGTERM)");
+      o.duration = duration;
+    }
+    if (prio < 0 || prio > 99 || !is_integer(prio))
+      throw tools::UsageError(
+          "--rt-priority wants an integer 0..99 (0: normal scheduling, no "
+          "SCHED_FIFO), got " +
+          number_text(prio));
+    o.realtime.priority = static_cast<int>(prio);
+    if (!std::isnan(cpu)) {
+      const long cpus = sysconf(_SC_NPROCESSORS_CONF);
+      if (cpu < 0 || !is_integer(cpu) || (cpus > 0 && cpu >= static_cast<double>(cpus)))
+        throw tools::UsageError("--cpu wants a CPU number 0.." + std::to_string(cpus - 1) +
+                                ", got " + number_text(cpu));
+      o.realtime.cpu = static_cast<int>(cpu);
+    }
     if (check) {
       daemon::CheckConfigOptions c;
       c.config_file = o.config.value_or("puma560");
       c.bus_uri = o.bus_uri;
       return daemon::check_config(c, std::cout, std::cerr);
     }
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    return daemon::run_daemon(o, g_stop);
+    const tools::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly
+    return daemon::run_daemon(o, tools::InterruptScope::flag());
   } catch (const tools::UsageError& e) {
     std::cerr << "jointd: " << e.what() << "\n" << kUsage;
     return 2;

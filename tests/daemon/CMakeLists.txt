@@ -5,6 +5,7 @@ jointd_test(test_controller controller_test.cpp controller_config_test.cpp
 # Runs the programs: needs jointd, jointsim and jointctl built first.
 jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)
 add_dependencies(test_jointd_process jointd jointsim jointctl)
+target_compile_definitions(test_jointd_process PRIVATE JOINTD_VERSION="${PROJECT_VERSION}")
 jointd_test(test_command_check api/command_check_test.cpp LIBS jointd_daemon_api)
 jointd_test(test_realtime_loop realtime_loop_test.cpp LIBS jointd_daemon_run)
 

@@ -141,5 +141,59 @@ TEST(JointdProcess, NobodyOnTheBusExits1NamingTheNodes) {
   EXPECT_NE(r.err.find("boot failed"), std::string::npos) << r.err;
 }
 
+// Every option's bad value is refused before anything starts: exit 2, a sentence naming the
+// option and the value (a negative --duration used to mean "run forever").
+TEST(JointdProcess, EveryBadOptionValueExits2NamingTheOptionAndTheValue) {
+  const std::string puma = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml";
+  const struct {
+    std::vector<std::string> words;
+    std::string said;
+  } cases[] = {
+      {{"--duration", "-5"}, "--duration wants seconds >= 0, got -5"},
+      {{"--duration", "nan"}, "--duration: expected a finite number, found 'nan'"},
+      {{"--duration", "10s"}, "--duration: expected a finite number, found '10s'"},
+      {{"--duration"}, "--duration needs a value"},
+      {{"--rt-priority", "100"}, "--rt-priority wants an integer 0..99"},
+      {{"--rt-priority", "-1"}, "got -1"},
+      {{"--rt-priority", "1.5"}, "got 1.5"},
+      {{"--cpu", "-1"}, "--cpu wants a CPU number 0.."},
+      {{"--cpu", "4096"}, "got 4096"},
+      {{"--dds-domain", "233"}, "--dds-domain wants an integer 0..232, got 233"},
+      {{"--dds-domain", "3.5"}, "got 3.5"},
+      {{"--dds-profile", "/nonexistent/profile.xml"},
+       "--dds-profile /nonexistent/profile.xml: No such file or directory"},
+      {{"--can-trace="}, "--can-trace needs a file name"},
+      {{"--bus", "tcp://nowhere", "--config", puma}, "--bus 'tcp://nowhere': "},
+      {{"--bus", "socketcan://can0"}, "--bus socketcan://can0 needs --config"},
+      {{"--bus", "socketcan://can0", "--config", puma, "--in-process-rig"}, "contradict"},
+      {{"--version", "--duration", "1"}, "--version takes no other options"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args{kBin + "jointd"};
+    args.insert(args.end(), c.words.begin(), c.words.end());
+    const RunResult r = run_program(args, 10);
+    EXPECT_EQ(r.exit_status, 2) << c.words[0] << "\n" << r.err;
+    EXPECT_NE(r.err.find("jointd: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.said), std::string::npos) << "wanted: " << c.said << "\n" << r.err;
+    EXPECT_EQ(r.err.find("booted"), std::string::npos) << "started anyway: " << r.err;
+  }
+}
+
+TEST(JointdProcess, VersionIsTheProjectVersion) {
+  const RunResult r = run_program({kBin + "jointd", "--version"}, 10);
+  EXPECT_EQ(r.exit_status, 0);
+  EXPECT_EQ(r.out, "jointd " JOINTD_VERSION "\n");
+}
+
+// --rt-priority 0 is no real-time scheduling, and the journal says that (not "SCHED_FIFO").
+TEST(JointdProcess, RtPriorityZeroSaysNormalScheduling) {
+  const RunResult r =
+      run_program({kBin + "jointd", "--no-dds", "--rt-priority", "0", "--duration", "0.2"}, 60);
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.err.find("real-time thread: normal scheduling (--rt-priority 0"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("SCHED_FIFO"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace jointd::test
