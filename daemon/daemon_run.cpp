@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "daemon/in_process_rig.hpp"
 #include "daemon/logging_port.hpp"
 #include "drivers/can/bus_uri.hpp"
+#include "drivers/canopen/bus_budget.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 
 namespace jointd::daemon {
@@ -46,6 +48,19 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   } catch (const std::exception& e) {
     say(config_name + ": " + e.what());
     return 2;
+  }
+  // The bus-load budget --check-config refuses is refused here too, with the same sentences
+  // (one check, canopen::check_bus_budgets); the table is --check-config's to print.
+  {
+    std::ostringstream table;
+    std::string errors;
+    if (!canopen::check_bus_budgets(config.canopen.buses, config.canopen.cycle_rate_hz, table,
+                                    &errors)) {
+      std::fprintf(stderr, "%s", errors.c_str());
+      say("configuration refused: a bus is over its load ceiling (jointd --check-config --config " +
+          config_name + " prints the budget)");
+      return 2;
+    }
   }
 
   // Buses: the in-process rig's, or the file's (jointsim over UDP, a SocketCAN interface).

@@ -195,5 +195,40 @@ TEST(JointdProcess, RtPriorityZeroSaysNormalScheduling) {
   EXPECT_EQ(r.err.find("SCHED_FIFO"), std::string::npos) << r.err;
 }
 
+// The 1 kHz PUMA file --check-config refuses (its bus over the 80 % ceiling) does not start
+// either, on the in-process rig as on a real bus: exit 2, --check-config's sentence.
+TEST(JointdProcess, AFileOverItsBusBudgetIsRefusedAtStartWithCheckConfigsSentence) {
+  std::string text;
+  {
+    std::ifstream in(std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  const std::string from = "cycle_rate: 250";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "cycle_rate: 1000");
+  const std::string file =
+      std::string(JOINTD_BINARY_DIR) + "/jointd-1khz-" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(file) << text;
+
+  const RunResult check = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
+  ASSERT_EQ(check.exit_status, 2) << check.out << check.err;
+  const std::size_t at = check.err.find("bus can0: worst-case load");
+  ASSERT_NE(at, std::string::npos) << check.err;
+  const std::string sentence = check.err.substr(at, check.err.find('\n', at) - at);
+
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--in-process-rig"}, std::vector<std::string>{}}) {
+    std::vector<std::string> args{kBin + "jointd", "--config", file, "--no-dds", "--duration", "5"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run_program(args, 30);
+    EXPECT_EQ(r.exit_status, 2) << r.err;
+    EXPECT_NE(r.err.find(sentence), std::string::npos) << "wanted: " << sentence << "\n" << r.err;
+    EXPECT_EQ(r.err.find("booted"), std::string::npos) << r.err;
+  }
+  std::remove(file.c_str());
+}
+
 }  // namespace
 }  // namespace jointd::test
