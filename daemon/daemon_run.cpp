@@ -133,10 +133,12 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
 
   // DDS: the bridge is the port's one reader; events also go to the journal.
   LoggingPort port(controller, stderr, origin_ns);
+  CommandJournal journal(stderr);  // every command's outcome, floods folded into counts
   std::unique_ptr<dds::DdsBridge> bridge;
   if (o.dds) {
     try {
       dds::BridgeOptions bo;
+      bo.ack_observer = &journal;
       bo.participant.domain_id = o.dds_domain;
       bo.participant.profile_file = o.dds_profile;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
@@ -203,7 +205,15 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   }
   rt.join();
   sd_notify(0, "STOPPING=1");
-  if (bridge) bridge->stop();
+  if (bridge) {
+    bridge->stop();
+    journal.flush_all();
+    const dds::BridgeCounters c = bridge->counters();
+    say("DDS: " + std::to_string(c.commands_received) + " commands received, " +
+        std::to_string(c.acks_published) + " answered (" + std::to_string(c.commands_refused) +
+        " refused), " + std::to_string(c.in_flight) + " still queued when the loop stopped; " +
+        std::to_string(journal.outcomes()) + " outcomes in the journal");
+  }
   // Events of the last cycles (the bridge has stopped: drain them here).
   Event e;
   while (port.pop_event(e)) {

@@ -26,6 +26,8 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
+constexpr std::int32_t kCommandBacklog = 256;  // commands received, not yet taken
+
 std::int64_t now_ns(clockid_t clock) {
   timespec ts{};
   clock_gettime(clock, &ts);
@@ -99,7 +101,15 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     events = writer(events_topic, TopicKind::kEvents);
     info = writer(info_topic, TopicKind::kInfo);
     acks = writer(ack_topic, TopicKind::kAcks);
-    commands = subscriber->create_datareader(command_topic, reader_qos(TopicKind::kCommands), this,
+    // The topic's keep-last history would let a burst from several clients overwrite commands
+    // before this thread took them — lost without an ack or a journal line. Keep all (bounded):
+    // what does not fit stays unacknowledged, and reliability sends it again.
+    fdds::DataReaderQos command_qos = reader_qos(TopicKind::kCommands);
+    command_qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    command_qos.resource_limits().max_samples = kCommandBacklog;
+    command_qos.resource_limits().max_instances = 1;
+    command_qos.resource_limits().max_samples_per_instance = kCommandBacklog;
+    commands = subscriber->create_datareader(command_topic, command_qos, this,
                                              fdds::StatusMask::data_available());
     if (commands == nullptr) throw std::runtime_error("DDS: cannot create the command reader");
     stamp_offset_ns = now_ns(CLOCK_REALTIME) - now_ns(CLOCK_MONOTONIC);
@@ -120,13 +130,24 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     f(counters);
   }
 
-  void publish_ack(const jointd_msgs::CommandAck& m) {
-    jointd_msgs::CommandAck copy = m;
-    acks->write(&copy);
+  // Bridge-thread data: commands submitted whose loop ack has not come back yet.
+  int in_flight = 0;
+
+  void publish_ack(const daemon::CommandAck& a, const std::string& reason, bool from_loop) {
+    jointd_msgs::CommandAck m = to_msg(a, reason);
+    acks->write(&m);
+    if (from_loop && in_flight > 0) --in_flight;
     count([&](BridgeCounters& c) {
       ++c.acks_published;
-      if (!m.accepted()) ++c.commands_refused;
+      if (!a.accepted()) ++c.commands_refused;
+      c.in_flight = static_cast<std::uint64_t>(in_flight);
     });
+    if (options.ack_observer != nullptr) options.ack_observer->on_ack(a, reason);
+  }
+
+  void publish_loop_acks() {
+    daemon::CommandAck ack;
+    while (port.pop_ack(ack)) publish_ack(ack, daemon::describe(ack, port.info()), true);
   }
 
   void handle(const jointd_msgs::Command& m) {
@@ -134,11 +155,28 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     DecodedCommand d = from_msg(m, port.info());
     if (!d.command) {
       d.refusal.state = last_state;
-      publish_ack(to_msg(d.refusal, d.reason));
+      publish_ack(d.refusal, d.reason, false);
       return;
     }
-    if (std::optional<daemon::CommandAck> r = port.submit(*d.command))
-      publish_ack(to_msg(*r, daemon::describe(*r, port.info())));
+    if (in_flight >= options.max_commands_in_flight) {
+      // The loop's rings are not to overflow: an ack the loop could not queue would be lost.
+      // A command that is wrong anyway is refused for what is wrong with it, not as busy.
+      if (std::optional<daemon::CommandAck> r = daemon::check_command(*d.command, port.info())) {
+        publish_ack(*r, daemon::describe(*r, port.info()), false);
+        return;
+      }
+      daemon::CommandAck busy;
+      busy.id = d.command->id;
+      busy.code = daemon::AckCode::kBusy;
+      busy.state = last_state;
+      publish_ack(busy, daemon::describe(busy, port.info()), false);
+      return;
+    }
+    if (std::optional<daemon::CommandAck> r = port.submit(*d.command)) {
+      publish_ack(*r, daemon::describe(*r, port.info()), false);
+      return;
+    }
+    ++in_flight;
   }
 
   void publish_status() {
@@ -158,9 +196,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     while (commands->take_next_sample(&cmd, &si) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (si.valid_data) handle(cmd);
+      publish_loop_acks();  // between commands too: in a flood they free room for the next ones
     }
-    daemon::CommandAck ack;
-    while (port.pop_ack(ack)) publish_ack(to_msg(ack, daemon::describe(ack, port.info())));
+    publish_loop_acks();
     daemon::Event event;
     while (port.pop_event(event)) {
       jointd_msgs::Event m = to_msg(event);
@@ -180,6 +218,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
             now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
+    if (options.ack_observer != nullptr) options.ack_observer->on_turn();
   }
 
   void run() {

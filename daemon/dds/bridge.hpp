@@ -8,7 +8,8 @@
 //   jointd/command_ack  out: reliable, transient local (last 32); refusals at once, the loop's
 //                       acks as pop_ack yields them
 // All ControllerPort calls happen on the bridge thread (the port's contract). Fast DDS's own
-// threads only wake it when a command arrives.
+// threads only wake it when a command arrives. Every command the bridge takes gets exactly one
+// ack, and an AckObserver (jointd's journal) is told each one.
 #pragma once
 
 #include <atomic>
@@ -17,12 +18,23 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "daemon/api/controller_port.hpp"
 #include "daemon/dds/participant.hpp"
 
 namespace jointd::dds {
+
+// Told every command's outcome as its ack is published — refusals by the bridge's own checks,
+// by submit(), and the loop's acks alike — on the bridge thread. on_turn() once per bridge turn
+// and after the last one, so an observer that holds lines back can write them when due.
+class AckObserver {
+ public:
+  virtual ~AckObserver() = default;
+  virtual void on_ack(const daemon::CommandAck& ack, const std::string& reason) = 0;
+  virtual void on_turn() {}
+};
 
 struct BridgeOptions {
   ParticipantOptions participant;
@@ -32,6 +44,11 @@ struct BridgeOptions {
   bool publish_joint_states = true;  // rt/joint_states
   // Longest sleep between two looks at the port (commands wake the thread at once).
   std::chrono::microseconds poll_period{1000};
+  // Commands submitted to the port whose ack the loop has not given yet, at most; more are
+  // refused by the bridge as busy. Keep it within the loop's ack ring (Controller: 64) so the
+  // loop never has to drop an ack, and within its command ring (32).
+  int max_commands_in_flight = 32;
+  AckObserver* ack_observer = nullptr;  // must outlive the bridge
 };
 
 struct BridgeCounters {
@@ -40,6 +57,7 @@ struct BridgeCounters {
   std::uint64_t commands_received = 0;
   std::uint64_t commands_refused = 0;  // refused by the bridge or at once by submit()
   std::uint64_t acks_published = 0;    // all acks (refusals included)
+  std::uint64_t in_flight = 0;         // submitted, the loop's ack not yet published
 };
 
 class DdsBridge {

@@ -3,11 +3,13 @@ jointd_test(test_controller controller_test.cpp controller_config_test.cpp
   controller_threads_test.cpp LIBS jointd_controller
   jointd_in_process_rig)
 # Runs the programs: needs jointd, jointsim and jointctl built first.
-jointd_test(test_jointd_process jointd_process_test.cpp LIBS jointd_tools_core)
+jointd_test(test_jointd_process jointd_process_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_tools_core jointd_dds_commands)
 add_dependencies(test_jointd_process jointd jointsim jointctl)
 target_compile_definitions(test_jointd_process PRIVATE JOINTD_VERSION="${PROJECT_VERSION}")
 jointd_test(test_command_check api/command_check_test.cpp LIBS jointd_daemon_api)
 jointd_test(test_realtime_loop realtime_loop_test.cpp LIBS jointd_daemon_run)
+jointd_test(test_logging_port logging_port_test.cpp LIBS jointd_daemon_run)
 
 # Eigen's own heap check around the controller's cycle: the arm's libraries (kinematics,
 # transmission, servo, controller) compiled again with assertions and EIGEN_RUNTIME_NO_MALLOC.

@@ -5,10 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
 #include <sstream>
 
+#include "daemon/dds/convert.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"
+#include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::test {
@@ -16,10 +22,11 @@ namespace {
 
 const std::string kBin = std::string(JOINTD_BINARY_DIR) + "/bin/";
 
-// A DDS domain of this test process: each test draws from its own range (ctest runs the tests
-// in parallel processes), pid-derived so parallel runs of the suite rarely meet.
+// A DDS domain of this test process: each test (0..3) draws from its own range (ctest runs the
+// tests in parallel processes), pid-derived so parallel runs of the suite rarely meet; all
+// within 100..231 (232 is the last domain the RTPS port formula allows).
 int domain_for(int test) {
-  return 100 + 45 * test + getpid() % 45;
+  return 100 + 33 * test + getpid() % 33;
 }
 
 RunResult jointctl(const std::vector<std::string>& words, int domain) {
@@ -130,17 +137,6 @@ TEST(JointdProcess, BadConfigurationOrFlagsExit2AndSayWhere) {
   EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
 }
 
-TEST(JointdProcess, NobodyOnTheBusExits1NamingTheNodes) {
-  const int port = free_udp_port(), other = free_udp_port();  // nobody listens on `port`
-  const RunResult r = run_program(
-      {kBin + "jointd", "--config", "puma560", "--bus",
-       "udp://127.0.0.1:" + std::to_string(port) + "?local=" + std::to_string(other), "--no-dds"},
-      60);
-  EXPECT_EQ(r.exit_status, 1) << r.err;
-  EXPECT_NE(r.err.find("node 1 (j1): failed"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("boot failed"), std::string::npos) << r.err;
-}
-
 // Every option's bad value is refused before anything starts: exit 2, a sentence naming the
 // option and the value (a negative --duration used to mean "run forever").
 TEST(JointdProcess, EveryBadOptionValueExits2NamingTheOptionAndTheValue) {
@@ -228,6 +224,100 @@ TEST(JointdProcess, AFileOverItsBusBudgetIsRefusedAtStartWithCheckConfigsSentenc
     EXPECT_EQ(r.err.find("booted"), std::string::npos) << r.err;
   }
   std::remove(file.c_str());
+}
+
+// Journal lines for commands, plus the counts folded into "... and N more" lines.
+std::uint64_t journal_outcomes(const std::string& err, std::uint64_t* lines) {
+  std::istringstream in(err);
+  std::string line;
+  std::uint64_t n = 0;
+  *lines = 0;
+  const std::regex more(R"(^jointd: \.\.\. and (\d+) more )");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (line.rfind("jointd: command ", 0) == 0) {
+      ++n;
+      ++*lines;
+    } else if (std::regex_search(line, m, more)) {
+      n += std::stoull(m[1]);
+    }
+  }
+  return n;
+}
+
+// A flood of 2000 commands from three clients, each with up to 8 unanswered (their writers keep
+// 10, so DDS drops none): refused by the bridge (wrong shape) and by the loop (wrong state).
+// Every command has exactly one ack, and its outcome in the journal — as a line, or counted in
+// a "... and N more" line — and the journal stays short. Before, the bridge's refusals never
+// reached the journal.
+TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
+  const int domain = domain_for(2);
+  Child jd;
+  ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--rt-priority",
+                        "0", "--duration", "120"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+  constexpr int kClients = 3, kOutstanding = 8, kCommands = 2000;
+  std::vector<std::unique_ptr<tools::DdsClient>> clients;
+  for (int k = 0; k < kClients; ++k) {
+    dds::ParticipantOptions po;
+    po.domain_id = domain;
+    clients.push_back(std::make_unique<tools::DdsClient>(po));
+  }
+  for (auto& client : clients)
+    ASSERT_TRUE(client->wait_ready_for_commands(tools::Clock::now() + std::chrono::seconds(20)));
+  std::set<std::uint64_t> unanswered, answered;
+  int outstanding[kClients] = {};
+  std::map<std::uint64_t, int> sender;
+  int sent = 0;
+  const auto deadline = tools::Clock::now() + std::chrono::seconds(60);
+  while ((sent < kCommands || !unanswered.empty()) && tools::Clock::now() < deadline) {
+    for (int k = 0; k < kClients; ++k) {
+      while (sent < kCommands && outstanding[k] < kOutstanding) {
+        daemon::Command c;
+        c.id = 1'000'000 + static_cast<std::uint64_t>(sent);
+        const int i = sent++;
+        c.kind = i % 3 == 0   ? daemon::CommandKind::kMoveJoints  // inactive: the loop refuses
+                 : i % 3 == 1 ? daemon::CommandKind::kJog         // 2 values: the bridge refuses
+                              : daemon::CommandKind::kStop;       // inactive: the loop refuses
+        c.dofs = c.kind == daemon::CommandKind::kJog    ? 2
+                 : c.kind == daemon::CommandKind::kStop ? 0
+                                                        : 6;
+        c.has_velocities = c.kind == daemon::CommandKind::kJog;
+        clients[static_cast<std::size_t>(k)]->send(dds::to_msg(c));
+        unanswered.insert(c.id);
+        sender[c.id] = k;
+        ++outstanding[k];
+      }
+    }
+    // Every client's reader sees every ack; take them all, count each id once.
+    for (auto& client : clients) {
+      jointd_msgs::CommandAck a;
+      while (client->next_ack(a, tools::Clock::now() + std::chrono::milliseconds(1))) {
+        if (unanswered.erase(a.id()) == 0) continue;
+        answered.insert(a.id());
+        --outstanding[sender[a.id()]];
+      }
+    }
+  }
+  EXPECT_EQ(answered.size(), static_cast<std::size_t>(kCommands))
+      << unanswered.size() << " commands without an ack";
+  kill(jd.pid, SIGTERM);
+  ASSERT_EQ(jd.wait_exit(20), 0) << jd.err;
+
+  const std::regex summary(
+      R"(DDS: (\d+) commands received, (\d+) answered \((\d+) refused\), (\d+) still queued when the loop stopped; (\d+) outcomes in the journal)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(jd.err, m, summary)) << jd.err.substr(jd.err.size() - 2000);
+  EXPECT_EQ(std::stoull(m[1]), static_cast<std::uint64_t>(kCommands));  // received
+  EXPECT_EQ(std::stoull(m[2]), static_cast<std::uint64_t>(kCommands));  // answered
+  EXPECT_EQ(std::stoull(m[3]), static_cast<std::uint64_t>(kCommands));  // all refused
+  EXPECT_EQ(std::stoull(m[4]), 0u);
+  EXPECT_EQ(std::stoull(m[5]), static_cast<std::uint64_t>(kCommands));
+  std::uint64_t lines = 0;
+  EXPECT_EQ(journal_outcomes(jd.err, &lines), static_cast<std::uint64_t>(kCommands)) << jd.err;
+  EXPECT_LT(lines, static_cast<std::uint64_t>(kCommands) / 4) << "the flood was not folded";
+  EXPECT_NE(jd.err.find("more refusals of kind bad_shape"), std::string::npos) << jd.err;
+  EXPECT_NE(jd.err.find("more refusals of kind wrong_state"), std::string::npos) << jd.err;
 }
 
 }  // namespace

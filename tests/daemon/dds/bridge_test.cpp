@@ -7,7 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
+#include <set>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -323,6 +328,89 @@ TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
   EXPECT_EQ(s.sequence_number(), 5u);
   bridge.stop();
   EXPECT_EQ(bridge.counters().status_published, 2u);
+}
+
+// Records every outcome the bridge reports (bridge thread) for the test thread to look at.
+struct RecordingObserver : AckObserver {
+  std::mutex m;
+  std::vector<std::pair<daemon::CommandAck, std::string>> acks;
+  void on_ack(const daemon::CommandAck& a, const std::string& reason) override {
+    std::lock_guard<std::mutex> l(m);
+    acks.emplace_back(a, reason);
+  }
+  std::size_t count() {
+    std::lock_guard<std::mutex> l(m);
+    return acks.size();
+  }
+};
+
+// Every command the bridge takes has its outcome reported, whoever refused it: the bridge's
+// shape check, the in-flight limit (busy, so the loop's rings never overflow), the loop.
+TEST(DdsBridgeOutcomes, EveryCommandsOutcomeReachesTheObserverAndInFlightIsBounded) {
+  test::FakePort port;  // no loop yet: submitted commands wait for their ack
+  RecordingObserver observer;
+  BridgeOptions o;
+  o.participant.domain_id = test::unique_domain();
+  o.participant.participant_id = 0;
+  o.max_commands_in_flight = 2;
+  o.ack_observer = &observer;
+  DdsBridge bridge(port, o);
+  bridge.start();
+  ParticipantOptions co;
+  co.domain_id = o.participant.domain_id;
+  co.participant_id = 1;
+  DdsClient client(co);
+  ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
+
+  daemon::Command c;
+  c.kind = daemon::CommandKind::kStop;
+  for (std::uint64_t id = 1; id <= 5; ++id) {
+    c.id = id;
+    client.send(to_msg(c));
+  }
+  daemon::Command bad;
+  bad.id = 6;
+  bad.kind = daemon::CommandKind::kJog;
+  bad.dofs = 1;  // three joints
+  bad.has_velocities = true;
+  client.send(to_msg(bad));
+  // Ids 3, 4, 5 refused busy by the bridge, 6 by its shape check; 1 and 2 wait for the loop.
+  std::set<std::uint64_t> refused;
+  while (refused.size() < 4) {
+    const std::optional<jointd_msgs::CommandAck> a =
+        client.wait_ack(refused.empty() ? 3 : *refused.rbegin() + 1, in(5));
+    ASSERT_TRUE(a) << "after " << refused.size() << " refusals";
+    EXPECT_FALSE(a->accepted());
+    refused.insert(a->id());
+  }
+  EXPECT_EQ(port.submitted().size(), 2u);
+  EXPECT_EQ(observer.count(), 4u);
+  EXPECT_EQ(bridge.counters().in_flight, 2u);
+  for (std::uint64_t id = 1; id <= 2; ++id) {
+    daemon::CommandAck a;
+    a.id = id;
+    port.push_ack(a);
+  }
+  ASSERT_TRUE(client.wait_ack(2, in(5)));
+  bridge.stop();
+  ASSERT_EQ(observer.count(), 6u);
+  std::set<std::uint64_t> ids;
+  for (const auto& [a, reason] : observer.acks) {
+    ids.insert(a.id);
+    if (a.id >= 3 && a.id <= 5) {
+      EXPECT_EQ(a.code, daemon::AckCode::kBusy);
+      EXPECT_EQ(reason, "command queue full: try again");
+    }
+    if (a.id == 6) {
+      EXPECT_EQ(reason, "jog velocities: expected 3 values (one per joint), got 1");
+    }
+    if (a.id <= 2) {
+      EXPECT_TRUE(a.accepted());
+    }
+  }
+  EXPECT_EQ(ids, (std::set<std::uint64_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(bridge.counters().in_flight, 0u);
+  EXPECT_EQ(bridge.counters().acks_published, 6u);
 }
 
 }  // namespace
