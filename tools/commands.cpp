@@ -68,8 +68,13 @@ constexpr Command kCommands[] = {
      "  radians (metres for prismatic joints); prints the ack as JSON; with --wait also waits\n"
      "  for the motion to finish (or a fault) and prints {\"id\", \"finished\", \"positions\"}\n"
      "  exit status: 0 accepted (and finished), 1 refused or fault, 2 usage error / no answer\n"},
-    {"jog", "reach joint velocities (zero velocities: stop)", run_jog,
-     "usage: jointctl jog --velocities v1,v2,... [--speed-scale S] [--dds-domain N] [--timeout S]\n"},
+    {"jog", "jog at joint velocities until Ctrl-C or --duration, then stop", run_jog,
+     "usage: jointctl jog --velocities v1,v2,... [--speed-scale S] [--renew-period S]\n"
+     "                    [--duration S] [--dds-domain N] [--timeout S]\n"
+     "  Sends the jog, renews it every --renew-period (default 0.05 s; the controller ends a\n"
+     "  jog not renewed within 0.2 s), and on Ctrl-C (SIGINT / SIGTERM) or after --duration S\n"
+     "  sends stop. Prints the jog's ack, any refused renewal, and the stop's ack.\n"
+     "  Exit: 0 stop accepted, 1 the jog, a renewal or the stop refused, 2 no answer.\n"},
     {"transmission", "motor angles <-> joint angles through the robot's drive train",
      run_transmission,
      "usage: jointctl transmission --robot FILE|NAME [--limits]\n"

@@ -1,16 +1,20 @@
 // jointctl enable | disable | stop | quick-stop | reset-fault | move | jog: one command to the
 // daemon over DDS (jointd/command), its ack printed as JSON; `move --wait` also waits for the
-// motion to finish (or a fault) and prints the final joint positions.
+// motion to finish (or a fault) and prints the final joint positions; `jog` renews its command
+// until Ctrl-C or --duration, then sends stop and prints that ack too.
 // Exit status: 0 accepted (and finished), 1 refused or faulted, 2 usage error or no answer.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "daemon/api/command.hpp"
 #include "daemon/api/event.hpp"
 #include "daemon/dds/convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
+#include "tools/interrupt.hpp"
 
 namespace jointd::tools {
 
@@ -206,6 +210,87 @@ int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   return send_command(c, o, wait, "move", out, err);
 }
 
+namespace {
+
+// jog: the jog command, renewed every renew_period until Ctrl-C (SIGINT / SIGTERM) or
+// `duration` seconds, then stop. The controller ends a jog that is not renewed in time (a
+// client that dies stops the arm); a jog with the same velocities while jogging is a renewal.
+int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double renew_period_s,
+                      double duration_s, std::ostream& out, std::ostream& err) {
+  const InterruptScope interrupt;
+  DdsClient client(o.participant);
+  if (!client.wait_ready_for_commands(o.deadline())) {
+    err << "jointctl jog: " << o.no_answer() << '\n';
+    return 2;
+  }
+  const auto seconds = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  c.id = fresh_command_id();
+  client.send(dds::to_msg(c));
+  const std::optional<jointd_msgs::CommandAck> first = client.wait_ack(c.id, o.deadline());
+  if (!first) {
+    err << "jointctl jog: jointd on DDS domain " << o.participant.domain_id
+        << " did not answer command " << c.id << " within " << o.timeout_s << " s\n";
+    return 2;
+  }
+  out << json::dump(ack_json(*first)) << '\n' << std::flush;
+  if (!first->accepted()) return 1;
+
+  const auto started = Clock::now();
+  const auto end =
+      std::isnan(duration_s) ? Clock::time_point::max() : started + seconds(duration_s);
+  auto next_renewal = started + seconds(renew_period_s);
+  auto last_answer = started;
+  std::vector<std::uint64_t> unanswered;  // renewals sent, ack not yet seen
+  int status = 0;
+  while (!InterruptScope::requested() && Clock::now() < end) {
+    jointd_msgs::CommandAck ack;
+    if (client.next_ack(ack, std::min(next_renewal, end))) {
+      const auto it = std::find(unanswered.begin(), unanswered.end(), ack.id());
+      if (it == unanswered.end()) continue;  // another client's
+      unanswered.erase(it);
+      last_answer = Clock::now();
+      if (!ack.accepted()) {  // the jog is over (fault, state change, ...): say why
+        out << json::dump(ack_json(ack)) << '\n' << std::flush;
+        status = 1;
+        break;
+      }
+      continue;
+    }
+    const auto now = Clock::now();
+    if (now < next_renewal) continue;
+    if (!unanswered.empty() && now - last_answer > seconds(o.timeout_s)) {
+      err << "jointctl jog: jointd on DDS domain " << o.participant.domain_id
+          << " answered no renewal for " << o.timeout_s << " s\n";
+      status = 2;
+      break;
+    }
+    if (unanswered.empty()) last_answer = now;  // the silence counts from the oldest renewal
+    c.id = fresh_command_id();
+    client.send(dds::to_msg(c));
+    unanswered.push_back(c.id);
+    next_renewal += seconds(renew_period_s);
+    if (next_renewal < now) next_renewal = now + seconds(renew_period_s);  // late: no burst
+  }
+
+  daemon::Command stop;
+  stop.kind = CommandKind::kStop;
+  stop.id = fresh_command_id();
+  client.send(dds::to_msg(stop));
+  const std::optional<jointd_msgs::CommandAck> stopped = client.wait_ack(stop.id, o.deadline());
+  if (!stopped) {
+    err << "jointctl jog: jointd on DDS domain " << o.participant.domain_id
+        << " did not answer the stop (command " << stop.id << ") within " << o.timeout_s << " s\n";
+    return 2;
+  }
+  out << json::dump(ack_json(*stopped)) << '\n' << std::flush;
+  if (status != 0) return status;
+  return stopped->accepted() ? 0 : 1;
+}
+
+}  // namespace
+
 int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   daemon::Command c;
@@ -214,9 +299,18 @@ int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (velocities) c.velocities = parse_list("--velocities", *velocities, c.dofs);
   c.has_velocities = true;
   c.speed_scale = args.number_option("--speed-scale", 1.0);
+  const double renew = args.number_option("--renew-period", 0.05);
+  const double duration = args.number_option("--duration", NAN);  // NaN: until Ctrl-C
   args.finish();
   if (!velocities) throw UsageError("missing --velocities (required)");
-  return send_command(c, o, false, "jog", out, err);
+  if (!(renew > 0 && renew <= 1))
+    throw UsageError("--renew-period: expected seconds in (0, 1], found " +
+                     json::dump(json::Value(renew)) +
+                     " (the controller ends a jog not renewed within 0.2 s)");
+  if (!std::isnan(duration) && !(duration > 0))
+    throw UsageError("--duration: expected seconds > 0, found " +
+                     json::dump(json::Value(duration)) + " (leave it out to jog until Ctrl-C)");
+  return jog_until_stopped(c, o, renew, duration, out, err);
 }
 
 }  // namespace jointd::tools

@@ -35,3 +35,10 @@ if(TARGET dds_bridge_helper)
   target_compile_definitions(test_dds_commands PRIVATE
     DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 endif()
+
+# jointctl jog (tools/motion_commands.cpp) as a program against jointd on its in-process rig.
+jointd_test(test_motion_commands motion_commands_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+add_dependencies(test_motion_commands jointd jointctl)
+target_compile_definitions(test_motion_commands PRIVATE
+  JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")

@@ -157,26 +157,36 @@ TEST(JointctlDds, EachCommandReachesTheControllerAsTyped) {
   run(tools::run_stop, {});
   run(tools::run_quick_stop, {});
   run(tools::run_reset_fault, {});
-  run(tools::run_jog, {"--velocities", "0.1,-0.2,0.3", "--speed-scale", "0.5"});
+  // jog renews itself until --duration, then stops: jog, its renewals (the same command), stop.
+  run(tools::run_jog,
+      {"--velocities", "0.1,-0.2,0.3", "--speed-scale", "0.5", "--duration", "0.15"});
   run(tools::run_move, {"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.2,0.3", "--sync",
                         "none", "--speed-scale", "0.25"});
-  const std::vector<daemon::Command> got = port.submitted();
-  ASSERT_EQ(got.size(), 7u);
+  std::vector<daemon::Command> got = port.submitted();
+  ASSERT_GE(got.size(), 9u);
   using K = daemon::CommandKind;
-  const K kinds[] = {K::kEnable,     K::kDisable, K::kStop,      K::kQuickStop,
-                     K::kResetFault, K::kJog,     K::kMoveJoints};
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].kind, kinds[i]) << i;
-  EXPECT_EQ(got[5].dofs, 3);
-  EXPECT_EQ(got[5].velocities[1], -0.2);
-  EXPECT_EQ(got[5].speed_scale, 0.5);
-  EXPECT_EQ(got[6].positions[2], -0.5);
-  EXPECT_EQ(got[6].speed_scale, 0.25);
-  EXPECT_EQ(got[6].synchronization, daemon::SyncMode::kNone);
-  ASSERT_EQ(got[6].waypoint_count, 1);
-  EXPECT_EQ(got[6].waypoints[0][1], 0.2);
+  const K kinds[] = {K::kEnable, K::kDisable, K::kStop, K::kQuickStop, K::kResetFault, K::kJog};
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(got[i].kind, kinds[i]) << i;
+  std::size_t jogs = 0;
+  for (std::size_t i = 5; i < got.size() && got[i].kind == K::kJog; ++i) {
+    EXPECT_EQ(got[i].dofs, 3);
+    EXPECT_EQ(got[i].velocities[1], -0.2);
+    EXPECT_EQ(got[i].speed_scale, 0.5);
+    ++jogs;
+  }
+  EXPECT_GE(jogs, 2u) << "0.15 s of jogging renews the jog every 0.05 s";
+  ASSERT_EQ(got.size(), 5 + jogs + 2);
+  EXPECT_EQ(got[5 + jogs].kind, K::kStop);
+  const daemon::Command& move = got.back();
+  EXPECT_EQ(move.kind, K::kMoveJoints);
+  EXPECT_EQ(move.positions[2], -0.5);
+  EXPECT_EQ(move.speed_scale, 0.25);
+  EXPECT_EQ(move.synchronization, daemon::SyncMode::kNone);
+  ASSERT_EQ(move.waypoint_count, 1);
+  EXPECT_EQ(move.waypoints[0][1], 0.2);
   std::set<std::uint64_t> ids;
   for (const daemon::Command& c : got) ids.insert(c.id);
-  EXPECT_EQ(ids.size(), 7u) << "every command gets a fresh id";
+  EXPECT_EQ(ids.size(), got.size()) << "every command gets a fresh id";
 }
 
 // events --follow keeps printing: a move's finish shows up while it runs.

@@ -68,6 +68,10 @@ class Subprocess {
     }
     return true;
   }
+  // SIGINT as Ctrl-C would send it, SIGTERM as systemd would.
+  void send_signal(int sig) {
+    if (pid_ > 0 && !exited_) kill(pid_, sig);
+  }
   void close_stdin() {
     if (in_ >= 0) close(in_);
     in_ = -1;

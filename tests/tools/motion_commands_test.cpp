@@ -1,0 +1,166 @@
+// tools/motion_commands: `jointctl jog` against jointd on its in-process rig (the default PUMA
+// 560, a DDS domain of its own): the jog keeps the arm jogging while jointctl renews it, Ctrl-C
+// (SIGINT) or --duration sends stop, the stop is acked, exit 0, and the arm comes to rest; a
+// refused jog is printed and exits 1. Every wait is for a fact (an ack line, a status).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tests/daemon/dds/fake_port.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/tools/subprocess.hpp"
+#include "tools/dds_client.hpp"
+#include "tools/json.hpp"
+
+namespace jointd::test {
+namespace {
+
+using tools::Clock;
+
+Clock::time_point in(double s) {
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+json::Value parse(const std::string& line) {
+  auto v = json::parse(line, nullptr);
+  return v ? *v : json::Value();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0, nl;
+  while ((nl = text.find('\n', start)) != std::string::npos) {
+    if (nl > start) lines.push_back(text.substr(start, nl - start));
+    start = nl + 1;
+  }
+  return lines;
+}
+
+struct JogFixture : ::testing::Test {
+  int domain = unique_domain();
+  Child jointd;
+  std::unique_ptr<tools::DdsClient> client;
+
+  void SetUp() override {
+    ASSERT_TRUE(jointd.start({std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
+                              "--rt-priority", "0", "--duration", "300"}));
+    ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+    dds::ParticipantOptions o;
+    o.domain_id = domain;
+    client = std::make_unique<tools::DdsClient>(o);
+  }
+  void TearDown() override {
+    client.reset();
+    kill(jointd.pid, SIGTERM);
+    EXPECT_EQ(jointd.wait_exit(20), 0) << jointd.err;
+  }
+  Subprocess jointctl(std::vector<std::string> words) const {
+    words.push_back("--dds-domain");
+    words.push_back(std::to_string(domain));
+    words.push_back("--timeout");
+    words.push_back("10");
+    return Subprocess(JOINTCTL_PATH, words);
+  }
+  // The next status that satisfies `ok`, within `seconds`.
+  std::optional<jointd_msgs::Status> status_where(
+      const std::function<bool(const jointd_msgs::Status&)>& ok, double seconds) {
+    const auto deadline = in(seconds);
+    jointd_msgs::Status s;
+    while (client->next_status(s, deadline))
+      if (ok(s)) return s;
+    return std::nullopt;
+  }
+  static bool at_rest(const jointd_msgs::Status& s) {
+    if (s.motion() != static_cast<std::uint8_t>(daemon::MotionState::kIdle)) return false;
+    for (const auto& j : s.joints())
+      if (std::abs(j.velocity()) > 1e-3) return false;
+    return true;
+  }
+  void enable() {
+    Subprocess p = jointctl({"enable"});
+    const auto r = p.finish("", std::chrono::seconds(30));
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    ASSERT_TRUE(status_where(
+        [](const jointd_msgs::Status& s) {
+          return s.state() == static_cast<std::uint8_t>(daemon::ControllerState::kActive);
+        },
+        20));
+  }
+};
+
+TEST_F(JogFixture, JogRunsWhileRenewedAndCtrlCStopsTheArm) {
+  enable();
+  Subprocess jog = jointctl({"jog", "--velocities", "0.3,0,0,0,0,0", "--speed-scale", "0.5"});
+  const std::optional<std::string> first = jog.read_line(std::chrono::seconds(30));
+  ASSERT_TRUE(first);
+  EXPECT_TRUE(parse(*first)["accepted"].as_bool()) << *first;
+
+  // Jogging, joint 1 near its 0.3 rad/s (the measured velocity wobbles around it), for 1.5 s
+  // of the loop's clock: many times the controller's renewal timeout (0.2 s), so the renewals
+  // are what keeps it going.
+  const auto jogging = [](const jointd_msgs::Status& s) {
+    return s.motion() == static_cast<std::uint8_t>(daemon::MotionState::kJogging) &&
+           std::abs(s.joints()[0].velocity() - 0.3) < 0.1;
+  };
+  const std::optional<jointd_msgs::Status> reached = status_where(jogging, 10);
+  ASSERT_TRUE(reached) << "never jogging at 0.3 rad/s";
+  std::int64_t seen = reached->stamp_ns();
+  while (seen - reached->stamp_ns() < 1'500'000'000) {
+    jointd_msgs::Status s;
+    ASSERT_TRUE(client->next_status(s, in(5)));
+    ASSERT_TRUE(jogging(s)) << "the jog ended after " << (s.stamp_ns() - reached->stamp_ns()) * 1e-9
+                            << " s: motion " << int(s.motion()) << ", joint 1 velocity "
+                            << s.joints()[0].velocity();
+    seen = s.stamp_ns();
+  }
+
+  jog.send_signal(SIGINT);
+  const auto r = jog.finish("", std::chrono::seconds(20));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 1u) << r.out;  // the stop's ack (the jog's was read above)
+  json::Value stop = parse(out[0]);
+  EXPECT_TRUE(stop["accepted"].as_bool()) << out[0];
+  EXPECT_NE(stop["id"].as_number(), parse(*first)["id"].as_number());
+  EXPECT_TRUE(status_where(at_rest, 10)) << "the arm did not come to rest";
+}
+
+TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {
+  Subprocess refused = jointctl({"jog", "--velocities", "0.1,0,0,0,0,0"});  // inactive
+  const auto no = refused.finish("", std::chrono::seconds(30));
+  EXPECT_EQ(no.exit_code, 1) << no.out << no.err;
+  ASSERT_EQ(lines_of(no.out).size(), 1u) << no.out;
+  EXPECT_EQ(parse(lines_of(no.out)[0])["reason"].as_string(),
+            "jog is not possible in state inactive");
+
+  enable();
+  Subprocess jog = jointctl({"jog", "--velocities", "0,-0.2,0,0,0,0", "--duration", "0.5"});
+  const auto r = jog.finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 2u) << r.out;  // the jog's ack, the stop's ack
+  EXPECT_TRUE(parse(out[0])["accepted"].as_bool()) << out[0];
+  EXPECT_TRUE(parse(out[1])["accepted"].as_bool()) << out[1];
+  EXPECT_TRUE(status_where(at_rest, 10)) << "the arm did not come to rest";
+}
+
+TEST(JointctlJog, UsageErrorsNameTheOption) {
+  const auto usage = [](std::vector<std::string> words) {
+    Subprocess p(JOINTCTL_PATH, words);
+    const auto r = p.finish("", std::chrono::seconds(10));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    return r.err;
+  };
+  EXPECT_NE(usage({"jog", "--velocities", "0.1", "--renew-period", "0"})
+                .find("--renew-period: expected seconds in (0, 1], found 0"),
+            std::string::npos);
+  EXPECT_NE(usage({"jog", "--velocities", "0.1", "--duration", "-1"})
+                .find("--duration: expected seconds > 0, found -1"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace jointd::test
