@@ -124,6 +124,25 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
   }
 }
 
+// Sends `c` with a fresh id (written into it), waits for its ack and prints it as JSON; nullopt
+// (said on err) when jointd does not answer within the timeout.
+std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, daemon::Command& c,
+                                                          const DdsCommandOptions& o,
+                                                          std::string_view name, std::ostream& out,
+                                                          std::ostream& err) {
+  c.id = fresh_command_id();
+  client.send(dds::to_msg(c));
+  std::optional<jointd_msgs::CommandAck> ack = client.wait_ack(c.id, o.deadline());
+  if (!ack) {
+    err << "jointctl " << name << ": jointd on DDS domain " << o.participant.domain_id
+        << " did not answer " << daemon::to_string(c.kind) << " (command " << c.id << ") within "
+        << o.timeout_s << " s\n";
+    return std::nullopt;
+  }
+  out << json::dump(ack_json(*ack)) << '\n' << std::flush;
+  return ack;
+}
+
 int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_view name,
                  std::ostream& out, std::ostream& err) {
   DdsClient client(o.participant);
@@ -141,15 +160,9 @@ int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_
     }
     t0 = before.stamp_ns();
   }
-  c.id = fresh_command_id();
-  client.send(dds::to_msg(c));
-  const std::optional<jointd_msgs::CommandAck> ack = client.wait_ack(c.id, o.deadline());
-  if (!ack) {
-    err << "jointctl " << name << ": jointd on DDS domain " << o.participant.domain_id
-        << " did not answer command " << c.id << " within " << o.timeout_s << " s\n";
-    return 2;
-  }
-  out << json::dump(ack_json(*ack)) << '\n' << std::flush;
+  const std::optional<jointd_msgs::CommandAck> ack =
+      send_and_print_ack(client, c, o, name, out, err);
+  if (!ack) return 2;
   if (!ack->accepted()) return 1;
   if (!wait) return 0;
   return wait_for_motion(client, o, c.id, t0, before, out, err);
@@ -226,15 +239,9 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
   const auto seconds = [](double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   };
-  c.id = fresh_command_id();
-  client.send(dds::to_msg(c));
-  const std::optional<jointd_msgs::CommandAck> first = client.wait_ack(c.id, o.deadline());
-  if (!first) {
-    err << "jointctl jog: jointd on DDS domain " << o.participant.domain_id
-        << " did not answer command " << c.id << " within " << o.timeout_s << " s\n";
-    return 2;
-  }
-  out << json::dump(ack_json(*first)) << '\n' << std::flush;
+  const std::optional<jointd_msgs::CommandAck> first =
+      send_and_print_ack(client, c, o, "jog", out, err);
+  if (!first) return 2;
   if (!first->accepted()) return 1;
 
   const auto started = Clock::now();
@@ -276,15 +283,9 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
 
   daemon::Command stop;
   stop.kind = CommandKind::kStop;
-  stop.id = fresh_command_id();
-  client.send(dds::to_msg(stop));
-  const std::optional<jointd_msgs::CommandAck> stopped = client.wait_ack(stop.id, o.deadline());
-  if (!stopped) {
-    err << "jointctl jog: jointd on DDS domain " << o.participant.domain_id
-        << " did not answer the stop (command " << stop.id << ") within " << o.timeout_s << " s\n";
-    return 2;
-  }
-  out << json::dump(ack_json(*stopped)) << '\n' << std::flush;
+  const std::optional<jointd_msgs::CommandAck> stopped =
+      send_and_print_ack(client, stop, o, "jog", out, err);
+  if (!stopped) return 2;
   if (status != 0) return status;
   return stopped->accepted() ? 0 : 1;
 }

@@ -302,18 +302,29 @@ TEST_F(DdsBridgeFixture, EventsAreTransientLocalForALateJoiner) {
   EXPECT_EQ(got[2].text(), "fault following_error joint 3 value 0.03");
 }
 
-TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
-  test::FakePort port;
+// For tests that make a bridge with options of their own: a domain of its own, participant 0.
+BridgeOptions own_bridge_options() {
   BridgeOptions o;
   o.participant.domain_id = test::unique_domain();
   o.participant.participant_id = 0;
+  return o;
+}
+
+// A client of that bridge (participant 1).
+ParticipantOptions client_of(const BridgeOptions& bridge) {
+  ParticipantOptions p;
+  p.domain_id = bridge.participant.domain_id;
+  p.participant_id = 1;
+  return p;
+}
+
+TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
+  test::FakePort port;
+  BridgeOptions o = own_bridge_options();
   o.max_status_rate_hz = 1;  // at most one a second
   DdsBridge bridge(port, o);
   bridge.start();
-  ParticipantOptions p;
-  p.domain_id = o.participant.domain_id;
-  p.participant_id = 1;
-  DdsClient client(p);
+  DdsClient client(client_of(o));
   ASSERT_TRUE(client.wait_info(in(5)));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the status reader matched too
   // 5 snapshots in 0.1 s: the first goes out at once, the newest (5) when due, none between.
@@ -349,17 +360,12 @@ struct RecordingObserver : AckObserver {
 TEST(DdsBridgeOutcomes, EveryCommandsOutcomeReachesTheObserverAndInFlightIsBounded) {
   test::FakePort port;  // no loop yet: submitted commands wait for their ack
   RecordingObserver observer;
-  BridgeOptions o;
-  o.participant.domain_id = test::unique_domain();
-  o.participant.participant_id = 0;
+  BridgeOptions o = own_bridge_options();
   o.max_commands_in_flight = 2;
   o.ack_observer = &observer;
   DdsBridge bridge(port, o);
   bridge.start();
-  ParticipantOptions co;
-  co.domain_id = o.participant.domain_id;
-  co.participant_id = 1;
-  DdsClient client(co);
+  DdsClient client(client_of(o));
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
 
   daemon::Command c;
