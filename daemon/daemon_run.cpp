@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "daemon/in_process_rig.hpp"
 #include "daemon/logging_port.hpp"
 #include "drivers/can/bus_uri.hpp"
+#include "drivers/canopen/bus_budget.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 
 namespace jointd::daemon {
@@ -46,6 +48,19 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   } catch (const std::exception& e) {
     say(config_name + ": " + e.what());
     return 2;
+  }
+  // The bus-load budget --check-config refuses is refused here too, with the same sentences
+  // (one check, canopen::check_bus_budgets); the table is --check-config's to print.
+  {
+    std::ostringstream table;
+    std::string errors;
+    if (!canopen::check_bus_budgets(config.canopen.buses, config.canopen.cycle_rate_hz, table,
+                                    &errors)) {
+      std::fprintf(stderr, "%s", errors.c_str());
+      say("configuration refused: a bus is over its load ceiling (jointd --check-config --config " +
+          config_name + " prints the budget)");
+      return 2;
+    }
   }
 
   // Buses: the in-process rig's, or the file's (jointsim over UDP, a SocketCAN interface).
@@ -118,10 +133,12 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
 
   // DDS: the bridge is the port's one reader; events also go to the journal.
   LoggingPort port(controller, stderr, origin_ns);
+  CommandJournal journal(stderr);  // every command's outcome, floods folded into counts
   std::unique_ptr<dds::DdsBridge> bridge;
   if (o.dds) {
     try {
       dds::BridgeOptions bo;
+      bo.ack_observer = &journal;
       bo.participant.domain_id = o.dds_domain;
       bo.participant.profile_file = o.dds_profile;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
@@ -141,10 +158,11 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   // Made here (its histogram is 9 kB) and read after the thread has joined.
   auto pacer_owner = std::make_unique<Pacer>(static_cast<std::int64_t>(config.period * 1e9));
   std::thread rt([&] {
-    const RealtimeSetup setup = make_thread_realtime(o.realtime);
-    rt_notes = setup.notes;
-    rt_ready.store(true);
     Pacer& pacer = *pacer_owner;
+    // mlockall, prefault and the first deadline one period after them (not after the Pacer's
+    // construction: the first cycles were 25-37 ms late on every start).
+    rt_notes = describe(o.realtime, prepare_loop_thread(o.realtime, pacer));
+    rt_ready.store(true);
     const std::int64_t start = monotonic_now_ns();
     int shutdown_cycles = -1;  // counting down once stopping
     for (;;) {
@@ -164,8 +182,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     shared.finished.store(true);
   });
   while (!rt_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  say(rt_notes.empty() ? "real-time thread: SCHED_FIFO, memory locked"
-                       : "real-time thread running without: " + rt_notes);
+  say(rt_notes);
 
   // systemd: ready now; the watchdog is fed only while the loop makes progress.
   sd_notify(0, "READY=1\nSTATUS=inactive");
@@ -188,7 +205,15 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   }
   rt.join();
   sd_notify(0, "STOPPING=1");
-  if (bridge) bridge->stop();
+  if (bridge) {
+    bridge->stop();
+    journal.flush_all();
+    const dds::BridgeCounters c = bridge->counters();
+    say("DDS: " + std::to_string(c.commands_received) + " commands received, " +
+        std::to_string(c.acks_published) + " answered (" + std::to_string(c.commands_refused) +
+        " refused), " + std::to_string(c.in_flight) + " still queued when the loop stopped; " +
+        std::to_string(journal.outcomes()) + " outcomes in the journal");
+  }
   // Events of the last cycles (the bridge has stopped: drain them here).
   Event e;
   while (port.pop_event(e)) {
