@@ -91,7 +91,23 @@ void print_controller(std::ostream& out, const std::string& path,
   }
   out << "  position margin " << c.supervisor.position_margin << ", velocity margin "
       << c.supervisor.velocity_margin * 100 << " %, " << c.supervisor.max_consecutive_overruns
-      << " consecutive overruns fault\n";
+      << " consecutive overruns or " << c.supervisor.max_cycle_gap * 1e3
+      << " ms without a cycle fault\n";
+  out << "fault reactions (safety.reactions):\n";
+  for (std::size_t k = 1; k < control::safety::kFaultKindCount; ++k) {
+    const auto kind = static_cast<control::safety::FaultKind>(k);
+    out << "  " << std::left << std::setw(17) << control::safety::to_string(kind) << std::right
+        << control::safety::describe(c.reactions[kind]) << '\n';
+  }
+  out << "  a drive that cannot follow (silent, in fault) stops on its own quick-stop ramp\n";
+  for (int m = 0; m < c.robot.nq; ++m) {
+    const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
+    const cia402::DriveConfig& dc = c.canopen.drives[d.bus][d.node];
+    if (dc.quick_stop_deceleration)
+      out << "    " << c.canopen.buses[d.bus].nodes[d.node].name << ": 0x6085 "
+          << *dc.quick_stop_deceleration << " rad/s^2 (motor), 0x605A "
+          << (dc.quick_stop_option ? *dc.quick_stop_option : 0) << '\n';
+  }
 }
 
 }  // namespace

@@ -172,6 +172,7 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
       // the fault's own stop finishes first
     } else if (tracking() && motion_ != MotionState::kIdle) {
       start_path_stop(true);
+      enter(ControllerState::kStopping, now_ns);
     } else {
       enter(ControllerState::kShutdown, now_ns);
     }

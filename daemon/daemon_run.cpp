@@ -164,14 +164,19 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     rt_notes = describe(o.realtime, prepare_loop_thread(o.realtime, pacer));
     rt_ready.store(true);
     const std::int64_t start = monotonic_now_ns();
-    int shutdown_cycles = -1;  // counting down once stopping
+    int shutdown_cycles = -1;  // counting down once shut down
+    std::int64_t leave_by = -1;  // a controlled stop gets this long before the loop ends anyway
     for (;;) {
       const CycleTiming timing = pacer.wait();
-      const bool time_up = o.duration >= 0 && monotonic_now_ns() - start >= o.duration * 1e9;
-      if (shutdown_cycles < 0 && (stop.load(std::memory_order_relaxed) || time_up)) {
-        controller.shutdown();
-        shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
+      const std::int64_t now = monotonic_now_ns();
+      const bool time_up = o.duration >= 0 && now - start >= o.duration * 1e9;
+      if (leave_by < 0 && (stop.load(std::memory_order_relaxed) || time_up)) {
+        controller.shutdown();  // a motion in progress stops on its path, then disable
+        leave_by = now + 10'000'000'000;
       }
+      if (leave_by >= 0 && shutdown_cycles < 0 &&
+          (controller.state() == ControllerState::kShutdown || now > leave_by))
+        shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
       controller.cycle(clock_now(), timing);
       if (rig) rig->step(config.period);
       pacer.done();

@@ -134,15 +134,17 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   int in_flight = 0;
 
   void publish_ack(const daemon::CommandAck& a, const std::string& reason, bool from_loop) {
-    jointd_msgs::CommandAck m = to_msg(a, reason);
-    acks->write(&m);
+    // The journal and the counters hear of it before the client does (a client may act on its
+    // ack at once).
+    if (options.ack_observer != nullptr) options.ack_observer->on_ack(a, reason);
     if (from_loop && in_flight > 0) --in_flight;
     count([&](BridgeCounters& c) {
       ++c.acks_published;
       if (!a.accepted()) ++c.commands_refused;
       c.in_flight = static_cast<std::uint64_t>(in_flight);
     });
-    if (options.ack_observer != nullptr) options.ack_observer->on_ack(a, reason);
+    jointd_msgs::CommandAck m = to_msg(a, reason);
+    acks->write(&m);
   }
 
   void publish_loop_acks() {

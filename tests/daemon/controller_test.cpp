@@ -476,3 +476,199 @@ TEST(Controller, ArmParkedOutsideItsRangeIsEnabledAndMovedBack) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// Distance from q to the polyline through the path's points (joint space, Euclidean).
+double distance_to_path(const std::vector<VectorJ>& path, const VectorJ& q) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const VectorJ d = path[i + 1] - path[i];
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((q - path[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (q - (path[i] + t * d)).norm());
+  }
+  return best;
+}
+
+struct StopOutcome {
+  bool faulted = false;
+  double worst_past_limit = -INFINITY;  // max over joints of (true q − max), rad
+  double worst_coupled_past = -INFINITY;
+  double path_deviation = 0;  // true positions during the stop vs the planned path
+  int cycles_to_rest = 0;
+  FaultKind fault = FaultKind::kNone;
+};
+
+// A fast move of every joint toward its upper limit (0.09 rad short of it) and, at `fraction`
+// of the move, an operator quick stop: everything measured in the rig's TRUE joint angles.
+StopOutcome quick_stop_at(const std::string& robot, double fraction) {
+  Arm arm(robot);
+  StopOutcome out;
+  if (!arm.boot() || !arm.enable()) return out;
+  const auto& cfg = arm.controller.config();
+  const int n = cfg.robot.nq;
+  VectorJ target(n);
+  for (int j = 0; j < n; ++j) {
+    const auto& l = cfg.robot.joints[static_cast<std::size_t>(j)].limits;
+    target[j] = l.position_max - 0.09;
+  }
+  // The YG-1's coupled limits: keep the target inside them (θ2 + θ3 ≤ 40°, 90° + θ3 ≤ 130°).
+  if (robot == "yg1") target << 1.0, 0.2, 0.45, 1.0, 1.0;
+  const CommandAck a = arm.send(arm.move_to(target, 0.9));
+  if (!a.accepted()) {
+    ADD_FAILURE() << describe(a, arm.controller.info());
+    return out;
+  }
+  const double duration = arm.controller.status().trajectory_duration;
+  std::vector<VectorJ> path;
+  const auto setpoint = [&] {
+    const Status& s = arm.controller.status();
+    VectorJ q(n);
+    for (int j = 0; j < n; ++j) q[j] = s.joints[static_cast<std::size_t>(j)].setpoint_position;
+    return q;
+  };
+  while (arm.controller.status().trajectory_time < fraction * duration &&
+         arm.controller.status().motion == MotionState::kMoving) {
+    arm.cycle();
+    path.push_back(setpoint());
+  }
+  Command qs = arm.kind(CommandKind::kQuickStop);
+  qs.id = ++arm.next_id;
+  arm.controller.submit(qs);
+  const auto& m = cfg.supervisor;
+  for (int k = 0; k < 3000; ++k) {
+    arm.cycle();
+    const Status& s = arm.controller.status();
+    path.push_back(setpoint());
+    const VectorJ truth = arm.rig.rig().arm()->state().q;
+    for (int j = 0; j < n; ++j)
+      out.worst_past_limit =
+          std::max(out.worst_past_limit,
+                   truth[j] - cfg.robot.joints[static_cast<std::size_t>(j)].limits.position_max);
+    for (int c = 0; c < m.coupled_count; ++c)
+      out.worst_coupled_past = std::max(
+          {out.worst_coupled_past,
+           control::safety::coupled_value(m, c, truth) - m.coupled_max[static_cast<std::size_t>(c)],
+           m.coupled_min[static_cast<std::size_t>(c)] - control::safety::coupled_value(m, c, truth)});
+    out.path_deviation = std::max(out.path_deviation, distance_to_path(path, truth));
+    if (s.state == ControllerState::kFault) {
+      out.faulted = true;
+      out.fault = s.fault;
+    }
+    if (s.state == ControllerState::kFault && s.motion == MotionState::kIdle) {
+      out.cycles_to_rest = k;
+      break;
+    }
+  }
+  return out;
+}
+
+// The finding: j6 moving to 4.55 rad (limit 4.643) at speed, a quick stop at 82 % of the move
+// carried it to 4.885–4.942 rad. Stopping on the path, no joint passes its limit, whenever the
+// stop comes (every 5 % of the move), on the PUMA 560 and on the YG-1 (parallelogram coupling:
+// its coupled limits hold too), and the true joints stay within 1 mrad... of the path.
+class StopsOnThePath : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StopsOnThePath, AQuickStopAtAnyPointOfAFastMoveEndsInsideEveryLimit) {
+  double worst_past = -INFINITY, worst_coupled = -INFINITY, worst_dev = 0;
+  for (int pct = 5; pct <= 95; pct += 5) {
+    const StopOutcome o = quick_stop_at(GetParam(), pct / 100.0);
+    ASSERT_TRUE(o.faulted) << pct;
+    EXPECT_EQ(o.fault, FaultKind::kQuickStop);
+    EXPECT_GT(o.cycles_to_rest, 0) << pct;
+    EXPECT_LE(o.worst_past_limit, 0.0) << pct << " %: a joint passed its limit";
+    EXPECT_LE(o.worst_coupled_past, 1e-6) << pct << " %: a coupled limit crossed";
+    worst_past = std::max(worst_past, o.worst_past_limit);
+    worst_coupled = std::max(worst_coupled, o.worst_coupled_past);
+    worst_dev = std::max(worst_dev, o.path_deviation);
+  }
+  std::printf("%s: closest to a limit %.4f rad, coupled %.4f, path deviation %.3f mrad\n",
+              GetParam().c_str(), worst_past, worst_coupled, worst_dev * 1e3);
+  EXPECT_LT(worst_dev, 5e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, StopsOnThePath, ::testing::Values("puma560", "yg1"));
+
+// The finding: a --sync none move refused for leaving upper_arm_to_horizontal was accepted
+// with the target as a waypoint. Every waypoint segment's path is checked now.
+TEST(Controller, AWaypointDoesNotBypassTheCoupledPathCheck) {
+  Arm arm("yg1");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  VectorJ q = VectorJ::Zero(5);
+  q << 0, 0.39, 0.3, 0, 0;
+  ASSERT_TRUE(arm.send(arm.move_to(q)).accepted());
+  ASSERT_TRUE(arm.run_until([&] { return arm.saw(EventKind::kMotionFinished); }, 3000));
+  q << 0, 0.09, 0.6, 0, 0;
+  Command c = arm.move_to(q);
+  c.synchronization = SyncMode::kNone;
+  EXPECT_EQ(arm.send(c).code, AckCode::kPathOutsideLimits);
+  c.waypoint_count = 1;
+  for (int j = 0; j < 5; ++j) c.waypoints[0][static_cast<std::size_t>(j)] = q[j];
+  const CommandAck a = arm.send(c);
+  EXPECT_EQ(a.code, AckCode::kPathOutsideLimits) << describe(a, arm.controller.info());
+}
+
+// A jog not renewed within controller.jog_timeout (0.2 s) stops by itself, on its path, and
+// the controller stays active; renewing keeps it going.
+TEST(Controller, AJogThatIsNotRenewedStops) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  Command jog = arm.kind(CommandKind::kJog);
+  jog.velocities[0] = 0.2;
+  ASSERT_TRUE(arm.send(jog).accepted());
+  for (int k = 0; k < 100; ++k) {  // 0.4 s, renewed every 20 ms
+    if (k % 5 == 0) {
+      ASSERT_TRUE(arm.send(jog).accepted());
+    }
+    arm.cycle();
+  }
+  EXPECT_EQ(arm.controller.status().motion, MotionState::kJogging);
+  EXPECT_NEAR(arm.controller.status().joints[0].setpoint_velocity, 0.2, 1e-9);
+  // The client goes away: within the timeout plus the stop the arm is at rest, still active.
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        return arm.controller.status().motion == MotionState::kIdle &&
+               arm.controller.state() == ControllerState::kActive;
+      },
+      static_cast<int>((0.2 + 0.5) / arm.controller.period())));
+  EXPECT_EQ(arm.controller.status().joints[0].setpoint_velocity, 0.0);
+  EXPECT_FALSE(arm.saw(EventKind::kFault));
+}
+
+// A service stop (SIGTERM) mid-move: a controlled stop on the path, then disable — not
+// controlword 0 at speed.
+TEST(Controller, ShutdownMidMoveStopsOnThePathFirst) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  VectorJ q = VectorJ::Zero(6);
+  q[5] = 3.0;
+  ASSERT_TRUE(arm.send(arm.move_to(q, 0.9)).accepted());
+  for (int k = 0; k < 150; ++k) arm.cycle();
+  const double speed = std::abs(arm.controller.status().joints[5].setpoint_velocity);
+  ASSERT_GT(speed, 1.0);
+  arm.controller.shutdown();
+  arm.cycle();
+  EXPECT_EQ(arm.controller.state(), ControllerState::kStopping);
+  for (int j = 0; j < 6; ++j)
+    EXPECT_EQ(arm.controller.status().motors[static_cast<std::size_t>(j)].drive_state,
+              static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled));
+  double previous = speed;
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        const double v = std::abs(arm.controller.status().joints[5].setpoint_velocity);
+        EXPECT_LE(v, previous + 0.1);  // decelerating, no jump
+        previous = v;
+        return arm.controller.state() == ControllerState::kShutdown;
+      },
+      1000));
+  EXPECT_LT(std::abs(arm.rig.rig().arm()->state().qd[5]), 0.05);
+  EXPECT_TRUE(arm.saw(EventKind::kStateChanged, ControllerState::kStopping));
+}
+
+}  // namespace
+}  // namespace jointd::daemon
