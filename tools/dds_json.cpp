@@ -70,7 +70,9 @@ json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerIn
     o["command_velocity"] = a.command_velocity();
     o["command_torque"] = a.command_torque();
     o["statusword"] = a.statusword();
-    o["drive_state"] = cia402::to_string(static_cast<cia402::PowerState>(a.drive_state()));
+    // A drive that stopped talking is not "operation enabled": its last word is only history.
+    const std::string state(cia402::to_string(static_cast<cia402::PowerState>(a.drive_state())));
+    o["drive_state"] = a.comm_fault() ? "no contact (last heard: " + state + ")" : state;
     o["error_code"] = a.error_code();
     o["comm_fault"] = a.comm_fault();
     motors.push_back(std::move(o));

@@ -672,3 +672,29 @@ TEST(Controller, ShutdownMidMoveStopsOnThePathFirst) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// The finding: a 100–150 ms freeze of jointd was no fault (the drives froze on their last
+// setpoint, then the path resumed). The loop is judged by the time since its last cycle.
+TEST(Controller, AFrozenLoopIsAnOverrunFault) {
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  VectorJ q = VectorJ::Zero(6);
+  q[0] = 1.0;
+  ASSERT_TRUE(arm.send(arm.move_to(q, 0.5)).accepted());
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  arm.rig.step(0.12);  // 120 ms without a cycle: one late wake-up
+  CycleTiming late;
+  late.overrun = true;
+  arm.controller.cycle(arm.rig.now_ns(), late);
+  arm.drain();
+  EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
+  EXPECT_EQ(arm.controller.status().fault, FaultKind::kOverrun);
+  EXPECT_NEAR(arm.controller.status().fault_value, 0.124, 1e-3);
+}
+
+}  // namespace
+}  // namespace jointd::daemon

@@ -32,6 +32,7 @@ if(TARGET dds_bridge_helper)
   jointd_test(test_dds_commands dds_commands_test.cpp
     ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands jointd_dds_bridge)
   add_dependencies(test_dds_commands dds_bridge_helper jointctl)
+  jointd_test(test_dds_json dds_json_test.cpp LIBS jointd_dds_commands)
   target_compile_definitions(test_dds_commands PRIVATE
     DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 endif()
