@@ -84,6 +84,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     path_stop_limits_.max_jerk[static_cast<std::size_t>(j)] = l.jerk;
   }
   for (VectorJ& q : q_history_) q.setZero(n);
+  q_step_.setZero(n);
   qd_supervised_.setZero(n);
   status_.dofs = n;
   loop_.period_ns = seconds_to_ns(config_.period);
@@ -155,6 +156,13 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
   measure_result_ = control::servo::measure(servo_model_, *servo_, feedback_);
   // The supervisor's speed: the slope over the last kVelocityWindow cycles (one sample's
   // timing error on the drive's grid is spread over the window).
+  // One sample's step, where every drive sent a new sample this cycle (one period apart).
+  q_step_valid_ = q_history_count_ > 0;
+  for (int i = 0; i < feedback_.sample_interval.size(); ++i)
+    q_step_valid_ = q_step_valid_ && feedback_.sample_interval[i] == config_.period;
+  if (q_step_valid_)
+    q_step_ = servo_->q -
+              q_history_[static_cast<std::size_t>((q_history_count_ - 1) % kVelocityWindow)];
   q_history_[static_cast<std::size_t>(q_history_count_ % kVelocityWindow)] = servo_->q;
   ++q_history_count_;
   if (q_history_count_ > kVelocityWindow) {
@@ -656,6 +664,7 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   for (can::Bus* b : buses_) bus_off = bus_off || b->state() == can::BusState::kBusOff;
   in.bus_off = bus_off;
   in.q = &servo_->q;
+  in.q_step = q_step_valid_ && measure_result_ == transmission::Result::kOk ? &q_step_ : nullptr;
   if (state_ == ControllerState::kInactive) {
     // Power off: only what makes enabling impossible (bus, drives) is a fault; where the arm
     // stands and how the loop keeps time are not yet.
@@ -668,7 +677,8 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
     m.max_consecutive_overruns = 0;
     m.max_cycle_gap = 0;
     const safety::Verdict v = safety::supervise(m, in);
-    if (!v.ok() && v.fault != safety::FaultKind::kTransmission) fault(v, now_ns);
+    // An unreferenced or out-of-range map is no fault yet (homing, moving back); a jump is.
+    if (!v.ok() && (v.fault != safety::FaultKind::kTransmission || v.joint >= 0)) fault(v, now_ns);
     return;
   }
   const bool stopping_on_fault =

@@ -171,6 +171,8 @@ class Controller final : public ControllerPort {
   std::array<VectorJ, kVelocityWindow> q_history_;
   int q_history_count_ = 0;
   VectorJ qd_supervised_;
+  VectorJ q_step_;  // this sample's step, when every drive sent one this cycle
+  bool q_step_valid_ = false;
   std::uint64_t last_command_id_ = 0;
   std::uint64_t events_lost_ = 0;
   std::int64_t last_late_event_ns_ = -2'000'000'000;

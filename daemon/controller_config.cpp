@@ -382,6 +382,12 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
   }
   if (auto node = top("safety")) read_safety(*node, c);
   diag.throw_if_any();
+  // A sample's timing on the drive's grid reads 0.75–1.34× the true step: 1.5× the fastest
+  // allowed step between two samples is no motion.
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    s.max_step[k] = 1.5 * s.max_velocity[k] * (1.0 + s.velocity_margin) * c.period;
+  }
   derive_drive_stops(c, diag);
   diag.throw_if_any();
   return c;

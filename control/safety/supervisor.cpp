@@ -61,6 +61,12 @@ Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept 
       return {FaultKind::kDriveFault, j, static_cast<double>(axis(j).emcy_code)};
   if (!in.transmission_ok || in.q == nullptr) return {FaultKind::kTransmission, -1, 0};
   const VectorJ& q = *in.q;
+  if (in.q_step != nullptr)
+    for (int j = 0; j < m.n; ++j) {
+      const double limit = m.max_step[static_cast<std::size_t>(j)];
+      if (limit > 0 && !(std::abs((*in.q_step)[j]) <= limit))
+        return {FaultKind::kTransmission, j, (*in.q_step)[j]};
+    }
   for (int j = 0; j < m.n; ++j) {
     const auto k = static_cast<std::size_t>(j);
     // NaN compares false everywhere: test the allowed range, not its complement.

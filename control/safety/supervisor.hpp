@@ -22,6 +22,9 @@ struct SupervisorModel {
   std::array<double, kMaxJoints> min_following_error{};  // (> 0, <= following_error)
   double position_margin = 0.0;                      // allowed overshoot of [min, max] (rad / m)
   double velocity_margin = 0.25;  // allowed overspeed, as a fraction of the limit
+  // Largest joint step between two consecutive samples (one period apart) a real motion can
+  // make: more is an encoder that jumped (checked in every state, power on or off). 0: off.
+  std::array<double, kMaxJoints> max_step{};
   int max_consecutive_overruns = 3;
   // Longest time between two cycles (s) before the loop is too late to be trusted: the drives
   // held their last setpoint that long. 0: not checked.
@@ -55,6 +58,7 @@ struct SupervisorInput {
   const VectorJ* qd = nullptr;
   const VectorJ* q_setpoint = nullptr;   // null while not tracking (no following-error check)
   const VectorJ* qd_setpoint = nullptr;  // the setpoint's velocity (null: the at-rest limit)
+  const VectorJ* q_step = nullptr;       // q − q of the previous sample, one period apart
   std::array<AxisHealth, kMaxJoints> axes{};
   bool bus_off = false;
   bool transmission_ok = true;
@@ -75,7 +79,9 @@ struct Verdict {
 
 // The first violation, checked in order of severity: communication, drive faults (a CiA 402
 // fault state, or an active EMCY, which usually arrives a cycle before the statusword shows
-// the fault: both are the drive's fault, with its code), transmission, position, velocity,
+// the fault: both are the drive's fault, with its code), transmission (the map failed, or a
+// joint stepped further between two samples than any motion can: an encoder jump), position,
+// velocity,
 // following error, the loop's timing.
 Verdict supervise(const SupervisorModel& model, const SupervisorInput& in) noexcept;
 

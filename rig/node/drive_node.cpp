@@ -438,7 +438,9 @@ void DriveNode::on_sync(std::int64_t now_ns, can::Bus& out) {
     clamped = std::clamp(clamped, od_.get(obj::kSoftwarePositionLimit, 1),
                          od_.get(obj::kSoftwarePositionLimit, 2));
   if (mode_ == Mode::kCyclicPosition) limit_active_ = clamped != target_counts;
-  const double p = cia402::counts_to_position(scaling_, clamped);
+  // The drive closes its loop on its own encoder: a jump of that encoder (a fault) moves the
+  // drive's idea of where the shaft is, not the shaft.
+  const double p = cia402::counts_to_position(scaling_, clamped - encoder_offset_);
   if (!have_target_)
     previous_target_position_ = p;
   else
@@ -567,7 +569,7 @@ void DriveNode::run_state_machine(std::int64_t now_ns, can::Bus& out) {
     const auto pos_counts = od_.get(0x6064, 0);
     if (mode_ == Mode::kCyclicPosition && od_.get(0x607A, 0) != pos_counts && !have_target_) {
       target_position_ = previous_target_position_ =
-          cia402::counts_to_position(scaling_, pos_counts);
+          cia402::counts_to_position(scaling_, pos_counts - encoder_offset_);
       target_rate_ = 0.0;
     }
   }

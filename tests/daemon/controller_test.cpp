@@ -698,3 +698,33 @@ TEST(Controller, AFrozenLoopIsAnOverrunFault) {
 
 }  // namespace
 }  // namespace jointd::daemon
+namespace jointd::daemon {
+namespace {
+
+// The finding: an encoder jump of 1 000 counts made the arm move 0.025 rad at the next enable.
+// A step between two samples that no motion can make is a transmission fault (the position is
+// in doubt: category 0), named with its joint, also while the power is off; and a drive whose
+// encoder jumped holds where its shaft is (its loop closes on the same encoder).
+TEST(Controller, AnEncoderJumpIsAFaultAndMovesNothing) {
+  for (const char* robot : {"puma560", "yg1"}) {
+    std::string why;
+    const auto f = rig::parse_fault("encoder_jump:node=1:t=0.5:counts=1000", &why);
+    ASSERT_TRUE(f) << why;
+    Arm arm(robot, {*f});
+    ASSERT_TRUE(arm.boot());
+    ASSERT_TRUE(arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; },
+                              500))
+        << robot;
+    EXPECT_EQ(arm.controller.status().fault, FaultKind::kTransmission) << robot;
+    EXPECT_EQ(arm.controller.status().fault_joint, 0) << robot;
+    const VectorJ before = arm.rig.rig().arm()->state().q;
+    ASSERT_TRUE(arm.send(arm.kind(CommandKind::kResetFault)).accepted()) << robot;
+    ASSERT_TRUE(arm.enable()) << robot;
+    for (int k = 0; k < 250; ++k) arm.cycle();
+    const VectorJ after = arm.rig.rig().arm()->state().q;
+    EXPECT_LT((after - before).cwiseAbs().maxCoeff(), 1e-3) << robot;
+  }
+}
+
+}  // namespace
+}  // namespace jointd::daemon

@@ -114,6 +114,21 @@ TEST(Supervisor, ACycleGapLongerThanAllowedIsAnOverrun) {
   EXPECT_TRUE(supervise(f.m, f.in).ok());
 }
 
+// An encoder that jumps: a step between two samples no motion can make, named with its joint.
+TEST(Supervisor, AStepNoMotionCanMakeIsATransmissionFault) {
+  Fixture f;
+  f.m.max_step = {0.02, 0.02, 0.02};
+  VectorJ step = VectorJ::Zero(3);
+  f.in.q_step = &step;
+  step[1] = 0.019;
+  EXPECT_TRUE(supervise(f.m, f.in).ok());
+  step[1] = -0.0245;
+  const Verdict v = supervise(f.m, f.in);
+  EXPECT_EQ(v.fault, FaultKind::kTransmission);
+  EXPECT_EQ(v.joint, 1);
+  EXPECT_DOUBLE_EQ(v.value, -0.0245);
+}
+
 TEST(Supervisor, NoFollowingErrorCheckWhileNotTracking) {
   Fixture f;
   f.qs[0] = 0.9;
