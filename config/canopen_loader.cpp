@@ -201,6 +201,20 @@ CanopenConfig read_canopen(const YamlNode& section) {
           dc.scaling.velocity_units_per_rad_s = v->positive() / two_pi;
         dc.scaling.rated_torque_nm = sm.required("rated_torque").positive();
       }
+      if (auto h = dm.optional("homing")) {
+        // CiA 402 homing mode: speeds and acceleration at the motor (rad/s, rad/s²).
+        MapReader hm(*h);
+        cia402::HomingConfig hc;
+        const std::size_t k = hm.required("method").choice({"33", "34", "35", "37"});
+        hc.method = static_cast<std::int8_t>(k == 0 ? 33 : k == 1 ? 34 : k == 2 ? 35 : 37);
+        hc.switch_speed = hm.required("speed").positive();
+        hc.zero_speed = hc.switch_speed;
+        if (auto v = hm.optional("zero_speed")) hc.zero_speed = v->positive();
+        hc.acceleration = hm.required("acceleration").positive();
+        if (auto v = hm.optional("offset"))
+          hc.home_offset = static_cast<std::int32_t>(v->integer(-2147483648LL, 2147483647LL));
+        dc.homing = hc;
+      }
       if (auto r = dm.optional("rpdo")) n.rpdos = read_pdos(*r, canopen::PdoDirection::kRx, n.id);
       if (auto t = dm.optional("tpdo")) n.tpdos = read_pdos(*t, canopen::PdoDirection::kTx, n.id);
       try {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "daemon/api/command_check.hpp"
@@ -83,6 +84,8 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     path_stop_limits_.max_acceleration[static_cast<std::size_t>(j)] = l.acceleration;
     path_stop_limits_.max_jerk[static_cast<std::size_t>(j)] = l.jerk;
   }
+  for (int m = 0; m < n; ++m) set_homed(m, true);
+  for (int m : config_.homing_order) set_homed(m, false);
   for (VectorJ& q : q_history_) q.setZero(n);
   q_step_.setZero(n);
   qd_supervised_.setZero(n);
@@ -268,8 +271,10 @@ void Controller::hold_here() {
     const kin::JointLimits& l = config_.robot.joints[k].limits;
     input_.position_min[k] = std::min(l.position_min, q);
     input_.position_max[k] = std::max(l.position_max, q);
-    supervisor_.position_min[k] = input_.position_min[k];
-    supervisor_.position_max[k] = input_.position_max[k];
+    if (homed_[k]) {  // an unreferenced joint has no limit to widen (set_homed)
+      supervisor_.position_min[k] = input_.position_min[k];
+      supervisor_.position_max[k] = input_.position_max[k];
+    }
     input_.current_position[k] = q;
     input_.target_position[k] = q;
     setpoint_.position[j] = q;
@@ -289,11 +294,11 @@ void Controller::restore_limits() {
     const double q = input_.current_position[k];
     if (input_.position_min[k] < l.position_min && q >= l.position_min) {
       input_.position_min[k] = l.position_min;
-      supervisor_.position_min[k] = l.position_min;
+      if (homed_[k]) supervisor_.position_min[k] = l.position_min;
     }
     if (input_.position_max[k] > l.position_max && q <= l.position_max) {
       input_.position_max[k] = l.position_max;
-      supervisor_.position_max[k] = l.position_max;
+      if (homed_[k]) supervisor_.position_max[k] = l.position_max;
     }
   }
 }
@@ -373,9 +378,17 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       pending_reset_ = c;  // answered when the reset took, or with what still holds
       last_command_id_ = c.id;
       return;
+    case CommandKind::kHome:
+      if (state_ != ControllerState::kActive || motion_ != MotionState::kIdle)
+        return ack(c, AckCode::kWrongState);
+      motion_command_ = c.id;
+      start_homing(now_ns);
+      return ack(c, AckCode::kAccepted);
     case CommandKind::kMoveJoints:
     case CommandKind::kJog: {
       if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
+      if (motion_ == MotionState::kHoming) return ack(c, AckCode::kWrongState);
+      if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
       if (c.dofs != n) return ack(c, AckCode::kBadShape, -1, c.dofs);
       if (c.kind == CommandKind::kJog && motion_ == MotionState::kJogging &&
           c.velocities == input_.target_velocity && c.speed_scale == jog_speed_scale_) {
@@ -477,6 +490,88 @@ int Controller::first_coupled_violation(const planner::Trajectory& t) const {
   return -1;
 }
 
+int Controller::first_unhomed() const {
+  for (int m : config_.homing_order)
+    if (!homed_[static_cast<std::size_t>(m)]) return m;
+  return -1;
+}
+
+void Controller::set_homed(int m, bool homed) {
+  // An unreferenced joint's position means nothing: no limit applies to it until homed, and
+  // no coupled limit while any joint is unreferenced.
+  const auto k = static_cast<std::size_t>(m);
+  homed_[k] = homed;
+  const kin::JointLimits& l = config_.robot.joints[k].limits;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  supervisor_.position_min[k] = homed ? l.position_min : -kInf;
+  supervisor_.position_max[k] = homed ? l.position_max : kInf;
+  supervisor_.coupled_count = first_unhomed() < 0 ? config_.supervisor.coupled_count : 0;
+  // Nor is the dynamics' feed-forward of an unreferenced pose anything but a wrong torque.
+  servo_model_.dynamics_feedforward = first_unhomed() < 0 ? config_.feedforward : 0.0;
+}
+
+void Controller::start_homing(std::int64_t now_ns) {
+  homing_step_ = 0;
+  while (homing_step_ < config_.homing_order.size() &&
+         homed_[static_cast<std::size_t>(config_.homing_order[homing_step_])])
+    ++homing_step_;
+  if (homing_step_ >= config_.homing_order.size()) {
+    Event e;  // nothing to home
+    e.stamp_ns = now_ns;
+    e.kind = EventKind::kMotionFinished;
+    e.command_id = motion_command_;
+    emit(e);
+    return;
+  }
+  motion_ = MotionState::kHoming;
+  homing_started_ = false;
+  homing_deadline_ns_ = now_ns + seconds_to_ns(config_.homing_timeout);
+}
+
+void Controller::step_homing(std::int64_t now_ns) {
+  const int m = config_.homing_order[homing_step_];
+  const auto k = static_cast<std::size_t>(m);
+  const cia402::DriveFeedback& fb = drive_feedback_[k];
+  // The homing axis moves on its own: its setpoint follows it (no following error), the
+  // others hold where they are.
+  setpoint_.position[m] = servo_->q[m];
+  setpoint_.velocity[m] = 0;
+  setpoint_.acceleration[m] = 0;
+  if (!homing_started_) {
+    homing_started_ = fb.mode_display == cia402::Mode::kHoming;  // start bit after the mode
+    return;
+  }
+  if (fb.homing_error) {
+    fault({safety::FaultKind::kHoming, m, 0}, now_ns);
+    return;
+  }
+  if (now_ns > homing_deadline_ns_) {
+    fault({safety::FaultKind::kHoming, m, config_.homing_timeout}, now_ns);
+    return;
+  }
+  if (!(fb.homing_attained && fb.target_reached)) return;
+  // Referenced: the measured position jumped to the true one. Start over from it: setpoint,
+  // velocity estimate and the supervisor's sample history.
+  set_homed(m, true);
+  control::servo::reset(servo_model_, *servo_);
+  q_history_count_ = 0;
+  hold_here();  // motion_ idle
+  homing_started_ = false;
+  while (homing_step_ < config_.homing_order.size() &&
+         homed_[static_cast<std::size_t>(config_.homing_order[homing_step_])])
+    ++homing_step_;
+  if (homing_step_ < config_.homing_order.size()) {
+    motion_ = MotionState::kHoming;
+    homing_deadline_ns_ = now_ns + seconds_to_ns(config_.homing_timeout);
+    return;
+  }
+  Event e;
+  e.stamp_ns = now_ns;
+  e.kind = EventKind::kMotionFinished;
+  e.command_id = motion_command_;
+  emit(e);
+}
+
 void Controller::enter(ControllerState s, std::int64_t now_ns) {
   if (s == state_) return;
   Event e;
@@ -570,6 +665,7 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
       if (all) {
         enter(ControllerState::kActive, now_ns);
         hold_here();
+        if (config_.home_on_enable && first_unhomed() >= 0) start_homing(now_ns);
       } else if (now_ns > enable_deadline_ns_) {
         int late = -1;
         for (std::size_t m = 0; m < drives_.size() && late < 0; ++m)
@@ -685,7 +781,14 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
       state_ == ControllerState::kFault &&
       (fault_stop_ == FaultStop::kPath || fault_stop_ == FaultStop::kHold);
   if (state_ == ControllerState::kFault && !stopping_on_fault) return;
-  in.qd = &qd_supervised_;
+  const bool homing = motion_ == MotionState::kHoming;  // a reference jump is no motion
+  in.qd = homing ? nullptr : &qd_supervised_;
+  if (homing) {
+    in.q_step = nullptr;
+    // The homing axis moves on its own and jumps when referenced: nothing for it to follow.
+    const int m = config_.homing_order[homing_step_];
+    setpoint_.position[m] = servo_->q[m];
+  }
   in.q_setpoint = tracking() || stopping_on_fault ? &setpoint_.position : nullptr;
   in.qd_setpoint = &setpoint_.velocity;
   in.consecutive_overruns = consecutive_overruns_;
@@ -728,6 +831,10 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
     return;
   }
   restore_limits();
+  if (motion_ == MotionState::kHoming) {
+    step_homing(now_ns);
+    return;
+  }
   if (motion_ == MotionState::kIdle) return;  // holding setpoint_
   if (motion_ == MotionState::kJogging) {
     if (now_ns > jog_deadline_ns_) {
@@ -870,6 +977,14 @@ void Controller::write_drives() {
     // its own quick-stop ramp; the others go on stopping on the path.
     const bool own_stop = fault_follows && !commandable(m);
     if (own_stop) dc.request = DriveRequest::kQuickStop;
+    const bool homing_this = state_ == ControllerState::kActive &&
+                             motion_ == MotionState::kHoming &&
+                             homing_step_ < config_.homing_order.size() &&
+                             config_.homing_order[homing_step_] == i;
+    if (homing_this) {
+      dc.mode = cia402::Mode::kHoming;
+      dc.start_homing = homing_started_;
+    }
     if (follow && !own_stop && r == transmission::Result::kOk) {
       dc.position = motor_command_.position[i];
       dc.velocity = motor_command_.velocity[i];

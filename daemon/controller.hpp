@@ -102,6 +102,11 @@ class Controller final : public ControllerPort {
   bool commandable(std::size_t m) const;
   // Answers the pending reset_fault: accepted (nullopt), or refused with what still holds.
   void finish_reset(const std::optional<control::safety::Verdict>& still);
+  // Homing (CiA 402 homing mode), one drive after another in config_.homing_order.
+  void start_homing(std::int64_t now_ns);
+  void step_homing(std::int64_t now_ns);
+  void set_homed(int motor, bool homed);
+  int first_unhomed() const;  // −1: every joint referenced
   // A request's whole path (every waypoint segment): the planner's verdict, and the first
   // coupled limit it leaves (−1: none).
   struct PathCheck {
@@ -147,6 +152,10 @@ class Controller final : public ControllerPort {
   bool path_stopping_ = false;    // motion_ kStopping on the path (else the velocity stop)
   bool shutdown_requested_ = false;
   std::int64_t jog_deadline_ns_ = 0;  // a jog not renewed by then stops (deadman)
+  std::array<bool, kMaxJoints> homed_{};  // the drive's position is referenced
+  std::size_t homing_step_ = 0;           // index into config_.homing_order
+  bool homing_started_ = false;           // the homing drive was given its start bit
+  std::int64_t homing_deadline_ns_ = 0;
   double jog_speed_scale_ = 1.0;
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
 

@@ -1,5 +1,6 @@
 #include "daemon/controller_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,12 +46,20 @@ control::PidParameters read_pid(const config::YamlNode& node) {
 }
 
 void read_controller(const config::YamlNode& node, ControllerConfig& c,
-                     std::vector<std::pair<std::string, config::YamlNode>>& pid_nodes) {
+                     std::vector<std::pair<std::string, config::YamlNode>>& pid_nodes,
+                     std::optional<config::YamlNode>& homing_order) {
   config::MapReader r(node);
   if (auto v = r.optional("feedforward")) c.feedforward = v->number_in(0.0, 1.0);
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->non_negative();
   if (auto v = r.optional("enable_timeout")) c.enable_timeout = v->positive();
   if (auto v = r.optional("jog_timeout")) c.jog_timeout = v->positive();
+  if (auto h = r.optional("homing")) {
+    config::MapReader hr(*h);
+    if (auto v = hr.optional("order")) homing_order = *v;
+    if (auto v = hr.optional("on_enable")) c.home_on_enable = v->boolean();
+    if (auto v = hr.optional("timeout")) c.homing_timeout = v->positive();
+    hr.finish();
+  }
   if (auto v = r.optional("pid")) {
     if (v->is_map()) {
       for (const auto& kv : v->raw())
@@ -186,6 +195,14 @@ void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
     if (d.bus >= c.canopen.drives.size() || d.node >= c.canopen.drives[d.bus].size()) continue;
     cia402::DriveConfig& dc = c.canopen.drives[d.bus][d.node];
     if (!dc.quick_stop_option) dc.quick_stop_option = 6;
+    // Homing on an incremental encoder's mark: the drive reads the mark's motor angle there
+    // (the transmission's home_position), plus the drive entry's own offset in counts.
+    if (dc.homing && static_cast<std::size_t>(m) < c.drive_train.motors.size()) {
+      const transmission::Encoder& e = c.drive_train.motors[static_cast<std::size_t>(m)].encoder;
+      if (e.kind == transmission::EncoderKind::kIncremental)
+        dc.homing->home_offset += static_cast<std::int32_t>(
+            std::lround(e.offset * dc.scaling.counts_per_rad));
+    }
     if (!dc.quick_stop_deceleration && decel[m] > 0) dc.quick_stop_deceleration = decel[m];
     if (c.drive_position_limits && !dc.position_limits && phi_min[m] <= phi_max[m])
       dc.position_limits = cia402::PositionLimits{phi_min[m], phi_max[m]};
@@ -322,6 +339,13 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       if (!maps(node.tpdos, 0x6064))
         diag.add(can_node->line(), can_node->column(), path + ".tpdo",
                  "a mapping with position_actual", "none");
+      if (dc.homing) {
+        // Homing switches the mode in the cycle and waits for the drive to show it.
+        need(0x6060, "mode (homing: is configured)");
+        if (!maps(node.tpdos, 0x6061))
+          diag.add(can_node->line(), can_node->column(), path + ".tpdo",
+                   "a mapping with mode_display (homing: is configured)", "none");
+      }
       switch (dc.mode) {
         case cia402::Mode::kCyclicPosition:
           c.mode[mk] = AxisMode::kPosition;
@@ -356,7 +380,37 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
     }
 
   std::vector<std::pair<std::string, config::YamlNode>> pid_nodes;
-  if (auto node = top("controller")) read_controller(*node, c, pid_nodes);
+  std::optional<config::YamlNode> homing_order;
+  if (auto node = top("controller")) read_controller(*node, c, pid_nodes, homing_order);
+  // Homing order: drive names; the motors whose drive homes, in the file's order by default.
+  const auto drive_name = [&](int m) -> const std::string& {
+    const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
+    return c.canopen.buses[d.bus].nodes[d.node].name;
+  };
+  const auto homes = [&](int m) {
+    const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
+    return c.canopen.drives[d.bus][d.node].homing.has_value();
+  };
+  if (homing_order) {
+    for (std::size_t i = 0; i < homing_order->size(); ++i) {
+      const config::YamlNode e = homing_order->element(i);
+      const std::string name = e.string();
+      int motor = -1;
+      for (int m = 0; m < n; ++m)
+        if (!bound_by[static_cast<std::size_t>(m)].empty() && drive_name(m) == name) motor = m;
+      if (motor < 0 || !homes(motor))
+        problem(e, "the name of a drive with a homing: entry", name);
+      else if (std::find(c.homing_order.begin(), c.homing_order.end(), motor) !=
+               c.homing_order.end())
+        problem(e, "each drive once", name + " again");
+      else
+        c.homing_order.push_back(motor);
+    }
+  }
+  for (int m = 0; m < n; ++m)
+    if (!bound_by[static_cast<std::size_t>(m)].empty() && homes(m) &&
+        std::find(c.homing_order.begin(), c.homing_order.end(), m) == c.homing_order.end())
+      c.homing_order.push_back(m);
   for (const auto& [name, raw] : pid_nodes) {
     const config::YamlNode node(raw.raw(), raw.path(), &diag);
     int motor = -1;

@@ -44,6 +44,11 @@ struct ControllerConfig {
   double velocity_filter = 0.0;
   double enable_timeout = 2.0;  // s for every drive to reach "operation enabled"
   double jog_timeout = 0.2;     // s a jog runs without being renewed (deadman)
+  // controller.homing: the motors whose drive has `homing:` are homed in this order (motor
+  // indices; default: the file's order), each within homing_timeout; on enable if asked.
+  std::vector<int> homing_order;
+  bool home_on_enable = false;
+  double homing_timeout = 30.0;
   control::safety::SupervisorModel supervisor;
   control::safety::ReactionTable reactions = control::safety::default_reactions();
   bool drive_position_limits = false;  // write the joint box as the drives' 0x607D

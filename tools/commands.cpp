@@ -62,6 +62,10 @@ constexpr Command kCommands[] = {
      "usage: jointctl quick-stop [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
     {"reset-fault", "clear a fault whose cause is gone (fault -> inactive)", run_reset_fault,
      "usage: jointctl reset-fault [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},
+    {"home", "home the drives with incremental encoders (CiA 402 homing mode), in order", run_home,
+     "usage: jointctl home [--wait] [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
+     "  while active and at rest; with --wait also waits until every joint is referenced (or a\n"
+     "  fault); moves are refused before (\"joint 2 (shoulder) not homed\")\n"},
     {"move", "move the joints to target positions (jerk-limited, through waypoints)", run_move,
      "usage: jointctl move --positions q1,q2,... [--speed-scale S] [--sync time|phase|none]\n"
      "                     [--waypoint q1,q2,...]... [--wait] [--dds-domain N] [--timeout S]\n"

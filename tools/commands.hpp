@@ -48,6 +48,7 @@ int run_disable(Args& args, std::istream& in, std::ostream& out, std::ostream& e
 int run_stop(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_quick_stop(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_reset_fault(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_home(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_move(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_jog(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 

@@ -1,4 +1,4 @@
-// jointctl enable | disable | stop | quick-stop | reset-fault | move | jog: one command to the
+// jointctl enable | disable | stop | quick-stop | reset-fault | home | move | jog: one command to the
 // daemon over DDS (jointd/command), its ack printed as JSON; `move --wait` also waits for the
 // motion to finish (or a fault) and prints the final joint positions; `jog` renews its command
 // until Ctrl-C or --duration, then sends stop and prints that ack too.
@@ -194,6 +194,15 @@ int run_quick_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err)
 }
 int run_reset_fault(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kResetFault, "reset-fault", a, out, err);
+}
+
+int run_home(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  const bool wait = args.flag("--wait");
+  args.finish();
+  daemon::Command c;
+  c.kind = CommandKind::kHome;
+  return send_command(c, o, wait, "home", out, err);
 }
 
 int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {

@@ -20,8 +20,9 @@ enum class FaultKind : std::uint8_t {
   kOverrun,         // the cycle missed its deadline too many times in a row
   kEnableTimeout,   // a drive did not reach "operation enabled" in time
   kQuickStop,       // an operator quick stop (a fault state: reset to go on)
+  kHoming,          // a drive's homing failed (its error bit, or no home within the timeout)
 };
-inline constexpr std::size_t kFaultKindCount = static_cast<std::size_t>(FaultKind::kQuickStop) + 1;
+inline constexpr std::size_t kFaultKindCount = static_cast<std::size_t>(FaultKind::kHoming) + 1;
 std::string_view to_string(FaultKind f);
 // The kind named s ("following_error", ...); false when there is none.
 bool fault_kind_from_string(std::string_view s, FaultKind& out);

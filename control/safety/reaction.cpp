@@ -8,6 +8,7 @@ ReactionTable default_reactions() {
   t[FaultKind::kTransmission] = {0, false};
   t[FaultKind::kEnableTimeout] = {0, false};
   t[FaultKind::kPlanner] = {1, false};
+  t[FaultKind::kHoming] = {1, false};  // the homing drive moves on its own: its ramp stops it
   return t;
 }
 

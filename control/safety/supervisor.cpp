@@ -29,6 +29,8 @@ std::string_view to_string(FaultKind f) {
       return "enable_timeout";
     case FaultKind::kQuickStop:
       return "quick_stop";
+    case FaultKind::kHoming:
+      return "homing";
   }
   return "unknown";
 }

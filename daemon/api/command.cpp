@@ -18,6 +18,8 @@ std::string_view to_string(CommandKind k) {
       return "quick_stop";
     case CommandKind::kResetFault:
       return "reset_fault";
+    case CommandKind::kHome:
+      return "home";
   }
   return "unknown";
 }
@@ -42,6 +44,8 @@ std::string_view to_string(AckCode c) {
       return "fault_active";
     case AckCode::kStillStopping:
       return "still_stopping";
+    case AckCode::kNotHomed:
+      return "not_homed";
   }
   return "unknown";
 }

@@ -22,6 +22,7 @@ enum class CommandKind : std::uint8_t {
   kStop,        // jerk-limited stop, stay active
   kQuickStop,   // drives' quick stop (CiA 402), controller → kFault(kQuickStop)
   kResetFault,  // kFault → kInactive, when the cause is gone
+  kHome,        // kActive at rest: home the drives that need it, one after another
 };
 std::string_view to_string(CommandKind k);
 
@@ -50,6 +51,7 @@ enum class AckCode : std::uint8_t {
   kBusy,               // the command ring was full
   kFaultActive,        // reset_fault while the cause is still present
   kStillStopping,      // reset_fault while the fault's stop is still bringing the arm to rest
+  kNotHomed,           // a motion before the joint's incremental encoder was homed (joint)
 };
 std::string_view to_string(AckCode c);
 

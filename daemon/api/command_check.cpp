@@ -121,6 +121,9 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
       return has_joint ? std::string(buf) + " on " + joint(a.joint) : std::string(buf);
     case AckCode::kStillStopping:
       return "the arm is still stopping on its path: reset once it is at rest";
+    case AckCode::kNotHomed:
+      return (has_joint ? joint(a.joint) : std::string("a joint")) +
+             " not homed (its encoder is incremental): run jointctl home first";
     case AckCode::kPlannerRefused:
       std::snprintf(
           buf, sizeof buf, "the planner refused the move: %s",

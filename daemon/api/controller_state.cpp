@@ -34,6 +34,8 @@ std::string_view to_string(MotionState s) {
       return "jogging";
     case MotionState::kStopping:
       return "stopping";
+    case MotionState::kHoming:
+      return "homing";
   }
   return "unknown";
 }

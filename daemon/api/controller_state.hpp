@@ -32,6 +32,7 @@ enum class MotionState : std::uint8_t {
   kMoving,    // following a planned trajectory
   kJogging,   // following a velocity target
   kStopping,  // braking to rest with the jerk limits
+  kHoming,    // the drives that need it search their home, one after another
 };
 std::string_view to_string(MotionState s);
 

@@ -203,11 +203,11 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 }  // namespace
 
 DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
-  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kResetFault))
+  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kHome))
     return refuse(m,
                   "unknown command kind " + std::to_string(m.kind()) +
                       " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
-                      "6 reset_fault)",
+                      "6 reset_fault, 7 home)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
   const std::string name(daemon::to_string(kind));

@@ -728,3 +728,118 @@ TEST(Controller, AnEncoderJumpIsAFaultAndMovesNothing) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// The PUMA 560 with its incremental encoders unreferenced at power-on (the rig offsets each by
+// an unknown amount) and CiA 402 homing on the index pulse for every drive.
+std::string unreferenced_puma(const std::string& dir) {
+  std::ifstream in(robot_file("puma560"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string mode = "mode: csp\n";
+  for (std::size_t at = s.find(mode); at != std::string::npos; at = s.find(mode, at + 1)) {
+    const std::size_t line = s.rfind('\n', at) + 1;
+    const std::string indent(at - line, ' ');
+    s.insert(at + mode.size(), indent + "homing: {method: 34, speed: 6, acceleration: 60}\n");
+  }
+  // Homing switches the drive's mode (0x6060) and reads it back (0x6061) in the cycle.
+  const std::string rpdo = "map: [controlword, target_position]}";
+  for (std::size_t at = s.find(rpdo); at != std::string::npos; at = s.find(rpdo, at + 1))
+    s.replace(at, rpdo.size(), "map: [controlword, target_position, mode]}");
+  const std::string tpdo = "map: [statusword, position_actual, torque_actual]}\n";
+  for (std::size_t at = s.find(tpdo); at != std::string::npos; at = s.find(tpdo, at + 1)) {
+    const std::size_t line = s.rfind('\n', at) + 1;
+    const std::size_t dash = s.find('-', line);
+    const std::string indent(dash - line, ' ');
+    s.insert(at + tpdo.size(),
+             indent + "- {number: 2, transmission_type: 1, map: [mode_display]}\n");
+  }
+  // The index pulse half a radian ahead of the motors' zero: a search in the positive
+  // direction from the parked pose finds that mark first (an index repeats every revolution;
+  // which one is home is the installer's choice, here the first one ahead).
+  const std::string home = "home_position: 0}";
+  for (std::size_t at = s.find(home); at != std::string::npos; at = s.find(home, at + 1))
+    s.replace(at, home.size(), "home_position: 0.5}");
+  s += "rig:\n  incremental_encoders: unreferenced\n";
+  const std::string file = dir + "/puma_unreferenced.yaml";
+  std::ofstream(file) << s;
+  return file;
+}
+
+TEST(Controller, IncrementalEncodersAreHomedBeforeAnyMove) {
+  const std::string file = unreferenced_puma(::testing::TempDir());
+  InProcessRig rig(file);
+  Controller controller(load_controller_config(file), rig.controller_buses());
+  // The same harness as Arm, on the generated file.
+  std::vector<Event> events;
+  std::vector<CommandAck> acks;
+  std::uint64_t id = 0;
+  const auto cycle = [&] {
+    controller.cycle(rig.now_ns());
+    rig.step(controller.period());
+    Event e;
+    while (controller.pop_event(e)) events.push_back(e);
+    CommandAck a;
+    while (controller.pop_ack(a)) acks.push_back(a);
+  };
+  const auto send = [&](Command c) {
+    c.id = ++id;
+    c.dofs = 6;
+    if (auto refused = controller.submit(c)) return *refused;
+    for (int k = 0; k < 300; ++k) {
+      cycle();
+      for (const CommandAck& a : acks)
+        if (a.id == c.id) return a;
+    }
+    return CommandAck{};
+  };
+  controller.start_boot(rig.now_ns());
+  for (int k = 0; k < 5000 && !controller.boot_step(rig.now_ns()); ++k) rig.step(0.001);
+  ASSERT_TRUE(controller.boot_ok()) << controller.boot_report();
+  Command c;
+  c.kind = CommandKind::kEnable;
+  ASSERT_TRUE(send(c).accepted());
+  for (int k = 0; k < 500 && controller.state() != ControllerState::kActive; ++k) cycle();
+  ASSERT_EQ(controller.state(), ControllerState::kActive);
+  const VectorJ truth0 = rig.rig().arm()->state().q;
+  // Unreferenced: the measured joints are far from the truth, and moves are refused.
+  EXPECT_GT(std::abs(controller.status().joints[0].position - truth0[0]), 1e-2);
+  Command move;
+  move.kind = CommandKind::kMoveJoints;
+  move.positions[0] = 0.2;
+  CommandAck a = send(move);
+  EXPECT_EQ(a.code, AckCode::kNotHomed);
+  EXPECT_EQ(describe(a, controller.info()),
+            "joint 1 (j1) not homed (its encoder is incremental): run jointctl home first");
+  // Home: one drive after another, each to its index pulse.
+  c.kind = CommandKind::kHome;
+  ASSERT_TRUE(send(c).accepted());
+  EXPECT_EQ(controller.status().motion, MotionState::kHoming);
+  bool finished = false;
+  for (int k = 0; k < 30000 && !finished; ++k) {
+    cycle();
+
+    for (const Event& e : events) finished = finished || e.kind == EventKind::kMotionFinished;
+    ASSERT_NE(controller.state(), ControllerState::kFault)
+        << describe(events.back(), controller.info());
+  }
+  ASSERT_TRUE(finished);
+  // Referenced: measured = true within an encoder count (1000 counts/rev at the motor).
+  const VectorJ truth = rig.rig().arm()->state().q;
+  for (int j = 0; j < 6; ++j)
+    EXPECT_NEAR(controller.status().joints[static_cast<std::size_t>(j)].position, truth[j], 2e-3)
+        << j;
+  // Each joint moved only a little (less than a motor revolution through its reducer).
+  EXPECT_LT((truth - truth0).cwiseAbs().maxCoeff(), 0.2);
+  // And now it moves, ending on the target in the rig's true angles.
+  a = send(move);
+  ASSERT_TRUE(a.accepted()) << describe(a, controller.info());
+  for (int k = 0; k < 3000 && controller.status().motion != MotionState::kIdle; ++k) cycle();
+  EXPECT_NEAR(rig.rig().arm()->state().q[0], 0.2, 5e-3);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
