@@ -32,6 +32,7 @@ constexpr NamedObject kObjects[] = {
     {"error_code", {0x603F, 0, 16, false}},
     {"following_error", {0x60F4, 0, 32, true}},
     {"digital_inputs", {0x60FD, 0, 32, false}},
+    {"digital_outputs", {0x60FE, 1, 32, false}},
 };
 
 bool parse_raw_entry(const std::string& s, canopen::PdoEntry* e) {

@@ -191,7 +191,7 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
   step_lifecycle(now_ns);
   supervise(timing, now_ns);
   plan_setpoint(now_ns);
-  write_drives();
+  write_drives(now_ns);
   for (auto& m : masters_) m->send_cycle(now_ns);
   publish(now_ns, timing);
   last_cycle_ns_ = now_ns;
@@ -662,7 +662,9 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
       bool all = feedback_seen_;
       for (std::size_t m = 0; m < drives_.size(); ++m)
         all = all && drive_feedback_[m].state == PowerState::kOperationEnabled;
-      if (all) {
+      // Moves start once the brakes have had release_delay to open.
+      if (all && !brakes_engaged_ &&
+          now_ns - brakes_released_ns_ >= seconds_to_ns(config_.brake_release_delay)) {
         enter(ControllerState::kActive, now_ns);
         hold_here();
         if (config_.home_on_enable && first_unhomed() >= 0) start_homing(now_ns);
@@ -946,13 +948,10 @@ void Controller::stopped_on_path(std::int64_t now_ns) {
   }
 }
 
-void Controller::write_drives() {
+void Controller::write_drives(std::int64_t now_ns) {
   const bool fault_follows = state_ == ControllerState::kFault &&
                              (fault_stop_ == FaultStop::kPath || fault_stop_ == FaultStop::kHold);
-  const bool follow = tracking() || state_ == ControllerState::kEnabling || fault_follows;
-  transmission::Result r = transmission::Result::kOk;
-  if (follow)
-    r = control::servo::command(servo_model_, *servo_, setpoint_, feedback_, motor_command_);
+  bool follow = tracking() || state_ == ControllerState::kEnabling || fault_follows;
   DriveRequest request = DriveRequest::kDisabled;
   switch (state_) {
     case ControllerState::kEnabling:
@@ -969,10 +968,39 @@ void Controller::write_drives() {
       request = DriveRequest::kDisabled;
       break;
   }
+  // Holding brakes: released once every drive holds torque, engaged before the power goes
+  // (controller-managed: held powered engage_delay with the brake set; at once on category 0).
+  bool all_enabled = feedback_seen_, any_enabled = false;
+  for (std::size_t m = 0; m < drives_.size(); ++m) {
+    const bool on = drive_feedback_[m].state == PowerState::kOperationEnabled;
+    all_enabled = all_enabled && on;
+    any_enabled = any_enabled || on;
+  }
+  if (request == DriveRequest::kOperationEnabled) {
+    if (all_enabled && brakes_engaged_) {
+      brakes_engaged_ = false;  // drive-managed brakes open with the power: the same moment
+      brakes_released_ns_ = now_ns;
+    }
+  } else if (!brakes_engaged_) {
+    brakes_engaged_ = true;
+    brakes_engaged_ns_ = now_ns;
+  }
+  const bool power_off_now = state_ == ControllerState::kFault &&
+                             fault_stop_ == FaultStop::kPowerOff && reaction_.category == 0;
+  if (config_.brake_control == ControllerConfig::BrakeControl::kController &&
+      request == DriveRequest::kDisabled && any_enabled && !power_off_now &&
+      now_ns - brakes_engaged_ns_ < seconds_to_ns(config_.brake_engage_delay)) {
+    request = DriveRequest::kOperationEnabled;  // hold here while the brakes close
+    follow = true;
+  }
+  transmission::Result r = transmission::Result::kOk;
+  if (follow)
+    r = control::servo::command(servo_model_, *servo_, setpoint_, feedback_, motor_command_);
   for (std::size_t m = 0; m < drives_.size(); ++m) {
     const int i = static_cast<int>(m);
     cia402::DriveCommand dc;
     dc.request = request;
+    dc.brake = brakes_engaged_;
     // A drive that can no longer follow (silent, in fault, fallen out of operation) stops on
     // its own quick-stop ramp; the others go on stopping on the path.
     const bool own_stop = fault_follows && !commandable(m);

@@ -80,7 +80,7 @@ class Controller final : public ControllerPort {
   void step_lifecycle(std::int64_t now_ns);
   void supervise(const CycleTiming& timing, std::int64_t now_ns);
   void plan_setpoint(std::int64_t now_ns);
-  void write_drives();
+  void write_drives(std::int64_t now_ns);
   void publish(std::int64_t now_ns, const CycleTiming& timing);
 
   void enter(ControllerState s, std::int64_t now_ns);
@@ -156,6 +156,8 @@ class Controller final : public ControllerPort {
   std::size_t homing_step_ = 0;           // index into config_.homing_order
   bool homing_started_ = false;           // the homing drive was given its start bit
   std::int64_t homing_deadline_ns_ = 0;
+  bool brakes_engaged_ = true;  // what the drives are told (0x60FE:1 bit 0) / assumed to do
+  std::int64_t brakes_released_ns_ = 0, brakes_engaged_ns_ = 0;
   double jog_speed_scale_ = 1.0;
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
 

@@ -53,6 +53,16 @@ void read_controller(const config::YamlNode& node, ControllerConfig& c,
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->non_negative();
   if (auto v = r.optional("enable_timeout")) c.enable_timeout = v->positive();
   if (auto v = r.optional("jog_timeout")) c.jog_timeout = v->positive();
+  if (auto b = r.optional("brakes")) {
+    config::MapReader br(*b);
+    if (auto v = br.optional("control"))
+      c.brake_control = v->choice({"drive", "controller"}) == 0
+                            ? ControllerConfig::BrakeControl::kDrive
+                            : ControllerConfig::BrakeControl::kController;
+    if (auto v = br.optional("release_delay")) c.brake_release_delay = v->number_in(0.0, 5.0);
+    if (auto v = br.optional("engage_delay")) c.brake_engage_delay = v->number_in(0.0, 5.0);
+    br.finish();
+  }
   if (auto h = r.optional("homing")) {
     config::MapReader hr(*h);
     if (auto v = hr.optional("order")) homing_order = *v;
@@ -207,7 +217,11 @@ void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
     if (c.drive_position_limits && !dc.position_limits && phi_min[m] <= phi_max[m])
       dc.position_limits = cia402::PositionLimits{phi_min[m], phi_max[m]};
     try {
-      c.canopen.buses[d.bus].nodes[d.node].extra_writes = cia402::drive_boot_writes(dc);
+      auto& writes = c.canopen.buses[d.bus].nodes[d.node].extra_writes;
+      writes = cia402::drive_boot_writes(dc);
+      if (c.brake_control == ControllerConfig::BrakeControl::kController)
+        writes.push_back(canopen::sdo_write_value(0x60FE, 2, 1u, 4,
+                                                  "digital outputs mask: the brake (0x60FE:2)"));
     } catch (const std::invalid_argument& e) {
       diag.add(1, 1, "canopen.buses[" + std::to_string(d.bus) + "].drives[" +
                          std::to_string(d.node) + "]",
@@ -339,6 +353,8 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       if (!maps(node.tpdos, 0x6064))
         diag.add(can_node->line(), can_node->column(), path + ".tpdo",
                  "a mapping with position_actual", "none");
+      if (c.brake_control == ControllerConfig::BrakeControl::kController)
+        need(0x60FE, "digital_outputs (controller.brakes.control: controller)");
       if (dc.homing) {
         // Homing switches the mode in the cycle and waits for the drive to show it.
         need(0x6060, "mode (homing: is configured)");

@@ -49,6 +49,15 @@ struct ControllerConfig {
   std::vector<int> homing_order;
   bool home_on_enable = false;
   double homing_timeout = 30.0;
+  // controller.brakes: who sets the holding brakes. kDrive: each drive, whenever it does not
+  // power its motor. kController: jointd through 0x60FE:1 bit 0 (mapped in an RPDO; 0x60FE:2
+  // bit 0 hands it over at boot) — released release_delay after the drive holds torque,
+  // engaged engage_delay before the power goes (at once on category 0). Either way a move
+  // starts release_delay after the drives are enabled.
+  enum class BrakeControl : std::uint8_t { kDrive, kController };
+  BrakeControl brake_control = BrakeControl::kDrive;
+  double brake_release_delay = 0.0;
+  double brake_engage_delay = 0.0;
   control::safety::SupervisorModel supervisor;
   control::safety::ReactionTable reactions = control::safety::default_reactions();
   bool drive_position_limits = false;  // write the joint box as the drives' 0x607D

@@ -25,6 +25,7 @@ ObjectSlots::ObjectSlots() {
   keys_[slot::kCurrentActual] = key(0x6078, 0);
   keys_[slot::kFollowingError] = key(0x60F4, 0);
   keys_[slot::kDigitalInputs] = key(0x60FD, 0);
+  keys_[slot::kDigitalOutputs] = key(0x60FE, 1);
 }
 
 int ObjectSlots::find(std::uint16_t index, std::uint8_t sub) const {
@@ -68,6 +69,8 @@ ObjectType known_object_type(std::uint16_t index, std::uint8_t sub) {
     case 0x60B2:
       return {16, true};
     case 0x60FD:
+      return {32, false};
+    case 0x60FE:
       return {32, false};
     default:
       return {};

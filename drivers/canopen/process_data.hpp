@@ -27,7 +27,8 @@ inline constexpr std::uint8_t kErrorCode = 12;       // 0x603F
 inline constexpr std::uint8_t kCurrentActual = 13;   // 0x6078
 inline constexpr std::uint8_t kFollowingError = 14;  // 0x60F4
 inline constexpr std::uint8_t kDigitalInputs = 15;   // 0x60FD
-inline constexpr std::uint8_t kFirstFree = 16;
+inline constexpr std::uint8_t kDigitalOutputs = 16;  // 0x60FE:1 (bit 0: set brake)
+inline constexpr std::uint8_t kFirstFree = 17;
 }  // namespace slot
 
 struct ProcessData {

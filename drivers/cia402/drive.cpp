@@ -111,6 +111,7 @@ void Drive::write(const DriveCommand& c, const ProcessData& fb, ProcessData& out
   if (c.halt) word |= cw::kHalt;
   if (mode == Mode::kHoming && c.start_homing && machine_.enabled()) word |= cw::kHomingStart;
   out[slot::kControlword] = word;
+  out[slot::kDigitalOutputs] = c.brake ? 1 : 0;
   out[slot::kModeOfOperation] = static_cast<std::int8_t>(mode);
   const DriveScaling& s = config_.scaling;
   // Hold position while not enabled so enabling never jumps: target = actual.

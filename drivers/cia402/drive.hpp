@@ -71,6 +71,7 @@ struct DriveCommand {
   double torque = 0;         // CST target, or torque feed-forward (0x60B2)
   bool halt = false;
   bool start_homing = false;  // bit 4 while in homing mode
+  bool brake = false;         // 0x60FE:1 bit 0 (where mapped, and the drive hands it over)
 };
 
 class Drive {

@@ -23,7 +23,7 @@ void ArmAxes::View::step(const AxisCommand& c, double) {
     amp.mode = AmplifierMode::kVoltage;
     amp.value = 0.0;
   }
-  owner->command_.brake[static_cast<std::size_t>(index)] = !c.enabled || locked_;
+  owner->command_.brake[static_cast<std::size_t>(index)] = c.brake || locked_;
 }
 
 void ArmAxes::measure_all() {

@@ -28,6 +28,7 @@ class ArmAxes final : public SharedPlant {
   int size() const { return n_; }
   void advance(double h) override;
   const ArmPlantState& state() const { return state_; }
+  bool brake_engaged(int i) const { return command_.brake[static_cast<std::size_t>(i)]; }
   PlantResult last_result() const { return result_; }
 
  private:

@@ -13,6 +13,7 @@ namespace jointd::rig {
 struct AxisCommand {
   double torque = 0.0;   // N·m (DC motor) or −1..1 valve command (hydraulic)
   bool enabled = false;  // false: amplifier off (no torque, the axis coasts)
+  bool brake = false;    // holding brake engaged (a plant with one holds its shaft)
 };
 
 struct AxisMeasurement {

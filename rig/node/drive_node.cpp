@@ -137,6 +137,10 @@ void DriveNode::install_objects() {
   od_.add(0x60B2, 0, T::kI16, A::kRw, 0, true);
   od_.add(0x60F4, 0, T::kI32, A::kRo, 0, true);
   od_.add(0x60FD, 0, T::kU32, A::kRo, 0, true);
+  // Digital outputs: bit 0 sets the holding brake. Sub 2's bit 0 lets the master hold it
+  // (0x60FE:1) while the motor is powered; unpowered, the drive always holds it.
+  od_.add(0x60FE, 1, T::kU32, A::kRw, 0, true);
+  od_.add(0x60FE, 2, T::kU32, A::kRw, 0, false);
   od_.add(0x60FF, 0, T::kI32, A::kRw, 0, true);
   od_.add(obj::kSupportedDriveModes, 0, T::kU32, A::kConst,
           (1u << 5) | (1u << 7) | (1u << 8) | (1u << 9));  // homing, CSP, CSV, CST
@@ -822,7 +826,11 @@ void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
       power_ == PowerState::kOperationEnabled ||
       ((power_ == PowerState::kQuickStopActive || power_ == PowerState::kFaultReactionActive) &&
        stop_ != Stop::kCoast);
-  plant_.step({torque_command_, powered}, h);
+  // Fail-safe: the brake holds whenever the motor is not powered; the master (0x60FE:2 bit 0
+  // given) may also hold it while powered — it never opens a brake the drive would close.
+  const bool master_brake = (od_.get(0x60FE, 2) & 1) != 0;
+  const bool brake = !powered || (master_brake && (od_.get(0x60FE, 1) & 1) != 0);
+  plant_.step({torque_command_, powered, brake}, h);
   update_actuals();
   if (nmt_ == NmtState::kOperational && !silent_) {
     for (std::size_t k = 0; k < 4; ++k)

@@ -18,7 +18,9 @@
 namespace jointd::daemon {
 namespace {
 
+// A shipped arm by name, or a file by its path.
 std::string robot_file(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
   return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
 }
 
@@ -839,6 +841,84 @@ TEST(Controller, IncrementalEncodersAreHomedBeforeAnyMove) {
   ASSERT_TRUE(a.accepted()) << describe(a, controller.info());
   for (int k = 0; k < 3000 && controller.status().motion != MotionState::kIdle; ++k) cycle();
   EXPECT_NEAR(rig.rig().arm()->state().q[0], 0.2, 5e-3);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// The PUMA 560 with its holding brakes set by jointd (0x60FE:1 bit 0 in an RPDO of its own).
+std::string braked_puma(const std::string& dir) {
+  std::ifstream in(robot_file("puma560"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string rpdo = "map: [controlword, target_position]}\n";
+  for (std::size_t at = s.find(rpdo); at != std::string::npos; at = s.find(rpdo, at + 1)) {
+    const std::size_t line = s.rfind('\n', at) + 1;
+    const std::string indent(s.find('-', line) - line, ' ');
+    s.insert(at + rpdo.size(),
+             indent + "- {number: 2, transmission_type: 1, map: [digital_outputs]}\n");
+  }
+  s += "controller:\n  brakes: {control: controller, release_delay: 0.05, engage_delay: 0.05}\n";
+  const std::string file = dir + "/puma_braked.yaml";
+  std::ofstream(file) << s;
+  return file;
+}
+
+// Brakes open only once every drive holds torque, and moves wait release_delay for them; on
+// disable they close while the drives still hold, engage_delay before the power goes: the
+// arm never hangs on neither brake nor motor.
+TEST(Controller, BrakesOpenAfterTheDrivesHoldAndCloseBeforeThePowerGoes) {
+  const std::string file = braked_puma(::testing::TempDir());
+  Arm arm(file);
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  const rig::ArmAxes& axes = *arm.rig.rig().arm();
+  for (int j = 0; j < 6; ++j) ASSERT_TRUE(axes.brake_engaged(j));
+  const VectorJ q0 = axes.state().q;
+  Command c = arm.kind(CommandKind::kEnable);
+  ASSERT_TRUE(arm.send(c).accepted());
+  const auto enabled = [&] {
+    for (int j = 0; j < 6; ++j)
+      if (arm.controller.status().motors[static_cast<std::size_t>(j)].drive_state !=
+          static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled))
+        return false;
+    return true;
+  };
+  ASSERT_TRUE(arm.run_until(enabled, 500));
+  // The drives hold torque: the brakes open now, and only then the move may start.
+  EXPECT_EQ(arm.controller.state(), ControllerState::kEnabling);
+  ASSERT_TRUE(arm.run_until([&] { return !axes.brake_engaged(1); }, 5));
+  const std::int64_t released = arm.rig.now_ns();
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kActive; }, 100));
+  EXPECT_GE(arm.rig.now_ns() - released, 50'000'000 - 4'000'000);
+  // Disable at rest: the brakes close first, the drives keep holding for engage_delay.
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kDisable)).accepted());
+  ASSERT_TRUE(arm.run_until([&] { return axes.brake_engaged(1); }, 5));
+  const std::int64_t engaged = arm.rig.now_ns();
+  EXPECT_TRUE(enabled());
+  ASSERT_TRUE(arm.run_until([&] { return !enabled(); }, 100));
+  EXPECT_GE(arm.rig.now_ns() - engaged, 50'000'000 - 4'000'000);
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  // The arm never hung on neither brake nor motor: what it sags is the drive's position loop
+  // taking the weight over from the brake (4.8 mrad here against 1.0 mrad when the drive opens
+  // its brake with the power: it starts its loop on the weight at once; a drive that preloads
+  // the holding torque before opening would close the gap — not modelled yet).
+  Arm plain("puma560");
+  ASSERT_TRUE(plain.boot());
+  ASSERT_TRUE(plain.enable());
+  for (int k = 0; k < 20; ++k) plain.cycle();
+  ASSERT_TRUE(plain.send(plain.kind(CommandKind::kDisable)).accepted());
+  for (int k = 0; k < 100; ++k) plain.cycle();
+  const double sag_plain = (plain.rig.rig().arm()->state().q - q0).cwiseAbs().maxCoeff();
+  const double sag = (axes.state().q - q0).cwiseAbs().maxCoeff();
+  std::printf("sag: controller-managed brakes %.2f mrad, drive-managed %.2f mrad\n", sag * 1e3,
+              sag_plain * 1e3);
+  EXPECT_LT(sag, 1e-2);
+  EXPECT_LT(sag_plain, 2e-3);
 }
 
 }  // namespace

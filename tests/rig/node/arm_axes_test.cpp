@@ -95,6 +95,7 @@ TEST(ArmAxes, HoldingBrakesKeepTheArmUpWhileTheAmplifiersAreOff) {
       for (int i = 0; i < model.nq; ++i) {
         AxisCommand c;
         c.enabled = shoulder_enabled && i == 1;
+        c.brake = !c.enabled;  // as the drive node sets it when it manages the brake
         c.torque = 0.0;
         axes.axis(i).step(c, 2.5e-4);
       }
