@@ -13,93 +13,11 @@
 
 #include "daemon/api/command_check.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "tests/daemon/support/arm.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
 namespace {
-
-std::string robot_file(const std::string& name) {
-  return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
-}
-
-struct Arm {
-  explicit Arm(const std::string& name, const std::vector<rig::FaultSpec>& faults = {})
-      : rig(robot_file(name), faults),
-        controller(load_controller_config(robot_file(name)), rig.controller_buses()) {}
-
-  bool boot() {
-    controller.start_boot(rig.now_ns());
-    for (int k = 0; k < 5000; ++k) {
-      if (controller.boot_step(rig.now_ns())) return controller.boot_ok();
-      rig.step(0.001);
-    }
-    return false;
-  }
-  void cycle() {
-    controller.cycle(rig.now_ns());
-    rig.step(controller.period());
-    drain();
-  }
-  // Cycles until pred holds (true) or n cycles passed (false).
-  bool run_until(const std::function<bool()>& pred, int n) {
-    for (int k = 0; k < n; ++k) {
-      if (pred()) return true;
-      cycle();
-    }
-    return pred();
-  }
-  void drain() {
-    Event e;
-    while (controller.pop_event(e)) events.push_back(e);
-    CommandAck a;
-    while (controller.pop_ack(a)) acks.push_back(a);
-  }
-  // Submits and cycles until its ack (a reset_fault is answered once it took or failed).
-  CommandAck send(Command c) {
-    c.id = ++next_id;
-    if (auto refused = controller.submit(c)) return *refused;
-    for (int k = 0; k < 300; ++k) {
-      cycle();
-      for (const CommandAck& a : acks)
-        if (a.id == c.id) return a;
-    }
-    ADD_FAILURE() << "no ack for command " << c.id;
-    return {};
-  }
-  Command kind(CommandKind k) const {
-    Command c;
-    c.kind = k;
-    c.dofs = controller.config().robot.nq;
-    return c;
-  }
-  Command move_to(const VectorJ& q, double scale = 1.0) const {
-    Command c = kind(CommandKind::kMoveJoints);
-    for (int j = 0; j < q.size(); ++j) c.positions[static_cast<std::size_t>(j)] = q[j];
-    c.speed_scale = scale;
-    return c;
-  }
-  bool enable() {
-    if (!send(kind(CommandKind::kEnable)).accepted()) return false;
-    return run_until([&] { return controller.state() == ControllerState::kActive; }, 500);
-  }
-  VectorJ measured() const {
-    const Status& s = controller.status();
-    VectorJ q(s.dofs);
-    for (int j = 0; j < s.dofs; ++j) q[j] = s.joints[static_cast<std::size_t>(j)].position;
-    return q;
-  }
-  bool saw(EventKind k, ControllerState to = ControllerState::kUnconfigured) const {
-    for (const Event& e : events)
-      if (e.kind == k && (k != EventKind::kStateChanged || e.to == to)) return true;
-    return false;
-  }
-
-  InProcessRig rig;
-  Controller controller;
-  std::vector<Event> events;
-  std::vector<CommandAck> acks;
-  std::uint64_t next_id = 0;
-};
 
 TEST(Controller, BootsEveryDriveAndWaitsInactive) {
   Arm arm("puma560");
@@ -479,18 +397,6 @@ TEST(Controller, ArmParkedOutsideItsRangeIsEnabledAndMovedBack) {
 
 namespace jointd::daemon {
 namespace {
-
-// Distance from q to the polyline through the path's points (joint space, Euclidean).
-double distance_to_path(const std::vector<VectorJ>& path, const VectorJ& q) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const VectorJ d = path[i + 1] - path[i];
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((q - path[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (q - (path[i] + t * d)).norm());
-  }
-  return best;
-}
 
 struct StopOutcome {
   bool faulted = false;
