@@ -26,6 +26,7 @@
 #include "config/rig_loader.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
+#include "drivers/cia402/power_state.hpp"
 #include "drivers/util/realtime_thread.hpp"
 #include "rig/sim/configured_rig.hpp"
 
@@ -90,7 +91,7 @@ class QueueBus final : public can::Bus {
 
 void usage(std::ostream& out) {
   out << "usage: jointsim --config FILE [--bus URI] [--fault SPEC]... [--realtime]\n"
-         "                [--cycle S] [--duration S] [--rt-priority N] [--quiet]\n"
+         "                [--cycle S] [--duration S] [--rt-priority N] [--drive-states] [--quiet]\n"
          "  --config FILE  robot YAML with a canopen: section (and optional rig: plants)\n"
          "  --bus URI      serve on this bus (single-bus configs); default: the other end of\n"
          "                 the config's (udp ports swapped: the file names jointd's end):\n"
@@ -105,13 +106,16 @@ void usage(std::ostream& out) {
          "  --cycle S      virtual time per SYNC (default: 1/canopen.cycle_rate)\n"
          "  --rt-priority N  run the rig SCHED_FIFO at N with memory locked (like the drives'\n"
          "                 firmware: a descheduled rig looks like drives whose TPDOs stopped)\n"
-         "  --duration S   stop after S seconds of rig time\n";
+         "  --duration S   stop after S seconds of rig time\n"
+         "  --drive-states journal each drive's CiA 402 state changes, the loss of its master's\n"
+         "                 heartbeat (with when it was last heard) and its motor starting to move\n"
+         "                 and coming to rest, in rig time\n";
 }
 
 struct Args {
   std::string config, bus;
   std::vector<std::string> faults;
-  bool realtime = false, quiet = false;
+  bool realtime = false, quiet = false, drive_states = false;
   int rt_priority = 0;
   double cycle = 0, duration = -1;
 };
@@ -155,6 +159,8 @@ bool parse_args(int argc, char** argv, Args* a, std::string* error) {
       a->realtime = true;
     } else if (arg == "--quiet") {
       a->quiet = true;
+    } else if (arg == "--drive-states") {
+      a->drive_states = true;
     } else if (arg == "--rt-priority") {
       if (!value(&v)) return false;
       char* end = nullptr;
@@ -195,12 +201,56 @@ bool say_config_errors(const std::string& config, F&& step) {
   return false;
 }
 
+// What --drive-states last said about a node.
+struct NodeSeen {
+  cia402::PowerState power = cia402::PowerState::kNotReadyToSwitchOn;
+  bool master_lost = false;
+  bool moving = false;
+};
+
 struct ServedBus {
   std::unique_ptr<can::Bus> bus;
   std::unique_ptr<QueueBus> queue;
   rig::Rig* rig = nullptr;  // owned by the ConfiguredRig
   std::size_t logged = 0;
+  std::vector<NodeSeen> seen;
 };
+
+// --drive-states: one line per change, in rig time. Moving / at rest with hysteresis on the
+// motor's speed (moving above 2 rad/s, at rest below 0.2 rad/s: a holding loop's jitter is
+// neither).
+void print_drive_states(ServedBus& s) {
+  s.seen.resize(s.rig->size());
+  const double t = s.rig->now();
+  for (std::size_t i = 0; i < s.rig->size(); ++i) {
+    const rig::DriveNode& n = s.rig->node(i);
+    NodeSeen& seen = s.seen[i];
+    const unsigned id = n.node();
+    if (n.power() != seen.power) {
+      std::fprintf(stderr, "jointsim: t=%.6f node %u %s -> %s\n", t, id,
+                   std::string(cia402::to_string(seen.power)).c_str(),
+                   std::string(cia402::to_string(n.power())).c_str());
+      seen.power = n.power();
+    }
+    if (n.master_lost() != seen.master_lost) {
+      if (n.master_lost())
+        std::fprintf(stderr, "jointsim: t=%.6f node %u master lost, last heard t=%.6f (timeout %.3f s)\n",
+                     t, id, static_cast<double>(n.master_last_heard_ns()) * 1e-9,
+                     n.master_timeout_s());
+      else
+        std::fprintf(stderr, "jointsim: t=%.6f node %u master heard again\n", t, id);
+      seen.master_lost = n.master_lost();
+    }
+    const double v = std::abs(n.measured().velocity);
+    if (!seen.moving && v > 2.0) {
+      seen.moving = true;
+      std::fprintf(stderr, "jointsim: t=%.6f node %u moving\n", t, id);
+    } else if (seen.moving && v < 0.2) {
+      seen.moving = false;
+      std::fprintf(stderr, "jointsim: t=%.6f node %u at rest\n", t, id);
+    }
+  }
+}
 
 void print_new_faults(ServedBus& s, bool quiet) {
   const auto& log = s.rig->fault_log();
@@ -321,6 +371,7 @@ int main(int argc, char** argv) {
         s.queue->pull(s.rig->now_ns());
         s.rig->step(static_cast<double>(period_ns) * 1e-9);
         print_new_faults(s, args.quiet);
+        if (args.drive_states) print_drive_states(s);
       }
       ++cycles;
       next.tv_nsec += period_ns;
@@ -357,6 +408,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < syncs; ++k) {
           s.queue->allow_syncs(1);
           s.rig->step(cycle);
+          if (args.drive_states) print_drive_states(s);
         }
         s.queue->allow_syncs(-1);
       } else if (wall - last_sync_wall < kSyncLockNs) {
@@ -369,6 +421,7 @@ int main(int argc, char** argv) {
         continue;
       }
       print_new_faults(s, args.quiet);
+      if (args.drive_states) print_drive_states(s);
     }
     if (wall - last_step_wall >= period_ns) last_step_wall = wall;
     ++cycles;

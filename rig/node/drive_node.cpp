@@ -523,7 +523,11 @@ void DriveNode::start_stop(int option, std::int64_t now_ns) {
       stop_ = Stop::kCurrentLimit;
       break;
   }
-  control::pid_reset(velocity_pid_);
+  // The ramp drives the same velocity loop: in CSP and CSV it was running, and its integral
+  // holds the load (gravity) — keep it (bumpless; resetting it let a loaded joint sag until the
+  // integral built up again). From any other mode it starts afresh.
+  if (mode_ != Mode::kCyclicPosition && mode_ != Mode::kCyclicVelocity)
+    control::pid_reset(velocity_pid_);
 }
 
 bool DriveNode::stopping_done(std::int64_t now_ns) const {

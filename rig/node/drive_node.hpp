@@ -99,6 +99,14 @@ class DriveNode {
   const AxisMeasurement& measured() const { return measured_; }
   double torque_command() const { return torque_command_; }
   bool master_lost() const { return master_lost_; }
+  // When the master's heartbeat was last heard (−1: never, or not watched), and how long the
+  // node waits for it (0x1016:1, s; 0: not watched).
+  std::int64_t master_last_heard_ns() const {
+    return master_id_ != 0 ? consumer_.last_seen_ns(master_id_) : -1;
+  }
+  double master_timeout_s() const {
+    return master_id_ != 0 ? static_cast<double>(consumer_setting_ & 0xFFFF) * 1e-3 : 0.0;
+  }
   const DriveNodeStats& stats() const { return stats_; }
   const cia402::DriveScaling& scaling() const { return scaling_; }
 

@@ -4,6 +4,7 @@
 // configurations and flags exit 2, a bus nobody answers exits 1 naming the nodes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -22,11 +23,11 @@ namespace {
 
 const std::string kBin = std::string(JOINTD_BINARY_DIR) + "/bin/";
 
-// A DDS domain of this test process: each test (0..3) draws from its own range (ctest runs the
+// A DDS domain of this test process: each test (0..4) draws from its own range (ctest runs the
 // tests in parallel processes), pid-derived so parallel runs of the suite rarely meet; all
-// within 100..231 (232 is the last domain the RTPS port formula allows).
+// within 100..229 (232 is the last domain the RTPS port formula allows).
 int domain_for(int test) {
-  return 100 + 33 * test + getpid() % 33;
+  return 100 + 26 * test + getpid() % 26;
 }
 
 RunResult jointctl(const std::vector<std::string>& words, int domain) {
@@ -318,6 +319,88 @@ TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   EXPECT_LT(lines, static_cast<std::uint64_t>(kCommands) / 4) << "the flood was not folded";
   EXPECT_NE(jd.err.find("more refusals of kind bad_shape"), std::string::npos) << jd.err;
   EXPECT_NE(jd.err.find("more refusals of kind wrong_state"), std::string::npos) << jd.err;
+}
+
+// The rig time (s) of jointsim's first --drive-states line matching `pattern` (its first
+// group is more text to return in *rest), or NaN.
+double sim_line(const std::string& err, const std::string& pattern, std::smatch* m = nullptr) {
+  const std::regex re("jointsim: t=([0-9.]+) " + pattern);
+  std::smatch found;
+  if (!std::regex_search(err, found, re)) return std::nan("");
+  if (m) *m = found;
+  return std::stod(found[1]);
+}
+
+// Host death: jointd SIGKILLed mid-move (no stop, no disable, nothing more on the bus). Every
+// drive in jointsim stops by itself: its heartbeat consumer (0x1016:1, the file's
+// master_timeout, 0.2 s) times out, the drive's 0x6007 reaction faults it and the fault
+// reaction brings the motor to rest — observed from jointsim's side (--drive-states), in rig
+// time, each line waited for with a deadline.
+TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
+  const int domain = domain_for(3);
+  const int sim_port = free_udp_port(), jd_port = free_udp_port();
+  Child sim, jd;
+  ASSERT_TRUE(sim.start(
+      {kBin + "jointsim", "--config",
+       std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
+       "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
+       "--realtime", "--drive-states"}));
+  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+  ASSERT_TRUE(jd.start(
+      {kBin + "jointd", "--config", "puma560", "--bus",
+       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
+       "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  r = jointctl({"move", "--positions", "1.5,-1.2,1.5,2.0,-1.2,3.0", "--speed-scale", "0.5"},
+               domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  for (int node = 1; node <= 6; ++node)
+    ASSERT_TRUE(sim.wait_for("node " + std::to_string(node) + " moving", 10))
+        << "node " << node << " never moved\n" << sim.err;
+  const std::size_t before = sim.err.size();
+  ASSERT_EQ(sim.err.find("master lost"), std::string::npos) << sim.err;
+  kill(jd.pid, SIGKILL);
+  EXPECT_EQ(jd.wait_exit(5), -1);  // killed, not exited
+  for (int node = 1; node <= 6; ++node) {
+    const std::string id = "node " + std::to_string(node) + " ";
+    // The drive's fault reaction has ended once it reports fault.
+    ASSERT_TRUE(sim.wait_for_after(id + "fault reaction active -> fault", before, 5))
+        << sim.err.substr(before);
+    const std::string after = sim.err.substr(before);
+    std::smatch m;
+    const double lost =
+        sim_line(after, id + R"(master lost, last heard t=([0-9.]+) \(timeout ([0-9.]+) s\))", &m);
+    ASSERT_FALSE(std::isnan(lost)) << after;
+    const double heard = std::stod(m[2]), timeout = std::stod(m[3]);
+    const double reacted = sim_line(after, id + "operation enabled -> fault reaction active");
+    EXPECT_NEAR(timeout, 0.2, 1e-9) << "the file's master_timeout";
+    // The consumer fires at its timeout after the last heartbeat (jointd's every 10 ms; the
+    // rig checks every 0.5 ms step) and the drive leaves operation enabled at once.
+    EXPECT_LE(lost - heard, timeout + 0.005) << id;
+    EXPECT_GE(lost - heard, timeout - 0.005) << id;
+    ASSERT_FALSE(std::isnan(reacted)) << after;
+    EXPECT_LE(std::abs(reacted - lost), 0.002) << id;
+    // The motor's last "at rest" after the kill, with nothing moving after it: within the
+    // heartbeat time (the drive holds its last target once no RPDO comes) plus, at most, the
+    // fault reaction's ramp.
+    double rest = std::nan(""), moved = -1;
+    const std::regex line(R"(jointsim: t=([0-9.]+) )" + id + "(at rest|moving)");
+    for (std::sregex_iterator it(after.begin(), after.end(), line), end; it != end; ++it) {
+      if ((*it)[2] == "at rest")
+        rest = std::stod((*it)[1]);
+      else
+        moved = std::stod((*it)[1]);
+    }
+    ASSERT_FALSE(std::isnan(rest)) << id << "never at rest\n" << after;
+    EXPECT_LT(moved, rest) << id << "moving again after it stopped\n" << after;
+    EXPECT_LE(rest - heard, timeout + 0.005) << id << "not at rest within the heartbeat time\n" << after;
+    std::printf("%sheartbeat lost %.4f s and at rest %.4f s after the last heartbeat\n",
+                id.c_str(), lost - heard, rest - heard);
+  }
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(sim.wait_exit(10), 0);
 }
 
 }  // namespace

@@ -58,6 +58,17 @@ struct Child {
     }
     return false;
   }
+  // Like wait_for, for text that appears at or after offset `from` of err.
+  bool wait_for_after(const std::string& text, std::size_t from, double seconds) {
+    const std::int64_t end = mono_ns() + static_cast<std::int64_t>(seconds * 1e9);
+    while (mono_ns() < end) {
+      read_err();
+      if (err.find(text, from) != std::string::npos) return true;
+      pollfd pf{err_fd, POLLIN, 0};
+      poll(&pf, 1, 20);
+    }
+    return false;
+  }
   // Waits for exit (kills after `seconds`); returns the exit status or -1.
   int wait_exit(double seconds) {
     const std::int64_t end = mono_ns() + static_cast<std::int64_t>(seconds * 1e9);
