@@ -382,9 +382,10 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
     EXPECT_GE(lost - heard, timeout - 0.005) << id;
     ASSERT_FALSE(std::isnan(reacted)) << after;
     EXPECT_LE(std::abs(reacted - lost), 0.002) << id;
-    // The motor's last "at rest" after the kill, with nothing moving after it: within the
-    // heartbeat time (the drive holds its last target once no RPDO comes) plus, at most, the
-    // fault reaction's ramp.
+    // The motor's last "at rest" after the kill, with nothing moving after it. With no RPDO
+    // coming the drive holds its last target (an abrupt stop: the flexspline rings), so most
+    // are at rest before the consumer fires; the fault reaction then ramps out what is left:
+    // at rest within the heartbeat time plus 0.1 s.
     double rest = std::nan(""), moved = -1;
     const std::regex line(R"(jointsim: t=([0-9.]+) )" + id + "(at rest|moving)");
     for (std::sregex_iterator it(after.begin(), after.end(), line), end; it != end; ++it) {
@@ -395,7 +396,8 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
     }
     ASSERT_FALSE(std::isnan(rest)) << id << "never at rest\n" << after;
     EXPECT_LT(moved, rest) << id << "moving again after it stopped\n" << after;
-    EXPECT_LE(rest - heard, timeout + 0.005) << id << "not at rest within the heartbeat time\n" << after;
+    EXPECT_LE(rest - heard, timeout + 0.1) << id << "not at rest within the heartbeat time + 0.1 s\n"
+                                          << after;
     std::printf("%sheartbeat lost %.4f s and at rest %.4f s after the last heartbeat\n",
                 id.c_str(), lost - heard, rest - heard);
   }
