@@ -405,5 +405,72 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
   EXPECT_EQ(sim.wait_exit(10), 0);
 }
 
+// A jog whose client dies: jointd on its in-process rig, `jointctl jog` renewing the jog every
+// 50 ms, then SIGKILL to jointctl (no stop sent). The deadman (controller.jog_timeout, 0.2 s)
+// stops the arm on its path: the status says at rest, state active, within 0.2 s plus the stop
+// plus DDS's delivery — and it was jogging before. Waited for on the status topic, no sleeps.
+TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
+  const int domain = domain_for(4);
+  Child jd;
+  ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
+                        "120", "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+  RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  dds::ParticipantOptions po;
+  po.domain_id = domain;
+  tools::DdsClient client(po);
+  ASSERT_TRUE(client.wait_info(tools::Clock::now() + std::chrono::seconds(20)));
+  Child jog;
+  ASSERT_TRUE(jog.start({kBin + "jointctl", "jog", "--velocities", "0.5,0,0,0,0,0",
+                         "--dds-domain", std::to_string(domain), "--timeout", "10"}));
+  const auto state_of = [](const jointd_msgs::Status& st) {
+    return static_cast<daemon::ControllerState>(st.state());
+  };
+  const auto motion_of = [](const jointd_msgs::Status& st) {
+    return static_cast<daemon::MotionState>(st.motion());
+  };
+  jointd_msgs::Status st;
+  // Jogging at speed (the setpoint has reached 0.5 rad/s), for a while (1 s of renewals).
+  bool jogging = false;
+  tools::Clock::time_point at_speed{};
+  const auto deadline = tools::Clock::now() + std::chrono::seconds(30);
+  while (tools::Clock::now() < deadline && client.next_status(st, deadline)) {
+    const bool fast = motion_of(st) == daemon::MotionState::kJogging && !st.joints().empty() &&
+                      std::abs(st.joints()[0].setpoint_velocity() - 0.5) < 1e-9;
+    if (fast && !jogging) at_speed = tools::Clock::now();
+    jogging = fast;
+    if (jogging && tools::Clock::now() - at_speed > std::chrono::seconds(1)) break;
+  }
+  ASSERT_TRUE(jogging) << "never jogging at 0.5 rad/s; jointctl: " << jog.err;
+  EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
+  EXPECT_GT(st.joints()[0].velocity(), 0.4) << "the arm itself moving";
+  const double moving_at = st.joints()[0].position();
+  kill(jog.pid, SIGKILL);
+  const auto killed = tools::Clock::now();
+  EXPECT_EQ(jog.wait_exit(5), -1);  // killed: no stop sent
+  bool rest = false;
+  const auto stop_deadline = killed + std::chrono::seconds(5);
+  while (!rest && client.next_status(st, stop_deadline))
+    rest = state_of(st) == daemon::ControllerState::kActive &&
+           motion_of(st) == daemon::MotionState::kIdle && std::abs(st.joints()[0].velocity()) < 0.01;
+  const double elapsed =
+      std::chrono::duration<double>(tools::Clock::now() - killed).count();
+  ASSERT_TRUE(rest) << "not at rest 5 s after the jog client was killed: state "
+                    << int(st.state()) << " motion " << int(st.motion());
+  // The deadman 0.2 s; the stop on the path from 0.5 rad/s at j1's 5 rad/s², 50 rad/s³: 0.2 s;
+  // DDS and the status period: 0.3 s.
+  EXPECT_LT(elapsed, 0.2 + 0.2 + 0.3);
+  EXPECT_GT(st.joints()[0].position(), moving_at);  // it went on a little, then stopped
+  std::printf("at rest, active, %.3f s after the jog client was killed\n", elapsed);
+  // Still active and at rest a moment later (nothing else happened).
+  ASSERT_TRUE(client.next_status(st, tools::Clock::now() + std::chrono::seconds(2)));
+  EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
+  kill(jd.pid, SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  EXPECT_NE(jd.err.find("state stopping -> active"), std::string::npos) << jd.err;
+  EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
+}
+
 }  // namespace
 }  // namespace jointd::test
