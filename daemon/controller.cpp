@@ -628,6 +628,12 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   }
   drives_at_rest_cycles_ = 0;
   disable_after_stop_ = false;
+  enter(ControllerState::kFault, now_ns);
+  emit(fault_event(v, reaction_.category, fault_stop_ == FaultStop::kPath, now_ns));
+}
+
+Event Controller::fault_event(const safety::Verdict& v, std::uint8_t category, bool path,
+                              std::int64_t now_ns) const {
   Event e;
   e.stamp_ns = now_ns;
   e.kind = EventKind::kFault;
@@ -635,11 +641,10 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   e.joint = v.joint;
   e.value = v.value;
   e.coupled = v.coupled;
-  e.category = reaction_.category;
-  e.path = fault_stop_ == FaultStop::kPath;
+  e.category = category;
+  e.path = path;
   if (v.fault == safety::FaultKind::kDriveFault) e.code = static_cast<std::uint32_t>(v.value);
-  enter(ControllerState::kFault, now_ns);
-  emit(e);
+  return e;
 }
 
 void Controller::finish_reset(const std::optional<safety::Verdict>& still) {
@@ -723,16 +728,7 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
             }
           }
           finish_reset(still);
-          Event e;
-          e.stamp_ns = now_ns;
-          e.kind = EventKind::kFault;
-          e.fault = still.fault;
-          e.joint = still.joint;
-          e.value = still.value;
-          e.category = reaction_.category;
-          if (still.fault == safety::FaultKind::kDriveFault)
-            e.code = static_cast<std::uint32_t>(still.value);
-          emit(e);
+          emit(fault_event(still, reaction_.category, false, now_ns));
         }
       }
       if (fault_stop_ == FaultStop::kDrives && reaction_.category == 1) {
@@ -807,15 +803,7 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
     fault_stop_ = FaultStop::kPowerOff;
     motion_ = MotionState::kIdle;
     path_stopping_ = false;
-    Event e;
-    e.stamp_ns = now_ns;
-    e.kind = EventKind::kFault;
-    e.fault = v.fault;
-    e.joint = v.joint;
-    e.value = v.value;
-    e.coupled = v.coupled;
-    e.category = 0;
-    emit(e);
+    emit(fault_event(v, 0, false, now_ns));
   }
 }
 

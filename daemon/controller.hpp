@@ -85,6 +85,9 @@ class Controller final : public ControllerPort {
 
   void enter(ControllerState s, std::int64_t now_ns);
   void fault(control::safety::Verdict v, std::int64_t now_ns);
+  // The event that tells clients of verdict v and the stop it gets.
+  Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
+                    std::int64_t now_ns) const;
   void emit(const Event& e);
   void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
            std::uint8_t detail = 0);
