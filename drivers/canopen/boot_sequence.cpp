@@ -1,5 +1,6 @@
 #include "drivers/canopen/boot_sequence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,11 +16,6 @@ std::int64_t to_ns(double s) {
 }
 std::uint32_t to_ms(double s) {
   return static_cast<std::uint32_t>(std::llround(s * 1e3));
-}
-std::string hex(std::uint32_t v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
 }
 }  // namespace
 
@@ -73,14 +69,23 @@ BootSequence::BootSequence(BusConfig bus) : bus_(std::move(bus)) {
 
 void BootSequence::start(std::int64_t now_ns) {
   started_ = true;
-  for (Node& n : nodes_) {
-    n.started_ns = now_ns;
-    n.next_write = 0;
-    n.detail.clear();
-    n.sdo.reset();
-    n.sdo_started = false;
-    enter(n, BootStep::kResetCommunication, now_ns);
-  }
+  for (Node& n : nodes_) begin(n, now_ns);
+}
+
+void BootSequence::restart_node(std::size_t i, std::int64_t now_ns) {
+  started_ = true;
+  begin(nodes_[i], now_ns);
+}
+
+void BootSequence::begin(Node& n, std::int64_t now_ns) {
+  n.running = true;
+  n.started_ns = now_ns;
+  n.next_write = 0;
+  n.failure = Failure::kNone;
+  n.failed_step = BootStep::kDone;
+  n.sdo.reset();
+  n.sdo_started = false;
+  enter(n, BootStep::kResetCommunication, now_ns);
 }
 
 void BootSequence::enter(Node& n, BootStep s, std::int64_t now_ns) {
@@ -101,33 +106,70 @@ void BootSequence::enter(Node& n, BootStep s, std::int64_t now_ns) {
   }
 }
 
-void BootSequence::fail(Node& n, std::string detail, std::int64_t now_ns) {
+void BootSequence::fail(Node& n, Failure why, std::int64_t now_ns) {
   n.failed_step = n.step;
   n.step = BootStep::kFailed;
-  n.detail = std::move(detail);
+  n.failure = why;
+  n.sdo_state = n.sdo.state();
+  n.sdo_abort = n.sdo.abort_code();
+  n.sdo_index = n.sdo.index();
+  n.sdo_sub = n.sdo.sub();
+  n.sdo_attempts = n.sdo.attempts();
   n.ended_ns = now_ns;
 }
 
-std::string BootSequence::sdo_failure(const Node& n, const std::string& what) const {
-  const std::uint32_t code = n.sdo.abort_code();
-  const std::string obj = hex(n.sdo.index(), 4) + ":" + std::to_string(n.sdo.sub());
-  if (n.sdo.state() == SdoState::kAborted)
-    return what + " (" + obj + "): SDO abort " + hex(code, 8) + " " +
-           std::string(sdo_abort_text(code));
-  if (code == sdo_abort::kTimeout) {
-    char b[96];
-    std::snprintf(b, sizeof b, "no SDO response within %.3g s (%d attempts)",
-                  n.config->timeouts.sdo_s, n.sdo.attempts());
-    return what + " (" + obj + "): " + b;
+std::size_t BootSequence::format_detail(const Node& n, char* buf, std::size_t size) const {
+  const NodeConfig& c = *n.config;
+  int len = 0;
+  switch (n.failure) {
+    case Failure::kNone:
+      len = std::snprintf(buf, size, "%s", "");
+      break;
+    case Failure::kNoBootUp:
+      len = std::snprintf(buf, size,
+                          "no boot-up message (0x%03X) within %.3g s after NMT reset communication",
+                          0x700 + c.id, c.timeouts.boot_up_s);
+      break;
+    case Failure::kDeviceType:
+      len = std::snprintf(buf, size,
+                          "device type 0x%08X does not match the configured 0x%08X (mask 0x%08X)",
+                          n.device_type, c.expected_device_type.value_or(0), c.device_type_mask);
+      break;
+    case Failure::kSdo: {
+      const bool reading = n.failed_step == BootStep::kReadDeviceType;
+      const char* what = reading ? "reading device type" : n.writes[n.next_write].what.c_str();
+      const char* verb = reading ? "" : "writing ";
+      const std::string_view text = sdo_abort_text(n.sdo_abort);
+      if (n.sdo_state == SdoState::kAborted)
+        len = std::snprintf(buf, size, "%s%s (0x%04X:%u): SDO abort 0x%08X %.*s", verb, what,
+                            n.sdo_index, n.sdo_sub, n.sdo_abort, static_cast<int>(text.size()),
+                            text.data());
+      else if (n.sdo_abort == sdo_abort::kTimeout)
+        len = std::snprintf(buf, size,
+                            "%s%s (0x%04X:%u): no SDO response within %.3g s (%d attempts)", verb,
+                            what, n.sdo_index, n.sdo_sub, c.timeouts.sdo_s, n.sdo_attempts);
+      else
+        len = std::snprintf(buf, size,
+                            "%s%s (0x%04X:%u): SDO protocol error, sent abort 0x%08X %.*s", verb,
+                            what, n.sdo_index, n.sdo_sub, n.sdo_abort,
+                            static_cast<int>(text.size()), text.data());
+      break;
+    }
+    case Failure::kNotOperational:
+      len = std::snprintf(buf, size,
+                          "no heartbeat reporting operational within %.3g s of NMT start",
+                          c.timeouts.operational_s);
+      break;
   }
-  return what + " (" + obj + "): SDO protocol error, sent abort " + hex(code, 8) + " " +
-         std::string(sdo_abort_text(code));
+  if (len < 0) len = 0;
+  return size == 0 ? 0 : std::min(static_cast<std::size_t>(len), size - 1);
 }
 
 void BootSequence::on_frame(const can::CanFrame& f, std::int64_t now_ns) {
   Heartbeat hb;
   const bool is_hb = decode_heartbeat(f, &hb) == DecodeResult::kOk;
   for (Node& n : nodes_) {
+    if (!n.running) continue;
     if (is_hb && hb.node == n.config->id) {
       if (n.step == BootStep::kWaitBootUp && hb.state == NmtState::kBootUp)
         enter(n, BootStep::kReadDeviceType, now_ns);
@@ -141,7 +183,13 @@ void BootSequence::on_frame(const can::CanFrame& f, std::int64_t now_ns) {
 
 void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
   if (!started_) start(now_ns);
+  send_due(now_ns, bus);
+  bus.flush();
+}
+
+void BootSequence::send_due(std::int64_t now_ns, can::Bus& bus) {
   for (Node& n : nodes_) {
+    if (!n.running) continue;
     const NodeConfig& c = *n.config;
     switch (n.step) {
       case BootStep::kResetCommunication:
@@ -149,13 +197,7 @@ void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
         enter(n, BootStep::kWaitBootUp, now_ns);
         break;
       case BootStep::kWaitBootUp:
-        if (now_ns >= n.step_deadline_ns) {
-          char b[128];
-          std::snprintf(b, sizeof b,
-                        "no boot-up message (0x%03X) within %.3g s after NMT reset communication",
-                        0x700 + c.id, c.timeouts.boot_up_s);
-          fail(n, b, now_ns);
-        }
+        if (now_ns >= n.step_deadline_ns) fail(n, Failure::kNoBootUp, now_ns);
         break;
       case BootStep::kReadDeviceType:
         if (!n.sdo_started) {
@@ -165,16 +207,13 @@ void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
           n.device_type = n.sdo.data_u32();
           if (c.expected_device_type && (n.device_type & c.device_type_mask) !=
                                             (*c.expected_device_type & c.device_type_mask)) {
-            fail(n,
-                 "device type " + hex(n.device_type, 8) + " does not match the configured " +
-                     hex(*c.expected_device_type, 8) + " (mask " + hex(c.device_type_mask, 8) + ")",
-                 now_ns);
+            fail(n, Failure::kDeviceType, now_ns);
           } else {
             n.sdo.reset();
             enter(n, n.writes.empty() ? BootStep::kStart : BootStep::kConfigure, now_ns);
           }
         } else if (n.sdo.finished()) {
-          fail(n, sdo_failure(n, "reading device type"), now_ns);
+          fail(n, Failure::kSdo, now_ns);
         }
         break;
       case BootStep::kConfigure: {
@@ -187,7 +226,7 @@ void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
           n.sdo_started = false;
           if (++n.next_write == n.writes.size()) enter(n, BootStep::kStart, now_ns);
         } else if (n.sdo.finished()) {
-          fail(n, sdo_failure(n, "writing " + w.what), now_ns);
+          fail(n, Failure::kSdo, now_ns);
         }
         break;
       }
@@ -199,13 +238,7 @@ void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
           enter(n, BootStep::kDone, now_ns);
         break;
       case BootStep::kWaitOperational:
-        if (now_ns >= n.step_deadline_ns) {
-          char b[128];
-          std::snprintf(b, sizeof b,
-                        "no heartbeat reporting operational within %.3g s of NMT start",
-                        c.timeouts.operational_s);
-          fail(n, b, now_ns);
-        }
+        if (now_ns >= n.step_deadline_ns) fail(n, Failure::kNotOperational, now_ns);
         break;
       case BootStep::kDone:
       case BootStep::kFailed:
@@ -215,18 +248,17 @@ void BootSequence::step(std::int64_t now_ns, can::Bus& bus) {
     can::CanFrame f;
     while (n.sdo.poll(now_ns, &f)) bus.send(f);
   }
-  bus.flush();
 }
 
 bool BootSequence::finished() const {
   for (const Node& n : nodes_)
-    if (n.step != BootStep::kDone && n.step != BootStep::kFailed) return false;
+    if (n.running && n.step != BootStep::kDone && n.step != BootStep::kFailed) return false;
   return started_;
 }
 
 bool BootSequence::all_ok() const {
   for (const Node& n : nodes_)
-    if (n.step != BootStep::kDone) return false;
+    if (n.running && n.step != BootStep::kDone) return false;
   return true;
 }
 
@@ -238,9 +270,12 @@ std::vector<NodeBootReport> BootSequence::reports() const {
     x.name = n.config->name;
     x.ok = n.step == BootStep::kDone;
     x.failed_step = n.step == BootStep::kFailed ? n.failed_step : n.step;
-    x.detail = n.step == BootStep::kFailed ? n.detail
-               : x.ok                      ? "operational"
-                                           : "still at " + std::string(to_string(n.step));
+    if (n.step == BootStep::kFailed) {
+      char b[320];
+      x.detail.assign(b, format_detail(n, b, sizeof b));
+    } else {
+      x.detail = x.ok ? "operational" : "still at " + std::string(to_string(n.step));
+    }
     x.device_type = n.device_type;
     x.elapsed_s = static_cast<double>(n.ended_ns - n.started_ns) * 1e-9;
     r.push_back(std::move(x));
@@ -248,20 +283,39 @@ std::vector<NodeBootReport> BootSequence::reports() const {
   return r;
 }
 
+std::size_t BootSequence::format_node_report(std::size_t i, char* buf, std::size_t size) const {
+  if (size == 0) return 0;
+  const Node& n = nodes_[i];
+  std::size_t len = 0;
+  const auto put = [&](int written) {
+    if (written > 0) len = std::min(len + static_cast<std::size_t>(written), size - 1);
+  };
+  put(std::snprintf(buf, size, "bus %s node %u", bus_.name.c_str(), n.config->id));
+  if (!n.config->name.empty())
+    put(std::snprintf(buf + len, size - len, " (%s)", n.config->name.c_str()));
+  if (n.step == BootStep::kDone) {
+    put(std::snprintf(buf + len, size - len, ": operational after %.3f s, device type 0x%08X",
+                      static_cast<double>(n.ended_ns - n.started_ns) * 1e-9, n.device_type));
+  } else if (n.step == BootStep::kFailed) {
+    const std::string_view step = to_string(n.failed_step);
+    put(std::snprintf(buf + len, size - len, ": failed at %.*s: ", static_cast<int>(step.size()),
+                      step.data()));
+    len += format_detail(n, buf + len, size - len);
+  } else {
+    const std::string_view step = to_string(n.step);
+    put(std::snprintf(buf + len, size - len, ": failed at %.*s: still at %.*s",
+                      static_cast<int>(step.size()), step.data(), static_cast<int>(step.size()),
+                      step.data()));
+  }
+  return len;
+}
+
 std::string BootSequence::report_text() const {
   std::string s;
-  for (const NodeBootReport& r : reports()) {
-    char head[96];
-    std::snprintf(head, sizeof head, "bus %s node %u", bus_.name.c_str(), r.node);
-    s += head;
-    if (!r.name.empty()) s += " (" + r.name + ")";
-    if (r.ok) {
-      std::snprintf(head, sizeof head, ": operational after %.3f s, device type 0x%08X\n",
-                    r.elapsed_s, r.device_type);
-      s += head;
-    } else {
-      s += ": failed at " + std::string(to_string(r.failed_step)) + ": " + r.detail + "\n";
-    }
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    char line[512];
+    s.append(line, format_node_report(i, line, sizeof line));
+    s += '\n';
   }
   return s;
 }

@@ -53,11 +53,15 @@ Master::Master(BusConfig config_in, can::Bus& bus, double cycle_period_s)
       ++n.tpdo_count;
     }
     n.sdo.configure(c.id, SdoTiming{to_ns(c.timeouts.sdo_s), c.timeouts.sdo_retries});
-    consumer_.watch(c.id, to_ns(c.heartbeat_timeout_s));
+    n.heartbeat_timeout_ns = to_ns(c.heartbeat_timeout_s);
+    n.heartbeat_expected = c.heartbeat_producer_s > 0;
+    consumer_.watch(c.id, n.heartbeat_timeout_ns);
   }
   if (!problems.empty())
     throw std::invalid_argument("CANopen bus " + config.name + ": " +
                                 problems.substr(0, problems.size() - 2));
+  reboot_ = std::make_unique<BootSequence>(config_);
+  bus_off_events_seen_ = bus_.counters().bus_off_events;
   cycle_ns_ = to_ns(cycle_period_s);
   sync_ = SyncProducer(cycle_ns_, config.sync_counter_overflow);
   heartbeat_ = HeartbeatProducer(config.master_node_id, to_ns(config.master_heartbeat_s));
@@ -83,6 +87,9 @@ void Master::process_rx(std::int64_t now_ns) {
     }
     const FrameClass c = classify(f);
     Node* n = c.node ? find(c.node) : nullptr;
+    if (reboots_running_ > 0 &&
+        (c.kind == FrameKind::kHeartbeat || c.kind == FrameKind::kSdoResponse))
+      reboot_->on_frame(f, now_ns);  // a node being booted again: its boot-up, SDO answers
     switch (c.kind) {
       case FrameKind::kTpdo:
         if (n) {
@@ -94,6 +101,7 @@ void Master::process_rx(std::int64_t now_ns) {
               ++n->status.tpdos_received;
               n->status.last_tpdo_ns = now_ns;
               n->syncs_at_last_tpdo = sync_.sent();
+              if (n->reboot_awaits_tpdo) finish_reboot(*n);  // a fresh image: trusted again
             } else {
               ++n->status.tpdo_errors;
             }
@@ -108,7 +116,12 @@ void Master::process_rx(std::int64_t now_ns) {
         if (n) {
           n->status.nmt = consumer_.state(c.node);
           n->status.heartbeat_lost = false;
-          if (ev == HeartbeatConsumer::Event::kBootUp) n->status.rebooted = true;
+          n->status.unheard_since_bus_off = false;
+          if (ev == HeartbeatConsumer::Event::kBootUp) {
+            n->status.rebooted = true;
+            // Booted again on purpose: what it reported before is history.
+            if (n->reboot == RebootResult::kRunning) n->status.emcy_active = false;
+          }
         }
         break;
       }
@@ -134,7 +147,21 @@ void Master::process_rx(std::int64_t now_ns) {
         break;
     }
   }
+  // Back from bus-off (the back-end's own recovery: the kernel's restart, a reopened socket):
+  // every node's state is unknown until its heartbeat is heard again.
+  const can::BusCounters& counters = bus_.counters();
+  if (counters.bus_off_events != bus_off_events_seen_ && bus_.state() != can::BusState::kBusOff) {
+    bus_off_events_seen_ = counters.bus_off_events;
+    for (Node& n : nodes_)
+      if (n.heartbeat_expected) n.status.unheard_since_bus_off = true;
+  }
   for (Node& n : nodes_) {
+    // Operational again but no TPDO within the allowed SYNCs: the re-boot ends with the stall.
+    if (n.reboot_awaits_tpdo && sync_.sent() - n.syncs_at_reboot > config_.tpdo_timeout_syncs + 1) {
+      finish_reboot(n);
+      n.status.tpdo_stale = true;
+      ++n.status.tpdo_stalls;
+    }
     // TPDOs answer every SYNC: more than tpdo_timeout_syncs SYNCs without an answer (after they
     // started) is a fault even while heartbeats still arrive (a drive that lost SYNC, a mapping
     // gone wrong).
@@ -174,8 +201,64 @@ void Master::send_cycle(std::int64_t now_ns) {
   for (Node& n : nodes_)
     while (n.sdo.poll(now_ns, &f))
       if (bus_.send(f) != can::BusResult::kOk) ++stats_.tx_failures;
+  if (reboots_running_ > 0) step_reboots(now_ns);
   if (bus_.flush() != can::BusResult::kOk) ++stats_.tx_failures;
   ++stats_.cycles;
+}
+
+bool Master::needs_reboot(std::size_t i) const {
+  const Node& n = nodes_[i];
+  const NodeStatus& s = n.status;
+  return s.rebooted || s.heartbeat_losses != n.heartbeat_losses_at_boot ||
+         (s.nmt != NmtState::kOperational && s.nmt != NmtState::kUnknown);
+}
+
+void Master::start_reboot(std::size_t i, std::int64_t now_ns) {
+  Node& n = nodes_[i];
+  if (n.reboot == RebootResult::kRunning) return;
+  n.reboot = RebootResult::kRunning;
+  n.reboot_awaits_tpdo = false;
+  n.status.rebooting = true;
+  ++reboots_running_;
+  reboot_->restart_node(i, now_ns);
+}
+
+void Master::step_reboots(std::int64_t now_ns) {
+  reboot_->send_due(now_ns, bus_);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    Node& n = nodes_[i];
+    if (n.reboot != RebootResult::kRunning || n.reboot_awaits_tpdo) continue;
+    const BootStep step = reboot_->node_step(i);
+    if (step == BootStep::kFailed) {
+      n.reboot = RebootResult::kFailed;
+      n.status.rebooting = false;
+      --reboots_running_;
+    } else if (step == BootStep::kDone) {
+      // Operational again: monitoring from scratch, nothing stale carried over.
+      NodeStatus& s = n.status;
+      s.heartbeat_lost = false;
+      s.tpdo_stale = false;
+      s.rebooted = false;
+      s.unheard_since_bus_off = false;
+      s.last_tpdo_ns = -1;
+      s.nmt = NmtState::kOperational;
+      consumer_.watch(n.id, n.heartbeat_timeout_ns, now_ns);
+      n.heartbeat_losses_at_boot = s.heartbeat_losses;
+      n.syncs_at_reboot = sync_.sent();
+      ++s.reboots;
+      if (n.tpdo_count > 0)
+        n.reboot_awaits_tpdo = true;
+      else
+        finish_reboot(n);
+    }
+  }
+}
+
+void Master::finish_reboot(Node& n) {
+  n.reboot_awaits_tpdo = false;
+  n.reboot = RebootResult::kOk;
+  n.status.rebooting = false;
+  --reboots_running_;
 }
 
 void Master::clear_comm_fault(std::size_t i) {
@@ -183,13 +266,14 @@ void Master::clear_comm_fault(std::size_t i) {
   s.heartbeat_lost = false;
   s.tpdo_stale = false;
   s.rebooted = false;
+  s.unheard_since_bus_off = false;
   s.last_tpdo_ns = -1;
 }
 
 bool Master::clear_tpdo_stale(std::size_t i) {
   Node& n = nodes_[i];
   NodeStatus& s = n.status;
-  if (s.heartbeat_lost || s.rebooted) return false;
+  if (s.heartbeat_lost || s.rebooted || s.rebooting || needs_reboot(i)) return false;
   if (s.tpdo_stale && sync_.sent() - n.syncs_at_last_tpdo <= config_.tpdo_timeout_syncs)
     s.tpdo_stale = false;
   return !s.comm_fault();

@@ -6,13 +6,22 @@
 //                      heartbeat when due, pending SDO frames; one flush.
 // Both allocate nothing, lock nothing and never block (configuration happens in the constructor,
 // which throws std::invalid_argument with every problem found).
+//
+// Recovery (reset_fault): start_reboot(i) boots one node again — NMT reset communication of that
+// node only, boot-up, the start-up's SDO writes (boot_writes), NMT start, heartbeat
+// "operational", then its first TPDO — through a BootSequence built in the constructor, inside
+// the same two calls: process_rx hands it the node's heartbeats and SDO responses, send_cycle
+// sends its frames before the one flush. The other nodes keep their RPDOs, SYNC and heartbeats
+// meanwhile. The loop thread owns the bus throughout; nothing allocates.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "drivers/can/bus.hpp"
+#include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/heartbeat.hpp"
 #include "drivers/canopen/node_config.hpp"
@@ -42,9 +51,17 @@ struct NodeStatus {
   bool emcy_active = false;
   bool tpdo_stale = false;  // tpdo_timeout_syncs SYNCs unanswered after TPDOs started
   std::uint64_t tpdo_stalls = 0;
+  bool rebooting = false;  // being booted again (Master::start_reboot) until its first TPDO
+  std::uint64_t reboots = 0;  // re-boots that reached operational
+  // The bus came back from bus-off and this node's heartbeat has not been heard since.
+  bool unheard_since_bus_off = false;
   // The axis on this node must not be trusted: fault it (and re-boot the node to recover).
-  bool comm_fault() const { return heartbeat_lost || tpdo_stale || rebooted; }
+  bool comm_fault() const {
+    return heartbeat_lost || tpdo_stale || rebooted || rebooting || unheard_since_bus_off;
+  }
 };
+
+enum class RebootResult : std::uint8_t { kNone, kRunning, kOk, kFailed };
 
 struct MasterStats {
   std::uint64_t cycles = 0;
@@ -75,10 +92,28 @@ class Master {
   void set_rpdo_enabled(bool enabled) { rpdo_enabled_ = enabled; }
   // After the node was booted again: forget the faults (heartbeat loss, stale TPDOs, reboot).
   void clear_comm_fault(std::size_t i);
-  // A stall that is over (the node never stopped its heartbeat, never rebooted, and its TPDOs
-  // answer the recent SYNCs again): forget the stale flag. Returns whether the node's
-  // communication is now without fault; nothing changes otherwise.
+  // A stall that is over (the node never stopped its heartbeat, never rebooted, needs no
+  // re-boot, and its TPDOs answer the recent SYNCs again): forget the stale flag. Returns whether
+  // the node's communication is now without fault; nothing changes otherwise.
   bool clear_tpdo_stale(std::size_t i);
+
+  // --- recovery, from the loop (allocation-free) ---
+  // Node i must be booted again before it is trusted: it rebooted (boot-up seen), its heartbeat
+  // was lost since it was last booted (its drive may have faulted, its state is unknown), or it
+  // reports an NMT state other than operational.
+  bool needs_reboot(std::size_t i) const;
+  // Starts node i's re-boot (nothing happens if one is running). When the node is operational
+  // again its monitoring starts afresh: faults forgotten, heartbeat watched from then, TPDOs
+  // counted from its first new one, no emergency active (a booted node has none until it says
+  // so); status(i).rebooting until that first TPDO.
+  void start_reboot(std::size_t i, std::int64_t now_ns);
+  RebootResult reboot_result(std::size_t i) const { return nodes_[i].reboot; }
+  // The re-boot's report line in BootSequence's words ("bus can0 node 4 (j4): failed at wait
+  // for boot-up: no boot-up message (0x704) within 2 s after NMT reset communication") into buf
+  // (truncated to size); returns its length.
+  std::size_t format_reboot_report(std::size_t i, char* buf, std::size_t size) const {
+    return reboot_->format_node_report(i, buf, size);
+  }
 
   // EMCYs received, oldest first; the log keeps the newest kEmcyLogSize.
   std::size_t emcy_log_size() const;
@@ -100,8 +135,16 @@ class Master {
     NodeStatus status;
     SdoClient sdo;
     std::uint64_t syncs_at_last_tpdo = 0;  // SYNCs sent when the last TPDO arrived
+    std::int64_t heartbeat_timeout_ns = 0;
+    bool heartbeat_expected = false;  // the node produces heartbeats (0x1017 > 0)
+    std::uint64_t heartbeat_losses_at_boot = 0;
+    RebootResult reboot = RebootResult::kNone;
+    bool reboot_awaits_tpdo = false;  // operational again, its first TPDO not yet in
+    std::uint64_t syncs_at_reboot = 0;  // SYNCs sent when it became operational again
   };
   Node* find(std::uint8_t id);
+  void step_reboots(std::int64_t now_ns);
+  void finish_reboot(Node& n);
 
   BusConfig config_;
   can::Bus& bus_;
@@ -115,6 +158,9 @@ class Master {
   MasterStats stats_;
   bool rpdo_enabled_ = true;
   std::int64_t cycle_ns_ = 1'000'000;
+  std::unique_ptr<BootSequence> reboot_;  // every node's boot, to re-boot nodes singly
+  int reboots_running_ = 0;
+  std::uint64_t bus_off_events_seen_ = 0;
 };
 
 }  // namespace jointd::canopen

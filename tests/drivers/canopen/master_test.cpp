@@ -233,6 +233,137 @@ TEST_F(MasterRig, CycleAllocatesNothing) {
   EXPECT_EQ(c.count(), 0u);
 }
 
+// Recovery: one node rebooted (its configuration gone) is booted again by the master — the
+// start-up's steps and SDO writes for it alone — while the other nodes keep their RPDOs, SYNC and
+// TPDOs every cycle; then its monitoring starts afresh. Nothing of it allocates.
+TEST_F(MasterRig, RebootsOneNodeWhileTheOthersCycleOn) {
+  boot("master-reboot", 3);
+  for (int k = 0; k < 20; ++k) cycle();
+  // Node 2 resets its communication (its PDO mapping, heartbeat times gone): a boot-up arrives.
+  rig_->master_bus.send(make_nmt_command(NmtCommand::kResetCommunication, 2, rig_->now));
+  rig_->master_bus.flush();
+  for (int k = 0; k < 5; ++k) cycle();
+  ASSERT_TRUE(master_->status(1).rebooted);
+  EXPECT_TRUE(master_->status(1).comm_fault());
+  EXPECT_TRUE(master_->needs_reboot(1));
+  EXPECT_FALSE(master_->needs_reboot(0));
+  EXPECT_FALSE(master_->needs_reboot(2));
+  EXPECT_NE(rig_->slaves.at(1).get_u32(0x1017, 0), 10u) << "the heartbeat time is gone";
+  EXPECT_FALSE(master_->clear_tpdo_stale(1)) << "a reset alone cannot forgive a reboot";
+
+  const std::uint64_t syncs0 = rig_->slaves.at(0).syncs(), syncs2 = rig_->slaves.at(2).syncs();
+  const std::uint64_t tpdos0 = master_->status(0).tpdos_received;
+  const std::uint64_t tpdos2 = master_->status(2).tpdos_received;
+  master_->start_reboot(1, rig_->now);
+  EXPECT_TRUE(master_->status(1).rebooting);
+  std::size_t allocations = 0;
+  int cycles = 0;
+  for (; cycles < 1000 && master_->reboot_result(1) == RebootResult::kRunning; ++cycles) {
+    {
+      test::AllocationCounter c;
+      master_->process_rx(rig_->now);
+      master_->send_cycle(rig_->now);
+      allocations += c.count();
+    }
+    rig_->slaves.pump(rig_->now);
+    rig_->now += kMs;
+    EXPECT_FALSE(master_->status(0).comm_fault()) << "cycle " << cycles;
+    EXPECT_FALSE(master_->status(2).comm_fault()) << "cycle " << cycles;
+  }
+  ASSERT_EQ(master_->reboot_result(1), RebootResult::kOk) << cycles << " cycles";
+  if (test::allocation_counting_available()) {
+    EXPECT_EQ(allocations, 0u);
+  }
+  // The others heard every SYNC and answered each (two TPDOs per SYNC).
+  EXPECT_EQ(rig_->slaves.at(0).syncs() - syncs0, static_cast<std::uint64_t>(cycles));
+  EXPECT_EQ(rig_->slaves.at(2).syncs() - syncs2, static_cast<std::uint64_t>(cycles));
+  const auto answered = 2u * static_cast<std::uint64_t>(cycles - 1);
+  EXPECT_GE(master_->status(0).tpdos_received - tpdos0, answered);
+  EXPECT_GE(master_->status(2).tpdos_received - tpdos2, answered);
+  // Node 2 configured again, operational, trusted, counted.
+  const test::TestSlave& s = rig_->slaves.at(1);
+  EXPECT_EQ(s.nmt(), NmtState::kOperational);
+  EXPECT_EQ(s.get_u32(0x1017, 0), 10u);
+  EXPECT_EQ(s.get_u32(0x1A00, 0), 3u);
+  EXPECT_EQ(s.get_u32(0x1016, 1), (127u << 16) | 50u);
+  const NodeStatus& st = master_->status(1);
+  EXPECT_FALSE(st.comm_fault());
+  EXPECT_FALSE(st.rebooting);
+  EXPECT_EQ(st.reboots, 1u);
+  EXPECT_FALSE(master_->needs_reboot(1));
+  EXPECT_GE(st.last_tpdo_ns, 0) << "done once a fresh TPDO came in";
+  char line[256];
+  master_->format_reboot_report(1, line, sizeof line);
+  EXPECT_EQ(std::string(line).rfind("bus can0 node 2 (joint2): operational after", 0), 0u) << line;
+  std::printf("re-boot of one node: %d cycles of 1 ms\n", cycles);
+  // Fresh monitoring: it stays quiet while the node answers, and sees a new loss in time.
+  for (int k = 0; k < 100; ++k) cycle();
+  EXPECT_FALSE(master_->status(1).comm_fault());
+  rig_->slaves.at(1).set_silent(true);
+  int detected = -1;
+  for (int k = 0; k < 60 && detected < 0; ++k) {
+    cycle();
+    if (master_->status(1).heartbeat_lost) detected = k;
+  }
+  EXPECT_GE(detected, 20) << "heartbeat watched again, with its 30 ms timeout";
+  EXPECT_TRUE(master_->needs_reboot(1));
+}
+
+TEST_F(MasterRig, RebootOfANodeThatDoesNotAnswerNamesTheFailingStep) {
+  boot("master-reboot-fails", 2);
+  for (int k = 0; k < 20; ++k) cycle();
+  rig_->slaves.at(1).set_silent(true);
+  for (int k = 0; k < 50; ++k) cycle();
+  ASSERT_TRUE(master_->status(1).heartbeat_lost);
+  ASSERT_TRUE(master_->needs_reboot(1));
+  const std::int64_t started = rig_->now;
+  master_->start_reboot(1, rig_->now);
+  for (int k = 0; k < 1000 && master_->reboot_result(1) == RebootResult::kRunning; ++k) cycle();
+  ASSERT_EQ(master_->reboot_result(1), RebootResult::kFailed);
+  EXPECT_NEAR(static_cast<double>(rig_->now - started) * 1e-9, 0.2, 0.005) << "its boot_up_s";
+  char line[256];
+  master_->format_reboot_report(1, line, sizeof line);
+  EXPECT_STREQ(line,
+               "bus can0 node 2 (joint2): failed at wait for boot-up: no boot-up message (0x702) "
+               "within 0.2 s after NMT reset communication");
+  EXPECT_TRUE(master_->status(1).comm_fault());
+  EXPECT_FALSE(master_->status(1).rebooting);
+  EXPECT_FALSE(master_->status(0).comm_fault()) << "the other node was never disturbed";
+}
+
+// Back from bus-off the nodes' state is unknown: each is a fault until its heartbeat is heard
+// again; a bus-off longer than the heartbeat timeout leaves every node to be re-booted.
+TEST_F(MasterRig, BackFromBusOffEveryNodeMustBeHeardAgain) {
+  boot("master-busoff-recheck", 2);
+  for (int k = 0; k < 20; ++k) cycle();
+  can::CanFrame e;
+  e.len = 8;
+  const auto bus_off_for = [&](int cycles) {
+    e.id = can::err::kBusOff;
+    rig_->master_bus.inject_error_frame(e);
+    for (int k = 0; k < cycles; ++k) cycle();
+    e.id = can::err::kRestarted;
+    rig_->master_bus.inject_error_frame(e);
+    master_->process_rx(rig_->now);
+  };
+  bus_off_for(10);  // shorter than the 30 ms heartbeat timeout
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(master_->status(i).unheard_since_bus_off) << i;
+    EXPECT_TRUE(master_->status(i).comm_fault()) << i;
+    EXPECT_FALSE(master_->needs_reboot(i)) << i;
+  }
+  master_->send_cycle(rig_->now);
+  rig_->slaves.pump(rig_->now);
+  rig_->now += kMs;
+  for (int k = 0; k < 15; ++k) cycle();  // heartbeats every 10 ms
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_FALSE(master_->status(i).unheard_since_bus_off) << i;
+    EXPECT_TRUE(master_->clear_tpdo_stale(i)) << i;
+  }
+  bus_off_for(50);  // longer: every heartbeat was lost meanwhile
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(master_->needs_reboot(i)) << i;
+}
+
 TEST(Master, BadConfigurationListsEveryProblem) {
   can::LoopbackBus bus("master-badcfg");
   BusConfig cfg = test::cia402_bus("can0", 2);
