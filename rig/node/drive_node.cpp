@@ -308,8 +308,30 @@ void DriveNode::on_nmt(const can::CanFrame& f, std::int64_t now_ns, can::Bus& ou
   }
 }
 
+void DriveNode::power_off() {
+  off_ = true;
+  power_ = PowerState::kNotReadyToSwitchOn;
+  stop_ = Stop::kNone;
+  torque_command_ = 0.0;
+}
+
+void DriveNode::power_on(std::int64_t now_ns, can::Bus& out) {
+  if (!off_) power_off();  // a reboot of no duration
+  off_ = false;
+  fault_cause_ = false;
+  following_error_ = false;
+  limit_active_ = false;
+  homing_ = Homing::kIdle;
+  homing_attained_ = homing_error_ = false;
+  have_target_ = false;
+  last_sync_ns_ = -1;
+  control::pid_reset(position_pid_);
+  control::pid_reset(velocity_pid_);
+  boot(now_ns, out, true);  // every object to its default, boot-up, pre-operational
+}
+
 void DriveNode::on_frame(const can::CanFrame& f, std::int64_t now_ns, can::Bus& out) {
-  if (silent_ || f.error() || f.extended() || f.rtr()) return;
+  if (silent_ || off_ || f.error() || f.extended() || f.rtr()) return;
   if (!booted_) {  // a frame before the first step: power-on happens now, then the frame counts
     booted_ = true;
     boot(now_ns, out, false);
@@ -794,6 +816,11 @@ void DriveNode::update_actuals() {
 
 void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
   now_ns_ = now_ns;
+  if (off_) {  // no power: the plant goes on with the amplifier off and the brake closed
+    plant_.step({0.0, false}, h);
+    update_actuals();
+    return;
+  }
   if (!booted_) {
     booted_ = true;
     boot(now_ns, out, false);  // power-on: boot-up message, pre-operational

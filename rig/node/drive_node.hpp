@@ -77,6 +77,13 @@ class DriveNode {
   void clear_fault_cause() { fault_cause_ = false; }
   void set_silent(bool silent) { silent_ = silent; }
   bool silent() const { return silent_; }
+  // Power cycle. Off: nothing sent or heard, amplifier off (the holding brake closes). On: boots
+  // as at power-on — every object back to its default (the PDO mapping, heartbeat times, mode
+  // and ramps a master wrote are gone), boot-up message, pre-operational, switch on disabled,
+  // no fault. The encoder keeps its reading (an absolute encoder; the shaft did not move).
+  void power_off();
+  void power_on(std::int64_t now_ns, can::Bus& out);
+  bool powered_off() const { return off_; }
   void add_encoder_offset(std::int64_t counts) { encoder_offset_ += counts; }
   // Encoder fault: the index pulse stops (homing on it then fails).
   void set_index_pulse_lost(bool lost) { index_lost_ = lost; }
@@ -138,6 +145,7 @@ class DriveNode {
   canopen::NmtState nmt_ = canopen::NmtState::kBootUp;
   bool booted_ = false;
   bool silent_ = false;
+  bool off_ = false;  // power_off() until power_on()
   canopen::HeartbeatProducer producer_;
   std::int64_t producer_ms_ = -1;
   canopen::HeartbeatConsumer consumer_;

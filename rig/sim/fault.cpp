@@ -27,6 +27,8 @@ std::string_view to_string(FaultKind k) {
       return "locked_rotor";
     case FaultKind::kValveSaturation:
       return "valve_saturation";
+    case FaultKind::kReboot:
+      return "reboot";
   }
   return "?";
 }
@@ -85,11 +87,11 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
   }
   FaultSpec f;
   f.text = std::string(text);
-  const std::string_view kinds[] = {"drive_fault",  "silent",          "frame_loss",
-                                    "frame_delay",  "bus_off",         "encoder_jump",
-                                    "locked_rotor", "valve_saturation"};
+  const std::string_view kinds[] = {"drive_fault",  "silent",           "frame_loss",
+                                    "frame_delay",  "bus_off",          "encoder_jump",
+                                    "locked_rotor", "valve_saturation", "reboot"};
   bool known = false;
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < 9; ++i)
     if (parts[0] == kinds[i]) {
       f.kind = static_cast<FaultKind>(i);
       known = true;
@@ -97,7 +99,7 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
   if (!known)
     return fail(cat({"unknown fault '", parts[0],
                      "' (expected drive_fault, silent, frame_loss, frame_delay, bus_off, "
-                     "encoder_jump, locked_rotor or valve_saturation)"}));
+                     "encoder_jump, locked_rotor, valve_saturation or reboot)"}));
   // Which keys each kind takes (besides t and for), and which it needs.
   std::set<std::string> allowed = {"t", "for"}, required;
   switch (f.kind) {
@@ -108,6 +110,7 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
     case FaultKind::kSilent:
     case FaultKind::kLockedRotor:
     case FaultKind::kValveSaturation:
+    case FaultKind::kReboot:
       allowed.insert("node");
       required = {"node"};
       break;
@@ -181,6 +184,8 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
   }
   for (const auto& r : required)
     if (!seen.count(r)) return fail(cat({to_string(f.kind), " needs ", r, "="}));
+  // A reboot is over once the node has power again: off for `for` seconds, at once by default.
+  if (f.kind == FaultKind::kReboot && f.duration < 0) f.duration = 0;
   return f;
 }
 

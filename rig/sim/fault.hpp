@@ -1,9 +1,10 @@
 // Fault injection for the rig: what can go wrong, when, and for how long. Parsed from
 // `--fault` strings (`kind:key=value:...`, e.g. `drive_fault:node=2:t=1.5:code=0x2310`,
 // `silent:node=3:t=2`, `frame_loss:p=0.01`, `frame_delay:ms=3`, `bus_off:t=1:for=0.5`,
-// `encoder_jump:node=1:t=1:counts=1000`, `locked_rotor:node=2:t=1`, `valve_saturation:node=4:t=1`)
-// or built directly by tests. Every fault takes optional `t=` (start, s, default 0) and `for=`
-// (duration, s, default: to the end).
+// `encoder_jump:node=1:t=1:counts=1000`, `locked_rotor:node=2:t=1`, `valve_saturation:node=4:t=1`,
+// `reboot:node=2:t=3`) or built directly by tests. Every fault takes optional `t=` (start, s,
+// default 0) and `for=` (duration, s, default: to the end; for reboot: how long the node is
+// without power, default 0).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@ enum class FaultKind : std::uint8_t {
   kEncoderJump,      // node, counts: the position reading jumps
   kLockedRotor,      // node: stuck brake / locked rotor
   kValveSaturation,  // node: the servo valve sticks fully open
+  kReboot,           // node: power cycle (off for `for` s), then boots with its defaults
 };
 std::string_view to_string(FaultKind k);
 

@@ -116,7 +116,7 @@ DriveNode* Rig::find_node(std::uint8_t id) {
 void Rig::add_fault(const FaultSpec& f) {
   const bool needs_node = f.kind == FaultKind::kDriveFault || f.kind == FaultKind::kSilent ||
                           f.kind == FaultKind::kEncoderJump || f.kind == FaultKind::kLockedRotor ||
-                          f.kind == FaultKind::kValveSaturation;
+                          f.kind == FaultKind::kValveSaturation || f.kind == FaultKind::kReboot;
   if (needs_node && !find_node(f.node))
     throw std::invalid_argument("fault '" + f.text + "': no node " + std::to_string(f.node) +
                                 " on this rig");
@@ -169,6 +169,12 @@ void Rig::apply(const FaultSpec& f, bool begin) {
       break;
     case FaultKind::kValveSaturation:
       plant->set_valve_saturated(begin);
+      break;
+    case FaultKind::kReboot:
+      if (begin)
+        n->power_off();
+      else
+        n->power_on(now_ns_, *tap_);
       break;
   }
 }

@@ -36,6 +36,15 @@ TEST(ParseFault, EveryKindFromTheIssue) {
   ASSERT_TRUE(parse_fault("locked_rotor:node=2:t=1", &e)) << e;
   ASSERT_TRUE(parse_fault("valve_saturation:node=4:t=1", &e)) << e;
   EXPECT_EQ(parse_fault("valve_saturation:node=4:t=1", &e)->text, "valve_saturation:node=4:t=1");
+  f = parse_fault("reboot:node=2:t=3", &e);
+  ASSERT_TRUE(f) << e;
+  EXPECT_EQ(f->kind, FaultKind::kReboot);
+  EXPECT_EQ(f->node, 2);
+  EXPECT_DOUBLE_EQ(f->t, 3);
+  EXPECT_DOUBLE_EQ(f->duration, 0) << "a reboot is over when the power is back: at once";
+  f = parse_fault("reboot:node=2:t=3:for=0.5", &e);
+  ASSERT_TRUE(f) << e;
+  EXPECT_DOUBLE_EQ(f->duration, 0.5) << "off for 0.5 s";
 }
 
 struct Refused {
@@ -62,6 +71,8 @@ TEST(ParseFault, ErrorsSayWhatWasWrong) {
       {"silent:node=1:node=2", "key 'node' given twice"},
       {"silent:node", "'node' is not key=value"},
       {"encoder_jump:node=1", "encoder_jump needs counts="},
+      {"reboot", "reboot needs node="},
+      {"reboot:node=1:code=2", "reboot takes no key 'code'"},
   });
 }
 
@@ -85,6 +96,9 @@ TEST(ParseFault, OutOfRangeValuesAreRefusedWithSpecKeyRangeAndValue) {
       {"silent:node=200", "node must be in [1, 127], got 200"},
       {"locked_rotor:node=128", "node must be in [1, 127], got 128"},
       {"valve_saturation:node=-1", "node must be in [1, 127], got -1"},
+      {"reboot:node=0", "node must be in [1, 127], got 0"},
+      {"reboot:node=1:t=-3", "t must be in [0, 86400] s, got -3"},
+      {"reboot:node=1:for=1e6", "for must be in [0, 86400] s, got 1e6"},
       {"encoder_jump:node=999999999999999999999:counts=5", "node must be in [1, 127]"},
       {"drive_fault:node=1:code=0x10000", "code must be in [0x0001, 0xFFFF] (a 16-bit EMCY"},
       {"drive_fault:node=1:code=0", "code must be in [0x0001, 0xFFFF]"},

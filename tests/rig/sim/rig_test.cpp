@@ -255,6 +255,38 @@ TEST_F(RigTest, BusOffOf100msThenRecoveryLeavesNoActiveEmergency) {
   }
 }
 
+// A power cycle: off for 50 ms (nothing on the wire, amplifier off), then a boot-up message and
+// every object at its default — the master's mapping, heartbeat time and mode are gone — in
+// switch on disabled; the master notices the reboot. The shaft reading carries on.
+TEST_F(RigTest, RebootPowerCyclesTheNodeBackToItsDefaults) {
+  running(2);
+  ASSERT_EQ(h.rig.node(0).od().get(0x1017), 10);
+  h.rig.add_fault(fault(at("reboot:node=1:t=@:for=0.05")));
+  cycles_until(t0 + 0.02);
+  EXPECT_TRUE(h.rig.node(0).powered_off());
+  const double position_off = h.rig.node(0).measured().position;
+  cycles_until(t0 + 0.2);
+  const std::size_t off = from_time(t0 + 0.0005), on = from_time(t0 + 0.05);
+  for (std::uint32_t id : {0x701u, 0x181u, 0x81u})
+    for (std::size_t i = off; i < on; ++i) EXPECT_NE(h.wire[i].id, id) << "sent while off";
+  const auto boot_up = h.frames(RigHarness::id_is(0x701), on);
+  ASSERT_FALSE(boot_up.empty());
+  EXPECT_EQ(boot_up.front().data[0], 0x00) << "boot-up";
+  const DriveNode& n = h.rig.node(0);
+  EXPECT_FALSE(n.powered_off());
+  EXPECT_EQ(n.nmt(), canopen::NmtState::kPreOperational);
+  EXPECT_EQ(n.power(), PowerState::kSwitchOnDisabled);
+  EXPECT_EQ(n.od().get(0x1017), 0) << "heartbeat time back to its default";
+  EXPECT_EQ(n.od().get(0x6060), 0) << "mode back to its default";
+  // The inertia (no brake) coasted on from 10 rad/s; the reading went on with it, not from 0.
+  EXPECT_GT(n.measured().position, position_off);
+  EXPECT_LT(n.measured().position, position_off + 10.0 * 0.2);
+  EXPECT_TRUE(h.master->status(0).rebooted);
+  EXPECT_FALSE(h.master->status(1).rebooted);
+  EXPECT_EQ(h.rig.node(1).power(), PowerState::kOperationEnabled) << "node 2 untouched";
+  EXPECT_EQ(h.rig.fault_log().size(), 2u);
+}
+
 TEST_F(RigTest, EncoderJumpShowsInPositionActual) {
   running(1, 0.0);
   h.rig.add_fault(fault(at("encoder_jump:node=1:t=@:counts=1000")));
