@@ -8,7 +8,7 @@ jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_controller jointd_robot_config
   jointd_transmission_config jointd_canopen_config jointd_drivers)
 
-jointd_library(jointd_controller controller_config.cpp controller.cpp)
+jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
   jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config)
 

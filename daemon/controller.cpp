@@ -128,6 +128,7 @@ bool Controller::boot_step(std::int64_t now_ns) {
   for (std::size_t b = 0; b < boots_.size(); ++b)
     masters_.push_back(
         std::make_unique<canopen::Master>(config_.canopen.buses[b], *buses_[b], config_.period));
+  recovery_.attach(masters_.size());
   boots_.clear();
   enter(ControllerState::kInactive, now_ns);
   return true;
@@ -290,8 +291,11 @@ void Controller::restore_limits() {
   }
 }
 
-void Controller::ack(const Command& c, AckCode code, int joint, double value, std::uint8_t detail) {
+void Controller::ack(const Command& c, AckCode code, int joint, double value, std::uint8_t detail,
+                     const char* text) {
   CommandAck a;
+  for (std::size_t k = 0; text && k + 1 < a.text.size() && text[k] != '\0'; ++k)
+    a.text[k] = text[k];
   a.id = c.id;
   a.code = code;
   a.joint = joint;
@@ -361,6 +365,7 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       if (fault_stop_ == FaultStop::kPath) return ack(c, AckCode::kStillStopping);
       if (reset_deadline_ns_ >= 0) finish_reset(fault_);  // the newer reset replaces it
       reset_sent_.fill(false);  // each drive found in fault during the window is reset once
+      recovery_.begin();
       reset_deadline_ns_ = now_ns + kResetWindowNs;
       pending_reset_ = c;  // answered when the reset took, or with what still holds
       last_command_id_ = c.id;
@@ -545,7 +550,7 @@ void Controller::finish_reset(const std::optional<safety::Verdict>& still) {
     ack(pending_reset_, AckCode::kAccepted);
   else
     ack(pending_reset_, AckCode::kFaultActive, still->joint, still->value,
-        static_cast<std::uint8_t>(still->fault));
+        static_cast<std::uint8_t>(still->fault), recovery_.failure());
 }
 
 bool Controller::commandable(std::size_t m) const {
@@ -576,6 +581,15 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
     }
     case ControllerState::kFault:
       if (reset_deadline_ns_ >= 0) {
+        // Nodes that rebooted or lost their heartbeat are booted again first, the others
+        // cycling on (node_recovery.hpp): the window lasts while they boot; a boot that fails
+        // answers the reset at once, naming the step.
+        const NodeRecovery::Progress p = recovery_.step(masters_, now_ns);
+        if (p == NodeRecovery::Progress::kWorking)
+          reset_deadline_ns_ = std::max(reset_deadline_ns_, now_ns + kResetWindowNs);
+        else if (p == NodeRecovery::Progress::kFailed)
+          reset_deadline_ns_ = now_ns - 1;
+        if (recovery_.finished_one()) reset_sent_.fill(false);  // a booted drive may be in fault
         // Every cause must be gone, whatever was latched first (a silent node also faults its
         // drive's own heartbeat watch: one reset clears both, or says what still holds): the
         // bus answering, every drive heard from, none in fault or an EMCY. TPDOs that stalled

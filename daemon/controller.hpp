@@ -23,6 +23,7 @@
 #include "control/servo/servo_cycle.hpp"
 #include "daemon/api/controller_port.hpp"
 #include "daemon/controller_config.hpp"
+#include "daemon/node_recovery.hpp"
 #include "drivers/can/bus.hpp"
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
@@ -87,7 +88,7 @@ class Controller final : public ControllerPort {
   void fault(control::safety::Verdict v, std::int64_t now_ns);
   void emit(const Event& e);
   void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
-           std::uint8_t detail = 0);
+           std::uint8_t detail = 0, const char* text = nullptr);
   bool tracking() const;
   void hold_here();       // setpoint := measured joint state, at rest
   void restore_limits();  // a joint back inside its range gets its own limits again
@@ -160,6 +161,7 @@ class Controller final : public ControllerPort {
   int drives_at_rest_cycles_ = 0;  // kDrives, category 1: at rest this long → power off
   Command pending_reset_;          // answered once the reset took or the window closed
   std::array<bool, kMaxJoints> reset_sent_{};
+  NodeRecovery recovery_;  // re-boots of nodes during a reset (node_recovery.hpp)
   std::int64_t state_since_ns_ = 0;
   std::int64_t enable_deadline_ns_ = 0;
   std::int64_t reset_deadline_ns_ = -1;  // a fault reset is being tried until then

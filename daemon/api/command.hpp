@@ -60,6 +60,9 @@ struct CommandAck {
   double value = 0.0;       // the offending value, if any
   std::uint8_t state = 0;   // ControllerState when the command was taken or refused
   std::uint8_t detail = 0;  // kPlannerRefused: control::planner::Result; kWrongState: CommandKind
+  // kFaultActive after a node's re-boot failed: its report line ("bus can0 node 4 (j4): failed
+  // at wait for boot-up: ..."), NUL-terminated; empty otherwise.
+  std::array<char, 224> text{};
   bool accepted() const { return code == AckCode::kAccepted; }
 };
 

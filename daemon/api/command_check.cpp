@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "control/planner/result.hpp"
 
@@ -118,7 +119,13 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
     case AckCode::kFaultActive:
       std::snprintf(buf, sizeof buf, "the fault is still present (%s)",
                     std::string(to_string(static_cast<FaultKind>(a.detail))).c_str());
-      return has_joint ? std::string(buf) + " on " + joint(a.joint) : std::string(buf);
+      {
+        std::string text =
+            has_joint ? std::string(buf) + " on " + joint(a.joint) : std::string(buf);
+        const std::size_t len = strnlen(a.text.data(), a.text.size());
+        if (len > 0) text += ": " + std::string(a.text.data(), len);
+        return text;
+      }
     case AckCode::kStillStopping:
       return "the arm is still stopping on its path: reset once it is at rest";
     case AckCode::kPlannerRefused:

@@ -13,6 +13,7 @@
 
 #include "daemon/api/command_check.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "drivers/can/loopback_bus.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
@@ -55,10 +56,10 @@ struct Arm {
     while (controller.pop_ack(a)) acks.push_back(a);
   }
   // Submits and cycles until its ack (a reset_fault is answered once it took or failed).
-  CommandAck send(Command c) {
+  CommandAck send(Command c, int max_cycles = 300) {
     c.id = ++next_id;
     if (auto refused = controller.submit(c)) return *refused;
-    for (int k = 0; k < 300; ++k) {
+    for (int k = 0; k < max_cycles; ++k) {
       cycle();
       for (const CommandAck& a : acks)
         if (a.id == c.id) return a;
@@ -275,11 +276,14 @@ TEST(Controller, SilentNodeIsACommunicationFault) {
   ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
   EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
   EXPECT_EQ(arm.controller.status().fault_joint, 3);
-  // The node stays silent: the reset is answered with what still holds, and the fault stays.
-  const CommandAck reset = arm.send(arm.kind(CommandKind::kResetFault));
+  // The node stays silent: the reset re-boots it, which fails at its boot-up timeout (2 s); the
+  // reset is answered with what still holds and the boot's own words, and the fault stays.
+  const CommandAck reset = arm.send(arm.kind(CommandKind::kResetFault), 1000);
   EXPECT_EQ(reset.code, AckCode::kFaultActive);
   EXPECT_EQ(describe(reset, arm.controller.info()),
-            "the fault is still present (communication) on joint 4 (j4)");
+            "the fault is still present (communication) on joint 4 (j4): bus can0 node 4 (j4): "
+            "failed at wait for boot-up: no boot-up message (0x704) within 2 s after NMT reset "
+            "communication");
   for (int k = 0; k < 200; ++k) arm.cycle();
   EXPECT_EQ(arm.controller.state(), ControllerState::kFault);
 }
@@ -668,6 +672,191 @@ TEST(Controller, ShutdownMidMoveStopsOnThePathFirst) {
       1000));
   EXPECT_LT(std::abs(arm.rig.rig().arm()->state().qd[5]), 0.05);
   EXPECT_TRUE(arm.saw(EventKind::kStateChanged, ControllerState::kStopping));
+}
+
+
+// --- recovery without a restart (reset_fault re-boots nodes; daemon/node_recovery.hpp) --------
+
+// One encoder count of every motor, carried to each joint: Σ_m |∂q_j/∂φ_m| / counts_per_rad_m.
+VectorJ one_count_at_the_joints(Arm& arm) {
+  const ControllerConfig& cfg = arm.controller.config();
+  const int n = cfg.robot.nq;
+  VectorJ phi(n);
+  for (int m = 0; m < n; ++m)
+    phi[m] = arm.controller.status().motors[static_cast<std::size_t>(m)].position;
+  MatrixJ dq_dphi(n, n);
+  EXPECT_EQ(transmission::jacobian(cfg.drive_train, phi, dq_dphi), transmission::Result::kOk);
+  VectorJ count = VectorJ::Zero(n);
+  for (int m = 0; m < n; ++m) {
+    const DriveBinding& d = cfg.drives[static_cast<std::size_t>(m)];
+    const double per_count = 1.0 / cfg.canopen.drives[d.bus][d.node].scaling.counts_per_rad;
+    for (int j = 0; j < n; ++j) count[j] += std::abs(dq_dphi(j, m)) * per_count;
+  }
+  return count;
+}
+
+struct RecoveryCase {
+  const char* name;
+  const char* fault;  // the rig's (t=3)
+  double fault_end;   // s: when the cause is over
+  // jointd's own controller bus-off for this long from t=3 (0: none): a bus-off of the whole bus.
+  double bus_off_here = 0.0;
+};
+
+class RecoversWithoutRestart : public ::testing::TestWithParam<RecoveryCase> {};
+
+// The fault → comm fault → one reset_fault (the nodes that rebooted or lost their heartbeat
+// re-booted in the loop, the others cycling on) → inactive → enable → active, no restart. In the
+// rig's true joint angles the recovery moves nothing (within one encoder count from the reset to
+// inactive, and from before the fault unless the drives had to stop on their own), and so says
+// the measured position (no reading lost or offset by the re-boot).
+TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
+  const RecoveryCase& rc = GetParam();
+  std::string why;
+  const auto f = rig::parse_fault(rc.fault, &why);
+  ASSERT_TRUE(f) << why;
+  Arm arm("puma560", {*f});
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  ASSERT_TRUE(arm.enable());
+  while (arm.rig.now_ns() < 2'990'000'000) arm.cycle();
+  ASSERT_EQ(arm.controller.state(), ControllerState::kActive);
+  const VectorJ before = arm.rig.rig().arm()->state().q, measured_before = arm.measured();
+  const VectorJ count = one_count_at_the_joints(arm);
+  auto* bus = static_cast<can::LoopbackBus*>(arm.rig.controller_buses()[0]);
+  can::CanFrame e;
+  e.len = 8;
+  if (rc.bus_off_here > 0) {
+    while (arm.rig.now_ns() < 3'000'000'000) arm.cycle();
+    e.id = can::err::kBusOff;
+    bus->inject_error_frame(e);
+  }
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 500));
+  EXPECT_EQ(arm.controller.status().fault, FaultKind::kCommunication);
+  if (rc.bus_off_here > 0) {
+    while (arm.rig.now_ns() < 3'000'000'000 + static_cast<std::int64_t>(rc.bus_off_here * 1e9))
+      arm.cycle();
+    EXPECT_EQ(bus->state(), can::BusState::kBusOff);
+    e.id = can::err::kRestarted;
+    bus->inject_error_frame(e);
+  }
+  // The cause is over; the fault stays latched until the operator's reset.
+  while (arm.rig.now_ns() < static_cast<std::int64_t>((rc.fault_end + 0.1) * 1e9)) arm.cycle();
+  ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
+  const VectorJ at_reset = arm.rig.rig().arm()->state().q, measured_at_reset = arm.measured();
+  Command reset = arm.kind(CommandKind::kResetFault);
+  reset.id = ++arm.next_id;
+  ASSERT_FALSE(arm.controller.submit(reset).has_value());
+  int cycles = 0;
+  for (; cycles < 1500 && arm.controller.state() == ControllerState::kFault; ++cycles) arm.cycle();
+  ASSERT_EQ(arm.controller.state(), ControllerState::kInactive)
+      << rc.name << ": " << cycles << " cycles";
+  bool answered = false;
+  for (const CommandAck& a : arm.acks)
+    if (a.id == reset.id) {
+      answered = true;
+      EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+    }
+  EXPECT_TRUE(answered);
+  EXPECT_TRUE(arm.saw(EventKind::kFaultCleared));
+  std::printf("%s: reset → inactive in %d cycles (%.3f s)\n", rc.name, cycles,
+              cycles * arm.controller.period());
+  const VectorJ recovered = arm.rig.rig().arm()->state().q, measured_recovered = arm.measured();
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LE(std::abs(recovered[j] - at_reset[j]), count[j])
+        << rc.name << " joint " << j + 1 << " moved during the recovery";
+    EXPECT_LE(std::abs(measured_recovered[j] - measured_at_reset[j]), count[j])
+        << rc.name << " joint " << j + 1 << ": the reading moved during the recovery";
+    // A long bus-off: the drives lost the master and stopped on their own (0x605E ramp, under
+    // gravity) before the bus came back; otherwise the brakes held from the fault on.
+    if (rc.bus_off_here < 0.2) {
+      EXPECT_LE(std::abs(recovered[j] - before[j]), count[j])
+          << rc.name << " joint " << j + 1 << ": " << recovered[j] - before[j]
+          << " rad since before the fault, a count is " << count[j];
+      EXPECT_LE(std::abs(measured_recovered[j] - measured_before[j]), count[j])
+          << rc.name << " joint " << j + 1 << " (measured)";
+    }
+  }
+  ASSERT_TRUE(arm.enable());
+  for (int k = 0; k < 250; ++k) arm.cycle();  // 1 s holding
+  EXPECT_EQ(arm.controller.state(), ControllerState::kActive);
+  const VectorJ after = arm.rig.rig().arm()->state().q;
+  double sag = 0;
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_FALSE(arm.controller.status().motors[static_cast<std::size_t>(j)].comm_fault) << j;
+    sag = std::max(sag, std::abs(after[j] - recovered[j]) / count[j]);
+  }
+  std::printf("%s: largest change from before the fault to inactive %.2f counts; enabled and "
+              "holding: %.1f counts from where the brakes held\n",
+              rc.name, (recovered - before).cwiseAbs().cwiseQuotient(count).maxCoeff(), sag);
+  // And it moves again.
+  VectorJ target = arm.measured();
+  target[0] += 0.1;
+  ASSERT_TRUE(arm.send(arm.move_to(target, 0.5)).accepted());
+  EXPECT_TRUE(arm.run_until([&] { return arm.saw(EventKind::kMotionFinished); }, 1000));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Faults, RecoversWithoutRestart,
+    ::testing::Values(
+        RecoveryCase{"reboot", "reboot:node=2:t=3", 3.0},
+        RecoveryCase{"heartbeat_loss", "silent:node=4:t=3:for=0.5", 3.5},
+        RecoveryCase{"bus_off_short", "bus_off:t=3:for=0.1", 3.1, 0.1},
+        RecoveryCase{"bus_off_long", "bus_off:t=3:for=0.5", 3.5, 0.5}),
+    [](const ::testing::TestParamInfo<RecoveryCase>& i) { return std::string(i.param.name); });
+
+// The recovery runs in the loop: every cycle of it, from the reset to inactive, allocates nothing.
+TEST(Controller, CycleAllocatesNothingThroughARecovery) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  const auto owner = faulted_puma("reboot:node=2:t=3");
+  Arm& arm = *owner;
+  ASSERT_EQ(arm.controller.state(), ControllerState::kFault);
+  for (int k = 0; k < 25; ++k) arm.cycle();
+  Command c = arm.kind(CommandKind::kResetFault);
+  c.id = 77;
+  ASSERT_FALSE(arm.controller.submit(c).has_value());
+  std::size_t allocations = 0;
+  int cycles = 0;
+  for (; cycles < 1000 && arm.controller.state() != ControllerState::kInactive; ++cycles) {
+    {
+      test::AllocationCounter counter;
+      arm.controller.cycle(arm.rig.now_ns());
+      allocations += counter.count();
+    }
+    arm.rig.step(arm.controller.period());
+    arm.drain();
+  }
+  ASSERT_EQ(arm.controller.state(), ControllerState::kInactive) << cycles;
+  EXPECT_GT(cycles, 5) << "a re-boot took place";
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(arm.enable());
+}
+
+// ... and neither does one that fails: the answer is worded into the ack without allocating.
+TEST(Controller, CycleAllocatesNothingWhenARebootFails) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  const auto owner = faulted_puma("silent:node=4:t=3");
+  Arm& arm = *owner;
+  Command c = arm.kind(CommandKind::kResetFault);
+  c.id = 78;
+  ASSERT_FALSE(arm.controller.submit(c).has_value());
+  std::size_t allocations = 0;
+  CommandAck answer;
+  for (int k = 0; k < 1000 && answer.id != 78; ++k) {
+    {
+      test::AllocationCounter counter;
+      arm.controller.cycle(arm.rig.now_ns());
+      allocations += counter.count();
+    }
+    arm.rig.step(arm.controller.period());
+    CommandAck a;
+    while (arm.controller.pop_ack(a))
+      if (a.id == 78) answer = a;
+  }
+  ASSERT_EQ(answer.id, 78u);
+  EXPECT_EQ(answer.code, AckCode::kFaultActive);
+  EXPECT_NE(std::string(answer.text.data()).find("failed at wait for boot-up"), std::string::npos);
+  EXPECT_EQ(allocations, 0u);
 }
 
 }  // namespace

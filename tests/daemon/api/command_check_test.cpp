@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace jointd::daemon {
@@ -69,6 +70,24 @@ TEST(CommandCheck, NamesTheJointTheValueAndTheLimit) {
   jog.speed_scale = 0.5;
   jog.velocities[0] = 0.6;
   EXPECT_EQ(why(jog), "joint 1 (shoulder): velocity 0.6 above the limit 1 (x speed_scale)");
+}
+
+// A reset that did not take says what still holds; after a failed re-boot also the boot's words.
+TEST(CommandCheck, FaultStillPresentWithTheRebootThatFailed) {
+  const ControllerInfo info = two_joints();
+  CommandAck a;
+  a.code = AckCode::kFaultActive;
+  a.joint = 1;
+  a.detail = static_cast<std::uint8_t>(FaultKind::kCommunication);
+  EXPECT_EQ(describe(a, info), "the fault is still present (communication) on joint 2 (elbow)");
+  const std::string line = "bus can0 node 2 (elbow): failed at wait for boot-up: no boot-up";
+  std::copy(line.begin(), line.end(), a.text.begin());
+  EXPECT_EQ(describe(a, info),
+            "the fault is still present (communication) on joint 2 (elbow): " + line);
+  a.text.fill('x');  // not terminated: read no further than the array
+  EXPECT_EQ(describe(a, info).size(),
+            std::string("the fault is still present (communication) on joint 2 (elbow): ").size() +
+                a.text.size());
 }
 
 TEST(CommandCheck, CoupledLimitsOnTargetsAndWaypoints) {
