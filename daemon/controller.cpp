@@ -128,7 +128,7 @@ bool Controller::boot_step(std::int64_t now_ns) {
   for (std::size_t b = 0; b < boots_.size(); ++b)
     masters_.push_back(
         std::make_unique<canopen::Master>(config_.canopen.buses[b], *buses_[b], config_.period));
-  recovery_.attach(masters_.size());
+  recovery_.attach(masters_, config_.drives);
   boots_.clear();
   enter(ControllerState::kInactive, now_ns);
   return true;
@@ -590,6 +590,8 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
         else if (p == NodeRecovery::Progress::kFailed)
           reset_deadline_ns_ = now_ns - 1;
         if (recovery_.finished_one()) reset_sent_.fill(false);  // a booted drive may be in fault
+        for (std::size_t k = 0; k < recovery_.finished_count(); ++k)
+          emit(recovery_.finished_event(k, now_ns));
         // Every cause must be gone, whatever was latched first (a silent node also faults its
         // drive's own heartbeat watch: one reset clears both, or says what still holds): the
         // bus answering, every drive heard from, none in fault or an EMCY. TPDOs that stalled

@@ -13,6 +13,8 @@
 #include <memory>
 #include <vector>
 
+#include "daemon/api/event.hpp"
+#include "daemon/controller_config.hpp"
 #include "drivers/canopen/master.hpp"
 
 namespace jointd::daemon {
@@ -25,22 +27,35 @@ class NodeRecovery {
     kFailed,   // a re-boot failed: failure() names the node, the step and why
   };
 
-  // Start-up: one entry per bus (Controller::boot_step, once the masters exist).
-  void attach(std::size_t buses);
+  // Start-up (Controller::boot_step, once the masters exist): sizes everything; `drives` names
+  // each motor's node, for the events.
+  void attach(const std::vector<std::unique_ptr<canopen::Master>>& masters,
+              const std::vector<DriveBinding>& drives);
   // A new reset_fault: every node may be re-booted once more.
   void begin();
   // One cycle of the reset window: starts the re-boots that are due, follows those running.
   Progress step(const std::vector<std::unique_ptr<canopen::Master>>& masters, std::int64_t now_ns);
-  // A re-boot ended well in the last step(): its drive may need its fault reset again.
-  bool finished_one() const { return finished_one_; }
+  // Re-boots that ended well in the last step(): their drives may need their fault reset again,
+  // and each is an event (kNodeRebooted: the motor's joint, the node id, the seconds it took).
+  bool finished_one() const { return finished_count_ > 0; }
+  std::size_t finished_count() const { return finished_count_; }
+  Event finished_event(std::size_t k, std::int64_t now_ns) const;
   // After kFailed, the failed re-boot's report line (BootSequence's words); "" otherwise.
   const char* failure() const { return failure_.data(); }
 
  private:
   enum class Node : std::uint8_t { kUntouched, kRunning, kOk, kFailed };
+  struct Finished {
+    int joint = -1;
+    std::uint8_t node_id = 0;
+    double seconds = 0;  // reset communication → first TPDO
+  };
+  std::vector<std::array<int, 128>> joint_;   // per bus, per node index: its motor (−1: none)
   std::vector<std::array<Node, 128>> nodes_;  // per bus, per node index
+  std::vector<std::array<std::int64_t, 128>> started_ns_;
+  std::vector<Finished> finished_;  // capacity: every node of every bus
+  std::size_t finished_count_ = 0;
   std::array<char, 224> failure_{};
-  bool finished_one_ = false;
 };
 
 }  // namespace jointd::daemon

@@ -121,6 +121,11 @@ json::Value event_json(const jointd_msgs::Event& e) {
     case EventKind::kLateCycle:
       v["late_s"] = e.value();
       break;
+    case EventKind::kNodeRebooted:
+      v["joint"] = e.joint() + 1;
+      v["node"] = e.code();
+      v["seconds"] = e.value();
+      break;
   }
   return v;
 }

@@ -23,6 +23,8 @@ std::string_view to_string(EventKind k) {
       return "events_lost";
     case EventKind::kLateCycle:
       return "late_cycle";
+    case EventKind::kNodeRebooted:
+      return "node_rebooted";
   }
   return "unknown";
 }
@@ -117,6 +119,10 @@ std::string describe(const Event& e, const ControllerInfo& info) {
     case EventKind::kLateCycle:
       std::snprintf(buf, sizeof buf, "late cycle: woke %.1f ms after its deadline", e.value * 1e3);
       break;
+    case EventKind::kNodeRebooted:
+      std::snprintf(buf, sizeof buf, ": node %u booted again, operational after %.3f s",
+                    static_cast<unsigned>(e.code), e.value);
+      return joint_name(e.joint, info) + buf;
   }
   return buf;
 }

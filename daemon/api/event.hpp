@@ -18,6 +18,8 @@ enum class EventKind : std::uint8_t {
   kMotionFinished,  // a move reached its target
   kEventsLost,      // the ring was full: `value` events were dropped
   kLateCycle,       // a cycle woke `value` s after its deadline (more than two periods)
+  kNodeRebooted,    // reset_fault booted a node again: joint (its motor's), code = node id,
+                    // value = s from reset communication to its first TPDO
 };
 std::string_view to_string(EventKind k);
 

@@ -699,6 +699,7 @@ struct RecoveryCase {
   const char* name;
   const char* fault;  // the rig's (t=3)
   double fault_end;   // s: when the cause is over
+  int reboots;        // nodes the reset boots again
   // jointd's own controller bus-off for this long from t=3 (0: none): a bus-off of the whole bus.
   double bus_off_here = 0.0;
 };
@@ -759,6 +760,16 @@ TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
     }
   EXPECT_TRUE(answered);
   EXPECT_TRUE(arm.saw(EventKind::kFaultCleared));
+  int rebooted = 0;
+  for (const Event& ev : arm.events)
+    if (ev.kind == EventKind::kNodeRebooted) {
+      ++rebooted;
+      const std::string text = describe(ev, arm.controller.info());
+      EXPECT_NE(text.find(": node " + std::to_string(ev.joint + 1) + " booted again, operational"),
+                std::string::npos)
+          << text;  // node id = joint number on the PUMA
+    }
+  EXPECT_EQ(rebooted, rc.reboots) << rc.name;
   std::printf("%s: reset → inactive in %d cycles (%.3f s)\n", rc.name, cycles,
               cycles * arm.controller.period());
   const VectorJ recovered = arm.rig.rig().arm()->state().q, measured_recovered = arm.measured();
@@ -799,10 +810,10 @@ TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
 INSTANTIATE_TEST_SUITE_P(
     Faults, RecoversWithoutRestart,
     ::testing::Values(
-        RecoveryCase{"reboot", "reboot:node=2:t=3", 3.0},
-        RecoveryCase{"heartbeat_loss", "silent:node=4:t=3:for=0.5", 3.5},
-        RecoveryCase{"bus_off_short", "bus_off:t=3:for=0.1", 3.1, 0.1},
-        RecoveryCase{"bus_off_long", "bus_off:t=3:for=0.5", 3.5, 0.5}),
+        RecoveryCase{"reboot", "reboot:node=2:t=3", 3.0, 1},
+        RecoveryCase{"heartbeat_loss", "silent:node=4:t=3:for=0.5", 3.5, 1},
+        RecoveryCase{"bus_off_short", "bus_off:t=3:for=0.1", 3.1, 0, 0.1},
+        RecoveryCase{"bus_off_long", "bus_off:t=3:for=0.5", 3.5, 6, 0.5}),
     [](const ::testing::TestParamInfo<RecoveryCase>& i) { return std::string(i.param.name); });
 
 // The recovery runs in the loop: every cycle of it, from the reset to inactive, allocates nothing.

@@ -114,6 +114,62 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
   EXPECT_EQ(sim.wait_exit(10), 0);
 }
 
+// jointsim killed and started again: every node of the bus rebooted (heartbeats lost, then a
+// boot-up from each). jointd keeps running; one reset-fault re-boots every node and enable brings
+// the arm back to active — no restart of jointd.
+TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
+  const int domain = domain_for(3);
+  const int sim_port = free_udp_port(), jd_port = free_udp_port();
+  const std::vector<std::string> sim_args = {
+      kBin + "jointsim", "--config", std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml",
+      "--bus", "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
+      "--realtime"};
+  auto sim = std::make_unique<Child>();
+  ASSERT_TRUE(sim->start(sim_args));
+  ASSERT_TRUE(sim->wait_for("jointsim: ready", 20)) << sim->err;
+  Child jd;
+  ASSERT_TRUE(jd.start(
+      {kBin + "jointd", "--config", "puma560", "--bus",
+       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
+       "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+
+  kill(sim->pid, SIGKILL);  // no goodbye on the bus
+  sim->wait_exit(10);
+  ASSERT_TRUE(jd.wait_for("fault communication", 10)) << jd.err;
+  sim = std::make_unique<Child>();
+  ASSERT_TRUE(sim->start(sim_args));
+  ASSERT_TRUE(sim->wait_for("jointsim: ready", 20)) << sim->err;
+
+  r = jointctl({"reset-fault", "--timeout", "20"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  r = jointctl({"enable", "--timeout", "10"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  r = jointctl({"status", "--count", "1"}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json::Value st = last_line(r.out);
+  ASSERT_TRUE(st.find("state"));
+  EXPECT_EQ(st.find("state")->as_string(), "active");
+  jd.read_err();
+  EXPECT_NE(jd.err.find("fault communication cleared"), std::string::npos) << jd.err;
+  for (int node = 1; node <= 6; ++node)
+    EXPECT_NE(jd.err.find("node " + std::to_string(node) + " booted again, operational after"),
+              std::string::npos)
+        << node << jd.err;
+  std::istringstream journal(jd.err);
+  for (std::string line; std::getline(journal, line);)
+    if (line.find("booted again") != std::string::npos ||
+        line.find("cleared") != std::string::npos)
+      std::printf("%s\n", line.c_str());
+  kill(jd.pid, SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  EXPECT_EQ(jd.err.find("boot failed"), std::string::npos) << "booted once, at start";
+  kill(sim->pid, SIGTERM);
+  EXPECT_EQ(sim->wait_exit(10), 0);
+}
+
 TEST(JointdProcess, BadConfigurationOrFlagsExit2AndSayWhere) {
   const std::string bad =
       std::string(JOINTD_BINARY_DIR) + "/jointd-bad-" + std::to_string(getpid()) + ".yaml";
