@@ -4,6 +4,7 @@
 
 #include "drivers/canopen/sdo_abort.hpp"
 #include "tests/drivers/support/fixtures.hpp"
+#include "tests/support/alloc_counter.hpp"
 
 namespace jointd::canopen {
 namespace {
@@ -127,6 +128,54 @@ TEST(BootSequence, NodeThatStopsAnsweringTimesOutOnSdo) {
   EXPECT_EQ(r[0].failed_step, BootStep::kConfigure);
   EXPECT_NE(r[0].detail.find("no SDO response within 0.02 s (2 attempts)"), std::string::npos)
       << r[0].detail;
+}
+
+// One node again (a re-boot on reset_fault): only that node is reset and configured, the others
+// keep running; nothing allocates, and the report line is in the start-up's words.
+TEST(BootSequence, RestartsOneNodeAloneWithoutAllocating) {
+  test::VirtualRig rig("boot-one-again");
+  rig.add_slaves(3);
+  const BusConfig cfg = test::cia402_bus("can0", 3);
+  BootSequence first(cfg);
+  boot(rig, first);
+  ASSERT_TRUE(first.all_ok()) << first.report_text();
+  BootSequence again(cfg);  // built at start-up; never start()ed
+  std::size_t allocations = 0;
+  again.restart_node(1, rig.now);
+  const std::int64_t t0 = rig.now;
+  rig.run(
+      kMs, 2'000 * kMs,
+      [&](std::int64_t t) {
+        can::CanFrame f;
+        while (rig.master_bus.receive(f, t) == can::BusResult::kOk) {
+          test::AllocationCounter c;
+          again.on_frame(f, t);
+          allocations += c.count();
+        }
+        test::AllocationCounter c;
+        again.send_due(t, rig.master_bus);
+        allocations += c.count();
+        rig.master_bus.flush();
+      },
+      [&] {
+        return again.node_step(1) == BootStep::kDone || again.node_step(1) == BootStep::kFailed;
+      });
+  ASSERT_EQ(again.node_step(1), BootStep::kDone);
+  if (test::allocation_counting_available()) {
+    EXPECT_EQ(allocations, 0u);
+  }
+  EXPECT_EQ(rig.slaves.at(1).nmt(), NmtState::kOperational);
+  EXPECT_EQ(rig.slaves.at(0).nmt(), NmtState::kOperational);
+  EXPECT_EQ(rig.slaves.at(2).nmt(), NmtState::kOperational);
+  EXPECT_EQ(again.node_step(0), BootStep::kResetCommunication) << "never run";
+  char line[256];
+  again.format_node_report(1, line, sizeof line);
+  EXPECT_EQ(std::string(line).rfind("bus can0 node 2 (joint2): operational after", 0), 0u) << line;
+  EXPECT_LT(rig.now - t0, 200 * kMs);
+  // A truncated report still ends in a NUL within the buffer.
+  char small[12];
+  EXPECT_EQ(again.format_node_report(1, small, sizeof small), sizeof small - 1);
+  EXPECT_STREQ(small, "bus can0 no");
 }
 
 }  // namespace
