@@ -149,16 +149,15 @@ std::size_t BootSequence::format_detail(const Node& n, char* buf, std::size_t si
                             "%s%s (0x%04X:%u): no SDO response within %.3g s (%d attempts)", verb,
                             what, n.sdo_index, n.sdo_sub, c.timeouts.sdo_s, n.sdo_attempts);
       else
-        len = std::snprintf(buf, size,
-                            "%s%s (0x%04X:%u): SDO protocol error, sent abort 0x%08X %.*s", verb,
-                            what, n.sdo_index, n.sdo_sub, n.sdo_abort,
-                            static_cast<int>(text.size()), text.data());
+        len = std::snprintf(
+            buf, size, "%s%s (0x%04X:%u): SDO protocol error, sent abort 0x%08X %.*s", verb, what,
+            n.sdo_index, n.sdo_sub, n.sdo_abort, static_cast<int>(text.size()), text.data());
       break;
     }
     case Failure::kNotOperational:
-      len = std::snprintf(buf, size,
-                          "no heartbeat reporting operational within %.3g s of NMT start",
-                          c.timeouts.operational_s);
+      len =
+          std::snprintf(buf, size, "no heartbeat reporting operational within %.3g s of NMT start",
+                        c.timeouts.operational_s);
       break;
   }
   if (len < 0) len = 0;

@@ -51,7 +51,7 @@ struct NodeStatus {
   bool emcy_active = false;
   bool tpdo_stale = false;  // tpdo_timeout_syncs SYNCs unanswered after TPDOs started
   std::uint64_t tpdo_stalls = 0;
-  bool rebooting = false;  // being booted again (Master::start_reboot) until its first TPDO
+  bool rebooting = false;     // being booted again (Master::start_reboot) until its first TPDO
   std::uint64_t reboots = 0;  // re-boots that reached operational
   // The bus came back from bus-off and this node's heartbeat has not been heard since.
   bool unheard_since_bus_off = false;
@@ -139,7 +139,7 @@ class Master {
     bool heartbeat_expected = false;  // the node produces heartbeats (0x1017 > 0)
     std::uint64_t heartbeat_losses_at_boot = 0;
     RebootResult reboot = RebootResult::kNone;
-    bool reboot_awaits_tpdo = false;  // operational again, its first TPDO not yet in
+    bool reboot_awaits_tpdo = false;    // operational again, its first TPDO not yet in
     std::uint64_t syncs_at_reboot = 0;  // SYNCs sent when it became operational again
   };
   Node* find(std::uint8_t id);

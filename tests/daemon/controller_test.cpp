@@ -674,7 +674,6 @@ TEST(Controller, ShutdownMidMoveStopsOnThePathFirst) {
   EXPECT_TRUE(arm.saw(EventKind::kStateChanged, ControllerState::kStopping));
 }
 
-
 // --- recovery without a restart (reset_fault re-boots nodes; daemon/node_recovery.hpp) --------
 
 // One encoder count of every motor, carried to each joint: Σ_m |∂q_j/∂φ_m| / counts_per_rad_m.
@@ -797,9 +796,10 @@ TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
     EXPECT_FALSE(arm.controller.status().motors[static_cast<std::size_t>(j)].comm_fault) << j;
     sag = std::max(sag, std::abs(after[j] - recovered[j]) / count[j]);
   }
-  std::printf("%s: largest change from before the fault to inactive %.2f counts; enabled and "
-              "holding: %.1f counts from where the brakes held\n",
-              rc.name, (recovered - before).cwiseAbs().cwiseQuotient(count).maxCoeff(), sag);
+  std::printf(
+      "%s: largest change from before the fault to inactive %.2f counts; enabled and "
+      "holding: %.1f counts from where the brakes held\n",
+      rc.name, (recovered - before).cwiseAbs().cwiseQuotient(count).maxCoeff(), sag);
   // And it moves again.
   VectorJ target = arm.measured();
   target[0] += 0.1;
@@ -809,11 +809,10 @@ TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, RecoversWithoutRestart,
-    ::testing::Values(
-        RecoveryCase{"reboot", "reboot:node=2:t=3", 3.0, 1},
-        RecoveryCase{"heartbeat_loss", "silent:node=4:t=3:for=0.5", 3.5, 1},
-        RecoveryCase{"bus_off_short", "bus_off:t=3:for=0.1", 3.1, 0, 0.1},
-        RecoveryCase{"bus_off_long", "bus_off:t=3:for=0.5", 3.5, 6, 0.5}),
+    ::testing::Values(RecoveryCase{"reboot", "reboot:node=2:t=3", 3.0, 1},
+                      RecoveryCase{"heartbeat_loss", "silent:node=4:t=3:for=0.5", 3.5, 1},
+                      RecoveryCase{"bus_off_short", "bus_off:t=3:for=0.1", 3.1, 0, 0.1},
+                      RecoveryCase{"bus_off_long", "bus_off:t=3:for=0.5", 3.5, 6, 0.5}),
     [](const ::testing::TestParamInfo<RecoveryCase>& i) { return std::string(i.param.name); });
 
 // The recovery runs in the loop: every cycle of it, from the reset to inactive, allocates nothing.

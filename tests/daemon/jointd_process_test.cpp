@@ -121,17 +121,20 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
   const int domain = domain_for(3);
   const int sim_port = free_udp_port(), jd_port = free_udp_port();
   const std::vector<std::string> sim_args = {
-      kBin + "jointsim", "--config", std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml",
-      "--bus", "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
+      kBin + "jointsim",
+      "--config",
+      std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml",
+      "--bus",
+      "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
       "--realtime"};
   auto sim = std::make_unique<Child>();
   ASSERT_TRUE(sim->start(sim_args));
   ASSERT_TRUE(sim->wait_for("jointsim: ready", 20)) << sim->err;
   Child jd;
-  ASSERT_TRUE(jd.start(
-      {kBin + "jointd", "--config", "puma560", "--bus",
-       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-       "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
+  ASSERT_TRUE(
+      jd.start({kBin + "jointd", "--config", "puma560", "--bus",
+                "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
+                "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
@@ -160,8 +163,7 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
         << node << jd.err;
   std::istringstream journal(jd.err);
   for (std::string line; std::getline(journal, line);)
-    if (line.find("booted again") != std::string::npos ||
-        line.find("cleared") != std::string::npos)
+    if (line.find("booted again") != std::string::npos || line.find("cleared") != std::string::npos)
       std::printf("%s\n", line.c_str());
   kill(jd.pid, SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
