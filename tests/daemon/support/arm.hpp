@@ -60,10 +60,10 @@ struct Arm {
     while (controller.pop_ack(a)) acks.push_back(a);
   }
   // Submits and cycles until its ack (a reset_fault is answered once it took or failed).
-  CommandAck send(Command c) {
+  CommandAck send(Command c, int max_cycles = 300) {
     c.id = ++next_id;
     if (auto refused = controller.submit(c)) return *refused;
-    for (int k = 0; k < 300; ++k) {
+    for (int k = 0; k < max_cycles; ++k) {
       cycle();
       for (const CommandAck& a : acks)
         if (a.id == c.id) return a;
