@@ -633,6 +633,7 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   }
   drives_at_rest_cycles_ = 0;
   disable_after_stop_ = false;
+  own_stop_.fill(false);
   enter(ControllerState::kFault, now_ns);
   emit(fault_event(v, reaction_.category, fault_stop_ == FaultStop::kPath, now_ns));
 }
@@ -662,6 +663,10 @@ void Controller::finish_reset(const std::optional<safety::Verdict>& still) {
 }
 
 bool Controller::commandable(std::size_t m) const {
+  // TPDOs late count as lost: a bus that stopped carrying frames shows first as every node's
+  // TPDOs late, and commands sent along the path then would arrive, if at all, far ahead of
+  // where the drive held (measured: 88 mrad off the path after a 0.1 s bus-off, against 16 mrad
+  // with the drives' own ramps; with only 20 ms of frame delay the trade goes the other way).
   return !health_[m].comm_fault && !health_[m].drive_fault && !health_[m].emergency &&
          drive_feedback_[m].state == PowerState::kOperationEnabled;
 }
@@ -1014,7 +1019,10 @@ void Controller::write_drives(std::int64_t now_ns) {
     dc.brake = brakes_engaged_;
     // A drive that can no longer follow (silent, in fault, fallen out of operation) stops on
     // its own quick-stop ramp; the others go on stopping on the path.
-    const bool own_stop = fault_follows && !commandable(m);
+    // Once on its own ramp a drive stays there for this fault (taking it back onto a path the
+    // others have moved along meanwhile would be a jump).
+    own_stop_[m] = fault_follows && (own_stop_[m] || !commandable(m));
+    const bool own_stop = own_stop_[m];
     if (own_stop) dc.request = DriveRequest::kQuickStop;
     const bool homing_this = state_ == ControllerState::kActive &&
                              motion_ == MotionState::kHoming &&

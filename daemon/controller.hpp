@@ -175,6 +175,7 @@ class Controller final : public ControllerPort {
   int drives_at_rest_cycles_ = 0;  // kDrives, category 1: at rest this long → power off
   Command pending_reset_;          // answered once the reset took or the window closed
   std::array<bool, kMaxJoints> reset_sent_{};
+  std::array<bool, kMaxJoints> own_stop_{};  // this fault: the drive stops on its own ramp
   NodeRecovery recovery_;  // re-boots of nodes during a reset (node_recovery.hpp)
   std::int64_t state_since_ns_ = 0;
   std::int64_t enable_deadline_ns_ = 0;
