@@ -41,6 +41,9 @@ std::string joint_name(int j, const ControllerInfo& info) {
 std::string stop_text(const Event& e) {
   if (e.category == kNoCategory) return "";
   if (e.category == 0) return ", stop category 0 (power off)";
+  if (e.at_rest)
+    return ", stop category " + std::to_string(e.category) +
+           (e.category == 1 ? " (at rest: power off)" : " (at rest: holding)");
   return ", stop category " + std::to_string(e.category) +
          (e.path ? " on the path" : " by the drives' quick stop");
 }

@@ -37,6 +37,7 @@ struct Event {
   int coupled = -1;           // kFault of a coupled limit: its index (ControllerInfo)
   std::uint8_t category = kNoCategory;  // kFault: the stop category taken (0, 1, 2)
   bool path = false;          // kFault: the stop keeps to the path
+  bool at_rest = false;       // kFault: nothing was moving (no stop to make)
 };
 
 struct ControllerInfo;

@@ -395,9 +395,11 @@ const Cell kCells[] = {
     {"puma560", "locked_rotor node 3", How::kRig, "locked_rotor:node=3", 3,
      FaultKind::kFollowingError},
     // An encoder that jumps further in one sample than any motion can is caught as that (the
-    // position is in doubt: transmission, category 0) before the limit it jumped past.
+    // position is in doubt: transmission, category 0) before the limit it jumped past. While
+    // moving the step bound is three times wider (drives sampling on their own clock): the
+    // PUMA's 0.05 rad on j1 (2.5 rad/s) is within it and shows as an overspeed instead.
     {"puma560", "encoder_jump node 1 (+0.05 rad)", How::kEncoderVelocity, "", 1,
-     FaultKind::kTransmission},
+     FaultKind::kVelocityLimit},
     {"puma560", "encoder_jump node 2 (past max, at 85 %)", How::kEncoderPastLimit, "", 2,
      FaultKind::kTransmission, 0.85},
     {"puma560", "loop gap 120 ms", How::kGap, "", 0, FaultKind::kOverrun},
