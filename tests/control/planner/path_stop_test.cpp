@@ -12,19 +12,9 @@ namespace jointd::control::planner {
 namespace {
 
 using test::Rng;
+using test::six_axis;
 
 constexpr double kDt = 0.004;
-
-InputParameter six_axis() {
-  InputParameter in;
-  in.dofs = 6;
-  for (int i = 0; i < 6; ++i) {
-    in.max_velocity[i] = 1.0 + 0.2 * i;
-    in.max_acceleration[i] = 3.0 - 0.3 * i;
-    in.max_jerk[i] = 20.0 + 5 * i;
-  }
-  return in;
-}
 
 PathStopLimits limits_of(const InputParameter& in) {
   PathStopLimits l;

@@ -21,6 +21,20 @@ struct Rng {
   bool coin() { return uniform(0, 1) < 0.5; }
 };
 
+// Six joints with different limits and a target for each (the online planner's and the path
+// stop's tests).
+inline InputParameter six_axis() {
+  InputParameter in;
+  in.dofs = 6;
+  for (int i = 0; i < 6; ++i) {
+    in.max_velocity[i] = 1.0 + 0.2 * i;
+    in.max_acceleration[i] = 3.0 - 0.3 * i;
+    in.max_jerk[i] = 20.0 + 5 * i;
+    in.target_position[i] = 0.5 * (i + 1) * (i % 2 ? -1 : 1);
+  }
+  return in;
+}
+
 // A random request: limits log-uniform over `decades` (centred on 1), asymmetric lower limits
 // sometimes, a start state inside the limits (sometimes needing a brake), target at rest or
 // moving.

@@ -12,18 +12,7 @@ namespace jointd::control::planner {
 namespace {
 
 using test::Rng;
-
-InputParameter six_axis() {
-  InputParameter in;
-  in.dofs = 6;
-  for (int i = 0; i < 6; ++i) {
-    in.max_velocity[i] = 1.0 + 0.2 * i;
-    in.max_acceleration[i] = 3.0 - 0.3 * i;
-    in.max_jerk[i] = 20.0 + 5 * i;
-    in.target_position[i] = 0.5 * (i + 1) * (i % 2 ? -1 : 1);
-  }
-  return in;
-}
+using test::six_axis;
 
 TEST(Planner, OnlineRunReachesTarget) {
   Planner planner(1e-3);
