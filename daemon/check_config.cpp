@@ -8,6 +8,7 @@
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
 #include "daemon/controller_config.hpp"
+#include "drivers/canopen/emcy.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/bus_budget.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
@@ -99,6 +100,11 @@ void print_controller(std::ostream& out, const std::string& path,
     out << "  " << std::left << std::setw(17) << control::safety::to_string(kind) << std::right
         << control::safety::describe(c.reactions[kind]) << '\n';
   }
+  for (std::size_t k = 0; k < c.drive_fault_by_emcy_class.size(); ++k)
+    if (c.drive_fault_by_emcy_class[k])
+      out << "    drive_fault of EMCY class "
+          << canopen::to_string(static_cast<canopen::EmcyClass>(k)) << ": "
+          << control::safety::describe(*c.drive_fault_by_emcy_class[k]) << '\n';
   out << "  a drive that cannot follow (silent, in fault) stops on its own quick-stop ramp\n";
   for (int m = 0; m < c.robot.nq; ++m) {
     const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];

@@ -619,6 +619,11 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   if (state_ == ControllerState::kFault) return;  // the first cause stays latched
   fault_ = v;
   reaction_ = config_.reactions[v.fault];
+  if (v.fault == safety::FaultKind::kDriveFault) {
+    const auto k = static_cast<std::size_t>(canopen::emcy_class(static_cast<std::uint16_t>(v.value)));
+    if (k < config_.drive_fault_by_emcy_class.size() && config_.drive_fault_by_emcy_class[k])
+      reaction_ = *config_.drive_fault_by_emcy_class[k];
+  }
   const bool moving = tracking() && motion_ != MotionState::kIdle;
   if (reaction_.category == 0) {
     fault_stop_ = FaultStop::kPowerOff;

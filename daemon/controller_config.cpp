@@ -96,8 +96,33 @@ void read_per_joint(const config::YamlNode& v, int n, std::array<double, kMaxJoi
   }
 }
 
-// safety.reactions.<fault kind>: {category: 0|1|2, path: bool}
-void read_reactions(const config::YamlNode& node, control::safety::ReactionTable& t) {
+// The YAML words for canopen::EmcyClass, by its value.
+constexpr const char* kEmcyClassWords[] = {
+    "no_error",       "generic",        "current",           "voltage",    "temperature",
+    "device_hardware", "device_software", "additional_modules", "monitoring", "communication",
+    "protocol",       "external",       "additional_functions", "device_specific", "reserved"};
+
+// {category: 0|1|2, path: bool} into r (path false by default with category 0).
+void read_reaction(const config::YamlNode& v, control::safety::Reaction& r,
+                   std::optional<config::YamlNode>* classes = nullptr) {
+  config::MapReader rr(v);
+  if (auto c = rr.optional("category")) r.category = static_cast<std::uint8_t>(c->integer(0, 2));
+  if (auto p = rr.optional("path")) {
+    r.path = p->boolean();
+    if (r.path && r.category == 0)
+      p->problem("path: false with category 0 (power is removed at once: no stop to shape)",
+                 "path: true");
+  } else if (r.category == 0) {
+    r.path = false;
+  }
+  if (classes != nullptr) *classes = rr.optional("emcy_classes");
+  rr.finish();
+}
+
+// safety.reactions.<fault kind>: {category: 0|1|2, path: bool}; drive_fault may add
+// emcy_classes: {<class>: {category, path}}.
+void read_reactions(const config::YamlNode& node, control::safety::ReactionTable& t,
+                    ControllerConfig& c) {
   if (!node.is_map()) {
     (void)node.element(0);  // reports "expected a map"
     return;
@@ -112,17 +137,21 @@ void read_reactions(const config::YamlNode& node, control::safety::ReactionTable
     control::safety::FaultKind kind{};
     control::safety::fault_kind_from_string(name, kind);
     control::safety::Reaction& r = t[kind];
-    config::MapReader rr(*v);
-    if (auto c = rr.optional("category")) r.category = static_cast<std::uint8_t>(c->integer(0, 2));
-    if (auto p = rr.optional("path")) {
-      r.path = p->boolean();
-      if (r.path && r.category == 0)
-        p->problem("path: false with category 0 (power is removed at once: no stop to shape)",
-                   "path: true");
-    } else if (r.category == 0) {
-      r.path = false;
+    std::optional<config::YamlNode> classes;
+    read_reaction(*v, r, kind == control::safety::FaultKind::kDriveFault ? &classes : nullptr);
+    if (!classes) continue;
+    if (!classes->is_map()) {
+      (void)classes->element(0);  // reports "expected a map"
+      continue;
     }
-    rr.finish();
+    config::MapReader cr(*classes);
+    for (std::size_t k = 1; k < std::size(kEmcyClassWords); ++k)
+      if (auto w = cr.optional(kEmcyClassWords[k])) {
+        control::safety::Reaction by_class = r;
+        read_reaction(*w, by_class);
+        c.drive_fault_by_emcy_class[k] = by_class;
+      }
+    cr.finish();
   }
   kinds.finish();
 }
@@ -151,7 +180,7 @@ void read_safety(const config::YamlNode& node, ControllerConfig& c) {
   if (auto v = r.optional("max_consecutive_overruns"))
     s.max_consecutive_overruns = static_cast<int>(v->integer(0, 1'000'000));
   if (auto v = r.optional("max_cycle_gap")) s.max_cycle_gap = v->non_negative();
-  if (auto v = r.optional("reactions")) read_reactions(*v, c.reactions);
+  if (auto v = r.optional("reactions")) read_reactions(*v, c.reactions, c);
   if (auto v = r.optional("drive_position_limits")) c.drive_position_limits = v->boolean();
   r.finish();
 }

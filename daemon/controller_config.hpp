@@ -60,6 +60,9 @@ struct ControllerConfig {
   double brake_engage_delay = 0.0;
   control::safety::SupervisorModel supervisor;
   control::safety::ReactionTable reactions = control::safety::default_reactions();
+  // safety.reactions.drive_fault.emcy_classes: a drive fault whose EMCY code is of this CiA 301
+  // class (canopen::EmcyClass, by index) reacts so instead (e.g. temperature: category 2).
+  std::array<std::optional<control::safety::Reaction>, 16> drive_fault_by_emcy_class{};
   bool drive_position_limits = false;  // write the joint box as the drives' 0x607D
 };
 

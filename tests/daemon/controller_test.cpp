@@ -1026,3 +1026,61 @@ TEST(Controller, BrakesOpenAfterTheDrivesHoldAndCloseBeforeThePowerGoes) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// A drive fault's reaction may depend on its EMCY class: an over-temperature stops on the path
+// and holds (category 2), while an over-current keeps the default (category 1: power off).
+TEST(Controller, ADriveFaultReactsByItsEmcyClass) {
+  std::ifstream in(robot_file("puma560"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string file = ::testing::TempDir() + "/puma_emcy_classes.yaml";
+  std::ofstream(file) << text.str()
+                      << "safety:\n  reactions:\n    drive_fault:\n      category: 1\n"
+                         "      emcy_classes: {temperature: {category: 2, path: true}}\n";
+  for (const auto& [code, category] : {std::pair{"0x4310", 2}, std::pair{"0x2310", 1}}) {
+    std::string why;
+    const auto f =
+        rig::parse_fault(std::string("drive_fault:node=2:t=3:for=5:code=") + code, &why);
+    ASSERT_TRUE(f) << why;
+    Arm arm(file, {*f});
+    ASSERT_TRUE(arm.boot());
+    ASSERT_TRUE(arm.enable());
+    ASSERT_TRUE(
+        arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+    for (int k = 0; k < 50; ++k) arm.cycle();
+    bool seen = false;
+    for (const Event& e : arm.events)
+      if (e.kind == EventKind::kFault) {
+        seen = true;
+        EXPECT_EQ(e.category, category) << code;
+      }
+    EXPECT_TRUE(seen);
+    // Category 2 keeps the other drives powered, holding; category 1 powers them off.
+    const bool held = arm.controller.status().motors[0].drive_state ==
+                      static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled);
+    EXPECT_EQ(held, category == 2) << code;
+  }
+}
+
+TEST(ControllerConfig, AnUnknownEmcyClassIsNamedWithAHint) {
+  std::ifstream in(robot_file("puma560"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string file = ::testing::TempDir() + "/puma_bad_class.yaml";
+  std::ofstream(file) << text.str()
+                      << "safety:\n  reactions:\n    drive_fault:\n"
+                         "      emcy_classes: {temprature: {category: 2}}\n";
+  try {
+    (void)load_controller_config(file);
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'temperature'"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace jointd::daemon
