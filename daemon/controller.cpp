@@ -171,7 +171,11 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
     // period of real motion: judge the step per period of the time that really passed.
     const double gap =
         last_cycle_ns_ < 0 ? config_.period : static_cast<double>(now_ns - last_cycle_ns_) * 1e-9;
-    q_step_ /= std::max(1.0, gap / config_.period);
+    // While the arm moves, a sample taken early or late by a drive on its own clock (jointsim
+    // --realtime, a descheduled rig) can cover a few periods of motion: judge it against three
+    // times the bound then. At rest the tight bound holds (measured on jointsim --realtime at
+    // full speed: the tight bound alone faulted once in 25 moves).
+    q_step_ /= std::max(1.0, gap / config_.period) * (motion_ != MotionState::kIdle ? 3.0 : 1.0);
   }
   q_history_[static_cast<std::size_t>(q_history_count_ % kVelocityWindow)] = servo_->q;
   ++q_history_count_;
@@ -523,20 +527,28 @@ void Controller::set_homed(int m, bool homed) {
 
 void Controller::start_homing(std::int64_t now_ns) {
   homing_step_ = 0;
+  home_next(now_ns);
+}
+
+void Controller::home_next(std::int64_t now_ns) {
   while (homing_step_ < config_.homing_order.size() &&
          homed_[static_cast<std::size_t>(config_.homing_order[homing_step_])])
     ++homing_step_;
   if (homing_step_ >= config_.homing_order.size()) {
-    Event e;  // nothing to home
-    e.stamp_ns = now_ns;
-    e.kind = EventKind::kMotionFinished;
-    e.command_id = motion_command_;
-    emit(e);
+    motion_finished(now_ns);  // every joint referenced
     return;
   }
   motion_ = MotionState::kHoming;
   homing_started_ = false;
   homing_deadline_ns_ = now_ns + seconds_to_ns(config_.homing_timeout);
+}
+
+void Controller::motion_finished(std::int64_t now_ns) {
+  Event e;
+  e.stamp_ns = now_ns;
+  e.kind = EventKind::kMotionFinished;
+  e.command_id = motion_command_;
+  emit(e);
 }
 
 void Controller::step_homing(std::int64_t now_ns) {
@@ -567,20 +579,7 @@ void Controller::step_homing(std::int64_t now_ns) {
   control::servo::reset(servo_model_, *servo_);
   q_history_count_ = 0;
   hold_here();  // motion_ idle
-  homing_started_ = false;
-  while (homing_step_ < config_.homing_order.size() &&
-         homed_[static_cast<std::size_t>(config_.homing_order[homing_step_])])
-    ++homing_step_;
-  if (homing_step_ < config_.homing_order.size()) {
-    motion_ = MotionState::kHoming;
-    homing_deadline_ns_ = now_ns + seconds_to_ns(config_.homing_timeout);
-    return;
-  }
-  Event e;
-  e.stamp_ns = now_ns;
-  e.kind = EventKind::kMotionFinished;
-  e.command_id = motion_command_;
-  emit(e);
+  home_next(now_ns);
 }
 
 void Controller::enter(ControllerState s, std::int64_t now_ns) {
@@ -800,13 +799,6 @@ void Controller::supervise(const CycleTiming& timing, std::int64_t now_ns) {
   in.bus_off = bus_off;
   in.q = &servo_->q;
   in.q_step = q_step_valid_ && measure_result_ == transmission::Result::kOk ? &q_step_ : nullptr;
-  // While the arm moves, a sample taken early or late by a drive on its own clock (jointsim
-  // --realtime, a descheduled rig) can cover a few periods of motion: judge it against three
-  // times the bound then. At rest the tight bound holds (measured on jointsim --realtime at
-  // full speed: the tight bound alone faulted once in 25 moves).
-  if (in.q_step != nullptr && motion_ != MotionState::kIdle) {
-    q_step_ /= 3.0;
-  }
   if (state_ == ControllerState::kInactive) {
     // Power off: only what makes enabling impossible (bus, drives) is a fault; where the arm
     // stands and how the loop keeps time are not yet.
@@ -925,11 +917,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
       stopped_on_path(now_ns);  // the velocity stop at rest: the same hold
     } else if (motion_ == MotionState::kMoving) {
       motion_ = MotionState::kIdle;
-      Event e;
-      e.stamp_ns = now_ns;
-      e.kind = EventKind::kMotionFinished;
-      e.command_id = motion_command_;
-      emit(e);
+      motion_finished(now_ns);
     }
   }
 }

@@ -135,14 +135,11 @@ std::int64_t counts_out_of_stroke(Arm& arm, int id) {
 
 // A copy of a shipped robot file with extra YAML appended (sections the file does not have).
 std::string robot_with(const std::string& robot, const std::string& extra) {
-  std::ifstream in(robot_file(robot));
-  std::stringstream text;
-  text << in.rdbuf();
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("jointd-fault-matrix-" + std::to_string(getpid()) + "-" + robot +
                              ".yaml"))
                                .string();
-  std::ofstream(path) << text.str() << "\n" << extra;
+  std::ofstream(path) << file_text(robot_file(robot)) << "\n" << extra;
   return path;
 }
 

@@ -338,10 +338,7 @@ namespace {
 // the rig starts at 0) can be enabled without a fault or a jump, and moved back inside; once
 // inside, the joint's own limits hold again.
 TEST(Controller, ArmParkedOutsideItsRangeIsEnabledAndMovedBack) {
-  std::ifstream in(robot_file("puma560"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = file_text(robot_file("puma560"));
   const std::string from = "limits: {min: -160 deg, max: 160 deg,";
   ASSERT_NE(yaml.find(from), std::string::npos);
   yaml.replace(yaml.find(from), from.size(), "limits: {min: 0.1, max: 2.0,");
@@ -840,10 +837,7 @@ namespace {
 // The PUMA 560 with its incremental encoders unreferenced at power-on (the rig offsets each by
 // an unknown amount) and CiA 402 homing on the index pulse for every drive.
 std::string unreferenced_puma(const std::string& dir) {
-  std::ifstream in(robot_file("puma560"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = file_text(robot_file("puma560"));
   const std::string mode = "mode: csp\n";
   for (std::size_t at = s.find(mode); at != std::string::npos; at = s.find(mode, at + 1)) {
     const std::size_t line = s.rfind('\n', at) + 1;
@@ -954,10 +948,7 @@ namespace {
 
 // The PUMA 560 with its holding brakes set by jointd (0x60FE:1 bit 0 in an RPDO of its own).
 std::string braked_puma(const std::string& dir) {
-  std::ifstream in(robot_file("puma560"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = file_text(robot_file("puma560"));
   const std::string rpdo = "map: [controlword, target_position]}\n";
   for (std::size_t at = s.find(rpdo); at != std::string::npos; at = s.find(rpdo, at + 1)) {
     const std::size_t line = s.rfind('\n', at) + 1;
@@ -1033,11 +1024,9 @@ namespace {
 // A drive fault's reaction may depend on its EMCY class: an over-temperature stops on the path
 // and holds (category 2), while an over-current keeps the default (category 1: power off).
 TEST(Controller, ADriveFaultReactsByItsEmcyClass) {
-  std::ifstream in(robot_file("puma560"));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = file_text(robot_file("puma560"));
   const std::string file = ::testing::TempDir() + "/puma_emcy_classes.yaml";
-  std::ofstream(file) << text.str()
+  std::ofstream(file) << text
                       << "safety:\n  reactions:\n    drive_fault:\n      category: 1\n"
                          "      emcy_classes: {temperature: {category: 2, path: true}}\n";
   for (const auto& [code, category] : {std::pair{"0x4310", 2}, std::pair{"0x2310", 1}}) {
@@ -1066,11 +1055,9 @@ TEST(Controller, ADriveFaultReactsByItsEmcyClass) {
 }
 
 TEST(ControllerConfig, AnUnknownEmcyClassIsNamedWithAHint) {
-  std::ifstream in(robot_file("puma560"));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = file_text(robot_file("puma560"));
   const std::string file = ::testing::TempDir() + "/puma_bad_class.yaml";
-  std::ofstream(file) << text.str()
+  std::ofstream(file) << text
                       << "safety:\n  reactions:\n    drive_fault:\n"
                          "      emcy_classes: {temprature: {category: 2}}\n";
   try {

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,14 @@
 #include "daemon/in_process_rig.hpp"
 
 namespace jointd::daemon {
+
+// The whole text of a file (a robot file to derive a variant from).
+inline std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 inline std::string robot_file(const std::string& name) {
   return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
