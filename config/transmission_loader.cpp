@@ -421,6 +421,7 @@ std::optional<tr::Transmission> read_transmission(const YamlNode& section,
       if (auto nm = m.optional("name")) info.name = nm->string();
       info.encoder = read_encoder(m.required("encoder"));
       if (auto lim = m.optional("limits")) info.limits = read_motor_limits(*lim);
+      if (auto k = m.optional("stiffness")) t.stiffness[j] = k->positive();
       const YamlNode en = m.required("element");
       element_nodes.back() = en;
       MapReader er(en);

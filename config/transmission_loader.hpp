@@ -8,6 +8,8 @@
 //       encoder: {type: absolute, counts_per_rev: 8192, direction: 1, zero_offset: 0}
 //                # or {type: incremental, counts_per_rev: 4000, direction: -1, home_position: 0.3}
 //       limits: {velocity: 314, acceleration: 3.0e4, torque: 1.27}        # optional, each
+//       stiffness: 3.0e4         # optional: a reducer's at its output, N·m/rad (a harmonic drive's
+//                                # catalogue K); a linkage's along the actuator, N/m (compliance.hpp)
 //       element:
 //         type: reducer          # a = direction · Π(stage speed ratios) · φ + offset
 //         ratio: 100             # reduction ω_in/ω_out (signed), or a list of stages:

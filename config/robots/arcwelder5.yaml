@@ -77,14 +77,19 @@ transmission:
         stages:
           - harmonic_drive: {flexspline_teeth: 200, circular_spline_teeth: 202}   # i = 100
         direction: -1
+      stiffness: 1.27e6     # K_H, N·m/rad at the output (ch. 4 §5.7)
     - encoder: {type: absolute, counts_per_rev: 8192}
       element: {type: reducer, ratio: 120}
+      stiffness: 5.0e5
     - encoder: {type: absolute, counts_per_rev: 8192}
       element: {type: reducer, ratio: 120}
+      stiffness: 3.0e5
     - encoder: {type: absolute, counts_per_rev: 8192}
       element: {type: reducer, ratio: 80}
+      stiffness: 2.0e4
     - encoder: {type: absolute, counts_per_rev: 8192}
       element: {type: reducer, ratio: 80}
+      stiffness: 2.0e4
 
 # Rig plant parameters (issue 6; schema in config/plant_loader.hpp). Waist from ch. 4 §5.7:
 # I_m = 5.56e-3 kg·m² (rotor + wave generator), K_a = 0.672 N·m/A, K_b = 69.1 mV/(r/min)
@@ -146,7 +151,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: lower_arm
@@ -155,7 +160,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: upper_arm
@@ -164,7 +169,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: wrist_bend
@@ -173,7 +178,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: tool_roll
@@ -182,6 +187,6 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}

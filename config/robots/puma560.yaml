@@ -60,16 +60,22 @@ transmission:
   motors:
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: -62.6111}
+      stiffness: 3.0e4   # N·m/rad at the reducer's output (the rig's springs below)
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: 107.815}
+      stiffness: 3.0e4
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: -53.7063}
+      stiffness: 2.0e4
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: 76.0364}
+      stiffness: 3.0e3
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: 71.923}
+      stiffness: 3.0e3
     - encoder: {type: incremental, counts_per_rev: 1000, home_position: 0}
       element: {type: reducer, ratio: 76.686}
+      stiffness: 2.0e3
 
 # Rig plant parameters (issue 6; schema in config/plant_loader.hpp): DC motors with armature
 # dynamics and amplifier current loops, each joint's reducer as a flexspline-like spring. Motor
@@ -134,7 +140,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: j2
@@ -143,7 +149,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: j3
@@ -152,7 +158,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: j4
@@ -161,7 +167,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: j5
@@ -170,7 +176,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: j6
@@ -179,6 +185,6 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}

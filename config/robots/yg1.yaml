@@ -86,6 +86,7 @@ transmission:
         stages:
           - harmonic_drive: {flexspline_teeth: 200, circular_spline_teeth: 202}   # 1:100, reversing
         direction: -1       # motor mounted so that +φ turns the waist +
+      stiffness: 4.0e4      # N·m/rad at the harmonic drive's output
     - name: L               # lower arm: ball screw 12 on lug 11 (fig. 2-19)
       encoder: {type: incremental, counts_per_rev: 4000, direction: 1, home_position: 0}
       limits: {velocity: 314, torque: 3.8}
@@ -101,6 +102,7 @@ transmission:
         Omega: 78.69 deg    # θ'2 = α2 + β2 + Ω2 − 180° = α2 − 90°
         s0: 0.515           # DC at φ = 0 (≈ the length at θ2 = 0)
         stroke: [0.33, 0.66]
+      stiffness: 1.053e6    # N/m along the screw: 0.667 N·m/rad at the motor, the rig's spring
     - name: U               # upper arm: ball screw 14 on the parallelogram's crank (fig. 2-20)
       encoder: {type: incremental, counts_per_rev: 4000, direction: 1, home_position: 0}
       limits: {velocity: 314, torque: 3.8}
@@ -116,6 +118,7 @@ transmission:
         offset: -91.31 deg  # θ'3 (upper arm to horizontal) = α3 + β3 + offset = α3 − 80°
         s0: 0.447
         stroke: [0.32, 0.55]
+      stiffness: 1.209e6    # N/m along the screw (0.765 N·m/rad at the motor)
     - name: B               # wrist bend: harmonic drive 13, chains in both arms
       encoder: {type: incremental, counts_per_rev: 4000, direction: 1, home_position: 0}
       limits: {velocity: 314, torque: 1.9}       # 200 W DC servo
@@ -126,6 +129,7 @@ transmission:
           - chain: {driving_teeth: 18, driven_teeth: 18}    # lower arm
           - chain: {driving_teeth: 18, driven_teeth: 18}    # upper arm
         direction: -1
+      stiffness: 5.0e3
     - name: T               # tool roll: harmonic drive 8, chains, bevel gears 21/22
       encoder: {type: incremental, counts_per_rev: 4000, direction: 1, home_position: 0}
       limits: {velocity: 314, torque: 1.9}
@@ -136,6 +140,7 @@ transmission:
           - chain: {driving_teeth: 18, driven_teeth: 18}
           - chain: {driving_teeth: 18, driven_teeth: 18}
         direction: -1
+      stiffness: 5.0e3
   coupling:
     # θ2 = θ'2, θ3 = θ'3 − θ'2, θ4 = θ'4 − θ'3, θ5 = θ'5 + i·θ'4 (spec §2, corrected inverse).
     # Equal bevel gears (Z_b/Z_a = 1 in (5-2)): bending the wrist turns the flange the other way.
@@ -199,7 +204,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: lower_arm
@@ -208,7 +213,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: upper_arm
@@ -217,7 +222,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: wrist_bend
@@ -226,7 +231,7 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
         - name: tool_roll
@@ -235,6 +240,6 @@ canopen:
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
           scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
-            - {number: 1, transmission_type: 1, map: [controlword, target_position]}
+            - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}

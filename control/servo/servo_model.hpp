@@ -63,6 +63,10 @@ struct ServoData {
   VectorJ q, qd, tau;
   // Feed-forward of the last command(): joint and motor side.
   VectorJ tau_ff_joint, tau_ff_motor;
+  // Motor angle added to wind the drive train's springs up by the feed-forward torque in the
+  // last command() (Δφ, transmission stiffness: compliance.hpp) and its rate. measure() takes
+  // both off the motor: q is the joint side's angle, not the motor's.
+  VectorJ deflection, deflection_rate;
 };
 
 }  // namespace jointd::control::servo

@@ -1,4 +1,5 @@
 jointd_library(jointd_transmission
+  compliance.cpp
   coupling.cpp
   encoder.cpp
   reducer.cpp

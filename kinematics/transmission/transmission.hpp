@@ -37,6 +37,8 @@ struct Transmission {
   MatrixJ coupling;          // C: joints × drive angles
   MatrixJ coupling_inverse;  // C⁻¹, computed once at load time
   VectorJ q0;
+  // K_j: torsional stiffness at element j's output, N·m/rad (0 = rigid); compliance.hpp.
+  std::array<double, kMaxJoints> stiffness{};
   std::vector<MotorInfo> motors;  // n entries; not used by the maps
 };
 

@@ -535,6 +535,9 @@ void DriveNode::start_stop(int option, std::int64_t now_ns) {
   quick_stop_stays_ = option >= 5;
   const int base = option >= 5 ? option - 4 : option;
   ramp_velocity_ = measured_.velocity;
+  ramp_torque_ = mode_ == Mode::kCyclicPosition || mode_ == Mode::kCyclicVelocity
+                     ? cia402::per_mille_to_torque(scaling_, od_.get(0x60B2, 0))
+                     : 0.0;
   switch (base) {
     case 0:
       stop_ = Stop::kCoast;
@@ -723,7 +726,7 @@ double DriveNode::control(double h) {
         ramp_velocity_ = std::max(0.0, ramp_velocity_ - stop_deceleration_ * h);
       else
         ramp_velocity_ = std::min(0.0, ramp_velocity_ + stop_deceleration_ * h);
-      return velocity_loop(ramp_velocity_, 0.0);
+      return velocity_loop(ramp_velocity_, ramp_torque_);
     default:
       return 0.0;
   }

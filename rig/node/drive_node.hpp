@@ -181,6 +181,9 @@ class DriveNode {
   enum class Stop : std::uint8_t { kNone, kCoast, kRamp, kCurrentLimit } stop_ = Stop::kNone;
   double stop_deceleration_ = 0.0;  // rad/s²
   double ramp_velocity_ = 0.0;
+  // The torque offset (0x60B2) the ramp keeps: what the axis was holding when the stop began
+  // (bumpless: dropping a gravity feed-forward at the stop would let the axis sag).
+  double ramp_torque_ = 0.0;
   std::int64_t stop_started_ns_ = 0;
   bool quick_stop_stays_ = false;
   bool following_error_ = false;

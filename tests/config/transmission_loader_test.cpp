@@ -289,3 +289,27 @@ TEST(TransmissionLoader, ModelTooLargeIsAProblemNotACrash) {
 
 }  // namespace
 }  // namespace jointd::config
+
+namespace jointd::config {
+namespace {
+
+// A motor's stiffness: read as given (N·m/rad at a reducer's output, N/m along a screw), absent
+// means rigid, and only a positive number is one.
+TEST(TransmissionLoader, StiffnessIsReadPerMotorAndMustBePositive) {
+  Loaded l = read("transmission:\n  motors:\n" + kEncoder + kReducer + "      stiffness: 3.0e4\n" +
+                      screw_motor() + "      stiffness: 1.0e6\n",
+                  model(2));
+  ASSERT_TRUE(l.t) << l.errors;
+  EXPECT_EQ(l.t->stiffness[0], 3.0e4);
+  EXPECT_EQ(l.t->stiffness[1], 1.0e6);
+  l = read("transmission:\n  motors:\n" + kEncoder + kReducer, model(1));
+  ASSERT_TRUE(l.t) << l.errors;
+  EXPECT_EQ(l.t->stiffness[0], 0.0);
+  l = read("transmission:\n  motors:\n" + kEncoder + kReducer + "      stiffness: -5\n", model(1));
+  EXPECT_FALSE(l.t);
+  EXPECT_NE(l.errors.find("transmission.motors[0].stiffness"), std::string::npos) << l.errors;
+  EXPECT_NE(l.errors.find("'-5'"), std::string::npos) << l.errors;
+}
+
+}  // namespace
+}  // namespace jointd::config

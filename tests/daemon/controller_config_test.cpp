@@ -58,7 +58,8 @@ TEST(ControllerConfig, ReadsTheControllerAndSafetySections) {
   ControllerConfig c;
   const std::string text =
       replace(replace(shipped("puma560"), "          mode: csp\n", "          mode: csv\n"),
-              "map: [controlword, target_position]", "map: [controlword, target_velocity]") +
+              "map: [controlword, target_position, torque_offset]",
+              "map: [controlword, target_velocity, torque_offset]") +
       "controller:\n  feedforward: 0.5\n  enable_timeout: 3\n  pid:\n"
       "    j1: {Pgain: 30, FF1: 1, maxoutput: 12}\n"
       "safety:\n  following_error: [0.05, 0.06, 0.07, 0.2, 0.2, 0.2]\n"

@@ -493,7 +493,7 @@ TEST_P(StopsOnThePath, AQuickStopAtAnyPointOfAFastMoveEndsInsideEveryLimit) {
   }
   std::printf("%s: closest to a limit %.4f rad, coupled %.4f, path deviation %.3f mrad\n",
               GetParam().c_str(), worst_past, worst_coupled, worst_dev * 1e3);
-  EXPECT_LT(worst_dev, 5e-3);
+  EXPECT_LT(worst_dev, 1e-3);  // the goal (wound-up springs, torque feed-forward)
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, StopsOnThePath, ::testing::Values("puma560", "yg1"));
@@ -624,7 +624,8 @@ TEST_P(RecoversWithoutRestart, OneResetAndEnableBringBackActive) {
   while (arm.rig.now_ns() < 2'990'000'000) arm.cycle();
   ASSERT_EQ(arm.controller.state(), ControllerState::kActive);
   const VectorJ before = arm.rig.rig().arm()->state().q, measured_before = arm.measured();
-  const VectorJ count = one_count_at_the_joints(arm);
+  // One encoder count at each joint (a reading moved by exactly one count is within it).
+  const VectorJ count = one_count_at_the_joints(arm) * (1 + 1e-9);
   auto* bus = static_cast<can::LoopbackBus*>(arm.rig.controller_buses()[0]);
   can::CanFrame e;
   e.len = 8;
@@ -844,8 +845,9 @@ std::string unreferenced_puma(const std::string& dir) {
     const std::string indent(at - line, ' ');
     s.insert(at + mode.size(), indent + "homing: {method: 34, speed: 6, acceleration: 60}\n");
   }
-  // Homing switches the drive's mode (0x6060) and reads it back (0x6061) in the cycle.
-  const std::string rpdo = "map: [controlword, target_position]}";
+  // Homing switches the drive's mode (0x6060) and reads it back (0x6061) in the cycle (in the
+  // torque offset's place: the three would not fit one frame).
+  const std::string rpdo = "map: [controlword, target_position, torque_offset]}";
   for (std::size_t at = s.find(rpdo); at != std::string::npos; at = s.find(rpdo, at + 1))
     s.replace(at, rpdo.size(), "map: [controlword, target_position, mode]}");
   const std::string tpdo = "map: [statusword, position_actual, torque_actual]}\n";
@@ -949,7 +951,7 @@ namespace {
 // The PUMA 560 with its holding brakes set by jointd (0x60FE:1 bit 0 in an RPDO of its own).
 std::string braked_puma(const std::string& dir) {
   std::string s = file_text(robot_file("puma560"));
-  const std::string rpdo = "map: [controlword, target_position]}\n";
+  const std::string rpdo = "map: [controlword, target_position, torque_offset]}\n";
   for (std::size_t at = s.find(rpdo); at != std::string::npos; at = s.find(rpdo, at + 1)) {
     const std::size_t line = s.rfind('\n', at) + 1;
     const std::string indent(s.find('-', line) - line, ' ');

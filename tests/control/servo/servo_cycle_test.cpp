@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
 #include "kinematics/balancer.hpp"
 #include "kinematics/rnea.hpp"
+#include "kinematics/transmission/compliance.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/support/robots.hpp"
 
@@ -60,7 +63,8 @@ TEST_P(ShippedArm, CommandThenMeasureRoundTrips) {
 }
 
 // The feed-forward is the inverse dynamics, carried to the motors power-consistently:
-// τ_φᵀ φ̇ = τ_qᵀ q̇, and on the joint side it equals RNEA − balancer.
+// τ_φᵀ φ̇ = τ_qᵀ q̇ (φ̇ through the drive train: the motor's speed less its springs' wind-up
+// rate), and on the joint side it equals RNEA − balancer.
 TEST_P(ShippedArm, FeedForwardIsInverseDynamicsOnTheMotors) {
   Arm arm(GetParam());
   ServoData data(arm.model);
@@ -81,7 +85,8 @@ TEST_P(ShippedArm, FeedForwardIsInverseDynamicsOnTheMotors) {
     }
     EXPECT_LT((data.tau_ff_joint - tau).cwiseAbs().maxCoeff(),
               1e-9 * (1 + tau.cwiseAbs().maxCoeff()));
-    const double p_joint = tau.dot(sp.velocity), p_motor = out.torque.dot(out.velocity);
+    const double p_joint = tau.dot(sp.velocity),
+                 p_motor = out.torque.dot(out.velocity - data.deflection_rate);
     EXPECT_NEAR(p_motor, p_joint, 1e-9 * (1 + std::abs(p_joint)));
   }
 }
@@ -216,6 +221,77 @@ TEST(ServoCycle, LateSamplesDoNotLookLikeSpeed) {
   fb.sample_interval = VectorJ::Constant(n, 2 * T);
   ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
   for (int i = 0; i < n; ++i) EXPECT_NEAR(data.motor.velocity[i], rate, 1e-9) << i;
+}
+
+}  // namespace
+}  // namespace jointd::control::servo
+
+namespace jointd::control::servo {
+namespace {
+
+// The PUMA holding a pose against gravity: the feed-forward torque twists each reducer's spring
+// (transmission stiffness) and the motor is sent that much further; measure() takes the wind-up
+// off again, so the joint side reads where the path wants it.
+TEST(ServoCycle, WindsTheSpringsUpByTheFeedForwardTorque) {
+  Arm arm("puma560");
+  ASSERT_TRUE(transmission::has_compliance(arm.train));
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  JointSetpoint sp{VectorJ::Constant(n, 0.3), VectorJ::Zero(n), VectorJ::Zero(n)};
+  VectorJ rigid(n);
+  ASSERT_EQ(transmission::motor_position(arm.train, sp.position, rigid), Result::kOk);
+  MotorCommand out;
+  ASSERT_EQ(command(arm.model, data, sp, feedback_at(rigid, VectorJ::Zero(n)), out), Result::kOk);
+  for (int i = 0; i < n; ++i) {
+    const double full = data.tau_ff_motor[i] / transmission::motor_side_stiffness(arm.train, i);
+    EXPECT_NEAR(out.position[i] - rigid[i], full, 1e-12) << "motor " << i;
+  }
+  // Gravity on the shoulder winds j2's spring by a visible amount (motor rad).
+  EXPECT_GT(std::abs(out.position[1] - rigid[1]), 1e-2);
+  ASSERT_EQ(measure(arm.model, data, feedback_at(out.position, out.velocity)), Result::kOk);
+  EXPECT_LT((data.q - sp.position).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(data.qd.cwiseAbs().maxCoeff(), 1e-9);  // the wind-up's rate is not joint motion
+}
+
+// An arm standing with its motors held (brakes) at power-on: the springs carry gravity. A reset
+// (on enable) reads the joint that much below the motor angle, so the hold that follows sends
+// the motor where it stands: nothing moves at enable, the first time or after a fault.
+TEST(ServoCycle, AResetReadsTheJointWithTheWindUpGravityGivesIt) {
+  Arm arm("puma560");
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  VectorJ phi(n);
+  ASSERT_EQ(transmission::motor_position(arm.train, VectorJ::Constant(n, 0.3), phi), Result::kOk);
+  const MotorFeedback fb = feedback_at(phi, VectorJ::Zero(n));
+  ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);  // no command yet: q = g(φ)
+  VectorJ raw(n);
+  ASSERT_EQ(transmission::joint_position(arm.train, phi, raw), Result::kOk);
+  EXPECT_LT((data.q - raw).cwiseAbs().maxCoeff(), 1e-12);
+  reset(arm.model, data);
+  EXPECT_GT((raw - data.q).cwiseAbs().maxCoeff(), 1e-4);  // the shoulder's sag
+  MotorCommand out;
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(command(arm.model, data, JointSetpoint{data.q, VectorJ::Zero(n), VectorJ::Zero(n)},
+                      fb, out),
+              Result::kOk);
+    EXPECT_LT((out.position - phi).cwiseAbs().maxCoeff(), 1e-6) << "cycle " << k;
+    ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
+  }
+}
+
+// Without a stiffness the drive train is rigid: the motor goes exactly where the map says.
+TEST(ServoCycle, ARigidDriveTrainSendsTheMapsMotorAngle) {
+  Arm arm("puma560");
+  arm.train.stiffness.fill(0.0);
+  ServoData data(arm.model);
+  const int n = arm.model.n;
+  JointSetpoint sp{VectorJ::Constant(n, 0.3), VectorJ::Zero(n), VectorJ::Zero(n)};
+  VectorJ rigid(n);
+  ASSERT_EQ(transmission::motor_position(arm.train, sp.position, rigid), Result::kOk);
+  MotorCommand out;
+  for (int k = 0; k < 100; ++k)
+    ASSERT_EQ(command(arm.model, data, sp, feedback_at(rigid, VectorJ::Zero(n)), out), Result::kOk);
+  EXPECT_LT((out.position - rigid).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

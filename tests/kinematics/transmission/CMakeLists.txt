@@ -1,4 +1,5 @@
 jointd_test(test_transmission
+  compliance_test.cpp
   coupling_test.cpp
   encoder_test.cpp
   linear_actuator_linkage_test.cpp
