@@ -3,7 +3,9 @@
 // SdoClient) from a plain poll loop on the steady clock.
 #include <poll.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -14,6 +16,7 @@
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/canopen/frame_text.hpp"
+#include "drivers/canopen/heartbeat.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/canopen/sdo_client.hpp"
@@ -22,6 +25,7 @@
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/json.hpp"
+#include "tools/od_address.hpp"
 
 namespace jointd::tools {
 
@@ -47,7 +51,16 @@ std::string hex(std::uint32_t v, int digits) {
   return b;
 }
 
+// The bus is there but cannot be used the way asked (held by another process, a tap that cannot
+// be had): not a usage error, jointctl canopen exits 1 with the sentence.
+struct BusUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The bus named by --bus, optionally recorded with --trace (pcap; candump log if it ends in .log).
+// A command that only listens (monitor, scan --passive) may open it as a read-only tap: asked
+// for with tap=1, or taken on its own when a udp bus's local port is held by another process
+// (jointd, jointsim), which then forwards a copy of its traffic (drivers/can/udp_bus.hpp).
 class Session {
  public:
   explicit Session(Args& args) {
@@ -57,13 +70,42 @@ class Session {
           "--bus URI is required (socketcan://can0, udp://127.0.0.1:15001?local=15000, "
           "loopback://NAME)");
     trace_path_ = args.option("--trace").value_or("");
-    uri_ = *uri;
-  }
-  // Opened after args.finish() so usage errors come first.
-  void open() {
     std::string e;
-    raw_ = can::open_bus(uri_, &e);
-    if (!raw_) throw UsageError(e);
+    auto parsed = can::parse_bus_uri(*uri, &e);
+    if (!parsed) throw UsageError(e);
+    uri_ = *parsed;
+  }
+  // Opened after args.finish() so usage errors come first. `listen_only`: the command never
+  // sends, so a tap will do; `command` names it in the sentences.
+  void open(bool listen_only, std::string_view command, std::ostream& err) {
+    std::string e;
+    if (uri_.tap && !listen_only)
+      throw UsageError(std::string(command) + " sends frames, and tap=1 is a read-only listener");
+    if (uri_.tap && uri_.kind == can::BusUri::Kind::kLoopback)
+      throw BusUnavailable(uri_.text +
+                           ": a loopback bus lives inside one process (jointd's in-process rig), "
+                           "so no other process can tap it; record it with jointd --can-trace "
+                           "FILE.pcap instead");
+    bool in_use = false;
+    raw_ = can::open_bus(uri_, &e, &in_use);
+    if (!raw_ && in_use && listen_only) {
+      can::BusUri tap = uri_;
+      tap.tap = true;
+      std::string te;
+      raw_ = can::open_bus(tap, &te);
+      if (!raw_)
+        throw BusUnavailable(e + "; and as a read-only tap: " + te);
+      err << "canopen " << command << ": local port " << uri_.local_port
+          << " is held by another process (jointd?): listening as a read-only tap of its "
+             "traffic\n";
+      uri_.tap = true;
+    }
+    if (!raw_ && in_use)
+      throw BusUnavailable(e + "; " + std::string(command) +
+                           " has to send, which a read-only tap never does: stop the process "
+                           "holding the port (jointctl monitor and scan --passive can listen "
+                           "beside it)");
+    if (!raw_) throw BusUnavailable(e);
     if (!trace_path_.empty()) {
       trace::TraceOptions o;
       const bool log =
@@ -75,6 +117,7 @@ class Session {
       traced_ = std::make_unique<trace::TracingBus>(*raw_, recorder_);
     }
   }
+  bool tap() const { return uri_.tap; }
   can::Bus& bus() { return traced_ ? static_cast<can::Bus&>(*traced_) : *raw_; }
   // Waits up to 1 ms for traffic.
   void wait() {
@@ -89,7 +132,8 @@ class Session {
   ~Session() { recorder_.stop(); }
 
  private:
-  std::string uri_, trace_path_;
+  can::BusUri uri_;
+  std::string trace_path_;
   std::unique_ptr<can::Bus> raw_;
   trace::TraceRecorder recorder_;
   std::unique_ptr<trace::TracingBus> traced_;
@@ -128,25 +172,6 @@ std::vector<std::uint8_t> parse_nodes(const std::string& s) {
     pos = comma + 1;
   }
   return out;
-}
-
-// "0x1018:2", "0x6041", "4096:0"
-void parse_object(const std::string& s, std::uint16_t* index, std::uint8_t* sub) {
-  const std::size_t colon = s.find(':');
-  auto num = [&](const std::string& t, long max) {
-    std::size_t used = 0;
-    long v = -1;
-    try {
-      v = std::stol(t, &used, 0);
-    } catch (...) {
-    }
-    if (t.empty() || used != t.size() || v < 0 || v > max)
-      throw UsageError("object '" + s +
-                       "' must be INDEX[:SUB], e.g. 0x1018:2 (index 0..0xFFFF, sub 0..255)");
-    return v;
-  };
-  *index = static_cast<std::uint16_t>(num(s.substr(0, colon), 0xFFFF));
-  *sub = colon == std::string::npos ? 0 : static_cast<std::uint8_t>(num(s.substr(colon + 1), 0xFF));
 }
 
 enum class ValueType { kAuto, kU8, kU16, kU32, kI8, kI16, kI32, kString, kHex };
@@ -287,18 +312,102 @@ void run_transfer(Session& s, canopen::SdoClient& c) {
   bus.flush();
 }
 
+// A scan that only listens (--passive, or a tap of a bus another process holds): which nodes
+// are heard, by heartbeat (their NMT state) or by any other frame they send (PDO, EMCY, SDO
+// answers to the bus's master). Device type and identity need SDO requests, so stay unknown.
+int run_passive_scan(Session& s, const std::vector<std::uint8_t>& asked, double listen,
+                     bool as_json, std::ostream& out, std::ostream& err) {
+  std::array<NmtState, 128> nmt{};
+  nmt.fill(NmtState::kUnknown);
+  std::array<std::string, 128> seen{};
+  std::array<bool, 128> wanted{};
+  for (std::uint8_t n : asked) wanted[n] = true;
+  can::Bus& bus = s.bus();
+  const std::int64_t end = steady_ns() + static_cast<std::int64_t>(listen * 1e9);
+  while (steady_ns() < end && !InterruptScope::requested()) {
+    can::CanFrame f;
+    bool any = false;
+    while (bus.receive(f, steady_ns()) == can::BusResult::kOk) {
+      any = true;
+      canopen::Heartbeat hb;
+      if (canopen::decode_heartbeat(f, &hb) == canopen::DecodeResult::kOk) {
+        nmt[hb.node] = hb.state == NmtState::kBootUp ? NmtState::kPreOperational : hb.state;
+        continue;
+      }
+      const canopen::FrameClass c = canopen::classify(f);
+      if (c.node == 0 || c.kind == canopen::FrameKind::kRpdo ||
+          c.kind == canopen::FrameKind::kSdoRequest)
+        continue;  // sent to the node by the master: says nothing about the node being there
+      const std::string kind(canopen::to_string(c.kind));
+      if (seen[c.node].find(kind) == std::string::npos)
+        seen[c.node] += (seen[c.node].empty() ? "" : ", ") + kind;
+    }
+    if (!any) s.wait();
+  }
+  const std::string why = s.tap() ? "read-only tap of a bus another process holds"
+                                  : "passive scan (--passive)";
+  std::vector<std::uint8_t> found;
+  for (unsigned n = 1; n <= canopen::kMaxNodeId; ++n)
+    if (wanted[n] && (nmt[n] != NmtState::kUnknown || !seen[n].empty()))
+      found.push_back(static_cast<std::uint8_t>(n));
+  if (as_json) {
+    json::Value r = json::Value::object();
+    r["bus"] = std::string(bus.name());
+    r["asked"] = static_cast<double>(asked.size());
+    r["passive"] = why;
+    json::Value nodes = json::Value::array();
+    for (std::uint8_t n : found) {
+      json::Value e = json::Value::object();
+      e["node"] = static_cast<double>(n);
+      e["nmt"] = std::string(canopen::to_string(nmt[n]));
+      e["heartbeat_heard"] = nmt[n] != NmtState::kUnknown;
+      if (!seen[n].empty()) e["heard"] = seen[n];
+      nodes.push_back(e);
+    }
+    r["nodes"] = nodes;
+    out << json::dump(r) << "\n";
+  } else {
+    char line[160];
+    std::snprintf(line, sizeof line, "%4s  %-16s %s\n", "node", "nmt", "also heard");
+    out << line;
+    for (std::uint8_t n : found) {
+      std::snprintf(line, sizeof line, "%4u  %-16s %s\n", n,
+                    std::string(canopen::to_string(nmt[n])).c_str(),
+                    seen[n].empty() ? "-" : seen[n].c_str());
+      out << line;
+    }
+    out << found.size() << " of " << asked.size() << " nodes heard on " << bus.name() << " in "
+        << listen << " s (" << why
+        << ": nothing was sent, so device type and identity were not read)\n";
+  }
+  if (found.empty()) err << "canopen scan: no node heard on " << bus.name() << "\n";
+  return found.empty() ? 1 : 0;
+}
+
 int run_scan(Args& args, std::ostream& out, std::ostream& err) {
   Session s(args);
   const bool as_json = args.flag("--json");
+  const bool passive = args.flag("--passive");
   canopen::ScanOptions o;
   if (auto n = args.option("--nodes")) o.nodes = parse_nodes(*n);
   const double timeout = args.number_option("--timeout", 0.05);
   if (!(timeout > 0 && timeout <= 10)) throw UsageError("--timeout must be in (0, 10] seconds");
   o.timing.timeout_ns = static_cast<std::int64_t>(timeout * 1e9);
   o.timing.retries = static_cast<int>(args.number_option("--retries", 0));
-  o.listen_ns = static_cast<std::int64_t>(args.number_option("--listen", 0.2) * 1e9);
+  // Passive, the whole scan is listening: long enough for slow heartbeats.
+  const double listen = args.number_option("--listen", NAN);
+  if (!std::isnan(listen) && !(listen >= 0 && listen <= 3600))
+    throw UsageError("--listen must be in [0, 3600] seconds");
+  o.listen_ns = static_cast<std::int64_t>((std::isnan(listen) ? 0.2 : listen) * 1e9);
   args.finish();
-  s.open();
+  s.open(/*listen_only=*/true, "scan", err);
+  if (passive || s.tap()) {
+    std::vector<std::uint8_t> asked = o.nodes;
+    if (asked.empty())
+      for (unsigned n = 1; n <= canopen::kMaxNodeId; ++n)
+        asked.push_back(static_cast<std::uint8_t>(n));
+    return run_passive_scan(s, asked, std::isnan(listen) ? 1.0 : listen, as_json, out, err);
+  }
   canopen::Scanner scan(o);
   can::Bus& bus = s.bus();
   while (!scan.finished() && !InterruptScope::requested()) {
@@ -378,13 +487,15 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
     throw UsageError(std::string("usage: jointctl canopen sdo ") + *verb + " NODE INDEX[:SUB]" +
                      (write ? " VALUE --type T" : "") + " --bus URI");
   const std::uint8_t node = parse_node(*node_s);
-  std::uint16_t index;
-  std::uint8_t sub;
-  parse_object(*obj_s, &index, &sub);
+  std::string bad;
+  const auto object = parse_od_address(*obj_s, &bad);
+  if (!object) throw UsageError(bad);
+  const std::uint16_t index = object->index;
+  const std::uint8_t sub = object->sub;
   std::vector<std::uint8_t> data;
   if (write) data = encode_value(*value_s, type);
   args.finish();
-  s.open();
+  s.open(/*listen_only=*/false, "sdo", err);
   canopen::SdoClient c(node, canopen::SdoTiming{static_cast<std::int64_t>(timeout * 1e9), retries});
   if (write) {
     if (c.download(index, sub, data, steady_ns()) != canopen::SdoStart::kOk)
@@ -442,7 +553,7 @@ int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
   if (duration < 0 || count < 0)
     throw UsageError("--duration and --count must be >= 0 (0: no limit)");
   args.finish();
-  s.open();
+  s.open(/*listen_only=*/true, "monitor", err);
   can::Bus& bus = s.bus();
   const std::int64_t start = steady_ns();
   const std::int64_t end = duration > 0 ? start + static_cast<std::int64_t>(duration * 1e9) : -1;
@@ -493,9 +604,14 @@ int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& e
   if (!sub)
     throw UsageError(
         "usage: jointctl canopen scan|sdo|monitor --bus URI ... (see jointctl canopen --help)");
-  if (*sub == "scan") return run_scan(args, out, err);
-  if (*sub == "sdo") return run_sdo(args, out, err);
-  if (*sub == "monitor") return run_monitor(args, out, err);
+  try {
+    if (*sub == "scan") return run_scan(args, out, err);
+    if (*sub == "sdo") return run_sdo(args, out, err);
+    if (*sub == "monitor") return run_monitor(args, out, err);
+  } catch (const BusUnavailable& e) {
+    err << "canopen " << *sub << ": " << e.what() << "\n";
+    return 1;
+  }
   throw UsageError("canopen: unknown subcommand '" + *sub + "' (scan, sdo, monitor)");
 }
 

@@ -32,14 +32,20 @@ constexpr Command kCommands[] = {
      "      [{\"t\", \"position\", \"velocity\", \"acceleration\", \"jerk\"}])}\n"},
     {"canopen", "CAN bus commissioning: scan nodes, SDO read/write, live frame monitor",
      run_canopen,
-     "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S]\n"
+     "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S] [--passive]\n"
      "       jointctl canopen sdo read NODE INDEX[:SUB] --bus URI [--type T]\n"
      "       jointctl canopen sdo write NODE INDEX[:SUB] VALUE --type T --bus URI\n"
      "       jointctl canopen monitor --bus URI [--duration S] [--count N]\n"
      "  each also takes --trace FILE.pcap (or FILE.log for candump) and --json\n"
-     "  URI: socketcan://can0, udp://127.0.0.1:15001?local=15000, loopback://NAME\n"
+     "  URI: socketcan://can0, udp://127.0.0.1:15001?local=15000, loopback://NAME; add tap=1\n"
+     "       (udp://...?local=15000&tap=1) to listen read-only to a bus another process holds\n"
+     "  INDEX is hex, always: 4 digits (1018, 607A) or 0x and 1-4 digits (0x1018); SUB is\n"
+     "       decimal or 0x hex (4, 0x04); a decimal-looking index of another length is refused\n"
      "  T: u8 u16 u32 i8 i16 i32 string hex; scan reads 0x1000, 0x1008, 0x1018 of every node\n"
-     "  exit status: 0 ok, 1 no node answered / SDO failed, 2 usage error\n"},
+     "  a bus jointd holds: monitor and scan listen as a read-only tap of its traffic (scan is\n"
+     "       then passive: nodes by heartbeat and the frames they send, no identity); sdo is\n"
+     "       refused (it must send); --passive listens only on any bus (e.g. can0 under jointd)\n"
+     "  exit status: 0 ok, 1 no node answered / SDO failed / bus unavailable, 2 usage error\n"},
     {"status", "a running jointd's status over DDS, one JSON object per snapshot", run_status,
      "usage: jointctl status [--watch] [--count K] [--dds-domain N] [--dds-profile FILE]\n"
      "                       [--timeout S]\n"

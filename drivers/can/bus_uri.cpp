@@ -71,6 +71,9 @@ std::optional<BusUri> parse_bus_uri(std::string_view uri, std::string* error) {
       if (!parse_port(value, &out.local_port))
         return fail("local port '" + std::string(value) + "' is not 1..65535");
       have_local = true;
+    } else if (key == "tap") {
+      if (!parse_bool(value, &out.tap))
+        return fail("tap must be 0 or 1, got '" + std::string(value) + "'");
     } else if (key == "fd") {
       if (!parse_bool(value, &out.fd))
         return fail("fd must be 0 or 1, got '" + std::string(value) + "'");
@@ -96,7 +99,8 @@ std::optional<BusUri> parse_bus_uri(std::string_view uri, std::string* error) {
   return out;
 }
 
-std::unique_ptr<Bus> open_bus(const BusUri& uri, std::string* error) {
+std::unique_ptr<Bus> open_bus(const BusUri& uri, std::string* error, bool* in_use) {
+  if (in_use) *in_use = false;
   switch (uri.kind) {
     case BusUri::Kind::kSocketCan: {
       SocketCanOptions o;
@@ -110,7 +114,11 @@ std::unique_ptr<Bus> open_bus(const BusUri& uri, std::string* error) {
       o.remote_port = uri.remote_port;
       o.local_port = uri.local_port;
       o.fd = uri.fd;
-      return UdpBus::open(o, error);
+      o.tap = uri.tap;
+      UdpOpenError code = UdpOpenError::kOk;
+      auto bus = UdpBus::open(o, error, &code);
+      if (in_use) *in_use = code == UdpOpenError::kAddressInUse;
+      return bus;
     }
     case BusUri::Kind::kLoopback:
       return std::make_unique<LoopbackBus>(uri.name, uri.fd);

@@ -530,5 +530,78 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
 }
 
+// jointctl canopen on the bus jointd holds (jointsim over UDP). Before jointd starts, the
+// jointsim drives answer SDO at "1018:4" (hex index: 0x1018 sub 4, the serial = node id). With
+// jointd holding the port, monitor and scan listen as read-only taps through jointd while it
+// moves the arm to target; sdo is refused with the reason (exit 1, not a usage error).
+TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
+  const int domain = domain_for(0);
+  const int sim_port = free_udp_port(), jd_port = free_udp_port();
+  const std::string jd_uri =
+      "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port);
+  const std::string log =
+      std::string(JOINTD_BINARY_DIR) + "/jointd-tap-" + std::to_string(getpid()) + ".log";
+  const std::string canopen = kBin + "jointctl";
+  Child sim, jd, monitor;
+  ASSERT_TRUE(sim.start({kBin + "jointsim", "--config",
+                         std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
+                         "udp://127.0.0.1:" + std::to_string(jd_port) +
+                             "?local=" + std::to_string(sim_port),
+                         "--realtime"}));
+  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+  RunResult r =
+      run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--json", "--bus", jd_uri});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json::Value serial = last_line(r.out);
+  EXPECT_EQ(serial.find("index")->as_string(), "0x1018") << r.out;
+  EXPECT_EQ(serial.find("sub")->as_number(), 4) << r.out;
+  EXPECT_EQ(serial.find("value")->as_number(), 3) << "jointsim's serial number is the node id";
+  r = run_program({canopen, "canopen", "sdo", "read", "3", "4120", "--bus", jd_uri});
+  EXPECT_EQ(r.exit_status, 1) << "0x4120, not decimal 4120 = 0x1018: no such object";
+  EXPECT_NE(r.err.find("0x4120:0: SDO abort 0x06020000"), std::string::npos) << r.err;
+
+  ASSERT_TRUE(jd.start({kBin + "jointd", "--config", "puma560", "--bus", jd_uri, "--dds-domain",
+                        std::to_string(domain), "--rt-priority", "0"}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  ASSERT_TRUE(monitor.start({"/bin/sh", "-c",
+                             "exec " + canopen + " canopen monitor --bus '" + jd_uri +
+                                 "' --duration 60 --trace " + log + " >/dev/null"}));
+  ASSERT_TRUE(monitor.wait_for("listening as a read-only tap", 10)) << monitor.err;
+  move_and_check(domain);  // enable, a move that ends on target, a refusal: all undisturbed
+  r = run_program({canopen, "canopen", "scan", "--json", "--listen", "0.5", "--bus", jd_uri});
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  const json::Value scan = last_line(r.out);
+  ASSERT_TRUE(scan.find("nodes")) << r.out;
+  // The six drives, by heartbeat and TPDO, and jointd itself: the master's heartbeat (node 127).
+  const auto& nodes = scan.find("nodes")->as_array();
+  ASSERT_EQ(nodes.size(), 7u) << r.out;
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(nodes[i].find("node")->as_number(), i < 6 ? i + 1.0 : 127.0) << r.out;
+    EXPECT_EQ(nodes[i].find("nmt")->as_string(), "operational") << r.out;
+    EXPECT_EQ(nodes[i].find("heard") != nullptr, i < 6) << r.out;
+  }
+  r = run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--bus", jd_uri});
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.err.find("has to send"), std::string::npos) << r.err;
+  kill(monitor.pid, SIGINT);
+  EXPECT_EQ(monitor.wait_exit(10), 0) << monitor.err;
+  // Both directions through the tap: jointd's SYNC and RPDOs, the drives' TPDOs and heartbeats.
+  std::ifstream in(log);
+  std::map<std::string, int> by_id;
+  std::string line;
+  const std::regex frame(R"( ([0-9A-F]{3})#)");
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, frame)) ++by_id[m[1].str()];
+  EXPECT_GT(by_id["080"], 100) << "SYNC from jointd";
+  EXPECT_GT(by_id["203"], 100) << "RPDO1 to node 3, from jointd";
+  EXPECT_GT(by_id["183"], 100) << "TPDO1 of node 3, from jointsim";
+  EXPECT_GT(by_id["703"], 5) << "heartbeats of node 3";
+  std::remove(log.c_str());
+  kill(jd.pid, SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
+}
+
 }  // namespace
 }  // namespace jointd::test

@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "drivers/can/udp_bus.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/drivers/support/udp_slave_server.hpp"
 #include "tools/args.hpp"
@@ -124,6 +126,76 @@ TEST_F(JointctlCanopen, SdoReadWriteAndAbort) {
   EXPECT_EQ(run({"sdo", "write", "5", "0x6060", "300", "--type", "i8"}), 2);
   EXPECT_NE(err_.str().find("value '300' is not an integer in -128..127"), std::string::npos)
       << err_.str();
+}
+
+// Indices are hex with or without 0x, sub-indices decimal or 0x (candump / cansend habits): all
+// of these read the identity's serial number, 0x1018:4 (7000 + node). Before, "1018:4" read
+// object 1018 decimal = 0x03FA.
+TEST_F(JointctlCanopen, ObjectIndicesAreHexSubIndicesDecimalOrHex) {
+  for (const char* object : {"1018:4", "0x1018:4", "1018:0x04", "0x1018:0x4"}) {
+    ASSERT_EQ(run({"sdo", "read", "5", object, "--json"}), 0) << object << ": " << err_.str();
+    const auto v = json::parse(out_.str());
+    ASSERT_TRUE(v) << out_.str();
+    EXPECT_EQ(v->find("index")->as_string(), "0x1018") << object;
+    EXPECT_EQ(v->find("sub")->as_number(), 4) << object;
+    EXPECT_EQ(v->find("value")->as_number(), 7005) << object;
+  }
+  // 0x6041 written in decimal: refused with both readings, nothing sent (usage error, exit 2).
+  EXPECT_EQ(run({"sdo", "write", "5", "4119", "100", "--type", "u16"}), 1)
+      << "4 digits are hex: 0x4119 exists on no slave, so this one is an SDO abort";
+  EXPECT_NE(err_.str().find("node 5 0x4119:0: SDO abort 0x06020000"), std::string::npos)
+      << err_.str();
+  EXPECT_EQ(run({"sdo", "write", "5", "24641:0", "100", "--type", "u16"}), 2);
+  EXPECT_NE(err_.str().find("indices are always hex"), std::string::npos) << err_.str();
+  EXPECT_NE(err_.str().find("that is 0x6041"), std::string::npos) << err_.str();
+}
+
+// jointd holds the master's port (here a bus in this process, run by a thread as jointd's loop
+// would): monitor and scan listen as a read-only tap; sdo, which must send, is refused with why.
+TEST_F(JointctlCanopen, ABusAnotherProcessHoldsIsTappedReadOnly) {
+  std::string e;
+  auto holder = can::UdpBus::open({"127.0.0.1", slave_port_, master_port_}, &e);
+  ASSERT_TRUE(holder) << e;
+  std::atomic<bool> done{false};
+  std::thread cycle([&] {
+    can::CanFrame f;
+    while (!done) {
+      while (holder->receive(f, mono_ns()) == can::BusResult::kOk) {
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+  });
+  EXPECT_EQ(run({"monitor", "--duration", "0.3", "--json"}), 0) << err_.str();
+  EXPECT_NE(err_.str().find("listening as a read-only tap"), std::string::npos) << err_.str();
+  int heartbeats = 0;
+  std::istringstream lines(out_.str());
+  std::string line;
+  while (std::getline(lines, line))
+    if (json::parse(line)->find("kind")->as_string() == "heartbeat") ++heartbeats;
+  EXPECT_GE(heartbeats, 3 * 10) << "3 nodes at 20 ms for 0.3 s, forwarded by the holder";
+
+  ASSERT_EQ(run({"scan", "--json", "--listen", "0.3"}), 0) << err_.str();
+  const auto v = json::parse(out_.str());
+  ASSERT_TRUE(v) << out_.str();
+  EXPECT_NE(v->find("passive")->as_string().find("read-only tap"), std::string::npos);
+  const auto& nodes = v->find("nodes")->as_array();
+  ASSERT_EQ(nodes.size(), 3u) << out_.str();
+  EXPECT_EQ(nodes[1].find("node")->as_number(), 5);
+  EXPECT_EQ(nodes[1].find("nmt")->as_string(), "pre-operational");
+
+  EXPECT_EQ(run({"sdo", "read", "5", "1018:4"}), 1) << "bus unavailable is not a usage error";
+  EXPECT_NE(err_.str().find("has to send, which a read-only tap never does"), std::string::npos)
+      << err_.str();
+  done = true;
+  cycle.join();
+  EXPECT_EQ(holder->counters().rx_malformed, 0u) << "tap requests are not bad input";
+}
+
+TEST_F(JointctlCanopen, ALoopbackBusCannotBeTappedAndSaysWhy) {
+  tools::Args args({"monitor", "--bus", "loopback://rig?tap=1", "--duration", "0.1"});
+  std::istringstream in;
+  EXPECT_EQ(tools::run_canopen(args, in, out_, err_), 1);
+  EXPECT_NE(err_.str().find("lives inside one process"), std::string::npos) << err_.str();
 }
 
 TEST_F(JointctlCanopen, MonitorDecodesLiveFramesAndTraces) {

@@ -23,6 +23,10 @@ TEST(BusUri, ParsesTheThreeForms) {
   EXPECT_EQ(u->name, "127.0.0.1");
   EXPECT_EQ(u->remote_port, 15001);
   EXPECT_EQ(u->local_port, 15000);
+  EXPECT_FALSE(u->tap);
+  u = parse_bus_uri("udp://127.0.0.1:15001?local=15000&tap=1", &e);
+  ASSERT_TRUE(u) << e;
+  EXPECT_TRUE(u->tap);
   auto l = parse_bus_uri("loopback://rig", &e);
   ASSERT_TRUE(l) << e;
   EXPECT_EQ(l->kind, BusUri::Kind::kLoopback);
@@ -45,6 +49,7 @@ TEST(BusUri, ErrorsNameTheProblem) {
       {"socketcan://can0?speed=1", "unknown option 'speed'"},
       {"socketcan://averyveryverylongname", "longer than 15"},
       {"loopback://x?fd=maybe", "fd must be 0 or 1"},
+      {"udp://127.0.0.1:5?local=6&tap=yes please", "tap must be 0 or 1"},
   };
   for (const Case& c : cases) {
     std::string e;

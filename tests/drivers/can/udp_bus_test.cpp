@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -154,6 +155,140 @@ TEST(UdpBus, RefusesNonLoopbackAndReportsBindErrors) {
   EXPECT_NE(e.find("bind 127.0.0.1:" + std::to_string(a.local_port)), std::string::npos) << e;
   CanFrame f;
   EXPECT_EQ(first->receive(f, 0), BusResult::kWouldBlock) << "non-blocking when idle";
+}
+
+// Read-only taps: jointd (the holder) and jointsim (its peer) exchange datagrams; a third bus
+// opened with tap=1 on the holder's port hears both directions and sends nothing.
+class UdpTap : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    holder_port_ = test::free_udp_port();
+    peer_port_ = test::free_udp_port();
+    std::string e;
+    holder_ = UdpBus::open({"127.0.0.1", peer_port_, holder_port_}, &e);
+    ASSERT_TRUE(holder_) << e;
+    peer_ = UdpBus::open({"127.0.0.1", holder_port_, peer_port_}, &e);
+    ASSERT_TRUE(peer_) << e;
+  }
+  // Opens a tap while a thread runs the holder's receive loop (the holder answers there, as
+  // jointd's cycle would), then hands the holder back to this thread.
+  std::unique_ptr<UdpBus> open_tap(std::string* e, UdpOpenError* code = nullptr) {
+    std::atomic<bool> done{false};
+    std::thread cycle([&] {
+      CanFrame f;
+      while (!done) {
+        while (holder_->receive(f, mono_ns()) == BusResult::kOk) {
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    });
+    UdpBusOptions o{"127.0.0.1", peer_port_, holder_port_};
+    o.tap = true;
+    auto tap = UdpBus::open(o, e, code);
+    done = true;
+    cycle.join();
+    return tap;
+  }
+  // Frames `bus` receives within 1 s, up to n.
+  static std::vector<CanFrame> collect(UdpBus& bus, std::size_t n, UdpBus* pump = nullptr) {
+    std::vector<CanFrame> out;
+    const std::int64_t end = mono_ns() + 1'000'000'000;
+    CanFrame f;
+    while (out.size() < n && mono_ns() < end) {
+      if (pump)
+        while (pump->receive(f, mono_ns()) == BusResult::kOk) {
+        }
+      if (bus.receive(f, mono_ns()) == BusResult::kOk)
+        out.push_back(f);
+      else
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    return out;
+  }
+  std::uint16_t holder_port_ = 0, peer_port_ = 0;
+  std::unique_ptr<UdpBus> holder_, peer_;
+};
+
+// A frame with these data bytes.
+CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
+  const std::vector<std::uint8_t> b(bytes);
+  return make_frame(id, b);
+}
+
+TEST_F(UdpTap, HearsBothDirectionsAndNeverSends) {
+  std::string e;
+  // Without tap=1 the holder's port is simply taken, and the error says how to listen.
+  UdpOpenError code = UdpOpenError::kOk;
+  EXPECT_EQ(UdpBus::open({"127.0.0.1", peer_port_, holder_port_}, &e, &code), nullptr);
+  EXPECT_EQ(code, UdpOpenError::kAddressInUse);
+  EXPECT_NE(e.find("add &tap=1"), std::string::npos) << e;
+  auto tap = open_tap(&e);
+  ASSERT_TRUE(tap) << e;
+  EXPECT_EQ(holder_->taps(), 1u);
+  EXPECT_EQ(tap->name(), "udp://127.0.0.1:" + std::to_string(peer_port_) +
+                             "?local=" + std::to_string(holder_port_) + "&tap=1");
+  // Holder -> peer: the peer gets it, and so does the tap.
+  ASSERT_EQ(holder_->send(frame(0x201, {1, 2})), BusResult::kOk);
+  ASSERT_EQ(holder_->flush(), BusResult::kOk);
+  ASSERT_EQ(collect(*peer_, 1).size(), 1u);
+  auto got = collect(*tap, 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0x201u);
+  // Peer -> holder: copied to the tap as the holder reads it.
+  ASSERT_EQ(peer_->send(frame(0x181, {3})), BusResult::kOk);
+  ASSERT_EQ(peer_->flush(), BusResult::kOk);
+  got = collect(*tap, 1, holder_.get());
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0x181u);
+  EXPECT_EQ(holder_->datagrams_received(), 1u) << "the tap's requests are not bus traffic";
+  EXPECT_EQ(holder_->counters().rx_malformed, 0u);
+  EXPECT_EQ(holder_->datagrams_tapped(), 2u);
+  // A tap never sends: nothing reaches either peer.
+  EXPECT_EQ(tap->send(frame(0x601, {0x40})), BusResult::kError);
+  EXPECT_EQ(tap->flush(), BusResult::kOk);
+  EXPECT_TRUE(collect(*peer_, 1, holder_.get()).empty());
+  EXPECT_EQ(holder_->datagrams_received(), 1u);
+  // Leaving: the holder stops forwarding.
+  tap.reset();
+  CanFrame f;
+  const std::int64_t end = mono_ns() + 1'000'000'000;
+  while (holder_->taps() > 0 && mono_ns() < end) {
+    holder_->receive(f, mono_ns());
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  EXPECT_EQ(holder_->taps(), 0u);
+}
+
+TEST_F(UdpTap, AtMostFourTapsAndAPortNobodyServesIsNamed) {
+  std::string e;
+  std::vector<std::unique_ptr<UdpBus>> taps;
+  for (std::size_t i = 0; i < tap::kMaxTaps; ++i) {
+    taps.push_back(open_tap(&e));
+    ASSERT_TRUE(taps.back()) << e;
+  }
+  EXPECT_EQ(open_tap(&e), nullptr);
+  EXPECT_NE(e.find("already serves 4 taps"), std::string::npos) << e;
+  // A port held by something that does not answer tap requests (a plain socket here).
+  const int plain = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::uint16_t plain_port = test::free_udp_port();
+  a.sin_port = htons(plain_port);
+  ASSERT_EQ(bind(plain, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  UdpBusOptions o{"127.0.0.1", peer_port_, plain_port};
+  o.tap = true;
+  o.tap_answer_ns = 100'000'000;
+  UdpOpenError code = UdpOpenError::kOk;
+  EXPECT_EQ(UdpBus::open(o, &e, &code), nullptr);
+  EXPECT_EQ(code, UdpOpenError::kNoTapServer);
+  EXPECT_NE(e.find("does not serve read-only taps"), std::string::npos) << e;
+  close(plain);
+  // A port nobody holds.
+  o.local_port = test::free_udp_port();
+  EXPECT_EQ(UdpBus::open(o, &e, &code), nullptr);
+  EXPECT_NE(e.find("nothing holds 127.0.0.1:" + std::to_string(o.local_port)), std::string::npos)
+      << e;
 }
 
 }  // namespace
