@@ -20,7 +20,8 @@ constexpr Command kCommands[] = {
      "  {\"q\": [...]} -> {\"jacobian\": 6 x n}\n"},
     {"dynamics", "inverse dynamics: q, qd, qdd (, wrench) -> joint torques", run_dynamics,
      "usage: jointctl dynamics --robot FILE|NAME [--terms]\n"
-     "  {\"q\", \"qd\", \"qdd\", \"wrench\"?: [fx, fy, fz, mx, my, mz]} -> {\"tau\"}\n"
+     "  {\"q\", \"qd\"?, \"qdd\"?, \"wrench\"?: [fx, fy, fz, mx, my, mz]} -> {\"tau\"}\n"
+     "  qd and qdd default to zero: {\"q\": [...]} alone gives the torques that hold the arm still\n"
      "  with --terms also \"mass_matrix\", \"gravity\", \"coriolis\" (and \"balancer\")\n"
      "  wrench: exerted by the tool on its surroundings, world frame, moment about the tool point\n"},
     {"plan", "jerk-limited time-optimal trajectory between joint states", run_plan,

@@ -138,6 +138,8 @@ json::Value ack_json(const jointd_msgs::CommandAck& a) {
   v["accepted"] = a.accepted();
   v["code"] = daemon::to_string(static_cast<daemon::AckCode>(a.code()));
   v["reason"] = a.reason();
+  // The one error shape (docs/jointctl.md): a refusal also carries its sentence as "error".
+  if (!a.accepted()) v["error"] = a.reason();
   if (a.joint() >= 0) v["joint"] = a.joint() + 1;
   return v;
 }

@@ -15,7 +15,8 @@ DdsCommandOptions read_dds_options(Args& args);
 
 json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerInfo& info);
 json::Value event_json(const jointd_msgs::Event& e);
-// {"id", "accepted", "code", "reason"} (+ "joint" when the reason names one).
+// {"id", "accepted", "code", "reason"} (+ "error" = the reason when refused, + "joint", numbered
+// from 1, when the reason names one).
 json::Value ack_json(const jointd_msgs::CommandAck& a);
 
 }  // namespace jointd::tools

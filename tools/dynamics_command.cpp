@@ -1,8 +1,8 @@
-// jointctl dynamics --robot FILE|NAME [--terms]: {"q", "qd", "qdd", "wrench"?} → {"tau"} and with
+// jointctl dynamics --robot FILE|NAME [--terms]: {"q", "qd"?, "qdd"?, "wrench"?} → {"tau"} and with
 // --terms "mass_matrix", "gravity", "coriolis" (and "balancer" when the robot has one).
 // wrench = [fx, fy, fz, mx, my, mz]: what the tool exerts on its surroundings, world frame, moment
 // about the tool point. tau is the joint torque the drives supply: H q̈ + C + G + Jᵀ·wrench minus
-// the balancer's torque.
+// the balancer's torque. qd and qdd default to zero (at rest: tau is the holding torque).
 #include <ostream>
 
 #include "kinematics/balancer.hpp"
@@ -23,8 +23,9 @@ int run_dynamics(Args& args, std::istream& in, std::ostream& out, std::ostream&)
   return run_jsonl(in, out, [&](const json::Value& line) {
     check_keys(line, {"q", "qd", "qdd", "wrench"});
     const VectorJ q = get_joint_vector(line, "q", n);
-    const VectorJ qd = get_joint_vector(line, "qd", n);
-    const VectorJ qdd = get_joint_vector(line, "qdd", n);
+    // At rest unless told: {"q": [...]} alone is the gravity (holding) torque.
+    const VectorJ qd = get_optional_joint_vector(line, "qd", n).value_or(VectorJ::Zero(n));
+    const VectorJ qdd = get_optional_joint_vector(line, "qdd", n).value_or(VectorJ::Zero(n));
     std::optional<Vector6> wrench;
     if (auto w = get_optional_vector(line, "wrench", 6)) wrench = Eigen::Map<const Vector6>(w->data());
     VectorJ balancer;

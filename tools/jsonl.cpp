@@ -16,9 +16,12 @@ bool blank(std::string_view line) {
   return true;
 }
 
-std::string error_line(std::size_t line_no, std::string_view what) {
+std::string error_line(std::size_t line_no, std::string_view what,
+                       const json::Value* fields = nullptr) {
   json::Value e = json::Value::object();
   e["error"] = "line " + std::to_string(line_no) + ": " + std::string(what);
+  if (fields && fields->is_object())
+    for (const auto& [key, value] : fields->as_object()) e[key] = value;
   return json::dump(e);
 }
 
@@ -50,6 +53,8 @@ int run_jsonl(std::istream& in, std::ostream& out, const LineHandler& handle) {
           text = error_line(line_no, "internal error: the command produced " +
                                          json::describe(result) + " instead of an object");
         }
+      } catch (const LineRefused& e) {
+        text = error_line(line_no, e.what(), &e.fields);
       } catch (const std::exception& e) {
         text = error_line(line_no, e.what());
       } catch (...) {

@@ -7,7 +7,7 @@
 //     in messages still count them, so "line N" is the line an editor shows.
 //   * A line that is not valid JSON, or is JSON but not an object, gets {"error": "line N: ..."}
 //     and the batch continues. So does a line whose handler throws (InputError or any
-//     std::exception; its message follows "line N: ").
+//     std::exception; its message follows "line N: "; LineRefused adds its fields).
 //   * Each output line is flushed at once: scripts may drive jointctl interactively over a pipe.
 //   * Returns 0 if every line succeeded, 1 if any failed (or if writing the output failed).
 //   * A handler must return a JSON object; anything else is reported as an error line.
@@ -35,6 +35,15 @@ namespace jointd::tools {
 
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// A well-formed line the command refuses (the planner cannot plan it): answered with the one
+// error shape, {"error": "line N: <sentence>"}, plus machine-readable `fields` beside it (plan's
+// "result" name and "joint"); the line counts as failed.
+struct LineRefused : InputError {
+  LineRefused(const std::string& what, json::Value extra)
+      : InputError(what), fields(std::move(extra)) {}
+  json::Value fields;  // an object
 };
 
 using LineHandler = std::function<json::Value(const json::Value&)>;

@@ -95,6 +95,7 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
         result["finished"] = false;
         result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(e.fault()));
         result["reason"] = e.text();
+        result["error"] = e.text();  // the one error shape (docs/jointctl.md)
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 1;
@@ -111,7 +112,10 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
         as_event.joint = last.fault_joint();
         as_event.value = last.fault_value();
         static const daemon::ControllerInfo kNoNames;
-        result["reason"] = daemon::describe(as_event, client.info() ? *client.info() : kNoNames);
+        const std::string why =
+            daemon::describe(as_event, client.info() ? *client.info() : kNoNames);
+        result["reason"] = why;
+        result["error"] = why;  // the one error shape (docs/jointctl.md)
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 1;

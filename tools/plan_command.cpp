@@ -1,6 +1,7 @@
 // jointctl plan: offline jerk-limited time-optimal trajectories (interfaces.md), JSON Lines.
 //   {"current_position": [...], ..., "max_jerk": [...], "synchronization"?: "time"|"phase"|"none"}
-//   -> {"result": "ok" | error name, "duration", "samples"? (with --sample DT)}
+//   -> {"result": "ok", "duration", "samples"? (with --sample DT)}, or when the planner refuses
+//      {"error": "line N: the planner refused: joint 2: <why>", "result": <name>, "joint": 2}
 #include <cmath>
 #include <string>
 #include <vector>
@@ -72,9 +73,16 @@ json::Value plan_line(const json::Value& line, double sample_dt) {
   const cp::Result r = planner.calculate(in, traj);
   json::Value out = json::Value::object();
   if (cp::is_error(r)) {
-    out["result"] = json::Value(cp::to_string(r));
-    if (planner.failed_joint() >= 0) out["joint"] = json::Value(planner.failed_joint());
-    return out;
+    // The one error shape (docs/jointctl.md), with the result name kept beside the sentence;
+    // joints numbered from 1, as every other command does.
+    json::Value fields = json::Value::object();
+    fields["result"] = json::Value(cp::to_string(r));
+    std::string what = cp::explain(r);
+    if (planner.failed_joint() >= 0) {
+      fields["joint"] = json::Value(planner.failed_joint() + 1);
+      what = "joint " + std::to_string(planner.failed_joint() + 1) + ": " + what;
+    }
+    throw LineRefused("the planner refused: " + what, std::move(fields));
   }
   out["result"] = json::Value("ok");
   out["duration"] = json::Value(traj.duration);

@@ -20,6 +20,9 @@ enum class Result {
 
 // Stable lower-case names used in logs and by `jointctl plan` ("ok" for success).
 const char* to_string(Result result);
+// The reason as a sentence for people ("the target velocity is outside [min_velocity,
+// max_velocity]"), the text jointctl plan puts in its "error".
+const char* explain(Result result);
 
 inline bool is_error(Result r) { return r != Result::kWorking && r != Result::kFinished; }
 

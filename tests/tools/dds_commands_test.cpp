@@ -64,6 +64,7 @@ TEST(JointctlDds, EnablePrintsTheAck) {
   EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
   EXPECT_EQ(r.lines[0]["code"].as_string(), "accepted");
   EXPECT_EQ(r.lines[0]["reason"].as_string(), "accepted");
+  EXPECT_EQ(r.lines[0].find("error"), nullptr) << "accepted: no error";
   EXPECT_GT(r.lines[0]["id"].as_number(), 0);
 }
 
@@ -76,6 +77,9 @@ TEST(JointctlDds, MoveOutsideTheLimitsIsRefusedWithTheReason) {
   EXPECT_EQ(r.lines[0]["code"].as_string(), "outside_limits");
   EXPECT_EQ(r.lines[0]["reason"].as_string(),
             "joint 3 (elbow): target position 3 outside [-2.5, 2.5]");
+  // The one error shape of every command: the sentence under "error"; joints numbered from 1.
+  EXPECT_EQ(r.lines[0]["error"].as_string(), r.lines[0]["reason"].as_string());
+  EXPECT_EQ(r.lines[0]["joint"].as_number(), 3);
 }
 
 TEST(JointctlDds, JogWithTheWrongCountIsRefused) {
@@ -120,6 +124,7 @@ TEST(JointctlDds, MoveWaitReportsAFault) {
   EXPECT_FALSE(r.lines[1]["finished"].as_bool());
   EXPECT_EQ(r.lines[1]["fault"].as_string(), "following_error");
   EXPECT_EQ(r.lines[1]["reason"].as_string(), "fault following_error on joint 2 (shoulder): 0.05");
+  EXPECT_EQ(r.lines[1]["error"].as_string(), r.lines[1]["reason"].as_string());
 }
 
 TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {

@@ -112,21 +112,34 @@ TEST(PlanCommand, SamplesCoverTheTrajectoryFromStartToTarget) {
   EXPECT_NEAR(ve[1], 0.3, 1e-8);
 }
 
-TEST(PlanCommand, PlannerRefusalIsAResultNameNotALineError) {
-  // max_jerk 0 for joint 1: a well-formed request the planner refuses, with the reason.
+// A well-formed request the planner refuses is a failed line (exit 1, as the README says) in the
+// one error shape: {"error": sentence}, with the result name and the joint (numbered from 1, as
+// in status, events and acks) beside it.
+TEST(PlanCommand, PlannerRefusalIsAFailedLineWithTheSentenceAndTheResultName) {
+  // max_jerk 0 for the second joint.
   std::string line = kTwoJoints;
   line.replace(line.find("[10, 20]"), 8, "[10, 0]");
-  const Output r = run({}, line + "\n");
-  EXPECT_EQ(r.code, 0);
-  ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_EQ(r.lines[0].find("result")->as_string(), "non_positive_limit");
-  EXPECT_EQ(r.lines[0].find("joint")->as_number(), 1.0);
-  EXPECT_EQ(r.lines[0].find("duration"), nullptr);
+  const Output r = run({}, std::string(kTwoJoints) + "\n" + line + "\n");
+  EXPECT_EQ(r.code, 1);
+  ASSERT_EQ(r.lines.size(), 2u);
+  EXPECT_EQ(r.lines[0].find("result")->as_string(), "ok");
+  const json::Value& refused = r.lines[1];
+  ASSERT_TRUE(refused.find("error")) << json::dump(refused);
+  EXPECT_EQ(refused.find("error")->as_string(),
+            "line 2: the planner refused: joint 2: a limit is not positive (max_* must be > 0, "
+            "min_* < 0, position min < max)");
+  EXPECT_EQ(refused.find("result")->as_string(), "non_positive_limit");
+  EXPECT_EQ(refused.find("joint")->as_number(), 2.0);
+  EXPECT_EQ(refused.find("duration"), nullptr);
   // A target velocity beyond the limit is named as such.
   std::string fast = kTwoJoints;
   fast.replace(fast.find("\"target_velocity\": [0, 0.3]"), 27, "\"target_velocity\": [0, 2.5]");
-  EXPECT_EQ(run({}, fast + "\n").lines[0].find("result")->as_string(),
-            "target_velocity_outside_limits");
+  const Output f = run({}, fast + "\n");
+  EXPECT_EQ(f.code, 1);
+  EXPECT_EQ(f.lines[0].find("result")->as_string(), "target_velocity_outside_limits");
+  EXPECT_NE(f.lines[0].find("error")->as_string().find(
+                "joint 2: the target velocity is outside [min_velocity, max_velocity]"),
+            std::string::npos);
 }
 
 TEST(PlanCommand, BadLinesAreReportedInPlaceAndTheBatchContinues) {

@@ -1,6 +1,7 @@
 // jointctl fk, ik, jacobian, dynamics: JSON Lines contract (interfaces.md), in process.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -100,6 +101,28 @@ TEST(JacobianAndDynamicsCommands, ShapesAndTerms) {
     EXPECT_DOUBLE_EQ(first.find("tau")->as_array()[i].as_number(), first.find("gravity")->as_array()[i].as_number());
   EXPECT_EQ(first.find("mass_matrix")->as_array().size(), 6u);
   EXPECT_NE(dyn.lines[1].find("error")->as_string().find("wrench"), std::string::npos);
+}
+
+// A gravity-only query needs only q: qd and qdd default to zero (they used to be demanded).
+TEST(JacobianAndDynamicsCommands, DynamicsVelocityAndAccelerationDefaultToRest) {
+  const Outcome dyn =
+      run(run_dynamics, {"dynamics", "--robot", "puma560", "--terms"},
+          "{\"q\": [0, -0.5, 0.5, 0, 0, 0]}\n"
+          "{\"q\": [0, -0.5, 0.5, 0, 0, 0], \"qd\": [0,0,0,0,0,0], \"qdd\": [0,0,0,0,0,0]}\n"
+          "{\"q\": [0, -0.5, 0.5, 0, 0, 0], \"qdd\": [0, 1, 0, 0, 0, 0]}\n"
+          "{\"q\": [0, -0.5, 0.5, 0, 0, 0], \"qd\": [1]}\n");
+  EXPECT_EQ(dyn.code, 1) << "only the short qd fails";
+  ASSERT_EQ(dyn.lines.size(), 4u);
+  const auto& tau = dyn.lines[0].find("tau")->as_array();
+  const auto& gravity = dyn.lines[0].find("gravity")->as_array();
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(tau[i].as_number(), gravity[i].as_number()) << i;
+    EXPECT_DOUBLE_EQ(tau[i].as_number(), dyn.lines[1].find("tau")->as_array()[i].as_number());
+  }
+  EXPECT_GT(std::abs(tau[1].as_number()), 1.0) << "the shoulder holds the arm against gravity";
+  EXPECT_NE(dyn.lines[2].find("tau")->as_array()[1].as_number(), tau[1].as_number())
+      << "qdd alone is used, qd taken as zero";
+  EXPECT_NE(dyn.lines[3].find("error")->as_string().find("key 'qd'"), std::string::npos);
 }
 
 TEST(RobotOption, UnknownRobotIsAUsageErrorAndABadFileAConfigError) {
