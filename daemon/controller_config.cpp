@@ -469,6 +469,14 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       problem(node, "the name of a drive", name);
       continue;
     }
+    // Refused, not ignored: a csp drive closes its own position loop and jointd sends it target
+    // positions, so gains there would do nothing while the file says they tune the arm.
+    if (c.mode[static_cast<std::size_t>(motor)] == AxisMode::kPosition) {
+      problem(node, "PID gains only for csv or cst drives (a csp drive closes its own position "
+                    "loop; jointd's PID is not used there)",
+              "drive " + name + " in mode csp");
+      continue;
+    }
     c.pid[static_cast<std::size_t>(motor)] = read_pid(node);
     const char* bad = control::pid_parameter_problem(c.pid[static_cast<std::size_t>(motor)]);
     if (*bad != '\0') problem(node, "usable PID parameters", bad);

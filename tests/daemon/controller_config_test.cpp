@@ -84,6 +84,11 @@ TEST(ControllerConfig, SaysWhatIsWrongAndWhere) {
   e = load_error(base + "controller:\n  pid:\n    j9: {Pgain: 1}\n");
   EXPECT_NE(e.find("controller.pid.j9"), std::string::npos) << e;
   EXPECT_NE(e.find("the name of a drive"), std::string::npos) << e;
+  // Gains on a csp drive would do nothing (the drive closes the loop): refused where they are.
+  e = load_error(base + "controller:\n  pid:\n    j2: {Pgain: 30}\n");
+  EXPECT_NE(e.find("controller.pid.j2"), std::string::npos) << e;
+  EXPECT_NE(e.find("PID gains only for csv or cst drives"), std::string::npos) << e;
+  EXPECT_NE(e.find("drive j2 in mode csp"), std::string::npos) << e;
   e = load_error(base + "controller:\n  feedforward: 2\n");
   EXPECT_NE(e.find("controller.feedforward"), std::string::npos) << e;
   e = load_error(replace(base, "        - name: j3\n", "        - name: bogus\n"));
