@@ -81,14 +81,8 @@ kill -TERM "$sim"; wait "$sim" || true; sim=
 
 if command -v tshark >/dev/null; then
   say "The CAN trace, decoded independently by tshark (CANopen dissector): frames by kind"
-  tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" -T fields -e canopen.function_code 2>/dev/null |
-    sort | uniq -c | sort -rn | awk '{
-      n = strtonum($2)
-      k = (n == 0) ? "NMT" : (n == 1) ? "SYNC (EMCY shares the code)" : (n == 3) ? "TPDO1 (drives: statusword, position, torque)" :
-          (n == 4) ? "RPDO1 (jointd: controlword, target position)" : (n == 11) ? "SDO responses" :
-          (n == 12) ? "SDO requests" : (n == 14) ? "heartbeats / boot-up" : "function code " n
-      printf "  %8d  %s\n", $1, k }' || true
-  tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" 2>/dev/null | sed -n '1,6p' | sed 's/^/  /' || true
+  "$root/scripts/can_frames_by_kind.py" "$work/can0.pcap"
+  tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" 2>/dev/null | sed -n '1,6p' | sed 's/^/  /'
 fi
 
 say "Offline calculators (jointctl: JSON Lines in, JSON Lines out)"
@@ -119,10 +113,10 @@ printf '%s\n' '{"q": [0, 0, 0]}' 'not json' '{"q": [0,0,0,0,0,0], "qq": 1}' |
   "$jointctl" fk --robot puma560 || echo "(exit status $?)"
 
 say "YG-1 drive train: motor angles -> joint angles (ball screws, parallelogram, wrist differential)"
-echo '{"joint": [0.1, 0.2, -0.1, 0.3, 0.0]}' | "$jointctl" transmission --robot yg1 | sed 's/,"/,\n  "/g' || true
+echo '{"joint": [0.1, 0.2, -0.1, 0.3, 0.0]}' | "$jointctl" transmission --robot yg1 | sed 's/,"/,\n  "/g'
 say "A jerk-limited, time-optimal, synchronized move of 3 joints"
 echo '{"current_position":[0,0,0],"current_velocity":[0,0,0],"current_acceleration":[0,0,0],"target_position":[1,-0.5,0.2],"target_velocity":[0,0,0],"target_acceleration":[0,0,0],"max_velocity":[1,1,1],"max_acceleration":[2,2,2],"max_jerk":[10,10,10]}' |
-  "$jointctl" plan || true
+  "$jointctl" plan
 say "jointd --check-config: the YG-1 configuration, its joint limits and what its motors deliver"
 "$build/bin/jointd" --check-config --config yg1 || true
 say "More: $jointctl --help, docs/, and scripts/test.sh"
