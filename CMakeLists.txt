@@ -105,3 +105,7 @@ if(JOINTD_FUZZ)
 endif()
 
 install(DIRECTORY config/robots/ DESTINATION share/jointd/robots FILES_MATCHING PATTERN "*.yaml")
+# The documentation the unit's Documentation= and the README's links point at.
+include(GNUInstallDirs)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
