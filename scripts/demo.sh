@@ -102,8 +102,8 @@ pose=$(echo '{"q": [0.2, 0.1, -0.2, 0.3, 0.5]}' | "$jointctl" fk --robot yg1 |
 echo "{\"pose\": $pose}" | "$jointctl" ik --robot yg1
 echo '{"pose": [[0,0,1,0.9],[0,1,0,0.2],[-1,0,0,0.9],[0,0,0,1]]}' | "$jointctl" ik --robot yg1 || true
 
-say "PUMA 560: torques to hold still (gravity) and to accelerate, with the terms"
-echo '{"q": [0, -0.5, 0.5, 0, 0, 0], "qd": [0,0,0,0,0,0], "qdd": [0,0,0,0,0,0]}' |
+say "PUMA 560: torques to hold still (gravity; qd and qdd default to zero) and to accelerate, with the terms"
+echo '{"q": [0, -0.5, 0.5, 0, 0, 0]}' |
   "$jointctl" dynamics --robot puma560
 echo '{"q": [0, -0.5, 0.5, 0, 0, 0], "qd": [1,0,0,0,0,0], "qdd": [0,2,0,0,0,0]}' |
   "$jointctl" dynamics --robot puma560 --terms | sed 's/,"/,\n  "/g'
