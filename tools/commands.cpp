@@ -29,8 +29,10 @@ constexpr Command kCommands[] = {
      "  {\"current_position\", \"current_velocity\", \"current_acceleration\", \"target_position\",\n"
      "   \"target_velocity\", \"target_acceleration\", \"max_velocity\", \"max_acceleration\",\n"
      "   \"max_jerk\", \"min_velocity\"?, \"min_acceleration\"?, \"synchronization\"?: time|phase|none}\n"
-     "  -> {\"result\": \"ok\" or an error name, \"duration\", \"samples\"? (with --sample:\n"
-     "      [{\"t\", \"position\", \"velocity\", \"acceleration\", \"jerk\"}])}\n"},
+     "  -> {\"result\": \"ok\", \"duration\", \"samples\"? (with --sample:\n"
+     "      [{\"t\", \"position\", \"velocity\", \"acceleration\", \"jerk\"}])}\n"
+     "  a line the planner refuses: {\"error\": \"line N: the planner refused: joint J: why\",\n"
+     "      \"result\": error name, \"joint\": J (from 1)}; exit status 1 if any line failed\n"},
     {"canopen", "CAN bus commissioning: scan nodes, SDO read/write, live frame monitor",
      run_canopen,
      "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S] [--passive]\n"
