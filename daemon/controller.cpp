@@ -623,7 +623,15 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
     if (k < config_.drive_fault_by_emcy_class.size() && config_.drive_fault_by_emcy_class[k])
       reaction_ = *config_.drive_fault_by_emcy_class[k];
   }
-  const bool moving = tracking() && motion_ != MotionState::kIdle;
+  bool moving = tracking() && motion_ != MotionState::kIdle;
+  if (moving && v.fault == safety::FaultKind::kOverrun && drives_held_through_gap()) {
+    // The loop stood still and the drives held their last target: the arm already stopped
+    // there, on the path. Going on with the path's stop would set it moving again (the clock
+    // still runs at speed): it holds the last setpoint instead.
+    moving = false;
+    setpoint_.velocity.setZero();
+    setpoint_.acceleration.setZero();
+  }
   if (reaction_.category == 0) {
     fault_stop_ = FaultStop::kPowerOff;
   } else if (!reaction_.path || (moving && !path_stopping_ && motion_ == MotionState::kStopping)) {
@@ -648,6 +656,17 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   Event e = fault_event(v, reaction_.category, fault_stop_ == FaultStop::kPath, now_ns);
   e.at_rest = !moving;
   emit(e);
+}
+
+bool Controller::drives_held_through_gap() const {
+  // A CSP drive given no new target stays on the last one when its interpolation period ends
+  // (the rig's do; a velocity or torque drive goes on with its last command instead). The first
+  // cycle after a gap has no sample from after it yet (no SYNC went out meanwhile), so this is
+  // known from the modes, not measured.
+  for (int j = 0; j < config_.robot.nq; ++j)
+    if (servo_model_.mode[static_cast<std::size_t>(j)] != control::servo::AxisMode::kPosition)
+      return false;
+  return true;
 }
 
 Event Controller::fault_event(const safety::Verdict& v, std::uint8_t category, bool path,

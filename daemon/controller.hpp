@@ -55,6 +55,9 @@ class Controller final : public ControllerPort {
   bool boot_step(std::int64_t now_ns);
   bool boot_ok() const { return boot_ok_; }
   const std::string& boot_report() const { return boot_report_; }
+  // Motor m is on its own quick-stop ramp for the latched fault (it could not follow the
+  // path: silent, in fault, out of operation enabled).
+  bool drive_on_own_stop(int m) const { return own_stop_[static_cast<std::size_t>(m)]; }
 
   // --- the real-time cycle ---
   void cycle(std::int64_t now_ns, const CycleTiming& timing = {});
@@ -86,6 +89,8 @@ class Controller final : public ControllerPort {
 
   void enter(ControllerState s, std::int64_t now_ns);
   void fault(control::safety::Verdict v, std::int64_t now_ns);
+  // After a loop gap: every drive stood on its last target while the loop was away.
+  bool drives_held_through_gap() const;
   // The event that tells clients of verdict v and the stop it gets.
   Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
                     std::int64_t now_ns) const;

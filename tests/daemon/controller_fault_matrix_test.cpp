@@ -149,6 +149,10 @@ struct Outcome {
   int detect_cycles = -1;       // cycles from the injection to the fault
   std::vector<double> stop_distance, stop_time;  // per joint, rad and s from the injection
   double path_deviation = 0;    // rad, joint space
+  // The same during the stop (from the fault on) over the joints still commanded: none of
+  // their motors on its own ramp or the one the fault is in (-1: no such joint, no path stop).
+  double commanded_deviation = -1;
+  std::string commanded;  // those joints, "j1 j3 …"
   double closest_limit = INFINITY;    // min over time and joints of the distance inside (rad)
   double closest_coupled = INFINITY;  // the same for the coupled limits
   double speed_ratio = 0;  // the largest true joint speed over its limit, from the injection
@@ -254,6 +258,8 @@ Outcome run_cell(const Cell& cell) {
     }
   }
   const VectorJ q0 = arm.truth();
+  std::array<bool, kMaxJoints> own{};
+  std::size_t stop_from = 0;  // history's first sample of the stop (the fault's cycle)
   out.stop_distance.assign(static_cast<std::size_t>(n), 0.0);
   out.stop_time.assign(static_cast<std::size_t>(n), 0.0);
   int quiet_cycles = 0;
@@ -270,6 +276,7 @@ Outcome run_cell(const Cell& cell) {
           out.fault = arm.events[e];
           out.faulted = true;
           out.detect_cycles = k;
+          stop_from = history.size();
           break;
         }
     if (std::getenv("JOINTD_FAULT_MATRIX_TRACE") != nullptr && k % 5 == 0) {
@@ -290,6 +297,8 @@ Outcome run_cell(const Cell& cell) {
       rest = rest && std::abs(qd[i]) < 0.05 * l.velocity;
     }
     history.push_back(q);
+    for (int m = 0; m < n; ++m) own[static_cast<std::size_t>(m)] =
+        own[static_cast<std::size_t>(m)] || arm.controller.drive_on_own_stop(m);
     times.push_back(t);
     for (int c = 0; c < sup.coupled_count; ++c) {
       const double v = safety::coupled_value(sup, c, q);
@@ -315,6 +324,32 @@ Outcome run_cell(const Cell& cell) {
         out.stop_time[ii] = times[k];
         break;
       }
+  }
+  if (path != nullptr && out.faulted && out.fault.path) {
+    // Joint j is still commanded when every motor its row of C couples in was.
+    const MatrixJ& c = cfg.drive_train.coupling;
+    std::vector<int> joints;
+    for (int j = 0; j < n; ++j) {
+      bool all = true;
+      for (int m = 0; m < n; ++m)
+        if (c(j, m) != 0.0)
+          all = all && !own[static_cast<std::size_t>(m)] && m != joint_of_node(cfg, cell.node);
+      if (all) joints.push_back(j);
+    }
+    if (!joints.empty()) {
+      const auto pick = [&](const VectorJ& v) {
+        VectorJ p(static_cast<int>(joints.size()));
+        for (std::size_t i = 0; i < joints.size(); ++i) p[static_cast<int>(i)] = v[joints[i]];
+        return p;
+      };
+      std::vector<VectorJ> sub;
+      for (const VectorJ& p : *path) sub.push_back(pick(p));
+      out.commanded_deviation = 0;
+      for (std::size_t k = stop_from; k < history.size(); ++k)
+        out.commanded_deviation =
+            std::max(out.commanded_deviation, distance_to_path(sub, pick(history[k])));
+      for (int j : joints) out.commanded += (out.commanded.empty() ? "j" : " j") + std::to_string(j + 1);
+    }
   }
   return out;
 }
@@ -342,7 +377,14 @@ TEST_P(FaultMatrix, StopsInsideEveryLimitWithTheConfiguredReaction) {
   const safety::Reaction want = cfg.reactions[e.fault];
   EXPECT_EQ(e.category, want.category) << to_string(e.fault);
   // Moving at the fault (every cell but the enable timeout): a path reaction stops on the path.
-  EXPECT_EQ(e.path, cell.how != How::kEnableTimeout && want.category != 0 && want.path);
+  // After a loop gap the drives had already stopped on their last target: held there.
+  EXPECT_EQ(e.path, cell.how != How::kEnableTimeout && cell.how != How::kGap &&
+                        want.category != 0 && want.path);
+  // The goal: a stop on the path keeps every joint whose drives still follow within
+  // 1 mrad of the path (the faulted drive's joints and those coupled to them excepted).
+  if (o.commanded_deviation >= 0) {
+    EXPECT_LT(o.commanded_deviation, 1e-3) << "joints " << o.commanded;
+  }
   if (cell.node > 0 && (cell.expect == FaultKind::kDriveFault ||
                         cell.expect == FaultKind::kCommunication ||
                         cell.expect == FaultKind::kFollowingError ||
@@ -363,6 +405,10 @@ TEST_P(FaultMatrix, StopsInsideEveryLimitWithTheConfiguredReaction) {
     EXPECT_GE(o.closest_coupled, 0.0) << "a coupled limit crossed";
   }
 
+  char commanded[64] = "—";
+  if (o.commanded_deviation >= 0)
+    std::snprintf(commanded, sizeof commanded, "%.2f (%s)", o.commanded_deviation * 1e3,
+                  o.commanded.c_str());
   char coupled[16] = "—";
   if (cfg.supervisor.coupled_count > 0)
     std::snprintf(coupled, sizeof coupled, "%.3f", o.closest_coupled);
@@ -372,11 +418,15 @@ TEST_P(FaultMatrix, StopsInsideEveryLimitWithTheConfiguredReaction) {
   const std::string named =
       e.coupled >= 0 ? cfg.robot.coupled_limits[static_cast<std::size_t>(e.coupled)].name
                      : std::string(joint_name);
-  std::snprintf(row, sizeof row, "| %s | %s | %s | %s | %d%s | %d | %s | %s | %.1f | %.3f | %s | %.2f |",
+  std::snprintf(row, sizeof row, "| %s | %s | %s | %s | %d%s | %d | %s | %s | %.1f | %s | %.3f | %s | %.2f |",
                 cell.arm, cell.label, std::string(to_string(e.fault)).c_str(), named.c_str(),
-                e.category, e.path ? ", path" : e.category == 0 ? "" : ", drives' ramps",
+                e.category,
+                e.path              ? ", path"
+                : e.category == 0   ? ""
+                : e.at_rest         ? ", held (at rest)"
+                                    : ", drives' ramps",
                 o.detect_cycles, per_joint(o.stop_distance, 1e3).c_str(),
-                per_joint(o.stop_time, 1e3).c_str(), o.path_deviation * 1e3, o.closest_limit,
+                per_joint(o.stop_time, 1e3).c_str(), o.path_deviation * 1e3, commanded, o.closest_limit,
                 coupled, o.speed_ratio);
   std::printf("%s\n", row);
 }
@@ -440,8 +490,8 @@ class Header : public ::testing::Environment {
     std::printf(
         "| arm | injected (mid-move, speed_scale 0.9) | detected as | named | category | cycles to "
         "detect | stop distance per joint, mrad | stop time per joint, ms | path deviation, mrad | "
-        "closest to a joint limit, rad | closest to a coupled limit, rad | top speed / limit |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "path deviation of the joints still commanded, mrad | closest to a joint limit, rad | closest to a coupled limit, rad | top speed / limit |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
 };
 const auto* const kHeader = ::testing::AddGlobalTestEnvironment(new Header);
