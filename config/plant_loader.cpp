@@ -23,10 +23,27 @@ rig::DcMotorParams read_motor(const YamlNode& n) {
   return p;
 }
 
-rig::EncoderParams read_encoder(const YamlNode& n) {
+// A motor-shaft encoder counts per revolution; a hydraulic axis' linear scale on the piston
+// counts per metre, so its key says so. Each kind's key on the other kind is refused by name
+// (hydraulic2.yaml once said counts_per_rev for counts per metre).
+// per_metre null: a motor-shaft encoder (counts per revolution, into the result); else a
+// linear scale (counts per metre, into *per_metre).
+rig::EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
   MapReader m(n);
   rig::EncoderParams e;
-  e.counts_per_rev = m.required("counts_per_rev").integer(1, std::int64_t{1} << 40);
+  const bool linear = per_metre != nullptr;
+  const char* other = linear ? "counts_per_rev" : "counts_per_metre";
+  if (auto wrong = m.optional(other)) {
+    wrong->problem(linear ? "'counts_per_metre' (a hydraulic axis' encoder is a linear scale on "
+                            "the piston: counts per metre)"
+                          : "'counts_per_rev' (an electric axis' encoder is on the motor shaft: "
+                            "counts per revolution)",
+                   linear ? "'counts_per_rev'" : "'counts_per_metre'");
+  } else {
+    const std::int64_t counts =
+        m.required(linear ? "counts_per_metre" : "counts_per_rev").integer(1, std::int64_t{1} << 40);
+    (linear ? *per_metre : e.counts_per_rev) = counts;
+  }
   if (auto s = m.optional("noise_counts")) e.noise_counts = s->non_negative();
   if (auto s = m.optional("seed"))
     e.seed = static_cast<std::uint64_t>(s->integer(0, std::numeric_limits<std::int64_t>::max()));
@@ -76,7 +93,8 @@ AxisPlantConfig read_axis(const YamlNode& n, const kin::Model& model, std::size_
     n.problem("exactly one of motor: (electric drive) or hydraulic: (servo valve + cylinder)",
               electric ? "both" : "neither");
   }
-  if (auto e = m.optional("encoder")) a.encoder = read_encoder(*e);
+  if (auto e = m.optional("encoder"))
+    a.encoder = read_encoder(*e, hydraulic && !electric ? &a.counts_per_metre : nullptr);
   if (hydraulic) {
     a.kind = PlantKind::kHydraulic;
     a.hydraulic = read_hydraulic(m.required("hydraulic"));

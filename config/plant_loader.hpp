@@ -16,15 +16,16 @@
 //           current_loop: {kp: V/A, ki: V/(A·s)}                      # optional (default 0, 0)
 //           flexspline: {stiffness: N·m/rad, damping: N·m·s/rad, ratio: motor/joint (≠ 0)}
 //           position_loop: {kp: V/rad}  # optional: the book's voltage P loop (4-19)
-//           encoder: {counts_per_rev: n, noise_counts: σ, seed: n}    # optional
+//           encoder: {counts_per_rev: n, noise_counts: σ, seed: n}    # optional, motor shaft
 //         - joint: lift
 //           hydraulic: {supply_pressure: Pa, tank_pressure: Pa, valve_coefficient: m³/(s·m·√Pa),
 //                       spool_max: m, spool_time_constant: s, bulk_modulus: Pa, piston_area: m²,
 //                       stroke: m, dead_volume: m³, leakage: m³/(s·Pa), mass: kg,
 //                       viscous_friction: N·s/m, coulomb_friction: N, friction_velocity: m/s}
-//           encoder: {...}                                             # on the piston: counts/m
+//           encoder: {counts_per_metre: n, noise_counts: σ, seed: n}  # optional, on the piston
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +45,9 @@ struct AxisPlantConfig {
   PlantKind kind = PlantKind::kElectric;
   rig::AxisDriveParams electric;        // kElectric (encoder inside)
   rig::HydraulicServoParams hydraulic;  // kHydraulic
-  rig::EncoderParams encoder;           // both kinds
+  rig::EncoderParams encoder;           // both kinds (counts_per_rev: electric axes only)
+  std::int64_t counts_per_metre = 0;    // kHydraulic: the piston's linear scale (read, checked;
+                                        // the hydraulic plants do not quantise yet)
   std::optional<double> position_gain;  // V/rad, the book's voltage P loop
 };
 

@@ -44,7 +44,7 @@ drives:
           viscous_friction: 3000
           coulomb_friction: 400
           friction_velocity: 1.0e-3
-        encoder: {counts_per_rev: 100000}   # linear scale: counts per metre
+        encoder: {counts_per_metre: 100000}   # linear scale on the piston
       - joint: reach
         hydraulic:
           supply_pressure: 14.0e6
@@ -60,4 +60,4 @@ drives:
           viscous_friction: 1500
           coulomb_friction: 200
           friction_velocity: 1.0e-3
-        encoder: {counts_per_rev: 100000}
+        encoder: {counts_per_metre: 100000}

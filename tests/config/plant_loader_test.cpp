@@ -56,6 +56,8 @@ TEST(PlantConfig, HydraulicArmLoadsAsARobotAndMovesAlongItsAxes) {
   const PlantConfig c = load_plant_config(robot_file("hydraulic2"));
   ASSERT_EQ(c.axes[0].kind, PlantKind::kHydraulic);
   EXPECT_DOUBLE_EQ(c.axes[0].hydraulic.piston_area, 3.1e-3);
+  EXPECT_EQ(c.axes[0].counts_per_metre, 100000);  // the piston's linear scale
+  EXPECT_EQ(c.axes[0].encoder.counts_per_rev, 0) << "no revolutions on a cylinder";
   // The stroke covers the joint's range.
   EXPECT_GE(0.5 * c.axes[0].hydraulic.stroke, m.joints[0].limits.position_max);
   EXPECT_GE(0.5 * c.axes[1].hydraulic.stroke, m.joints[1].limits.position_max);
@@ -127,6 +129,25 @@ TEST(PlantConfig, ReportsBadInputWithItsPlace) {
                          "        flexspline: {stifness: 1e4, damping: 1, ratio: 5}\n"));
   EXPECT_NE(e.find("stiffness"), std::string::npos) << e;
   EXPECT_NE(e.find("stifness"), std::string::npos) << e;
+  // Counts per metre on the piston, counts per revolution on a motor: the other kind's key is
+  // refused naming the right one (hydraulic2.yaml once said counts_per_rev for counts per metre).
+  const std::string piston =
+      "      - joint: a\n        hydraulic: {supply_pressure: 1e7, valve_coefficient: 1e-4, "
+      "spool_max: 1e-3,\n          bulk_modulus: 1e9, piston_area: 1e-3, stroke: 0.3, "
+      "dead_volume: 1e-4, mass: 10}\n";
+  e = error_of(with_axis(piston + "        encoder: {counts_per_rev: 100000}\n"));
+  EXPECT_NE(e.find("drives.plants.axes[0].encoder.counts_per_rev: expected 'counts_per_metre' (a "
+                   "hydraulic axis' encoder is a linear scale on the piston: counts per metre), "
+                   "found 'counts_per_rev'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("test.yaml:11:"), std::string::npos) << "file:line of the old key\n" << e;
+  e = error_of(with_axis(std::string("      - joint: a\n") + kMotor +
+                         "        flexspline: {stiffness: 1e4, damping: 1, ratio: 5}\n"
+                         "        encoder: {counts_per_metre: 4096}\n"));
+  EXPECT_NE(e.find("drives.plants.axes[0].encoder.counts_per_metre: expected 'counts_per_rev'"),
+            std::string::npos)
+      << e;
   // Missing section.
   e = error_of(
       "name: t\njoints:\n  - {name: a, alpha: 0, a: 0, d: 0, limits: {min: -1, max: 1, velocity: "
