@@ -20,7 +20,7 @@ endfunction()
 
 jointd_test(test_support support/alloc_counter_test.cpp)
 
-foreach(dir kinematics control drivers config rig daemon daemon/dds tools systemd scripts)
+foreach(dir kinematics control drivers config rig daemon daemon/dds tools systemd scripts docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
