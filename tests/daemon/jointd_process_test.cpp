@@ -15,6 +15,7 @@
 #include "daemon/dds/convert.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/last_json_line.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -38,15 +39,6 @@ RunResult jointctl(const std::vector<std::string>& words, int domain) {
   return run_program(args, 60);
 }
 
-json::Value last_line(const std::string& out) {
-  std::istringstream in(out);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  auto v = json::parse(last, nullptr);
-  return v ? *v : json::Value();
-}
-
 void move_and_check(int domain) {
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
@@ -54,7 +46,7 @@ void move_and_check(int domain) {
                 "--wait", "--timeout", "20"},
                domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
-  const json::Value done = last_line(r.out);
+  const json::Value done = last_json_line(r.out);
   const json::Value* q = done.find("positions");
   ASSERT_TRUE(q && q->is_array()) << r.out;
   const double target[] = {0.3, -0.2, 0.25, 0.1, -0.1, 0.2};
@@ -67,7 +59,7 @@ void move_and_check(int domain) {
   EXPECT_NE(r.out.find("joint 3 (j3): target position 9 outside"), std::string::npos) << r.out;
   r = jointctl({"status", "--count", "1"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  const json::Value s = last_line(r.out);
+  const json::Value s = last_json_line(r.out);
   ASSERT_TRUE(s.find("state"));
   EXPECT_EQ(s.find("state")->as_string(), "active");
 }
@@ -153,7 +145,7 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
   r = jointctl({"status", "--count", "1"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  const json::Value st = last_line(r.out);
+  const json::Value st = last_json_line(r.out);
   ASSERT_TRUE(st.find("state"));
   EXPECT_EQ(st.find("state")->as_string(), "active");
   jd.read_err();

@@ -15,6 +15,7 @@
 
 #include "tests/daemon/support/arm.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/last_json_line.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::test {
@@ -91,15 +92,6 @@ TEST(RobotDescriptionExample, PassesCheckConfig) {
   std::remove(file.c_str());
 }
 
-json::Value last_line(const std::string& out) {
-  std::istringstream in(out);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  auto v = json::parse(last, nullptr);
-  return v ? *v : json::Value();
-}
-
 TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarget) {
   const std::string file = example_file("run");
   ASSERT_FALSE(file.empty());
@@ -123,7 +115,7 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
     r = jointctl({"move", "--positions", positions, "--speed-scale", "0.5", "--wait", "--timeout",
                   "20"});
     ASSERT_EQ(r.exit_status, 0) << positions << "\n" << r.out << r.err << jd.err;
-    const json::Value done = last_line(r.out);
+    const json::Value done = last_json_line(r.out);
     const json::Value* q = done.find("positions");
     ASSERT_TRUE(q && q->is_array() && q->as_array().size() == 3) << r.out;
     for (std::size_t j = 0; j < 3; ++j)
@@ -132,7 +124,7 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
   }
   r = jointctl({"status", "--count", "1"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  const json::Value s = last_line(r.out);
+  const json::Value s = last_json_line(r.out);
   ASSERT_TRUE(s.find("state")) << r.out;
   EXPECT_EQ(s.find("state")->as_string(), "active");
   kill(jd.pid, SIGTERM);
