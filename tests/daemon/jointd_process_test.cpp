@@ -544,7 +544,7 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   RunResult r =
       run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--json", "--bus", jd_uri});
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  const json::Value serial = last_line(r.out);
+  const json::Value serial = last_json_line(r.out);
   EXPECT_EQ(serial.find("index")->as_string(), "0x1018") << r.out;
   EXPECT_EQ(serial.find("sub")->as_number(), 4) << r.out;
   EXPECT_EQ(serial.find("value")->as_number(), 3) << "jointsim's serial number is the node id";
@@ -562,7 +562,7 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   move_and_check(domain);  // enable, a move that ends on target, a refusal: all undisturbed
   r = run_program({canopen, "canopen", "scan", "--json", "--listen", "0.5", "--bus", jd_uri});
   EXPECT_EQ(r.exit_status, 0) << r.err;
-  const json::Value scan = last_line(r.out);
+  const json::Value scan = last_json_line(r.out);
   ASSERT_TRUE(scan.find("nodes")) << r.out;
   // The six drives, by heartbeat and TPDO, and jointd itself: the master's heartbeat (node 127).
   const auto& nodes = scan.find("nodes")->as_array();
