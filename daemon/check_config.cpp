@@ -105,6 +105,14 @@ void print_controller(std::ostream& out, const std::string& path,
       out << "    drive_fault of EMCY class "
           << canopen::to_string(static_cast<canopen::EmcyClass>(k)) << ": "
           << control::safety::describe(*c.drive_fault_by_emcy_class[k]) << '\n';
+  for (std::size_t k = 1; k < control::safety::kFaultKindCount; ++k)
+    for (int m = 0; m < c.robot.nq; ++m)
+      if (const auto& r = c.reaction_by_drive[k][static_cast<std::size_t>(m)]) {
+        const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
+        out << "    " << control::safety::to_string(static_cast<control::safety::FaultKind>(k))
+            << " of drive " << c.canopen.buses[d.bus].nodes[d.node].name << ": "
+            << control::safety::describe(*r) << '\n';
+      }
   out << "  a drive that cannot follow (silent, in fault) stops on its own quick-stop ramp\n";
   for (int m = 0; m < c.robot.nq; ++m) {
     const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];

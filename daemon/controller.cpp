@@ -623,6 +623,11 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
     if (k < config_.drive_fault_by_emcy_class.size() && config_.drive_fault_by_emcy_class[k])
       reaction_ = *config_.drive_fault_by_emcy_class[k];
   }
+  // A reaction for this drive's faults (its node: communication, drive fault) comes first.
+  if (v.joint >= 0 && v.joint < config_.robot.nq) {
+    const auto& by_drive = config_.reaction_by_drive[static_cast<std::size_t>(v.fault)];
+    if (by_drive[static_cast<std::size_t>(v.joint)]) reaction_ = *by_drive[static_cast<std::size_t>(v.joint)];
+  }
   bool moving = tracking() && motion_ != MotionState::kIdle;
   if (moving && v.fault == safety::FaultKind::kOverrun && drives_held_through_gap()) {
     // The loop stood still and the drives held their last target: the arm already stopped

@@ -102,9 +102,11 @@ constexpr const char* kEmcyClassWords[] = {
     "device_hardware", "device_software", "additional_modules", "monitoring", "communication",
     "protocol",       "external",       "additional_functions", "device_specific", "reserved"};
 
-// {category: 0|1|2, path: bool} into r (path false by default with category 0).
+// {category: 0|1|2, path: bool} into r (path false by default with category 0); the keys a
+// fault kind adds (emcy_classes, drives) are handed back where asked for.
 void read_reaction(const config::YamlNode& v, control::safety::Reaction& r,
-                   std::optional<config::YamlNode>* classes = nullptr) {
+                   std::optional<config::YamlNode>* classes = nullptr,
+                   std::optional<config::YamlNode>* drives = nullptr) {
   config::MapReader rr(v);
   if (auto c = rr.optional("category")) r.category = static_cast<std::uint8_t>(c->integer(0, 2));
   if (auto p = rr.optional("path")) {
@@ -116,11 +118,32 @@ void read_reaction(const config::YamlNode& v, control::safety::Reaction& r,
     r.path = false;
   }
   if (classes != nullptr) *classes = rr.optional("emcy_classes");
+  if (drives != nullptr) *drives = rr.optional("drives");
   rr.finish();
 }
 
+// <kind>.drives: {<drive name>: {category, path}} into c.reaction_by_drive[kind].
+void read_drive_reactions(const config::YamlNode& node, control::safety::FaultKind kind,
+                          const control::safety::Reaction& base, ControllerConfig& c) {
+  if (!node.is_map()) {
+    (void)node.element(0);  // reports "expected a map"
+    return;
+  }
+  std::vector<std::string> names;
+  for (const DriveBinding& d : c.drives) names.push_back(c.canopen.buses[d.bus].nodes[d.node].name);
+  config::MapReader dr(node);
+  for (std::size_t m = 0; m < names.size(); ++m)
+    if (auto w = dr.optional(names[m])) {
+      control::safety::Reaction r = base;
+      read_reaction(*w, r);
+      c.reaction_by_drive[static_cast<std::size_t>(kind)][m] = r;
+    }
+  dr.finish();  // a name that is no drive's: named, with the nearest drive's
+}
+
 // safety.reactions.<fault kind>: {category: 0|1|2, path: bool}; drive_fault may add
-// emcy_classes: {<class>: {category, path}}.
+// emcy_classes: {<class>: {category, path}}; communication and drive_fault may add
+// drives: {<drive>: {category, path}}.
 void read_reactions(const config::YamlNode& node, control::safety::ReactionTable& t,
                     ControllerConfig& c) {
   if (!node.is_map()) {
@@ -137,8 +160,12 @@ void read_reactions(const config::YamlNode& node, control::safety::ReactionTable
     control::safety::FaultKind kind{};
     control::safety::fault_kind_from_string(name, kind);
     control::safety::Reaction& r = t[kind];
-    std::optional<config::YamlNode> classes;
-    read_reaction(*v, r, kind == control::safety::FaultKind::kDriveFault ? &classes : nullptr);
+    std::optional<config::YamlNode> classes, drives;
+    const bool per_node = kind == control::safety::FaultKind::kDriveFault ||
+                          kind == control::safety::FaultKind::kCommunication;
+    read_reaction(*v, r, kind == control::safety::FaultKind::kDriveFault ? &classes : nullptr,
+                  per_node ? &drives : nullptr);
+    if (drives) read_drive_reactions(*drives, kind, r, c);
     if (!classes) continue;
     if (!classes->is_map()) {
       (void)classes->element(0);  // reports "expected a map"

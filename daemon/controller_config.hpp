@@ -63,6 +63,11 @@ struct ControllerConfig {
   // safety.reactions.drive_fault.emcy_classes: a drive fault whose EMCY code is of this CiA 301
   // class (canopen::EmcyClass, by index) reacts so instead (e.g. temperature: category 2).
   std::array<std::optional<control::safety::Reaction>, 16> drive_fault_by_emcy_class{};
+  // safety.reactions.<communication|drive_fault>.drives: {<drive>: {category, path}}: the fault
+  // of that drive (motor index) reacts so instead; before its EMCY class.
+  std::array<std::array<std::optional<control::safety::Reaction>, kMaxJoints>,
+             control::safety::kFaultKindCount>
+      reaction_by_drive{};
   bool drive_position_limits = false;  // write the joint box as the drives' 0x607D
 };
 

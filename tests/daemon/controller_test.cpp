@@ -1073,3 +1073,59 @@ TEST(ControllerConfig, AnUnknownEmcyClassIsNamedWithAHint) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// A reaction per node: the wrist's drive (j4) going silent holds the arm (category 2: the others
+// stop on the path and stay powered), while the shoulder's (j2) keeps the default (category 1).
+TEST(Controller, ACommunicationFaultReactsByItsDrive) {
+  const std::string file = ::testing::TempDir() + "/puma_comm_by_drive.yaml";
+  std::ofstream(file) << file_text(robot_file("puma560"))
+                      << "safety:\n  reactions:\n    communication:\n      category: 1\n"
+                         "      drives: {j4: {category: 2, path: true}}\n";
+  ASSERT_TRUE(load_controller_config(file).reaction_by_drive[static_cast<std::size_t>(
+      FaultKind::kCommunication)][3]);
+  for (const auto& [node, category] : {std::pair{4, 2}, std::pair{2, 1}}) {
+    std::string why;
+    const auto f = rig::parse_fault("silent:node=" + std::to_string(node) + ":t=3", &why);
+    ASSERT_TRUE(f) << why;
+    Arm arm(file, {*f});
+    ASSERT_TRUE(arm.boot());
+    ASSERT_TRUE(arm.enable());
+    ASSERT_TRUE(
+        arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
+    for (int k = 0; k < 100; ++k) arm.cycle();
+    bool seen = false;
+    for (const Event& e : arm.events)
+      if (e.kind == EventKind::kFault) {
+        seen = true;
+        EXPECT_EQ(e.fault, FaultKind::kCommunication);
+        EXPECT_EQ(e.joint, node - 1);
+        EXPECT_EQ(e.category, category) << "node " << node;
+      }
+    EXPECT_TRUE(seen);
+    const bool held = arm.controller.status().motors[0].drive_state ==
+                      static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled);
+    EXPECT_EQ(held, category == 2) << "node " << node;
+  }
+}
+
+TEST(ControllerConfig, AReactionForADriveThatIsNotThereIsNamedWithAHint) {
+  const std::string file = ::testing::TempDir() + "/puma_bad_drive_reaction.yaml";
+  std::ofstream(file) << file_text(robot_file("puma560"))
+                      << "safety:\n  reactions:\n    communication:\n"
+                         "      drives: {j44: {category: 2}}\n";
+  try {
+    (void)load_controller_config(file);
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("safety.reactions.communication.drives"), std::string::npos) << what;
+    EXPECT_NE(what.find("j44"), std::string::npos) << what;
+    EXPECT_NE(what.find("did you mean 'j4'"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace jointd::daemon
