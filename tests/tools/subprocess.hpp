@@ -99,6 +99,24 @@ class Subprocess {
     }
   }
 
+  // Reads the child's stderr until `text` appears (true) or EOF / timeout (false); what was
+  // read stays for finish().
+  bool wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (err_buf_.find(text) == std::string::npos) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return false;
+      pollfd p{err_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
+      char buf[4096];
+      const ssize_t n = read(err_, buf, sizeof buf);
+      if (n <= 0) return false;
+      err_buf_.append(buf, static_cast<std::size_t>(n));
+    }
+    return true;
+  }
+
   struct Result {
     int exit_code = -1;  // -1: killed after the timeout or by a signal
     std::string out;
@@ -110,6 +128,8 @@ class Subprocess {
     Result r;
     r.out = std::move(out_buf_);
     out_buf_.clear();
+    r.err = std::move(err_buf_);
+    err_buf_.clear();
     std::size_t written = 0;
     if (input.empty()) close_stdin();
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -168,7 +188,7 @@ class Subprocess {
   pid_t pid_ = -1;
   int in_ = -1, out_ = -1, err_ = -1;
   bool exited_ = false;
-  std::string out_buf_;
+  std::string out_buf_, err_buf_;
 };
 
 // Runs a program to completion with the given stdin.

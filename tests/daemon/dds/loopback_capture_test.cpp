@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
+
 #include <sstream>
 #include <string>
 
@@ -27,8 +29,12 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
       kTshark,
       {"-i", "any", "-n", "-f",
        "udp portrange " + std::to_string(first_port) + "-" + std::to_string(first_port + 249), "-T",
-       "fields", "-e", "ip.src", "-e", "ip.dst", "-a", "duration:5"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // tshark starting up
+       "fields", "-e", "ip.src", "-e", "ip.dst", "-l"});
+  // tshark says so once its capture runs (or why it cannot: then it exits and the test skips).
+  if (!capture.wait_for_stderr("Capturing on", std::chrono::seconds(30))) {
+    const auto r = capture.finish("", std::chrono::seconds(5));
+    GTEST_SKIP() << "tshark cannot capture here: " << r.err;
+  }
   {
     test::Subprocess helper(DDS_BRIDGE_HELPER_PATH, {std::to_string(domain)});
     ASSERT_EQ(helper.read_line(std::chrono::seconds(10)), std::optional<std::string>("ready"));
@@ -46,6 +52,7 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
     ASSERT_TRUE(client.wait_ack(c.id, deadline));
     helper.finish("", std::chrono::seconds(5));
   }
+  capture.send_signal(SIGINT);  // tshark writes what it captured and exits 0
   const auto r = capture.finish("", std::chrono::seconds(10));
   if (r.exit_code != 0) GTEST_SKIP() << "tshark cannot capture here: " << r.err;
   int loopback = 0;
