@@ -1129,3 +1129,47 @@ TEST(ControllerConfig, AReactionForADriveThatIsNotThereIsNamedWithAHint) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// The finding: with jointsim --realtime at full speed, velocity_limit faults out of nothing —
+// a drive samples its position on its own clock, so the time between two samples the loop sees
+// is the period ± a drive step, and a raw difference read 0.75–1.34× the true speed (over the
+// 25 % margin). Here the rig runs 3 ms, then 5 ms, ... between cycles (the same period on
+// average): a full-speed move of every joint ends on target with no fault (the supervisor judges
+// the slope over 8 cycles, not one sample's difference).
+TEST_P(MovesShippedArm, AFullSpeedMoveSampledOffTheCycleGridIsNoOverspeed) {
+  Arm arm(GetParam());
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  ASSERT_TRUE(arm.enable());
+  const auto& cfg = arm.controller.config();
+  const int n = cfg.robot.nq;
+  VectorJ target(n);
+  for (int j = 0; j < n; ++j) {
+    const auto& l = cfg.robot.joints[static_cast<std::size_t>(j)].limits;
+    target[j] = l.position_max - 0.1;  // far: every joint reaches its top speed
+  }
+  if (GetParam() == "yg1") target << 1.0, 0.2, 0.45, 1.0, 1.0;  // inside the coupled limits
+  const CommandAck a = arm.send(arm.move_to(target, 1.0));
+  ASSERT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  double top = 0;  // the rig's true joint speed over the joint's limit
+  bool done = false;
+  for (int k = 0; k < 5000 && !done; ++k) {
+    arm.controller.cycle(arm.rig.now_ns());
+    arm.rig.step(cfg.period + (k % 2 == 0 ? -0.001 : 0.001));
+    arm.drain();
+    for (int j = 0; j < n; ++j)
+      top = std::max(top, std::abs(arm.truth_velocity()[j]) /
+                              cfg.robot.joints[static_cast<std::size_t>(j)].limits.velocity);
+    done = arm.saw(EventKind::kMotionFinished) || arm.saw(EventKind::kFault);
+  }
+  EXPECT_FALSE(arm.saw(EventKind::kFault)) << "state " << to_string(arm.controller.state());
+  EXPECT_TRUE(arm.saw(EventKind::kMotionFinished));
+  EXPECT_GT(top, 0.9);  // it did run at full speed
+  std::printf("%s: top true speed %.2f of the limit, sampled 3 / 5 ms apart\n",
+              GetParam().c_str(), top);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
