@@ -1023,6 +1023,34 @@ TEST(Controller, BrakesOpenAfterTheDrivesHoldAndCloseBeforeThePowerGoes) {
 namespace jointd::daemon {
 namespace {
 
+// The PUMA of `file` enabled, rig fault `spec` injected, until it faulted and 50 cycles on: the
+// first fault event, and whether drive 1 still holds power (category 2) or not.
+struct FaultOutcome {
+  bool seen = false;
+  Event event;
+  bool held = false;
+};
+FaultOutcome run_into_fault(const std::string& file, const std::string& spec) {
+  FaultOutcome o;
+  std::string why;
+  const auto f = rig::parse_fault(spec, &why);
+  EXPECT_TRUE(f) << why;
+  if (!f) return o;
+  Arm arm(file, {*f});
+  if (!arm.boot() || !arm.enable() ||
+      !arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500))
+    return o;
+  for (int k = 0; k < 50; ++k) arm.cycle();
+  for (const Event& e : arm.events)
+    if (e.kind == EventKind::kFault && !o.seen) {
+      o.seen = true;
+      o.event = e;
+    }
+  o.held = arm.controller.status().motors[0].drive_state ==
+           static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled);
+  return o;
+}
+
 // A drive fault's reaction may depend on its EMCY class: an over-temperature stops on the path
 // and holds (category 2), while an over-current keeps the default (category 1: power off).
 TEST(Controller, ADriveFaultReactsByItsEmcyClass) {
@@ -1032,27 +1060,12 @@ TEST(Controller, ADriveFaultReactsByItsEmcyClass) {
                       << "safety:\n  reactions:\n    drive_fault:\n      category: 1\n"
                          "      emcy_classes: {temperature: {category: 2, path: true}}\n";
   for (const auto& [code, category] : {std::pair{"0x4310", 2}, std::pair{"0x2310", 1}}) {
-    std::string why;
-    const auto f =
-        rig::parse_fault(std::string("drive_fault:node=2:t=3:for=5:code=") + code, &why);
-    ASSERT_TRUE(f) << why;
-    Arm arm(file, {*f});
-    ASSERT_TRUE(arm.boot());
-    ASSERT_TRUE(arm.enable());
-    ASSERT_TRUE(
-        arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
-    for (int k = 0; k < 50; ++k) arm.cycle();
-    bool seen = false;
-    for (const Event& e : arm.events)
-      if (e.kind == EventKind::kFault) {
-        seen = true;
-        EXPECT_EQ(e.category, category) << code;
-      }
-    EXPECT_TRUE(seen);
+    const FaultOutcome o =
+        run_into_fault(file, std::string("drive_fault:node=2:t=3:for=5:code=") + code);
+    ASSERT_TRUE(o.seen) << code;
+    EXPECT_EQ(o.event.category, category) << code;
     // Category 2 keeps the other drives powered, holding; category 1 powers them off.
-    const bool held = arm.controller.status().motors[0].drive_state ==
-                      static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled);
-    EXPECT_EQ(held, category == 2) << code;
+    EXPECT_EQ(o.held, category == 2) << code;
   }
 }
 
@@ -1087,27 +1100,12 @@ TEST(Controller, ACommunicationFaultReactsByItsDrive) {
   ASSERT_TRUE(load_controller_config(file).reaction_by_drive[static_cast<std::size_t>(
       FaultKind::kCommunication)][3]);
   for (const auto& [node, category] : {std::pair{4, 2}, std::pair{2, 1}}) {
-    std::string why;
-    const auto f = rig::parse_fault("silent:node=" + std::to_string(node) + ":t=3", &why);
-    ASSERT_TRUE(f) << why;
-    Arm arm(file, {*f});
-    ASSERT_TRUE(arm.boot());
-    ASSERT_TRUE(arm.enable());
-    ASSERT_TRUE(
-        arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 1500));
-    for (int k = 0; k < 100; ++k) arm.cycle();
-    bool seen = false;
-    for (const Event& e : arm.events)
-      if (e.kind == EventKind::kFault) {
-        seen = true;
-        EXPECT_EQ(e.fault, FaultKind::kCommunication);
-        EXPECT_EQ(e.joint, node - 1);
-        EXPECT_EQ(e.category, category) << "node " << node;
-      }
-    EXPECT_TRUE(seen);
-    const bool held = arm.controller.status().motors[0].drive_state ==
-                      static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled);
-    EXPECT_EQ(held, category == 2) << "node " << node;
+    const FaultOutcome o = run_into_fault(file, "silent:node=" + std::to_string(node) + ":t=3");
+    ASSERT_TRUE(o.seen) << "node " << node;
+    EXPECT_EQ(o.event.fault, FaultKind::kCommunication);
+    EXPECT_EQ(o.event.joint, node - 1);
+    EXPECT_EQ(o.event.category, category) << "node " << node;
+    EXPECT_EQ(o.held, category == 2) << "node " << node;
   }
 }
 
