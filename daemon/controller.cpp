@@ -948,8 +948,15 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
 
 void Controller::step_path_stop(std::int64_t now_ns) {
   const int n = config_.robot.nq;
-  const planner::PathDerivatives at{output_.new_velocity, output_.new_acceleration,
-                                    output_.new_jerk};
+  planner::PathDerivatives at{output_.new_velocity, output_.new_acceleration,
+                              output_.new_jerk};
+  // A position move with no waypoint left ends at rest: its own end is a stop on the path.
+  bool ends_at_rest = input_.control_interface == planner::ControlInterface::kPosition &&
+                      input_.waypoint_count == 0;
+  for (int j = 0; j < n; ++j)
+    ends_at_rest = ends_at_rest && input_.target_velocity[static_cast<std::size_t>(j)] == 0.0 &&
+                   input_.target_acceleration[static_cast<std::size_t>(j)] == 0.0;
+  if (ends_at_rest) at.time_to_rest = std::max(0.0, output_.duration - output_.time);
   const planner::PathStopStep step =
       planner::path_stop_step(path_stop_limits_, at, config_.period, path_stop_);
   const planner::Result r = planner_.update(input_, output_, step.time_step);

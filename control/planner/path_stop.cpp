@@ -48,7 +48,13 @@ PathStopStep path_stop_step(const PathStopLimits& l, const PathDerivatives& at, 
     if (v > 1e-12) k = std::min(k, l.max_jerk[static_cast<std::size_t>(i)] / v);
   }
   if (!(k < kInf) || !(s.sdot > 0.0)) {
-    s = {0.0, 0.0, true};
+    s = {0.0, 0.0, true, false};
+    return step;
+  }
+  if (s.sdot == 1.0 && s.sddot == 0.0 && at.time_to_rest <= 2.0 / std::sqrt(k))
+    s.to_the_end = true;  // decided at the start only: later it would be a jerk of its own
+  if (s.to_the_end) {
+    step.time_step = dt;
     return step;
   }
   k *= 0.5;  // room for the p''' and p'' terms of the jerk while s̈ returns to 0
@@ -100,7 +106,7 @@ PathStopStep path_stop_step(const PathStopLimits& l, const PathDerivatives& at, 
   if (sdot1 <= 0.0) {
     // ṡ reaches 0 inside this cycle: advance to (about) where it does, then stand still.
     step.time_step = std::max(0.0, 0.5 * dt * s.sdot);
-    s = {0.0, 0.0, true};
+    s = {0.0, 0.0, true, false};
     return step;
   }
   step.time_step = dt * s.sdot + dt * dt * (2.0 * s.sddot + x) / 6.0;

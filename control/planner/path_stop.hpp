@@ -13,8 +13,13 @@
 // limits allow for its start; ṡ never exceeds 1 (|q̇| ≤ |p'| ≤ the planned speed). A joint
 // already braking at its limit leaves no room at first: the scaling then grows as the room
 // does, never beyond the limit. Past the trajectory's end (target at rest) there is nothing to
-// stop. No allocation; O(joints) per cycle.
+// stop. A trajectory that comes to rest by itself no later than any scaled stop could (its time
+// to rest within 2/√k, the shortest a jerk-limited ṡ: 1 → 0 takes) runs to its end unscaled: it
+// is planned within every limit, and scaling it as it comes to rest only adds jerk to its own.
+// No allocation; O(joints) per cycle.
 #pragma once
+
+#include <limits>
 
 #include "control/planner/input_parameter.hpp"
 
@@ -30,11 +35,14 @@ struct PathStopState {
   double sdot = 1.0;   // dτ/dt
   double sddot = 0.0;  // d²τ/dt²
   bool done = false;   // ṡ reached 0: the arm is at rest on the path
+  bool to_the_end = false;  // the trajectory stops by itself sooner: ṡ stays 1
 };
 
 // The trajectory's derivatives at the current τ (its own time).
 struct PathDerivatives {
   JointArray d1{}, d2{}, d3{};  // p', p'', p'''
+  // The trajectory's own time to rest from here (its end, when it ends at rest); ∞ unknown.
+  double time_to_rest = std::numeric_limits<double>::infinity();
 };
 
 struct PathStopStep {

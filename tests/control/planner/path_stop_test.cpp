@@ -46,13 +46,14 @@ StopRun run_stop(Planner& planner, InputParameter in, int before) {
   }
   const PathStopLimits lim = limits_of(in);
   PathStopState s;
-  PathDerivatives at{out.new_velocity, out.new_acceleration, out.new_jerk};
+  PathDerivatives at{out.new_velocity, out.new_acceleration, out.new_jerk,
+                     out.duration - out.time};
   JointArray v{}, a{}, a_prev = out.new_acceleration;
   StopRun run;
   for (; run.cycles < 20000 && !s.done; ++run.cycles) {
     const PathStopStep st = path_stop_step(lim, at, kDt, s);
     planner.update(in, out, st.time_step);
-    at = {out.new_velocity, out.new_acceleration, out.new_jerk};
+    at = {out.new_velocity, out.new_acceleration, out.new_jerk, out.duration - out.time};
     scaled_motion(s, in.dofs, at.d1, at.d2, v, a);
     JointArray p{}, pv{}, pa{}, pj{};
     planner.trajectory().at_time(out.time, p, pv, pa, pj);
@@ -100,8 +101,10 @@ TEST(PathStop, CruisingLineStopsInAboutTheBottleneckJointsOptimalTime) {
 // Random time-synchronized moves stopped at random moments (accelerating, cruising,
 // braking): always on the path, to rest. On the cycle grid the acceleration stays within 5 %
 // of the limit (a phase of the path switching inside a cycle) and the jerk, as the cycle's
-// change of acceleration, within 3.5× (seen where a stop starts as the path itself comes to
-// rest: p' ≈ 0.02 rad/s with its own jerk at the limit) — known residual, see path_stop.hpp.
+// change of acceleration, within 2.8× — known residual: where the path's own jerk is at a
+// joint's limit, braking adds to it (s̈ ≤ 0 at ṡ = 1 cannot cancel it), and a joint braking at
+// its acceleration limit makes s̈ chatter as the path's phases change. It was 3.5× before a
+// trajectory about to rest by itself ran to its end unscaled (time_to_rest).
 TEST(PathStop, RandomMovesStopOnThePathWithinTheLimits) {
   Rng rng(7);
   double worst_acc = 0, worst_jerk = 0;
@@ -122,7 +125,7 @@ TEST(PathStop, RandomMovesStopOnThePathWithinTheLimits) {
     worst_jerk = std::max(worst_jerk, run.worst_jerk);
   }
   EXPECT_LE(worst_acc, 1.05);
-  EXPECT_LE(worst_jerk, 3.5);
+  EXPECT_LE(worst_jerk, 2.8);
   RecordProperty("worst_acceleration_fraction", std::to_string(worst_acc));
   RecordProperty("worst_jerk_fraction", std::to_string(worst_jerk));
   std::printf("worst |q''|/A %.4f, worst |dq''/dt|/J %.4f\n", worst_acc, worst_jerk);
@@ -154,6 +157,32 @@ TEST(PathStop, StepAllocatesNothing) {
     planner.update(in, out, path_stop_step(lim, at, kDt, s).time_step);
   }
   EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace jointd::control::planner
+
+namespace jointd::control::planner {
+namespace {
+
+// A stop asked for as the trajectory itself is about to rest: the trajectory's own end comes
+// sooner than any scaled stop could (2/√k), so its clock runs on unscaled to that end.
+TEST(PathStop, ATrajectoryAboutToRestRunsToItsEndUnscaled) {
+  PathStopLimits l;
+  l.dofs = 1;
+  l.max_acceleration[0] = 5;
+  l.max_jerk[0] = 50;
+  PathDerivatives at;
+  at.d1[0] = 0.02;  // k = J/|p'| = 2500: the shortest scaled stop takes 2/√k = 0.04 s
+  at.time_to_rest = 0.02;
+  PathStopState s;
+  EXPECT_DOUBLE_EQ(path_stop_step(l, at, 0.004, s).time_step, 0.004);
+  EXPECT_TRUE(s.to_the_end);
+  EXPECT_EQ(s.sdot, 1.0);
+  at.time_to_rest = 0.5;  // far from its end: scaled as before
+  PathStopState t;
+  EXPECT_LT(path_stop_step(l, at, 0.004, t).time_step, 0.004);
+  EXPECT_FALSE(t.to_the_end);
 }
 
 }  // namespace
