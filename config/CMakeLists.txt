@@ -10,7 +10,8 @@ target_compile_definitions(jointd_robot_config PRIVATE
 jointd_library(jointd_transmission_config transmission_loader.cpp)
 target_link_libraries(jointd_transmission_config PUBLIC jointd_config_core jointd_transmission)
 
-jointd_library(jointd_canopen_config canopen_loader.cpp)
+jointd_library(jointd_canopen_config canopen_loader.cpp canopen_writer.cpp
+  ini_reader.cpp eds_loader.cpp eds_drive_entry.cpp)
 target_link_libraries(jointd_canopen_config PUBLIC jointd_config_core jointd_drivers)
 
 jointd_library(jointd_plant_config plant_loader.cpp)

@@ -1,6 +1,7 @@
 #include "config/canopen_loader.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -61,6 +62,12 @@ bool parse_raw_entry(const std::string& s, canopen::PdoEntry* e) {
   *e = {static_cast<std::uint16_t>(index), static_cast<std::uint8_t>(sub),
         static_cast<std::uint8_t>(bits), is_signed};
   return true;
+}
+
+std::string hex_word(unsigned v, int digits) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
+  return b;
 }
 
 std::vector<canopen::PdoConfig> read_pdos(const YamlNode& list, canopen::PdoDirection dir,
@@ -161,7 +168,26 @@ CanopenConfig read_canopen(const YamlNode& section) {
         n.expected_device_type = static_cast<std::uint32_t>(v->integer(0, 0xFFFFFFFFLL));
       else
         n.expected_device_type = 0x00000192;
-      if (auto v = dm.optional("mode")) {
+      if (auto id = dm.optional("identity")) {
+        MapReader im(*id);
+        const auto word = [&](const char* key, std::optional<std::uint32_t>* out) {
+          if (auto v = im.optional(key))
+            *out = static_cast<std::uint32_t>(v->integer(0, 0xFFFFFFFFLL));
+        };
+        word("vendor", &n.expected_vendor);
+        word("product", &n.expected_product);
+        word("revision", &n.expected_revision);
+      }
+      const bool cia402 = is_cia402(n);
+      if (!cia402)
+        for (const char* key : {"mode", "quick_stop_option", "fault_reaction_option",
+                                "abort_connection_option", "scaling", "homing"})
+          if (auto v = dm.optional(key))
+            v->problem("no CiA 402 key on a device of profile " +
+                           std::to_string(*n.expected_device_type & 0xFFFF) + " (device_type " +
+                           hex_word(*n.expected_device_type, 8) + ")",
+                       key);
+      if (auto v = cia402 ? dm.optional("mode") : std::nullopt) {
         const std::size_t k = v->choice({"csp", "csv", "cst"});
         dc.mode = k == 0   ? cia402::Mode::kCyclicPosition
                   : k == 1 ? cia402::Mode::kCyclicVelocity
@@ -219,7 +245,7 @@ CanopenConfig read_canopen(const YamlNode& section) {
       if (auto r = dm.optional("rpdo")) n.rpdos = read_pdos(*r, canopen::PdoDirection::kRx, n.id);
       if (auto t = dm.optional("tpdo")) n.tpdos = read_pdos(*t, canopen::PdoDirection::kTx, n.id);
       try {
-        n.extra_writes = cia402::drive_boot_writes(dc);
+        if (cia402) n.extra_writes = cia402::drive_boot_writes(dc);
       } catch (const std::invalid_argument& ex) {
         d.problem("valid CiA 402 option codes", ex.what());
       }
@@ -230,6 +256,19 @@ CanopenConfig read_canopen(const YamlNode& section) {
     cfg.drives.push_back(std::move(drives));
   }
   return cfg;
+}
+
+std::string pdo_entry_name(const canopen::PdoEntry& e) {
+  for (const NamedObject& o : kObjects)
+    if (o.entry.index == e.index && o.entry.sub == e.sub && o.entry.bits == e.bits &&
+        o.entry.is_signed == e.is_signed)
+      return o.name;
+  return hex_word(e.index, 4) + ":" + std::to_string(e.sub) + "/" + std::to_string(e.bits) +
+         (e.is_signed ? "s" : "");
+}
+
+bool is_cia402(const canopen::NodeConfig& node) {
+  return !node.expected_device_type || (*node.expected_device_type & 0xFFFF) == 402;
 }
 
 CanopenConfig load_canopen(const std::string& file) {

@@ -18,6 +18,8 @@
 //         - name: joint1
 //           node: 1
 //           device_type: 0x00020192     # optional: checked at boot (profile bits by default)
+//           identity: {vendor: 0x000004D2, product: 0x6A73, revision: 0x00010000}  # optional,
+//                                        # 0x1018:1..3, compared by jointctl commission
 //           mode: csp                   # csp | csv | cst
 //           quick_stop_option: 2        # optional 0x605A (0..8)
 //           fault_reaction_option: 2    # optional 0x605E (0..4)
@@ -33,6 +35,9 @@
 // velocity_actual, torque_actual, current_actual, target_position, target_velocity,
 // target_torque, velocity_offset, torque_offset, error_code, following_error, digital_inputs)
 // or raw "0xINDEX:SUB/BITS" (append "s" for signed, e.g. "0x2001:0/16s").
+// A device whose device_type is not a CiA 402 one (profile bits other than 402, e.g. a CiA 408
+// valve, 0x0198) is booted at the CiA 301 layer only (NMT, PDO mapping, heartbeats): the CiA 402
+// keys (mode, *_option, scaling, homing) are refused on it, and no CiA 402 object is written.
 #pragma once
 
 #include <string>
@@ -52,6 +57,11 @@ struct CanopenConfig {
 };
 
 CanopenConfig read_canopen(const YamlNode& section);
+// The loader's name for a mapped object ("controlword"), or its raw "0xINDEX:SUB/BITS[s]" form:
+// what a map: entry says for it.
+std::string pdo_entry_name(const canopen::PdoEntry& e);
+// Whether the node is a CiA 402 drive (device_type profile bits 402).
+bool is_cia402(const canopen::NodeConfig& node);
 // Reads `canopen:` from a file; throws ConfigError listing every problem.
 CanopenConfig load_canopen(const std::string& file);
 CanopenConfig load_canopen_string(const std::string& text, const std::string& name = "<string>");

@@ -13,7 +13,21 @@ void read_number(MapReader& m, std::string_view key, double* out, bool positive)
   if (auto n = m.optional(key)) *out = positive ? n->positive() : n->non_negative();
 }
 
-void read_drive(const YamlNode& node, RigConfig& cfg) {
+// `eds: FILE` relative to the robot file's folder; its problems (file:line) become this key's.
+void read_eds(const YamlNode& key, const std::string& base_dir, RigDrive* d) {
+  const std::string path = key.string();
+  if (path.empty()) return;
+  const std::string file = path.front() == '/' || base_dir.empty() ? path : base_dir + "/" + path;
+  try {
+    d->eds = std::make_shared<const Eds>(load_eds(file));
+  } catch (const ConfigError& e) {
+    std::string found;
+    for (const Problem& p : e.problems()) found += (found.empty() ? "" : "; ") + p.str();
+    key.problem("a valid EDS file", found);
+  }
+}
+
+void read_drive(const YamlNode& node, RigConfig& cfg, const std::string& base_dir) {
   MapReader m(node);
   if (!m.valid()) return;
   const std::string name = m.required("name").string();
@@ -63,6 +77,7 @@ void read_drive(const YamlNode& node, RigConfig& cfg) {
     }
   }
   read_number(m, "encoder_noise", &d->encoder_noise, false);
+  if (auto e = m.optional("eds")) read_eds(*e, base_dir, d);
   if (auto h = m.optional("hydraulic")) {
     MapReader hm(*h);
     if (hm.valid()) {
@@ -80,7 +95,7 @@ void read_drive(const YamlNode& node, RigConfig& cfg) {
   }
 }
 
-RigConfig read_rig(const YAML::Node& root, Diagnostics& diag) {
+RigConfig read_rig(const YAML::Node& root, Diagnostics& diag, const std::string& base_dir) {
   RigConfig cfg;
   if (!root.IsMap() || !root["canopen"]) {
     diag.add(1, 1, "canopen", "a 'canopen:' section naming the drives", "nothing");
@@ -109,7 +124,7 @@ RigConfig read_rig(const YAML::Node& root, Diagnostics& diag) {
       if (auto e = m.optional("incremental_encoders"))
         cfg.incremental_unreferenced = e->choice({"homed", "unreferenced"}) == 1;
       if (auto drives = m.optional("drives"))
-        for (const YamlNode& d : drives->elements()) read_drive(d, cfg);
+        for (const YamlNode& d : drives->elements()) read_drive(d, cfg, base_dir);
     }
   }
   return cfg;
@@ -121,7 +136,8 @@ RigConfig load_rig(const std::string& file) {
   Diagnostics diag(file);
   const std::optional<YAML::Node> root = parse_yaml_file(file, diag);
   diag.throw_if_any();
-  RigConfig c = read_rig(*root, diag);
+  const std::size_t slash = file.rfind('/');
+  RigConfig c = read_rig(*root, diag, slash == std::string::npos ? "." : file.substr(0, slash));
   diag.throw_if_any();
   return c;
 }
@@ -130,7 +146,7 @@ RigConfig load_rig_string(const std::string& text, const std::string& name) {
   Diagnostics diag(name);
   const std::optional<YAML::Node> root = parse_yaml_string(text, diag);
   diag.throw_if_any();
-  RigConfig c = read_rig(*root, diag);
+  RigConfig c = read_rig(*root, diag, "");
   diag.throw_if_any();
   return c;
 }

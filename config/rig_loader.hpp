@@ -18,6 +18,9 @@
 //       max_torque: 3            # N·m, the amplifier's limit
 //       loops: {position_p: 50, velocity_p: 0.05, velocity_i: 1}
 //       encoder_noise: 0         # counts (standard deviation)
+//       eds: servo.eds           # optional: the node's dictionary, identity, device type, default
+//                                # values and PDO maps from a vendor's EDS (path relative to this
+//                                # file; rig/sim/eds_node.hpp)
 //     - name: joint4
 //       plant: hydraulic
 //       hydraulic: {supply_pressure: 14e6, valve_coefficient: 2e-5, piston_area: 2e-3,
@@ -25,11 +28,13 @@
 //                   leakage: 0, viscous_friction: 2000}
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/canopen_loader.hpp"
+#include "config/eds_loader.hpp"
 #include "rig/plants/dc_motor.hpp"
 #include "rig/plants/hydraulic_servo.hpp"
 
@@ -47,6 +52,7 @@ struct RigDrive {
   double position_p = 50.0, velocity_p = 0.05, velocity_i = 1.0;
   double encoder_noise = 0.0;
   rig::HydraulicServoParams hydraulic;
+  std::shared_ptr<const Eds> eds;  // rig: drives: - eds:
 };
 
 struct RigConfig {

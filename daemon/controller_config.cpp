@@ -341,6 +341,23 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       const auto& node = bus.nodes[k];
       const std::string path =
           "canopen.buses[" + std::to_string(b) + "].drives[" + std::to_string(k) + "]";
+      if (!config::is_cia402(node)) {
+        // A device of another profile (a CiA 408 valve) is booted with its bus at the CiA 301
+        // layer (NMT, PDO maps, heartbeat times) but turns no motor: jointd controls CiA 402
+        // drives only so far, and does not supervise such a node after boot.
+        for (int m = 0; m < n; ++m) {
+          const auto mk = static_cast<std::size_t>(m);
+          const bool named = (mk < c.drive_train.motors.size() &&
+                              c.drive_train.motors[mk].name == node.name) ||
+                             c.robot.joints[mk].name == node.name;
+          if (named)
+            diag.add(can_node->line(), can_node->column(), path + ".device_type",
+                     "a CiA 402 drive for motor " + std::to_string(m + 1) + " (" + node.name +
+                         "): jointd drives motors through CiA 402 only",
+                     "profile " + std::to_string(*node.expected_device_type & 0xFFFF));
+        }
+        continue;
+      }
       int motor = -1;
       for (int m = 0; m < n; ++m) {
         const auto mk = static_cast<std::size_t>(m);

@@ -23,6 +23,8 @@ target_sources(jointctl PRIVATE
   transmission_command.cpp
   plan_command.cpp
   canopen_command.cpp
+  eds_command.cpp
+  commission_command.cpp
 )
 target_link_libraries(jointctl PRIVATE
   jointd_tools_core
@@ -30,6 +32,7 @@ target_link_libraries(jointctl PRIVATE
   jointd_transmission_config jointd_robot_config jointd_robot_calculators
   jointd_planner
   jointd_drivers
+  jointd_canopen_config
   jointd_dds_commands
 )
 set_source_files_properties(version_command.cpp PROPERTIES

@@ -608,11 +608,12 @@ int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& e
     if (*sub == "scan") return run_scan(args, out, err);
     if (*sub == "sdo") return run_sdo(args, out, err);
     if (*sub == "monitor") return run_monitor(args, out, err);
+    if (*sub == "eds") return run_canopen_eds(args, out, err);
   } catch (const BusUnavailable& e) {
     err << "canopen " << *sub << ": " << e.what() << "\n";
     return 1;
   }
-  throw UsageError("canopen: unknown subcommand '" + *sub + "' (scan, sdo, monitor)");
+  throw UsageError("canopen: unknown subcommand '" + *sub + "' (scan, sdo, monitor, eds)");
 }
 
 }  // namespace jointd::tools

@@ -33,7 +33,7 @@ constexpr Command kCommands[] = {
      "      [{\"t\", \"position\", \"velocity\", \"acceleration\", \"jerk\"}])}\n"
      "  a line the planner refuses: {\"error\": \"line N: the planner refused: joint J: why\",\n"
      "      \"result\": error name, \"joint\": J (from 1)}; exit status 1 if any line failed\n"},
-    {"canopen", "CAN bus commissioning: scan nodes, SDO read/write, live frame monitor",
+    {"canopen", "CAN bus commissioning: scan nodes, SDO read/write, live frame monitor, EDS import",
      run_canopen,
      "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S] [--passive]\n"
      "       jointctl canopen sdo read NODE INDEX[:SUB] --bus URI [--type T]\n"
@@ -48,7 +48,23 @@ constexpr Command kCommands[] = {
      "  a bus jointd holds: monitor and scan listen as a read-only tap of its traffic (scan is\n"
      "       then passive: nodes by heartbeat and the frames they send, no identity); sdo is\n"
      "       refused (it must send); --passive listens only on any bus (e.g. can0 under jointd)\n"
-     "  exit status: 0 ok, 1 no node answered / SDO failed / bus unavailable, 2 usage error\n"},
+     "  exit status: 0 ok, 1 no node answered / SDO failed / bus unavailable, 2 usage error\n"
+     "       jointctl canopen eds FILE.eds [--name NAME] [--node N] [--mode csp|csv|cst]\n"
+     "  prints the drive entry for the robot file's canopen: buses: drives: from a vendor's EDS\n"
+     "  (CiA 306): device_type, identity, mode, scaling, PDO maps of PDO-mappable objects, and\n"
+     "  as comments what else the EDS says (default maps, option codes, PLACEHOLDER values)\n"
+     "  exit status: 0 ok, 1 jointd cannot run the drive as described (PROBLEM lines),\n"
+     "  2 usage error or a bad EDS (file:line)\n"},
+    {"commission", "compare the drives on a live bus with the robot file (SDO reads only)",
+     run_commission,
+     "usage: jointctl commission --robot FILE [--bus URI] [--timeout S] [--nodes 1-5,9] [--json]\n"
+     "  scans the bus, reads each drive's identity (0x1018), device type (0x1000), supported\n"
+     "  modes (0x6502) and scaling objects (0x608F, 0x6091, 0x6092, 0x6076, 0x6072, 0x607D,\n"
+     "  0x605A, 0x6085, ...), compares them with the file's canopen: drive entries, and prints\n"
+     "  the differences and the suggested YAML. Reads only: nothing moves, no NMT, no writes.\n"
+     "  --bus overrides the bus of a single-bus file\n"
+     "  exit status: 0 the drives match the file, 1 differences (or a drive missing), 2 usage\n"
+     "  or config error\n"},
     {"status", "a running jointd's status over DDS, one JSON object per snapshot", run_status,
      "usage: jointctl status [--watch] [--count K] [--dds-domain N] [--dds-profile FILE]\n"
      "                       [--timeout S]\n"

@@ -39,6 +39,10 @@ int run_jacobian(Args& args, std::istream& in, std::ostream& out, std::ostream& 
 int run_dynamics(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_plan(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+// `canopen eds` (eds_command.cpp), dispatched by run_canopen.
+int run_canopen_eds(Args& args, std::ostream& out, std::ostream& err);
+// The commissioning walk-through on a live bus (commission_command.cpp).
+int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 // DDS clients of a running jointd (docs/dds.md): status_command.cpp, events_command.cpp,
 // motion_commands.cpp.
 int run_status(Args& args, std::istream& in, std::ostream& out, std::ostream& err);

@@ -27,6 +27,9 @@ struct NodeConfig {
   // (profile number, 0x0192 for CiA 402) are compared when expected_device_type_mask says so.
   std::optional<std::uint32_t> expected_device_type;
   std::uint32_t device_type_mask = 0x0000FFFF;
+  // 0x1018:1..3 the file expects (identity: in the drive entry). Compared by jointctl
+  // commission; the boot does not check them.
+  std::optional<std::uint32_t> expected_vendor, expected_product, expected_revision;
   std::vector<PdoConfig> rpdos;
   std::vector<PdoConfig> tpdos;
   double heartbeat_producer_s = 0.05;  // the node's 0x1017

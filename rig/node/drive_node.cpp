@@ -65,6 +65,11 @@ DriveNode::DriveNode(DriveNodeOptions options, AxisPlant& plant)
 }
 
 void DriveNode::install_objects() {
+  if (options_.cia402) install_cia402_objects();
+  for (const ObjectEntry& e : options_.dictionary) od_.set_entry(e);
+}
+
+void DriveNode::install_cia402_objects() {
   using A = Access;
   using T = DataType;
   const std::uint8_t n = options_.node;
@@ -808,6 +813,7 @@ std::uint16_t DriveNode::statusword() const {
 
 void DriveNode::update_actuals() {
   measured_ = plant_.measure();
+  if (!options_.cia402) return;  // a CiA 301-only node's objects keep their values
   // The index pulse is latched wherever the shaft passed it since the last look (a shared arm
   // plant moves between the nodes' steps).
   double mark = 0.0;
@@ -846,6 +852,18 @@ void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
       if (!master_lost_) master_lost(now_ns, out);
     }
   }
+  if (!options_.cia402) {  // nothing driven: the plant rests with its brake closed
+    plant_.step({0.0, false, true}, h);
+  } else {
+    step_cia402(now_ns, h, out);
+  }
+  if (nmt_ == NmtState::kOperational && !silent_) {
+    for (std::size_t k = 0; k < 4; ++k)
+      if (tpdo_valid_[k] && tpdo_[k].transmission_type > 240) send_tpdo(k, now_ns, out);
+  }
+}
+
+void DriveNode::step_cia402(std::int64_t now_ns, double h, can::Bus& out) {
   const auto requested_mode = static_cast<Mode>(static_cast<std::int8_t>(od_.get(0x6060, 0)));
   if (requested_mode != mode_) {
     mode_ = requested_mode;
@@ -866,10 +884,6 @@ void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
   const bool brake = !powered || (master_brake && (od_.get(0x60FE, 1) & 1) != 0);
   plant_.step({torque_command_, powered, brake}, h);
   update_actuals();
-  if (nmt_ == NmtState::kOperational && !silent_) {
-    for (std::size_t k = 0; k < 4; ++k)
-      if (tpdo_valid_[k] && tpdo_[k].transmission_type > 240) send_tpdo(k, now_ns, out);
-  }
 }
 
 }  // namespace jointd::rig

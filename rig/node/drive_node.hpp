@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "control/pid/pid.hpp"
 #include "drivers/can/bus.hpp"
@@ -55,6 +56,14 @@ struct DriveNodeOptions {
   // Homing gives up with homing error (statusword bit 13) after searching this far or long.
   double homing_max_revolutions = 2.0;
   double homing_timeout_s = 30.0;
+  // A node described by an EDS (rig/sim/eds_node.hpp fills these from the file): its objects
+  // are the dictionary. On a CiA 402 drive they go over the rig's own (the same index:sub
+  // replaced, the others added, so a short EDS still makes a working drive); otherwise they are
+  // the whole dictionary and the node is CiA 301 only: NMT, SDO, heartbeats, EMCY and PDOs over
+  // its objects' values, no device state machine and nothing driven (a CiA 408 valve's DSM is
+  // not simulated yet).
+  std::vector<ObjectEntry> dictionary;
+  bool cia402 = true;
 };
 
 struct DriveNodeStats {
@@ -121,6 +130,8 @@ class DriveNode {
   static std::uint32_t validate(void* self, const ObjectEntry& e, std::int64_t v);
   std::uint32_t validate_write(const ObjectEntry& e, std::int64_t v);
   void install_objects();
+  void install_cia402_objects();
+  void step_cia402(std::int64_t now_ns, double h, can::Bus& out);
   void send(can::Bus& out, const can::CanFrame& f);
   void boot(std::int64_t now_ns, can::Bus& out, bool reset_application);
   void emcy(std::uint16_t code, std::uint8_t extra_register_bits, std::int64_t now_ns,

@@ -98,6 +98,15 @@ ObjectEntry& ObjectDictionary::add_ranged(std::uint16_t index, std::uint8_t sub,
   return *pos;
 }
 
+ObjectEntry& ObjectDictionary::set_entry(const ObjectEntry& entry) {
+  ObjectEntry* e = find(entry.index, entry.sub);
+  if (!e)
+    e = &add_ranged(entry.index, entry.sub, entry.type, entry.access, entry.value, entry.min,
+                    entry.max, entry.mappable);
+  *e = entry;
+  return *e;
+}
+
 ObjectEntry& ObjectDictionary::add_string(std::uint16_t index, std::uint8_t sub,
                                           std::string_view text, Access access) {
   ObjectEntry& e = add_ranged(index, sub, DataType::kString, access, 0, 0, 0);

@@ -33,7 +33,7 @@ struct ObjectEntry {
 
 class ObjectDictionary {
  public:
-  static constexpr std::size_t kCapacity = 192;
+  static constexpr std::size_t kCapacity = 512;  // an EDS-described node may list many
 
   // Configuration time: adds an entry with the full range of its type unless given.
   ObjectEntry& add(std::uint16_t index, std::uint8_t sub, DataType type, Access access,
@@ -43,6 +43,9 @@ class ObjectDictionary {
                           bool mappable = false);
   ObjectEntry& add_string(std::uint16_t index, std::uint8_t sub, std::string_view text,
                           Access access);
+
+  // The entry as given, replacing one at the same index:sub (an EDS over the rig's own).
+  ObjectEntry& set_entry(const ObjectEntry& entry);
 
   ObjectEntry* find(std::uint16_t index, std::uint8_t sub);
   const ObjectEntry* find(std::uint16_t index, std::uint8_t sub) const;

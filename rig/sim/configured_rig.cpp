@@ -9,6 +9,7 @@
 #include "config/plant_loader.hpp"
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
+#include "rig/sim/eds_node.hpp"
 
 namespace jointd::rig {
 
@@ -85,6 +86,7 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
       o.velocity_loop.igain = d.velocity_i;
       o.encoder.noise_counts = d.encoder_noise;
       o.encoder.seed = node.id;
+      if (d.eds) apply_eds(*d.eds, &o);  // rig: drives: - eds: (rig/sim/eds_node.hpp)
       if (const int axis = arm_axis_of(node.name); axis >= 0) {
         // Loops sized on the rotor (the arm behind the flexspline is seen through i²).
         const auto& m = arm_plant_->axes[static_cast<std::size_t>(axis)].motor;
