@@ -1,5 +1,6 @@
 #include "config/canopen_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +41,7 @@ std::string yaml_number(double v) {
   for (int digits = 6; digits <= 17; ++digits) {
     std::snprintf(b, sizeof b, "%.*g", digits, v);
     const double back = std::strtod(b, nullptr);
-    if (back == v || std::abs(back - v) <= 1e-12 * std::abs(v)) break;
+    if (back == v) break;
   }
   return b;
 }
@@ -90,8 +91,13 @@ void write_drive_entry(std::ostream& os, const canopen::NodeConfig& n,
        << ", sdo_timeout: " << yaml_number(t.sdo_s) << ", sdo_retries: " << t.sdo_retries
        << ", operational_timeout: " << yaml_number(t.operational_s) << "}\n";
   if (cia402) {
-    const double cpr = d.scaling.counts_per_rad * kTwoPi;
-    const double vpr = d.scaling.velocity_units_per_rad_s * kTwoPi;
+    // Per revolution, as the file says it (x / 2π · 2π may miss the integer by an ulp).
+    const auto per_rev = [](double per_rad) {
+      const double v = per_rad * kTwoPi, r = std::round(v);
+      return std::abs(v - r) <= 1e-9 * std::max(1.0, std::abs(v)) ? r : v;
+    };
+    const double cpr = per_rev(d.scaling.counts_per_rad);
+    const double vpr = per_rev(d.scaling.velocity_units_per_rad_s);
     os << in << "scaling: {counts_per_rev: " << yaml_number(cpr);
     if (std::abs(vpr - cpr) > 1e-9 * std::abs(cpr))
       os << ", velocity_units_per_rev_s: " << yaml_number(vpr);

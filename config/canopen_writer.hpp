@@ -18,7 +18,7 @@ void write_drive_entry(std::ostream& os, const canopen::NodeConfig& node,
                        const cia402::DriveConfig& drive, int indent,
                        const std::vector<std::string>& comments = {});
 
-// A number as the entry writes it: shortest form that reads back within 1e-12 relative.
+// A number as the entry writes it: the shortest form that reads back to the same double.
 std::string yaml_number(double v);
 
 }  // namespace jointd::config

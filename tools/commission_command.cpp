@@ -58,6 +58,13 @@ void wait_for_traffic(can::Bus& bus) {
   }
 }
 
+// s and spaces up to `width` characters (UTF-8: "N·m" is three), at least one space.
+std::string padded(const std::string& s, std::size_t width) {
+  std::size_t chars = 0;
+  for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
+  return s + std::string(chars < width ? width - chars : 1, ' ');
+}
+
 // The objects read from each CiA 402 drive (and from every node: 0x1017).
 struct ObjectRead {
   std::uint16_t index;
@@ -209,10 +216,8 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
   };
   auto row = [&](const std::string& what, const std::string& drive_says,
                  const std::string& file_says, bool ok) {
-    char line[256];
-    std::snprintf(line, sizeof line, "  %-22s %-34s %-22s %s\n", what.c_str(), drive_says.c_str(),
-                  file_says.c_str(), ok ? "ok" : "DIFFERS");
-    r.text << line;
+    r.text << "  " << padded(what, 32) << padded(drive_says, 36) << padded(file_says, 24)
+           << (ok ? "ok" : "DIFFERS") << "\n";
   };
   const canopen::ScanEntry& s = f.scan;
   r.text << who << ": \"" << s.device_name << "\"\n";

@@ -111,6 +111,55 @@ canopen:
   EXPECT_NE(e.find("speling"), std::string::npos) << e;
 }
 
+TEST(CanopenLoader, IdentityIsReadAndAValveGetsNoCia402Writes) {
+  const CanopenConfig c = load_canopen_string(R"(
+canopen:
+  cycle_rate: 250
+  buses:
+    - name: can0
+      uri: loopback://can0
+      drives:
+        - name: j1
+          node: 1
+          identity: {vendor: 0x000A1B2C, product: 0x4020}
+          rpdo: [{number: 1, map: [controlword, target_position]}]
+        - name: valve1
+          node: 10
+          device_type: 0x00010198
+          rpdo: [{number: 1, map: [controlword, "0x6300:1/16s"]}]
+)");
+  const auto& n = c.buses[0].nodes;
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(n[0].expected_vendor, 0x000A1B2Cu);
+  EXPECT_EQ(n[0].expected_product, 0x4020u);
+  EXPECT_FALSE(n[0].expected_revision);
+  EXPECT_TRUE(is_cia402(n[0]));
+  EXPECT_FALSE(n[0].extra_writes.empty());  // 0x6060 mode at least
+  EXPECT_FALSE(is_cia402(n[1]));
+  EXPECT_TRUE(n[1].extra_writes.empty()) << "no CiA 402 object is written to a CiA 408 valve";
+}
+
+TEST(CanopenLoader, RefusesCia402KeysOnAnotherProfile) {
+  const std::string e = problems_of(R"(
+canopen:
+  cycle_rate: 250
+  buses:
+    - name: can0
+      uri: loopback://can0
+      drives:
+        - name: valve1
+          node: 10
+          device_type: 0x00010198
+          mode: csp
+          scaling: {counts_per_rev: 4096, rated_torque: 1}
+)");
+  EXPECT_NE(e.find("robot.yaml:11:17: canopen.buses[0].drives[0].mode: expected no CiA 402 key "
+                   "on a device of profile 408 (device_type 0x00010198), found mode"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("found scaling"), std::string::npos) << e;
+}
+
 TEST(CanopenLoader, MissingSection) {
   EXPECT_NE(problems_of("robot: {}\n").find("a 'canopen:' section"), std::string::npos);
 }
