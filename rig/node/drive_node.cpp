@@ -269,7 +269,8 @@ void DriveNode::boot(std::int64_t now_ns, can::Bus& out, bool reset_application)
   nmt_ = NmtState::kBootUp;
   send(out, canopen::make_heartbeat(options_.node, NmtState::kBootUp, now_ns));
   nmt_ = NmtState::kPreOperational;
-  if (power_ == PowerState::kNotReadyToSwitchOn) power_ = PowerState::kSwitchOnDisabled;
+  if (options_.cia402 && power_ == PowerState::kNotReadyToSwitchOn)
+    power_ = PowerState::kSwitchOnDisabled;
   apply_communication_settings(now_ns);
 }
 

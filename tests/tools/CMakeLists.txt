@@ -44,3 +44,11 @@ jointd_test(test_motion_commands motion_commands_test.cpp
 add_dependencies(test_motion_commands jointd jointctl)
 target_compile_definitions(test_motion_commands PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
+
+# jointctl canopen eds and jointctl commission, the programs, against jointsim serving nodes from
+# the EDS corpus (config/eds) and jointd booting them.
+foreach(t eds_command commission_command)
+  jointd_test(test_${t} ${t}_test.cpp LIBS jointd_canopen_config)
+  add_dependencies(test_${t} jointctl jointsim jointd)
+  target_compile_definitions(test_${t} PRIVATE JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
+endforeach()

@@ -138,7 +138,7 @@ TEST(EdsNode, ImportedEntriesBootToOperationalWithPdos) {
   EXPECT_TRUE(heard.count(0x181) && heard.count(0x382) && heard.count(0x18A))
       << "servo A's TPDO1, servo B's TPDO3 (its default map with the position), the valve's TPDO1";
   EXPECT_EQ(spool, -1234);
-  EXPECT_EQ(r.find_node(10)->power(), cia402::PowerState::kSwitchOnDisabled)
+  EXPECT_EQ(r.find_node(10)->power(), cia402::PowerState::kNotReadyToSwitchOn)
       << "no device state machine runs on the valve";
 }
 
