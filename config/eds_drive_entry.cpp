@@ -54,6 +54,13 @@ std::size_t bits_of(const std::vector<canopen::PdoEntry>& v) {
   return b;
 }
 
+// A default map the entry can take as it is: PDO 1..4 (what the loader configures), 1..8
+// objects, one classic frame.
+bool usable(const EdsPdo& p) {
+  return p.pdo.number >= 1 && p.pdo.number <= 4 && !p.pdo.entries.empty() &&
+         p.pdo.entries.size() <= canopen::kMaxPdoEntries && bits_of(p.pdo.entries) <= 64;
+}
+
 struct Builder {
   const Eds& eds;
   const EdsEntryOptions& options;
@@ -139,7 +146,7 @@ struct Builder {
   const EdsPdo* default_with(const std::vector<EdsPdo>& pdos,
                              std::initializer_list<std::uint16_t> indices) {
     for (const EdsPdo& p : pdos) {
-      bool all = !p.pdo.entries.empty() && bits_of(p.pdo.entries) <= 64;
+      bool all = usable(p);
       for (std::uint16_t i : indices) all = all && carries(p.pdo, i);
       if (all) return &p;
     }
@@ -283,8 +290,7 @@ struct Builder {
       bool any_enabled = false;
       for (const EdsPdo& p : *list) any_enabled = any_enabled || (p.enabled && !p.pdo.entries.empty());
       for (const EdsPdo& p : *list) {
-        if (p.pdo.entries.empty() || bits_of(p.pdo.entries) > 64) continue;
-        if (any_enabled && !p.enabled) continue;
+        if (!usable(p) || (any_enabled && !p.enabled)) continue;
         canopen::PdoConfig c = p.pdo;
         c.transmission_type = 1;
         c.cob_id = 0;
