@@ -1,12 +1,12 @@
 #include "config/canopen_loader.hpp"
 
 #include <charconv>
-#include <cstdio>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
 #include "drivers/can/bus_uri.hpp"
+#include "drivers/canopen/frame_text.hpp"
 
 namespace jointd::config {
 
@@ -62,12 +62,6 @@ bool parse_raw_entry(const std::string& s, canopen::PdoEntry* e) {
   *e = {static_cast<std::uint16_t>(index), static_cast<std::uint8_t>(sub),
         static_cast<std::uint8_t>(bits), is_signed};
   return true;
-}
-
-std::string hex_word(unsigned v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
 }
 
 std::vector<canopen::PdoConfig> read_pdos(const YamlNode& list, canopen::PdoDirection dir,
@@ -185,7 +179,7 @@ CanopenConfig read_canopen(const YamlNode& section) {
           if (auto v = dm.optional(key))
             v->problem("no CiA 402 key on a device of profile " +
                            std::to_string(*n.expected_device_type & 0xFFFF) + " (device_type " +
-                           hex_word(*n.expected_device_type, 8) + ")",
+                           canopen::hex_text(*n.expected_device_type, 8) + ")",
                        key);
       if (auto v = cia402 ? dm.optional("mode") : std::nullopt) {
         const std::size_t k = v->choice({"csp", "csv", "cst"});
@@ -263,8 +257,8 @@ std::string pdo_entry_name(const canopen::PdoEntry& e) {
     if (o.entry.index == e.index && o.entry.sub == e.sub && o.entry.bits == e.bits &&
         o.entry.is_signed == e.is_signed)
       return o.name;
-  return hex_word(e.index, 4) + ":" + std::to_string(e.sub) + "/" + std::to_string(e.bits) +
-         (e.is_signed ? "s" : "");
+  return canopen::hex_text(e.index, 4) + ":" + std::to_string(e.sub) + "/" +
+         std::to_string(e.bits) + (e.is_signed ? "s" : "");
 }
 
 bool is_cia402(const canopen::NodeConfig& node) {

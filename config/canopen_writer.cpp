@@ -7,17 +7,12 @@
 #include <string>
 
 #include "config/canopen_loader.hpp"
+#include "drivers/canopen/frame_text.hpp"
 
 namespace jointd::config {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-
-std::string hex(std::uint32_t v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
-}
 
 void write_pdos(std::ostream& os, const std::string& pad, const char* key,
                 const std::vector<canopen::PdoConfig>& pdos) {
@@ -27,7 +22,7 @@ void write_pdos(std::ostream& os, const std::string& pad, const char* key,
     os << pad << "  - {number: " << p.number;
     if (p.transmission_type != canopen::PdoConfig{}.transmission_type)
       os << ", transmission_type: " << static_cast<int>(p.transmission_type);
-    if (p.cob_id != 0) os << ", cob_id: " << hex(p.cob_id, 3);
+    if (p.cob_id != 0) os << ", cob_id: " << canopen::hex_text(p.cob_id, 3);
     os << ", map: [";
     for (std::size_t i = 0; i < p.entries.size(); ++i)
       os << (i ? ", " : "") << pdo_entry_name(p.entries[i]);
@@ -46,21 +41,21 @@ std::string yaml_number(double v) {
   return b;
 }
 
-void write_drive_entry(std::ostream& os, const canopen::NodeConfig& n,
-                       const cia402::DriveConfig& d, int indent,
-                       const std::vector<std::string>& comments) {
+void write_drive_entry(std::ostream& os, const canopen::NodeConfig& n, const cia402::DriveConfig& d,
+                       int indent, const std::vector<std::string>& comments) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   const std::string in = pad + "  ";
   for (const std::string& c : comments) os << pad << "# " << c << "\n";
   os << pad << "- name: " << n.name << "\n";
   os << in << "node: " << static_cast<int>(n.id) << "\n";
-  if (n.expected_device_type) os << in << "device_type: " << hex(*n.expected_device_type, 8) << "\n";
+  if (n.expected_device_type)
+    os << in << "device_type: " << canopen::hex_text(*n.expected_device_type, 8) << "\n";
   if (n.expected_vendor || n.expected_product || n.expected_revision) {
     os << in << "identity: {";
     const char* sep = "";
     const auto word = [&](const char* key, const std::optional<std::uint32_t>& v) {
       if (!v) return;
-      os << sep << key << ": " << hex(*v, 8);
+      os << sep << key << ": " << canopen::hex_text(*v, 8);
       sep = ", ";
     };
     word("vendor", n.expected_vendor);

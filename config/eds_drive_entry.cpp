@@ -1,10 +1,10 @@
 #include "config/eds_drive_entry.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "config/canopen_loader.hpp"
 #include "config/canopen_writer.hpp"
+#include "drivers/canopen/frame_text.hpp"
 #include "drivers/cia402/objects.hpp"
 
 namespace jointd::config {
@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 using canopen::PdoDirection;
-
-std::string hex(std::uint32_t v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
-}
 
 std::optional<std::int64_t> default_of(const Eds& eds, std::uint16_t index, std::uint8_t sub,
                                        std::uint8_t node) {
@@ -37,7 +31,8 @@ std::string entry_text(const Eds& eds, const canopen::PdoEntry& e) {
   const EdsObject* o = eds.find(e.index, e.sub);
   const std::string name = pdo_entry_name(e);
   std::string s = name;
-  if (name.rfind("0x", 0) != 0) s += " " + hex(e.index, 4) + (e.sub ? ":" + std::to_string(e.sub) : "");
+  if (name.rfind("0x", 0) != 0)
+    s += " " + canopen::hex_text(e.index, 4) + (e.sub ? ":" + std::to_string(e.sub) : "");
   if (o && !o->name.empty() && name.rfind("0x", 0) == 0) s += " (" + o->name + ")";
   return s;
 }
@@ -70,8 +65,8 @@ struct Builder {
   void note(const std::string& s) { out.comments.push_back(s); }
 
   // The object, if present and mappable in this direction; otherwise a problem (when needed).
-  std::optional<canopen::PdoEntry> mappable(std::uint16_t index, std::uint8_t sub,
-                                            PdoDirection dir, const char* what, bool needed) {
+  std::optional<canopen::PdoEntry> mappable(std::uint16_t index, std::uint8_t sub, PdoDirection dir,
+                                            const char* what, bool needed) {
     const EdsObject* o = eds.find(index, sub);
     std::string why;
     if (!o)
@@ -84,7 +79,7 @@ struct Builder {
     else if (eds_type_bits(o->data_type) == 0 || eds_type_bits(o->data_type) > 64)
       why = "has a data type a PDO cannot carry (" + eds.where(*o) + ")";
     if (!why.empty()) {
-      if (needed) problem(eds.file + ": " + hex(index, 4) + " " + what + " " + why);
+      if (needed) problem(eds.file + ": " + canopen::hex_text(index, 4) + " " + what + " " + why);
       return std::nullopt;
     }
     return entry_of(*o);
@@ -113,7 +108,8 @@ struct Builder {
     const std::uint32_t profile = *n.expected_device_type & 0xFFFF;
     note("from " + eds.file + ": " + (eds.vendor_name.empty() ? "?" : eds.vendor_name) + ", " +
          (eds.product_name.empty() ? "?" : eds.product_name));
-    note("device type " + hex(*n.expected_device_type, 8) + ": CiA " + std::to_string(profile) +
+    note("device type " + canopen::hex_text(*n.expected_device_type, 8) + ": CiA " +
+         std::to_string(profile) +
          (profile == 402   ? " drive"
           : profile == 408 ? " fluid power (valve): booted at the CiA 301 layer only"
                            : " device: booted at the CiA 301 layer only"));
@@ -132,9 +128,10 @@ struct Builder {
   // Default maps, as comments.
   void describe_defaults(const std::vector<EdsPdo>& pdos) {
     for (const EdsPdo& p : pdos) {
-      std::string s = "default " + canopen::pdo_name(p.pdo) + " (" +
-                      (p.enabled ? "COB-ID " + hex(p.cob_id, 3) : std::string("disabled")) +
-                      ", type " + std::to_string(p.pdo.transmission_type) + "): ";
+      std::string s =
+          "default " + canopen::pdo_name(p.pdo) + " (" +
+          (p.enabled ? "COB-ID " + canopen::hex_text(p.cob_id, 3) : std::string("disabled")) +
+          ", type " + std::to_string(p.pdo.transmission_type) + "): ";
       for (std::size_t i = 0; i < p.pdo.entries.size(); ++i)
         s += (i ? ", " : "") + entry_text(eds, p.pdo.entries[i]);
       if (p.pdo.entries.empty()) s += "nothing mapped";
@@ -170,10 +167,12 @@ struct Builder {
     const auto supported = default_of(eds, cia402::obj::kSupportedDriveModes, 0, n.id);
     std::string modes;
     for (const ModeRow& r : rows)
-      if (!supported || (*supported >> r.bit) & 1) modes += std::string(modes.empty() ? "" : " ") + r.word;
+      if (!supported || (*supported >> r.bit) & 1)
+        modes += std::string(modes.empty() ? "" : " ") + r.word;
     if (supported && (*supported >> 5) & 1) modes += " homing";
-    note(supported ? "0x6502 supported modes " + hex(static_cast<std::uint32_t>(*supported), 8) +
-                         ": " + (modes.empty() ? "none jointd runs" : modes)
+    note(supported ? "0x6502 supported modes " +
+                         canopen::hex_text(static_cast<std::uint32_t>(*supported), 8) + ": " +
+                         (modes.empty() ? "none jointd runs" : modes)
                    : std::string("no 0x6502 default: modes taken from the mappable targets"));
     const ModeRow* chosen = nullptr;
     for (const ModeRow& r : rows) {
@@ -236,9 +235,9 @@ struct Builder {
       if (*v >= lo && *v <= hi)
         *to = static_cast<std::int16_t>(*v);
       else
-        note(hex(index, 4) + " " + what + " default " + std::to_string(*v) +
-             " is outside what jointd writes (" + std::to_string(lo) + ".." +
-             std::to_string(hi) + "): left out");
+        note(canopen::hex_text(index, 4) + " " + what + " default " + std::to_string(*v) +
+             " is outside what jointd writes (" + std::to_string(lo) + ".." + std::to_string(hi) +
+             "): left out");
     };
     option(0x605A, 0, 8, &d.quick_stop_option, "quick stop option code");
     option(0x605E, 0, 4, &d.fault_reaction_option, "fault reaction option code");
@@ -259,8 +258,8 @@ struct Builder {
       note("0x608F position encoder resolution " + std::to_string(*f.encoder_increments) +
            " inc / " + std::to_string(*f.encoder_revolutions) + " rev");
     if (f.gear_motor && f.gear_shaft)
-      note("0x6091 gear ratio " + std::to_string(*f.gear_motor) + " motor rev : " +
-           std::to_string(*f.gear_shaft) + " shaft rev");
+      note("0x6091 gear ratio " + std::to_string(*f.gear_motor) +
+           " motor rev : " + std::to_string(*f.gear_shaft) + " shaft rev");
     if (f.feed && f.feed_revolutions)
       note("0x6092 feed constant " + std::to_string(*f.feed) + " per " +
            std::to_string(*f.feed_revolutions) + " shaft rev");
@@ -271,15 +270,17 @@ struct Builder {
            ": position units per motor revolution from the objects above; velocity in position "
            "units per second");
     } else {
-      note("PLACEHOLDER counts_per_rev: the EDS gives no 0x608F / 0x6092 defaults; take it from "
-           "the drive's manual");
+      note(
+          "PLACEHOLDER counts_per_rev: the EDS gives no 0x608F / 0x6092 defaults; take it from "
+          "the drive's manual");
     }
     if (const auto r = rated_torque_nm(f)) {
       d.scaling.rated_torque_nm = *r;
       note("0x6076 rated torque default " + std::to_string(*f.rated_torque_mnm) + " mN·m");
     } else {
-      note("PLACEHOLDER rated_torque: 0x6076 has no default in the EDS; take it from the motor's "
-           "data sheet (N·m)");
+      note(
+          "PLACEHOLDER rated_torque: 0x6076 has no default in the EDS; take it from the motor's "
+          "data sheet (N·m)");
     }
   }
 
@@ -288,7 +289,8 @@ struct Builder {
     // enabled by default, or every default map when none is.
     for (const auto* list : {&rx, &tx}) {
       bool any_enabled = false;
-      for (const EdsPdo& p : *list) any_enabled = any_enabled || (p.enabled && !p.pdo.entries.empty());
+      for (const EdsPdo& p : *list)
+        any_enabled = any_enabled || (p.enabled && !p.pdo.entries.empty());
       for (const EdsPdo& p : *list) {
         if (!usable(p) || (any_enabled && !p.enabled)) continue;
         canopen::PdoConfig c = p.pdo;
@@ -302,8 +304,8 @@ struct Builder {
     std::string mappable;
     for (const EdsObject& o : eds.objects)
       if (o.pdo_mapping && o.index >= 0x6000)
-        mappable += (mappable.empty() ? "" : ", ") + hex(o.index, 4) + ":" + std::to_string(o.sub) +
-                    (o.name.empty() ? "" : " " + o.name);
+        mappable += (mappable.empty() ? "" : ", ") + canopen::hex_text(o.index, 4) + ":" +
+                    std::to_string(o.sub) + (o.name.empty() ? "" : " " + o.name);
     if (!mappable.empty()) note("PDO-mappable profile objects: " + mappable);
   }
 };
@@ -319,8 +321,7 @@ std::optional<double> counts_per_rev(const DriveFactors& f) {
   }
   if (f.encoder_increments && f.encoder_revolutions && *f.encoder_increments > 0 &&
       *f.encoder_revolutions > 0)
-    return static_cast<double>(*f.encoder_increments) /
-           static_cast<double>(*f.encoder_revolutions);
+    return static_cast<double>(*f.encoder_increments) / static_cast<double>(*f.encoder_revolutions);
   return std::nullopt;
 }
 
@@ -365,8 +366,8 @@ std::vector<EdsPdo> eds_default_pdos(const Eds& eds, PdoDirection dir, std::uint
         const EdsObject* m = eds.find(map, static_cast<std::uint8_t>(s));
         if (problems)
           problems->push_back(eds.where(*m) + ": default " + (rx ? "RPDO" : "TPDO") +
-                              std::to_string(k + 1) + " maps " + hex(e.index, 4) + ":" +
-                              std::to_string(e.sub) + ", which the EDS does not describe");
+                              std::to_string(k + 1) + " maps " + canopen::hex_text(e.index, 4) +
+                              ":" + std::to_string(e.sub) + ", which the EDS does not describe");
         continue;
       }
       e.is_signed = eds_type_signed(o->data_type);

@@ -161,8 +161,7 @@ class Reader {
       const std::string section = hex4(static_cast<unsigned>(index));
       const IniSection* obj = ini_.find(section);
       if (!obj) {
-        problem(e, "[" + s->name + "] " + e.key,
-                "an object with a [" + section + "] section");
+        problem(e, "[" + s->name + "] " + e.key, "an object with a [" + section + "] section");
         continue;
       }
       if (eds_.has_index(static_cast<std::uint16_t>(index))) {
@@ -173,8 +172,8 @@ class Reader {
     }
     if (count && *count != listed)
       diag_.add(s->line, 1, "[" + s->name + "] SupportedObjects",
-                std::to_string(*count) + " objects listed (SupportedObjects=" +
-                    std::to_string(*count) + ")",
+                std::to_string(*count) +
+                    " objects listed (SupportedObjects=" + std::to_string(*count) + ")",
                 std::to_string(listed));
   }
 
@@ -285,7 +284,8 @@ class Reader {
                 std::to_string(type));
       return;
     }
-    if (!s.find("ParameterName")) diag_.add(s.line, 1, p + "ParameterName", "a ParameterName", "none");
+    if (!s.find("ParameterName"))
+      diag_.add(s.line, 1, p + "ParameterName", "a ParameterName", "none");
     const auto compact = number(s, "CompactSubObj", 0, 254);
     if (compact && *compact > 0) {
       // One section for the array: sub 0 the count, subs 1..N alike, names in [XXXXName].
@@ -304,8 +304,9 @@ class Reader {
         o.sub = static_cast<std::uint8_t>(k);
         if (!read_variable(s, &o, false)) return;
         const IniEntry* n = names ? names->find(std::to_string(k)) : nullptr;
-        o.name = n ? n->value : (s.find("ParameterName") ? s.find("ParameterName")->value : "") +
-                                    " " + std::to_string(k);
+        o.name = n ? n->value
+                   : (s.find("ParameterName") ? s.find("ParameterName")->value : "") + " " +
+                         std::to_string(k);
         eds_.objects.push_back(std::move(o));
       }
       return;
@@ -331,8 +332,8 @@ class Reader {
       diag_.add(s.line, 1, p + "SubNumber", "[" + hex4(index) + "subN] sections for its entries",
                 "none");
     else if (sub_number && *sub_number != found)
-      diag_.add(s.line, 1, p + "SubNumber",
-                std::to_string(*sub_number) + " sub-index sections", std::to_string(found));
+      diag_.add(s.line, 1, p + "SubNumber", std::to_string(*sub_number) + " sub-index sections",
+                std::to_string(found));
   }
 
   const IniFile& ini_;
@@ -382,16 +383,14 @@ bool eds_type_signed(std::uint16_t t) {
 }
 
 bool eds_type_integer(std::uint16_t t) {
-  return eds_type_bits(t) > 0 && t != eds_type::kReal32 && t != 0x0011 &&
-         t != eds_type::kBoolean;
+  return eds_type_bits(t) > 0 && t != eds_type::kReal32 && t != 0x0011 && t != eds_type::kBoolean;
 }
 
 bool eds_readable(EdsAccess a) {
   return a != EdsAccess::kWo;
 }
 bool eds_writable(EdsAccess a) {
-  return a == EdsAccess::kWo || a == EdsAccess::kRw || a == EdsAccess::kRwr ||
-         a == EdsAccess::kRww;
+  return a == EdsAccess::kWo || a == EdsAccess::kRw || a == EdsAccess::kRwr || a == EdsAccess::kRww;
 }
 
 const EdsObject* Eds::find(std::uint16_t index, std::uint8_t sub) const {

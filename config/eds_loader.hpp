@@ -51,7 +51,7 @@ struct Eds {
   std::string file;
   std::string vendor_name, product_name;
   std::uint32_t vendor_number = 0, product_number = 0, revision_number = 0;
-  int rx_pdos = 0, tx_pdos = 0;  // [DeviceInfo] NrOfRXPDO / NrOfTXPDO
+  int rx_pdos = 0, tx_pdos = 0;    // [DeviceInfo] NrOfRXPDO / NrOfTXPDO
   std::vector<EdsObject> objects;  // every variable (sub-index), by index then sub
 
   const EdsObject* find(std::uint16_t index, std::uint8_t sub = 0) const;

@@ -77,8 +77,7 @@ IniFile parse_ini(std::string_view text, Diagnostics& diag) {
       }
       const std::string key = ini_lower(name);
       if (const auto it = f.by_name.find(key); it != f.by_name.end()) {
-        diag.add(line_no, static_cast<int>(lead) + 1, where_in(name),
-                 "each section once",
+        diag.add(line_no, static_cast<int>(lead) + 1, where_in(name), "each section once",
                  "it again (first at line " + std::to_string(f.sections[it->second].line) + ")");
         current = nullptr;
         skipping = true;
@@ -107,10 +106,10 @@ IniFile parse_ini(std::string_view text, Diagnostics& diag) {
     const std::string_view value = trim(line.substr(eq + 1), &value_lead);
     const std::string lower = ini_lower(key);
     if (const auto it = current->by_key.find(lower); it != current->by_key.end()) {
-      diag.add(line_no, static_cast<int>(lead) + 1, where_in(current->name, key),
-               "each key once per section",
-               "it again (first at line " + std::to_string(current->entries[it->second].line) +
-                   ")");
+      diag.add(
+          line_no, static_cast<int>(lead) + 1, where_in(current->name, key),
+          "each key once per section",
+          "it again (first at line " + std::to_string(current->entries[it->second].line) + ")");
       continue;
     }
     current->by_key.emplace(lower, current->entries.size());

@@ -347,9 +347,9 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
         // drives only so far, and does not supervise such a node after boot.
         for (int m = 0; m < n; ++m) {
           const auto mk = static_cast<std::size_t>(m);
-          const bool named = (mk < c.drive_train.motors.size() &&
-                              c.drive_train.motors[mk].name == node.name) ||
-                             c.robot.joints[mk].name == node.name;
+          const bool named =
+              (mk < c.drive_train.motors.size() && c.drive_train.motors[mk].name == node.name) ||
+              c.robot.joints[mk].name == node.name;
           if (named)
             diag.add(can_node->line(), can_node->column(), path + ".device_type",
                      "a CiA 402 drive for motor " + std::to_string(m + 1) + " (" + node.name +

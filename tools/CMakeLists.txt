@@ -23,6 +23,7 @@ target_sources(jointctl PRIVATE
   transmission_command.cpp
   plan_command.cpp
   canopen_command.cpp
+  canopen_io.cpp
   eds_command.cpp
   commission_command.cpp
 )

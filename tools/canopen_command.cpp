@@ -10,7 +10,6 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "drivers/can/bus_uri.hpp"
@@ -22,6 +21,7 @@
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 #include "tools/args.hpp"
+#include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/json.hpp"
@@ -33,22 +33,11 @@ namespace {
 
 using canopen::NmtState;
 
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 std::int64_t wall_minus_steady_ns() {
   const std::int64_t wall = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::system_clock::now().time_since_epoch())
                                 .count();
   return wall - steady_ns();
-}
-
-std::string hex(std::uint32_t v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
 }
 
 // The bus is there but cannot be used the way asked (held by another process, a tap that cannot
@@ -120,15 +109,7 @@ class Session {
   bool tap() const { return uri_.tap; }
   can::Bus& bus() { return traced_ ? static_cast<can::Bus&>(*traced_) : *raw_; }
   // Waits up to 1 ms for traffic.
-  void wait() {
-    const int fd = raw_->wait_fd();
-    if (fd >= 0) {
-      pollfd p{fd, POLLIN, 0};
-      ::poll(&p, 1, 1);
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  }
+  void wait() { wait_for_traffic(*raw_); }
   ~Session() { recorder_.stop(); }
 
  private:
@@ -138,41 +119,6 @@ class Session {
   trace::TraceRecorder recorder_;
   std::unique_ptr<trace::TracingBus> traced_;
 };
-
-std::uint8_t parse_node(const std::string& s) {
-  std::size_t used = 0;
-  long v = -1;
-  try {
-    v = std::stol(s, &used, 0);
-  } catch (...) {
-  }
-  if (used != s.size() || v < 1 || v > 127)
-    throw UsageError("node '" + s + "' must be a number 1..127");
-  return static_cast<std::uint8_t>(v);
-}
-
-// "1-5,9,0x10"
-std::vector<std::uint8_t> parse_nodes(const std::string& s) {
-  std::vector<std::uint8_t> out;
-  std::size_t pos = 0;
-  while (pos <= s.size()) {
-    const std::size_t comma = s.find(',', pos);
-    const std::string item =
-        s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    const std::size_t dash = item.find('-');
-    if (dash != std::string::npos && dash > 0) {
-      const std::uint8_t a = parse_node(item.substr(0, dash)),
-                         b = parse_node(item.substr(dash + 1));
-      if (b < a) throw UsageError("node range '" + item + "' runs backwards");
-      for (unsigned n = a; n <= b; ++n) out.push_back(static_cast<std::uint8_t>(n));
-    } else {
-      out.push_back(parse_node(item));
-    }
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
 
 enum class ValueType { kAuto, kU8, kU16, kU32, kI8, kI16, kI32, kString, kHex };
 
@@ -294,22 +240,6 @@ std::string transfer_error(const canopen::SdoClient& c) {
     return "no SDO response (" + std::to_string(c.attempts()) + " attempts); is node " +
            std::to_string(c.node()) + " on the bus?";
   return "SDO protocol error, sent abort " + code;
-}
-
-// Runs one transfer to completion.
-void run_transfer(Session& s, canopen::SdoClient& c) {
-  can::Bus& bus = s.bus();
-  while (!c.finished() && !InterruptScope::requested()) {
-    const std::int64_t now = steady_ns();
-    can::CanFrame f;
-    while (bus.receive(f, now) == can::BusResult::kOk) c.on_frame(f, now);
-    while (c.poll(now, &f)) bus.send(f);
-    bus.flush();
-    if (!c.finished()) s.wait();
-  }
-  can::CanFrame f;
-  while (c.poll(steady_ns(), &f)) bus.send(f);  // a final abort
-  bus.flush();
 }
 
 // A scan that only listens (--passive, or a tap of a bus another process holds): which nodes
@@ -504,7 +434,7 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
   } else {
     c.upload(index, sub, steady_ns());
   }
-  run_transfer(s, c);
+  run_transfer(s.bus(), c, [&] { s.wait(); });
   const std::string where =
       "node " + std::to_string(node) + " " + hex(index, 4) + ":" + std::to_string(sub);
   if (c.state() != canopen::SdoState::kDone) {

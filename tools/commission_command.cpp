@@ -3,16 +3,12 @@
 // objects by SDO (uploads only: nothing is written, no NMT command is sent, nothing moves),
 // compares them with the file's drive entries and prints the differences and the YAML that would
 // match the drives. Exit 0: no difference; 1: differences; 2: usage or config error.
-#include <poll.h>
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "config/canopen_loader.hpp"
@@ -24,6 +20,7 @@
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/cia402/objects.hpp"
 #include "tools/args.hpp"
+#include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/json.hpp"
@@ -34,29 +31,6 @@ namespace jointd::tools {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-std::string hex(std::uint32_t v, int digits) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
-  return b;
-}
-
-// Waits up to 1 ms for traffic on the bus.
-void wait_for_traffic(can::Bus& bus) {
-  const int fd = bus.wait_fd();
-  if (fd >= 0) {
-    pollfd p{fd, POLLIN, 0};
-    ::poll(&p, 1, 1);
-  } else {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-}
 
 // s and spaces up to `width` characters (UTF-8: "N·m" is three), at least one space.
 std::string padded(const std::string& s, std::size_t width) {
@@ -116,17 +90,7 @@ Value read_object(can::Bus& bus, std::uint8_t node, const ObjectRead& r,
                   const canopen::SdoTiming& timing) {
   canopen::SdoClient c(node, timing);
   c.upload(r.index, r.sub, steady_ns());
-  while (!c.finished() && !InterruptScope::requested()) {
-    const std::int64_t now = steady_ns();
-    can::CanFrame f;
-    while (bus.receive(f, now) == can::BusResult::kOk) c.on_frame(f, now);
-    while (c.poll(now, &f)) bus.send(f);
-    bus.flush();
-    if (!c.finished()) wait_for_traffic(bus);
-  }
-  can::CanFrame f;
-  while (c.poll(steady_ns(), &f)) bus.send(f);
-  bus.flush();
+  run_transfer(bus, c, [&] { wait_for_traffic(bus); });
   Value out;
   if (c.state() != canopen::SdoState::kDone) {
     out.why = c.state() == canopen::SdoState::kAborted
@@ -147,35 +111,6 @@ Value read_object(can::Bus& bus, std::uint8_t node, const ObjectRead& r,
   return out;
 }
 
-std::vector<std::uint8_t> parse_node_list(const std::string& s) {
-  std::vector<std::uint8_t> out;
-  std::stringstream ss(s);
-  std::string item;
-  auto one = [&](const std::string& t) {
-    std::size_t used = 0;
-    long v = -1;
-    try {
-      v = std::stol(t, &used, 0);
-    } catch (...) {
-    }
-    if (t.empty() || used != t.size() || v < 1 || v > 127)
-      throw UsageError("--nodes '" + s + "': '" + t + "' is not a node id 1..127");
-    return static_cast<std::uint8_t>(v);
-  };
-  while (std::getline(ss, item, ',')) {
-    const std::size_t dash = item.find('-', 1);
-    if (dash == std::string::npos) {
-      out.push_back(one(item));
-      continue;
-    }
-    const std::uint8_t a = one(item.substr(0, dash)), b = one(item.substr(dash + 1));
-    if (b < a) throw UsageError("--nodes '" + s + "': range '" + item + "' runs backwards");
-    for (unsigned n = a; n <= b; ++n) out.push_back(static_cast<std::uint8_t>(n));
-  }
-  if (out.empty()) throw UsageError("--nodes is empty");
-  return out;
-}
-
 config::DriveFactors factors_of(const NodeFacts& f) {
   return {f.get(0x608F, 1), f.get(0x608F, 2), f.get(0x6091, 1), f.get(0x6091, 2),
           f.get(0x6092, 1), f.get(0x6092, 2), f.get(0x6076, 0)};
@@ -183,7 +118,7 @@ config::DriveFactors factors_of(const NodeFacts& f) {
 
 std::string mode_words(std::int64_t modes) {
   std::string s;
-  const std::pair<int, const char*> bits[] = {{0, "pp"}, {2, "pv"}, {3, "tq"},  {5, "homing"},
+  const std::pair<int, const char*> bits[] = {{0, "pp"}, {2, "pv"},  {3, "tq"},  {5, "homing"},
                                               {6, "ip"}, {7, "csp"}, {8, "csv"}, {9, "cst"}};
   for (const auto& [bit, word] : bits)
     if ((modes >> bit) & 1) s += std::string(s.empty() ? "" : " ") + word;
@@ -195,9 +130,9 @@ int mode_bit(cia402::Mode m) {
 }
 
 struct Report {
-  std::ostringstream text;     // the table
+  std::ostringstream text;  // the table
   std::vector<std::string> differences;
-  std::ostringstream yaml;     // suggested entries
+  std::ostringstream yaml;  // suggested entries
   json::Value nodes = json::Value::array();
 };
 
@@ -206,8 +141,7 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
              const NodeFacts& f, Report& r) {
   canopen::NodeConfig node = file_node;
   cia402::DriveConfig drive = file_drive;
-  const std::string who =
-      "node " + std::to_string(node.id) + " (" + node.name + ")";
+  const std::string who = "node " + std::to_string(node.id) + " (" + node.name + ")";
   std::size_t before = r.differences.size();
   auto differ = [&](const std::string& key, const std::string& drive_says,
                     const std::string& file_says) {
@@ -222,8 +156,8 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
   const canopen::ScanEntry& s = f.scan;
   r.text << who << ": \"" << s.device_name << "\"\n";
   const std::uint32_t expected = node.expected_device_type.value_or(0);
-  const bool type_ok = !node.expected_device_type ||
-                       (s.device_type & node.device_type_mask) == (expected & node.device_type_mask);
+  const bool type_ok = !node.expected_device_type || (s.device_type & node.device_type_mask) ==
+                                                         (expected & node.device_type_mask);
   row("device type (0x1000)", hex(s.device_type, 8),
       node.expected_device_type ? hex(expected, 8) : "-", type_ok);
   if (!type_ok) {
@@ -290,7 +224,8 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
     if (const auto max = f.get(0x6072, 0))
       row("max torque (0x6072)",
           std::to_string(*max) + " ‰ = " +
-              config::yaml_number(static_cast<double>(*max) * 1e-3 * drive.scaling.rated_torque_nm) +
+              config::yaml_number(static_cast<double>(*max) * 1e-3 *
+                                  drive.scaling.rated_torque_nm) +
               " N·m",
           "-", true);
     if (const auto lo = f.get(0x607D, 1), hi = f.get(0x607D, 2); lo && hi)
@@ -322,8 +257,7 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
 void suggest_new(const NodeFacts& f, Report& r) {
   const canopen::ScanEntry& s = f.scan;
   r.differences.push_back("node " + std::to_string(s.node) + ": on the bus (device type " +
-                          hex(s.device_type, 8) + ", \"" + s.device_name +
-                          "\"), not in the file");
+                          hex(s.device_type, 8) + ", \"" + s.device_name + "\"), not in the file");
   r.text << "node " << static_cast<int>(s.node) << ": \"" << s.device_name << "\" device type "
          << hex(s.device_type, 8) << ": not in the file\n";
   canopen::NodeConfig n;
@@ -356,7 +290,7 @@ void suggest_new(const NodeFacts& f, Report& r) {
     }
     const std::uint16_t target = d.mode == cia402::Mode::kCyclicVelocity ? 0x60FF
                                  : d.mode == cia402::Mode::kCyclicTorque ? 0x6071
-                                                                          : 0x607A;
+                                                                         : 0x607A;
     canopen::PdoConfig rx, tx;
     rx.direction = canopen::PdoDirection::kRx;
     tx.direction = canopen::PdoDirection::kTx;
@@ -380,7 +314,7 @@ int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream
   const double timeout = args.number_option("--timeout", 0.1);
   if (!(timeout > 0 && timeout <= 10)) throw UsageError("--timeout must be in (0, 10] seconds");
   std::vector<std::uint8_t> candidates;
-  if (auto n = args.option("--nodes")) candidates = parse_node_list(*n);
+  if (auto n = args.option("--nodes")) candidates = parse_nodes(*n);
   args.finish();
   const config::CanopenConfig cfg = config::load_canopen(robot);  // ConfigError: exit 2
   if (bus_override && cfg.buses.size() != 1)
@@ -422,8 +356,7 @@ int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream
         r.differences.push_back("node " + std::to_string(node.id) + " (" + node.name +
                                 "): in the file, but it did not answer on " + bc.name +
                                 " (0x1000 read timed out)");
-        r.text << "node " << static_cast<int>(node.id) << " (" << node.name
-               << "): no answer\n";
+        r.text << "node " << static_cast<int>(node.id) << " (" << node.name << "): no answer\n";
         continue;
       }
       in_file[i] = true;
@@ -460,8 +393,9 @@ int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream
     if (r.differences.empty()) {
       out << "no differences: the drives match " << robot << "\n";
     } else {
-      out << "\n" << r.differences.size() << " difference"
-          << (r.differences.size() == 1 ? "" : "s") << ":\n";
+      out << "\n"
+          << r.differences.size() << " difference" << (r.differences.size() == 1 ? "" : "s")
+          << ":\n";
       for (const std::string& s : r.differences) out << "  " << s << "\n";
       out << "\nsuggested YAML (canopen: buses: - drives: entries that would match):\n"
           << r.yaml.str();

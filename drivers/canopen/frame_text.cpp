@@ -143,4 +143,10 @@ std::string describe_frame(const can::CanFrame& f) {
   return "other " + raw_frame_text(f);
 }
 
+std::string hex_text(std::uint32_t v, int digits) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%0*X", digits, v);
+  return b;
+}
+
 }  // namespace jointd::canopen

@@ -14,4 +14,7 @@ std::string describe_frame(const can::CanFrame& f);
 // "181#2706001000000000" style raw text (candump short form).
 std::string raw_frame_text(const can::CanFrame& f);
 
+// "0x0000ABCD": a CANopen word (index, COB-ID, device type) as people write them.
+std::string hex_text(std::uint32_t v, int digits);
+
 }  // namespace jointd::canopen

@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto& b = eds.objects[i];
     if (a.index > b.index || (a.index == b.index && a.sub >= b.sub)) std::abort();
   }
-  for (std::uint8_t node : {1, 127}) {
+  for (std::uint8_t node : {1, 126}) {  // 127 is the master's
     const config::EdsDriveEntry e = config::drive_entry_from_eds(eds, {"j1", node, std::nullopt});
     if (!e.problems.empty()) continue;
     const std::string text1 = section(e);

@@ -81,7 +81,8 @@ void apply_eds(const config::Eds& eds, DriveNodeOptions* o) {
                                 " objects; a rig node holds " +
                                 std::to_string(ObjectDictionary::kCapacity));
   const config::EdsObject* dt = eds.find(0x1000);
-  if (dt && dt->default_value) o->device_type = static_cast<std::uint32_t>(dt->default_value->at(id));
+  if (dt && dt->default_value)
+    o->device_type = static_cast<std::uint32_t>(dt->default_value->at(id));
   o->cia402 = (o->device_type & 0xFFFF) == 402;
   if (!eds.product_name.empty()) o->device_name = eds.product_name;
   if (eds.vendor_number) o->vendor = eds.vendor_number;

@@ -54,7 +54,8 @@ void expect_same(const canopen::NodeConfig& a, const cia402::DriveConfig& da,
   EXPECT_EQ(da.quick_stop_option, db.quick_stop_option);
   EXPECT_EQ(da.fault_reaction_option, db.fault_reaction_option);
   EXPECT_EQ(da.abort_connection_option, db.abort_connection_option);
-  EXPECT_NEAR(da.scaling.counts_per_rad, db.scaling.counts_per_rad, 1e-9 * da.scaling.counts_per_rad);
+  EXPECT_NEAR(da.scaling.counts_per_rad, db.scaling.counts_per_rad,
+              1e-9 * da.scaling.counts_per_rad);
   EXPECT_NEAR(da.scaling.velocity_units_per_rad_s, db.scaling.velocity_units_per_rad_s,
               1e-9 * da.scaling.velocity_units_per_rad_s);
   EXPECT_DOUBLE_EQ(da.scaling.rated_torque_nm, db.scaling.rated_torque_nm);

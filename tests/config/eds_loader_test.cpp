@@ -80,15 +80,15 @@ TEST(EdsLoader, ValuesAsVendorsWriteThem) {
 }
 
 TEST(EdsLoader, EveryProblemNamesFileAndLine) {
-  const std::string p = problems_of(eds(
-      "[OptionalObjects]\nSupportedObjects=6\n1=0x2000\n2=0x2001\n3=0x3000\n4=0x2002\n"
-      "5=0x2003\n",
-      "[2000]\nParameterName=a\nDataType=0x0005\nAccessType=rx\nDefaultValue=300\n"
-      "[2001]\nParameterName=b\nDataType=0x0005\nAccessType=ro\nDefaultValue=$NODEID+1+2\n"
-      "PDOMapping=2\n"
-      "[2002]\nParameterName=c\nObjectType=0x9\nSubNumber=2\n[2002sub0]\nParameterName=n\n"
-      "DataType=0x0005\nAccessType=ro\n"
-      "[2003]\nParameterName=d\nDataType=0x0006\nAccessType=rw\nLowLimit=10\nHighLimit=5\n"));
+  const std::string p = problems_of(
+      eds("[OptionalObjects]\nSupportedObjects=6\n1=0x2000\n2=0x2001\n3=0x3000\n4=0x2002\n"
+          "5=0x2003\n",
+          "[2000]\nParameterName=a\nDataType=0x0005\nAccessType=rx\nDefaultValue=300\n"
+          "[2001]\nParameterName=b\nDataType=0x0005\nAccessType=ro\nDefaultValue=$NODEID+1+2\n"
+          "PDOMapping=2\n"
+          "[2002]\nParameterName=c\nObjectType=0x9\nSubNumber=2\n[2002sub0]\nParameterName=n\n"
+          "DataType=0x0005\nAccessType=ro\n"
+          "[2003]\nParameterName=d\nDataType=0x0006\nAccessType=rw\nLowLimit=10\nHighLimit=5\n"));
   ASSERT_FALSE(p.empty());
   EXPECT_NE(p.find("d.eds:25:12: [2000] AccessType: expected ro, wo, rw, rwr, rww or const, "
                    "found rx"),
@@ -109,8 +109,7 @@ TEST(EdsLoader, EveryProblemNamesFileAndLine) {
             std::string::npos)
       << p;
   EXPECT_NE(p.find("SupportedObjects: expected 6 objects listed"), std::string::npos) << p;
-  EXPECT_NE(problems_of("[MandatoryObjects]\n").find("d.eds:1:1: [DeviceInfo]"),
-            std::string::npos);
+  EXPECT_NE(problems_of("[MandatoryObjects]\n").find("d.eds:1:1: [DeviceInfo]"), std::string::npos);
   EXPECT_NE(problems_of("[DeviceInfo]\n").find("object 0x1000"), std::string::npos);
 }
 

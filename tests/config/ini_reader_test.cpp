@@ -27,8 +27,8 @@ TEST(IniReader, SectionsAndKeysInAnyCaseWithTheirLines) {
 
 TEST(IniReader, ReportsEveryBadLineWithItsPlace) {
   Diagnostics diag("x.eds");
-  const IniFile f = parse_ini(
-      "Orphan=1\n[A]\nk=1\nK=2\nnot an entry\n[a]\nz=3\n[B\n[C]\n=5\nok=6\n", diag);
+  const IniFile f =
+      parse_ini("Orphan=1\n[A]\nk=1\nK=2\nnot an entry\n[a]\nz=3\n[B\n[C]\n=5\nok=6\n", diag);
   ASSERT_FALSE(diag.empty());
   std::string all;
   try {

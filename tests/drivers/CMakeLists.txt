@@ -51,7 +51,8 @@ jointd_test(test_drivers_tshark trace/tshark_decode_test.cpp LIBS jointd_drivers
 # jointctl canopen end to end (needs the jointctl framework from tools/).
 if(TARGET jointd_tools_core)
   jointd_test(test_drivers_jointctl_canopen canopen_command_test.cpp
-    ${PROJECT_SOURCE_DIR}/tools/canopen_command.cpp ${PROJECT_SOURCE_DIR}/tools/eds_command.cpp
+    ${PROJECT_SOURCE_DIR}/tools/canopen_command.cpp ${PROJECT_SOURCE_DIR}/tools/canopen_io.cpp
+    ${PROJECT_SOURCE_DIR}/tools/eds_command.cpp
     LIBS jointd_drivers_test_support jointd_tools_core jointd_canopen_config)
 endif()
 

@@ -76,8 +76,8 @@ TEST_F(Commission, AWrongRatioAMissingNodeAndAnUnlistedOneAreListed) {
   const std::size_t at = text.find("counts_per_rev: 131072", text.find("- name: j2\n", canopen));
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 22, "counts_per_rev: 4096");
-  const std::size_t valve = text.find("        # canopen: buses: - drives: entry\n",
-                                      text.find("- name: j6\n", canopen));
+  const std::size_t valve =
+      text.find("        # canopen: buses: - drives: entry\n", text.find("- name: j6\n", canopen));
   const std::size_t rig = text.find("rig:\n");
   ASSERT_TRUE(valve != std::string::npos && rig != std::string::npos);
   text.replace(valve, rig - valve,

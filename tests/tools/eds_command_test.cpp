@@ -23,8 +23,9 @@ TEST(CanopenEdsProgram, EachCorpusFileImportsIntoAnEntryTheLoaderReads) {
         {kJointctl, "canopen", "eds", test::corpus(eds), "--name", "j1", "--node", "7"});
     ASSERT_EQ(r.exit_status, 0) << eds << r.err;
     EXPECT_NE(r.out.find("- name: j1\n  node: 7\n"), std::string::npos) << r.out;
-    std::string section = "canopen:\n  cycle_rate: 250\n  buses:\n    - name: can0\n"
-                          "      uri: loopback://x\n      drives:\n";
+    std::string section =
+        "canopen:\n  cycle_rate: 250\n  buses:\n    - name: can0\n"
+        "      uri: loopback://x\n      drives:\n";
     std::istringstream lines(r.out);
     for (std::string line; std::getline(lines, line);) section += "        " + line + "\n";
     const config::CanopenConfig c = config::load_canopen_string(section, eds);
@@ -33,26 +34,25 @@ TEST(CanopenEdsProgram, EachCorpusFileImportsIntoAnEntryTheLoaderReads) {
 }
 
 TEST(CanopenEdsProgram, BadFilesAndArgumentsExit2WithWhere) {
-  const std::string bad = std::string(JOINTD_BINARY_DIR) + "/bad-" + std::to_string(getpid()) +
-                          ".eds";
+  const std::string bad =
+      std::string(JOINTD_BINARY_DIR) + "/bad-" + std::to_string(getpid()) + ".eds";
   std::ofstream(bad) << "[DeviceInfo]\nVendorNumber=0x1\n[MandatoryObjects]\nSupportedObjects=1\n"
                         "1=0x1000\n[1000]\nParameterName=Device type\nDataType=0x0007\n"
                         "AccessType=ro\nDefaultValue=0x1g\n";
   test::RunResult r = test::run_program({kJointctl, "canopen", "eds", bad});
   std::remove(bad.c_str());
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find(bad + ":10:14: [1000] DefaultValue: expected an integer"),
-            std::string::npos)
+  EXPECT_NE(r.err.find(bad + ":10:14: [1000] DefaultValue: expected an integer"), std::string::npos)
       << r.err;
   r = test::run_program({kJointctl, "canopen", "eds", "/nonexistent.eds"});
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("/nonexistent.eds"), std::string::npos) << r.err;
-  r = test::run_program({kJointctl, "canopen", "eds", test::corpus("acme-ax402.eds"), "--node",
-                         "0"});
+  r = test::run_program(
+      {kJointctl, "canopen", "eds", test::corpus("acme-ax402.eds"), "--node", "0"});
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("--node '0' must be a node id 1..127"), std::string::npos) << r.err;
-  r = test::run_program({kJointctl, "canopen", "eds", test::corpus("pv408-valve.eds"), "--mdoe",
-                         "csp"});
+  r = test::run_program(
+      {kJointctl, "canopen", "eds", test::corpus("pv408-valve.eds"), "--mdoe", "csp"});
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("--mode"), std::string::npos) << "did you mean: " << r.err;
 }
@@ -69,14 +69,14 @@ TEST(CanopenEdsProgram, JointsimServesTheImportedArmAndJointdBootsIt) {
       std::string(JOINTD_BINARY_DIR) + "/eds-arm-" + std::to_string(getpid()) + ".yaml";
   std::ofstream(file) << arm.text;
   test::Child sim;
-  ASSERT_TRUE(sim.start({std::string(JOINTD_BINARY_DIR) + "/bin/jointsim", "--config", file,
-                         "--bus", sim_uri}));
+  ASSERT_TRUE(sim.start(
+      {std::string(JOINTD_BINARY_DIR) + "/bin/jointsim", "--config", file, "--bus", sim_uri}));
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
   EXPECT_NE(sim.err.find("serving nodes 1,2,3,4,5,6,10"), std::string::npos) << sim.err;
-  const test::RunResult jd = test::run_program(
-      {std::string(JOINTD_BINARY_DIR) + "/bin/jointd", "--config", file, "--no-dds",
-       "--duration", "1", "--rt-priority", "0"},
-      60);
+  const test::RunResult jd =
+      test::run_program({std::string(JOINTD_BINARY_DIR) + "/bin/jointd", "--config", file,
+                         "--no-dds", "--duration", "1", "--rt-priority", "0"},
+                        60);
   std::remove(file.c_str());
   EXPECT_EQ(jd.exit_status, 0) << jd.err;
   for (int n = 1; n <= 6; ++n)

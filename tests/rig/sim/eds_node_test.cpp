@@ -44,9 +44,9 @@ std::string imported_file(const std::string& tag) {
   y << "canopen:\n  cycle_rate: 250\n  buses:\n    - name: can0\n      uri: loopback://" << tag
     << "\n      drives:\n";
   for (const Imported& d : kDevices) {
-    const auto e = config::drive_entry_from_eds(
-        config::load_eds(kCorpus + d.eds),
-        {d.name, static_cast<std::uint8_t>(d.node), std::nullopt});
+    const auto e =
+        config::drive_entry_from_eds(config::load_eds(kCorpus + d.eds),
+                                     {d.name, static_cast<std::uint8_t>(d.node), std::nullopt});
     EXPECT_TRUE(e.problems.empty()) << d.eds;
     config::write_drive_entry(y, e.node, e.drive, 8, e.comments);
   }
