@@ -13,7 +13,7 @@
 //       plant: dc_motor          # dc_motor | hydraulic
 //       motor: {resistance: 1.2, inductance: 0.002, torque_constant: 0.2, back_emf_constant: 0.2,
 //               inertia: 2e-4, friction: 1e-4, current_limit: 15, voltage_limit: 48}
-//       current_loop: {kp: 1, ki: 1000}
+//       current_loop: {kp: 1, ki: 1000}   # optional; none: an ideal current source
 //       load_torque: 0           # N·m, constant
 //       max_torque: 3            # N·m, the amplifier's limit
 //       loops: {position_p: 50, velocity_p: 0.05, velocity_i: 1}
@@ -41,7 +41,11 @@ struct RigDrive {
   std::size_t node = 0;  // index into that bus' nodes
   enum class Plant { kDcMotor, kHydraulic } plant = Plant::kDcMotor;
   rig::DcMotorParams motor;
-  rig::CurrentLoopParams current_loop{1.0, 1000.0};
+  // No loop by default: with the default quasi-static armature (no inductance) the amplifier is
+  // then an ideal current source. (kp 1 V/A, ki 1000 V/(A·s) on 1 Ω without inductance, the old
+  // default, has a pole at −1.28 per 0.5 ms step: the current rang between the voltage limits
+  // and the motor took off either way.)
+  rig::CurrentLoopParams current_loop{0.0, 0.0};
   double load_torque = 0.0;
   double max_torque = 3.0;
   double position_p = 50.0, velocity_p = 0.05, velocity_i = 1.0;

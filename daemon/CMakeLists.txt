@@ -5,8 +5,7 @@ jointd_library(jointd_daemon_api api/controller_state.cpp api/command.cpp api/ev
 target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety jointd_drivers)
 
 jointd_library(jointd_check_config check_config.cpp)
-target_link_libraries(jointd_check_config PUBLIC jointd_controller jointd_robot_config
-  jointd_transmission_config jointd_canopen_config jointd_drivers)
+target_link_libraries(jointd_check_config PUBLIC jointd_startup)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
@@ -15,8 +14,12 @@ target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jo
 jointd_library(jointd_in_process_rig in_process_rig.cpp)
 target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_drivers)
 
+# What start-up and --check-config both load and check (daemon/startup.hpp).
+jointd_library(jointd_startup startup.cpp)
+target_link_libraries(jointd_startup PUBLIC jointd_controller jointd_in_process_rig jointd_drivers)
+
 jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
-target_link_libraries(jointd_daemon_run PUBLIC jointd_controller jointd_in_process_rig
+target_link_libraries(jointd_daemon_run PUBLIC jointd_startup
   jointd_dds_bridge jointd_drivers PkgConfig::systemd Threads::Threads)
 
 # sanitizer_options.cpp: Fast DDS 2.9.1 under ASan/TSan (it only works linked into the program).

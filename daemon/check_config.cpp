@@ -4,13 +4,9 @@
 #include <iomanip>
 #include <ostream>
 
-#include "config/canopen_loader.hpp"
-#include "config/robot_loader.hpp"
-#include "config/transmission_loader.hpp"
 #include "daemon/controller_config.hpp"
+#include "daemon/startup.hpp"
 #include "drivers/canopen/emcy.hpp"
-#include "drivers/can/bus_uri.hpp"
-#include "drivers/canopen/bus_budget.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 
 namespace jointd::daemon {
@@ -40,7 +36,7 @@ void print_joint_limits(std::ostream& out, const kin::Model& model) {
 }
 
 void print_motor_limits(std::ostream& out, const kin::Model& model,
-                        const transmission::Transmission& t, int& problems, std::ostream& err) {
+                        const transmission::Transmission& t) {
   const auto derived = transmission::joint_limits_from_motors(t, model);
   if (!derived) return;
   out << "joint limits the motors guarantee through the transmission (all joints at once):\n";
@@ -48,28 +44,15 @@ void print_motor_limits(std::ostream& out, const kin::Model& model,
   for (int i = 0; i < model.nq; ++i) {
     const kin::Joint& j = model.joints[static_cast<std::size_t>(i)];
     const double s = j.type == kin::JointType::kRevolute ? kDeg : 1.0;
-    const double v = derived->velocity[i], e = derived->effort[i];
     out << "  " << std::left << std::setw(16) << j.name << std::right << std::setw(9)
-        << j.limits.velocity * s << " / " << std::setw(9) << v * s << "         " << std::setw(9)
-        << j.limits.effort << " / " << std::setw(9) << e << '\n';
-    if (j.limits.velocity > v * (1 + 1e-9)) {
-      err << "joint " << j.name << ": velocity limit " << j.limits.velocity * s
-          << " exceeds what its motors deliver (" << v * s << ")\n";
-      ++problems;
-    }
-    if (j.limits.effort > e * (1 + 1e-9)) {
-      err << "joint " << j.name << ": effort limit " << j.limits.effort
-          << " exceeds what its motors deliver (" << e << ")\n";
-      ++problems;
-    }
+        << j.limits.velocity * s << " / " << std::setw(9) << derived->velocity[i] * s
+        << "         " << std::setw(9) << j.limits.effort << " / " << std::setw(9)
+        << derived->effort[i] << '\n';
   }
 }
 
 // The controller's view: which drive turns which motor in which mode, and the safety limits.
-// Throws config::ConfigError on a bad controller: / safety: section.
-void print_controller(std::ostream& out, const std::string& path,
-                      const std::optional<std::string>& bus_uri) {
-  const ControllerConfig c = load_controller_config(path, bus_uri);
+void print_controller(std::ostream& out, const ControllerConfig& c) {
   out << "controller: cycle " << c.period * 1e3 << " ms, feed-forward " << c.feedforward
       << ", enable timeout " << c.enable_timeout << " s\n";
   out << "  motor            drive (bus, node)            mode   following error limit\n";
@@ -128,47 +111,30 @@ void print_controller(std::ostream& out, const std::string& path,
 
 int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostream& err) {
   try {
-    const std::string path = config::resolve_robot_path(options.config_file);
-    const kin::Model model = config::load_robot_model(path);
-    int problems = 0;
-    print_joint_limits(out, model);
-    if (const auto t = config::load_transmission(path, model)) {
-      print_motor_limits(out, model, *t, problems, err);
-    } else {
+    StartupOptions so;
+    so.config = options.config_file;
+    so.bus_uri = options.bus_uri;
+    so.in_process_rig = options.in_process_rig;
+    const Startup start = prepare_startup(so);  // what starting runs, nothing less
+    const ControllerConfig& c = start.config;
+    print_joint_limits(out, c.robot);
+    if (!c.has_transmission)
       out << "no transmission: section (motors are the joints)\n";
-    }
-
-    config::Diagnostics diag(path);
-    const std::optional<YAML::Node> root = config::parse_yaml_file(path, diag);
-    if (root && root->IsMap() && (*root)["canopen"]) {
-      config::CanopenConfig can =
-          config::read_canopen(config::YamlNode((*root)["canopen"], "canopen", &diag));
-      diag.throw_if_any();
-      if (options.bus_uri) {
-        if (can.buses.size() != 1) {
-          err << "--bus overrides the bus of a single-bus config; " << path << " has "
-              << can.buses.size() << " buses\n";
-          return 2;
-        }
-        std::string why;
-        if (!can::parse_bus_uri(*options.bus_uri, &why)) {
-          err << "--bus: " << why << '\n';
-          return 2;
-        }
-        can.buses[0].uri = *options.bus_uri;
-      }
-      std::string errors;
-      if (!canopen::check_bus_budgets(can.buses, can.cycle_rate_hz, out, &errors)) {
-        err << errors;
-        ++problems;
-      }
+    else
+      print_motor_limits(out, c.robot, c.drive_train);
+    out << start.bus_budget;
+    print_controller(out, c);
+    if (start.in_process) {
+      out << "drives: served by the in-process rig\n";
+      for (const std::string& note : start.rig_notes) out << "  " << note << '\n';
     } else {
-      diag.throw_if_any();
-      out << "no canopen: section (no CAN buses to budget)\n";
+      out << "not checked here (only the drives can answer, at boot): each drive's presence, "
+             "device type (0x1000), identity (0x1018), that it takes the SDO writes and PDO "
+             "mappings above, and that its scaling matches the motor\n";
     }
-    if (root && root->IsMap() && (*root)["canopen"]) print_controller(out, path, options.bus_uri);
-    if (problems > 0) {
-      err << "configuration refused: " << problems << " problem(s)\n";
+    if (!start.refusals.empty()) {
+      for (const std::string& r : start.refusals) err << r << '\n';
+      err << "configuration refused: " << start.refusals.size() << " problem(s)\n";
       return 2;
     }
     out << "configuration ok\n";

@@ -12,10 +12,13 @@ namespace jointd::daemon {
 struct CheckConfigOptions {
   std::string config_file;             // robot YAML (with transmission:, canopen: sections)
   std::optional<std::string> bus_uri;  // --bus: overrides the bus of a single-bus config
+  bool in_process_rig = false;         // --in-process-rig, or no --config: the rig is checked too
 };
 
-// 0: the configuration is usable; 2: it is refused (config errors, or a bus over its ceiling),
-// with the reasons on `err`. The report goes to `out`.
+// Runs prepare_startup (daemon/startup.hpp), the checks starting runs. 0: the configuration
+// starts; 2: it is refused (config errors, a bus over its ceiling, a joint limit beyond its
+// motors, a rig that cannot be built), with the reasons on `err`. The report goes to `out`,
+// ending with what only the drives can answer (not checked).
 int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace jointd::daemon

@@ -294,10 +294,12 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
   c.file = config::resolve_robot_path(file_or_name);
   c.robot = config::load_robot_model(c.file);
   const int n = c.robot.nq;
-  if (auto t = config::load_transmission(c.file, c.robot))
+  if (auto t = config::load_transmission(c.file, c.robot)) {
     c.drive_train = *t;
-  else
+    c.has_transmission = true;
+  } else {
     c.drive_train = transmission::identity_transmission(n);
+  }
 
   // Defaults the safety section may override: a following error of 0.1 rad (0.01 m), the
   // joints' own limits, a small overshoot allowance.

@@ -33,7 +33,8 @@ struct DriveBinding {
 struct ControllerConfig {
   std::string file;
   kin::Model robot;
-  transmission::Transmission drive_train;
+  transmission::Transmission drive_train;  // identity when the file has no transmission:
+  bool has_transmission = false;
   config::CanopenConfig canopen;
   std::vector<DriveBinding> drives;  // one per motor, in motor order
   double period = 0.004;             // 1 / canopen.cycle_rate

@@ -13,9 +13,9 @@
 #include "daemon/controller.hpp"
 #include "daemon/dds/bridge.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "daemon/startup.hpp"
 #include "daemon/logging_port.hpp"
 #include "drivers/can/bus_uri.hpp"
-#include "drivers/canopen/bus_budget.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 
 namespace jointd::daemon {
@@ -37,11 +37,14 @@ struct LoopShared {
 
 int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   const std::string config_name = o.config.value_or("puma560");
-  const bool in_process =
-      o.in_process_rig || !o.config || (o.bus_uri && o.bus_uri->rfind("loopback://", 0) == 0);
-  ControllerConfig config;
+  // Everything --check-config checks, by the same function (daemon/startup.hpp).
+  Startup startup;
   try {
-    config = load_controller_config(config_name, in_process ? std::nullopt : o.bus_uri);
+    StartupOptions so;
+    so.config = o.config;
+    so.bus_uri = o.bus_uri;
+    so.in_process_rig = o.in_process_rig;
+    startup = prepare_startup(so);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -49,48 +52,34 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     say(config_name + ": " + e.what());
     return 2;
   }
-  // The bus-load budget --check-config refuses is refused here too, with the same sentences
-  // (one check, canopen::check_bus_budgets); the table is --check-config's to print.
-  {
-    std::ostringstream table;
-    std::string errors;
-    if (!canopen::check_bus_budgets(config.canopen.buses, config.canopen.cycle_rate_hz, table,
-                                    &errors)) {
-      std::fprintf(stderr, "%s", errors.c_str());
-      say("configuration refused: a bus is over its load ceiling (jointd --check-config --config " +
-          config_name + " prints the budget)");
-      return 2;
-    }
+  if (!startup.refusals.empty()) {
+    for (const std::string& r : startup.refusals) say(r);
+    say("configuration refused (jointd --check-config --config " + config_name +
+        " prints what follows from the file)");
+    return 2;
   }
+  const ControllerConfig& config = startup.config;
 
   // Buses: the in-process rig's, or the file's (jointsim over UDP, a SocketCAN interface).
-  std::unique_ptr<InProcessRig> rig;
+  std::unique_ptr<InProcessRig> rig = std::move(startup.rig);
   std::vector<std::unique_ptr<can::Bus>> opened;
   std::vector<can::Bus*> buses;
-  try {
-    if (in_process) {
-      rig = std::make_unique<InProcessRig>(config.file);
-      buses = rig->controller_buses();
-      say("in-process rig: " + config.robot.name + " (" + std::to_string(rig->rig().bus_count()) +
-          " bus, virtual time locked to the loop)");
-    } else {
-      for (const auto& b : config.canopen.buses) {
-        std::string error;
-        auto bus = can::open_bus(b.uri, &error);
-        if (!bus) {
-          say("bus " + b.name + " '" + b.uri + "': " + error);
-          return 1;
-        }
-        buses.push_back(bus.get());
-        opened.push_back(std::move(bus));
+  if (rig) {
+    buses = rig->controller_buses();
+    say("in-process rig: " + config.robot.name + " (" + std::to_string(rig->rig().bus_count()) +
+        " bus, virtual time locked to the loop)");
+    for (const std::string& note : startup.rig_notes) say("in-process rig: " + note);
+  } else {
+    for (const auto& b : config.canopen.buses) {
+      std::string error;
+      auto bus = can::open_bus(b.uri, &error);
+      if (!bus) {
+        say("bus " + b.name + " '" + b.uri + "': " + error);
+        return 1;
       }
+      buses.push_back(bus.get());
+      opened.push_back(std::move(bus));
     }
-  } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    say("rig: " + std::string(e.what()));
-    return 2;
   }
   trace::TraceRecorder recorder;
   std::vector<std::unique_ptr<trace::TracingBus>> traced;

@@ -125,6 +125,7 @@ int main(int argc, char** argv) {
       daemon::CheckConfigOptions c;
       c.config_file = o.config.value_or("puma560");
       c.bus_uri = o.bus_uri;
+      c.in_process_rig = o.in_process_rig || !o.config;
       return daemon::check_config(c, std::cout, std::cerr);
     }
     const tools::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly

@@ -132,6 +132,15 @@ Result jacobian(const Transmission& t, const VectorJ& phi, MatrixJ& dq_dphi) noe
   return Result::kOk;
 }
 
+Result motor_per_joint(const Transmission& t, const VectorJ& q, MatrixJ& dphi_dq) {
+  VectorJ phi;
+  if (const Result r = motor_position(t, q, phi); r != Result::kOk) return r;
+  MatrixJ dq_dphi;
+  if (const Result r = jacobian(t, phi, dq_dphi); r != Result::kOk) return r;
+  dphi_dq = dq_dphi.inverse();
+  return dphi_dq.allFinite() ? Result::kOk : Result::kNotFinite;
+}
+
 Result to_joint(const Transmission& t, const MotorState& motor, JointState& joint) noexcept {
   const int n = t.n;
   if (motor.position.size() != n || !optional_size_ok(motor.velocity, n) ||

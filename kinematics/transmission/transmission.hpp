@@ -60,6 +60,9 @@ Result joint_position(const Transmission& t, const VectorJ& phi, VectorJ& q) noe
 Result motor_position(const Transmission& t, const VectorJ& q, VectorJ& phi) noexcept;
 // ∂q/∂φ = C·diag(g'(φ)).
 Result jacobian(const Transmission& t, const VectorJ& phi, MatrixJ& dq_dphi) noexcept;
+// ∂φ/∂q at joint position q = diag(1/g'(φ))·C⁻¹: column j is how each motor turns per unit of
+// +q_j (its signs: which way the motors turn). Load time (not for the cycle).
+Result motor_per_joint(const Transmission& t, const VectorJ& q, MatrixJ& dphi_dq);
 
 // Both sides of a drive train. velocity, acceleration and effort may be empty (size 0): then
 // they are skipped and the corresponding outputs are emptied; otherwise they must have n entries.

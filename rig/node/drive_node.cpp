@@ -96,8 +96,9 @@ void DriveNode::install_objects() {
     }
   }
   const auto rated_mnm = static_cast<std::int64_t>(std::lround(options_.rated_torque_nm * 1000.0));
-  const auto max_pm = static_cast<std::int64_t>(
-      std::lround(1000.0 * options_.max_torque_nm / options_.rated_torque_nm));
+  // 0x6072 is 16 bits: a motor stronger than 65.5 × its rated torque tops out there.
+  const auto max_pm = std::min<std::int64_t>(
+      65535, std::lround(1000.0 * options_.max_torque_nm / options_.rated_torque_nm));
   const auto decel =
       static_cast<std::int64_t>(std::lround(100.0 * options_.velocity_units_per_rad_s));
   od_.add_ranged(0x6007, 0, T::kI16, A::kRw, 1, 0, 3);

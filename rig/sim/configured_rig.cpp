@@ -9,6 +9,7 @@
 #include "config/plant_loader.hpp"
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
+#include "rig/sim/default_plant.hpp"
 
 namespace jointd::rig {
 
@@ -17,6 +18,29 @@ ConfiguredRig::~ConfiguredRig() = default;
 std::size_t configured_bus_count(const std::string& config_file) {
   return config::load_rig(config_file).canopen.buses.size();
 }
+
+namespace {
+
+// Whether every joint (or its motor) has a drive named for it, all on one bus.
+bool drives_cover_arm(const config::RigConfig& c, const kin::Model& m,
+                      const transmission::Transmission* t) {
+  std::optional<std::size_t> bus;
+  for (int j = 0; j < m.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const std::string motor = t && k < t->motors.size() ? t->motors[k].name : std::string();
+    bool found = false;
+    for (const config::RigDrive& d : c.drives)
+      if (d.name == m.joints[k].name || (!motor.empty() && d.name == motor)) {
+        if (bus && *bus != d.bus) return false;
+        bus = d.bus;
+        found = true;
+      }
+    if (!found) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 double ConfiguredRig::cycle() const {
   return config_.canopen.cycle_rate_hz > 0 ? 1.0 / config_.canopen.cycle_rate_hz : 0.002;
@@ -29,9 +53,12 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
     throw std::invalid_argument(std::to_string(config_.canopen.buses.size()) +
                                 " buses configured, " + std::to_string(buses.size()) + " given");
   // A robot description with `drives: plants:` gives one coupled arm plant (ArmAxes) for the
-  // drives named after its joints; other drives keep their single-axis plants.
+  // drives named after its joints; other drives keep their single-axis plants. Without it, the
+  // arm plant is derived from the file (rig/sim/default_plant.hpp) when a drive on one bus is
+  // named for every joint (or motor).
   std::optional<config::PlantConfig> arm_config;
   const YAML::Node root = YAML::LoadFile(file);
+  std::optional<transmission::Transmission> train;
   if (root.IsMap() && root["drives"] && root["drives"]["plants"]) {
     arm_config = config::load_plant_config(file, &arm_model_);
     for (const auto& a : arm_config->axes)
@@ -39,13 +66,28 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
         throw std::invalid_argument(
             "joint '" + a.joint +
             "' is hydraulic; the rig serves electric arm plants only (so far)");
+    train = config::load_transmission(file, arm_model_);
+    notes_.push_back("arm plant: the file's drives: plants:");
+  } else if (root.IsMap() && root["joints"]) {
+    arm_model_ = config::load_robot_model(file);
+    train = config::load_transmission(file, arm_model_);
+    if (drives_cover_arm(config_, arm_model_, train ? &*train : nullptr)) {
+      arm_config = derive_plant_config(arm_model_, train ? &*train : nullptr, notes_);
+    } else {
+      notes_.push_back(
+          "no drives: plants: and not every joint has a drive on one bus: each drive turns a "
+          "bare motor (rig: drives: sizes them)");
+      train.reset();
+    }
+  }
+  if (arm_config) {
     arm_plant_ = std::make_unique<ArmPlant>(arm_model_);
     config::apply_plant_config(*arm_config, *arm_plant_);
     arm_plant_->substep = arm_config->substep;
     // The motors turn the joints through the file's drive train (ball screws, couplings), as
     // the controller assumes.
-    if (auto t = config::load_transmission(file, arm_model_)) {
-      drive_train_ = std::make_unique<transmission::Transmission>(*t);
+    if (train) {
+      drive_train_ = std::make_unique<transmission::Transmission>(*train);
       arm_plant_->transmission = drive_train_.get();
     }
     arm_axes_ = std::make_unique<ArmAxes>(

@@ -32,8 +32,10 @@ class ConfiguredRig {
   const config::RigConfig& config() const { return config_; }
   // 1 / canopen.cycle_rate (0.002 when the file gives none).
   double cycle() const;
-  // The coupled arm (null when the file has no `drives: plants:`).
+  // The coupled arm (null when the drives turn bare motors: not every joint has a drive).
   const ArmAxes* arm() const { return arm_axes_.get(); }
+  // Where the plants came from (the file's drives: plants:, or derived from it), for the journal.
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
   config::RigConfig config_;
@@ -42,6 +44,7 @@ class ConfiguredRig {
   std::unique_ptr<ArmPlant> arm_plant_;
   std::unique_ptr<ArmAxes> arm_axes_;
   std::vector<std::unique_ptr<Rig>> rigs_;
+  std::vector<std::string> notes_;
 };
 
 // Number of buses the file's canopen: section has (for opening them before constructing).
