@@ -15,8 +15,12 @@ jointd_library(jointd_in_process_rig in_process_rig.cpp)
 target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_drivers)
 
 # What start-up and --check-config both load and check (daemon/startup.hpp).
+# The units-and-signs table (--check-config, jointctl transmission --units).
+jointd_library(jointd_units_table units_table.cpp)
+target_link_libraries(jointd_units_table PUBLIC jointd_controller)
+
 jointd_library(jointd_startup startup.cpp)
-target_link_libraries(jointd_startup PUBLIC jointd_controller jointd_in_process_rig jointd_drivers)
+target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_controller jointd_in_process_rig jointd_drivers)
 
 jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
 target_link_libraries(jointd_daemon_run PUBLIC jointd_startup

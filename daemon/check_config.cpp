@@ -6,6 +6,7 @@
 
 #include "daemon/controller_config.hpp"
 #include "daemon/startup.hpp"
+#include "daemon/units_table.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 
@@ -122,6 +123,7 @@ int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostr
       out << "no transmission: section (motors are the joints)\n";
     else
       print_motor_limits(out, c.robot, c.drive_train);
+    print_units_table(out, joint_units(c));
     out << start.bus_budget;
     print_controller(out, c);
     if (start.in_process) {

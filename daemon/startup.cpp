@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "drivers/canopen/bus_budget.hpp"
+#include "daemon/units_table.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 
 namespace jointd::daemon {
@@ -31,6 +32,24 @@ void check_motor_limits(const ControllerConfig& c, std::vector<std::string>& ref
   }
 }
 
+// The encoder-jump check (control/safety) faults on a step larger than the fastest motion one
+// cycle allows: an encoder whose single count is that coarse at the joint faults at rest.
+void check_resolution(const ControllerConfig& c, std::vector<std::string>& refusals) {
+  const std::vector<JointUnits> units = joint_units(c);
+  for (std::size_t j = 0; j < units.size(); ++j) {
+    const double step = c.supervisor.max_step[j];
+    if (units[j].count_at_joint < step) continue;
+    const double s = 1e3;  // mrad or mm
+    const char* u = units[j].unit == "rad" ? " mrad" : " mm";
+    std::ostringstream o;
+    o << "joint " << units[j].joint << ": one encoder count is " << units[j].count_at_joint * s
+      << u << " at the joint, not less than the " << step * s << u
+      << " per cycle the encoder-jump check allows (1.5 x velocity limit x (1 + velocity_margin)"
+         " x cycle): a count would read as a jump; more counts_per_rev or a larger ratio";
+    refusals.push_back(o.str());
+  }
+}
+
 }  // namespace
 
 Startup prepare_startup(const StartupOptions& o) {
@@ -51,6 +70,7 @@ Startup prepare_startup(const StartupOptions& o) {
         "all of a file's buses or none");
 
   check_motor_limits(s.config, s.refusals);
+  check_resolution(s.config, s.refusals);
   {
     std::ostringstream table;
     std::string errors;

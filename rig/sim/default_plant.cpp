@@ -92,19 +92,14 @@ config::PlantConfig derive_plant_config(kin::Model& model, const transmission::T
     torque[j] = req ? req->torque[j] : l.effort;
     speed[j] = req ? req->velocity[j] : l.velocity;
   }
-  // The load each joint sees, lightest and heaviest over the poses.
+  // The load each joint sees, heaviest over the poses (the rotor is matched to it).
   kin::Data data(model);
-  VectorJ load_min = VectorJ::Constant(n, INFINITY), load_max = VectorJ::Zero(n);
+  VectorJ load_max = VectorJ::Zero(n);
   for (const VectorJ& q : poses) {
     const MatrixJ& h = kin::mass_matrix(model, data, q);
-    for (int j = 0; j < n; ++j) {
-      load_min[j] = std::min(load_min[j], h(j, j));
-      load_max[j] = std::max(load_max[j], h(j, j));
-    }
+    for (int j = 0; j < n; ++j) load_max[j] = std::max(load_max[j], h(j, j));
   }
-
   config::PlantConfig pc;
-  double fastest_mode = 0;  // rad/s, the stiffest elastic mode over the poses
   for (int j = 0; j < n; ++j) {
     config::AxisPlantConfig a;
     a.joint = model.joints[static_cast<std::size_t>(j)].name;
@@ -131,9 +126,27 @@ config::PlantConfig derive_plant_config(kin::Model& model, const transmission::T
     e.flexspline.stiffness = w * w * reduced;
     e.flexspline.damping = 2.0 * 0.3 * w * reduced;
     e.flexspline.ratio = i;
-    fastest_mode = std::max(
-        fastest_mode, std::sqrt(e.flexspline.stiffness * (1.0 / load_min[j] + 1.0 / rotor_at_joint)));
     pc.axes.push_back(a);
+  }
+  // The fastest mode of [q, θ_m] (rotors free or braked), bounded by the largest row sums of
+  // the stiffness- and damping-over-inertia matrices: the links couple the joints through H⁻¹,
+  // so a joint can see far less inertia than its diagonal (and its damping rate grows with it).
+  double fastest_mode = 0;  // 1/s
+  for (const VectorJ& q : poses) {
+    const MatrixJ hinv = kin::mass_matrix(model, data, q).inverse();
+    for (int j = 0; j < n; ++j) {
+      const auto& e = pc.axes[static_cast<std::size_t>(j)].electric;
+      double k_links = 0, c_links = 0;
+      for (int k = 0; k < n; ++k) {
+        const auto& f = pc.axes[static_cast<std::size_t>(k)].electric.flexspline;
+        k_links += std::abs(hinv(j, k)) * f.stiffness;
+        c_links += std::abs(hinv(j, k)) * f.damping;
+      }
+      const double rotor = e.motor.rotor_inertia * ratio[j] * ratio[j];
+      const double k_rate = std::max(k_links, e.flexspline.stiffness / rotor);
+      const double c_rate = std::max(c_links, e.flexspline.damping / rotor);
+      fastest_mode = std::max({fastest_mode, std::sqrt(2.0 * k_rate), 2.0 * c_rate});
+    }
   }
   // RK4 stays stable (and accurate) with |λh| <= 1 on the fastest mode.
   pc.substep = std::min(2.5e-4, 1.0 / fastest_mode);

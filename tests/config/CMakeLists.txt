@@ -5,3 +5,4 @@ jointd_test(test_transmission_config transmission_loader_test.cpp LIBS jointd_tr
 jointd_test(test_canopen_config canopen_loader_test.cpp LIBS jointd_canopen_config)
 
 jointd_test(test_plant_config plant_loader_test.cpp LIBS jointd_plant_config)
+jointd_test(test_rig_config rig_loader_test.cpp LIBS jointd_rig_config)

@@ -30,3 +30,5 @@ jointd_test(test_controller_eigen_no_malloc controller_eigen_no_malloc_test.cpp
   jointd_canopen_config)
 target_compile_definitions(test_controller_eigen_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_controller_eigen_no_malloc PRIVATE -UNDEBUG)
+jointd_test(test_startup startup_test.cpp LIBS jointd_check_config jointd_controller
+  jointd_in_process_rig)
