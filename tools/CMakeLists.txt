@@ -31,6 +31,7 @@ target_link_libraries(jointctl PRIVATE
   jointd_planner
   jointd_drivers
   jointd_dds_commands
+  jointd_units_table
 )
 set_source_files_properties(version_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "JOINTD_VERSION=\"${PROJECT_VERSION}\"")

@@ -90,7 +90,7 @@ constexpr Command kCommands[] = {
      "  Exit: 0 stop accepted, 1 the jog, a renewal or the stop refused, 2 no answer.\n"},
     {"transmission", "motor angles <-> joint angles through the robot's drive train",
      run_transmission,
-     "usage: jointctl transmission --robot FILE|NAME [--limits]\n"
+     "usage: jointctl transmission --robot FILE|NAME [--limits | --units]\n"
      "  JSON Lines in, one object per line:\n"
      "    {\"motor\": [...], \"motor_velocity\"?, \"motor_acceleration\"?, \"joint_effort\"?}\n"
      "      -> {\"joint\", \"joint_velocity\"?, \"joint_acceleration\"?, \"motor_effort\"?, "
@@ -101,7 +101,10 @@ constexpr Command kCommands[] = {
      "  jacobian = dq/dphi (rows joints, columns motors); SI units, radians.\n"
      "  --robot  a robot YAML with a 'transmission:' section, or puma560, yg1, arcwelder5\n"
      "  --limits print the limits across the transmission (motor ranges, what the joint limits\n"
-     "           demand of each motor, joint limits the motors guarantee) and exit\n"},
+     "           demand of each motor, joint limits the motors guarantee) and exit\n"
+     "  --units  print, per joint, which way its motor turns for +q, drive counts per joint\n"
+     "           unit and the rated torque at the joint (the file's canopen: drives; the\n"
+     "           table jointd --check-config prints) and exit\n"},
 };
 }  // namespace
 

@@ -6,6 +6,7 @@
 //     → {"motor": φ, "motor_velocity"?, "motor_acceleration"?, "joint_effort"?: τ_q, "jacobian"}
 // Efforts go the other way round (τ_φ = (∂q/∂φ)ᵀ τ_q), so each side takes the other's effort.
 // "jacobian" is ∂q/∂φ at that state (rows joints, columns motors).
+// With --units it reads nothing and prints the units-and-signs table (daemon/units_table.hpp).
 // With --limits it reads nothing and prints one object: per motor the angle range the joint
 // ranges need and the speed/acceleration/torque they demand (worst case over the range), per
 // joint the velocity/acceleration/effort the motors' limits guarantee (null: no motor limit).
@@ -17,6 +18,7 @@
 
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
+#include "daemon/units_table.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 #include "tools/commands.hpp"
@@ -168,8 +170,15 @@ json::Value limits_report(const tr::Transmission& t, const kin::Model& model) {
 
 int run_transmission(Args& args, std::istream& in, std::ostream& out, std::ostream& /*err*/) {
   const bool limits = args.flag("--limits");
+  const bool units = args.flag("--units");
   const std::string path = robot_path_option(args);
   args.finish();
+  if (limits && units) throw UsageError("--limits and --units: one table at a time");
+  if (units) {
+    // The drives' scaling and binding are the controller's (one loader, one table).
+    daemon::print_units_table(out, daemon::joint_units(daemon::load_controller_config(path)));
+    return 0;
+  }
   const kin::Model model = config::load_robot_model(path);
   const std::optional<tr::Transmission> t = config::load_transmission(path, model);
   if (!t) throw UsageError(path + " has no 'transmission:' section");

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "daemon/dds/convert.hpp"
+#include "tests/daemon/support/generated_arm.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/last_json_line.hpp"
@@ -274,6 +275,39 @@ TEST(JointdProcess, AFileOverItsBusBudgetIsRefusedAtStartWithCheckConfigsSentenc
     EXPECT_NE(r.err.find(sentence), std::string::npos) << "wanted: " << sentence << "\n" << r.err;
     EXPECT_EQ(r.err.find("booted"), std::string::npos) << r.err;
   }
+  std::remove(file.c_str());
+}
+
+// A file whose canopen: bus is loopback:// starts the in-process rig (docs/controller.md), says
+// where its plant came from, and boots; --check-config agrees. The same arm without canopen:
+// is refused by both, with one sentence.
+TEST(JointdProcess, ALoopbackBusInTheFileStartsTheInProcessRig) {
+  const std::string arm = daemon::generate_arm(7).yaml;
+  ASSERT_NE(arm.find("uri: loopback://"), std::string::npos);
+  const std::string file =
+      std::string(JOINTD_BINARY_DIR) + "/jointd-loopback-" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(file) << arm;
+  const RunResult check = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
+  EXPECT_EQ(check.exit_status, 0) << check.err;
+  EXPECT_NE(check.out.find("drives: served by the in-process rig"), std::string::npos) << check.out;
+  const RunResult r =
+      run_program({kBin + "jointd", "--config", file, "--no-dds", "--duration", "0.3"}, 30);
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.err.find("in-process rig: no drives: plants: in the file; the rig derives"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("booted " + std::to_string(daemon::generate_arm(7).joints) + " drives"),
+            std::string::npos)
+      << r.err;
+
+  std::ofstream(file) << arm.substr(0, arm.find("canopen:"));
+  const RunResult no_bus = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
+  const RunResult no_start = run_program({kBin + "jointd", "--config", file, "--no-dds"}, 30);
+  for (const RunResult* x : {&no_bus, &no_start}) {
+    EXPECT_EQ(x->exit_status, 2) << x->err;
+    EXPECT_NE(x->err.find("canopen: expected a canopen: section"), std::string::npos) << x->err;
+  }
+  EXPECT_EQ(no_bus.out.find("configuration ok"), std::string::npos) << no_bus.out;
   std::remove(file.c_str());
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "daemon/api/command_check.hpp"
@@ -114,6 +115,58 @@ TEST(Startup, GeneratedArmsStartCheckAndMoveOnTheDefaultRig) {
     moved += why.empty() ? 1 : 0;
   }
   std::printf("%u of %u generated arms moved to their target\n", moved, seeds);
+}
+
+// One edit of a generated arm's text (the first occurrence of `from`).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Files that would not start: --check-config says why with exit 2, and start-up refuses the
+// same file with the same sentence (one function, prepare_startup).
+TEST(Startup, FilesThatWouldNotStartAreRefusedWithTheReason) {
+  const std::string arm = generate_arm(3).yaml;  // three joints, csp drives j1..j3
+  ASSERT_NE(arm.find("name: j3"), std::string::npos);
+  const std::string no_canopen = arm.substr(0, arm.find("canopen:"));
+  const std::string udp_bus = "      uri: udp://127.0.0.1:15301?local=15300\n";
+  const struct {
+    const char* what;
+    std::string text;
+    const char* reason;
+  } cases[] = {
+      {"no canopen: section", no_canopen, "canopen: expected a canopen: section"},
+      {"a drive for no joint", edited(arm, "        - name: j2\n", "        - name: j7\n"),
+       "canopen.buses[0].drives[1].name: expected the name of a motor or joint"},
+      {"no target in the RPDO", edited(arm, "map: [controlword, target_position]",
+                                       "map: [controlword]"),
+       "a mapping with target_position"},
+      {"a bus over its ceiling", edited(arm, "cycle_rate: 250", "cycle_rate: 4000"),
+       "can0"},
+      {"a coarse encoder on a direct drive",
+       std::regex_replace(
+           arm.substr(0, arm.find("transmission:")) + arm.substr(arm.find("canopen:")),
+           std::regex("scaling: \\{counts_per_rev: [0-9]+"), "scaling: {counts_per_rev: 16"),
+       "one encoder count is"},
+      {"loopback and a real bus",
+       edited(arm, "      drives:\n",
+              "      drives:\n") + "    - name: can1\n" + udp_bus +
+           "      drives: []\n",
+       "loopback:// (the in-process rig) and the others are not"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = write("refused.yaml", c.text);
+    const Checked r = check(file);
+    EXPECT_EQ(r.status, 2) << c.what << "\n" << r.out;
+    EXPECT_NE(r.err.find(c.reason), std::string::npos) << c.what << ": " << r.err;
+    EXPECT_EQ(r.out.find("configuration ok"), std::string::npos) << c.what;
+  }
+  // The shipped hydraulic arm has no drives on a bus yet (its hydraulics come later).
+  const Checked h = check("hydraulic2");
+  EXPECT_EQ(h.status, 2);
+  EXPECT_NE(h.err.find("canopen: expected a canopen: section"), std::string::npos) << h.err;
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ target_compile_definitions(test_jointctl PRIVATE
 # jointctl transmission, in process (its source compiled into the test).
 jointd_test(test_transmission_command transmission_command_test.cpp
   ${PROJECT_SOURCE_DIR}/tools/transmission_command.cpp
-  LIBS jointd_tools_core jointd_transmission_config jointd_robot_calculators)
+  LIBS jointd_tools_core jointd_transmission_config jointd_robot_calculators jointd_units_table)
 
 # jointctl fk / ik / jacobian / dynamics, in process.
 jointd_test(test_robot_calculators robot_calculators_test.cpp LIBS jointd_robot_calculators)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "config/diagnostics.hpp"
+#include "daemon/units_table.hpp"
 #include "tests/tools/command_runner.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"
@@ -97,6 +98,20 @@ TEST(TransmissionCommand, LimitsReport) {
   ASSERT_EQ(joints.as_array().size(), 5u);
   // Waist alone: motor 314 rad/s through 1:100.
   EXPECT_NEAR(joints.as_array()[0].find("velocity_alone")->as_number(), 3.14, 1e-12);
+}
+
+// --units prints the table --check-config prints (daemon/units_table), from the same loader.
+TEST(TransmissionCommand, UnitsTableIsTheCheckConfigOne) {
+  Args args(std::vector<std::string>{"--robot", "puma560", "--units"});
+  std::istringstream in("this is not read\n");
+  std::ostringstream out, err;
+  ASSERT_EQ(run_transmission(args, in, out, err), 0) << err.str();
+  std::ostringstream table;
+  daemon::print_units_table(table, daemon::joint_units(daemon::load_controller_config("puma560")));
+  EXPECT_EQ(out.str(), table.str());
+  EXPECT_NE(out.str().find("negative (-62.611 rad/rad)"), std::string::npos) << out.str();
+  Args both(std::vector<std::string>{"--robot", "puma560", "--units", "--limits"});
+  EXPECT_THROW(run_transmission(both, in, out, err), UsageError);
 }
 
 TEST(TransmissionCommand, RobotWithoutTransmissionIsAUsageError) {
