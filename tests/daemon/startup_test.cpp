@@ -117,6 +117,92 @@ TEST(Startup, GeneratedArmsStartCheckAndMoveOnTheDefaultRig) {
   std::printf("%u of %u generated arms moved to their target\n", moved, seeds);
 }
 
+// Issue 11's arm (three direct-drive joints, rated_torque 20, no drives: plants:) with its
+// drives split over two buses: no coupled arm (it must be on one bus), each drive turns a bare
+// motor — which must follow too. The old default amplifier (kp 1, ki 1000 on 1 ohm, no
+// inductance) rang rail to rail here: the waist went 0.12 rad the wrong way, then a
+// following-error fault.
+constexpr const char* kIssueArm =
+    "name: arm3\n"
+    "joints:\n"
+    "  - name: waist\n"
+    "    alpha: 0 deg\n"
+    "    a: 0\n"
+    "    d: 0.3\n"
+    "    limits: {min: -170 deg, max: 170 deg, velocity: 1.5, acceleration: 4, jerk: 40, effort: 60}\n"
+    "    link: {mass: 5, com: [0, 0, 0.1], inertia: [0.05, 0.05, 0.05]}\n"
+    "  - name: shoulder\n"
+    "    alpha: -90 deg\n"
+    "    a: 0\n"
+    "    d: 0\n"
+    "    limits: {min: -120 deg, max: 120 deg, velocity: 1.5, acceleration: 4, jerk: 40, effort: 80}\n"
+    "    link: {mass: 4, com: [0.2, 0, 0], inertia: [0.02, 0.06, 0.06]}\n"
+    "  - name: elbow\n"
+    "    alpha: 0 deg\n"
+    "    a: 0.4\n"
+    "    d: 0\n"
+    "    limits: {min: -150 deg, max: 150 deg, velocity: 2, acceleration: 5, jerk: 50, effort: 40}\n"
+    "    link: {mass: 2, com: [0.15, 0, 0], inertia: [0.01, 0.03, 0.03]}\n"
+    "canopen:\n"
+    "  cycle_rate: 250\n"
+    "  buses:\n"
+    "    - name: can0\n"
+    "      uri: loopback://arm3\n"
+    "      drives:\n"
+    "        - name: waist\n"
+    "          node: 1\n"
+    "          mode: csp\n"
+    "          scaling: {counts_per_rev: 131072, rated_torque: 20}\n"
+    "          rpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [controlword, target_position]}\n"
+    "          tpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}\n"
+    "    - name: can1\n"
+    "      uri: loopback://arm3b\n"
+    "      drives:\n"
+    "        - name: shoulder\n"
+    "          node: 2\n"
+    "          mode: csp\n"
+    "          scaling: {counts_per_rev: 131072, rated_torque: 20}\n"
+    "          rpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [controlword, target_position]}\n"
+    "          tpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}\n"
+    "        - name: elbow\n"
+    "          node: 3\n"
+    "          mode: csp\n"
+    "          scaling: {counts_per_rev: 131072, rated_torque: 20}\n"
+    "          rpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [controlword, target_position]}\n"
+    "          tpdo:\n"
+    "            - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}\n"
+;
+
+TEST(Startup, DrivesOnTwoBusesTurnBareMotorsThatFollow) {
+  const std::string file = write("two_buses.yaml", kIssueArm);
+  const Checked c = check(file);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("each drive turns a bare motor"), std::string::npos) << c.out;
+  Arm arm(file);
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  ASSERT_TRUE(arm.enable());
+  VectorJ target = arm.measured();
+  target[0] += 0.1;
+  ASSERT_TRUE(arm.send(arm.move_to(target, 0.1)).accepted());
+  double wrong_way = 0;
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        wrong_way = std::max(wrong_way, -(arm.measured()[0] - (target[0] - 0.1)));
+        return arm.saw(EventKind::kMotionFinished) || arm.saw(EventKind::kFault);
+      },
+      5000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  EXPECT_FALSE(arm.saw(EventKind::kFault));
+  EXPECT_NEAR(arm.measured()[0], target[0], 5e-3);
+  EXPECT_NEAR(arm.measured()[1], 0.0, 1e-3) << "only the waist was asked to move";
+  EXPECT_LT(wrong_way, 1e-3);
+}
+
 // One edit of a generated arm's text (the first occurrence of `from`).
 std::string edited(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
