@@ -35,6 +35,7 @@ target_link_libraries(jointctl PRIVATE
   jointd_drivers
   jointd_canopen_config
   jointd_dds_commands
+  jointd_units_table
 )
 set_source_files_properties(version_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "JOINTD_VERSION=\"${PROJECT_VERSION}\"")
