@@ -1,5 +1,7 @@
 #include "config/canopen_loader.hpp"
 
+#include "drivers/canopen/od_address.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -37,28 +39,22 @@ constexpr NamedObject kObjects[] = {
 };
 
 bool parse_raw_entry(const std::string& s, canopen::PdoEntry* e) {
-  // 0xINDEX:SUB/BITS[s]
-  const std::size_t colon = s.find(':'), slash = s.find('/');
-  if (colon == std::string::npos || slash == std::string::npos || slash < colon) return false;
-  auto num = [](std::string t, unsigned long* out) {
-    int base = 10;
-    if (t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'X')) {
-      t = t.substr(2);
-      base = 16;
-    }
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), *out, base);
-    return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
-  };
-  unsigned long index, sub, bits;
+  // INDEX:SUB/BITS[s], the address as jointctl reads one (index hex always: od_address.hpp)
+  const std::size_t slash = s.find('/');
+  if (slash == std::string::npos || s.find(':') > slash) return false;
+  const auto address = canopen::parse_od_address(std::string_view(s).substr(0, slash), nullptr);
   std::string bits_s = s.substr(slash + 1);
   bool is_signed = false;
   if (!bits_s.empty() && bits_s.back() == 's') {
     is_signed = true;
     bits_s.pop_back();
   }
-  if (!num(s.substr(0, colon), &index) || !num(s.substr(colon + 1, slash - colon - 1), &sub) ||
-      !num(bits_s, &bits) || index > 0xFFFF || sub > 0xFF || bits == 0 || bits > 64)
+  unsigned long bits = 0;
+  const auto r = std::from_chars(bits_s.data(), bits_s.data() + bits_s.size(), bits);
+  if (!address || bits_s.empty() || r.ec != std::errc() || r.ptr != bits_s.data() + bits_s.size() ||
+      bits == 0 || bits > 64)
     return false;
+  const unsigned long index = address->index, sub = address->sub;
   *e = {static_cast<std::uint16_t>(index), static_cast<std::uint8_t>(sub),
         static_cast<std::uint8_t>(bits), is_signed};
   return true;
@@ -94,7 +90,8 @@ std::vector<canopen::PdoConfig> read_pdos(const YamlNode& list, canopen::PdoDire
         if (name == o.name) entry = o.entry, found = true;
       if (!found && !parse_raw_entry(name, &entry)) {
         e.problem(
-            "an object name (controlword, statusword, target_position, ...) or 0xINDEX:SUB/BITS[s]",
+            "an object name (controlword, statusword, target_position, ...) or INDEX:SUB/BITS[s] "
+            "(index hex: 2001 or 0x2001)",
             name);
         continue;
       }

@@ -27,6 +27,7 @@ jointd_library(jointd_drivers
   canopen/bus_budget.cpp
   canopen/scanner.cpp
   canopen/frame_text.cpp
+  canopen/od_address.cpp
   cia402/power_state.cpp
   cia402/modes.cpp
   cia402/scaling.cpp

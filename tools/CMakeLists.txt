@@ -1,5 +1,5 @@
 # jointctl: the operator CLI (interfaces.md) and its framework library.
-jointd_library(jointd_tools_core json.cpp jsonl.cpp args.cpp suggest.cpp interrupt.cpp od_address.cpp)
+jointd_library(jointd_tools_core json.cpp jsonl.cpp args.cpp suggest.cpp interrupt.cpp)
 target_link_libraries(jointd_tools_core PUBLIC Eigen3::Eigen)
 
 # The robot calculators (fk, ik, jacobian, dynamics), a library so tests run them in process.

@@ -25,7 +25,7 @@
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/json.hpp"
-#include "tools/od_address.hpp"
+#include "drivers/canopen/od_address.hpp"
 
 namespace jointd::tools {
 
@@ -418,7 +418,7 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
                      (write ? " VALUE --type T" : "") + " --bus URI");
   const std::uint8_t node = parse_node(*node_s);
   std::string bad;
-  const auto object = parse_od_address(*obj_s, &bad);
+  const auto object = canopen::parse_od_address(*obj_s, &bad);
   if (!object) throw UsageError(bad);
   const std::uint16_t index = object->index;
   const std::uint8_t sub = object->sub;

@@ -166,3 +166,26 @@ TEST(CanopenLoader, MissingSection) {
 
 }  // namespace
 }  // namespace jointd::config
+
+namespace jointd::config {
+namespace {
+
+// A raw PDO entry's index is read as jointctl reads one: hex always, with or without 0x; a
+// decimal-looking index of another length is refused, never taken as decimal.
+TEST(CanopenLoader, RawPdoEntryIndicesAreHexAsOnTheCommandLine) {
+  std::string text = kGood;
+  const std::string raw = "\"0x2001:0/16s\"";
+  text.replace(text.find(raw), raw.size(), "\"2001:0x00/16s\"");
+  const CanopenConfig c = load_canopen_string(text);
+  EXPECT_EQ(c.buses[0].nodes[0].tpdos[1].entries[1].index, 0x2001);
+  text.replace(text.find("\"2001:0x00/16s\""), std::string("\"2001:0x00/16s\"").size(),
+               "\"8193:0/16s\"");  // 0x2001 in decimal: now the hex index 0x8193
+  EXPECT_EQ(load_canopen_string(text).buses[0].nodes[0].tpdos[1].entries[1].index, 0x8193);
+  text.replace(text.find("\"8193:0/16s\""), std::string("\"8193:0/16s\"").size(), "\"24641:0/16\"");
+  const std::string e = problems_of(text);
+  EXPECT_NE(e.find("24641:0/16"), std::string::npos) << e;
+  EXPECT_NE(e.find("index hex"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace jointd::config

@@ -38,6 +38,7 @@ jointd_test(test_drivers_canopen
   canopen/bus_budget_test.cpp
   canopen/scanner_test.cpp
   canopen/frame_text_test.cpp
+  canopen/od_address_test.cpp
   LIBS jointd_drivers_test_support)
 
 jointd_test(test_drivers_cia402

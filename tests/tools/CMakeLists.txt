@@ -1,5 +1,4 @@
 jointd_test(test_tools_core json_test.cpp jsonl_test.cpp args_test.cpp suggest_test.cpp
-            od_address_test.cpp
             LIBS jointd_tools_core)
 
 # End to end: runs the built jointctl (and a JSON Lines echo program for the interactive pipe

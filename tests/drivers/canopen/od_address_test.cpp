@@ -1,8 +1,8 @@
-#include "tools/od_address.hpp"
+#include "drivers/canopen/od_address.hpp"
 
 #include <gtest/gtest.h>
 
-namespace jointd::tools {
+namespace jointd::canopen {
 namespace {
 
 OdAddress ok(std::string_view s) {
@@ -60,4 +60,4 @@ TEST(OdAddress, MalformedPartsAreNamed) {
 }
 
 }  // namespace
-}  // namespace jointd::tools
+}  // namespace jointd::canopen

@@ -1,9 +1,9 @@
-#include "tools/od_address.hpp"
+#include "drivers/canopen/od_address.hpp"
 
 #include <charconv>
 #include <cstdio>
 
-namespace jointd::tools {
+namespace jointd::canopen {
 
 namespace {
 
@@ -69,4 +69,4 @@ std::optional<OdAddress> parse_od_address(std::string_view text, std::string* er
   return out;
 }
 
-}  // namespace jointd::tools
+}  // namespace jointd::canopen

@@ -1,4 +1,5 @@
-// How jointctl reads a CANopen object address "INDEX[:SUB]" (docs/can-drivers.md, Commissioning).
+// How a CANopen object address "INDEX[:SUB]" is read, by jointctl and in the robot file's raw PDO
+// entries (docs/can-drivers.md, Commissioning).
 // One rule, the way CiA documents, EDS files and candump write them:
 //   * INDEX is hexadecimal, always: four hex digits (1018, 607A) or 0x and 1..4 hex digits
 //     (0x1018, 0x607a). Any other form is refused, never guessed: a decimal-looking index of
@@ -13,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace jointd::tools {
+namespace jointd::canopen {
 
 struct OdAddress {
   std::uint16_t index = 0;
@@ -23,4 +24,4 @@ struct OdAddress {
 // nullopt with *error naming the text and saying which part is wrong and how to write it.
 std::optional<OdAddress> parse_od_address(std::string_view text, std::string* error);
 
-}  // namespace jointd::tools
+}  // namespace jointd::canopen
