@@ -10,6 +10,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "daemon/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
@@ -35,6 +36,7 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
     const auto r = capture.finish("", std::chrono::seconds(5));
     GTEST_SKIP() << "tshark cannot capture here: " << r.err;
   }
+  std::vector<std::string> seen;  // capture lines read while the traffic runs
   {
     test::Subprocess helper(DDS_BRIDGE_HELPER_PATH, {std::to_string(domain)});
     ASSERT_EQ(helper.read_line(std::chrono::seconds(10)), std::optional<std::string>("ready"));
@@ -50,6 +52,11 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
     c.kind = daemon::CommandKind::kEnable;
     client.send(to_msg(c));
     ASSERT_TRUE(client.wait_ack(c.id, deadline));
+    // The capture may start seeing packets a little after it says it runs: the helper goes on
+    // publishing (status, discovery) until the capture has shown traffic, or 20 s.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (seen.size() <= 10 && std::chrono::steady_clock::now() < until)
+      if (auto line = capture.read_line(std::chrono::seconds(1))) seen.push_back(*line);
     helper.finish("", std::chrono::seconds(5));
   }
   capture.send_signal(SIGINT);  // tshark writes what it captured and exits 0
@@ -57,7 +64,9 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
   if (r.exit_code != 0) GTEST_SKIP() << "tshark cannot capture here: " << r.err;
   int loopback = 0;
   std::vector<std::string> other;
-  std::istringstream lines(r.out);
+  std::string all;
+  for (const std::string& line : seen) all += line + "\n";
+  std::istringstream lines(all + r.out);
   for (std::string line; std::getline(lines, line);) {
     const auto tab = line.find('\t');
     const std::string src = line.substr(0, tab);

@@ -14,6 +14,7 @@
 
 #include "drivers/can/bus_uri.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/drivers/support/ready_pipe.hpp"
 #include "tests/support/cycle_clock.hpp"
 
 namespace jointd::can {
@@ -22,13 +23,14 @@ namespace {
 using test::mono_ns;
 
 // Child: echo until a frame with id 0x7FF arrives or 5 s pass.
-[[noreturn]] void run_echo(std::uint16_t my_port, std::uint16_t peer_port) {
+[[noreturn]] void run_echo(std::uint16_t my_port, std::uint16_t peer_port, int ready_fd) {
   std::string e;
   UdpBusOptions o;
   o.remote_port = peer_port;
   o.local_port = my_port;
   auto bus = UdpBus::open(o, &e);
   if (!bus) _exit(3);
+  test::ReadyPipe::signal(ready_fd);  // bound: the parent may send
   const std::int64_t end = mono_ns() + 5'000'000'000;
   CanFrame f;
   while (mono_ns() < end) {
@@ -53,15 +55,17 @@ class UdpEcho : public ::testing::Test {
     const std::uint16_t child_port = test::free_udp_port();
     ASSERT_TRUE(parent_port && child_port && parent_port != child_port);
     parent_port_ = parent_port;
+    test::ReadyPipe ready;
+    ASSERT_TRUE(ready.ok());
     child_ = fork();
     ASSERT_GE(child_, 0);
-    if (child_ == 0) run_echo(child_port, parent_port);
+    if (child_ == 0) run_echo(child_port, parent_port, ready.write_end());
     std::string e;
     bus_ = open_bus(
         "udp://127.0.0.1:" + std::to_string(child_port) + "?local=" + std::to_string(parent_port),
         &e);
     ASSERT_TRUE(bus_) << e;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // child binds
+    ASSERT_TRUE(ready.wait(std::chrono::seconds(10))) << "the echo child did not bind";
   }
   int finish() {
     bus_->send(make_frame(0x7FF, {}));

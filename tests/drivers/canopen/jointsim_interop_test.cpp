@@ -17,6 +17,7 @@
 #include "drivers/canopen/master.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/cycle_clock.hpp"
 
 namespace jointd::canopen {
@@ -48,14 +49,9 @@ class Jointsim : public ::testing::Test {
            "          tpdo: [{number: 1, map: [statusword, position_actual, torque_actual]}]\n";
     y.close();
     const std::string exe = std::string(JOINTD_BINARY_DIR) + "/bin/jointsim";
-    child_ = fork();
-    ASSERT_GE(child_, 0);
-    if (child_ == 0) {
-      execl(exe.c_str(), exe.c_str(), "--config", config_path_.c_str(), "--bus", uri_sim_.c_str(),
-            "--quiet", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_TRUE(sim_.start({exe, "--config", config_path_, "--bus", uri_sim_, "--quiet"}));
+    // Its bus is bound and its nodes boot once it says so.
+    ASSERT_TRUE(sim_.wait_for("jointsim: ready", 20)) << sim_.err;
     std::string e;
     can::UdpBusOptions o;
     o.local_port = master_port_;
@@ -64,8 +60,8 @@ class Jointsim : public ::testing::Test {
     ASSERT_TRUE(bus_) << e;
   }
   void TearDown() override {
-    kill(child_, SIGKILL);
-    waitpid(child_, nullptr, 0);
+    kill(sim_.pid, SIGKILL);
+    (void)sim_.wait_exit(5);
   }
   template <typename Step, typename Done>
   void run_until(Step step, Done done, double seconds) {
@@ -77,7 +73,7 @@ class Jointsim : public ::testing::Test {
   }
   std::uint16_t master_port_ = 0, sim_port_ = 0;
   std::string uri_sim_, config_path_;
-  pid_t child_ = -1;
+  test::Child sim_;
   std::unique_ptr<can::UdpBus> bus_;
 };
 

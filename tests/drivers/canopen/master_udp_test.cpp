@@ -13,6 +13,7 @@
 #include "drivers/canopen/master.hpp"
 #include "tests/drivers/support/fixtures.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/drivers/support/ready_pipe.hpp"
 #include "tests/drivers/support/udp_slave_server.hpp"
 #include "tests/support/cycle_clock.hpp"
 
@@ -24,10 +25,13 @@ using test::mono_ns;
 TEST(MasterOverUdp, BootsAndCyclesAgainstSlavesInAnotherProcess) {
   const std::uint16_t master_port = test::free_udp_port(), slave_port = test::free_udp_port();
   ASSERT_TRUE(master_port && slave_port && master_port != slave_port);
+  test::ReadyPipe ready;
+  ASSERT_TRUE(ready.ok());
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     test::UdpSlaveServerOptions o;
+    o.ready_fd = ready.write_end();
     o.local_port = slave_port;
     o.remote_port = master_port;
     o.duration_s = 10;
@@ -38,7 +42,7 @@ TEST(MasterOverUdp, BootsAndCyclesAgainstSlavesInAnotherProcess) {
     }
     _exit(test::run_udp_slave_server(o));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(ready.wait(std::chrono::seconds(10))) << "the slave server did not bind";
   std::string e;
   can::UdpBusOptions uo;
   uo.local_port = master_port;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <thread>
 
+#include <unistd.h>
+
 #include "drivers/can/udp_bus.hpp"
 
 namespace jointd::test {
@@ -22,6 +24,10 @@ int run_udp_slave_server(const UdpSlaveServerOptions& options) {
   if (!bus) {
     std::fprintf(stderr, "test slave server: %s\n", e.c_str());
     return 3;
+  }
+  if (options.ready_fd >= 0) {
+    const char c = 'r';
+    (void)!write(options.ready_fd, &c, 1);
   }
   TestSlaveSet set(*bus);
   for (const TestSlaveOptions& s : options.slaves) set.add(s);

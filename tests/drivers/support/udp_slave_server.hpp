@@ -16,6 +16,7 @@ struct UdpSlaveServerOptions {
   std::uint16_t remote_port = 15000;
   std::vector<TestSlaveOptions> slaves;
   double duration_s = 20;  // then return
+  int ready_fd = -1;        // written to once the socket is bound (test::ReadyPipe)
 };
 
 // Returns 0 after duration_s, 3 if the socket could not be opened (message on stderr).
