@@ -13,6 +13,7 @@
 
 #include "drivers/can/udp_bus.hpp"
 #include "tests/drivers/support/free_port.hpp"
+#include "tests/drivers/support/ready_pipe.hpp"
 #include "tests/drivers/support/udp_slave_server.hpp"
 #include "tools/args.hpp"
 #include "tools/commands.hpp"
@@ -24,8 +25,9 @@ namespace {
 
 using test::mono_ns;
 
-[[noreturn]] void serve_slaves(std::uint16_t local, std::uint16_t remote) {
+[[noreturn]] void serve_slaves(std::uint16_t local, std::uint16_t remote, int ready_fd) {
   test::UdpSlaveServerOptions o;
+  o.ready_fd = ready_fd;
   o.local_port = local;
   o.remote_port = remote;
   for (std::uint8_t n : {2, 5, 9}) {
@@ -46,9 +48,16 @@ class JointctlCanopen : public ::testing::Test {
     master_port_ = test::free_udp_port();
     slave_port_ = test::free_udp_port();
     ASSERT_TRUE(master_port_ && slave_port_ && master_port_ != slave_port_);
+    test::ReadyPipe ready;
+    ASSERT_TRUE(ready.ok());
     child_ = fork();
     ASSERT_GE(child_, 0);
-    if (child_ == 0) serve_slaves(slave_port_, master_port_);
+    if (child_ == 0) serve_slaves(slave_port_, master_port_, ready.write_end());
+    ASSERT_TRUE(ready.wait(std::chrono::seconds(10))) << "the slave server did not bind";
+    // Still a pause after the bind: an SDO upload sent the moment the test slaves start is
+    // answered with abort 0x05040001 now and then (1 run in ~10 under ctest -j4; the test slave
+    // of tests/drivers/support, to be replaced by the rig's node: issue 15). Until found, the
+    // slaves get their first cycles first.
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
   }
   void TearDown() override {
@@ -210,7 +219,12 @@ TEST_F(JointctlCanopen, MonitorDecodesLiveFramesAndTraces) {
     ASSERT_TRUE(v) << line;
     if (v->find("kind")->as_string() == "heartbeat") {
       ++heartbeats;
-      EXPECT_NE(v->find("text")->as_string().find("pre-operational"), std::string::npos);
+      // The slaves start with their boot-up message (the monitor may start before it goes out),
+      // then report pre-operational.
+      const std::string text = v->find("text")->as_string();
+      EXPECT_TRUE(text.find("pre-operational") != std::string::npos ||
+                  text.find("boot-up") != std::string::npos)
+          << text;
     }
   }
   EXPECT_GE(heartbeats, 3 * 10) << "3 nodes at 20 ms for 0.3 s";
