@@ -257,3 +257,41 @@ TEST(Startup, FilesThatWouldNotStartAreRefusedWithTheReason) {
 
 }  // namespace
 }  // namespace jointd::daemon
+
+namespace jointd::daemon {
+namespace {
+
+// Every shipped arm with its drives: plants: taken out: the rig derives a stand-in from the rest
+// of the file, and the arm moves every joint to a target on it, the right way, without a fault.
+TEST(Startup, ShippedRobotsMoveOnTheDefaultRigToo) {
+  for (const char* name : {"puma560", "yg1", "arcwelder5"}) {
+    std::istringstream in(file_text(robot_file(name)));
+    std::string text, line;
+    bool skipping = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("drives:", 0) == 0) skipping = true;  // the top-level section
+      else if (skipping && !line.empty() && line[0] != ' ' && line[0] != '#') skipping = false;
+      if (!skipping) text += line + "\n";
+    }
+    ASSERT_EQ(text.find("plants:"), std::string::npos) << name;
+    const std::string file = write(std::string("no_plants_") + name + ".yaml", text);
+    const Checked c = check(file);
+    ASSERT_EQ(c.status, 0) << name << ": " << c.err;
+    StartupOptions o;  // the file's bus is UDP: the in-process rig as jointd --in-process-rig
+    o.config = file;
+    o.in_process_rig = true;
+    const Startup st = prepare_startup(o);
+    ASSERT_TRUE(st.refusals.empty()) << name << ": " << st.refusals.front();
+    ASSERT_FALSE(st.rig_notes.empty());
+    EXPECT_NE(st.rig_notes.front().find("derives"), std::string::npos) << st.rig_notes.front();
+    Arm probe(file);
+    const int n = probe.controller.config().robot.nq;
+    VectorJ target = VectorJ::Zero(n);
+    for (int j = 0; j < n; ++j) target[j] = j % 2 == 0 ? 0.2 : -0.1;
+    if (std::string(name) == "yg1") target << 0.2, 0.1, 0.1, 0.2, 0.2;  // inside its coupled limits
+    EXPECT_EQ(moves_to(file, target), "") << name;
+  }
+}
+
+}  // namespace
+}  // namespace jointd::daemon
