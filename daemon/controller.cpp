@@ -165,8 +165,8 @@ void Controller::cycle(std::int64_t now_ns, const CycleTiming& timing) {
   for (int i = 0; i < feedback_.sample_interval.size(); ++i)
     q_step_valid_ = q_step_valid_ && feedback_.sample_interval[i] == config_.period;
   if (q_step_valid_) {
-    q_step_ = servo_->q -
-              q_history_[static_cast<std::size_t>((q_history_count_ - 1) % kVelocityWindow)];
+    q_step_ =
+        servo_->q - q_history_[static_cast<std::size_t>((q_history_count_ - 1) % kVelocityWindow)];
     // A late cycle (the loop woke late, or jointsim runs on its own clock) spans more than a
     // period of real motion: judge the step per period of the time that really passed.
     const double gap =
@@ -619,17 +619,19 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   fault_ = v;
   reaction_ = config_.reactions[v.fault];
   if (v.fault == safety::FaultKind::kDriveFault) {
-    const auto k = static_cast<std::size_t>(canopen::emcy_class(static_cast<std::uint16_t>(v.value)));
+    const auto k =
+        static_cast<std::size_t>(canopen::emcy_class(static_cast<std::uint16_t>(v.value)));
     if (k < config_.drive_fault_by_emcy_class.size() && config_.drive_fault_by_emcy_class[k])
       reaction_ = *config_.drive_fault_by_emcy_class[k];
   }
   // A reaction for this drive's faults (its node: communication, drive fault) comes first.
   if (v.joint >= 0 && v.joint < config_.robot.nq) {
-    const auto& by_drive = config_.reaction_by_drive[static_cast<std::size_t>(v.fault)];
-    if (by_drive[static_cast<std::size_t>(v.joint)]) reaction_ = *by_drive[static_cast<std::size_t>(v.joint)];
+    const auto& by_drive = config_.reaction_by_drive[static_cast<std::size_t>(v.fault)]
+                                                    [static_cast<std::size_t>(v.joint)];
+    if (by_drive) reaction_ = *by_drive;
   }
   bool moving = tracking() && motion_ != MotionState::kIdle;
-  if (moving && v.fault == safety::FaultKind::kOverrun && drives_held_through_gap()) {
+  if (moving && v.fault == safety::FaultKind::kOverrun && drives_hold_their_last_target()) {
     // The loop stood still and the drives held their last target: the arm already stopped
     // there, on the path. Going on with the path's stop would set it moving again (the clock
     // still runs at speed): it holds the last setpoint instead.
@@ -663,7 +665,7 @@ void Controller::fault(safety::Verdict v, std::int64_t now_ns) {
   emit(e);
 }
 
-bool Controller::drives_held_through_gap() const {
+bool Controller::drives_hold_their_last_target() const {
   // A CSP drive given no new target stays on the last one when its interpolation period ends
   // (the rig's do; a velocity or torque drive goes on with its last command instead). The first
   // cycle after a gap has no sample from after it yet (no SYNC went out meanwhile), so this is
@@ -746,8 +748,8 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
           const Event booted = recovery_.finished_event(k, now_ns);
           // A drive that homes has lost its reference with its power: home it again.
           if (booted.joint >= 0 &&
-              std::find(config_.homing_order.begin(), config_.homing_order.end(),
-                        booted.joint) != config_.homing_order.end())
+              std::find(config_.homing_order.begin(), config_.homing_order.end(), booted.joint) !=
+                  config_.homing_order.end())
             set_homed(booted.joint, false);
           emit(booted);
         }
@@ -785,9 +787,9 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
           for (std::size_t m = 0; m < drives_.size(); ++m) {
             const safety::AxisHealth& h = health_[m];
             if (h.comm_fault || h.drive_fault || h.emergency) {
-              still = {h.comm_fault ? safety::FaultKind::kCommunication
-                                    : safety::FaultKind::kDriveFault,
-                       static_cast<int>(m), h.comm_fault ? 0.0 : static_cast<double>(h.emcy_code)};
+              still = {
+                  h.comm_fault ? safety::FaultKind::kCommunication : safety::FaultKind::kDriveFault,
+                  static_cast<int>(m), h.comm_fault ? 0.0 : static_cast<double>(h.emcy_code)};
               break;
             }
           }
@@ -799,8 +801,9 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
         // The drives' own ramps: power off once every joint is at rest.
         bool rest = true;
         for (int j = 0; j < config_.robot.nq; ++j)
-          rest = rest && std::abs(qd_supervised_[j]) <=
-                             1e-3 * config_.robot.joints[static_cast<std::size_t>(j)].limits.velocity;
+          rest =
+              rest && std::abs(qd_supervised_[j]) <=
+                          1e-3 * config_.robot.joints[static_cast<std::size_t>(j)].limits.velocity;
         drives_at_rest_cycles_ = rest ? drives_at_rest_cycles_ + 1 : 0;
         if (drives_at_rest_cycles_ * config_.period >= 0.05) fault_stop_ = FaultStop::kPowerOff;
       }
@@ -948,8 +951,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
 
 void Controller::step_path_stop(std::int64_t now_ns) {
   const int n = config_.robot.nq;
-  planner::PathDerivatives at{output_.new_velocity, output_.new_acceleration,
-                              output_.new_jerk};
+  planner::PathDerivatives at{output_.new_velocity, output_.new_acceleration, output_.new_jerk};
   // A position move with no waypoint left ends at rest: its own end is a stop on the path.
   bool ends_at_rest = input_.control_interface == planner::ControlInterface::kPosition &&
                       input_.waypoint_count == 0;
@@ -981,7 +983,8 @@ void Controller::step_path_stop(std::int64_t now_ns) {
 void Controller::stopped_on_path(std::int64_t now_ns) {
   // At rest: hold here, exactly still, with the position interface.
   const int n = config_.robot.nq;
-  for (int j = 0; j < n; ++j) input_.current_position[static_cast<std::size_t>(j)] = setpoint_.position[j];
+  for (int j = 0; j < n; ++j)
+    input_.current_position[static_cast<std::size_t>(j)] = setpoint_.position[j];
   input_.current_velocity.fill(0.0);
   input_.current_acceleration.fill(0.0);
   setpoint_.velocity.setZero(n);
@@ -1015,9 +1018,9 @@ void Controller::write_drives(std::int64_t now_ns) {
       request = DriveRequest::kOperationEnabled;
       break;
     case ControllerState::kFault:
-      request = fault_follows                        ? DriveRequest::kOperationEnabled
+      request = fault_follows                       ? DriveRequest::kOperationEnabled
                 : fault_stop_ == FaultStop::kDrives ? DriveRequest::kQuickStop
-                                                     : DriveRequest::kDisabled;
+                                                    : DriveRequest::kDisabled;
       break;
     default:
       request = DriveRequest::kDisabled;
@@ -1063,10 +1066,9 @@ void Controller::write_drives(std::int64_t now_ns) {
     own_stop_[m] = fault_follows && (own_stop_[m] || !commandable(m));
     const bool own_stop = own_stop_[m];
     if (own_stop) dc.request = DriveRequest::kQuickStop;
-    const bool homing_this = state_ == ControllerState::kActive &&
-                             motion_ == MotionState::kHoming &&
-                             homing_step_ < config_.homing_order.size() &&
-                             config_.homing_order[homing_step_] == i;
+    const bool homing_this =
+        state_ == ControllerState::kActive && motion_ == MotionState::kHoming &&
+        homing_step_ < config_.homing_order.size() && config_.homing_order[homing_step_] == i;
     if (homing_this) {
       dc.mode = cia402::Mode::kHoming;
       dc.start_homing = homing_started_;

@@ -89,8 +89,9 @@ class Controller final : public ControllerPort {
 
   void enter(ControllerState s, std::int64_t now_ns);
   void fault(control::safety::Verdict v, std::int64_t now_ns);
-  // After a loop gap: every drive stood on its last target while the loop was away.
-  bool drives_held_through_gap() const;
+  // Every drive stays on its last target when no new one comes (all CSP): after a loop gap
+  // the arm already stands where the last setpoint put it.
+  bool drives_hold_their_last_target() const;
   // The event that tells clients of verdict v and the stop it gets.
   Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
                     std::int64_t now_ns) const;

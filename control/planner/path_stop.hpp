@@ -32,9 +32,9 @@ struct PathStopLimits {
 
 // The time scaling's state: rate of the trajectory's clock and its derivative.
 struct PathStopState {
-  double sdot = 1.0;   // dτ/dt
-  double sddot = 0.0;  // d²τ/dt²
-  bool done = false;   // ṡ reached 0: the arm is at rest on the path
+  double sdot = 1.0;        // dτ/dt
+  double sddot = 0.0;       // d²τ/dt²
+  bool done = false;        // ṡ reached 0: the arm is at rest on the path
   bool to_the_end = false;  // the trajectory stops by itself sooner: ṡ stays 1
 };
 
@@ -50,11 +50,11 @@ struct PathStopStep {
 };
 
 // One cycle of length dt: updates the state to the end of the cycle and returns Δτ.
-PathStopStep path_stop_step(const PathStopLimits& limits, const PathDerivatives& at,
-                            double dt, PathStopState& state) noexcept;
+PathStopStep path_stop_step(const PathStopLimits& limits, const PathDerivatives& at, double dt,
+                            PathStopState& state) noexcept;
 
 // Joint velocity and acceleration on the scaled path: q̇ = p'·ṡ, q̈ = p''·ṡ² + p'·s̈.
-void scaled_motion(const PathStopState& state, int dofs, const JointArray& d1,
-                   const JointArray& d2, JointArray& velocity, JointArray& acceleration) noexcept;
+void scaled_motion(const PathStopState& state, int dofs, const JointArray& d1, const JointArray& d2,
+                   JointArray& velocity, JointArray& acceleration) noexcept;
 
 }  // namespace jointd::control::planner

@@ -1,19 +1,17 @@
 #include "control/servo/servo_cycle.hpp"
 
-
 #include "kinematics/balancer.hpp"
-#include "kinematics/transmission/compliance.hpp"
 #include "kinematics/rnea.hpp"
+#include "kinematics/transmission/compliance.hpp"
 
 namespace jointd::control::servo {
 
 ServoData::ServoData(const ServoModel& model) : kin(*model.robot) {
   const int n = model.n;
-  for (VectorJ* v :
-       {&motor.position, &motor.velocity, &motor.acceleration, &motor.effort, &joint.position,
-        &joint.velocity, &joint.acceleration, &joint.effort, &previous_motor_position,
-        &motor_velocity_estimate, &balancer_torque, &q, &qd, &tau, &tau_ff_joint, &tau_ff_motor, &deflection,
-        &deflection_rate})
+  for (VectorJ* v : {&motor.position, &motor.velocity, &motor.acceleration, &motor.effort,
+                     &joint.position, &joint.velocity, &joint.acceleration, &joint.effort,
+                     &previous_motor_position, &motor_velocity_estimate, &balancer_torque, &q, &qd,
+                     &tau, &tau_ff_joint, &tau_ff_motor, &deflection, &deflection_rate})
     v->setZero(n);
 }
 
@@ -45,7 +43,8 @@ void settle_on_gravity(const ServoModel& model, ServoData& data) {
   VectorJ wind = VectorJ::Zero(n), q(n);
   if (transmission::joint_position(*model.drive_train, phi, q) != Result::kOk) return;
   const VectorJ zero = VectorJ::Zero(n);
-  for (int step = 0; step < 2 && transmission::has_compliance(*model.drive_train); ++step) {
+  const int steps = transmission::has_compliance(*model.drive_train) ? 2 : 0;  // rigid: q = g(φ)
+  for (int step = 0; step < steps; ++step) {
     joint_feedforward(model, data, q, zero, zero);
     transmission::JointState js;
     js.position = q;
@@ -136,7 +135,8 @@ Result command(const ServoModel& model, ServoData& data, const JointSetpoint& sp
   data.tau_ff_motor = data.motor.effort;
   if (transmission::has_compliance(*model.drive_train)) {
     VectorJ wind(n);
-    const Result c = transmission::compliance_deflection(*model.drive_train, data.tau_ff_motor, wind);
+    const Result c =
+        transmission::compliance_deflection(*model.drive_train, data.tau_ff_motor, wind);
     if (c != Result::kOk) return c;
     // The spring winds up along the path: its rate belongs to the velocity feed-forward.
     data.deflection_rate = (wind - data.deflection) / model.period;

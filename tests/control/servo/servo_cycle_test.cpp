@@ -229,6 +229,18 @@ TEST(ServoCycle, LateSamplesDoNotLookLikeSpeed) {
 namespace jointd::control::servo {
 namespace {
 
+// Standing still at q.
+JointSetpoint standing_at(const VectorJ& q) {
+  return {q, VectorJ::Zero(q.size()), VectorJ::Zero(q.size())};
+}
+
+// The motor angles the drive train's map gives for q (no spring).
+VectorJ rigid_motor_angles(const Arm& arm, const VectorJ& q) {
+  VectorJ phi(q.size());
+  EXPECT_EQ(transmission::motor_position(arm.train, q, phi), Result::kOk);
+  return phi;
+}
+
 // The PUMA holding a pose against gravity: the feed-forward torque twists each reducer's spring
 // (transmission stiffness) and the motor is sent that much further; measure() takes the wind-up
 // off again, so the joint side reads where the path wants it.
@@ -237,9 +249,8 @@ TEST(ServoCycle, WindsTheSpringsUpByTheFeedForwardTorque) {
   ASSERT_TRUE(transmission::has_compliance(arm.train));
   ServoData data(arm.model);
   const int n = arm.model.n;
-  JointSetpoint sp{VectorJ::Constant(n, 0.3), VectorJ::Zero(n), VectorJ::Zero(n)};
-  VectorJ rigid(n);
-  ASSERT_EQ(transmission::motor_position(arm.train, sp.position, rigid), Result::kOk);
+  const JointSetpoint sp = standing_at(VectorJ::Constant(n, 0.3));
+  const VectorJ rigid = rigid_motor_angles(arm, sp.position);
   MotorCommand out;
   ASSERT_EQ(command(arm.model, data, sp, feedback_at(rigid, VectorJ::Zero(n)), out), Result::kOk);
   for (int i = 0; i < n; ++i) {
@@ -260,8 +271,7 @@ TEST(ServoCycle, AResetReadsTheJointWithTheWindUpGravityGivesIt) {
   Arm arm("puma560");
   ServoData data(arm.model);
   const int n = arm.model.n;
-  VectorJ phi(n);
-  ASSERT_EQ(transmission::motor_position(arm.train, VectorJ::Constant(n, 0.3), phi), Result::kOk);
+  const VectorJ phi = rigid_motor_angles(arm, VectorJ::Constant(n, 0.3));
   const MotorFeedback fb = feedback_at(phi, VectorJ::Zero(n));
   ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);  // no command yet: q = g(φ)
   VectorJ raw(n);
@@ -271,9 +281,7 @@ TEST(ServoCycle, AResetReadsTheJointWithTheWindUpGravityGivesIt) {
   EXPECT_GT((raw - data.q).cwiseAbs().maxCoeff(), 1e-4);  // the shoulder's sag
   MotorCommand out;
   for (int k = 0; k < 3; ++k) {
-    ASSERT_EQ(command(arm.model, data, JointSetpoint{data.q, VectorJ::Zero(n), VectorJ::Zero(n)},
-                      fb, out),
-              Result::kOk);
+    ASSERT_EQ(command(arm.model, data, standing_at(data.q), fb, out), Result::kOk);
     EXPECT_LT((out.position - phi).cwiseAbs().maxCoeff(), 1e-6) << "cycle " << k;
     ASSERT_EQ(measure(arm.model, data, fb), Result::kOk);
   }
@@ -285,9 +293,8 @@ TEST(ServoCycle, ARigidDriveTrainSendsTheMapsMotorAngle) {
   arm.train.stiffness.fill(0.0);
   ServoData data(arm.model);
   const int n = arm.model.n;
-  JointSetpoint sp{VectorJ::Constant(n, 0.3), VectorJ::Zero(n), VectorJ::Zero(n)};
-  VectorJ rigid(n);
-  ASSERT_EQ(transmission::motor_position(arm.train, sp.position, rigid), Result::kOk);
+  const JointSetpoint sp = standing_at(VectorJ::Constant(n, 0.3));
+  const VectorJ rigid = rigid_motor_angles(arm, sp.position);
   MotorCommand out;
   for (int k = 0; k < 100; ++k)
     ASSERT_EQ(command(arm.model, data, sp, feedback_at(rigid, VectorJ::Zero(n)), out), Result::kOk);
