@@ -49,6 +49,14 @@ std::size_t bits_of(const std::vector<canopen::PdoEntry>& v) {
   return b;
 }
 
+// An EDS default map as jointd cycles it: on every SYNC (type 1), at its default COB-ID.
+canopen::PdoConfig synchronous(const EdsPdo& p) {
+  canopen::PdoConfig c = p.pdo;
+  c.transmission_type = 1;
+  c.cob_id = 0;
+  return c;
+}
+
 // A default map the entry can take as it is: PDO 1..4 (what the loader configures), 1..8
 // objects, one classic frame.
 bool usable(const EdsPdo& p) {
@@ -199,11 +207,8 @@ struct Builder {
     const auto sw = mappable(0x6041, 0, PdoDirection::kTx, "statusword", true);
     const auto pos = mappable(0x6064, 0, PdoDirection::kTx, "position actual value", true);
     if (const EdsPdo* p = default_with(rx, {0x6040, chosen->target})) {
-      canopen::PdoConfig c = p->pdo;
-      c.transmission_type = 1;
-      c.cob_id = 0;
-      n.rpdos.push_back(c);
-      note("rpdo: the default " + canopen::pdo_name(c) + " map, synchronous (type 1)");
+      n.rpdos.push_back(synchronous(*p));
+      note("rpdo: the default " + canopen::pdo_name(n.rpdos.back()) + " map, synchronous (type 1)");
     } else if (cw && target) {
       canopen::PdoConfig c;
       c.direction = PdoDirection::kRx;
@@ -211,11 +216,9 @@ struct Builder {
       n.rpdos.push_back(c);
     }
     if (const EdsPdo* p = default_with(tx, {0x6041, 0x6064})) {
-      canopen::PdoConfig c = p->pdo;
-      c.transmission_type = 1;
-      c.cob_id = 0;
-      n.tpdos.push_back(c);
-      note("tpdo: the default " + canopen::pdo_name(c) + " map, sent at every SYNC (type 1)");
+      n.tpdos.push_back(synchronous(*p));
+      note("tpdo: the default " + canopen::pdo_name(n.tpdos.back()) +
+           " map, sent at every SYNC (type 1)");
     } else if (sw && pos) {
       canopen::PdoConfig c;
       c.direction = PdoDirection::kTx;
@@ -293,10 +296,8 @@ struct Builder {
         any_enabled = any_enabled || (p.enabled && !p.pdo.entries.empty());
       for (const EdsPdo& p : *list) {
         if (!usable(p) || (any_enabled && !p.enabled)) continue;
-        canopen::PdoConfig c = p.pdo;
-        c.transmission_type = 1;
-        c.cob_id = 0;
-        (c.direction == PdoDirection::kRx ? out.node.rpdos : out.node.tpdos).push_back(c);
+        (p.pdo.direction == PdoDirection::kRx ? out.node.rpdos : out.node.tpdos)
+            .push_back(synchronous(p));
       }
     }
     if (out.node.rpdos.empty() && out.node.tpdos.empty())
