@@ -17,6 +17,7 @@
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/last_json_line.hpp"
+#include "tests/support/loop_priority.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -69,7 +70,7 @@ TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
   const int domain = domain_for(0);
   Child jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
-                        "120", "--rt-priority", "0"}));
+                        "120", "--rt-priority", test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
   move_and_check(domain);
   kill(jd.pid, SIGTERM);
@@ -91,10 +92,11 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
        "--realtime"}));
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
-  ASSERT_TRUE(jd.start(
-      {kBin + "jointd", "--config", "puma560", "--bus",
-       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-       "--dds-domain", std::to_string(domain), "--can-trace", trace, "--rt-priority", "0"}));
+  ASSERT_TRUE(
+      jd.start({kBin + "jointd", "--config", "puma560", "--bus",
+                "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
+                "--dds-domain", std::to_string(domain), "--can-trace", trace, "--rt-priority",
+                test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   move_and_check(domain);
   kill(jd.pid, SIGINT);
@@ -128,7 +130,7 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-                "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
+                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
@@ -339,7 +341,7 @@ TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   const int domain = domain_for(2);
   Child jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--rt-priority",
-                        "0", "--duration", "120"}));
+                        test::kLoopPriority, "--duration", "120"}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
   constexpr int kClients = 3, kOutstanding = 8, kCommands = 2000;
   std::vector<std::unique_ptr<tools::DdsClient>> clients;
@@ -430,10 +432,10 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
        "--realtime", "--drive-states"}));
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
-  ASSERT_TRUE(jd.start(
-      {kBin + "jointd", "--config", "puma560", "--bus",
-       "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-       "--dds-domain", std::to_string(domain), "--rt-priority", "0"}));
+  ASSERT_TRUE(
+      jd.start({kBin + "jointd", "--config", "puma560", "--bus",
+                "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
+                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
@@ -442,7 +444,8 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   for (int node = 1; node <= 6; ++node)
     ASSERT_TRUE(sim.wait_for("node " + std::to_string(node) + " moving", 10))
-        << "node " << node << " never moved\n" << sim.err;
+        << "node " << node << " never moved\n"
+        << sim.err;
   const std::size_t before = sim.err.size();
   ASSERT_EQ(sim.err.find("master lost"), std::string::npos) << sim.err;
   kill(jd.pid, SIGKILL);
@@ -480,10 +483,11 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
     }
     ASSERT_FALSE(std::isnan(rest)) << id << "never at rest\n" << after;
     EXPECT_LT(moved, rest) << id << "moving again after it stopped\n" << after;
-    EXPECT_LE(rest - heard, timeout + 0.1) << id << "not at rest within the heartbeat time + 0.1 s\n"
-                                          << after;
-    std::printf("%sheartbeat lost %.4f s and at rest %.4f s after the last heartbeat\n",
-                id.c_str(), lost - heard, rest - heard);
+    EXPECT_LE(rest - heard, timeout + 0.1)
+        << id << "not at rest within the heartbeat time + 0.1 s\n"
+        << after;
+    std::printf("%sheartbeat lost %.4f s and at rest %.4f s after the last heartbeat\n", id.c_str(),
+                lost - heard, rest - heard);
   }
   kill(sim.pid, SIGTERM);
   EXPECT_EQ(sim.wait_exit(10), 0);
@@ -497,7 +501,7 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   const int domain = domain_for(4);
   Child jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
-                        "120", "--rt-priority", "0"}));
+                        "120", "--rt-priority", test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
@@ -506,8 +510,8 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   tools::DdsClient client(po);
   ASSERT_TRUE(client.wait_info(tools::Clock::now() + std::chrono::seconds(20)));
   Child jog;
-  ASSERT_TRUE(jog.start({kBin + "jointctl", "jog", "--velocities", "0.5,0,0,0,0,0",
-                         "--dds-domain", std::to_string(domain), "--timeout", "10"}));
+  ASSERT_TRUE(jog.start({kBin + "jointctl", "jog", "--velocities", "0.5,0,0,0,0,0", "--dds-domain",
+                         std::to_string(domain), "--timeout", "10"}));
   const auto state_of = [](const jointd_msgs::Status& st) {
     return static_cast<daemon::ControllerState>(st.state());
   };
@@ -537,11 +541,11 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   const auto stop_deadline = killed + std::chrono::seconds(5);
   while (!rest && client.next_status(st, stop_deadline))
     rest = state_of(st) == daemon::ControllerState::kActive &&
-           motion_of(st) == daemon::MotionState::kIdle && std::abs(st.joints()[0].velocity()) < 0.01;
-  const double elapsed =
-      std::chrono::duration<double>(tools::Clock::now() - killed).count();
-  ASSERT_TRUE(rest) << "not at rest 5 s after the jog client was killed: state "
-                    << int(st.state()) << " motion " << int(st.motion());
+           motion_of(st) == daemon::MotionState::kIdle &&
+           std::abs(st.joints()[0].velocity()) < 0.01;
+  const double elapsed = std::chrono::duration<double>(tools::Clock::now() - killed).count();
+  ASSERT_TRUE(rest) << "not at rest 5 s after the jog client was killed: state " << int(st.state())
+                    << " motion " << int(st.motion());
   // The deadman 0.2 s; the stop on the path from 0.5 rad/s at j1's 5 rad/s², 50 rad/s³: 0.2 s;
   // DDS and the status period: 0.3 s.
   EXPECT_LT(elapsed, 0.2 + 0.2 + 0.3);
@@ -569,11 +573,11 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
       std::string(JOINTD_BINARY_DIR) + "/jointd-tap-" + std::to_string(getpid()) + ".log";
   const std::string canopen = kBin + "jointctl";
   Child sim, jd, monitor;
-  ASSERT_TRUE(sim.start({kBin + "jointsim", "--config",
-                         std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
-                         "udp://127.0.0.1:" + std::to_string(jd_port) +
-                             "?local=" + std::to_string(sim_port),
-                         "--realtime"}));
+  ASSERT_TRUE(sim.start(
+      {kBin + "jointsim", "--config",
+       std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
+       "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
+       "--realtime"}));
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
   RunResult r =
       run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--json", "--bus", jd_uri});
@@ -587,7 +591,7 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   EXPECT_NE(r.err.find("0x4120:0: SDO abort 0x06020000"), std::string::npos) << r.err;
 
   ASSERT_TRUE(jd.start({kBin + "jointd", "--config", "puma560", "--bus", jd_uri, "--dds-domain",
-                        std::to_string(domain), "--rt-priority", "0"}));
+                        std::to_string(domain), "--rt-priority", test::kLoopPriority}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   ASSERT_TRUE(monitor.start({"/bin/sh", "-c",
                              "exec " + canopen + " canopen monitor --bus '" + jd_uri +

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "tests/daemon/support/arm.hpp"
+#include "tests/support/loop_priority.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tools/json.hpp"
@@ -100,7 +101,7 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
   const std::string domain = std::to_string(230 + getpid() % 3);
   Child jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--config", file, "--in-process-rig", "--dds-domain",
-                        domain, "--rt-priority", "0", "--duration", "120"}));
+                        domain, "--rt-priority", test::kLoopPriority, "--duration", "120"}));
   ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
   const auto jointctl = [&](std::vector<std::string> words) {
     words.insert(words.begin(), kBin + "jointctl");

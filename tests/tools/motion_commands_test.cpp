@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tests/daemon/dds/fake_port.hpp"
+#include "tests/support/loop_priority.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"
@@ -46,7 +47,7 @@ struct JogFixture : ::testing::Test {
 
   void SetUp() override {
     ASSERT_TRUE(jointd.start({std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
-                              "--rt-priority", "0", "--duration", "300"}));
+                              "--rt-priority", test::kLoopPriority, "--duration", "300"}));
     ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
     dds::ParticipantOptions o;
     o.domain_id = domain;
