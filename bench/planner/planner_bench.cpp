@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control/planner/four_ramp_family.hpp"
+#include "control/planner/path_stop.hpp"
 #include "control/planner/planner.hpp"
 #include "control/planner/trajectory_calculator.hpp"
 
@@ -52,7 +53,8 @@ void BM_Calculate(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(calc.calculate(inputs[k++ & 1023], traj));
     const auto t1 = std::chrono::steady_clock::now();
-    if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    if (ns.size() < ns.capacity())
+      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
     benchmark::ClobberMemory();
   }
   std::sort(ns.begin(), ns.end());
@@ -91,6 +93,53 @@ void BM_Update(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Update)->Arg(0)->Arg(1)->ArgName("new_target_every_100");
+
+// One cycle of a stop on the path (path_stop_step: its look-ahead over kPathStopHorizon, up to
+// five policies), 6 joints, stops started at every 7th cycle of random moves, at the cycle
+// time given (µs); beside BM_Update, the cycle's planner cost it is added to.
+void BM_PathStopStep(benchmark::State& state) {
+  const double dt = 1e-6 * static_cast<double>(state.range(0));
+  std::mt19937_64 rng(5);
+  std::vector<InputParameter> moves;
+  for (int k = 0; k < 16; ++k) {
+    InputParameter in = request(rng, 6, false);
+    in.current_velocity.fill(0.0);
+    in.current_acceleration.fill(0.0);
+    moves.push_back(in);
+  }
+  PathStopLimits lim;
+  lim.dofs = 6;
+  std::size_t m = 0;
+  int start = 7;
+  Planner planner(dt);
+  OutputParameter out;
+  InputParameter in = moves[0];
+  PathStopState s;
+  s.done = true;
+  for (auto _ : state) {
+    if (s.done) {  // the next stop: a move run for `start` cycles, then stopped
+      state.PauseTiming();
+      in = moves[++m & 15];
+      lim.max_acceleration = in.max_acceleration;
+      lim.max_jerk = in.max_jerk;
+      planner.reset();
+      for (int k = 0; k < start; ++k) {
+        planner.update(in, out);
+        out.pass_to_input(in);
+      }
+      start = 7 + (start * 13) % 400;
+      s = {};
+      state.ResumeTiming();
+    }
+    const PathStopStep st = path_stop_step(lim, {&planner.trajectory(), out.time}, dt, s);
+    benchmark::DoNotOptimize(planner.update(in, out, st.time_step));
+  }
+}
+BENCHMARK(BM_PathStopStep)
+    ->Arg(4000)
+    ->Arg(1000)
+    ->ArgName("cycle_us")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -6,22 +6,29 @@
 //
 // With p', p'', p''' the trajectory's derivatives in its own time, the joints move with
 //   q̇ = p'·ṡ,   q̈ = p''·ṡ² + p'·s̈,   q⃛ = p'''·ṡ³ + 3·p''·ṡ·s̈ + p'·s⃛.
-// Each cycle picks the end-of-cycle s̈ (s⃛ constant over the cycle) as the most negative value
-// for which every joint's q̈ and q⃛ stay inside [−A, A] and [−J, J] — both are linear in it —
-// and which still lets s̈ return to 0 as ṡ reaches 0 (s̈ ≥ −√(2·k·ṡ), k the time-scaling jerk
-// the joints allow at rest, k = min J/|p'|). Greedy in time, so the stop is as short as the
-// limits allow for its start; ṡ never exceeds 1 (|q̇| ≤ |p'| ≤ the planned speed). A joint
-// already braking at its limit leaves no room at first: the scaling then grows as the room
-// does, never beyond the limit. Past the trajectory's end (target at rest) there is nothing to
-// stop. A trajectory that comes to rest by itself no later than any scaled stop could (its time
-// to rest within 2/√k, the shortest a jerk-limited ṡ: 1 → 0 takes) runs to its end unscaled: it
-// is planned within every limit, and scaling it as it comes to rest only adds jerk to its own.
-// No allocation; O(joints) per cycle.
+// Each cycle picks the end-of-cycle s̈ (s⃛ constant over the cycle). The joints' q̈ at the
+// cycle's end (the path evaluated where the cycle ends, not extrapolated) must stay inside
+// ±A, its change over the cycle inside ±J·dt — both linear in s̈ — and s̈ must be able to
+// return to 0 as ṡ reaches 0 (s̈ ≥ −√(2·k·ṡ), k the time-scaling jerk the joints allow at
+// rest, k = min J/|p'|); ṡ never exceeds 1 (|q̇| ≤ |p'| ≤ the planned speed).
+//
+// Greedy (the strongest braking those allow) is not enough: one joint's acceleration bound on
+// s̈ can move faster than another joint's jerk lets s̈ follow, and a phase of the path turning
+// its jerk mid-stop can leave no s̈ at all. So a cycle takes a braking only if the same policy,
+// rolled out over a horizon on the path ahead, keeps every cycle inside the limits; it tries
+// the greedy policy first, then ones that brake to a fraction λ of it (λ = 0: hold ṡ), and the
+// first that stays feasible is taken. A joint already braking at its limit leaves no room at
+// first: the scaling then waits for the room, never beyond the limit. Past the trajectory's
+// end (target at rest) there is nothing to stop. A trajectory that comes to rest by itself no
+// later than any scaled stop could (its time to rest within 2/√k, the shortest a jerk-limited
+// ṡ: 1 → 0 takes) runs to its end unscaled: it is planned within every limit.
+// No allocation; O(joints × horizon × policies) per cycle, horizon kHorizon seconds.
 #pragma once
 
 #include <limits>
 
 #include "control/planner/input_parameter.hpp"
+#include "control/planner/trajectory.hpp"
 
 namespace jointd::control::planner {
 
@@ -38,19 +45,25 @@ struct PathStopState {
   bool to_the_end = false;  // the trajectory stops by itself sooner: ṡ stays 1
 };
 
-// The trajectory's derivatives at the current τ (its own time).
-struct PathDerivatives {
-  JointArray d1{}, d2{}, d3{};  // p', p'', p'''
+// The path being stopped: the trajectory in its own time and where on it the arm is.
+struct PathAhead {
+  const Trajectory* trajectory = nullptr;
+  double time = 0.0;  // τ now
   // The trajectory's own time to rest from here (its end, when it ends at rest); ∞ unknown.
   double time_to_rest = std::numeric_limits<double>::infinity();
 };
 
 struct PathStopStep {
-  double time_step = 0.0;  // Δτ to advance the trajectory's clock over this cycle
+  double time_step = 0.0;     // Δτ to advance the trajectory's clock over this cycle
+  double policy = 1.0;        // λ the cycle braked with (1: greedy; < 1: held back for the limits)
+  bool within_limits = true;  // false: no s̈ kept the joints' limits (acceleration kept first)
 };
 
+// The look-ahead of each cycle's decision, in seconds of the stop.
+inline constexpr double kPathStopHorizon = 0.12;
+
 // One cycle of length dt: updates the state to the end of the cycle and returns Δτ.
-PathStopStep path_stop_step(const PathStopLimits& limits, const PathDerivatives& at, double dt,
+PathStopStep path_stop_step(const PathStopLimits& limits, const PathAhead& path, double dt,
                             PathStopState& state) noexcept;
 
 // Joint velocity and acceleration on the scaled path: q̇ = p'·ṡ, q̈ = p''·ṡ² + p'·s̈.

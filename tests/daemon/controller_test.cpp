@@ -168,7 +168,8 @@ TEST(Controller, DriveFaultStopsEveryAxisAndResetRecovers) {
       fault_event = true;
       EXPECT_EQ(e.joint, 1);
       const std::string text = describe(e, arm.controller.info());
-      EXPECT_NE(text.find("drive_fault on joint 2 (j2): code 0x2310 (current (0x2xxx))"), std::string::npos)
+      EXPECT_NE(text.find("drive_fault on joint 2 (j2): code 0x2310 (current (0x2xxx))"),
+                std::string::npos)
           << text;
     }
   EXPECT_TRUE(fault_event);
@@ -406,6 +407,9 @@ struct StopOutcome {
   double path_deviation = 0;  // true positions during the stop vs the planned path
   int cycles_to_rest = 0;
   FaultKind fault = FaultKind::kNone;
+  // The setpoints during the stop, on the cycle grid, as fractions of the joints' own limits:
+  // acceleration, and jerk as the cycle's change of acceleration.
+  double worst_acceleration = 0, worst_jerk = 0;
 };
 
 // A fast move of every joint toward its upper limit (0.09 rad short of it) and, at `fraction`
@@ -445,10 +449,23 @@ StopOutcome quick_stop_at(const std::string& robot, double fraction) {
   qs.id = ++arm.next_id;
   arm.controller.submit(qs);
   const auto& m = cfg.supervisor;
+  std::vector<double> acc_before(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j)
+    acc_before[static_cast<std::size_t>(j)] =
+        arm.controller.status().joints[static_cast<std::size_t>(j)].setpoint_acceleration;
   for (int k = 0; k < 3000; ++k) {
     arm.cycle();
     const Status& s = arm.controller.status();
     path.push_back(setpoint());
+    for (int j = 0; j < n && s.motion != MotionState::kIdle; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      const auto& l = cfg.robot.joints[u].limits;
+      const double acc = s.joints[u].setpoint_acceleration;
+      out.worst_acceleration = std::max(out.worst_acceleration, std::abs(acc) / l.acceleration);
+      out.worst_jerk =
+          std::max(out.worst_jerk, std::abs(acc - acc_before[u]) / cfg.period / l.jerk);
+      acc_before[u] = acc;
+    }
     const VectorJ truth = arm.rig.rig().arm()->state().q;
     for (int j = 0; j < n; ++j)
       out.worst_past_limit =
@@ -458,7 +475,8 @@ StopOutcome quick_stop_at(const std::string& robot, double fraction) {
       out.worst_coupled_past = std::max(
           {out.worst_coupled_past,
            control::safety::coupled_value(m, c, truth) - m.coupled_max[static_cast<std::size_t>(c)],
-           m.coupled_min[static_cast<std::size_t>(c)] - control::safety::coupled_value(m, c, truth)});
+           m.coupled_min[static_cast<std::size_t>(c)] -
+               control::safety::coupled_value(m, c, truth)});
     out.path_deviation = std::max(out.path_deviation, distance_to_path(path, truth));
     if (s.state == ControllerState::kFault) {
       out.faulted = true;
@@ -479,7 +497,8 @@ StopOutcome quick_stop_at(const std::string& robot, double fraction) {
 class StopsOnThePath : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StopsOnThePath, AQuickStopAtAnyPointOfAFastMoveEndsInsideEveryLimit) {
-  double worst_past = -INFINITY, worst_coupled = -INFINITY, worst_dev = 0;
+  double worst_past = -INFINITY, worst_coupled = -INFINITY, worst_dev = 0, worst_acc = 0,
+         worst_jerk = 0;
   for (int pct = 5; pct <= 95; pct += 5) {
     const StopOutcome o = quick_stop_at(GetParam(), pct / 100.0);
     ASSERT_TRUE(o.faulted) << pct;
@@ -490,10 +509,17 @@ TEST_P(StopsOnThePath, AQuickStopAtAnyPointOfAFastMoveEndsInsideEveryLimit) {
     worst_past = std::max(worst_past, o.worst_past_limit);
     worst_coupled = std::max(worst_coupled, o.worst_coupled_past);
     worst_dev = std::max(worst_dev, o.path_deviation);
+    worst_acc = std::max(worst_acc, o.worst_acceleration);
+    worst_jerk = std::max(worst_jerk, o.worst_jerk);
   }
-  std::printf("%s: closest to a limit %.4f rad, coupled %.4f, path deviation %.3f mrad\n",
-              GetParam().c_str(), worst_past, worst_coupled, worst_dev * 1e3);
+  std::printf(
+      "%s: closest to a limit %.4f rad, coupled %.4f, path deviation %.3f mrad, setpoints' "
+      "acceleration %.6f and jerk %.6f of the limits\n",
+      GetParam().c_str(), worst_past, worst_coupled, worst_dev * 1e3, worst_acc, worst_jerk);
   EXPECT_LT(worst_dev, 1e-3);  // the goal (wound-up springs, torque feed-forward)
+  // The stop keeps every joint's own acceleration and jerk limits (to rounding).
+  EXPECT_LE(worst_acc, 1.0 + 1e-6);
+  EXPECT_LE(worst_jerk, 1.0 + 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, StopsOnThePath, ::testing::Values("puma560", "yg1"));
@@ -815,8 +841,8 @@ TEST(Controller, AnEncoderJumpIsAFaultAndMovesNothing) {
     ASSERT_TRUE(f) << why;
     Arm arm(robot, {*f});
     ASSERT_TRUE(arm.boot());
-    ASSERT_TRUE(arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; },
-                              500))
+    ASSERT_TRUE(
+        arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 500))
         << robot;
     EXPECT_EQ(arm.controller.status().fault, FaultKind::kTransmission) << robot;
     EXPECT_EQ(arm.controller.status().fault_joint, 0) << robot;
@@ -1097,8 +1123,8 @@ TEST(Controller, ACommunicationFaultReactsByItsDrive) {
   std::ofstream(file) << file_text(robot_file("puma560"))
                       << "safety:\n  reactions:\n    communication:\n      category: 1\n"
                          "      drives: {j4: {category: 2, path: true}}\n";
-  ASSERT_TRUE(load_controller_config(file).reaction_by_drive[static_cast<std::size_t>(
-      FaultKind::kCommunication)][3]);
+  ASSERT_TRUE(load_controller_config(file)
+                  .reaction_by_drive[static_cast<std::size_t>(FaultKind::kCommunication)][3]);
   for (const auto& [node, category] : {std::pair{4, 2}, std::pair{2, 1}}) {
     const FaultOutcome o = run_into_fault(file, "silent:node=" + std::to_string(node) + ":t=3");
     ASSERT_TRUE(o.seen) << "node " << node;
@@ -1165,8 +1191,8 @@ TEST_P(MovesShippedArm, AFullSpeedMoveSampledOffTheCycleGridIsNoOverspeed) {
   EXPECT_FALSE(arm.saw(EventKind::kFault)) << "state " << to_string(arm.controller.state());
   EXPECT_TRUE(arm.saw(EventKind::kMotionFinished));
   EXPECT_GT(top, 0.9);  // it did run at full speed
-  std::printf("%s: top true speed %.2f of the limit, sampled 3 / 5 ms apart\n",
-              GetParam().c_str(), top);
+  std::printf("%s: top true speed %.2f of the limit, sampled 3 / 5 ms apart\n", GetParam().c_str(),
+              top);
 }
 
 }  // namespace

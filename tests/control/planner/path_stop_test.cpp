@@ -35,6 +35,8 @@ struct StopRun {
   double worst_acc = 0, worst_jerk = 0;  // as fractions of the limits
   double worst_path = 0;                 // |setpoint − p(τ)| (must be exactly on the path)
   bool rest = false;
+  int over_limits = 0;  // cycles where no s̈ kept every limit
+  int held_back = 0;    // cycles that braked less than the greedy most (policy λ < 1)
 };
 
 // Runs the planner `before` cycles, then stops on the path, checking every cycle's setpoint.
@@ -46,22 +48,21 @@ StopRun run_stop(Planner& planner, InputParameter in, int before) {
   }
   const PathStopLimits lim = limits_of(in);
   PathStopState s;
-  PathDerivatives at{out.new_velocity, out.new_acceleration, out.new_jerk,
-                     out.duration - out.time};
   JointArray v{}, a{}, a_prev = out.new_acceleration;
   StopRun run;
   for (; run.cycles < 20000 && !s.done; ++run.cycles) {
-    const PathStopStep st = path_stop_step(lim, at, kDt, s);
+    const PathStopStep st =
+        path_stop_step(lim, {&planner.trajectory(), out.time, out.duration - out.time}, kDt, s);
+    if (!st.within_limits) ++run.over_limits;
+    if (st.policy < 1.0) ++run.held_back;
     planner.update(in, out, st.time_step);
-    at = {out.new_velocity, out.new_acceleration, out.new_jerk, out.duration - out.time};
-    scaled_motion(s, in.dofs, at.d1, at.d2, v, a);
+    scaled_motion(s, in.dofs, out.new_velocity, out.new_acceleration, v, a);
     JointArray p{}, pv{}, pa{}, pj{};
     planner.trajectory().at_time(out.time, p, pv, pa, pj);
     for (int i = 0; i < in.dofs; ++i) {
       run.worst_path = std::max(run.worst_path, std::abs(p[i] - out.new_position[i]));
       run.worst_acc = std::max(run.worst_acc, std::abs(a[i]) / in.max_acceleration[i]);
-      run.worst_jerk =
-          std::max(run.worst_jerk, std::abs(a[i] - a_prev[i]) / kDt / in.max_jerk[i]);
+      run.worst_jerk = std::max(run.worst_jerk, std::abs(a[i] - a_prev[i]) / kDt / in.max_jerk[i]);
     }
     a_prev = a;
   }
@@ -86,8 +87,8 @@ TEST(PathStop, CruisingLineStopsInAboutTheBottleneckJointsOptimalTime) {
   double t_opt = 0;
   for (int i = 0; i < 6; ++i) {
     ASSERT_NEAR(out.new_acceleration[i], 0.0, 1e-9) << "not cruising yet";
-    t_opt = std::max(t_opt, single_joint_stop_time(out.new_velocity[i], in.max_acceleration[i],
-                                                   in.max_jerk[i]));
+    t_opt = std::max(
+        t_opt, single_joint_stop_time(out.new_velocity[i], in.max_acceleration[i], in.max_jerk[i]));
   }
   Planner fresh(kDt);
   const StopRun run = run_stop(fresh, in, kCruise);
@@ -99,15 +100,15 @@ TEST(PathStop, CruisingLineStopsInAboutTheBottleneckJointsOptimalTime) {
 }
 
 // Random time-synchronized moves stopped at random moments (accelerating, cruising,
-// braking): always on the path, to rest. On the cycle grid the acceleration stays within 5 %
-// of the limit (a phase of the path switching inside a cycle) and the jerk, as the cycle's
-// change of acceleration, within 2.8× — known residual: where the path's own jerk is at a
-// joint's limit, braking adds to it (s̈ ≤ 0 at ṡ = 1 cannot cancel it), and a joint braking at
-// its acceleration limit makes s̈ chatter as the path's phases change. It was 3.5× before a
-// trajectory about to rest by itself ran to its end unscaled (time_to_rest).
+// braking): always on the path, to rest, and on the cycle grid every joint's acceleration and
+// jerk (the cycle's change of acceleration) within its limits, to rounding. Before the
+// look-ahead (each cycle's braking kept only if it stays feasible over the path ahead) the
+// jerk reached 2.77× and the acceleration 1.047×: a joint's acceleration bound on s̈ moving
+// faster than another's jerk let s̈ follow, and a phase of the path turning mid-stop.
 TEST(PathStop, RandomMovesStopOnThePathWithinTheLimits) {
   Rng rng(7);
   double worst_acc = 0, worst_jerk = 0;
+  int cycles = 0, held_back = 0;
   for (int trial = 0; trial < 300; ++trial) {
     InputParameter in = six_axis();
     for (int i = 0; i < 6; ++i) {
@@ -123,19 +124,27 @@ TEST(PathStop, RandomMovesStopOnThePathWithinTheLimits) {
     EXPECT_EQ(run.worst_path, 0.0) << trial;
     worst_acc = std::max(worst_acc, run.worst_acc);
     worst_jerk = std::max(worst_jerk, run.worst_jerk);
+    EXPECT_EQ(run.over_limits, 0) << trial;
+    cycles += run.cycles;
+    held_back += run.held_back;
   }
-  EXPECT_LE(worst_acc, 1.05);
-  EXPECT_LE(worst_jerk, 2.8);
+  EXPECT_LE(worst_acc, 1.0 + 1e-6);
+  EXPECT_LE(worst_jerk, 1.0 + 1e-6);
   RecordProperty("worst_acceleration_fraction", std::to_string(worst_acc));
   RecordProperty("worst_jerk_fraction", std::to_string(worst_jerk));
-  std::printf("worst |q''|/A %.4f, worst |dq''/dt|/J %.4f\n", worst_acc, worst_jerk);
+  std::printf("worst |q''|/A %.9f, worst |dq''/dt|/J %.9f; %d stop cycles, %d held back\n",
+              worst_acc, worst_jerk, cycles, held_back);
 }
 
 // A target already reached: nothing to stop.
 TEST(PathStop, AtRestIsDoneAtOnce) {
-  PathStopLimits l = limits_of(six_axis());
+  InputParameter in = six_axis();
+  in.target_position = in.current_position;
+  Planner planner(kDt);
+  Trajectory t;
+  ASSERT_FALSE(is_error(planner.calculate(in, t)));
   PathStopState s;
-  const PathStopStep st = path_stop_step(l, PathDerivatives{}, kDt, s);
+  const PathStopStep st = path_stop_step(limits_of(in), {&t, 0.0}, kDt, s);
   EXPECT_TRUE(s.done);
   EXPECT_EQ(st.time_step, 0.0);
 }
@@ -153,8 +162,8 @@ TEST(PathStop, StepAllocatesNothing) {
   PathStopState s;
   jointd::test::AllocationCounter counter;
   while (!s.done) {
-    const PathDerivatives at{out.new_velocity, out.new_acceleration, out.new_jerk};
-    planner.update(in, out, path_stop_step(lim, at, kDt, s).time_step);
+    const PathStopStep st = path_stop_step(lim, {&planner.trajectory(), out.time}, kDt, s);
+    planner.update(in, out, st.time_step);
   }
   EXPECT_EQ(counter.count(), 0u);
 }
@@ -168,21 +177,25 @@ namespace {
 // A stop asked for as the trajectory itself is about to rest: the trajectory's own end comes
 // sooner than any scaled stop could (2/√k), so its clock runs on unscaled to that end.
 TEST(PathStop, ATrajectoryAboutToRestRunsToItsEndUnscaled) {
-  PathStopLimits l;
-  l.dofs = 1;
-  l.max_acceleration[0] = 5;
-  l.max_jerk[0] = 50;
-  PathDerivatives at;
-  at.d1[0] = 0.02;  // k = J/|p'| = 2500: the shortest scaled stop takes 2/√k = 0.04 s
-  at.time_to_rest = 0.02;
+  InputParameter in;
+  in.dofs = 1;
+  in.max_velocity[0] = 2;
+  in.max_acceleration[0] = 5;
+  in.max_jerk[0] = 50;
+  in.target_position[0] = 1;
+  Planner planner(0.004);
+  Trajectory t;
+  ASSERT_FALSE(is_error(planner.calculate(in, t)));
+  const PathStopLimits l = limits_of(in);
+  // 20 ms before its end the joint creeps at J·t²/2 = 0.01 rad/s: k = J/(2|p'|) = 2500, and the
+  // shortest scaled stop, √(2/k) = 28 ms, is longer than the trajectory's own.
   PathStopState s;
-  EXPECT_DOUBLE_EQ(path_stop_step(l, at, 0.004, s).time_step, 0.004);
+  EXPECT_DOUBLE_EQ(path_stop_step(l, {&t, t.duration - 0.02, 0.02}, 0.004, s).time_step, 0.004);
   EXPECT_TRUE(s.to_the_end);
   EXPECT_EQ(s.sdot, 1.0);
-  at.time_to_rest = 0.5;  // far from its end: scaled as before
-  PathStopState t;
-  EXPECT_LT(path_stop_step(l, at, 0.004, t).time_step, 0.004);
-  EXPECT_FALSE(t.to_the_end);
+  PathStopState far;  // far from its end, accelerating (not at its jerk limit): scaled at once
+  EXPECT_LT(path_stop_step(l, {&t, 0.12, t.duration - 0.12}, 0.004, far).time_step, 0.004);
+  EXPECT_FALSE(far.to_the_end);
 }
 
 }  // namespace
