@@ -9,7 +9,8 @@ target_link_libraries(jointd_check_config PUBLIC jointd_startup)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
-  jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config)
+  jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config
+  jointd_plant_config)
 
 jointd_library(jointd_in_process_rig in_process_rig.cpp)
 target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_drivers)
@@ -18,9 +19,12 @@ target_link_libraries(jointd_in_process_rig PUBLIC jointd_configured_rig jointd_
 # The units-and-signs table (--check-config, jointctl transmission --units).
 jointd_library(jointd_units_table units_table.cpp)
 target_link_libraries(jointd_units_table PUBLIC jointd_controller)
+# The gain table from the book's models (--check-config, jointctl tune).
+jointd_library(jointd_servo_gains servo_gains.cpp)
+target_link_libraries(jointd_servo_gains PUBLIC jointd_units_table jointd_tuning jointd_rig_plants)
 
 jointd_library(jointd_startup startup.cpp)
-target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_controller jointd_in_process_rig jointd_drivers)
+target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_servo_gains jointd_controller jointd_in_process_rig jointd_drivers)
 
 jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
 target_link_libraries(jointd_daemon_run PUBLIC jointd_startup

@@ -126,6 +126,7 @@ int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostr
     print_units_table(out, joint_units(c));
     out << start.bus_budget;
     print_controller(out, c);
+    print_servo_gains(out, start.gains);
     if (start.in_process) {
       out << "drives: served by the in-process rig\n";
       for (const std::string& note : start.rig_notes) out << "  " << note << '\n';

@@ -71,6 +71,8 @@ Startup prepare_startup(const StartupOptions& o) {
 
   check_motor_limits(s.config, s.refusals);
   check_resolution(s.config, s.refusals);
+  s.gains = servo_gains(s.config);
+  for (std::string& r : unstable_loops(s.gains)) s.refusals.push_back(std::move(r));
   {
     std::ostringstream table;
     std::string errors;

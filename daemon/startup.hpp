@@ -1,8 +1,9 @@
 // Everything jointd loads and checks before it opens a bus, in one function shared by start-up
 // (daemon_run.cpp) and `jointd --check-config` (check_config.cpp), so that --check-config accepts
 // exactly the files that start: the robot, its transmission, the controller / safety sections,
-// the drive binding, modes and PDOs, the joint limits against what the motors deliver, every
-// bus' load budget, and — when the drives are served by the in-process rig — the rig itself
+// the drive binding, modes and PDOs, the joint limits against what the motors deliver, the
+// stability of every position loop by the book's models (daemon/servo_gains.hpp), every bus' load
+// budget, and — when the drives are served by the in-process rig — the rig itself
 // (its plants, from the file's `drives: plants:` or derived from the file, rig/sim/default_plant).
 #pragma once
 
@@ -13,6 +14,7 @@
 
 #include "daemon/controller_config.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "daemon/servo_gains.hpp"
 
 namespace jointd::daemon {
 
@@ -32,6 +34,8 @@ struct Startup {
   // empty: the file starts. The bus-load tables go to `bus_budget`.
   std::vector<std::string> refusals;
   std::string bus_budget;
+  // The position loops as the book's models see them; an unstable one is among the refusals.
+  std::vector<AxisGains> gains;
   // What the rig took from where (journal / --check-config), one line each.
   std::vector<std::string> rig_notes;
 };

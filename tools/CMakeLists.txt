@@ -26,6 +26,7 @@ target_sources(jointctl PRIVATE
   canopen_io.cpp
   eds_command.cpp
   commission_command.cpp
+  tune_command.cpp
 )
 target_link_libraries(jointctl PRIVATE
   jointd_tools_core
@@ -36,6 +37,7 @@ target_link_libraries(jointctl PRIVATE
   jointd_canopen_config
   jointd_dds_commands
   jointd_units_table
+  jointd_servo_gains
 )
 set_source_files_properties(version_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "JOINTD_VERSION=\"${PROJECT_VERSION}\"")

@@ -104,6 +104,18 @@ constexpr Command kCommands[] = {
      "  jog not renewed within 0.2 s), and on Ctrl-C (SIGINT / SIGTERM) or after --duration S\n"
      "  sends stop. Prints the jog's ack, any refused renewal, and the stop's ack.\n"
      "  Exit: 0 stop accepted, 1 the jog, a renewal or the stop refused, 2 no answer.\n"},
+    {"tune", "gains from the book's models: each axis' loop now and for a wanted omega0/xi",
+     run_tune,
+     "usage: jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N]\n"
+     "  Prints one JSON object per axis (or joint N, from 1): what the models say of its loop\n"
+     "  now (the table jointd --check-config prints) and the gains for the wanted loop.\n"
+     "  DC axes: omega0 = sqrt(K/J), xi = C/(2 sqrt(JK)) (4-24, 4-25), kept at most half the\n"
+     "  lowest mechanical mode (default: that) and xi at least the motor's own (default 0.7);\n"
+     "  proposes Pgain/Dgain (N.m/rad, N.m.s/rad at the motor: cst) or kp/kd (V/rad: the\n"
+     "  book's voltage loop, drives.plants position_loop).\n"
+     "  Hydraulic axes: --omega is the velocity gain K_v (1/s), kept at most half the limit\n"
+     "  2 zeta_h w_h of (4-37) (default: that); proposes Pgain (valve command per metre).\n"
+     "  A wanted loop outside the limits: an \"error\" beside the proposal at the limit, exit 1.\n"},
     {"transmission", "motor angles <-> joint angles through the robot's drive train",
      run_transmission,
      "usage: jointctl transmission --robot FILE|NAME [--limits | --units]\n"

@@ -38,6 +38,8 @@ int run_ik(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_jacobian(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_dynamics(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_plan(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+// Gains from the book's models (tune_command.cpp, daemon/servo_gains.hpp).
+int run_tune(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 // `canopen eds` (eds_command.cpp), dispatched by run_canopen.
 int run_canopen_eds(Args& args, std::ostream& out, std::ostream& err);

@@ -794,4 +794,6 @@ std::string dump(const Value& v) {
   return out;
 }
 
+Value finite_or_null(double v) { return std::isfinite(v) ? Value(v) : Value(); }
+
 }  // namespace jointd::json

@@ -122,6 +122,9 @@ std::optional<Value> parse(std::string_view text, ParseError* error = nullptr);
 
 // Compact JSON text (see the writer notes at the top).
 std::string dump(const Value& value);
+
+// A number, or null for ±∞ / NaN (JSON has neither: "no limit", "rigid").
+Value finite_or_null(double v);
 // Appends the compact JSON text to out.
 void dump_to(const Value& value, std::string& out);
 

@@ -123,10 +123,6 @@ json::Value from_joint_side(const tr::Transmission& t, const json::Value& line) 
   return out;
 }
 
-json::Value finite_or_null(double v) {
-  return std::isfinite(v) ? json::Value(v) : json::Value();
-}
-
 json::Value limits_report(const tr::Transmission& t, const kin::Model& model) {
   const std::optional<tr::MotorRequirements> req = tr::motor_requirements(t, model);
   const std::optional<tr::DerivedJointLimits> lim = tr::joint_limits_from_motors(t, model);
@@ -155,11 +151,11 @@ json::Value limits_report(const tr::Transmission& t, const kin::Model& model) {
   for (int i = 0; i < t.n; ++i) {
     json::Value q = json::Value::object();
     q["name"] = model.joints[static_cast<std::size_t>(i)].name;
-    q["velocity"] = finite_or_null(lim->velocity[i]);
-    q["velocity_alone"] = finite_or_null(lim->velocity_alone[i]);
-    q["acceleration"] = finite_or_null(lim->acceleration[i]);
-    q["effort"] = finite_or_null(lim->effort[i]);
-    q["effort_alone"] = finite_or_null(lim->effort_alone[i]);
+    q["velocity"] = json::finite_or_null(lim->velocity[i]);
+    q["velocity_alone"] = json::finite_or_null(lim->velocity_alone[i]);
+    q["acceleration"] = json::finite_or_null(lim->acceleration[i]);
+    q["effort"] = json::finite_or_null(lim->effort[i]);
+    q["effort_alone"] = json::finite_or_null(lim->effort_alone[i]);
     joints.push_back(std::move(q));
   }
   out["joints_from_motor_limits"] = std::move(joints);

@@ -81,18 +81,23 @@ void hydraulic_servo_step(const HydraulicServoParams& p, HydraulicServoState& s,
   }
 }
 
+control::tuning::HydraulicCylinder hydraulic_cylinder(const HydraulicServoParams& p) {
+  control::tuning::HydraulicCylinder c;
+  c.B = p.bulk_modulus;
+  c.A = p.piston_area;
+  c.V = 2.0 * p.dead_volume + p.piston_area * p.stroke;
+  c.M = p.mass;
+  c.b = p.viscous_friction;
+  c.L_m = p.leakage;
+  c.c1 = p.valve_coefficient * std::sqrt(0.5 * (p.supply_pressure - p.tank_pressure));
+  c.x_max = p.spool_max;
+  return c;
+}
+
 HydraulicLinearModel hydraulic_linear_model(const HydraulicServoParams& p) {
-  HydraulicLinearModel lm;
-  const double a = p.piston_area, b = p.bulk_modulus, m = p.mass, f = p.viscous_friction;
-  lm.total_volume = 2.0 * p.dead_volume + a * p.stroke;
-  const double v = lm.total_volume;
-  lm.c1 = p.valve_coefficient * std::sqrt(0.5 * (p.supply_pressure - p.tank_pressure));
-  const double ct = 2.0 * p.leakage;
-  const double wn2 = 2.0 * b * (2.0 * a * a + f * ct) / (v * m);
-  lm.omega_n = std::sqrt(wn2);
-  lm.zeta = (f / m + 2.0 * b * ct / v) / (2.0 * lm.omega_n);
-  lm.tau1 = (2.0 * a * a + f * ct) / (2.0 * a * lm.c1);
-  return lm;
+  const control::tuning::HydraulicCylinder c = hydraulic_cylinder(p);
+  const control::tuning::HydraulicLinear l = control::tuning::hydraulic_linear(c);
+  return {.omega_n = l.omega_h, .zeta = l.zeta_h, .tau1 = l.tau1, .c1 = c.c1, .total_volume = c.V};
 }
 
 }  // namespace jointd::rig

@@ -12,6 +12,8 @@
 // piston at a stop (smallest chamber), checked in the stability test.
 #pragma once
 
+#include "control/tuning/hydraulic_position_loop.hpp"
+
 namespace jointd::rig {
 
 struct HydraulicServoParams {
@@ -55,11 +57,12 @@ void hydraulic_servo_step(const HydraulicServoParams& p, HydraulicServoState& s,
 void hydraulic_servo_derivative(const HydraulicServoParams& p, const double x[5],
                                 const HydraulicServoInput& in, double dx[5]);
 
+// The cylinder as the linearised model (4-36) sees it (control/tuning/hydraulic_position_loop.hpp):
+// V = V1 + V2 with the piston centred, M = m + m_p, c1 = K√((P_s − P_t)/2).
+control::tuning::HydraulicCylinder hydraulic_cylinder(const HydraulicServoParams& p);
+
 // The linearised valve-to-position model (4-36) about the centred piston, x = 0:
-//   Y/X = ω_n² / (τ1 s (s² + 2ξ ω_n s + ω_n²))
-// with V = V1 + V2, M = m + m_p, c1 = K√((P_s − P_t)/2), c_t = c2 + 2L_m (c2 = 0 at x = 0):
-//   ω_n² = 2B(2A² + b c_t)/(V M),  2ξω_n = b/M + 2B c_t/V,  τ1 = (2A² + b c_t)/(2 A c1).
-// (The book prints ω_n without the square root and A² for 2A²; spec §7 erratum.)
+//   Y/X = ω_n² / (τ1 s (s² + 2ξ ω_n s + ω_n²)), from control::tuning::hydraulic_linear.
 struct HydraulicLinearModel {
   double omega_n = 0.0;  // rad/s
   double zeta = 0.0;

@@ -33,3 +33,4 @@ target_compile_options(test_controller_eigen_no_malloc PRIVATE -UNDEBUG)
 jointd_test(test_startup startup_test.cpp LIBS jointd_check_config jointd_controller
   jointd_in_process_rig)
 jointd_test(test_units_table units_table_test.cpp LIBS jointd_units_table jointd_check_config)
+jointd_test(test_servo_gains servo_gains_test.cpp LIBS jointd_servo_gains jointd_check_config)

@@ -51,3 +51,7 @@ foreach(t eds_command commission_command)
   add_dependencies(test_${t} jointctl jointsim jointd)
   target_compile_definitions(test_${t} PRIVATE JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 endforeach()
+
+# jointctl tune, in process (its source compiled into the test).
+jointd_test(test_tune_command tune_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/tune_command.cpp
+  LIBS jointd_tools_core jointd_robot_calculators jointd_servo_gains)

@@ -1,0 +1,2 @@
+jointd_library(jointd_tuning dc_position_loop.cpp hydraulic_position_loop.cpp
+  structural_resonance.cpp)
