@@ -1,6 +1,7 @@
 // `jointd --check-config`: read the whole configuration the daemon would run (robot, drive train,
 // CANopen buses), validate it, and print what follows from it: the joint limits, the joint limits
-// the motors can guarantee through the transmission, and the worst-case load of every CAN bus.
+// the motors can guarantee through the transmission, the worst-case load of every CAN bus, and
+// each position loop as the book's models see it (daemon/servo_gains.hpp).
 #pragma once
 
 #include <iosfwd>
@@ -17,7 +18,7 @@ struct CheckConfigOptions {
 
 // Runs prepare_startup (daemon/startup.hpp), the checks starting runs. 0: the configuration
 // starts; 2: it is refused (config errors, a bus over its ceiling, a joint limit beyond its
-// motors, a rig that cannot be built), with the reasons on `err`. The report goes to `out`,
+// motors, an unstable position loop, a rig that cannot be built), with the reasons on `err`. The report goes to `out`,
 // ending with what only the drives can answer (not checked).
 int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostream& err);
 
