@@ -38,6 +38,17 @@ constexpr NamedObject kObjects[] = {
     {"digital_outputs", {0x60FE, 1, 32, false}},
 };
 
+// A map entry's name: the CiA 402 objects above, the CiA 408 valve's (cia408::kObjects), the
+// CiA 406 encoder's position value.
+bool named_entry(const std::string& name, canopen::PdoEntry* entry) {
+  for (const NamedObject& o : kObjects)
+    if (name == o.name) return *entry = o.entry, true;
+  if (const cia408::ProfileObject* o = cia408::find_object(name))
+    return *entry = {o->index, o->sub, o->bits, o->is_signed}, true;
+  if (name == "position_value") return *entry = cia408::kEncoderPositionValue, true;
+  return false;
+}
+
 bool parse_raw_entry(const std::string& s, canopen::PdoEntry* e) {
   // INDEX:SUB/BITS[s], the address as jointctl reads one (index hex always: od_address.hpp)
   const std::size_t slash = s.find('/');
@@ -85,10 +96,7 @@ std::vector<canopen::PdoConfig> read_pdos(const YamlNode& list, canopen::PdoDire
     for (const YamlNode& e : map.elements()) {
       const std::string name = e.string();
       canopen::PdoEntry entry;
-      bool found = false;
-      for (const NamedObject& o : kObjects)
-        if (name == o.name) entry = o.entry, found = true;
-      if (!found && !parse_raw_entry(name, &entry)) {
+      if (!named_entry(name, &entry) && !parse_raw_entry(name, &entry)) {
         e.problem(
             "an object name (controlword, statusword, target_position, ...) or INDEX:SUB/BITS[s] "
             "(index hex: 2001 or 0x2001)",
@@ -109,6 +117,95 @@ std::vector<canopen::PdoConfig> read_pdos(const YamlNode& list, canopen::PdoDire
   }
   if (out.size() > 4) list.problem("at most 4 PDOs", std::to_string(out.size()));
   return out;
+}
+
+bool same_object(const canopen::PdoEntry& a, const canopen::PdoEntry& b) {
+  return a.index == b.index && a.sub == b.sub;
+}
+
+bool mapped(const std::vector<canopen::PdoConfig>& pdos, const canopen::PdoEntry& e) {
+  for (const canopen::PdoConfig& p : pdos)
+    for (const canopen::PdoEntry& m : p.entries)
+      if (same_object(m, e)) return true;
+  return false;
+}
+
+// A valve entry's object: a map name or a raw INDEX:SUB/BITS, as in a map.
+canopen::PdoEntry read_entry(const YamlNode& n) {
+  canopen::PdoEntry e;
+  const std::string s = n.string();
+  if (!named_entry(s, &e) && !parse_raw_entry(s, &e))
+    n.problem("an object name (spool_set_point, spool_actual, axis_position_actual, "
+              "axis_demand, position_value, ...) or INDEX:SUB/BITS[s]",
+              s);
+  return e;
+}
+
+// A transducer on another node, checked once the bus' nodes are all read.
+struct TransducerCheck {
+  std::size_t valve = 0;  // index in the bus' nodes
+  YamlNode at;
+};
+
+// The `valve:` key of a CiA 408 node (checks that need the node's maps included).
+cia408::ValveConfig read_valve(const YamlNode& v, const canopen::NodeConfig& n,
+                               std::vector<TransducerCheck>* checks, std::size_t index) {
+  MapReader m(v);
+  cia408::ValveConfig c;
+  if (auto mode = m.optional("control_mode")) {
+    const std::size_t k = mode->choice(
+        {cia408::kModeNames[0], cia408::kModeNames[1], cia408::kModeNames[2]});
+    c.mode = *cia408::mode_from_name(cia408::kModeNames[k]);
+  }
+  c.scaling.spool_full_scale =
+      static_cast<double>(m.required("spool_full_scale").integer(1, 32767));
+  if (auto h = m.optional("hold_spool")) c.hold_spool = h->number_in(-1.0, 1.0);
+  c.set_point = cia408::default_set_point(c.mode);
+  if (auto s = m.optional("set_point")) c.set_point = read_entry(*s);
+  if (!mapped(n.rpdos, c.set_point))
+    v.problem("the valve's set point " + pdo_entry_name(c.set_point) + " in an rpdo map",
+              "not mapped");
+  if (auto s = m.optional("spool_actual")) {
+    c.spool_actual = read_entry(*s);
+    if (!mapped(n.tpdos, c.spool_actual))
+      s->problem("the spool actual value " + pdo_entry_name(c.spool_actual) + " in a tpdo map",
+                 "not mapped");
+  }
+  const YamlNode t = m.required("transducer");
+  MapReader tm(t);
+  const auto per_m = tm.optional("counts_per_metre");
+  const auto per_rad = tm.optional("counts_per_rad");
+  if (per_m && per_rad) per_rad->problem("counts_per_metre or counts_per_rad, not both", "both");
+  if (per_m)
+    c.scaling.counts_per_unit = per_m->positive();
+  else if (per_rad)
+    c.scaling.counts_per_unit = per_rad->positive();
+  else if (!t.is_missing())
+    t.problem("counts_per_metre (a cylinder) or counts_per_rad (a hydraulic motor)", "neither");
+  if (auto z = tm.optional("zero"))
+    c.scaling.zero_counts = z->integer(-2147483648LL, 4294967295LL);
+  if (auto node = tm.optional("node")) {
+    c.transducer.source = cia408::TransducerSource::kNode;
+    c.transducer.node = static_cast<std::uint8_t>(node->integer(1, 127));
+    c.transducer.entry = cia408::kEncoderPositionValue;
+    if (c.transducer.node == n.id)
+      node->problem("another node than the valve's own (" + std::to_string(n.id) + ")",
+                    std::to_string(c.transducer.node));
+  }
+  if (auto p = tm.optional("position")) c.transducer.entry = read_entry(*p);
+  if (c.transducer.source == cia408::TransducerSource::kValve) {
+    if (!t.is_missing() && !mapped(n.tpdos, c.transducer.entry))
+      t.problem("the transducer position " + pdo_entry_name(c.transducer.entry) +
+                    " in a tpdo map of the valve",
+                "not mapped");
+  } else {
+    if (c.mode == cia408::ControlMode::kAxisPosition)
+      t.problem("the transducer on the valve in axis_position mode (the valve closes the loop "
+                "on it)",
+                "node " + std::to_string(c.transducer.node));
+    checks->push_back({index, t});
+  }
+  return c;
 }
 
 }  // namespace
@@ -143,6 +240,8 @@ CanopenConfig read_canopen(const YamlNode& section) {
     if (auto v = m.optional("tpdo_timeout_syncs"))
       bus.tpdo_timeout_syncs = static_cast<std::uint32_t>(v->integer(1, 1000));
     std::vector<cia402::DriveConfig> drives;
+    std::vector<std::optional<cia408::ValveConfig>> valves;
+    std::vector<TransducerCheck> transducer_checks;
     std::set<long> ids;
     for (const YamlNode& d : m.required("drives").elements()) {
       MapReader dm(d);
@@ -240,11 +339,41 @@ CanopenConfig read_canopen(const YamlNode& section) {
       } catch (const std::invalid_argument& ex) {
         d.problem("valid CiA 402 option codes", ex.what());
       }
+      std::optional<cia408::ValveConfig> valve;
+      if (auto v = dm.optional("valve")) {
+        if (profile_of(n) != cia408::kProfile) {
+          v->problem("a valve: key on a CiA 408 device only (device_type 0x…0198)",
+                     "device_type " + canopen::hex_text(*n.expected_device_type, 8));
+        } else {
+          valve = read_valve(*v, n, &transducer_checks, bus.nodes.size());
+          try {
+            const auto w = cia408::valve_boot_writes(*valve);
+            n.extra_writes.insert(n.extra_writes.end(), w.begin(), w.end());
+          } catch (const std::invalid_argument& ex) {
+            v->problem("a valid CiA 408 valve configuration", ex.what());
+          }
+        }
+      }
       bus.nodes.push_back(std::move(n));
       drives.push_back(dc);
+      valves.push_back(std::move(valve));
+    }
+    // A transducer on its own node: that node is on this bus and maps the position.
+    for (const TransducerCheck& t : transducer_checks) {
+      const cia408::TransducerConfig& tc = valves[t.valve]->transducer;
+      const canopen::NodeConfig* encoder = nullptr;
+      for (const canopen::NodeConfig& other : bus.nodes)
+        if (other.id == tc.node) encoder = &other;
+      if (!encoder)
+        t.at.problem("an encoder node on bus " + bus.name, "no node " + std::to_string(tc.node));
+      else if (!mapped(encoder->tpdos, tc.entry))
+        t.at.problem("the transducer position " + pdo_entry_name(tc.entry) + " in a tpdo map of " +
+                         encoder->name + " (node " + std::to_string(tc.node) + ")",
+                     "not mapped");
     }
     cfg.buses.push_back(std::move(bus));
     cfg.drives.push_back(std::move(drives));
+    cfg.valves.push_back(std::move(valves));
   }
   return cfg;
 }
@@ -254,12 +383,21 @@ std::string pdo_entry_name(const canopen::PdoEntry& e) {
     if (o.entry.index == e.index && o.entry.sub == e.sub && o.entry.bits == e.bits &&
         o.entry.is_signed == e.is_signed)
       return o.name;
+  if (const cia408::ProfileObject* o = cia408::find_object(e.index, e.sub);
+      o && o->bits == e.bits && o->is_signed == e.is_signed)
+    return std::string(o->name);
+  const canopen::PdoEntry& pv = cia408::kEncoderPositionValue;
+  if (pv.index == e.index && pv.sub == e.sub && pv.bits == e.bits && pv.is_signed == e.is_signed)
+    return "position_value";
   return canopen::hex_text(e.index, 4) + ":" + std::to_string(e.sub) + "/" +
          std::to_string(e.bits) + (e.is_signed ? "s" : "");
 }
 
-bool is_cia402(const canopen::NodeConfig& node) {
-  return !node.expected_device_type || (*node.expected_device_type & 0xFFFF) == 402;
+bool is_cia402(const canopen::NodeConfig& node) { return profile_of(node) == 402; }
+
+std::uint16_t profile_of(const canopen::NodeConfig& node) {
+  return node.expected_device_type ? static_cast<std::uint16_t>(*node.expected_device_type & 0xFFFF)
+                                   : 402;
 }
 
 CanopenConfig load_canopen(const std::string& file) {

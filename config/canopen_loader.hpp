@@ -38,6 +38,26 @@
 // A device whose device_type is not a CiA 402 one (profile bits other than 402, e.g. a CiA 408
 // valve, 0x0198) is booted at the CiA 301 layer only (NMT, PDO mapping, heartbeats): the CiA 402
 // keys (mode, *_option, scaling, homing) are refused on it, and no CiA 402 object is written.
+// A CiA 408 valve with a `valve:` key is a valve drive (drivers/cia408/valve.hpp; docs/hydraulics.md):
+//         - name: lift
+//           node: 1
+//           device_type: 0x00010198     # profile 408
+//           valve:
+//             control_mode: spool_closed_loop   # spool_open_loop | spool_closed_loop | axis_position
+//             spool_full_scale: 16384           # the INT16 set point at 100 % spool (required)
+//             hold_spool: 0                     # optional, -1..1: the spool in HOLD (0x6314:1)
+//             set_point: spool_set_point        # optional: the RPDO entry carrying the set point
+//                                               # (default spool_set_point; axis_demand in mode 9)
+//             spool_actual: spool_actual        # optional: the TPDO entry with the actual spool
+//             transducer: {counts_per_metre: 100000, zero: 0,   # or counts_per_rad (a motor)
+//                          node: 11,             # optional: a separate encoder node (CiA 406)
+//                          position: axis_position_actual}  # the TPDO entry with the position
+//                                               # (default axis_position_actual, or position_value
+//                                               # on an encoder node)
+//           rpdo: [{number: 1, map: [device_control_word, spool_set_point]}]
+//           tpdo: [{number: 1, map: [device_status_word, spool_actual, axis_position_actual]}]
+// The map names of the valve's objects are cia408::kObjects' (spool_set_point, spool_actual,
+// axis_position_actual, axis_demand, ...), position_value the CiA 406 encoder's 0x6004.
 #pragma once
 
 #include <string>
@@ -46,6 +66,7 @@
 #include "config/yaml_node.hpp"
 #include "drivers/canopen/node_config.hpp"
 #include "drivers/cia402/drive.hpp"
+#include "drivers/cia408/valve.hpp"
 
 namespace jointd::config {
 
@@ -54,6 +75,9 @@ struct CanopenConfig {
   std::vector<canopen::BusConfig> buses;
   // drives[b][k]: the CiA 402 settings of buses[b].nodes[k] (also in its extra_writes).
   std::vector<std::vector<cia402::DriveConfig>> drives;
+  // valves[b][k]: the CiA 408 settings of buses[b].nodes[k] when it is a valve (also in its
+  // extra_writes), nullopt otherwise.
+  std::vector<std::vector<std::optional<cia408::ValveConfig>>> valves;
 };
 
 CanopenConfig read_canopen(const YamlNode& section);
@@ -62,6 +86,8 @@ CanopenConfig read_canopen(const YamlNode& section);
 std::string pdo_entry_name(const canopen::PdoEntry& e);
 // Whether the node is a CiA 402 drive (device_type profile bits 402).
 bool is_cia402(const canopen::NodeConfig& node);
+// The device type's profile number (0x1000 low word; 402 when the file gives none).
+std::uint16_t profile_of(const canopen::NodeConfig& node);
 // Reads `canopen:` from a file; throws ConfigError listing every problem.
 CanopenConfig load_canopen(const std::string& file);
 CanopenConfig load_canopen_string(const std::string& text, const std::string& name = "<string>");

@@ -167,7 +167,16 @@ std::size_t YamlNode::choice(std::initializer_list<std::string_view> words) cons
   }
   if (missing_ || !node_.IsScalar()) return 0;
   std::string expected = "one of";
-  for (std::string_view w : words) expected += " '" + std::string(w) + "'";
+  std::string hint;
+  std::size_t best = 3;  // the nearest word within 2 edits, as for unknown keys
+  for (std::string_view w : words) {
+    expected += " '" + std::string(w) + "'";
+    if (const std::size_t d = edit_distance(s, w); d < best) {
+      best = d;
+      hint = std::string(w);
+    }
+  }
+  if (!hint.empty()) expected += " (did you mean '" + hint + "'?)";
   problem(expected, describe());
   return 0;
 }

@@ -1,4 +1,4 @@
-# drivers/: CAN frames and buses, traces, CANopen master, CiA 402 drives. POSIX only.
+# drivers/: CAN frames and buses, traces, CANopen master, CiA 402 drives, CiA 408 valves. POSIX only.
 find_package(Threads REQUIRED)
 
 jointd_library(jointd_drivers
@@ -32,5 +32,10 @@ jointd_library(jointd_drivers
   cia402/modes.cpp
   cia402/scaling.cpp
   cia402/drive.cpp
+  cia408/objects.cpp
+  cia408/device_state.cpp
+  cia408/control_mode.cpp
+  cia408/scaling.cpp
+  cia408/valve.cpp
 )
 target_link_libraries(jointd_drivers PUBLIC Threads::Threads)

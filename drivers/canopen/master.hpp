@@ -87,6 +87,9 @@ class Master {
   ProcessData& command(std::size_t i) { return nodes_[i].command; }
   const ProcessData& feedback(std::size_t i) const { return nodes_[i].feedback; }
   const NodeStatus& status(std::size_t i) const { return nodes_[i].status; }
+  // Which slot of node i's images holds which mapped object (a profile driver binds to it once,
+  // e.g. cia408::Valve::bind).
+  const ObjectSlots& slots(std::size_t i) const { return nodes_[i].slots; }
   SdoClient& sdo(std::size_t i) { return nodes_[i].sdo; }
   // Stops sending RPDOs for this cycle onward (e.g. while a node reboots).
   void set_rpdo_enabled(bool enabled) { rpdo_enabled_ = enabled; }

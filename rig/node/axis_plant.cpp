@@ -31,15 +31,24 @@ AxisMeasurement DcMotorAxis::measure() const {
 
 void HydraulicAxis::step(const AxisCommand& command, double h) {
   HydraulicServoInput in;
-  in.valve_command = command.enabled ? std::clamp(command.torque, -1.0, 1.0) : 0.0;
-  if (saturated_) in.valve_command = 1.0;
+  in.valve_command = valve_command_under(faults_, params_, command.enabled ? command.torque : 0.0,
+                                         state_.spool);
   last_command_ = in.valve_command;
   const double y = state_.position;
-  hydraulic_servo_step(params_, state_, in, h);
+  HydraulicServoParams p = params_;
+  p.supply_pressure = supply_pressure_under(faults_, params_);
+  hydraulic_servo_step(p, state_, in, h);
   if (locked_) {
     state_.position = y;
     state_.velocity = 0.0;
   }
+}
+
+bool HydraulicAxis::hydraulic(HydraulicReadings* out) const {
+  out->spool = params_.spool_max > 0 ? state_.spool / params_.spool_max : 0.0;
+  out->supply_pressure = supply_pressure_under(faults_, params_);
+  out->nominal_supply_pressure = params_.supply_pressure;
+  return true;
 }
 
 AxisMeasurement HydraulicAxis::measure() const {

@@ -22,6 +22,13 @@ struct AxisMeasurement {
   double torque = 0.0;
 };
 
+// What a valve's own sensors read on a hydraulic axis (a CiA 408 valve node uses them).
+struct HydraulicReadings {
+  double spool = 0.0;                    // actual spool, per unit of full stroke
+  double supply_pressure = 0.0;          // at the valve's P port, Pa
+  double nominal_supply_pressure = 0.0;  // as configured, Pa
+};
+
 class AxisPlant {
  public:
   virtual ~AxisPlant() = default;
@@ -30,6 +37,13 @@ class AxisPlant {
   // Fault hooks; plants without such a part ignore them.
   virtual void set_locked(bool locked) { (void)locked; }  // stuck brake / locked rotor
   virtual void set_valve_saturated(bool saturated) { (void)saturated; }  // spool stuck at full
+  virtual void set_spool_stuck(bool stuck) { (void)stuck; }  // spool stuck where it is
+  virtual void set_supply_lost(bool lost) { (void)lost; }    // supply pressure falls to tank
+  // A hydraulic plant's valve readings (false: not hydraulic).
+  virtual bool hydraulic(HydraulicReadings* out) const {
+    (void)out;
+    return false;
+  }
 };
 
 // A DC motor with its amplifier's current loop turning its own rotor (+ a reflected load
@@ -58,15 +72,20 @@ class HydraulicAxis final : public AxisPlant {
       : params_(params), state_(hydraulic_centred_state(params)) {}
   void step(const AxisCommand& command, double h) override;
   AxisMeasurement measure() const override;
-  void set_valve_saturated(bool saturated) override { saturated_ = saturated; }
+  void set_valve_saturated(bool saturated) override { faults_.saturated = saturated; }
+  void set_spool_stuck(bool stuck) override { faults_.stuck = stuck; }
+  void set_supply_lost(bool lost) override { faults_.supply_lost = lost; }
+  bool hydraulic(HydraulicReadings* out) const override;
   void set_locked(bool locked) override { locked_ = locked; }
   const HydraulicServoState& state() const { return state_; }
+  const HydraulicServoParams& params() const { return params_; }
 
  private:
   HydraulicServoParams params_;
   HydraulicServoState state_;
   double last_command_ = 0.0;
-  bool saturated_ = false, locked_ = false;
+  bool locked_ = false;
+  ValveFaults faults_;
 };
 
 }  // namespace jointd::rig

@@ -8,6 +8,7 @@
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/cia402/objects.hpp"
+#include "drivers/cia408/objects.hpp"
 #include "rig/node/drive_state_machine.hpp"
 
 namespace jointd::rig {
@@ -59,17 +60,23 @@ DriveNode::DriveNode(DriveNodeOptions options, AxisPlant& plant)
   referenced_ = !options_.encoder.incremental;
   scaling_.position_offset_counts = encoder_power_on_offset(options_.encoder);
   index_seen_position_ = plant_.measure().position;
+  if (options_.valve) valve_.emplace(*options_.valve);
   install_objects();
   od_.set_validator(&DriveNode::validate, this);
   update_actuals();
 }
 
 void DriveNode::install_objects() {
+  if (options_.cia402 || valve_ || options_.position_encoder) install_communication_objects();
   if (options_.cia402) install_cia402_objects();
+  if (valve_) valve_->install(od_);
+  if (options_.position_encoder)  // CiA 406 position value
+    od_.add(0x6004, 0, DataType::kU32, Access::kRo, 0, true);
   for (const ObjectEntry& e : options_.dictionary) od_.set_entry(e);
 }
 
-void DriveNode::install_cia402_objects() {
+// CiA 301: identity, error objects, heartbeats, the PDO communication and mapping records.
+void DriveNode::install_communication_objects() {
   using A = Access;
   using T = DataType;
   const std::uint8_t n = options_.node;
@@ -100,6 +107,11 @@ void DriveNode::install_cia402_objects() {
       for (std::uint8_t s = 1; s <= 8; ++s) od_.add(map, s, T::kU32, A::kRw, 0);
     }
   }
+}
+
+void DriveNode::install_cia402_objects() {
+  using A = Access;
+  using T = DataType;
   const auto rated_mnm = static_cast<std::int64_t>(std::lround(options_.rated_torque_nm * 1000.0));
   // 0x6072 is 16 bits: a motor stronger than 65.5 × its rated torque tops out there.
   const auto max_pm = std::min<std::int64_t>(
@@ -197,6 +209,8 @@ std::uint32_t DriveNode::validate_write(const ObjectEntry& e, std::int64_t v) {
     pdos_dirty_ = true;
     return 0;
   }
+  if (valve_)
+    if (const std::uint32_t abort = valve_->validate(e, v)) return abort;
   switch (e.index) {
     case 0x1016:
       if (((v >> 16) & 0xFF) > canopen::kMaxNodeId || (v >> 24) != 0) return ab::kValueRange;
@@ -259,7 +273,9 @@ void DriveNode::boot(std::int64_t now_ns, can::Bus& out, bool reset_application)
     od_.restore_defaults(0x2000, 0xFFFF);
     power_ = PowerState::kSwitchOnDisabled;
     last_cw_ = 0;
+    if (valve_) valve_->reset();
   }
+  if (valve_ && valve_->state() == cia408::DeviceState::kNotReady) valve_->reset();  // → INIT
   od_.restore_defaults(0x1000, 0x1FFF);
   sdo_.reset();
   pdos_dirty_ = true;
@@ -324,6 +340,7 @@ void DriveNode::power_off() {
   power_ = PowerState::kNotReadyToSwitchOn;
   stop_ = Stop::kNone;
   torque_command_ = 0.0;
+  if (valve_) valve_->power_off();
 }
 
 void DriveNode::power_on(std::int64_t now_ns, can::Bus& out) {
@@ -500,6 +517,13 @@ void DriveNode::on_sync(std::int64_t now_ns, can::Bus& out) {
 
 void DriveNode::inject_fault(std::uint16_t emcy_code, std::int64_t now_ns, can::Bus& out) {
   fault_cause_ = true;
+  if (valve_) {
+    valve_->set_external_cause(true);
+    valve_->fault(emcy_code, now_ns);
+    std::uint16_t code;
+    while (valve_->take_emcy(&code)) emcy(code, 0, now_ns, out);
+    return;
+  }
   od_.put(0x603F, 0, emcy_code);
   emcy(emcy_code, 0, now_ns, out);
   if (power_ != PowerState::kFault && power_ != PowerState::kFaultReactionActive) {
@@ -511,6 +535,12 @@ void DriveNode::inject_fault(std::uint16_t emcy_code, std::int64_t now_ns, can::
 void DriveNode::master_lost(std::int64_t now_ns, can::Bus& out) {
   master_lost_ = true;
   ++stats_.master_losses;
+  if (valve_) {  // CiA 408: the spool goes to its fail-safe position (FAULT_DISABLED)
+    valve_->fault(cia408::emcy_code::kHeartbeat, now_ns);
+    std::uint16_t code;
+    while (valve_->take_emcy(&code)) emcy(code, 0x10, now_ns, out);
+    return;
+  }
   od_.put(0x603F, 0, 0x8130);
   emcy(0x8130, 0x10, now_ns, out);
   switch (od_.get(0x6007, 0)) {
@@ -790,6 +820,7 @@ double DriveNode::control(double h) {
 }
 
 std::uint16_t DriveNode::statusword() const {
+  if (valve_) return valve_->status_word();
   std::uint16_t extra = 0;
   if (following_error_) extra |= cia402::sw::kOpMode13;
   if (limit_active_) extra |= cia402::sw::kInternalLimit;
@@ -815,6 +846,19 @@ std::uint16_t DriveNode::statusword() const {
 
 void DriveNode::update_actuals() {
   measured_ = plant_.measure();
+  if (valve_) {
+    HydraulicReadings r;
+    plant_.hydraulic(&r);
+    valve_->update_actuals(od_, measured_, r);
+    return;
+  }
+  if (options_.position_encoder) {
+    if (!encoder_failed_)
+      od_.put(0x6004, 0,
+              static_cast<std::uint32_t>(
+                  cia408::position_to_counts(*options_.position_encoder, measured_.position)));
+    return;
+  }
   if (!options_.cia402) return;  // a CiA 301-only node's objects keep their values
   // The index pulse is latched wherever the shaft passed it since the last look (a shared arm
   // plant moves between the nodes' steps).
@@ -838,7 +882,7 @@ void DriveNode::update_actuals() {
 void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
   now_ns_ = now_ns;
   if (off_) {  // no power: the plant goes on with the amplifier off and the brake closed
-    plant_.step({0.0, false}, h);
+    if (!options_.position_encoder) plant_.step({0.0, false}, h);  // an encoder drives nothing
     update_actuals();
     return;
   }
@@ -854,7 +898,15 @@ void DriveNode::step(std::int64_t now_ns, double h, can::Bus& out) {
       if (!master_lost_) master_lost(now_ns, out);
     }
   }
-  if (!options_.cia402) {  // nothing driven: the plant rests with its brake closed
+  if (valve_) {
+    step_valve(now_ns, h, out);
+  } else if (options_.position_encoder) {  // watches the plant a valve drives
+    if (encoder_failed_ != encoder_reported_) {
+      encoder_reported_ = encoder_failed_;
+      emcy(encoder_failed_ ? cia408::emcy_code::kTransducer : 0x0000, 0, now_ns, out);
+    }
+    update_actuals();
+  } else if (!options_.cia402) {  // nothing driven: the plant rests with its brake closed
     plant_.step({0.0, false, true}, h);
   } else {
     step_cia402(now_ns, h, out);
@@ -886,6 +938,21 @@ void DriveNode::step_cia402(std::int64_t now_ns, double h, can::Bus& out) {
   const bool brake = !powered || (master_brake && (od_.get(0x60FE, 1) & 1) != 0);
   plant_.step({torque_command_, powered, brake}, h);
   update_actuals();
+}
+
+void DriveNode::step_valve(std::int64_t now_ns, double h, can::Bus& out) {
+  HydraulicReadings r;
+  plant_.hydraulic(&r);
+  const double spool = valve_->step(od_, measured_, r, now_ns, h);
+  std::uint16_t code;
+  while (valve_->take_emcy(&code)) emcy(code, 0, now_ns, out);
+  plant_.step({spool, true, false}, h);  // the valve drives its spool in every state
+  update_actuals();
+}
+
+void DriveNode::set_transducer_failed(bool failed) {
+  if (valve_) valve_->set_transducer_failed(failed);
+  encoder_failed_ = failed;
 }
 
 }  // namespace jointd::rig

@@ -7,6 +7,11 @@
 // inner loops (PID, control/pid) around an AxisPlant, software position limits (0x607D) and
 // homing (mode 6: methods 33/34 on the encoder's index pulse, 35/37 on the current position).
 //
+// With `valve` set the node is a CiA 408 valve instead (rig/node/valve_device.hpp: the device
+// state machine, spool and axis position modes, fail-safe spool on a fault and when the master's
+// heartbeat is lost); with `position_encoder` a CiA 406 linear encoder (position value 0x6004
+// from the plant it watches, which it never drives).
+//
 // Time is injected: on_frame(now) and step(now, h). Frames go out on the Bus given to each call.
 // Everything after construction runs without allocation, except rebuilding the PDO layouts after
 // a mapping is changed by SDO (configuration phase).
@@ -14,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +35,7 @@
 #include "rig/node/axis_plant.hpp"
 #include "rig/node/object_dictionary.hpp"
 #include "rig/node/sdo_server.hpp"
+#include "rig/node/valve_device.hpp"
 #include "rig/plants/encoder.hpp"
 
 namespace jointd::rig {
@@ -64,6 +71,10 @@ struct DriveNodeOptions {
   // not simulated yet).
   std::vector<ObjectEntry> dictionary;
   bool cia402 = true;
+  // A CiA 408 valve (cia402 false, device_type 0x…0198) or a CiA 406 encoder (0x…0196) whose
+  // 0x6004 reads the plant's position in these counts (spool_full_scale unused).
+  std::optional<ValveDeviceOptions> valve;
+  std::optional<cia408::ValveScaling> position_encoder;
 };
 
 struct DriveNodeStats {
@@ -83,7 +94,10 @@ class DriveNode {
 
   // Fault injection.
   void inject_fault(std::uint16_t emcy_code, std::int64_t now_ns, can::Bus& out);
-  void clear_fault_cause() { fault_cause_ = false; }
+  void clear_fault_cause() {
+    fault_cause_ = false;
+    if (valve_) valve_->set_external_cause(false);
+  }
   void set_silent(bool silent) { silent_ = silent; }
   bool silent() const { return silent_; }
   // Power cycle. Off: nothing sent or heard, amplifier off (the holding brake closes). On: boots
@@ -94,6 +108,11 @@ class DriveNode {
   void power_on(std::int64_t now_ns, can::Bus& out);
   bool powered_off() const { return off_; }
   void add_encoder_offset(std::int64_t counts) { encoder_offset_ += counts; }
+  // Transducer failure (a valve's piston transducer input, or this encoder node's sensor): the
+  // reading freezes and the node reports it (EMCY 0x7300; a valve faults).
+  void set_transducer_failed(bool failed);
+  // The valve's profile half (nullptr unless options.valve).
+  const ValveDevice* valve() const { return valve_ ? &*valve_ : nullptr; }
   // Encoder fault: the index pulse stops (homing on it then fails).
   void set_index_pulse_lost(bool lost) { index_lost_ = lost; }
   // Whether 0x6064 is referenced to the shaft (absolute encoder, or homed).
@@ -130,8 +149,10 @@ class DriveNode {
   static std::uint32_t validate(void* self, const ObjectEntry& e, std::int64_t v);
   std::uint32_t validate_write(const ObjectEntry& e, std::int64_t v);
   void install_objects();
+  void install_communication_objects();
   void install_cia402_objects();
   void step_cia402(std::int64_t now_ns, double h, can::Bus& out);
+  void step_valve(std::int64_t now_ns, double h, can::Bus& out);
   void send(can::Bus& out, const can::CanFrame& f);
   void boot(std::int64_t now_ns, can::Bus& out, bool reset_application);
   void emcy(std::uint16_t code, std::uint8_t extra_register_bits, std::int64_t now_ns,
@@ -155,6 +176,8 @@ class DriveNode {
 
   DriveNodeOptions options_;
   AxisPlant& plant_;
+  std::optional<ValveDevice> valve_;
+  bool encoder_failed_ = false, encoder_reported_ = false;  // a CiA 406 node's sensor
   ObjectDictionary od_;
   SdoServer sdo_;
   cia402::DriveScaling scaling_;

@@ -21,6 +21,17 @@ using State5 = Eigen::Matrix<double, 5, 1>;
 
 }  // namespace
 
+double valve_command_under(const ValveFaults& f, const HydraulicServoParams& p, double command,
+                           double spool) {
+  if (f.saturated) return 1.0;
+  if (f.stuck) return p.spool_max > 0 ? spool / p.spool_max : 0.0;
+  return std::clamp(command, -1.0, 1.0);
+}
+
+double supply_pressure_under(const ValveFaults& f, const HydraulicServoParams& p) {
+  return f.supply_lost ? p.tank_pressure : p.supply_pressure;
+}
+
 HydraulicServoState hydraulic_centred_state(const HydraulicServoParams& p) {
   HydraulicServoState s;
   s.p1 = s.p2 = 0.5 * (p.supply_pressure + p.tank_pressure);

@@ -47,6 +47,17 @@ struct HydraulicServoInput {
   double external_force = 0.0;  // N, opposing +y
 };
 
+// The rig's valve faults (rig/sim/fault.hpp): saturated (the spool sticks fully open), stuck (it
+// stays where it is), supply lost (the pump or its line fails: P_s falls to tank pressure).
+struct ValveFaults {
+  bool saturated = false, stuck = false, supply_lost = false;
+};
+// The command the spool follows under the faults (spool: its position now, m).
+double valve_command_under(const ValveFaults& f, const HydraulicServoParams& p, double command,
+                           double spool);
+// The supply pressure the valve sees under the faults.
+double supply_pressure_under(const ValveFaults& f, const HydraulicServoParams& p);
+
 // The centred, balanced state (x = 0, P1 = P2 = (P_s + P_t)/2).
 HydraulicServoState hydraulic_centred_state(const HydraulicServoParams& p);
 

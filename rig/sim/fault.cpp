@@ -29,6 +29,12 @@ std::string_view to_string(FaultKind k) {
       return "valve_saturation";
     case FaultKind::kReboot:
       return "reboot";
+    case FaultKind::kSupplyLoss:
+      return "supply_loss";
+    case FaultKind::kValveStuck:
+      return "valve_stuck";
+    case FaultKind::kTransducerFailure:
+      return "transducer_failure";
   }
   return "?";
 }
@@ -89,9 +95,10 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
   f.text = std::string(text);
   const std::string_view kinds[] = {"drive_fault",  "silent",           "frame_loss",
                                     "frame_delay",  "bus_off",          "encoder_jump",
-                                    "locked_rotor", "valve_saturation", "reboot"};
+                                    "locked_rotor", "valve_saturation", "reboot",
+                                    "supply_loss",  "valve_stuck",      "transducer_failure"};
   bool known = false;
-  for (int i = 0; i < 9; ++i)
+  for (int i = 0; i < 12; ++i)
     if (parts[0] == kinds[i]) {
       f.kind = static_cast<FaultKind>(i);
       known = true;
@@ -99,7 +106,8 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
   if (!known)
     return fail(cat({"unknown fault '", parts[0],
                      "' (expected drive_fault, silent, frame_loss, frame_delay, bus_off, "
-                     "encoder_jump, locked_rotor, valve_saturation or reboot)"}));
+                     "encoder_jump, locked_rotor, valve_saturation, reboot, supply_loss, "
+                     "valve_stuck or transducer_failure)"}));
   // Which keys each kind takes (besides t and for), and which it needs.
   std::set<std::string> allowed = {"t", "for"}, required;
   switch (f.kind) {
@@ -111,6 +119,9 @@ std::optional<FaultSpec> parse_fault(std::string_view text, std::string* error) 
     case FaultKind::kLockedRotor:
     case FaultKind::kValveSaturation:
     case FaultKind::kReboot:
+    case FaultKind::kSupplyLoss:
+    case FaultKind::kValveStuck:
+    case FaultKind::kTransducerFailure:
       allowed.insert("node");
       required = {"node"};
       break;

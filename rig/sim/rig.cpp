@@ -116,7 +116,9 @@ DriveNode* Rig::find_node(std::uint8_t id) {
 void Rig::add_fault(const FaultSpec& f) {
   const bool needs_node = f.kind == FaultKind::kDriveFault || f.kind == FaultKind::kSilent ||
                           f.kind == FaultKind::kEncoderJump || f.kind == FaultKind::kLockedRotor ||
-                          f.kind == FaultKind::kValveSaturation || f.kind == FaultKind::kReboot;
+                          f.kind == FaultKind::kValveSaturation || f.kind == FaultKind::kReboot ||
+                          f.kind == FaultKind::kSupplyLoss || f.kind == FaultKind::kValveStuck ||
+                          f.kind == FaultKind::kTransducerFailure;
   if (needs_node && !find_node(f.node))
     throw std::invalid_argument("fault '" + f.text + "': no node " + std::to_string(f.node) +
                                 " on this rig");
@@ -175,6 +177,15 @@ void Rig::apply(const FaultSpec& f, bool begin) {
         n->power_off();
       else
         n->power_on(now_ns_, *tap_);
+      break;
+    case FaultKind::kSupplyLoss:
+      plant->set_supply_lost(begin);
+      break;
+    case FaultKind::kValveStuck:
+      plant->set_spool_stuck(begin);
+      break;
+    case FaultKind::kTransducerFailure:
+      n->set_transducer_failed(begin);
       break;
   }
 }
