@@ -19,6 +19,7 @@
 #include "drivers/canopen/scanner.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/canopen/sdo_client.hpp"
+#include "drivers/cia408/device_state.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 #include "tools/args.hpp"
 #include "tools/canopen_io.hpp"
@@ -361,6 +362,12 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
       n["device_type"] = hex(e.device_type, 8);
       n["profile"] = static_cast<double>(e.device_type & 0xFFFF);
       n["device_name"] = e.device_name;
+      n["device"] = std::string(canopen::device_kind(e.device_type));
+      if (e.has_status_word) {
+        n["status_word"] = hex(e.status_word, 4);
+        n["device_state"] =
+            std::string(cia408::to_string(cia408::decode_status_word(e.status_word)));
+      }
       if (e.has_identity) {
         json::Value id = json::Value::object();
         id["vendor"] = hex(e.vendor, 8);
@@ -376,16 +383,26 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
     out << json::dump(r) << "\n";
   } else {
     char line[256];
-    std::snprintf(line, sizeof line, "%4s  %-16s %-11s %-24s %-10s %-10s %-10s %-10s\n", "node",
-                  "nmt", "device type", "device name", "vendor", "product", "revision", "serial");
+    std::snprintf(line, sizeof line, "%4s  %-16s %-11s %-24s %-10s %-10s %-10s %-10s %s\n",
+                  "node", "nmt", "device type", "device name", "vendor", "product", "revision",
+                  "serial", "device");
     out << line;
     for (const auto& e : found) {
-      std::snprintf(line, sizeof line, "%4u  %-16s 0x%08X  %-24s %-10s %-10s %-10s %-10s\n", e.node,
-                    std::string(canopen::to_string(e.nmt)).c_str(), e.device_type,
+      // "valve (CiA 408) ACTIVE": the profile's kind, and a valve's device state.
+      char device[64];
+      std::snprintf(device, sizeof device, "%s (CiA %u)%s%s",
+                    std::string(canopen::device_kind(e.device_type)).c_str(),
+                    e.device_type & 0xFFFFu, e.has_status_word ? " " : "",
+                    e.has_status_word
+                        ? std::string(cia408::to_string(cia408::decode_status_word(e.status_word)))
+                              .c_str()
+                        : "");
+      std::snprintf(line, sizeof line, "%4u  %-16s 0x%08X  %-24s %-10s %-10s %-10s %-10s %s\n",
+                    e.node, std::string(canopen::to_string(e.nmt)).c_str(), e.device_type,
                     e.device_name.c_str(), e.has_identity ? hex(e.vendor, 8).c_str() : "-",
                     e.has_identity ? hex(e.product, 8).c_str() : "-",
                     e.has_identity ? hex(e.revision, 8).c_str() : "-",
-                    e.has_identity ? hex(e.serial, 8).c_str() : "-");
+                    e.has_identity ? hex(e.serial, 8).c_str() : "-", device);
       out << line;
       if (e.nmt == NmtState::kUnknown)
         out << "      note: no heartbeat heard (0x1017 = 0?); the node answers SDO, so it is "

@@ -61,3 +61,43 @@ drives:
           coulomb_friction: 200
           friction_velocity: 1.0e-3
         encoder: {counts_per_metre: 100000}
+
+# The valves on the CAN bus (config/canopen_loader.hpp; docs/hydraulics.md): one CiA 408 servo
+# valve per cylinder, node id = joint number, in spool position closed loop (the valve's own fast
+# spool loop; jointd closes the position loop on the piston transducer the valve reads, 0x6601:1,
+# 10 µm counts as the plants' linear scales). The two valves use different spool scales (16384 and
+# 10000 = 100 %), as makers do: the file says, nothing is assumed. jointsim serves them with the
+# hydraulic arm of `drives: plants:` above; `jointd --check-config` budgets the bus.
+canopen:
+  cycle_rate: 500
+  buses:
+    - name: can0
+      uri: udp://127.0.0.1:15001?local=15000
+      master_heartbeat: 0.01
+      drives:
+        - name: lift
+          node: 1
+          device_type: 0x00010198
+          heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
+          valve:
+            control_mode: spool_closed_loop
+            spool_full_scale: 16384
+            transducer: {counts_per_metre: 100000}
+          rpdo:
+            - {number: 1, transmission_type: 1, map: [device_control_word, spool_set_point]}
+          tpdo:
+            - {number: 1, transmission_type: 1,
+               map: [device_status_word, spool_actual, axis_position_actual]}
+        - name: reach
+          node: 2
+          device_type: 0x00010198
+          heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
+          valve:
+            control_mode: spool_closed_loop
+            spool_full_scale: 10000
+            transducer: {counts_per_metre: 100000}
+          rpdo:
+            - {number: 1, transmission_type: 1, map: [device_control_word, spool_set_point]}
+          tpdo:
+            - {number: 1, transmission_type: 1,
+               map: [device_status_word, spool_actual, axis_position_actual]}

@@ -149,4 +149,19 @@ std::string hex_text(std::uint32_t v, int digits) {
   return b;
 }
 
+std::string_view device_kind(std::uint32_t device_type) {
+  switch (device_type & 0xFFFF) {
+    case 401:
+      return "I/O module";
+    case 402:
+      return "drive";
+    case 406:
+      return "encoder";
+    case 408:
+      return "valve";
+    default:
+      return "device";
+  }
+}
+
 }  // namespace jointd::canopen

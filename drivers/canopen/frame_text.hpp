@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "drivers/can/can_frame.hpp"
 
@@ -16,5 +17,8 @@ std::string raw_frame_text(const can::CanFrame& f);
 
 // "0x0000ABCD": a CANopen word (index, COB-ID, device type) as people write them.
 std::string hex_text(std::uint32_t v, int digits);
+// What a device profile (0x1000 low word) is: "drive" (CiA 402), "valve" (408), "encoder" (406),
+// "I/O module" (401), else "device".
+std::string_view device_kind(std::uint32_t device_type);
 
 }  // namespace jointd::canopen

@@ -5,6 +5,7 @@
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/canopen/heartbeat.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
+#include "drivers/cia408/objects.hpp"
 
 namespace jointd::canopen {
 
@@ -32,10 +33,12 @@ void Scanner::on_frame(const can::CanFrame& f, std::int64_t now_ns) {
 }
 
 void Scanner::step(std::int64_t now_ns, can::Bus& bus) {
-  static constexpr std::uint16_t kIndex[6] = {0x1000, 0x1008, 0x1018, 0x1018, 0x1018, 0x1018};
-  static constexpr std::uint8_t kSub[6] = {0, 0, 1, 2, 3, 4};
+  static constexpr int kDone = 7;
+  static constexpr std::uint16_t kIndex[kDone] = {0x1000, 0x1008, 0x1018, 0x1018,
+                                                  0x1018, 0x1018, 0x6041};
+  static constexpr std::uint8_t kSub[kDone] = {0, 0, 1, 2, 3, 4, 0};
   for (Node& n : nodes_) {
-    if (n.absent || n.step >= 6) continue;
+    if (n.absent || n.step >= kDone) continue;
     if (!n.started) {
       n.sdo.upload(kIndex[n.step], kSub[n.step], now_ns);
       n.started = true;
@@ -71,6 +74,10 @@ void Scanner::step(std::int64_t now_ns, can::Bus& bus) {
             case 5:
               n.entry.serial = v;
               break;
+            case 6:
+              n.entry.status_word = static_cast<std::uint16_t>(v);
+              n.entry.has_status_word = true;
+              break;
             default:
               break;
           }
@@ -84,9 +91,11 @@ void Scanner::step(std::int64_t now_ns, can::Bus& bus) {
           if (n.step == 2) n.step = 5;  // no identity object: skip the other subs
         }
         ++n.step;
+        // Only a valve is asked for its device status word (its state names it in the scan).
+        if (n.step == 6 && (n.entry.device_type & 0xFFFF) != cia408::kProfile) n.step = kDone;
         n.sdo.reset();
         n.started = false;
-        if (n.step < 6) {
+        if (n.step < kDone) {
           n.sdo.upload(kIndex[n.step], kSub[n.step], now_ns);
           n.started = true;
         }
@@ -97,7 +106,7 @@ void Scanner::step(std::int64_t now_ns, can::Bus& bus) {
   }
   bus.flush();
   bool all = true;
-  for (const Node& n : nodes_) all = all && (n.absent || n.step >= 6);
+  for (const Node& n : nodes_) all = all && (n.absent || n.step >= kDone);
   if (all && done_at_ns_ < 0) done_at_ns_ = now_ns;
   if (done_at_ns_ >= 0 && now_ns - done_at_ns_ >= options_.listen_ns) listening_done_ = true;
 }

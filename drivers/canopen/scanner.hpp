@@ -1,6 +1,7 @@
 // Finds the nodes on a bus for commissioning (jointctl canopen scan): asks every candidate node
 // for 0x1000 by SDO at once; the nodes that answer are then read for 0x1008 device name and the
-// 0x1018 identity. NMT state comes from the heartbeats heard meanwhile. Absent nodes simply time
+// 0x1018 identity, and a CiA 408 valve (0x1000 low word 408) for its device status word 0x6041
+// (its device state machine's state, drivers/cia408/device_state.hpp). NMT state comes from the heartbeats heard meanwhile. Absent nodes simply time
 // out (one SDO timeout, no retries by default). A state machine driven by frames and time.
 #pragma once
 
@@ -27,6 +28,8 @@ struct ScanEntry {
   std::string device_name;
   bool has_identity = false;
   std::uint32_t vendor = 0, product = 0, revision = 0, serial = 0;
+  bool has_status_word = false;  // read (a CiA 408 valve)
+  std::uint16_t status_word = 0;
   std::string notes;  // objects that could not be read, and why
 };
 
@@ -44,7 +47,7 @@ class Scanner {
   struct Node {
     ScanEntry entry;
     SdoClient sdo;
-    int step = 0;  // 0 device type, 1 name, 2..5 identity, 6 done
+    int step = 0;  // 0 device type, 1 name, 2..5 identity, 6 status word (valves), 7 done
     bool present = false, absent = false, started = false;
   };
   ScanOptions options_;

@@ -60,15 +60,29 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
   std::optional<config::PlantConfig> arm_config;
   const YAML::Node root = YAML::LoadFile(file);
   std::optional<transmission::Transmission> train;
+  bool any_valve = false;
+  for (const auto& bus_valves : config_.canopen.valves)
+    for (const auto& v : bus_valves) any_valve = any_valve || v.has_value();
+  std::optional<config::PlantConfig> hydraulic_config;
   if (root.IsMap() && root["drives"] && root["drives"]["plants"]) {
     arm_config = config::load_plant_config(file, &arm_model_);
-    for (const auto& a : arm_config->axes)
-      if (a.kind != config::PlantKind::kElectric)
-        throw std::invalid_argument(
-            "joint '" + a.joint +
-            "' is hydraulic; the rig serves electric arm plants only (so far)");
-    train = config::load_transmission(file, arm_model_);
-    notes_.push_back("arm plant: the file's drives: plants:");
+    std::size_t hydraulic = 0;
+    for (const auto& a : arm_config->axes) hydraulic += a.kind == config::PlantKind::kHydraulic;
+    if (hydraulic == arm_config->axes.size()) {
+      hydraulic_config = std::move(arm_config);
+      arm_config.reset();
+      notes_.push_back("hydraulic arm plant: the file's drives: plants:");
+    } else if (hydraulic > 0) {
+      throw std::invalid_argument(
+          "drives: plants: mixes electric and hydraulic axes; the rig couples all-electric or "
+          "all-hydraulic arms only (a mixed arm: give each drive its plant in rig: drives:)");
+    } else {
+      train = config::load_transmission(file, arm_model_);
+      notes_.push_back("arm plant: the file's drives: plants:");
+    }
+  } else if (root.IsMap() && root["joints"] && any_valve) {
+    notes_.push_back(
+        "valves on the bus and no drives: plants: every drive turns its own plant (rig: drives:)");
   } else if (root.IsMap() && root["joints"]) {
     arm_model_ = config::load_robot_model(file);
     train = config::load_transmission(file, arm_model_);
@@ -80,6 +94,14 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
           "bare motor (rig: drives: sizes them)");
       train.reset();
     }
+  }
+  if (hydraulic_config) {
+    hydraulic_plant_ = std::make_unique<HydraulicArmPlant>(arm_model_);
+    config::apply_plant_config(*hydraulic_config, *hydraulic_plant_);
+    hydraulic_plant_->substep = hydraulic_config->substep;
+    hydraulic_axes_ = std::make_unique<HydraulicArmAxes>(
+        *hydraulic_plant_,
+        make_hydraulic_arm_state(*hydraulic_plant_, VectorJ::Zero(arm_model_.nq)));
   }
   if (arm_config) {
     arm_plant_ = std::make_unique<ArmPlant>(arm_model_);
@@ -105,14 +127,64 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
     return -1;
   };
 
+  // The joint a valve is named for, on the hydraulic arm.
+  const auto hydraulic_axis_of = [&](const std::string& name) -> int {
+    if (!hydraulic_config) return -1;
+    for (std::size_t i = 0; i < hydraulic_config->axes.size(); ++i)
+      if (hydraulic_config->axes[i].joint == name) return static_cast<int>(i);
+    return -1;
+  };
+
   int arm_bus = -1;
+  bool hydraulic_shared = false;
   for (std::size_t b = 0; b < config_.canopen.buses.size(); ++b) {
     const auto& bc = config_.canopen.buses[b];
     rigs_.push_back(std::make_unique<Rig>(*buses[b], RigOptions{config_.step_s, 1 + b}));
     Rig& rig = *rigs_.back();
+    const auto& valves = config_.canopen.valves[b];
+    // Encoder nodes of the valves' transducers: served after their valve, on its plant.
+    const auto transducer_of = [&](std::uint8_t id) -> std::optional<std::size_t> {
+      for (std::size_t k = 0; k < valves.size(); ++k)
+        if (valves[k] && valves[k]->transducer.source == cia408::TransducerSource::kNode &&
+            valves[k]->transducer.node == id)
+          return k;
+      return std::nullopt;
+    };
+    std::vector<std::pair<std::uint8_t, AxisPlant*>> valve_plants;  // node id → its cylinder
     for (const config::RigDrive& d : config_.drives) {
       if (d.bus != b) continue;
       const auto& node = bc.nodes[d.node];
+      if (transducer_of(node.id)) continue;
+      if (const auto& vc = valves[d.node]) {
+        DriveNodeOptions o;
+        o.node = node.id;
+        o.device_type = node.expected_device_type.value_or(0x00010198);
+        o.device_name = "jointsim valve " + node.name;
+        o.serial = node.id;
+        o.cia402 = false;
+        ValveDeviceOptions vo;
+        vo.scaling = vc->scaling;
+        vo.transducer = vc->transducer.source == cia408::TransducerSource::kValve;
+        o.valve = vo;
+        if (const int axis = hydraulic_axis_of(node.name); axis >= 0) {
+          valve_plants.emplace_back(node.id, &hydraulic_axes_->axis(axis));
+          rig.add_node(o, hydraulic_axes_->axis(axis));
+          if (!hydraulic_shared) {
+            rig.add_shared_plant(*hydraulic_axes_);
+            hydraulic_shared = true;
+          }
+          continue;
+        }
+        if (d.plant != config::RigDrive::Plant::kHydraulic)
+          throw std::invalid_argument(
+              "valve " + node.name + " (node " + std::to_string(node.id) +
+              ") needs a cylinder: name it for a joint of drives: plants: (all hydraulic) or give "
+              "it rig: drives: - plant: hydraulic");
+        auto plant = std::make_unique<HydraulicAxis>(d.hydraulic);
+        valve_plants.emplace_back(node.id, plant.get());
+        rig.add_node(o, std::move(plant));
+        continue;
+      }
       const auto& dc = config_.canopen.drives[b][d.node];
       DriveNodeOptions o;
       o.node = node.id;
@@ -163,6 +235,23 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
       else
         plant = std::make_unique<DcMotorAxis>(d.motor, d.current_loop, d.load_torque);
       rig.add_node(o, std::move(plant));
+    }
+    for (const config::RigDrive& d : config_.drives) {
+      if (d.bus != b) continue;
+      const auto& node = bc.nodes[d.node];
+      const auto k = transducer_of(node.id);
+      if (!k) continue;
+      AxisPlant* cylinder = nullptr;
+      for (const auto& [id, p] : valve_plants)
+        if (id == bc.nodes[*k].id) cylinder = p;
+      DriveNodeOptions o;
+      o.node = node.id;
+      o.device_type = node.expected_device_type.value_or(0x00010196);
+      o.device_name = "jointsim transducer " + node.name;
+      o.serial = node.id;
+      o.cia402 = false;
+      o.position_encoder = valves[*k]->scaling;
+      rig.add_node(o, *cylinder);
     }
   }
   // Faults name nodes; each goes to the bus that has the node (wire faults to every bus).

@@ -2,6 +2,12 @@
 // the drives named after the arm's joints (or motors) sharing one coupled arm plant (the chain's
 // dynamics through the file's transmission), the others on single-axis plants; faults placed
 // on the bus that has their node. Used by jointsim and by jointd's in-process rig.
+// A node with a `valve:` key is a CiA 408 valve: on a file whose `drives: plants:` are all
+// hydraulic the valves named after joints share one hydraulic arm (HydraulicArmAxes: the
+// cylinders drive the chain under gravity); otherwise each valve drives its own cylinder from
+// `rig: drives: - plant: hydraulic` (a mixed arm: valves and CiA 402 drives side by side, each
+// on its own plant). A valve whose transducer is a separate node makes that node a CiA 406
+// encoder watching the valve's cylinder.
 #pragma once
 
 #include <memory>
@@ -12,6 +18,7 @@
 #include "kinematics/model.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "rig/node/arm_axes.hpp"
+#include "rig/node/hydraulic_arm_axes.hpp"
 #include "rig/plants/arm_plant.hpp"
 #include "rig/sim/fault.hpp"
 #include "rig/sim/rig.hpp"
@@ -34,6 +41,8 @@ class ConfiguredRig {
   double cycle() const;
   // The coupled arm (null when the drives turn bare motors: not every joint has a drive).
   const ArmAxes* arm() const { return arm_axes_.get(); }
+  // The hydraulic arm (null unless every plant of drives: plants: is hydraulic): true pistons.
+  const HydraulicArmAxes* hydraulic_arm() const { return hydraulic_axes_.get(); }
   // Where the plants came from (the file's drives: plants:, or derived from it), for the journal.
   const std::vector<std::string>& notes() const { return notes_; }
 
@@ -43,6 +52,8 @@ class ConfiguredRig {
   std::unique_ptr<transmission::Transmission> drive_train_;
   std::unique_ptr<ArmPlant> arm_plant_;
   std::unique_ptr<ArmAxes> arm_axes_;
+  std::unique_ptr<HydraulicArmPlant> hydraulic_plant_;
+  std::unique_ptr<HydraulicArmAxes> hydraulic_axes_;
   std::vector<std::unique_ptr<Rig>> rigs_;
   std::vector<std::string> notes_;
 };
