@@ -47,6 +47,12 @@ jointd_test(test_drivers_cia402
   cia402/drive_test.cpp
   LIBS jointd_drivers_test_support)
 
+jointd_test(test_drivers_cia408
+  cia408/device_state_test.cpp
+  cia408/scaling_test.cpp
+  cia408/valve_test.cpp
+  LIBS jointd_drivers)
+
 jointd_test(test_drivers_tshark trace/tshark_decode_test.cpp LIBS jointd_drivers_test_support)
 
 # jointctl canopen end to end (needs the jointctl framework from tools/).
