@@ -189,3 +189,122 @@ TEST(CanopenLoader, RawPdoEntryIndicesAreHexAsOnTheCommandLine) {
 
 }  // namespace
 }  // namespace jointd::config
+
+namespace jointd::config {
+namespace {
+
+const char* kValves = R"(
+canopen:
+  cycle_rate: 500
+  buses:
+    - name: can0
+      uri: loopback://can0
+      drives:
+        - name: lift
+          node: 1
+          device_type: 0x00010198
+          valve:
+            control_mode: spool_open_loop
+            spool_full_scale: 10000
+            hold_spool: -0.02
+            transducer: {counts_per_metre: 100000, zero: 50000}
+          rpdo: [{number: 1, map: [device_control_word, spool_set_point]}]
+          tpdo: [{number: 1, map: [device_status_word, spool_actual, axis_position_actual]}]
+        - name: reach
+          node: 2
+          device_type: 0x00010198
+          valve:
+            control_mode: spool_closed_loop
+            spool_full_scale: 16384
+            set_point: "0x2100:1/16s"
+            transducer: {counts_per_metre: 20000, node: 12}
+          rpdo: [{number: 1, map: [device_control_word, "0x2100:1/16s"]}]
+          tpdo: [{number: 1, map: [device_status_word]}]
+        - name: reach_scale
+          node: 12
+          device_type: 0x00010196
+          tpdo: [{number: 1, map: [position_value]}]
+)";
+
+TEST(CanopenLoader, ReadsValvesWithTheirModeScaleAndEntries) {
+  const CanopenConfig c = load_canopen_string(kValves, "robot.yaml");
+  ASSERT_EQ(c.valves.size(), 1u);
+  ASSERT_EQ(c.valves[0].size(), 3u);
+  ASSERT_TRUE(c.valves[0][0] && c.valves[0][1]);
+  EXPECT_FALSE(c.valves[0][2]) << "the encoder is not a valve";
+  const cia408::ValveConfig& lift = *c.valves[0][0];
+  EXPECT_EQ(lift.mode, cia408::ControlMode::kSpoolOpenLoop);
+  EXPECT_EQ(lift.scaling.spool_full_scale, 10000);
+  EXPECT_EQ(lift.scaling.counts_per_unit, 100000);
+  EXPECT_EQ(lift.scaling.zero_counts, 50000);
+  EXPECT_DOUBLE_EQ(lift.hold_spool, -0.02);
+  EXPECT_EQ(lift.transducer.source, cia408::TransducerSource::kValve);
+  EXPECT_EQ(lift.transducer.entry.index, 0x6601);
+  // Its boot writes: the PDO maps' objects by the valve table's names, then the profile's.
+  const auto& n = c.buses[0].nodes[0];
+  EXPECT_EQ(n.rpdos[0].entries[1].index, 0x6300);
+  EXPECT_EQ(n.rpdos[0].entries[1].sub, 1);
+  EXPECT_EQ(pdo_entry_name(n.tpdos[0].entries[2]), "axis_position_actual");
+  ASSERT_EQ(n.extra_writes.size(), 3u);
+  EXPECT_EQ(n.extra_writes[1].index, 0x6043);
+  EXPECT_EQ(n.extra_writes[1].data, std::vector<std::uint8_t>{1});
+  EXPECT_EQ(n.extra_writes[2].data, (std::vector<std::uint8_t>{0x38, 0xFF})) << "-200 of 10000";
+  const cia408::ValveConfig& reach = *c.valves[0][1];
+  EXPECT_EQ(reach.set_point.index, 0x2100) << "a vendor object as the set point";
+  EXPECT_EQ(reach.transducer.source, cia408::TransducerSource::kNode);
+  EXPECT_EQ(reach.transducer.node, 12);
+  EXPECT_EQ(reach.transducer.entry.index, 0x6004);
+  // The bus budget counts the valves' and the encoder's PDOs like any node's.
+  const auto budget = canopen::compute_bus_budget(c.buses[0], c.cycle_rate_hz);
+  int pdo_lines = 0;
+  for (const auto& l : budget.lines) pdo_lines += l.what.find("PDO") != std::string::npos;
+  EXPECT_EQ(pdo_lines, 5);
+}
+
+TEST(CanopenLoader, RefusesBadValvesWithTheirPlaceAndTheNearestName) {
+  const auto edited = [](std::string from, std::string to) {
+    std::string s = kValves;
+    const std::size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  const struct {
+    std::string yaml, expected;
+  } cases[] = {
+      {edited("spool_open_loop", "spool_closed_lop"),
+       "robot.yaml:12:27: canopen.buses[0].drives[0].valve.control_mode: expected one of "
+       "'spool_open_loop' 'spool_closed_loop' 'axis_position' (did you mean "
+       "'spool_closed_loop'?), found 'spool_closed_lop'"},
+      {edited("spool_full_scale: 10000", "spool_full_scale: 40000"),
+       "robot.yaml:13:31: canopen.buses[0].drives[0].valve.spool_full_scale: expected an "
+       "integer in [1, 32767]"},
+      {edited("            spool_full_scale: 10000\n", ""),
+       "canopen.buses[0].drives[0].valve: expected a key 'spool_full_scale'"},
+      {edited("hold_spool: -0.02", "hold_spool: 2"), "valve.hold_spool: expected a number in"},
+      {edited("[device_control_word, spool_set_point]", "[device_control_word]"),
+       "robot.yaml:12:13: canopen.buses[0].drives[0].valve: expected the valve's set point "
+       "spool_set_point in an rpdo map, found not mapped"},
+      {edited("spool_actual, axis_position_actual", "spool_actual"),
+       "drives[0].valve.transducer: expected the transducer position axis_position_actual in a "
+       "tpdo map of the valve, found not mapped"},
+      {edited("node: 12}", "node: 13}"),
+       "drives[1].valve.transducer: expected an encoder node on bus can0, found no node 13"},
+      {edited("map: [position_value]", "map: [statusword]"),
+       "expected the transducer position position_value in a tpdo map of reach_scale (node 12)"},
+      {edited("{counts_per_metre: 100000, zero: 50000}", "{zero: 50000}"),
+       "valve.transducer: expected counts_per_metre (a cylinder) or counts_per_rad"},
+      {edited("control_mode: spool_closed_loop", "control_mode: axis_position"),
+       "expected the transducer on the valve in axis_position mode"},
+      {edited("counts_per_metre: 100000,", "counts_per_metre: 100000, countz: 1,"),
+       "unknown key 'countz'"},
+      {edited("device_type: 0x00010196", "device_type: 0x00010196\n          valve: {}"),
+       "drives[2].valve: expected a valve: key on a CiA 408 device only"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = problems_of(c.yaml);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.expected << "\n--- got:\n" << e;
+  }
+}
+
+}  // namespace
+}  // namespace jointd::config
