@@ -1,6 +1,9 @@
 // jointsim as a separate process on udp://127.0.0.1, met by the drivers library in this process:
 // the scanner finds its drives (0x1000 low word 0x0192), the boot sequence and the master run
 // them in CSP, an injected fault shows up as EMCY, SIGTERM stops it cleanly; bad arguments exit 2.
+// The hydraulic arm's CiA 408 valves: scanned by profile and device state, booted from the robot
+// file, driven through the device state machine by cia408::Valve, a supply loss seen as EMCY, the
+// fail-safe spool once the master falls silent, and the trace decoded by tshark.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -16,12 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "config/canopen_loader.hpp"
 #include "config/robot_loader.hpp"
 #include "drivers/can/udp_bus.hpp"
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "drivers/cia402/drive.hpp"
+#include "drivers/cia408/valve.hpp"
+#include "drivers/trace/trace_recorder.hpp"
 #include "tests/rig/support/rig_harness.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cycle_clock.hpp"
@@ -350,6 +356,182 @@ TEST(JointsimProcess, RealtimeModeServesAndStopsOnSigterm) {
   EXPECT_NEAR(period, 0.020, 0.005);
   kill(sim.pid, SIGTERM);
   EXPECT_EQ(sim.wait_exit(5), 0);
+}
+
+}  // namespace
+}  // namespace jointd::rig
+
+namespace jointd::rig {
+namespace {
+
+std::string run_command(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  *status = pclose(p);
+  return out;
+}
+
+// An SDO upload over the bus in wall time (nullopt when it failed).
+std::optional<std::uint32_t> upload(can::Bus& bus, std::uint8_t node, std::uint16_t index,
+                                    std::uint8_t sub) {
+  canopen::SdoClient sdo(node, canopen::SdoTiming{200'000'000, 2});
+  sdo.upload(index, sub, mono_ns());
+  const std::int64_t end = mono_ns() + 3'000'000'000;
+  while (sdo.busy() && mono_ns() < end) {
+    can::CanFrame f;
+    while (sdo.poll(mono_ns(), &f)) bus.send(f);
+    bus.flush();
+    usleep(1000);
+    while (bus.receive(f, mono_ns()) == can::BusResult::kOk) sdo.on_frame(f, mono_ns());
+  }
+  if (sdo.state() != canopen::SdoState::kDone) return std::nullopt;
+  return sdo.data_u32();
+}
+
+TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
+  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/hydraulic2.yaml";
+  const int sim_port = 26171, client_port = 26172;
+  Child sim;
+  ASSERT_TRUE(sim.start({kJointsim, "--config", file, "--bus", uri(client_port, sim_port),
+                         "--fault", "supply_loss:node=2:t=2.5"}));
+  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
+  EXPECT_NE(sim.err.find("serving nodes 1,2"), std::string::npos) << sim.err;
+  auto raw = client_bus(sim_port, client_port);
+  ASSERT_TRUE(raw);
+  const std::string pcap = std::string(JOINTD_BINARY_DIR) + "/jointsim_hydraulic2.pcap";
+  trace::TraceRecorder rec;
+  {
+    trace::TraceOptions o;
+    o.pcap_path = pcap;
+    std::string e;
+    ASSERT_TRUE(rec.start(o, &e)) << e;
+  }
+  trace::TracingBus bus(*raw, rec);
+
+  // The scan names both by profile 408 and device state (INIT: nobody has enabled them).
+  {
+    canopen::ScanOptions so;
+    so.nodes = {1, 2, 3};
+    so.timing = {200'000'000, 0};
+    canopen::Scanner scanner(so);
+    const std::int64_t end = mono_ns() + 5'000'000'000;
+    while (!scanner.finished() && mono_ns() < end) {
+      can::CanFrame f;
+      while (bus.receive(f, mono_ns()) == can::BusResult::kOk) scanner.on_frame(f, mono_ns());
+      scanner.step(mono_ns(), bus);
+      bus.flush();
+      usleep(1000);
+    }
+    const auto found = scanner.results();
+    ASSERT_EQ(found.size(), 2u) << sim.err;
+    for (const auto& e : found) {
+      EXPECT_EQ(e.device_type, 0x00010198u);
+      ASSERT_TRUE(e.has_status_word) << int(e.node);
+      EXPECT_EQ(cia408::decode_status_word(e.status_word), cia408::DeviceState::kInit);
+    }
+  }
+
+  // Boot from the robot file's canopen: section; the valves' settings are its valves[][].
+  config::CanopenConfig cc = config::load_canopen(file);
+  canopen::BusConfig cfg = cc.buses[0];
+  boot_timeouts(cfg);
+  {
+    const std::string report = boot_all(cfg, bus);
+    ASSERT_TRUE(report.empty()) << report << sim.err;
+  }
+  canopen::Master master(cfg, bus, 0.002);
+  std::vector<cia408::Valve> valves;
+  for (std::size_t i = 0; i < 2; ++i) {
+    valves.emplace_back(*cc.valves[0][i]);
+    std::string e;
+    ASSERT_TRUE(valves[i].bind(master.slots(i), nullptr, &e)) << e;
+  }
+  // ACTIVE, then the lift's spool open 5 % for a while: its transducer reads it rising.
+  double start_lift = 0, last_lift = 0;
+  int active_cycles = 0;
+  bool supply_emcy = false;
+  cia408::DeviceState reach_state = cia408::DeviceState::kNotReady;
+  test::CycleClock clock(2'000'000);
+  int emcy_cycle = -1;  // when the supply EMCY came; the status follows within a few cycles
+  for (int cycle = 0; cycle < 1500 && !(emcy_cycle >= 0 && cycle > emcy_cycle + 50); ++cycle) {
+    const std::int64_t now = clock.wait();
+    master.process_rx(now);
+    const auto lift = valves[0].read(master.feedback(0));
+    const bool active = lift.state == cia408::DeviceState::kActive;
+    if (active && active_cycles++ == 0) start_lift = lift.position;
+    const double spool = active && active_cycles < 300 ? 0.05 : 0.0;
+    valves[0].write({cia408::ValveRequest::kActive, spool, 0}, master.feedback(0),
+                    master.command(0));
+    valves[1].write({cia408::ValveRequest::kActive, 0.0, 0}, master.feedback(1),
+                    master.command(1));
+    reach_state = valves[1].read(master.feedback(1)).state;
+    last_lift = lift.position;
+    for (std::size_t k = 0; k < master.emcy_log_size(); ++k) {
+      const auto& m = master.emcy_log(k);
+      supply_emcy |= m.node == 2 && m.error_code == cia408::emcy_code::kSupplyPressure;
+    }
+    if (supply_emcy && emcy_cycle < 0) emcy_cycle = cycle;
+    master.send_cycle(now);
+  }
+  EXPECT_GT(active_cycles, 300) << sim.err;
+  EXPECT_GT(last_lift - start_lift, 0.005) << "the lift rose on 5 % spool";
+  EXPECT_TRUE(supply_emcy) << "EMCY 0xFF01 from the reach's valve";
+  EXPECT_EQ(reach_state, cia408::DeviceState::kFaultDisabled);
+
+  // The master dies (nothing more sent): the lift's valve, watching its heartbeat (0.2 s),
+  // puts the spool fail-safe (centre) in FAULT_DISABLED.
+  const std::int64_t silent = mono_ns();
+  std::optional<std::uint32_t> status;
+  while (mono_ns() - silent < 3'000'000'000) {
+    status = upload(bus, 1, 0x6041, 0);
+    if (status && cia408::decode_status_word(static_cast<std::uint16_t>(*status)) ==
+                      cia408::DeviceState::kFaultDisabled)
+      break;
+    usleep(20'000);
+  }
+  ASSERT_TRUE(status);
+  EXPECT_EQ(cia408::decode_status_word(static_cast<std::uint16_t>(*status)),
+            cia408::DeviceState::kFaultDisabled);
+  EXPECT_GE(mono_ns() - silent, 150'000'000) << "not before the heartbeat timeout";
+  usleep(50'000);
+  const auto spool = upload(bus, 1, 0x6301, 1);
+  ASSERT_TRUE(spool);
+  EXPECT_LT(std::abs(static_cast<std::int16_t>(*spool)), 16) << "spool centred (of 16384)";
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(sim.wait_exit(5), 0);
+  rec.stop();
+  EXPECT_EQ(rec.dropped(), 0u);
+
+  // Wireshark's CANopen dissector reads the whole hydraulic boot and the cycles cleanly.
+  int st = 0;
+  run_command("command -v tshark >/dev/null 2>&1", &st);
+  if (st != 0) GTEST_SKIP() << "tshark not installed (scripts/deps.sh installs it)";
+  const std::string out = run_command("tshark -r '" + pcap +
+                                          "' -d \"can.subdissector,canopen\" -T fields -e "
+                                          "_ws.col.Protocol -e _ws.col.Info -e _ws.malformed 2>&1",
+                                      &st);
+  ASSERT_EQ(st, 0) << out.substr(0, 2000);
+  EXPECT_EQ(out.find("Malformed"), std::string::npos) << out.substr(0, 4000);
+  int pdo = 0, sdo = 0, sync = 0, emcy = 0, nmt = 0;
+  for (std::size_t pos = 0; pos < out.size();) {
+    const std::size_t nl = out.find('\n', pos);
+    const std::string line = out.substr(pos, nl == std::string::npos ? nl : nl - pos);
+    pos = nl == std::string::npos ? out.size() : nl + 1;
+    pdo += line.find("PDO") != std::string::npos;
+    sdo += line.find("SDO") != std::string::npos;
+    sync += line.find("SYNC") != std::string::npos;
+    emcy += line.find("EMCY") != std::string::npos;
+    nmt += line.find("NMT:") != std::string::npos;
+  }
+  EXPECT_GT(pdo, 1000);
+  EXPECT_GT(sdo, 40);
+  EXPECT_GT(sync, 500);
+  EXPECT_GE(emcy, 2) << "the supply loss and the heartbeat loss";
+  EXPECT_GE(nmt, 2);
 }
 
 }  // namespace
