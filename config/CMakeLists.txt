@@ -20,5 +20,5 @@ target_link_libraries(jointd_plant_config PUBLIC jointd_robot_config jointd_rig_
 # The rig's config (rig/ is added after config/; the target name resolves at generate time).
 if(EXISTS ${PROJECT_SOURCE_DIR}/rig/plants/CMakeLists.txt)
   jointd_library(jointd_rig_config rig_loader.cpp)
-  target_link_libraries(jointd_rig_config PUBLIC jointd_canopen_config jointd_rig_plants)
+  target_link_libraries(jointd_rig_config PUBLIC jointd_canopen_config jointd_plant_config jointd_rig_plants)
 endif()

@@ -51,32 +51,6 @@ rig::EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
   return e;
 }
 
-rig::HydraulicServoParams read_hydraulic(const YamlNode& n) {
-  MapReader m(n);
-  rig::HydraulicServoParams p;
-  p.supply_pressure = m.required("supply_pressure").positive();
-  if (auto v = m.optional("tank_pressure")) p.tank_pressure = v->non_negative();
-  p.valve_coefficient = m.required("valve_coefficient").positive();
-  p.spool_max = m.required("spool_max").positive();
-  if (auto v = m.optional("spool_time_constant")) p.spool_time_constant = v->non_negative();
-  p.bulk_modulus = m.required("bulk_modulus").positive();
-  p.piston_area = m.required("piston_area").positive();
-  p.stroke = m.required("stroke").positive();
-  p.dead_volume = m.required("dead_volume").positive();
-  if (auto v = m.optional("leakage")) p.leakage = v->non_negative();
-  p.mass = m.required("mass").positive();
-  if (auto v = m.optional("viscous_friction")) p.viscous_friction = v->non_negative();
-  if (auto v = m.optional("coulomb_friction")) p.coulomb_friction = v->non_negative();
-  if (auto v = m.optional("friction_velocity")) p.friction_velocity = v->positive();
-  if (auto v = m.optional("laminar_pressure")) p.laminar_pressure = v->positive();
-  if (p.tank_pressure >= p.supply_pressure) {
-    m.required("tank_pressure")
-        .problem("tank_pressure < supply_pressure", std::to_string(p.tank_pressure));
-  }
-  m.finish();
-  return p;
-}
-
 AxisPlantConfig read_axis(const YamlNode& n, const kin::Model& model, std::size_t index) {
   MapReader m(n);
   AxisPlantConfig a;
@@ -150,6 +124,32 @@ PlantConfig load_impl(const std::optional<YAML::Node>& root, Diagnostics& diag,
 }
 
 }  // namespace
+
+rig::HydraulicServoParams read_hydraulic(const YamlNode& n) {
+  MapReader m(n);
+  rig::HydraulicServoParams p;
+  p.supply_pressure = m.required("supply_pressure").positive();
+  if (auto v = m.optional("tank_pressure")) p.tank_pressure = v->non_negative();
+  p.valve_coefficient = m.required("valve_coefficient").positive();
+  p.spool_max = m.required("spool_max").positive();
+  if (auto v = m.optional("spool_time_constant")) p.spool_time_constant = v->non_negative();
+  p.bulk_modulus = m.required("bulk_modulus").positive();
+  p.piston_area = m.required("piston_area").positive();
+  p.stroke = m.required("stroke").positive();
+  p.dead_volume = m.required("dead_volume").positive();
+  if (auto v = m.optional("leakage")) p.leakage = v->non_negative();
+  p.mass = m.required("mass").positive();
+  if (auto v = m.optional("viscous_friction")) p.viscous_friction = v->non_negative();
+  if (auto v = m.optional("coulomb_friction")) p.coulomb_friction = v->non_negative();
+  if (auto v = m.optional("friction_velocity")) p.friction_velocity = v->positive();
+  if (auto v = m.optional("laminar_pressure")) p.laminar_pressure = v->positive();
+  if (p.tank_pressure >= p.supply_pressure) {
+    m.required("tank_pressure")
+        .problem("tank_pressure < supply_pressure", std::to_string(p.tank_pressure));
+  }
+  m.finish();
+  return p;
+}
 
 std::optional<PlantConfig> read_plant_config(const YamlNode& root, const kin::Model& model) {
   if (!root.is_map() || !root.raw()["drives"]) return std::nullopt;

@@ -57,6 +57,10 @@ struct PlantConfig {
   std::vector<AxisPlantConfig> axes;
 };
 
+// One `hydraulic:` map (the keys above; required: supply_pressure, valve_coefficient, spool_max,
+// bulk_modulus, piston_area, stroke, dead_volume, mass). Also read for rig: drives: entries.
+rig::HydraulicServoParams read_hydraulic(const YamlNode& n);
+
 // Reads root's drives.plants against the model's joints; problems go into root.diagnostics().
 // nullopt when the file has no drives.plants section.
 std::optional<PlantConfig> read_plant_config(const YamlNode& root, const kin::Model& model);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "config/diagnostics.hpp"
+#include "config/plant_loader.hpp"
 #include "config/yaml_node.hpp"
 
 namespace jointd::config {
@@ -78,21 +79,8 @@ void read_drive(const YamlNode& node, RigConfig& cfg, const std::string& base_di
   }
   read_number(m, "encoder_noise", &d->encoder_noise, false);
   if (auto e = m.optional("eds")) read_eds(*e, base_dir, d);
-  if (auto h = m.optional("hydraulic")) {
-    MapReader hm(*h);
-    if (hm.valid()) {
-      auto& p = d->hydraulic;
-      read_number(hm, "supply_pressure", &p.supply_pressure, true);
-      read_number(hm, "valve_coefficient", &p.valve_coefficient, true);
-      read_number(hm, "piston_area", &p.piston_area, true);
-      read_number(hm, "stroke", &p.stroke, true);
-      read_number(hm, "mass", &p.mass, true);
-      read_number(hm, "bulk_modulus", &p.bulk_modulus, true);
-      read_number(hm, "dead_volume", &p.dead_volume, true);
-      read_number(hm, "leakage", &p.leakage, false);
-      read_number(hm, "viscous_friction", &p.viscous_friction, false);
-    }
-  }
+  // The same map as drives: plants: axes take (valve dynamics, chambers, leakage, friction).
+  if (auto h = m.optional("hydraulic")) d->hydraulic = read_hydraulic(*h);
 }
 
 RigConfig read_rig(const YAML::Node& root, Diagnostics& diag, const std::string& base_dir) {

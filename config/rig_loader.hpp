@@ -23,9 +23,10 @@
 //                                # file; rig/sim/eds_node.hpp)
 //     - name: joint4
 //       plant: hydraulic
-//       hydraulic: {supply_pressure: 14e6, valve_coefficient: 2e-5, piston_area: 2e-3,
-//                   stroke: 0.5, mass: 100, bulk_modulus: 1.4e9, dead_volume: 1e-4,
-//                   leakage: 0, viscous_friction: 2000}
+//       hydraulic: {supply_pressure: 14e6, valve_coefficient: 2e-5, spool_max: 1e-3,
+//                   spool_time_constant: 2e-3, piston_area: 2e-3, stroke: 0.5, mass: 100,
+//                   bulk_modulus: 1.4e9, dead_volume: 1e-4, leakage: 0, viscous_friction: 2000,
+//                   coulomb_friction: 200}   # the keys of config/plant_loader.hpp's hydraulic:
 #pragma once
 
 #include <memory>

@@ -1,5 +1,8 @@
 // The rig a robot file describes: an incremental encoder in the file's transmission section
 // makes that drive count from an unknown value until homed; absolute ones are referenced.
+// The hydraulic arm's valves drive one coupled chain (the lift holds the reach against gravity;
+// the transducers read the true pistons), and the mixed arm serves valves, a CiA 402 wrist and
+// a CiA 406 encoder side by side.
 #include "rig/sim/configured_rig.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +13,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/canopen_loader.hpp"
 #include "drivers/can/loopback_bus.hpp"
+#include "drivers/canopen/boot_sequence.hpp"
+#include "drivers/canopen/master.hpp"
+#include "drivers/cia402/drive.hpp"
+#include "drivers/cia408/valve.hpp"
 
 namespace jointd::rig {
 namespace {
@@ -77,6 +85,153 @@ TEST(ConfiguredRig, IncrementalEncodersKeyIsChecked) {
     const std::string what = e.what();
     EXPECT_NE(what.find("incremental_encoders"), std::string::npos) << what;
     EXPECT_NE(what.find("sometimes"), std::string::npos) << what;
+  }
+  std::remove(file.c_str());
+}
+
+// A robot file's bus in virtual time: the drivers' boot sequence and master against the rig the
+// file describes, every valve a cia408::Valve and every CiA 402 node a cia402::Drive.
+struct FileBus {
+  explicit FileBus(const std::string& robot, const std::string& hub)
+      : file(std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + robot + ".yaml"),
+        master_bus(hub),
+        rig_bus(hub),
+        rig(file, {&rig_bus}),
+        cc(config::load_canopen(file)) {}
+  void boot() {
+    const canopen::BusConfig& cfg = cc.buses[0];
+    canopen::BootSequence seq(cfg);
+    seq.start(rig.rig(0).now_ns());
+    for (int k = 0; k < 5000 && !seq.finished(); ++k) {
+      const std::int64_t t = rig.rig(0).now_ns();
+      can::CanFrame f;
+      while (master_bus.receive(f, t) == can::BusResult::kOk) seq.on_frame(f, t);
+      seq.step(t, master_bus);
+      rig.rig(0).step(0.001);
+    }
+    ASSERT_TRUE(seq.all_ok()) << seq.report_text();
+    master = std::make_unique<canopen::Master>(cfg, master_bus, rig.cycle());
+    for (std::size_t i = 0; i < cfg.nodes.size(); ++i) {
+      valves.emplace_back(cc.valves[0][i].value_or(cia408::ValveConfig{}));
+      drives.emplace_back(cc.drives[0][i]);
+      if (!cc.valves[0][i]) continue;
+      const auto& t = cc.valves[0][i]->transducer;
+      const int enc = t.source == cia408::TransducerSource::kNode ? master->node_index(t.node) : -1;
+      std::string e;
+      ASSERT_TRUE(valves[i].bind(master->slots(i),
+                                 enc >= 0 ? &master->slots(static_cast<std::size_t>(enc)) : nullptr,
+                                 &e))
+          << e;
+    }
+  }
+  // One cycle: valves get their spool (per node index), CiA 402 drives hold `position`.
+  void cycle(cia408::ValveRequest r, const std::vector<double>& spool, double position = 0) {
+    const std::int64_t t = rig.rig(0).now_ns();
+    master->process_rx(t);
+    for (std::size_t i = 0; i < valves.size(); ++i) {
+      if (cc.valves[0][i])
+        valves[i].write({r, i < spool.size() ? spool[i] : 0.0, 0}, master->feedback(i),
+                        master->command(i));
+      else if (cc.drives[0][i].mode == cia402::Mode::kCyclicPosition &&
+               cc.buses[0].nodes[i].expected_device_type.value_or(0x192) % 0x10000 == 402)
+        drives[i].write({cia402::DriveRequest::kOperationEnabled, std::nullopt, position},
+                        master->feedback(i), master->command(i));
+    }
+    master->send_cycle(t);
+    rig.rig(0).step(rig.cycle());
+  }
+  cia408::ValveFeedback valve(std::size_t i, std::size_t encoder = 0) const {
+    const canopen::ProcessData* e = encoder ? &master->feedback(encoder) : nullptr;
+    return valves[i].read(master->feedback(i), e);
+  }
+  std::string file;
+  can::LoopbackBus master_bus, rig_bus;
+  ConfiguredRig rig;
+  config::CanopenConfig cc;
+  std::unique_ptr<canopen::Master> master;
+  std::vector<cia408::Valve> valves;
+  std::vector<cia402::Drive> drives;
+};
+
+TEST(ConfiguredRig, Hydraulic2ValvesDriveOneChainUnderGravity) {
+  FileBus b("hydraulic2", "configured-rig-hydraulic2");
+  const HydraulicArmAxes* arm = b.rig.hydraulic_arm();
+  ASSERT_NE(arm, nullptr);
+  ASSERT_EQ(b.rig.rig(0).size(), 2u);
+  b.boot();
+  // DISABLED (fail-safe: spool centred) for 1 s: the lift's closed chambers hold both links.
+  for (int k = 0; k < 500; ++k) b.cycle(cia408::ValveRequest::kDisabled, {});
+  EXPECT_EQ(b.valve(0).state, cia408::DeviceState::kDisabled);
+  EXPECT_LT(std::abs(arm->state().q[0]), 5e-4) << "the lift sagged";
+  // ACTIVE, a P loop in the test on the lift's transducer (no jointd here): 50 mm up.
+  for (int k = 0; k < 2000; ++k) {
+    const double y = b.valve(0).position;
+    b.cycle(cia408::ValveRequest::kActive, {std::clamp(8.0 * (0.05 - y), -1.0, 1.0), 0.0});
+  }
+  EXPECT_EQ(b.valve(0).state, cia408::DeviceState::kActive);
+  EXPECT_NEAR(arm->state().q[0], 0.05, 2e-3) << "the true piston";
+  // The transducer reads the true piston (10 µm counts) at the last SYNC.
+  EXPECT_NEAR(b.valve(0).position, arm->state().q[0], 1e-4);
+  EXPECT_LT(std::abs(arm->state().q[1]), 1e-3) << "the reach, centred, stayed";
+  // The chain carries the load: the lift's chambers differ by the weight over the area.
+  const double weight = (300 + 150) * 9.81;
+  EXPECT_NEAR((arm->state().p1[0] - arm->state().p2[0]) * 3.1e-3, weight, 0.05 * weight);
+}
+
+TEST(ConfiguredRig, MixedArmServesValvesAServoAndAnEncoderNode) {
+  FileBus b("mixed3", "configured-rig-mixed3");
+  EXPECT_EQ(b.rig.hydraulic_arm(), nullptr) << "each on its own plant";
+  ASSERT_EQ(b.rig.rig(0).size(), 4u);
+  b.boot();
+  const std::size_t reach = 1, wrist = 2, scale = 3;
+  for (int k = 0; k < 500; ++k) b.cycle(cia408::ValveRequest::kActive, {0.0, 0.1}, 0.5);
+  EXPECT_EQ(b.valve(0).state, cia408::DeviceState::kActive);
+  EXPECT_EQ(b.valve(reach, scale).state, cia408::DeviceState::kActive);
+  const DriveNode* encoder = b.rig.rig(0).find_node(12);
+  ASSERT_NE(encoder, nullptr);
+  // The reach ran out on 10 % spool — at about c1·x/A = 0.667 m²/s · 0.1 mm / 1.6e-3 m²
+  // ≈ 42 mm/s for the second — and its encoder node (5 µm counts from 1 000 000) reads it.
+  const double true_reach = encoder->measured().position;
+  EXPECT_GT(true_reach, 0.035);
+  EXPECT_LT(true_reach, 0.045);
+  EXPECT_NEAR(b.valve(reach, scale).position, true_reach, 2e-4);
+  EXPECT_EQ(b.rig.rig(0).find_node(1)->od().get(0x6041), cia408::sw::for_state(
+                                                             cia408::DeviceState::kActive));
+  // The wrist's servo in CSP holds its 0.5 rad.
+  const auto w = b.drives[wrist].read(b.master->feedback(wrist));
+  EXPECT_EQ(w.state, cia402::PowerState::kOperationEnabled);
+  EXPECT_NEAR(w.position, 0.5, 0.01);
+  // The encoder node fails: EMCY 0x7300 from node 12, its reading frozen while the reach runs on.
+  std::string error;
+  const auto f = parse_fault("transducer_failure:node=12:t=" + std::to_string(b.rig.rig(0).now()),
+                             &error);
+  ASSERT_TRUE(f) << error;
+  b.rig.rig(0).add_fault(*f);
+  for (int k = 0; k < 5; ++k) b.cycle(cia408::ValveRequest::kActive, {0.0, 0.1}, 0.5);
+  const double frozen = b.valve(reach, scale).position;
+  for (int k = 0; k < 100; ++k) b.cycle(cia408::ValveRequest::kActive, {0.0, 0.1}, 0.5);
+  EXPECT_EQ(b.valve(reach, scale).position, frozen);
+  EXPECT_GT(encoder->measured().position, frozen + 0.005);
+  bool emcy = false;
+  for (std::size_t k = 0; k < b.master->emcy_log_size(); ++k)
+    emcy |= b.master->emcy_log(k).node == 12 &&
+            b.master->emcy_log(k).error_code == cia408::emcy_code::kTransducer;
+  EXPECT_TRUE(emcy);
+}
+
+TEST(ConfiguredRig, AValveWithoutACylinderIsRefused) {
+  std::string text = read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/mixed3.yaml");
+  text = text.substr(0, text.find("\nrig:"));
+  const std::string file = "/tmp/configured_rig_valve_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(file) << text;
+  can::LoopbackBus bus("configured-rig-no-cylinder");
+  try {
+    ConfiguredRig rig(file, {&bus});
+    ADD_FAILURE() << "a valve served without a cylinder";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("valve lift (node 1) needs a cylinder"),
+              std::string::npos)
+        << e.what();
   }
   std::remove(file.c_str());
 }

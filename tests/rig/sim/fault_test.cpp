@@ -61,6 +61,28 @@ void expect_refused(std::initializer_list<Refused> cases) {
   }
 }
 
+TEST(ParseFault, TheValveFaults) {
+  std::string e;
+  const struct {
+    const char* text;
+    FaultKind kind;
+  } valve[] = {{"supply_loss:node=1:t=2:for=0.5", FaultKind::kSupplyLoss},
+               {"valve_stuck:node=2:t=1", FaultKind::kValveStuck},
+               {"transducer_failure:node=12", FaultKind::kTransducerFailure}};
+  for (const auto& v : valve) {
+    const auto f = parse_fault(v.text, &e);
+    ASSERT_TRUE(f) << e;
+    EXPECT_EQ(f->kind, v.kind);
+    EXPECT_EQ(std::string(v.text).rfind(std::string(to_string(v.kind)) + ":", 0), 0u);
+  }
+  EXPECT_FALSE(parse_fault("supply_loss:t=1", &e));
+  EXPECT_EQ(e, "--fault supply_loss:t=1: supply_loss needs node=");
+  EXPECT_FALSE(parse_fault("valve_stuck:node=1:p=0.5", &e));
+  EXPECT_NE(e.find("valve_stuck takes no key 'p' (keys: for, node, t)"), std::string::npos) << e;
+  EXPECT_FALSE(parse_fault("valve_stick:node=1", &e));
+  EXPECT_NE(e.find("supply_loss, valve_stuck or transducer_failure)"), std::string::npos) << e;
+}
+
 TEST(ParseFault, ErrorsSayWhatWasWrong) {
   expect_refused({
       {"sillent:node=1", "unknown fault 'sillent'"},
