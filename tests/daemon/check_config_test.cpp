@@ -77,6 +77,44 @@ TEST(CheckConfig, PrintsTheBusBudgetAndRefusesAnOverloadedBus) {
   EXPECT_NE(over.err.find("refused"), std::string::npos) << over.err;
 }
 
+// A CiA 408 valve on the bus that turns no joint (a gripper's): booted with the bus, and its PDOs
+// are in the budget like any node's — enough, at 500 Hz, to push six drives' bus over 80 %.
+TEST(CheckConfig, TheBudgetCountsAValvesPdos) {
+  const auto files = [](int rate) {
+    std::string section = canopen_section(rate);
+    const std::string loopback = "uri: loopback://check";
+    section.replace(section.find(loopback), loopback.size(),
+                    "uri: udp://127.0.0.1:15001?local=15000");
+    const std::string plain =
+        write("valve_free_" + std::to_string(rate) + ".yaml", robot_only("puma560") + section);
+    section +=
+        "        - name: gripper\n          node: 10\n          device_type: 0x00010198\n"
+        "          valve: {control_mode: spool_open_loop, spool_full_scale: 16384,\n"
+        "                  transducer: {counts_per_metre: 100000}}\n"
+        "          rpdo: [{number: 1, map: [device_control_word, spool_set_point]}]\n"
+        "          tpdo: [{number: 1, map: [device_status_word, axis_position_actual]}]\n";
+    return std::pair{plain, write("valve_gripper_" + std::to_string(rate) + ".yaml",
+                                  robot_only("puma560") + section)};
+  };
+  const auto load = [](const std::string& out) {  // "total: ... load 45.2 % (ceiling"
+    const std::size_t at = out.find(", load ", out.find("  total: "));
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 7));
+  };
+  const auto [plain250, valve250] = files(250);
+  const Outcome with = check(valve250), without = check(plain250);
+  ASSERT_EQ(with.status, 0) << with.err;
+  ASSERT_EQ(without.status, 0) << without.err;
+  EXPECT_NE(with.out.find("node 10 RPDO1"), std::string::npos) << with.out;
+  EXPECT_NE(with.out.find("node 10 TPDO1"), std::string::npos) << with.out;
+  EXPECT_EQ(without.out.find("node 10"), std::string::npos);
+  EXPECT_GT(load(with.out), load(without.out) + 0.5) << with.out;
+  const auto [plain500, valve500] = files(500);
+  EXPECT_EQ(check(plain500).status, 0);
+  const Outcome over = check(valve500);
+  EXPECT_EQ(over.status, 2);
+  EXPECT_NE(over.err.find("bus can0: worst-case load"), std::string::npos) << over.err;
+}
+
 TEST(CheckConfig, BusOverrideIsValidated) {
   const std::string robot = robot_only("puma560");
   const std::string file = write("check_bus.yaml", robot + canopen_section(500));

@@ -249,10 +249,15 @@ TEST(Startup, FilesThatWouldNotStartAreRefusedWithTheReason) {
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << c.what << ": " << r.err;
     EXPECT_EQ(r.out.find("configuration ok"), std::string::npos) << c.what;
   }
-  // The shipped hydraulic arm has no drives on a bus yet (its hydraulics come later).
+  // The shipped hydraulic arm has its CiA 408 valves on the bus (jointsim serves them), but the
+  // controller does not close loops on valves yet: refused, naming the valve and why.
   const Checked h = check("hydraulic2");
   EXPECT_EQ(h.status, 2);
-  EXPECT_NE(h.err.find("canopen: expected a canopen: section"), std::string::npos) << h.err;
+  EXPECT_NE(h.err.find("canopen.buses[0].drives[0].device_type: expected a CiA 402 drive for "
+                       "motor 1 (lift): jointd drives motors through CiA 402 only, found "
+                       "profile 408"),
+            std::string::npos)
+      << h.err;
 }
 
 }  // namespace
