@@ -135,9 +135,10 @@ canopen::PdoEntry read_entry(const YamlNode& n) {
   canopen::PdoEntry e;
   const std::string s = n.string();
   if (!named_entry(s, &e) && !parse_raw_entry(s, &e))
-    n.problem("an object name (spool_set_point, spool_actual, axis_position_actual, "
-              "axis_demand, position_value, ...) or INDEX:SUB/BITS[s]",
-              s);
+    n.problem(
+        "an object name (spool_set_point, spool_actual, axis_position_actual, "
+        "axis_demand, position_value, ...) or INDEX:SUB/BITS[s]",
+        s);
   return e;
 }
 
@@ -153,8 +154,8 @@ cia408::ValveConfig read_valve(const YamlNode& v, const canopen::NodeConfig& n,
   MapReader m(v);
   cia408::ValveConfig c;
   if (auto mode = m.optional("control_mode")) {
-    const std::size_t k = mode->choice(
-        {cia408::kModeNames[0], cia408::kModeNames[1], cia408::kModeNames[2]});
+    const std::size_t k =
+        mode->choice({cia408::kModeNames[0], cia408::kModeNames[1], cia408::kModeNames[2]});
     c.mode = *cia408::mode_from_name(cia408::kModeNames[k]);
   }
   c.scaling.spool_full_scale =
@@ -182,8 +183,7 @@ cia408::ValveConfig read_valve(const YamlNode& v, const canopen::NodeConfig& n,
     c.scaling.counts_per_unit = per_rad->positive();
   else if (!t.is_missing())
     t.problem("counts_per_metre (a cylinder) or counts_per_rad (a hydraulic motor)", "neither");
-  if (auto z = tm.optional("zero"))
-    c.scaling.zero_counts = z->integer(-2147483648LL, 4294967295LL);
+  if (auto z = tm.optional("zero")) c.scaling.zero_counts = z->integer(-2147483648LL, 4294967295LL);
   if (auto node = tm.optional("node")) {
     c.transducer.source = cia408::TransducerSource::kNode;
     c.transducer.node = static_cast<std::uint8_t>(node->integer(1, 127));
@@ -200,9 +200,10 @@ cia408::ValveConfig read_valve(const YamlNode& v, const canopen::NodeConfig& n,
                 "not mapped");
   } else {
     if (c.mode == cia408::ControlMode::kAxisPosition)
-      t.problem("the transducer on the valve in axis_position mode (the valve closes the loop "
-                "on it)",
-                "node " + std::to_string(c.transducer.node));
+      t.problem(
+          "the transducer on the valve in axis_position mode (the valve closes the loop "
+          "on it)",
+          "node " + std::to_string(c.transducer.node));
     checks->push_back({index, t});
   }
   return c;
@@ -393,7 +394,9 @@ std::string pdo_entry_name(const canopen::PdoEntry& e) {
          std::to_string(e.bits) + (e.is_signed ? "s" : "");
 }
 
-bool is_cia402(const canopen::NodeConfig& node) { return profile_of(node) == 402; }
+bool is_cia402(const canopen::NodeConfig& node) {
+  return profile_of(node) == 402;
+}
 
 std::uint16_t profile_of(const canopen::NodeConfig& node) {
   return node.expected_device_type ? static_cast<std::uint16_t>(*node.expected_device_type & 0xFFFF)

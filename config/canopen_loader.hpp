@@ -38,15 +38,17 @@
 // A device whose device_type is not a CiA 402 one (profile bits other than 402, e.g. a CiA 408
 // valve, 0x0198) is booted at the CiA 301 layer only (NMT, PDO mapping, heartbeats): the CiA 402
 // keys (mode, *_option, scaling, homing) are refused on it, and no CiA 402 object is written.
-// A CiA 408 valve with a `valve:` key is a valve drive (drivers/cia408/valve.hpp; docs/hydraulics.md):
+// A CiA 408 valve with a `valve:` key is a valve drive (drivers/cia408/valve.hpp;
+// docs/hydraulics.md):
 //         - name: lift
 //           node: 1
 //           device_type: 0x00010198     # profile 408
 //           valve:
-//             control_mode: spool_closed_loop   # spool_open_loop | spool_closed_loop | axis_position
-//             spool_full_scale: 16384           # the INT16 set point at 100 % spool (required)
-//             hold_spool: 0                     # optional, -1..1: the spool in HOLD (0x6314:1)
-//             set_point: spool_set_point        # optional: the RPDO entry carrying the set point
+//             control_mode: spool_closed_loop   # spool_open_loop | spool_closed_loop |
+//             axis_position spool_full_scale: 16384           # the INT16 set point at 100 % spool
+//             (required) hold_spool: 0                     # optional, -1..1: the spool in HOLD
+//             (0x6314:1) set_point: spool_set_point        # optional: the RPDO entry carrying the
+//             set point
 //                                               # (default spool_set_point; axis_demand in mode 9)
 //             spool_actual: spool_actual        # optional: the TPDO entry with the actual spool
 //             transducer: {counts_per_metre: 100000, zero: 0,   # or counts_per_rad (a motor)

@@ -16,6 +16,7 @@
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/canopen/frame_text.hpp"
 #include "drivers/canopen/heartbeat.hpp"
+#include "drivers/canopen/od_address.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/canopen/sdo_client.hpp"
@@ -26,7 +27,6 @@
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/json.hpp"
-#include "drivers/canopen/od_address.hpp"
 
 namespace jointd::tools {
 
@@ -383,20 +383,20 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
     out << json::dump(r) << "\n";
   } else {
     char line[256];
-    std::snprintf(line, sizeof line, "%4s  %-16s %-11s %-24s %-10s %-10s %-10s %-10s %s\n",
-                  "node", "nmt", "device type", "device name", "vendor", "product", "revision",
-                  "serial", "device");
+    std::snprintf(line, sizeof line, "%4s  %-16s %-11s %-24s %-10s %-10s %-10s %-10s %s\n", "node",
+                  "nmt", "device type", "device name", "vendor", "product", "revision", "serial",
+                  "device");
     out << line;
     for (const auto& e : found) {
       // "valve (CiA 408) ACTIVE": the profile's kind, and a valve's device state.
       char device[64];
-      std::snprintf(device, sizeof device, "%s (CiA %u)%s%s",
-                    std::string(canopen::device_kind(e.device_type)).c_str(),
-                    e.device_type & 0xFFFFu, e.has_status_word ? " " : "",
-                    e.has_status_word
-                        ? std::string(cia408::to_string(cia408::decode_status_word(e.status_word)))
-                              .c_str()
-                        : "");
+      std::snprintf(
+          device, sizeof device, "%s (CiA %u)%s%s",
+          std::string(canopen::device_kind(e.device_type)).c_str(), e.device_type & 0xFFFFu,
+          e.has_status_word ? " " : "",
+          e.has_status_word
+              ? std::string(cia408::to_string(cia408::decode_status_word(e.status_word))).c_str()
+              : "");
       std::snprintf(line, sizeof line, "%4u  %-16s 0x%08X  %-24s %-10s %-10s %-10s %-10s %s\n",
                     e.node, std::string(canopen::to_string(e.nmt)).c_str(), e.device_type,
                     e.device_name.c_str(), e.has_identity ? hex(e.vendor, 8).c_str() : "-",

@@ -1,8 +1,9 @@
 // Finds the nodes on a bus for commissioning (jointctl canopen scan): asks every candidate node
 // for 0x1000 by SDO at once; the nodes that answer are then read for 0x1008 device name and the
 // 0x1018 identity, and a CiA 408 valve (0x1000 low word 408) for its device status word 0x6041
-// (its device state machine's state, drivers/cia408/device_state.hpp). NMT state comes from the heartbeats heard meanwhile. Absent nodes simply time
-// out (one SDO timeout, no retries by default). A state machine driven by frames and time.
+// (its device state machine's state, drivers/cia408/device_state.hpp). NMT state comes from the
+// heartbeats heard meanwhile. Absent nodes simply time out (one SDO timeout, no retries by
+// default). A state machine driven by frames and time.
 #pragma once
 
 #include <cstdint>

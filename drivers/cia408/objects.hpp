@@ -16,14 +16,14 @@ namespace jointd::cia408 {
 inline constexpr std::uint16_t kProfile = 408;
 
 namespace obj {
-inline constexpr std::uint16_t kDeviceControlWord = 0x6040;  // UNSIGNED16
-inline constexpr std::uint16_t kDeviceStatusWord = 0x6041;   // UNSIGNED16
-inline constexpr std::uint16_t kDeviceMode = 0x6042;         // INTEGER8, 1 = set points via bus
-inline constexpr std::uint16_t kControlMode = 0x6043;        // INTEGER8 (control_mode.hpp)
-inline constexpr std::uint16_t kSpoolSetPoint = 0x6300;      // :1 INTEGER16
-inline constexpr std::uint16_t kSpoolActual = 0x6301;        // :1 INTEGER16
-inline constexpr std::uint16_t kSpoolHoldSetPoint = 0x6314;  // :1 INTEGER16 (used in HOLD)
-inline constexpr std::uint16_t kSpoolDeviation = 0x6350;     // :1 INTEGER16 set point − actual
+inline constexpr std::uint16_t kDeviceControlWord = 0x6040;   // UNSIGNED16
+inline constexpr std::uint16_t kDeviceStatusWord = 0x6041;    // UNSIGNED16
+inline constexpr std::uint16_t kDeviceMode = 0x6042;          // INTEGER8, 1 = set points via bus
+inline constexpr std::uint16_t kControlMode = 0x6043;         // INTEGER8 (control_mode.hpp)
+inline constexpr std::uint16_t kSpoolSetPoint = 0x6300;       // :1 INTEGER16
+inline constexpr std::uint16_t kSpoolActual = 0x6301;         // :1 INTEGER16
+inline constexpr std::uint16_t kSpoolHoldSetPoint = 0x6314;   // :1 INTEGER16 (used in HOLD)
+inline constexpr std::uint16_t kSpoolDeviation = 0x6350;      // :1 INTEGER16 set point − actual
 inline constexpr std::uint16_t kAxisVelocityActual = 0x6501;  // :1 INTEGER32 counts/s
 inline constexpr std::uint16_t kAxisPositionActual = 0x6601;  // :1 INTEGER32 transducer counts
 inline constexpr std::uint16_t kAxisDemand = 0x6610;          // :1 INTEGER32 (axis position mode)
@@ -58,7 +58,8 @@ struct ProfileObject {
 };
 
 inline constexpr ProfileObject kObjects[] = {
-    {"device_control_word", obj::kDeviceControlWord, 0, 16, false, true, true, "device control word"},
+    {"device_control_word", obj::kDeviceControlWord, 0, 16, false, true, true,
+     "device control word"},
     {"device_status_word", obj::kDeviceStatusWord, 0, 16, false, false, true, "device status word"},
     {"device_mode", obj::kDeviceMode, 0, 8, true, true, false, "device mode"},
     {"control_mode", obj::kControlMode, 0, 8, true, true, false, "control mode"},
@@ -74,7 +75,8 @@ inline constexpr ProfileObject kObjects[] = {
      "axis velocity actual value"},
     {"axis_position_actual", obj::kAxisPositionActual, obj::kChannel, 32, true, false, true,
      "axis position actual value"},
-    {"axis_demand", obj::kAxisDemand, obj::kChannel, 32, true, true, true, "axis position demand value"},
+    {"axis_demand", obj::kAxisDemand, obj::kChannel, 32, true, true, true,
+     "axis position demand value"},
 };
 
 // nullptr when the name / address is not one of the profile's.

@@ -16,14 +16,16 @@ canopen::PdoEntry default_set_point(ControlMode mode) {
 
 std::vector<canopen::SdoWrite> valve_boot_writes(const ValveConfig& c) {
   if (!takes_spool_set_point(c.mode) && c.mode != ControlMode::kAxisPosition)
-    throw std::invalid_argument("control mode " + std::to_string(static_cast<int>(c.mode)) +
-                                " (" + std::string(to_string(c.mode)) +
+    throw std::invalid_argument("control mode " + std::to_string(static_cast<int>(c.mode)) + " (" +
+                                std::string(to_string(c.mode)) +
                                 ") is not one jointd drives (spool_open_loop 1, "
                                 "spool_closed_loop 2, axis_position 9)");
   const double fs = c.scaling.spool_full_scale;
   if (!(fs >= 1.0 && fs <= 32767.0))
-    throw std::invalid_argument("spool full scale must be 1..32767 (the INT16 value at 100 % "
-                                "spool), got " + std::to_string(fs));
+    throw std::invalid_argument(
+        "spool full scale must be 1..32767 (the INT16 value at 100 % "
+        "spool), got " +
+        std::to_string(fs));
   if (!(std::abs(c.hold_spool) <= 1.0))
     throw std::invalid_argument("hold spool must be within -1..1 of full stroke, got " +
                                 std::to_string(c.hold_spool));
@@ -58,8 +60,7 @@ bool Valve::bind(const canopen::ObjectSlots& valve, const canopen::ObjectSlots* 
   spool_slot_ = valve.find(config_.spool_actual.index, config_.spool_actual.sub);
   const bool own = config_.transducer.source == TransducerSource::kValve;
   const canopen::ObjectSlots* ts = own ? &valve : transducer;
-  position_slot_ =
-      ts ? ts->find(config_.transducer.entry.index, config_.transducer.entry.sub) : -1;
+  position_slot_ = ts ? ts->find(config_.transducer.entry.index, config_.transducer.entry.sub) : -1;
   bound_ = set_point_slot_ >= 0 && position_slot_ >= 0;
   if (!bound_ && error) {
     *error = set_point_slot_ < 0
@@ -81,8 +82,7 @@ ValveFeedback Valve::read(const ProcessData& fb, const ProcessData* transducer) 
     f.has_spool = true;
     f.spool = set_point_to_spool(config_.scaling, fb[static_cast<std::size_t>(spool_slot_)]);
   }
-  const ProcessData* p =
-      config_.transducer.source == TransducerSource::kValve ? &fb : transducer;
+  const ProcessData* p = config_.transducer.source == TransducerSource::kValve ? &fb : transducer;
   if (position_slot_ >= 0 && p) {
     f.has_position = true;
     f.position =

@@ -31,8 +31,8 @@ AxisMeasurement DcMotorAxis::measure() const {
 
 void HydraulicAxis::step(const AxisCommand& command, double h) {
   HydraulicServoInput in;
-  in.valve_command = valve_command_under(faults_, params_, command.enabled ? command.torque : 0.0,
-                                         state_.spool);
+  in.valve_command =
+      valve_command_under(faults_, params_, command.enabled ? command.torque : 0.0, state_.spool);
   last_command_ = in.valve_command;
   const double y = state_.position;
   HydraulicServoParams p = params_;

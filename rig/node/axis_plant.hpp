@@ -37,8 +37,8 @@ class AxisPlant {
   // Fault hooks; plants without such a part ignore them.
   virtual void set_locked(bool locked) { (void)locked; }  // stuck brake / locked rotor
   virtual void set_valve_saturated(bool saturated) { (void)saturated; }  // spool stuck at full
-  virtual void set_spool_stuck(bool stuck) { (void)stuck; }  // spool stuck where it is
-  virtual void set_supply_lost(bool lost) { (void)lost; }    // supply pressure falls to tank
+  virtual void set_spool_stuck(bool stuck) { (void)stuck; }              // spool stuck where it is
+  virtual void set_supply_lost(bool lost) { (void)lost; }  // supply pressure falls to tank
   // A hydraulic plant's valve readings (false: not hydraulic).
   virtual bool hydraulic(HydraulicReadings* out) const {
     (void)out;

@@ -19,7 +19,9 @@ DataType type_of(const cia408::ProfileObject& o) {
   if (o.bits == 16) return o.is_signed ? DataType::kI16 : DataType::kU16;
   return o.is_signed ? DataType::kI32 : DataType::kU32;
 }
-bool controlling(DeviceState s) { return s == DeviceState::kHold || s == DeviceState::kActive; }
+bool controlling(DeviceState s) {
+  return s == DeviceState::kHold || s == DeviceState::kActive;
+}
 }  // namespace
 
 void ValveDevice::install(ObjectDictionary& od) const {
@@ -83,8 +85,8 @@ void ValveDevice::fault(std::uint16_t code, std::int64_t now_ns) {
   reaction_started_ns_ = now_ns;
 }
 
-double ValveDevice::step(ObjectDictionary& od, const AxisMeasurement& m,
-                         const HydraulicReadings& r, std::int64_t now_ns, double h) {
+double ValveDevice::step(ObjectDictionary& od, const AxisMeasurement& m, const HydraulicReadings& r,
+                         std::int64_t now_ns, double h) {
   const auto cw = static_cast<std::uint16_t>(od.get(obj::kDeviceControlWord, 0));
   const bool reset_edge = (cw & cia408::cw::kReset) && !(last_cw_ & cia408::cw::kReset);
   last_cw_ = cw;
@@ -124,9 +126,9 @@ double ValveDevice::step(ObjectDictionary& od, const AxisMeasurement& m,
       spool = o_.axis_position_gain * (demand - m.position);
     } else {
       spool = cia408::set_point_to_spool(
-          o_.scaling, od.get(state_ == DeviceState::kActive ? obj::kSpoolSetPoint
-                                                             : obj::kSpoolHoldSetPoint,
-                             obj::kChannel));
+          o_.scaling,
+          od.get(state_ == DeviceState::kActive ? obj::kSpoolSetPoint : obj::kSpoolHoldSetPoint,
+                 obj::kChannel));
     }
   }
   limit_ = std::abs(spool) >= 1.0;
@@ -149,7 +151,8 @@ void ValveDevice::update_actuals(ObjectDictionary& od, const AxisMeasurement& m,
   od.put(obj::kSpoolDeviation, obj::kChannel,
          cia408::spool_to_set_point(o_.scaling, spool_command_) - actual);
   if (!o_.transducer || transducer_failed_) return;
-  od.put(obj::kAxisPositionActual, obj::kChannel, cia408::position_to_counts(o_.scaling, m.position));
+  od.put(obj::kAxisPositionActual, obj::kChannel,
+         cia408::position_to_counts(o_.scaling, m.position));
   od.put(obj::kAxisVelocityActual, obj::kChannel,
          static_cast<std::int32_t>(std::lround(m.velocity * o_.scaling.counts_per_unit)));
 }

@@ -151,17 +151,23 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
       return std::nullopt;
     };
     std::vector<std::pair<std::uint8_t, AxisPlant*>> valve_plants;  // node id → its cylinder
+    // A node of another profile than CiA 402 (a valve, an encoder): the file's device type.
+    const auto profile_node = [](const canopen::NodeConfig& node, std::uint32_t device_type,
+                                 const char* what) {
+      DriveNodeOptions o;
+      o.node = node.id;
+      o.device_type = node.expected_device_type.value_or(device_type);
+      o.device_name = std::string("jointsim ") + what + " " + node.name;
+      o.serial = node.id;
+      o.cia402 = false;
+      return o;
+    };
     for (const config::RigDrive& d : config_.drives) {
       if (d.bus != b) continue;
       const auto& node = bc.nodes[d.node];
       if (transducer_of(node.id)) continue;
       if (const auto& vc = valves[d.node]) {
-        DriveNodeOptions o;
-        o.node = node.id;
-        o.device_type = node.expected_device_type.value_or(0x00010198);
-        o.device_name = "jointsim valve " + node.name;
-        o.serial = node.id;
-        o.cia402 = false;
+        DriveNodeOptions o = profile_node(node, 0x00010198, "valve");
         ValveDeviceOptions vo;
         vo.scaling = vc->scaling;
         vo.transducer = vc->transducer.source == cia408::TransducerSource::kValve;
@@ -244,12 +250,7 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
       AxisPlant* cylinder = nullptr;
       for (const auto& [id, p] : valve_plants)
         if (id == bc.nodes[*k].id) cylinder = p;
-      DriveNodeOptions o;
-      o.node = node.id;
-      o.device_type = node.expected_device_type.value_or(0x00010196);
-      o.device_name = "jointsim transducer " + node.name;
-      o.serial = node.id;
-      o.cia402 = false;
+      DriveNodeOptions o = profile_node(node, 0x00010196, "transducer");
       o.position_encoder = valves[*k]->scaling;
       rig.add_node(o, *cylinder);
     }

@@ -3,9 +3,9 @@
 // `silent:node=3:t=2`, `frame_loss:p=0.01`, `frame_delay:ms=3`, `bus_off:t=1:for=0.5`,
 // `encoder_jump:node=1:t=1:counts=1000`, `locked_rotor:node=2:t=1`, `valve_saturation:node=4:t=1`,
 // `reboot:node=2:t=3`, and for CiA 408 valves `supply_loss:node=1:t=1`, `valve_stuck:node=1:t=1`,
-// `transducer_failure:node=1:t=1`) or built directly by tests. Every fault takes optional `t=` (start, s,
-// default 0) and `for=` (duration, s, default: to the end; for reboot: how long the node is
-// without power, default 0).
+// `transducer_failure:node=1:t=1`) or built directly by tests. Every fault takes optional `t=`
+// (start, s, default 0) and `for=` (duration, s, default: to the end; for reboot: how long the node
+// is without power, default 0).
 #pragma once
 
 #include <cstdint>
@@ -16,17 +16,17 @@
 namespace jointd::rig {
 
 enum class FaultKind : std::uint8_t {
-  kDriveFault,       // node, code: the drive faults and sends EMCY
-  kSilent,           // node: sends nothing, answers nothing (no heartbeat, no PDOs, no SDO)
-  kFrameLoss,        // p: each frame on the wire (both ways) is lost with this probability
-  kFrameDelay,       // ms: every frame the rig sends is delayed
-  kBusOff,           // the rig's controller is bus-off: nothing in or out
-  kEncoderJump,      // node, counts: the position reading jumps
-  kLockedRotor,      // node: stuck brake / locked rotor
-  kValveSaturation,  // node: the servo valve sticks fully open
-  kReboot,           // node: power cycle (off for `for` s), then boots with its defaults
-  kSupplyLoss,       // node: the hydraulic supply of the valve's axis fails (P_s falls to tank)
-  kValveStuck,       // node: the valve's spool sticks where it is (dirt, a seized spool)
+  kDriveFault,         // node, code: the drive faults and sends EMCY
+  kSilent,             // node: sends nothing, answers nothing (no heartbeat, no PDOs, no SDO)
+  kFrameLoss,          // p: each frame on the wire (both ways) is lost with this probability
+  kFrameDelay,         // ms: every frame the rig sends is delayed
+  kBusOff,             // the rig's controller is bus-off: nothing in or out
+  kEncoderJump,        // node, counts: the position reading jumps
+  kLockedRotor,        // node: stuck brake / locked rotor
+  kValveSaturation,    // node: the servo valve sticks fully open
+  kReboot,             // node: power cycle (off for `for` s), then boots with its defaults
+  kSupplyLoss,         // node: the hydraulic supply of the valve's axis fails (P_s falls to tank)
+  kValveStuck,         // node: the valve's spool sticks where it is (dirt, a seized spool)
   kTransducerFailure,  // node: the position transducer (valve input or encoder node) fails
 };
 std::string_view to_string(FaultKind k);

@@ -95,7 +95,10 @@ struct Images {
         {PdoDirection::kRx, 1, 0, 1, {{0x6040, 0, 16, false}, c.set_point}}, 1, valve, &l, &e))
         << e;
     EXPECT_TRUE(canopen::build_pdo_layout(
-        {PdoDirection::kTx, 1, 0, 1,
+        {PdoDirection::kTx,
+         1,
+         0,
+         1,
          {{0x6041, 0, 16, false}, c.spool_actual, {obj::kAxisPositionActual, 1, 32, true}}},
         1, valve, &l, &e))
         << e;

@@ -10,26 +10,18 @@
 #include "drivers/canopen/master.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 #include "tests/drivers/support/fixtures.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace jointd {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-std::string run(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  *status = pclose(p);
-  return out;
-}
+using test::run_command;
 
 TEST(TsharkDecode, BootAndHundredCyclesDecodeCleanly) {
   int st = 0;
-  run("command -v tshark >/dev/null 2>&1", &st);
+  run_command("command -v tshark >/dev/null 2>&1", &st);
   if (st != 0) GTEST_SKIP() << "tshark not installed (scripts/deps.sh installs it)";
   const std::string path = std::string(JOINTD_BINARY_DIR) + "/tshark_boot_100_cycles.pcap";
   {
@@ -73,10 +65,11 @@ TEST(TsharkDecode, BootAndHundredCyclesDecodeCleanly) {
     ASSERT_EQ(rec.dropped(), 0u);
     ASSERT_GT(rec.written(), 900u);
   }
-  const std::string out = run("tshark -r '" + path +
-                                  "' -d \"can.subdissector,canopen\" -T fields -e _ws.col.Protocol "
-                                  "-e _ws.col.Info -e _ws.malformed 2>&1",
-                              &st);
+  const std::string out =
+      run_command("tshark -r '" + path +
+                      "' -d \"can.subdissector,canopen\" -T fields -e _ws.col.Protocol "
+                      "-e _ws.col.Info -e _ws.malformed 2>&1",
+                  &st);
   ASSERT_EQ(st, 0) << out.substr(0, 2000);
   EXPECT_EQ(out.find("Malformed"), std::string::npos) << out.substr(0, 4000);
   std::map<std::string, int> kinds;

@@ -143,8 +143,8 @@ TEST_F(ValveNodeTest, BootsAsAValveAndTheSpoolMovesTheCylinder) {
       if (seen.empty() || seen.back() != device_state()) seen.push_back(device_state());
     }
   }
-  EXPECT_EQ(seen, (std::vector<DeviceState>{DeviceState::kDisabled,
-                                            DeviceState::kHold, DeviceState::kActive}));
+  EXPECT_EQ(seen, (std::vector<DeviceState>{DeviceState::kDisabled, DeviceState::kHold,
+                                            DeviceState::kActive}));
   // +30 % spool: the spool follows within its lag, the piston runs out, the transducer reads it.
   for (int k = 0; k < 100; ++k) cycle(ValveRequest::kActive, 0.3);
   const auto f = feedback();

@@ -118,9 +118,8 @@ struct FileBus {
       const auto& t = cc.valves[0][i]->transducer;
       const int enc = t.source == cia408::TransducerSource::kNode ? master->node_index(t.node) : -1;
       std::string e;
-      ASSERT_TRUE(valves[i].bind(master->slots(i),
-                                 enc >= 0 ? &master->slots(static_cast<std::size_t>(enc)) : nullptr,
-                                 &e))
+      ASSERT_TRUE(valves[i].bind(
+          master->slots(i), enc >= 0 ? &master->slots(static_cast<std::size_t>(enc)) : nullptr, &e))
           << e;
     }
   }
@@ -195,16 +194,16 @@ TEST(ConfiguredRig, MixedArmServesValvesAServoAndAnEncoderNode) {
   EXPECT_GT(true_reach, 0.035);
   EXPECT_LT(true_reach, 0.045);
   EXPECT_NEAR(b.valve(reach, scale).position, true_reach, 2e-4);
-  EXPECT_EQ(b.rig.rig(0).find_node(1)->od().get(0x6041), cia408::sw::for_state(
-                                                             cia408::DeviceState::kActive));
+  EXPECT_EQ(b.rig.rig(0).find_node(1)->od().get(0x6041),
+            cia408::sw::for_state(cia408::DeviceState::kActive));
   // The wrist's servo in CSP holds its 0.5 rad.
   const auto w = b.drives[wrist].read(b.master->feedback(wrist));
   EXPECT_EQ(w.state, cia402::PowerState::kOperationEnabled);
   EXPECT_NEAR(w.position, 0.5, 0.01);
   // The encoder node fails: EMCY 0x7300 from node 12, its reading frozen while the reach runs on.
   std::string error;
-  const auto f = parse_fault("transducer_failure:node=12:t=" + std::to_string(b.rig.rig(0).now()),
-                             &error);
+  const auto f =
+      parse_fault("transducer_failure:node=12:t=" + std::to_string(b.rig.rig(0).now()), &error);
   ASSERT_TRUE(f) << error;
   b.rig.rig(0).add_fault(*f);
   for (int k = 0; k < 5; ++k) b.cycle(cia408::ValveRequest::kActive, {0.0, 0.1}, 0.5);
@@ -229,8 +228,7 @@ TEST(ConfiguredRig, AValveWithoutACylinderIsRefused) {
     ConfiguredRig rig(file, {&bus});
     ADD_FAILURE() << "a valve served without a cylinder";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("valve lift (node 1) needs a cylinder"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("valve lift (node 1) needs a cylinder"), std::string::npos)
         << e.what();
   }
   std::remove(file.c_str());

@@ -31,6 +31,7 @@
 #include "tests/rig/support/rig_harness.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cycle_clock.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace jointd::rig {
 namespace {
@@ -83,6 +84,24 @@ std::string boot_all(const canopen::BusConfig& cfg, can::Bus& bus) {
   return seq.all_ok() ? std::string() : seq.report_text();
 }
 
+// Scans the nodes for up to 5 s of wall time; what answered.
+std::vector<canopen::ScanEntry> scan(can::Bus& bus, std::vector<std::uint8_t> nodes) {
+  canopen::ScanOptions so;
+  so.nodes = std::move(nodes);
+  so.timing = {200'000'000, 0};
+  canopen::Scanner scanner(so);
+  const std::int64_t end = mono_ns() + 5'000'000'000;
+  while (!scanner.finished() && mono_ns() < end) {
+    can::CanFrame f;
+    while (bus.receive(f, mono_ns()) == can::BusResult::kOk) scanner.on_frame(f, mono_ns());
+    scanner.step(mono_ns(), bus);
+    bus.flush();
+    usleep(1000);
+  }
+  EXPECT_TRUE(scanner.finished());
+  return scanner.results();
+}
+
 TEST(JointsimProcess, ScannerFindsTheCia402Drives) {
   const int sim_port = 26101, client_port = 26102;
   Child sim;
@@ -90,20 +109,7 @@ TEST(JointsimProcess, ScannerFindsTheCia402Drives) {
   ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
   auto bus = client_bus(sim_port, client_port);
   ASSERT_TRUE(bus);
-  canopen::ScanOptions so;
-  so.nodes = {1, 2, 3};
-  so.timing = {200'000'000, 0};
-  canopen::Scanner scanner(so);
-  const std::int64_t end = mono_ns() + 5'000'000'000;
-  while (!scanner.finished() && mono_ns() < end) {
-    can::CanFrame f;
-    while (bus->receive(f, mono_ns()) == can::BusResult::kOk) scanner.on_frame(f, mono_ns());
-    scanner.step(mono_ns(), *bus);
-    bus->flush();
-    usleep(1000);
-  }
-  ASSERT_TRUE(scanner.finished());
-  const auto found = scanner.results();
+  const auto found = scan(*bus, {1, 2, 3});
   ASSERT_EQ(found.size(), 2u) << sim.err;
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(found[i].node, i + 1);
@@ -364,16 +370,7 @@ TEST(JointsimProcess, RealtimeModeServesAndStopsOnSigterm) {
 namespace jointd::rig {
 namespace {
 
-std::string run_command(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  *status = pclose(p);
-  return out;
-}
+using test::run_command;
 
 // An SDO upload over the bus in wall time (nullopt when it failed).
 std::optional<std::uint32_t> upload(can::Bus& bus, std::uint8_t node, std::uint16_t index,
@@ -414,19 +411,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
 
   // The scan names both by profile 408 and device state (INIT: nobody has enabled them).
   {
-    canopen::ScanOptions so;
-    so.nodes = {1, 2, 3};
-    so.timing = {200'000'000, 0};
-    canopen::Scanner scanner(so);
-    const std::int64_t end = mono_ns() + 5'000'000'000;
-    while (!scanner.finished() && mono_ns() < end) {
-      can::CanFrame f;
-      while (bus.receive(f, mono_ns()) == can::BusResult::kOk) scanner.on_frame(f, mono_ns());
-      scanner.step(mono_ns(), bus);
-      bus.flush();
-      usleep(1000);
-    }
-    const auto found = scanner.results();
+    const auto found = scan(bus, {1, 2, 3});
     ASSERT_EQ(found.size(), 2u) << sim.err;
     for (const auto& e : found) {
       EXPECT_EQ(e.device_type, 0x00010198u);
@@ -466,8 +451,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
     const double spool = active && active_cycles < 300 ? 0.05 : 0.0;
     valves[0].write({cia408::ValveRequest::kActive, spool, 0}, master.feedback(0),
                     master.command(0));
-    valves[1].write({cia408::ValveRequest::kActive, 0.0, 0}, master.feedback(1),
-                    master.command(1));
+    valves[1].write({cia408::ValveRequest::kActive, 0.0, 0}, master.feedback(1), master.command(1));
     reach_state = valves[1].read(master.feedback(1)).state;
     last_lift = lift.position;
     for (std::size_t k = 0; k < master.emcy_log_size(); ++k) {
