@@ -38,6 +38,7 @@ std::string shipped(const char* name) {
 // at rest) damps small oscillations that the linear model (4-36) knows nothing of.
 std::string hydraulic_file(const std::string& name, double lift_pgain, double reach_pgain) {
   std::string text = read(shipped("hydraulic2"));
+  text = text.substr(0, text.find("\ncanopen:")) + "\n";  // its valves: cst drives instead
   const std::string fc = "coulomb_friction: 400";
   text.replace(text.find(fc), fc.size(), "coulomb_friction: 0");
   std::ostringstream o;
