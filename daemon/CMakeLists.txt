@@ -7,7 +7,8 @@ target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety join
 jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_startup)
 
-jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp)
+jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp
+  valve_axis.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
   jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config
   jointd_plant_config)

@@ -65,13 +65,15 @@ void print_controller(std::ostream& out, const ControllerConfig& c) {
         k < c.drive_train.motors.size() && !c.drive_train.motors[k].name.empty()
             ? c.drive_train.motors[k].name
             : c.robot.joints[k].name;
-    const char* mode = c.mode[k] == control::servo::AxisMode::kPosition   ? "csp"
-                       : c.mode[k] == control::servo::AxisMode::kVelocity ? "csv"
-                                                                          : "cst";
+    const std::string_view mode =
+        d.valve ? cia408::to_string(c.canopen.valves[d.bus][d.node]->mode)
+        : c.mode[k] == control::servo::AxisMode::kPosition ? "csp"
+        : c.mode[k] == control::servo::AxisMode::kVelocity ? "csv"
+                                                            : "cst";
     const bool rev = c.robot.joints[k].type == kin::JointType::kRevolute;
     out << "  " << std::left << std::setw(16) << motor << std::setw(29)
         << (node.name + " (" + c.canopen.buses[d.bus].name + ", " + std::to_string(node.id) + ")")
-        << std::setw(7) << mode << std::right << std::setprecision(3)
+        << std::setw(7) << mode << ' ' << std::right << std::setprecision(3)
         << c.supervisor.following_error[k] * (rev ? kDeg : 1.0) << (rev ? " deg" : " m") << '\n';
   }
   out << "  position margin " << c.supervisor.position_margin << ", velocity margin "

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "daemon/api/command_check.hpp"
+#include "daemon/valve_axis.hpp"
 
 namespace jointd::daemon {
 
@@ -45,8 +46,10 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
         &setpoint_.velocity, &setpoint_.acceleration, &motor_command_.position,
         &motor_command_.velocity, &motor_command_.torque, &feedback_.sample_interval})
     v->setZero(n);
-  for (const DriveBinding& d : config_.drives)
+  for (const DriveBinding& d : config_.drives) {
     drives_.emplace_back(config_.canopen.drives[d.bus][d.node]);
+    valves_.emplace_back(d.valve ? *config_.canopen.valves[d.bus][d.node] : cia408::ValveConfig{});
+  }
 
   info_.robot = config_.robot.name;
   info_.cycle_period_s = config_.period;
@@ -132,6 +135,23 @@ bool Controller::boot_step(std::int64_t now_ns) {
   for (std::size_t b = 0; b < boots_.size(); ++b)
     masters_.push_back(
         std::make_unique<canopen::Master>(config_.canopen.buses[b], *buses_[b], config_.period));
+  // The valves find their set point and transducer in the process images the PDO maps made.
+  for (std::size_t m = 0; m < valves_.size(); ++m) {
+    const DriveBinding& d = config_.drives[m];
+    if (!d.valve) continue;
+    const canopen::Master& master = *masters_[d.bus];
+    std::string why;
+    if (!valves_[m].bind(master.slots(d.node),
+                         d.transducer_node ? &master.slots(*d.transducer_node) : nullptr, &why)) {
+      boot_ok_ = false;
+      boot_report_ += "valve " + config_.canopen.buses[d.bus].nodes[d.node].name + ": " + why + "\n";
+    }
+  }
+  if (!boot_ok_) {
+    masters_.clear();
+    enter(ControllerState::kUnconfigured, now_ns);
+    return true;
+  }
   recovery_.attach(masters_, config_.drives);
   boots_.clear();
   enter(ControllerState::kInactive, now_ns);
@@ -225,7 +245,10 @@ void Controller::read_drives() {
     canopen::Master& master = *masters_[d.bus];
     const canopen::NodeStatus& ns = master.status(d.node);
     cia402::DriveFeedback& fb = drive_feedback_[m];
-    fb = drives_[m].read(master.feedback(d.node));
+    fb = d.valve ? as_drive_feedback(valves_[m].read(
+                       master.feedback(d.node),
+                       d.transducer_node ? &master.feedback(*d.transducer_node) : nullptr))
+                 : drives_[m].read(master.feedback(d.node));
     const int i = static_cast<int>(m);
     feedback_.position[i] = fb.position;
     feedback_.velocity[i] = fb.velocity;
@@ -765,6 +788,7 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
           }
           if (health_[m].drive_fault && !reset_sent_[m]) {
             drives_[m].request_fault_reset();  // one edge: a drive that faulted later included
+            valves_[m].request_fault_reset();
             reset_sent_[m] = true;
           }
           comm_ok = comm_ok && !health_[m].comm_fault;
@@ -1088,7 +1112,10 @@ void Controller::write_drives(std::int64_t now_ns) {
     }
     const DriveBinding& d = config_.drives[m];
     canopen::Master& master = *masters_[d.bus];
-    drives_[m].write(dc, master.feedback(d.node), master.command(d.node));
+    if (d.valve)
+      valves_[m].write(as_valve_command(dc), master.feedback(d.node), master.command(d.node));
+    else
+      drives_[m].write(dc, master.feedback(d.node), master.command(d.node));
   }
 }
 

@@ -28,6 +28,7 @@
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
 #include "drivers/cia402/drive.hpp"
+#include "drivers/cia408/valve.hpp"
 #include "drivers/util/spsc_ring.hpp"
 #include "drivers/util/triple_buffer.hpp"
 
@@ -134,7 +135,8 @@ class Controller final : public ControllerPort {
   std::vector<can::Bus*> buses_;
   std::vector<std::unique_ptr<canopen::BootSequence>> boots_;
   std::vector<std::unique_ptr<canopen::Master>> masters_;
-  std::vector<cia402::Drive> drives_;  // one per motor
+  std::vector<cia402::Drive> drives_;  // one per motor (unused for a valve's motor)
+  std::vector<cia408::Valve> valves_;  // one per motor (used for a valve's motor: valve_axis.hpp)
   bool boot_ok_ = false;
   std::string boot_report_;
 

@@ -259,6 +259,9 @@ void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
   for (int m = 0; m < n; ++m) {
     const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
     if (d.bus >= c.canopen.drives.size() || d.node >= c.canopen.drives[d.bus].size()) continue;
+    // A valve has no quick-stop ramp or position limits to write: it stops by HOLD, its boot
+    // writes are the valve's own (canopen_loader).
+    if (d.valve) continue;
     cia402::DriveConfig& dc = c.canopen.drives[d.bus][d.node];
     if (!dc.quick_stop_option) dc.quick_stop_option = 6;
     // Homing on an incremental encoder's mark: the drive reads the mark's motor angle there
@@ -371,10 +374,11 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       const auto& node = bus.nodes[k];
       const std::string path =
           "canopen.buses[" + std::to_string(b) + "].drives[" + std::to_string(k) + "]";
-      if (!config::is_cia402(node)) {
-        // A device of another profile (a CiA 408 valve) is booted with its bus at the CiA 301
-        // layer (NMT, PDO maps, heartbeat times) but turns no motor: jointd controls CiA 402
-        // drives only so far, and does not supervise such a node after boot.
+      const std::optional<cia408::ValveConfig>& valve = c.canopen.valves[b][k];
+      if (!config::is_cia402(node) && !valve) {
+        // A device of another profile without a valve: key (an encoder node, a valve jointd
+        // does not drive) is booted with its bus at the CiA 301 layer (NMT, PDO maps,
+        // heartbeat times) but turns no motor.
         for (int m = 0; m < n; ++m) {
           const auto mk = static_cast<std::size_t>(m);
           const bool named =
@@ -382,8 +386,8 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
               c.robot.joints[mk].name == node.name;
           if (named)
             diag.add(can_node->line(), can_node->column(), path + ".device_type",
-                     "a CiA 402 drive for motor " + std::to_string(m + 1) + " (" + node.name +
-                         "): jointd drives motors through CiA 402 only",
+                     "a CiA 402 drive, or a CiA 408 valve with a valve: key, for motor " +
+                         std::to_string(m + 1) + " (" + node.name + ")",
                      "profile " + std::to_string(*node.expected_device_type & 0xFFFF));
         }
         continue;
@@ -413,6 +417,22 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       DriveBinding& d = c.drives[mk];
       d.bus = b;
       d.node = k;
+      if (valve) {
+        // A valve axis: jointd's PID on the piston transducer drives the spool (spool modes),
+        // or the valve closes the loop itself on the demand jointd sends (axis position).
+        d.valve = true;
+        d.has_velocity = false;
+        if (valve->transducer.source == cia408::TransducerSource::kNode)
+          for (std::size_t e = 0; e < bus.nodes.size(); ++e)
+            if (bus.nodes[e].id == valve->transducer.node) d.transducer_node = e;
+        if (cia408::takes_spool_set_point(valve->mode)) {
+          c.mode[mk] = AxisMode::kSpool;
+          c.pid[mk].maxoutput = 1.0;  // full stroke: the integrator stops there (no wind-up)
+        } else {
+          c.mode[mk] = AxisMode::kPosition;
+        }
+        continue;
+      }
       d.has_velocity = maps(node.tpdos, 0x606C);
       const cia402::DriveConfig& dc = c.canopen.drives[b][k];
       const auto need = [&](std::uint16_t index, const char* what) {
@@ -525,14 +545,28 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       continue;
     }
     c.pid[static_cast<std::size_t>(motor)] = read_pid(node);
+    if (c.mode[static_cast<std::size_t>(motor)] == AxisMode::kSpool) {
+      // The output is the spool, per unit of its stroke: it saturates at ±1 whatever is asked,
+      // so the integrator's anti-wind-up must know that bound.
+      double& maxoutput = c.pid[static_cast<std::size_t>(motor)].maxoutput;
+      if (maxoutput > 1.0)
+        problem(node, "maxoutput at most 1 for a valve (the spool's full stroke)",
+                std::to_string(maxoutput));
+      if (maxoutput == 0.0) maxoutput = 1.0;
+    }
     const char* bad = control::pid_parameter_problem(c.pid[static_cast<std::size_t>(motor)]);
     if (*bad != '\0') problem(node, "usable PID parameters", bad);
   }
   for (int m = 0; m < n; ++m) {
     const auto mk = static_cast<std::size_t>(m);
-    if (c.mode[mk] == AxisMode::kTorque && c.pid[mk].pgain == 0.0 && !bound_by[mk].empty())
+    if ((c.mode[mk] == AxisMode::kTorque || c.mode[mk] == AxisMode::kSpool) &&
+        c.pid[mk].pgain == 0.0 && !bound_by[mk].empty())
       diag.add(can_node->line(), can_node->column(), "controller.pid." + bound_by[mk],
-               "gains for a cst drive (jointd closes its position loop): at least Pgain", "none");
+               c.mode[mk] == AxisMode::kTorque
+                   ? "gains for a cst drive (jointd closes its position loop): at least Pgain"
+                   : "gains for a valve in a spool mode (jointd closes its position loop): at "
+                     "least Pgain",
+               "none");
   }
   if (auto node = top("safety")) read_safety(*node, c);
   diag.throw_if_any();

@@ -29,6 +29,10 @@ namespace jointd::daemon {
 struct DriveBinding {
   std::size_t bus = 0, node = 0;
   bool has_velocity = false;  // the drive's TPDOs carry velocity_actual (else it is estimated)
+  // A CiA 408 valve (canopen.valves[bus][node]) instead of a CiA 402 drive; its piston
+  // transducer on another node of the bus (an encoder, CiA 406): that node's index.
+  bool valve = false;
+  std::optional<std::size_t> transducer_node;
 };
 
 struct ControllerConfig {

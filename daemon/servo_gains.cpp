@@ -72,7 +72,7 @@ void hydraulic_row(const ControllerConfig& c, const config::AxisPlantConfig& pla
   // A cst drive's "torque" on a valve is the valve command (1 = full spool, its rated torque
   // 1.0: rig/node/axis_plant.hpp), so Pgain per motor unit × motor units per metre is K_1.
   double K_1 = 0.0;
-  if (c.mode[k] == AxisMode::kTorque) {
+  if (c.mode[k] == AxisMode::kTorque || c.mode[k] == AxisMode::kSpool) {
     K_1 = c.pid[k].pgain * std::abs(r.per_joint);
     r.has_velocity_gain = true;
     r.source = "controller.pid." + r.drive + ".Pgain";

@@ -27,9 +27,11 @@ std::vector<JointUnits> joint_units(const ControllerConfig& c) {
     int main = 0;
     for (int m = 0; m < n; ++m)
       if (std::abs(dphi_dq(m, j)) > std::abs(dphi_dq(main, j))) main = m;
-    const auto scaling = [&](int m) -> const cia402::DriveScaling& {
+    // Counts per motor unit: a drive's encoder per rad, a valve's transducer per metre (or rad).
+    const auto counts_per_motor_unit = [&](int m) {
       const DriveBinding& d = c.drives[static_cast<std::size_t>(m)];
-      return c.canopen.drives[d.bus][d.node].scaling;
+      return d.valve ? c.canopen.valves[d.bus][d.node]->scaling.counts_per_unit
+                     : c.canopen.drives[d.bus][d.node].scaling.counts_per_rad;
     };
     const auto mk = static_cast<std::size_t>(main);
     const DriveBinding& d = c.drives[mk];
@@ -43,12 +45,13 @@ std::vector<JointUnits> joint_units(const ControllerConfig& c) {
     for (int m = 0; m < n; ++m) {
       if (m != main && std::abs(dphi_dq(m, j)) > 1e-9 * std::abs(u.per_joint))
         u.others.push_back({m, dphi_dq(m, j)});
-      // One count of motor m moves joint j by ∂q_j/∂φ_m / counts_per_rad.
+      // One count of motor m moves joint j by ∂q_j/∂φ_m / its counts per motor unit.
       u.count_at_joint =
-          std::max(u.count_at_joint, std::abs(dq_dphi(j, m)) / scaling(m).counts_per_rad);
+          std::max(u.count_at_joint, std::abs(dq_dphi(j, m)) / counts_per_motor_unit(m));
     }
-    u.counts_per_unit = u.per_joint * scaling(main).counts_per_rad;
-    u.rated_torque = scaling(main).rated_torque_nm;
+    u.counts_per_unit = u.per_joint * counts_per_motor_unit(main);
+    u.valve = d.valve;
+    u.rated_torque = d.valve ? 1.0 : c.canopen.drives[d.bus][d.node].scaling.rated_torque_nm;
     u.rated_at_joint = u.rated_torque * u.per_joint;  // τ_q = (∂φ/∂q)ᵀ τ_φ
     out.push_back(std::move(u));
   }
@@ -62,13 +65,16 @@ void print_units_table(std::ostream& out, const std::vector<JointUnits>& units) 
   for (const JointUnits& u : units) {
     std::ostringstream turn, counts, count, torque;
     turn << (u.per_joint > 0 ? "positive" : "negative") << " (" << std::setprecision(5)
-         << u.per_joint << " rad/" << u.unit << ")";
+         << u.per_joint << (u.valve ? " " + u.unit : std::string(" rad")) << "/" << u.unit << ")";
     counts << std::setprecision(6) << u.counts_per_unit << " /" << u.unit;
     count << std::setprecision(3)
           << u.count_at_joint * 1e3
           << (u.unit == "rad" ? " mrad" : " mm");
-    torque << std::setprecision(4) << u.rated_torque << " N·m (1000 ‰) -> " << u.rated_at_joint
-           << (u.unit == "rad" ? " N·m" : " N");
+    if (u.valve)
+      torque << "spool: full stroke = 1 (its flow, not a torque)";
+    else
+      torque << std::setprecision(4) << u.rated_torque << " N·m (1000 ‰) -> " << u.rated_at_joint
+             << (u.unit == "rad" ? " N·m" : " N");
     out << "  " << std::left << std::setw(13) << u.joint << std::setw(34)
         << (u.motor + " -> " + u.drive) << std::setw(28) << turn.str() << std::setw(24)
         << counts.str() << std::setw(23) << count.str() << torque.str() << '\n';

@@ -27,7 +27,8 @@ struct JointUnits {
   std::vector<MotorShare> others;  // other motors that turn with this joint (couplings)
   double counts_per_unit = 0;      // drive counts per joint unit, signed
   double count_at_joint = 0;       // the coarsest joint step one count of any motor makes
-  double rated_torque = 0;         // N·m at the motor
+  double rated_torque = 0;         // N·m at the motor (a valve: 1, its spool's full stroke)
+  bool valve = false;              // a CiA 408 valve drives the axis (its effort is the spool)
   double rated_at_joint = 0;       // N·m (N) at the joint for the rated torque, signed
 };
 

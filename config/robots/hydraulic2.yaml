@@ -101,3 +101,11 @@ canopen:
           tpdo:
             - {number: 1, transmission_type: 1,
                map: [device_status_word, spool_actual, axis_position_actual]}
+
+# jointd's position loop per valve (docs/hydraulics.md): P on the piston transducer to the spool
+# (per unit of its stroke), FF1 the valve's flow gain inverted (spool per m/s of piston speed at
+# half the supply pressure across each edge: area / flow at full spool).
+controller:
+  pid:
+    lift: {Pgain: 15, FF1: 3.1}
+    reach: {Pgain: 17, FF1: 2.4}

@@ -160,6 +160,7 @@ Result command(const ServoModel& model, ServoData& data, const JointSetpoint& sp
     in.command_acceleration = data.motor.acceleration[i];
     in.feedforward = model.mode[k] == AxisMode::kTorque ? data.tau_ff_motor[i] : 0.0;
     const PidOutput o = pid_step(model.pid[k], data.pid[k], in, model.period);
+    // kTorque and kSpool both go out as the axis' effort (torque, or spool per unit).
     if (model.mode[k] == AxisMode::kVelocity)
       out.velocity[i] = o.output;
     else

@@ -2,7 +2,10 @@
 // Model/Data split): the arm, its transmission, and per motor what the drive is given — a
 // position (CSP: the drive closes the loops, jointd adds velocity and torque feed-forward), a
 // velocity (CSV: jointd's PID closes the position loop) or a torque (CST: jointd's PID closes it
-// with the dynamics model's feed-forward).
+// with the dynamics model's feed-forward), or a valve's spool (CiA 408 spool modes: jointd's PID
+// closes the position loop on the piston transducer, the output is the spool, per unit of its
+// stroke, ±1; the planner's velocity reaches it through FF1 — the valve's flow gain, spool per
+// unit of piston speed — not through a torque model).
 #pragma once
 
 #include <array>
@@ -14,7 +17,7 @@
 
 namespace jointd::control::servo {
 
-enum class AxisMode : std::uint8_t { kPosition, kVelocity, kTorque };
+enum class AxisMode : std::uint8_t { kPosition, kVelocity, kTorque, kSpool };
 
 struct ServoModel {
   const kin::Model* robot = nullptr;                        // not owned
@@ -22,7 +25,7 @@ struct ServoModel {
   int n = 0;                                                // joints = motors
   double period = 0.004;                                    // s
   std::array<AxisMode, kMaxJoints> mode{};
-  std::array<PidParameters, kMaxJoints> pid{};  // CSV / CST axes
+  std::array<PidParameters, kMaxJoints> pid{};  // CSV / CST / spool axes
   // τ_ff = RNEA(q_d, q̇_d, q̈_d) − balancer, mapped to the motors (0 = off). A fraction lets a
   // commissioning engineer bring the model in gradually.
   double dynamics_feedforward = 1.0;
@@ -46,7 +49,8 @@ struct JointSetpoint {
 };
 
 // What goes to the drives this cycle (motor side, SI): the quantity of each axis' mode plus
-// the feed-forwards a CSP drive can take.
+// the feed-forwards a CSP drive can take. A spool axis' output is in `torque` (the axis'
+// effort: per unit of spool stroke there).
 struct MotorCommand {
   VectorJ position, velocity, torque;
 };

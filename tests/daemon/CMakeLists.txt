@@ -2,6 +2,7 @@ jointd_test(test_check_config check_config_test.cpp LIBS jointd_check_config)
 jointd_test(test_controller controller_test.cpp controller_config_test.cpp
   controller_threads_test.cpp LIBS jointd_controller
   jointd_in_process_rig)
+jointd_test(test_valve_axis valve_axis_test.cpp LIBS jointd_controller jointd_in_process_rig)
 # Every fault kind x PUMA 560 / YG-1 on the rig (docs/safety.md, the fault matrix).
 jointd_test(test_controller_fault_matrix controller_fault_matrix_test.cpp LIBS jointd_controller
   jointd_in_process_rig)

@@ -1,0 +1,128 @@
+// The valve as an axis drive (daemon/valve_axis.hpp): state and request mapping, unit by unit,
+// and then hydraulic2 driven by the controller on the in-process rig — its two CiA 408 valves
+// in spool closed loop, jointd's PID on the piston transducers — measured in the rig's TRUE
+// piston positions.
+#include "daemon/valve_axis.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "daemon/api/command_check.hpp"
+#include "tests/daemon/support/arm.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+using cia402::DriveRequest;
+using cia402::PowerState;
+using cia408::DeviceState;
+using cia408::ValveRequest;
+
+TEST(ValveAxis, DeviceStatesReadAsThePowerStatesTheLifecycleWaitsFor) {
+  EXPECT_EQ(power_state(DeviceState::kActive), PowerState::kOperationEnabled);
+  EXPECT_EQ(power_state(DeviceState::kHold), PowerState::kSwitchedOn);
+  EXPECT_EQ(power_state(DeviceState::kDisabled), PowerState::kSwitchOnDisabled);
+  EXPECT_EQ(power_state(DeviceState::kInit), PowerState::kSwitchOnDisabled);
+  EXPECT_EQ(power_state(DeviceState::kNotReady), PowerState::kNotReadyToSwitchOn);
+  EXPECT_EQ(power_state(DeviceState::kFaultDisabled), PowerState::kFault);
+  EXPECT_EQ(power_state(DeviceState::kFaultHold), PowerState::kFault);
+  EXPECT_EQ(power_state(DeviceState::kFaultReaction), PowerState::kFaultReactionActive);
+}
+
+TEST(ValveAxis, AQuickStopIsHoldAndTheEffortIsTheSpool) {
+  EXPECT_EQ(valve_request(DriveRequest::kOperationEnabled), ValveRequest::kActive);
+  EXPECT_EQ(valve_request(DriveRequest::kQuickStop), ValveRequest::kHold);
+  EXPECT_EQ(valve_request(DriveRequest::kSwitchedOn), ValveRequest::kHold);
+  EXPECT_EQ(valve_request(DriveRequest::kDisabled), ValveRequest::kDisabled);
+  cia402::DriveCommand dc;
+  dc.request = DriveRequest::kOperationEnabled;
+  dc.torque = -0.4;
+  dc.position = 0.12;
+  const cia408::ValveCommand v = as_valve_command(dc);
+  EXPECT_EQ(v.request, ValveRequest::kActive);
+  EXPECT_EQ(v.spool, -0.4);
+  EXPECT_EQ(v.position, 0.12);
+  cia408::ValveFeedback f;
+  f.state = DeviceState::kActive;
+  f.position = 0.031;
+  f.spool = 0.25;
+  const cia402::DriveFeedback d = as_drive_feedback(f);
+  EXPECT_EQ(d.state, PowerState::kOperationEnabled);
+  EXPECT_EQ(d.position, 0.031);
+  EXPECT_EQ(d.torque, 0.25);
+}
+
+struct HydraulicMove {
+  VectorJ end_error;                // true piston positions − target, m
+  double worst_following = 0;       // |setpoint − measured| during the move, m (reported)
+  double worst_past_limit = -INFINITY;  // true q − the limit it moves toward, m
+  bool finished = false, faulted = false;
+};
+
+// Through a waypoint to a target, at speed_scale 0.6 (the valves' flow at full spool, 0.32 and
+// 0.42 m/s, is below the file's 0.4 / 0.5 m/s limits: a hydraulic axis is as fast as its oil).
+HydraulicMove move_hydraulic(const std::string& robot, const VectorJ& waypoint,
+                             const VectorJ& target) {
+  Arm arm(robot);
+  HydraulicMove out;
+  if (!arm.boot()) {
+    ADD_FAILURE() << arm.controller.boot_report();
+    return out;
+  }
+  if (!arm.enable()) {
+    ADD_FAILURE() << "not active";
+    return out;
+  }
+  const auto& cfg = arm.controller.config();
+  const int n = cfg.robot.nq;
+  Command c = arm.move_to(target, 0.6);
+  c.waypoint_count = 1;
+  for (int j = 0; j < n; ++j) c.waypoints[0][static_cast<std::size_t>(j)] = waypoint[j];
+  const CommandAck a = arm.send(c);
+  EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  const auto* h = arm.rig.rig().hydraulic_arm();
+  if (!h) {
+    ADD_FAILURE() << "the rig has no hydraulic arm";
+    return out;
+  }
+  for (int k = 0; k < 5000; ++k) {
+    arm.cycle();
+    const Status& s = arm.controller.status();
+    for (int j = 0; j < n; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      out.worst_following = std::max(out.worst_following, std::abs(s.joints[u].following_error));
+      const auto& l = cfg.robot.joints[u].limits;
+      out.worst_past_limit = std::max(
+          {out.worst_past_limit, h->state().q[j] - l.position_max, l.position_min - h->state().q[j]});
+    }
+    if (s.state == ControllerState::kFault) {
+      out.faulted = true;
+      ADD_FAILURE() << "fault " << to_string(s.fault);
+      break;
+    }
+    for (const Event& e : arm.events)
+      if (e.kind == EventKind::kMotionFinished) out.finished = true;
+    if (out.finished) break;
+  }
+  // Settle: the piston on its target within the transducer's resolution after the move.
+  arm.run_until([] { return false; }, 250);
+  out.end_error = h->state().q - target;
+  return out;
+}
+
+TEST(ValveAxis, Hydraulic2MovesThroughAWaypointAndEndsOnTargetInTheTruePistonPositions) {
+  VectorJ waypoint(2), target(2);
+  waypoint << 0.15, -0.2;
+  target << -0.1, 0.22;
+  const HydraulicMove m = move_hydraulic("hydraulic2", waypoint, target);
+  EXPECT_TRUE(m.finished);
+  EXPECT_FALSE(m.faulted);
+  for (int j = 0; j < 2; ++j) EXPECT_LT(std::abs(m.end_error[j]), 0.5e-3) << j;
+  EXPECT_LT(m.worst_past_limit, 0.0) << "a piston passed its limit";
+  std::printf("hydraulic2: end error %.3f / %.3f mm (true pistons), worst following error %.2f mm\n",
+              m.end_error[0] * 1e3, m.end_error[1] * 1e3, m.worst_following * 1e3);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
