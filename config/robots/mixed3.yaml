@@ -105,3 +105,10 @@ rig:
               friction: 1.0e-3, current_limit: 17, voltage_limit: 48}
       max_torque: 1.8
       loops: {position_p: 30, velocity_p: 5, velocity_i: 50}
+
+# jointd's position loops: the valves' as hydraulic2's (P on the piston to the spool, FF1 the
+# valve's inverted flow gain); the wrist's drive closes its own (csp).
+controller:
+  pid:
+    lift: {Pgain: 15, FF1: 3.1}
+    reach: {Pgain: 17, FF1: 2.4}

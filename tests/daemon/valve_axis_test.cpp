@@ -81,11 +81,18 @@ HydraulicMove move_hydraulic(const std::string& robot, const VectorJ& waypoint,
   for (int j = 0; j < n; ++j) c.waypoints[0][static_cast<std::size_t>(j)] = waypoint[j];
   const CommandAck a = arm.send(c);
   EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  // The true joint positions: the coupled hydraulic arm's pistons, or each node's own plant
+  // (the rig's nodes in the file's order; no transmission: the motor is the joint).
   const auto* h = arm.rig.rig().hydraulic_arm();
-  if (!h) {
-    ADD_FAILURE() << "the rig has no hydraulic arm";
-    return out;
-  }
+  const auto truth = [&] {
+    if (h) return VectorJ(h->state().q);
+    VectorJ q(n);
+    for (int j = 0; j < n; ++j) {
+      const DriveBinding& d = cfg.drives[static_cast<std::size_t>(j)];
+      q[j] = arm.rig.rig().rig(d.bus).plant(d.node).measure().position;
+    }
+    return q;
+  };
   for (int k = 0; k < 5000; ++k) {
     arm.cycle();
     const Status& s = arm.controller.status();
@@ -93,8 +100,9 @@ HydraulicMove move_hydraulic(const std::string& robot, const VectorJ& waypoint,
       const auto u = static_cast<std::size_t>(j);
       out.worst_following = std::max(out.worst_following, std::abs(s.joints[u].following_error));
       const auto& l = cfg.robot.joints[u].limits;
-      out.worst_past_limit = std::max(
-          {out.worst_past_limit, h->state().q[j] - l.position_max, l.position_min - h->state().q[j]});
+      const double q = truth()[j];
+      out.worst_past_limit =
+          std::max({out.worst_past_limit, q - l.position_max, l.position_min - q});
     }
     if (s.state == ControllerState::kFault) {
       out.faulted = true;
@@ -107,7 +115,7 @@ HydraulicMove move_hydraulic(const std::string& robot, const VectorJ& waypoint,
   }
   // Settle: the piston on its target within the transducer's resolution after the move.
   arm.run_until([] { return false; }, 250);
-  out.end_error = h->state().q - target;
+  out.end_error = truth() - target;
   return out;
 }
 
@@ -122,6 +130,25 @@ TEST(ValveAxis, Hydraulic2MovesThroughAWaypointAndEndsOnTargetInTheTruePistonPos
   EXPECT_LT(m.worst_past_limit, 0.0) << "a piston passed its limit";
   std::printf("hydraulic2: end error %.3f / %.3f mm (true pistons), worst following error %.2f mm\n",
               m.end_error[0] * 1e3, m.end_error[1] * 1e3, m.worst_following * 1e3);
+}
+
+// The mixed arm: a hydraulic lift and reach (the reach's piston read by a CiA 406 encoder node)
+// with an electric wrist (CiA 402, csp), one file, one bus, one cycle, one supervisor.
+TEST(ValveAxis, TheMixedArmMovesThroughAWaypointAndEndsOnTargetInTheTrueJointPositions) {
+  VectorJ waypoint(3), target(3);
+  waypoint << 0.1, 0.15, 1.0;
+  target << -0.12, -0.2, -0.8;
+  const HydraulicMove m = move_hydraulic("mixed3", waypoint, target);
+  EXPECT_TRUE(m.finished);
+  EXPECT_FALSE(m.faulted);
+  EXPECT_LT(std::abs(m.end_error[0]), 0.5e-3);
+  EXPECT_LT(std::abs(m.end_error[1]), 0.5e-3);
+  EXPECT_LT(std::abs(m.end_error[2]), 1e-3) << "the electric wrist, rad";
+  EXPECT_LT(m.worst_past_limit, 0.0) << "a joint passed its limit";
+  std::printf("mixed3: end error %.3f / %.3f mm, %.3f mrad (true joints), worst following error "
+              "%.2f mm or mrad\n",
+              m.end_error[0] * 1e3, m.end_error[1] * 1e3, m.end_error[2] * 1e3,
+              m.worst_following * 1e3);
 }
 
 }  // namespace
