@@ -58,6 +58,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     const DriveBinding& d = config_.drives[static_cast<std::size_t>(j)];
     info_.joint_names.push_back(joint.name);
     info_.motor_names.push_back(config_.canopen.buses[d.bus].nodes[d.node].name);
+    info_.motor_profiles.push_back(d.valve ? 408 : 402);
     info_.position_min.push_back(joint.limits.position_min);
     info_.position_max.push_back(joint.limits.position_max);
     info_.max_velocity.push_back(joint.limits.velocity);

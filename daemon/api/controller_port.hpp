@@ -28,6 +28,9 @@ struct ControllerInfo {
   std::vector<std::string> motor_names;  // one per motor (drive), in order
   std::vector<double> position_min, position_max, max_velocity, max_acceleration, max_jerk;
   std::vector<CoupledLimitInfo> coupled_limits;
+  // Per motor, the CiA device profile of its drive (402, or 408 for a valve): what a drive's
+  // device-specific EMCY code means (event.cpp). Not carried over DDS (like coupled_limits).
+  std::vector<std::uint16_t> motor_profiles;
   double cycle_period_s = 0.004;
 };
 

@@ -4,6 +4,7 @@
 
 #include "daemon/api/controller_port.hpp"
 #include "drivers/canopen/emcy.hpp"
+#include "drivers/cia408/objects.hpp"
 
 namespace jointd::daemon {
 
@@ -48,6 +49,19 @@ std::string stop_text(const Event& e) {
          (e.path ? " on the path" : " by the drives' quick stop");
 }
 
+// ": code 0x8130 (communication (0x81xx))", and what it means on a valve where that is known
+// (": code 0xFF01 (device specific (0xFFxx): supply pressure low)").
+std::string emcy_code_text(const Event& e, const ControllerInfo& info) {
+  const auto code = static_cast<std::uint16_t>(e.code);
+  std::string meaning(canopen::to_string(canopen::emcy_class(code)));
+  const bool valve = e.joint >= 0 && e.joint < static_cast<int>(info.motor_profiles.size()) &&
+                     info.motor_profiles[static_cast<std::size_t>(e.joint)] == 408;
+  if (valve && !cia408::emcy_text(code).empty()) meaning += ": " + std::string(cia408::emcy_text(code));
+  char buf[48];
+  std::snprintf(buf, sizeof buf, ": code 0x%04X (", static_cast<unsigned>(code));
+  return buf + meaning + ")";
+}
+
 std::string fault_text(const Event& e, const ControllerInfo& info) {
   char buf[200];
   std::string s = "fault " + std::string(to_string(e.fault));
@@ -61,9 +75,7 @@ std::string fault_text(const Event& e, const ControllerInfo& info) {
   if (e.joint >= 0) s += " on " + joint_name(e.joint, info);
   switch (e.fault) {
     case FaultKind::kDriveFault:
-      std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
-                    std::string(canopen::to_string(canopen::emcy_class(static_cast<std::uint16_t>(e.code)))).c_str());
-      return s + buf;
+      return s + emcy_code_text(e, info);
     case FaultKind::kPositionLimit:
       if (e.joint >= 0 && e.joint < static_cast<int>(info.position_min.size())) {
         const auto j = static_cast<std::size_t>(e.joint);
@@ -109,9 +121,7 @@ std::string describe(const Event& e, const ControllerInfo& info) {
       std::snprintf(buf, sizeof buf, "fault %s cleared", std::string(to_string(e.fault)).c_str());
       break;
     case EventKind::kEmergency:
-      std::snprintf(buf, sizeof buf, ": code 0x%04X (%s)", static_cast<unsigned>(e.code),
-                    std::string(canopen::to_string(canopen::emcy_class(static_cast<std::uint16_t>(e.code)))).c_str());
-      return "emergency on " + joint_name(e.joint, info) + buf;
+      return "emergency on " + joint_name(e.joint, info) + emcy_code_text(e, info);
     case EventKind::kMotionFinished:
       std::snprintf(buf, sizeof buf, "motion finished (command %llu)",
                     static_cast<unsigned long long>(e.command_id));

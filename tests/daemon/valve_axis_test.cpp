@@ -151,5 +151,62 @@ TEST(ValveAxis, TheMixedArmMovesThroughAWaypointAndEndsOnTargetInTheTrueJointPos
               m.worst_following * 1e3);
 }
 
+// A valve fault mid-move on hydraulic2 (the lift's valve, node 1): the fault named, and both
+// pistons at rest afterwards in the rig's true positions.
+struct ValveFaultOutcome {
+  FaultKind fault = FaultKind::kNone;
+  std::string text;            // the fault event as the journal prints it
+  double speed_after = INFINITY;  // the true pistons' fastest speed 1 s after the fault, m/s
+};
+
+ValveFaultOutcome valve_fault_mid_move(const std::string& spec) {
+  Arm arm("hydraulic2");
+  ValveFaultOutcome out;
+  if (!arm.boot() || !arm.enable()) {
+    ADD_FAILURE() << "no start";
+    return out;
+  }
+  VectorJ target(2);
+  target << 0.2, 0.25;
+  EXPECT_TRUE(arm.send(arm.move_to(target, 0.6)).accepted());
+  arm.run_until([&] { return arm.controller.status().trajectory_time > 0.4; }, 2000);
+  std::string why;
+  auto f = rig::parse_fault(spec, &why);
+  if (!f) {
+    ADD_FAILURE() << why;
+    return out;
+  }
+  f->t = static_cast<double>(arm.rig.now_ns()) * 1e-9;
+  arm.rig.rig().rig(0).add_fault(*f);
+  arm.events.clear();
+  arm.run_until([&] { return arm.controller.state() == ControllerState::kFault; }, 500);
+  arm.run_until([] { return false; }, 500);  // 1 s
+  out.fault = arm.controller.status().fault;
+  for (const Event& e : arm.events)
+    if (e.kind == EventKind::kFault && out.text.empty()) out.text = describe(e, arm.controller.info());
+  out.speed_after = arm.rig.rig().hydraulic_arm()->state().qd.cwiseAbs().maxCoeff();
+  return out;
+}
+
+TEST(ValveAxis, EachValveFaultStopsTheArmWithItsCauseNamed) {
+  struct Case {
+    const char* spec;
+    FaultKind kind;
+    const char* named;  // in the fault's text
+  };
+  for (const Case& c :
+       {Case{"supply_loss:node=1", FaultKind::kDriveFault, "0xFF01 (device specific (0xFFxx): supply pressure low)"},
+        Case{"valve_stuck:node=1", FaultKind::kDriveFault, "spool stuck"},
+        Case{"transducer_failure:node=1", FaultKind::kDriveFault, "position transducer failure"},
+        Case{"silent:node=1", FaultKind::kCommunication, "communication on joint 1 (lift)"}}) {
+    const ValveFaultOutcome o = valve_fault_mid_move(c.spec);
+    EXPECT_EQ(o.fault, c.kind) << c.spec << ": " << o.text;
+    EXPECT_NE(o.text.find(c.named), std::string::npos) << c.spec << ": " << o.text;
+    EXPECT_LT(o.speed_after, 1e-3) << c.spec << ": the pistons still move";
+    std::printf("%-28s %s; pistons at %.2g m/s 1 s later\n", c.spec, o.text.c_str(),
+                o.speed_after);
+  }
+}
+
 }  // namespace
 }  // namespace jointd::daemon
