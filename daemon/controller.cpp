@@ -273,6 +273,8 @@ void Controller::read_drives() {
     h.comm_fault = ns.comm_fault();
     h.emergency = ns.emcy_active;
     h.emcy_code = ns.emcy_active ? ns.last_emcy.error_code : fb.error_code;
+    h.pressure_loss =
+        d.valve && ns.emcy_active && h.emcy_code == cia408::emcy_code::kSupplyPressure;
   }
   feedback_.has_velocity = std::all_of(config_.drives.begin(), config_.drives.end(),
                                        [](const DriveBinding& d) { return d.has_velocity; });
@@ -711,7 +713,8 @@ Event Controller::fault_event(const safety::Verdict& v, std::uint8_t category, b
   e.coupled = v.coupled;
   e.category = category;
   e.path = path;
-  if (v.fault == safety::FaultKind::kDriveFault) e.code = static_cast<std::uint32_t>(v.value);
+  if (v.fault == safety::FaultKind::kDriveFault || v.fault == safety::FaultKind::kPressureLoss)
+    e.code = static_cast<std::uint32_t>(v.value);
   return e;
 }
 
@@ -812,9 +815,10 @@ void Controller::step_lifecycle(std::int64_t now_ns) {
           for (std::size_t m = 0; m < drives_.size(); ++m) {
             const safety::AxisHealth& h = health_[m];
             if (h.comm_fault || h.drive_fault || h.emergency) {
-              still = {
-                  h.comm_fault ? safety::FaultKind::kCommunication : safety::FaultKind::kDriveFault,
-                  static_cast<int>(m), h.comm_fault ? 0.0 : static_cast<double>(h.emcy_code)};
+              still = {h.comm_fault      ? safety::FaultKind::kCommunication
+                       : h.pressure_loss ? safety::FaultKind::kPressureLoss
+                                         : safety::FaultKind::kDriveFault,
+                       static_cast<int>(m), h.comm_fault ? 0.0 : static_cast<double>(h.emcy_code)};
               break;
             }
           }

@@ -21,8 +21,10 @@ enum class FaultKind : std::uint8_t {
   kEnableTimeout,   // a drive did not reach "operation enabled" in time
   kQuickStop,       // an operator quick stop (a fault state: reset to go on)
   kHoming,          // a drive's homing failed (its error bit, or no home within the timeout)
+  kPressureLoss,    // a valve lost its supply pressure (its EMCY): the hydraulic axes cannot move
 };
-inline constexpr std::size_t kFaultKindCount = static_cast<std::size_t>(FaultKind::kHoming) + 1;
+inline constexpr std::size_t kFaultKindCount =
+    static_cast<std::size_t>(FaultKind::kPressureLoss) + 1;
 std::string_view to_string(FaultKind f);
 // The kind named s ("following_error", ...); false when there is none.
 bool fault_kind_from_string(std::string_view s, FaultKind& out);

@@ -31,6 +31,8 @@ std::string_view to_string(FaultKind f) {
       return "quick_stop";
     case FaultKind::kHoming:
       return "homing";
+    case FaultKind::kPressureLoss:
+      return "pressure_loss";
   }
   return "unknown";
 }
@@ -58,6 +60,10 @@ Verdict supervise(const SupervisorModel& m, const SupervisorInput& in) noexcept 
   if (in.bus_off) return {FaultKind::kCommunication, -1, 0};
   for (int j = 0; j < m.n; ++j)
     if (axis(j).comm_fault) return {FaultKind::kCommunication, j, 0};
+  // A valve's lost supply before its fault state: the cause, not its consequence.
+  for (int j = 0; j < m.n; ++j)
+    if (axis(j).pressure_loss)
+      return {FaultKind::kPressureLoss, j, static_cast<double>(axis(j).emcy_code)};
   for (int j = 0; j < m.n; ++j)
     if (axis(j).drive_fault || axis(j).emergency)
       return {FaultKind::kDriveFault, j, static_cast<double>(axis(j).emcy_code)};

@@ -50,6 +50,7 @@ struct AxisHealth {
   bool drive_fault = false;  // CiA 402 fault / fault reaction active
   bool comm_fault = false;   // heartbeat lost, TPDOs stale, rebooted
   bool emergency = false;    // an EMCY other than "error reset" is active
+  bool pressure_loss = false;  // a valve's active EMCY says its supply pressure is lost
   std::uint16_t emcy_code = 0;
 };
 

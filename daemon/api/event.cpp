@@ -75,6 +75,7 @@ std::string fault_text(const Event& e, const ControllerInfo& info) {
   if (e.joint >= 0) s += " on " + joint_name(e.joint, info);
   switch (e.fault) {
     case FaultKind::kDriveFault:
+    case FaultKind::kPressureLoss:
       return s + emcy_code_text(e, info);
     case FaultKind::kPositionLimit:
       if (e.joint >= 0 && e.joint < static_cast<int>(info.position_min.size())) {

@@ -195,7 +195,7 @@ TEST(ValveAxis, EachValveFaultStopsTheArmWithItsCauseNamed) {
     const char* named;  // in the fault's text
   };
   for (const Case& c :
-       {Case{"supply_loss:node=1", FaultKind::kDriveFault, "0xFF01 (device specific (0xFFxx): supply pressure low)"},
+       {Case{"supply_loss:node=1", FaultKind::kPressureLoss, "0xFF01 (device specific (0xFFxx): supply pressure low)"},
         Case{"valve_stuck:node=1", FaultKind::kDriveFault, "spool stuck"},
         Case{"transducer_failure:node=1", FaultKind::kDriveFault, "position transducer failure"},
         Case{"silent:node=1", FaultKind::kCommunication, "communication on joint 1 (lift)"}}) {
