@@ -375,6 +375,18 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       const std::string path =
           "canopen.buses[" + std::to_string(b) + "].drives[" + std::to_string(k) + "]";
       const std::optional<cia408::ValveConfig>& valve = c.canopen.valves[b][k];
+      const auto names_a_motor = [&] {
+        for (int m = 0; m < n; ++m) {
+          const auto mk = static_cast<std::size_t>(m);
+          if ((mk < c.drive_train.motors.size() && c.drive_train.motors[mk].name == node.name) ||
+              c.robot.joints[mk].name == node.name)
+            return true;
+        }
+        return false;
+      };
+      // A valve for no joint of the arm (a gripper's): booted with its valve settings, not
+      // driven by the loop.
+      if (valve && !names_a_motor()) continue;
       if (!config::is_cia402(node) && !valve) {
         // A device of another profile without a valve: key (an encoder node, a valve jointd
         // does not drive) is booted with its bus at the CiA 301 layer (NMT, PDO maps,

@@ -249,13 +249,25 @@ TEST(Startup, FilesThatWouldNotStartAreRefusedWithTheReason) {
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << c.what << ": " << r.err;
     EXPECT_EQ(r.out.find("configuration ok"), std::string::npos) << c.what;
   }
-  // The shipped hydraulic arm has its CiA 408 valves on the bus (jointsim serves them), but the
-  // controller does not close loops on valves yet: refused, naming the valve and why.
-  const Checked h = check("hydraulic2");
+  // The shipped hydraulic arms drive their CiA 408 valves (and mixed3 its electric wrist): they
+  // start. A valve named for a joint but without its valve: settings is refused, saying what
+  // would drive that motor.
+  for (const char* shipped : {"hydraulic2", "mixed3"}) {
+    const Checked ok = check(shipped);
+    EXPECT_EQ(ok.status, 0) << shipped << "\n" << ok.err;
+    EXPECT_NE(ok.out.find("configuration ok"), std::string::npos) << shipped;
+  }
+  const std::string hydraulic = file_text(robot_file("hydraulic2"));
+  const std::string no_valve = std::regex_replace(
+      hydraulic, std::regex("          valve:\n            control_mode: spool_closed_loop\n"
+                            "            spool_full_scale: 16384\n"
+                            "            transducer: \\{counts_per_metre: 100000\\}\n"),
+      "", std::regex_constants::format_first_only);
+  ASSERT_NE(no_valve, hydraulic);
+  const Checked h = check(write("no_valve.yaml", no_valve));
   EXPECT_EQ(h.status, 2);
-  EXPECT_NE(h.err.find("canopen.buses[0].drives[0].device_type: expected a CiA 402 drive for "
-                       "motor 1 (lift): jointd drives motors through CiA 402 only, found "
-                       "profile 408"),
+  EXPECT_NE(h.err.find("canopen.buses[0].drives[0].device_type: expected a CiA 402 drive, or a "
+                       "CiA 408 valve with a valve: key, for motor 1 (lift), found profile 408"),
             std::string::npos)
       << h.err;
 }
