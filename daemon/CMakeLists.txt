@@ -4,6 +4,10 @@ jointd_library(jointd_daemon_api api/controller_state.cpp api/command.cpp api/ev
   api/command_check.cpp)
 target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety jointd_drivers)
 
+# The per-cycle recorder's ring (daemon/recorder.hpp): the loop pushes, the DDS bridge drains.
+jointd_library(jointd_recorder recorder.cpp)
+target_link_libraries(jointd_recorder PUBLIC jointd_daemon_api jointd_drivers)
+
 jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_startup)
 
@@ -28,7 +32,7 @@ jointd_library(jointd_startup startup.cpp)
 target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_servo_gains jointd_controller jointd_in_process_rig jointd_drivers)
 
 jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
-target_link_libraries(jointd_daemon_run PUBLIC jointd_startup
+target_link_libraries(jointd_daemon_run PUBLIC jointd_startup jointd_recorder
   jointd_dds_bridge jointd_drivers PkgConfig::systemd Threads::Threads)
 
 # sanitizer_options.cpp: Fast DDS 2.9.1 under ASan/TSan (it only works linked into the program).

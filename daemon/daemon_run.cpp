@@ -15,6 +15,8 @@
 #include "daemon/in_process_rig.hpp"
 #include "daemon/startup.hpp"
 #include "daemon/logging_port.hpp"
+#include "daemon/recorder.hpp"
+#include "drivers/util/doorbell.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 
@@ -120,6 +122,11 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   say("booted " + std::to_string(config.robot.nq) + " drives; " + config.robot.name +
       " inactive, cycle " + std::to_string(config.period * 1e3) + " ms");
 
+  // The per-cycle recorder's ring and the bridge's doorbell: made (and written) before the loop
+  // thread's mlockall, rung / pushed by the loop once per cycle (daemon/recorder.hpp).
+  auto cycle_recorder = std::make_unique<Recorder>();
+  auto bell = std::make_unique<util::Doorbell>();
+
   // DDS: the bridge is the port's one reader; events also go to the journal.
   LoggingPort port(controller, stderr, origin_ns);
   CommandJournal journal(stderr);  // every command's outcome, floods folded into counts
@@ -128,6 +135,8 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     try {
       dds::BridgeOptions bo;
       bo.ack_observer = &journal;
+      bo.wake = bell.get();
+      bo.recorder = cycle_recorder.get();
       bo.participant.domain_id = o.dds_domain;
       bo.participant.profile_file = o.dds_profile;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
@@ -167,6 +176,8 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
           (controller.state() == ControllerState::kShutdown || now > leave_by))
         shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
       controller.cycle(clock_now(), timing);
+      cycle_recorder->push(controller.status());
+      bell->ring();  // the bridge publishes while the rig steps
       if (rig) rig->step(config.period);
       pacer.done();
       shared.cycles.store(controller.status().loop.cycles, std::memory_order_relaxed);
@@ -206,7 +217,10 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     say("DDS: " + std::to_string(c.commands_received) + " commands received, " +
         std::to_string(c.acks_published) + " answered (" + std::to_string(c.commands_refused) +
         " refused), " + std::to_string(c.in_flight) + " still queued when the loop stopped; " +
-        std::to_string(journal.outcomes()) + " outcomes in the journal");
+        std::to_string(journal.outcomes()) + " outcomes in the journal; recorder: " +
+        std::to_string(c.record_samples) + " samples published, " +
+        std::to_string(cycle_recorder->dropped()) + " dropped by a full ring, " +
+        std::to_string(c.record_batches_failed) + " batches refused by DDS");
   }
   // Events of the last cycles (the bridge has stopped: drain them here).
   Event e;

@@ -7,7 +7,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 set(jointd_idl_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(jointd_idl_out ${jointd_idl_root}/idl)
 set(jointd_idl_sources)
-foreach(name ros2_joint_state jointd_msgs)
+foreach(name ros2_joint_state jointd_msgs jointd_record)
   set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
   set(outputs ${jointd_idl_out}/${name}.h ${jointd_idl_out}/${name}.cxx
               ${jointd_idl_out}/${name}PubSubTypes.h ${jointd_idl_out}/${name}PubSubTypes.cxx)

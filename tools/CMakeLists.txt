@@ -10,8 +10,13 @@ target_link_libraries(jointd_robot_calculators PUBLIC jointd_tools_core jointd_r
 # The DDS client subcommands (status, events, enable ... move, jog): a library so tests run them
 # in process against a bridge. The offline calculators above do not depend on DDS.
 jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cpp
-  events_command.cpp motion_commands.cpp)
+  events_command.cpp motion_commands.cpp record_command.cpp record_file.cpp mcap_writer.cpp)
 target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers)
+
+# jointctl plot's drawing script, embedded (tools/plot_record.py; python3-matplotlib runs it).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_record.py JOINTD_PLOT_SCRIPT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_record.py)
+configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/plot_script.hpp @ONLY)
 
 add_executable(jointctl jointctl.cpp commands.cpp
   ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp)  # Fast DDS under JOINTD_ASAN
@@ -27,7 +32,9 @@ target_sources(jointctl PRIVATE
   eds_command.cpp
   commission_command.cpp
   tune_command.cpp
+  plot_command.cpp
 )
+target_include_directories(jointctl PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(jointctl PRIVATE
   jointd_tools_core
   jointd_config_core

@@ -104,6 +104,26 @@ constexpr Command kCommands[] = {
      "  jog not renewed within 0.2 s), and on Ctrl-C (SIGINT / SIGTERM) or after --duration S\n"
      "  sends stop. Prints the jog's ack, any refused renewal, and the stop's ack.\n"
      "  Exit: 0 stop accepted, 1 the jog, a renewal or the stop refused, 2 no answer.\n"},
+    {"record", "every control cycle's samples into a CSV or MCAP file (lossless)", run_record,
+     "usage: jointctl record --output FILE.csv|FILE.mcap [--duration S] [--until finished|fault]\n"
+     "                       [--trigger 'SIGNAL>VALUE' [--pre S]] [--signals LIST]\n"
+     "                       [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
+     "  One row (CSV) or JSON message on /jointd/record (MCAP) per cycle: time (s), cycle, state,\n"
+     "  motion and the signals: per joint position, velocity, setpoint_position,\n"
+     "  setpoint_velocity, setpoint_acceleration, following_error, effort; per motor\n"
+     "  motor_position, motor_position_command, motor_torque, motor_torque_command, statusword;\n"
+     "  latency, exec (us). --signals picks kinds or NAME.KIND (j2.following_error).\n"
+     "  Stops after --duration S, when the move finishes (--until finished) or at a fault\n"
+     "  (--until fault), or on Ctrl-C. --trigger starts the recording when a signal crosses a\n"
+     "  value (abs(SIGNAL) for its magnitude), with --pre S seconds from before it; time 0 is\n"
+     "  the trigger. Prints a summary: samples, first/last cycle, gaps, missing_cycles.\n"
+     "  exit status: 0 every cycle recorded, 1 cycles missing (said) or the trigger never\n"
+     "  fired, 2 usage error or no jointd answered\n"},
+    {"plot", "draw a record CSV: setpoint vs actual, following error, effort per joint", run_plot,
+     "usage: jointctl plot FILE.csv [--output OUT.png|OUT.svg] [--joints j1,j2]\n"
+     "  matplotlib (python3-matplotlib) draws one row per joint on a shared time axis;\n"
+     "  default output FILE.png. JOINTD_PYTHON names another python3.\n"
+     "  exit status: 0 drawn, 1 drawing failed, 2 usage error, bad file or no matplotlib\n"},
     {"tune", "gains from the book's models: each axis' loop now and for a wanted omega0/xi",
      run_tune,
      "usage: jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N]\n"

@@ -57,6 +57,9 @@ int run_reset_fault(Args& args, std::istream& in, std::ostream& out, std::ostrea
 int run_home(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_move(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_jog(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+// The per-cycle recorder (record_command.cpp) and its plot (plot_command.cpp).
+int run_record(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_plot(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 // All commands, in the order `jointctl --help` lists them.
 std::span<const Command> commands();

@@ -19,6 +19,7 @@
 #include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/topics.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
+#include "idl/jointd_recordPubSubTypes.h"
 
 namespace jointd::tools {
 
@@ -62,7 +63,18 @@ struct DdsClient::Impl {
   dds::ParticipantPtr participant;
   fdds::DataReader *status = nullptr, *events = nullptr, *info = nullptr, *acks = nullptr;
   fdds::DataWriter* commands = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::DataReader* record = nullptr;
   std::optional<daemon::ControllerInfo> controller;
+
+  fdds::DataReader* record_reader() {
+    if (record != nullptr) return record;
+    auto* topic = make_topic(*participant, dds::kRecordTopic,
+                             new dds::SafeType<jointd_msgs::RecordBatchPubSubType>());
+    record = subscriber->create_datareader(topic, dds::reader_qos(dds::TopicKind::kRecord));
+    if (record == nullptr) throw std::runtime_error("DDS: cannot create the jointd/record reader");
+    return record;
+  }
 };
 
 DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -82,6 +94,7 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_u
   fdds::Subscriber* sub = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   fdds::Publisher* pub = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");
+  impl_->subscriber = sub;
   // The ack reader before the command writer: the daemon then learns of it no later.
   impl_->acks = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
   impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
@@ -150,6 +163,16 @@ std::optional<jointd_msgs::CommandAck> DdsClient::wait_ack(std::uint64_t id,
     if (a.id() == id) return a;
   }
   return std::nullopt;
+}
+
+bool DdsClient::record_matched() {
+  fdds::SubscriptionMatchedStatus r;
+  impl_->record_reader()->get_subscription_matched_status(r);
+  return r.current_count > 0;
+}
+
+bool DdsClient::next_record_batch(jointd_msgs::RecordBatch& out, Clock::time_point deadline) {
+  return take(impl_->record_reader(), out, deadline);
 }
 
 std::uint64_t fresh_command_id() {

@@ -12,6 +12,7 @@
 #include "daemon/api/controller_port.hpp"
 #include "daemon/dds/participant.hpp"
 #include "idl/jointd_msgs.h"
+#include "idl/jointd_record.h"
 
 namespace jointd::tools {
 
@@ -41,6 +42,11 @@ class DdsClient {
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
   const daemon::ControllerInfo* info() const;  // once wait_info succeeded
+
+  // jointd/record (the per-cycle recorder): the reader is created by the first call of either.
+  // True once it has matched the daemon's writer (samples written from then on arrive).
+  bool record_matched();
+  bool next_record_batch(jointd_msgs::RecordBatch& out, Clock::time_point deadline);
 
  private:
   struct Impl;

@@ -1,4 +1,5 @@
-jointd_bench(bench_controller controller_bench.cpp LIBS jointd_controller jointd_in_process_rig)
+jointd_bench(bench_controller controller_bench.cpp LIBS jointd_controller jointd_in_process_rig
+  jointd_recorder)
 target_compile_definitions(bench_controller PRIVATE JOINTD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The loop's first second vs its later ones, before/after prepare_loop_thread (a plain program

@@ -3,15 +3,23 @@
 // robot and situation: holding still, following a long move, a new target every 100 cycles
 // (re-planning, including the probe that checks a request), and a quick stop + reset + enable
 // sequence. Reports mean (the benchmark's time), p50, p99 and max per cycle as counters.
+// The *_recorder_on / *_recorder_off pairs time what jointd's loop does per cycle with and
+// without the per-cycle recorder: cycle() alone, or cycle() + Recorder::push + the bridge's
+// doorbell, with a consumer thread draining the ring and sleeping on the doorbell as the DDS
+// bridge does (so the doorbell's wake-up system call is paid as in jointd).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <string>
 #include <vector>
 
 #include "daemon/controller.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "daemon/recorder.hpp"
+#include "drivers/util/doorbell.hpp"
 
 namespace {
 
@@ -60,7 +68,30 @@ struct Arm {
   std::uint64_t id = 0;
 };
 
-void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situation s) {
+// The bridge's side of the recorder: drain, sleep on the doorbell.
+struct Consumer {
+  Recorder recorder;
+  util::Doorbell bell;
+  std::atomic<bool> stop{false};
+  std::uint64_t taken = 0;
+  std::thread thread{[this] {
+    RecordSample r;
+    while (!stop.load()) {
+      const std::uint32_t t = bell.ticket();
+      while (recorder.pop(r)) ++taken;
+      bell.wait(t, std::chrono::milliseconds(100));
+    }
+  }};
+  ~Consumer() {
+    stop = true;
+    bell.ring();
+    thread.join();
+  }
+};
+
+void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situation s,
+                        bool record = false) {
+  auto consumer = record ? std::make_unique<Consumer>() : nullptr;
   Arm arm(robot);
   arm.send(CommandKind::kEnable);
   for (int k = 0; k < 100; ++k) arm.cycle();
@@ -93,6 +124,10 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
     }
     const auto t0 = std::chrono::steady_clock::now();
     arm.controller.cycle(arm.rig.now_ns());
+    if (consumer) {
+      consumer->recorder.push(arm.controller.status());
+      consumer->bell.ring();
+    }
     const auto t1 = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(t1 - t0).count();
     state.SetIterationTime(dt);
@@ -114,6 +149,7 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
   state.counters["max_us"] = samples.back() * 1e6;
   state.counters["period_us"] = arm.controller.period() * 1e6;
   state.counters["commands_accepted"] = static_cast<double>(accepted);
+  if (consumer) state.counters["recorder_dropped"] = static_cast<double>(consumer->recorder.dropped());
 }
 
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_hold, std::string("puma560"), Situation::kHold)
@@ -125,6 +161,18 @@ BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_new_target_every_100, std::string(
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_quick_stop_reset_enable, std::string("puma560"),
                   Situation::kQuickStopCycle)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_moving_recorder_off, std::string("puma560"),
+                  Situation::kMoving, false)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_moving_recorder_on, std::string("puma560"),
+                  Situation::kMoving, true)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_1khz_moving_recorder_off,
+                  std::string("puma560_1khz"), Situation::kMoving, false)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_1khz_moving_recorder_on,
+                  std::string("puma560_1khz"), Situation::kMoving, true)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, yg1_moving, std::string("yg1"), Situation::kMoving)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);

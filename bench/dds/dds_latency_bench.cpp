@@ -3,10 +3,14 @@
 // 2 ms, no rate cap) in a child process, the client here.
 //   BM_CommandRoundTrip: jointd/command written -> its jointd/command_ack taken (enable; the fake
 //                        loop acks inside submit(), so this is DDS + bridge wake-up, twice)
-//   BM_StatusLatency:    snapshot written into the port (CLOCK_MONOTONIC stamp) -> jointd/status
-//                        sample taken here; includes the bridge's poll period (1 ms)
+//   BM_StatusLatency:    snapshot written into the port (CLOCK_MONOTONIC stamp) and the bridge's
+//                        doorbell rung -> jointd/status sample taken here
+//   BM_BareLatency:      the reference: the same snapshot written by the helper's loop thread on
+//                        a bare Fast DDS writer (bench/bare_status, same type and QoS) -> taken
+//                        here by a bare reader the same way; the two streams alternate (1 ms
+//                        apart) in the same helper and run, so both see the same load
 // Run: bench_dds --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// (JOINTD_BENCH_DDS_POLL_US=N: the bridge's poll period in µs instead of 1000)
+// (JOINTD_BENCH_DDS_POLL_US=N: no doorbell, the bridge polls every N µs — the old way)
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <unistd.h>
@@ -16,7 +20,15 @@
 #include <memory>
 #include <vector>
 
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include "daemon/dds/convert.hpp"
+#include "daemon/dds/topics.hpp"
+#include "idl/jointd_msgsPubSubTypes.h"
 #include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"
 
@@ -73,16 +85,52 @@ void BM_CommandRoundTrip(benchmark::State& state) {
 }
 BENCHMARK(BM_CommandRoundTrip)->Unit(benchmark::kMicrosecond)->Iterations(300);
 
-void BM_StatusLatency(benchmark::State& state) {
-  Remote& r = remote();
+namespace fdds = eprosima::fastdds::dds;
+
+// The reference pair's reader: its own participant in this process, the client's way of waiting
+// (wait_for_unread_message, then take).
+struct BareReader {
+  dds::ParticipantPtr participant;
+  fdds::DataReader* reader = nullptr;
+  BareReader() {
+    dds::ParticipantOptions o;
+    o.domain_id = remote().domain;
+    o.name = "bench_bare_reader";
+    participant = dds::create_participant(o);
+    fdds::TypeSupport ts(new jointd_msgs::StatusPubSubType());
+    ts.register_type(participant.get());
+    fdds::Topic* t = participant->create_topic("bench/bare_status", ts.get_type_name(),
+                                               fdds::TOPIC_QOS_DEFAULT);
+    fdds::Subscriber* sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    reader = sub->create_datareader(t, dds::reader_qos(dds::TopicKind::kStreaming));
+    if (reader == nullptr) throw std::runtime_error("bare reader");
+  }
+  bool next(jointd_msgs::Status& out, tools::Clock::time_point deadline) {
+    for (;;) {
+      fdds::SampleInfo si;
+      while (reader->take_next_sample(&out, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) return true;
+      if (tools::Clock::now() >= deadline) return false;
+      reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    }
+  }
+};
+
+BareReader& bare() {
+  static BareReader b;
+  return b;
+}
+
+template <class Next>
+void measure_latency(benchmark::State& state, Next next) {
   jointd_msgs::Status s;
   // Drop what queued up before timing starts.
-  while (r.client->next_status(s, tools::Clock::now())) {
+  while (next(s, tools::Clock::now())) {
   }
   std::vector<double> us;
   us.reserve(1000);
   for (auto _ : state) {
-    if (!r.client->next_status(s, tools::Clock::now() + std::chrono::seconds(2))) {
+    if (!next(s, tools::Clock::now() + std::chrono::seconds(2))) {
       state.SkipWithError("no status within 2 s");
       break;
     }
@@ -96,7 +144,23 @@ void BM_StatusLatency(benchmark::State& state) {
   state.counters["p99_us"] = us[us.size() * 99 / 100];
   state.counters["max_us"] = us.back();
 }
+
+void BM_StatusLatency(benchmark::State& state) {
+  Remote& r = remote();
+  measure_latency(state, [&](jointd_msgs::Status& s, tools::Clock::time_point d) {
+    return r.client->next_status(s, d);
+  });
+}
 BENCHMARK(BM_StatusLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Iterations(1000);
+
+void BM_BareLatency(benchmark::State& state) {
+  remote();
+  BareReader& b = bare();
+  measure_latency(state, [&](jointd_msgs::Status& s, tools::Clock::time_point d) {
+    return b.next(s, d);
+  });
+}
+BENCHMARK(BM_BareLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Iterations(1000);
 
 }  // namespace
 

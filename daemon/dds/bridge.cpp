@@ -1,9 +1,11 @@
 #include "daemon/dds/bridge.hpp"
 
+#include <algorithm>
 #include <ctime>
 #include <stdexcept>
 #include <string>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -15,9 +17,11 @@
 
 #include "daemon/api/command_check.hpp"
 #include "daemon/dds/convert.hpp"
+#include "daemon/dds/record_convert.hpp"
 #include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/topics.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
+#include "idl/jointd_recordPubSubTypes.h"
 #include "idl/ros2_joint_statePubSubTypes.h"
 
 namespace jointd::dds {
@@ -27,6 +31,9 @@ namespace fdds = eprosima::fastdds::dds;
 namespace {
 
 constexpr std::int32_t kCommandBacklog = 256;  // commands received, not yet taken
+// With the loop's doorbell the bridge needs no timer; it still looks this often, so a loop that
+// stopped ringing (shut down) cannot leave a command's ack or the last events unpublished.
+constexpr std::chrono::milliseconds kIdleLook{100};
 
 std::int64_t now_ns(clockid_t clock) {
   timespec ts{};
@@ -53,13 +60,12 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   fdds::DataWriter *joint_states = nullptr, *status = nullptr, *events = nullptr, *info = nullptr,
-                   *acks = nullptr;
+                   *acks = nullptr, *record = nullptr;
   fdds::DataReader* commands = nullptr;
 
   std::thread thread;
-  std::mutex wake_mutex;
-  std::condition_variable wake;
-  bool woken = false;  // guarded by wake_mutex
+  util::Doorbell own_bell;  // when the loop gives none: rung by the listener and stop() only
+  util::Doorbell& bell;
   std::atomic<bool> stopping{false};
 
   // Bridge-thread data.
@@ -70,11 +76,15 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   std::uint8_t last_state = 0;
   jointd_msgs::Status status_msg;
   sensor_msgs::msg::dds_::JointState_ joint_state_msg;
+  jointd_msgs::RecordBatch record_batch;
+  std::chrono::steady_clock::time_point record_flush_due{};  // of the batch being filled
+  std::uint64_t record_batches = 0;
 
   mutable std::mutex counters_mutex;
   BridgeCounters counters;
 
-  Impl(daemon::ControllerPort& p, BridgeOptions o) : port(p), options(std::move(o)) {
+  Impl(daemon::ControllerPort& p, BridgeOptions o)
+      : port(p), options(std::move(o)), bell(options.wake ? *options.wake : own_bell) {
     participant = create_participant(options.participant);
     fdds::DomainParticipant& dp = *participant;
     auto* joint_states_topic =
@@ -85,6 +95,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     auto* command_topic =
         make_topic(dp, kCommandTopic, new SafeType<jointd_msgs::CommandPubSubType>());
     auto* ack_topic = make_topic(dp, kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
+    auto* record_topic = options.recorder != nullptr
+                             ? make_topic(dp, kRecordTopic, new jointd_msgs::RecordBatchPubSubType())
+                             : nullptr;
 
     publisher = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber = dp.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -101,6 +114,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     events = writer(events_topic, TopicKind::kEvents);
     info = writer(info_topic, TopicKind::kInfo);
     acks = writer(ack_topic, TopicKind::kAcks);
+    if (record_topic != nullptr) record = writer(record_topic, TopicKind::kRecord);
     // The topic's keep-last history would let a burst from several clients overwrite commands
     // before this thread took them — lost without an ack or a journal line. Keep all (bounded):
     // what does not fit stays unacknowledged, and reliability sends it again.
@@ -116,13 +130,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   }
 
   // Fast DDS thread: only wake the bridge thread.
-  void on_data_available(fdds::DataReader*) override {
-    {
-      std::lock_guard<std::mutex> l(wake_mutex);
-      woken = true;
-    }
-    wake.notify_one();
-  }
+  void on_data_available(fdds::DataReader*) override { bell.ring(); }
 
   template <class F>
   void count(F f) {
@@ -220,18 +228,61 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
             now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
+    drain_recorder(now, false);
     if (options.ack_observer != nullptr) options.ack_observer->on_turn();
+  }
+
+  // Every sample the loop recorded goes into a batch; a batch is written when full or due. With
+  // no client listening the samples are drained and let go (nobody is recording: no gap).
+  void drain_recorder(std::chrono::steady_clock::time_point now, bool flush) {
+    if (options.recorder == nullptr) return;
+    daemon::RecordSample sample;
+    while (options.recorder->pop(sample)) {
+      if (record_batch.samples().empty()) record_flush_due = now + options.record_flush;
+      append(sample, record_batch);
+      if (record_batch.samples().size() >= kRecordBatchMax) publish_record();
+    }
+    if (!record_batch.samples().empty() && (flush || now >= record_flush_due)) publish_record();
+  }
+
+  void publish_record() {
+    fdds::PublicationMatchedStatus matched;
+    record->get_publication_matched_status(matched);
+    if (matched.current_count > 0) {
+      record_batch.batch(record_batches++);
+      record_batch.dropped_in_loop(options.recorder->dropped());
+      const bool ok = record->write(&record_batch);
+      const auto n = record_batch.samples().size();
+      count([&](BridgeCounters& c) {
+        if (ok)
+          c.record_samples += n;
+        else
+          ++c.record_batches_failed;
+      });
+    }
+    record_batch.samples().clear();
+  }
+
+  // How long the thread may sleep: until the held snapshot or the record batch is due; with the
+  // loop's doorbell no longer (news rings it), without it one poll period.
+  std::chrono::nanoseconds sleep_budget() const {
+    const auto now = std::chrono::steady_clock::now();
+    std::chrono::nanoseconds d = options.wake != nullptr ? std::chrono::nanoseconds(kIdleLook)
+                                                         : std::chrono::nanoseconds(options.poll_period);
+    if (snapshot_pending) d = std::min<std::chrono::nanoseconds>(d, next_status_due - now);
+    if (!record_batch.samples().empty())
+      d = std::min<std::chrono::nanoseconds>(d, record_flush_due - now);
+    return d;
   }
 
   void run() {
     while (!stopping.load(std::memory_order_relaxed)) {
+      const std::uint32_t ticket = bell.ticket();  // before looking: no ring is slept through
       spin_once();
-      std::unique_lock<std::mutex> l(wake_mutex);
-      auto period = std::chrono::steady_clock::now() + options.poll_period;
-      wake.wait_until(l, period, [&] { return woken || stopping.load(); });
-      woken = false;
+      bell.wait(ticket, sleep_budget());
     }
     spin_once();  // what came in while stopping (acks, last events)
+    drain_recorder(std::chrono::steady_clock::now(), true);
   }
 };
 
@@ -254,11 +305,8 @@ void DdsBridge::start() {
 
 void DdsBridge::stop() {
   if (!impl_->thread.joinable()) return;
-  {
-    std::lock_guard<std::mutex> l(impl_->wake_mutex);
-    impl_->stopping = true;
-  }
-  impl_->wake.notify_one();
+  impl_->stopping = true;
+  impl_->bell.ring();
   impl_->thread.join();
 }
 

@@ -7,14 +7,16 @@
 //   jointd/command      in: reliable, keep last 10; decoded, checked, submitted
 //   jointd/command_ack  out: reliable, transient local (last 32); refusals at once, the loop's
 //                       acks as pop_ack yields them
-// All ControllerPort calls happen on the bridge thread (the port's contract). Fast DDS's own
-// threads only wake it when a command arrives. Every command the bridge takes gets exactly one
+//   jointd/record       out: reliable, keep all: the recorder's per-cycle samples in batches
+//                       (when BridgeOptions::recorder is set and a client listens)
+// All ControllerPort calls happen on the bridge thread (the port's contract). The thread sleeps
+// on a Doorbell: the loop rings it after every cycle (BridgeOptions::wake), Fast DDS's listener
+// when a command arrives; without a loop doorbell it looks every poll_period. Every command the bridge takes gets exactly one
 // ack, and an AckObserver (jointd's journal) is told each one.
 #pragma once
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -23,6 +25,8 @@
 
 #include "daemon/api/controller_port.hpp"
 #include "daemon/dds/participant.hpp"
+#include "daemon/recorder.hpp"
+#include "drivers/util/doorbell.hpp"
 
 namespace jointd::dds {
 
@@ -42,8 +46,17 @@ struct BridgeOptions {
   // comes too early is held and published when due, so the newest state always goes out.
   double max_status_rate_hz = 250;
   bool publish_joint_states = true;  // rt/joint_states
-  // Longest sleep between two looks at the port (commands wake the thread at once).
+  // Rung by the loop after each cycle's snapshot, events and acks are in the port: the bridge
+  // then sleeps until news (no timer). Must outlive the bridge. Null: it polls (poll_period).
+  util::Doorbell* wake = nullptr;
+  // Longest sleep between two looks at the port when there is no `wake` (commands wake the
+  // thread at once either way).
   std::chrono::microseconds poll_period{1000};
+  // The loop's per-cycle samples, drained onto jointd/record (null: no recorder topic data).
+  // Must outlive the bridge.
+  daemon::Recorder* recorder = nullptr;
+  // A batch goes out when full (32 samples) or when its first sample has waited this long.
+  std::chrono::milliseconds record_flush{20};
   // Commands submitted to the port whose ack the loop has not given yet, at most; more are
   // refused by the bridge as busy. Keep it within the loop's ack ring (Controller: 64) so the
   // loop never has to drop an ack, and within its command ring (32).
@@ -58,6 +71,8 @@ struct BridgeCounters {
   std::uint64_t commands_refused = 0;  // refused by the bridge or at once by submit()
   std::uint64_t acks_published = 0;    // all acks (refusals included)
   std::uint64_t in_flight = 0;         // submitted, the loop's ack not yet published
+  std::uint64_t record_samples = 0;    // recorder samples published on jointd/record
+  std::uint64_t record_batches_failed = 0;  // batches the writer refused (samples lost)
 };
 
 class DdsBridge {

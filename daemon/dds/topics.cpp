@@ -31,6 +31,14 @@ void apply(Qos& q, TopicKind kind) {
       q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
       q.history().depth = kCommandHistory;
       break;
+    case TopicKind::kRecord:
+      q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+      q.resource_limits().max_samples = kRecordBacklog;
+      q.resource_limits().max_instances = 1;
+      q.resource_limits().max_samples_per_instance = kRecordBacklog;
+      break;
   }
 }
 

@@ -15,6 +15,7 @@ inline constexpr std::string_view kEventsTopic = "jointd/events";
 inline constexpr std::string_view kInfoTopic = "jointd/info";
 inline constexpr std::string_view kCommandTopic = "jointd/command";
 inline constexpr std::string_view kCommandAckTopic = "jointd/command_ack";
+inline constexpr std::string_view kRecordTopic = "jointd/record";  // the per-cycle recorder
 
 inline constexpr int kEventHistory = 100;   // jointd/events: a late joiner gets the last 100
 inline constexpr int kCommandHistory = 10;  // jointd/command
@@ -28,7 +29,11 @@ enum class TopicKind {
                // never see an old command)
   kAcks,       // reliable, transient local, keep last kAckHistory: an ack written before the
                // daemon had matched the client's reader still reaches it (clients filter by id)
+  kRecord,     // reliable, volatile, keep all (bounded by kRecordBacklog batches): every cycle's
+               // sample reaches a recording client; a batch that cannot be queued is counted
 };
+
+inline constexpr int kRecordBacklog = 256;  // jointd/record batches queued per writer / reader
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(TopicKind kind);
 eprosima::fastdds::dds::DataReaderQos reader_qos(TopicKind kind);

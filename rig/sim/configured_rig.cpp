@@ -227,11 +227,12 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
           }
         }
         rig.add_node(o, arm_axes_->axis(axis));
+        // The arm is advanced once per step by the first bus' rig that has one of its drives;
+        // drives on other buses act on their axes of the same plant (step the buses' rigs in
+        // turn, substep by substep: InProcessRig::step).
         if (arm_bus < 0) {
           arm_bus = static_cast<int>(b);
-          rig.add_shared_plant(*arm_axes_);  // advanced once per step by this bus' rig
-        } else if (arm_bus != static_cast<int>(b)) {
-          throw std::invalid_argument("the arm's drives must share one bus (" + node.name + ")");
+          rig.add_shared_plant(*arm_axes_);
         }
         continue;
       }

@@ -35,3 +35,5 @@ jointd_test(test_startup startup_test.cpp LIBS jointd_check_config jointd_contro
   jointd_in_process_rig)
 jointd_test(test_units_table units_table_test.cpp LIBS jointd_units_table jointd_check_config)
 jointd_test(test_servo_gains servo_gains_test.cpp LIBS jointd_servo_gains jointd_check_config)
+jointd_test(test_recorder recorder_test.cpp LIBS jointd_recorder jointd_controller
+  jointd_in_process_rig)

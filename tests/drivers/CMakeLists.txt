@@ -69,3 +69,5 @@ if(TARGET jointsim AND TARGET jointd_canopen_config)
     LIBS jointd_drivers_test_support jointd_canopen_config)
   add_dependencies(test_drivers_jointsim_interop jointsim)
 endif()
+
+jointd_test(test_drivers_util util/doorbell_test.cpp LIBS jointd_drivers)

@@ -55,3 +55,10 @@ endforeach()
 # jointctl tune, in process (its source compiled into the test).
 jointd_test(test_tune_command tune_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/tune_command.cpp
   LIBS jointd_tools_core jointd_robot_calculators jointd_servo_gains)
+
+# jointctl record / plot against jointd on its in-process rig (250 Hz and the 1 kHz PUMA).
+jointd_test(test_record_command record_command_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+add_dependencies(test_record_command jointd jointctl)
+target_compile_definitions(test_record_command PRIVATE
+  JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")

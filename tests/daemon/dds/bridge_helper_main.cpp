@@ -1,15 +1,27 @@
 // A stand-in jointd for the cross-process tests and the latency measurement: a DdsBridge on a
-// FakePort whose "loop" writes a snapshot every 2 ms and accepts every command (moves finish at
-// once). Prints "ready" when the bridge runs; exits when stdin closes.
+// FakePort whose "loop" writes a snapshot every 2 ms and rings the bridge's doorbell as jointd's
+// loop does, and accepts every command (moves finish at once). Halfway between two snapshots it
+// writes the same snapshot on a bare Fast DDS writer (topic bench/bare_status, same type and QoS
+// as jointd/status): bench_dds's reference pair. Prints "ready" when the bridge runs; exits when
+// stdin closes.
 //   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]
 //   --fault-on-move  a move is accepted, then faults (following error on joint 2)
+//   --poll-us N      no doorbell: the bridge polls every N µs (the old way, for comparison)
 #include <time.h>
 
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include "daemon/dds/bridge.hpp"
+#include "daemon/dds/convert.hpp"
+#include "daemon/dds/topics.hpp"
+#include "idl/jointd_msgsPubSubTypes.h"
 #include "tests/daemon/dds/fake_port.hpp"
 
 namespace {
@@ -28,6 +40,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   bool fault_on_move = false;
+  bool poll = false;
+  util::Doorbell bell;
   jointd::dds::BridgeOptions o;
   o.participant.domain_id = std::atoi(argv[1]);
   o.participant.name = "jointd_test_helper";
@@ -39,6 +53,7 @@ int main(int argc, char** argv) {
       o.max_status_rate_hz = 0;
     } else if (a == "--poll-us" && i + 1 < argc) {
       o.poll_period = std::chrono::microseconds(std::atoi(argv[++i]));
+      poll = true;
     } else {
       std::cerr << "dds_bridge_helper: unknown option " << a << '\n';
       return 2;
@@ -70,16 +85,41 @@ int main(int argc, char** argv) {
   }
   // Snapshots stamped with this host's CLOCK_MONOTONIC, so a reader can measure the latency.
   port.update_current([](daemon::Status& s) { s.stamp_ns = monotonic_ns(); });
+  if (!poll) o.wake = &bell;
   jointd::dds::DdsBridge bridge(port, o);
+  // The reference pair's writer, on the bridge's own participant.
+  namespace fdds = eprosima::fastdds::dds;
+  fdds::DomainParticipant& dp = bridge.participant();
+  fdds::TypeSupport bare_type(new jointd_msgs::StatusPubSubType());
+  bare_type.register_type(&dp);
+  fdds::Topic* bare_topic =
+      dp.create_topic("bench/bare_status", bare_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Publisher* bare_pub = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::DataWriter* bare = bare_pub->create_datawriter(
+      bare_topic, jointd::dds::writer_qos(jointd::dds::TopicKind::kStreaming));
+  if (bare == nullptr) {
+    std::cerr << "dds_bridge_helper: cannot create the bare writer\n";
+    return 1;
+  }
   bridge.start();
   std::thread loop([&] {
+    jointd_msgs::Status bare_msg;
     for (;;) {
       port.update_current([](daemon::Status& s) {
         ++s.sequence;
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      bell.ring();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      daemon::Status s;
+      port.update_current([&](daemon::Status& c) {
+        s = c;
+        s.stamp_ns = monotonic_ns();
+      });
+      jointd::dds::to_msg(s, port.info(), bare_msg);
+      bare->write(&bare_msg);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
   std::cout << "ready" << std::endl;

@@ -1,0 +1,57 @@
+// One thread (the DDS bridge) sleeps until another (the real-time loop, Fast DDS's listener)
+// has news for it. ring() never blocks, never allocates and takes no lock: an atomic increment,
+// and one FUTEX_WAKE system call only while the sleeper is actually asleep. Several threads may
+// ring; one thread waits.
+#pragma once
+
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <climits>
+#include <cstdint>
+#include <ctime>
+
+namespace jointd::util {
+
+class Doorbell {
+ public:
+  // Any thread: there is news. Wakes the waiter if it sleeps.
+  void ring() noexcept {
+    rings_.fetch_add(1, std::memory_order_seq_cst);
+    if (sleeping_.load(std::memory_order_seq_cst) != 0)
+      (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&rings_), FUTEX_WAKE_PRIVATE,
+                    INT_MAX, nullptr, nullptr, 0);
+  }
+
+  // The waiter: take a ticket BEFORE looking for news, then wait(ticket, ...) after — a ring in
+  // between makes wait() return at once, so no news is ever slept through.
+  std::uint32_t ticket() const noexcept { return rings_.load(std::memory_order_seq_cst); }
+
+  // Sleeps until a ring after `ticket`, or the timeout. True if rung.
+  bool wait(std::uint32_t ticket, std::chrono::nanoseconds timeout) noexcept {
+    if (rings_.load(std::memory_order_seq_cst) != ticket) return true;
+    if (timeout.count() <= 0) return false;
+    timespec ts{static_cast<time_t>(timeout.count() / 1'000'000'000),
+                static_cast<long>(timeout.count() % 1'000'000'000)};
+    sleeping_.fetch_add(1, std::memory_order_seq_cst);
+    // The kernel compares rings_ with ticket atomically: a ring after the load above makes
+    // FUTEX_WAIT return EAGAIN at once.
+    if (rings_.load(std::memory_order_seq_cst) == ticket)
+      (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&rings_), FUTEX_WAIT_PRIVATE,
+                    ticket, &ts, nullptr, 0);
+    sleeping_.fetch_sub(1, std::memory_order_seq_cst);
+    return rings_.load(std::memory_order_seq_cst) != ticket;
+  }
+
+ private:
+  static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t) &&
+                    std::atomic<std::uint32_t>::is_always_lock_free,
+                "the futex word is the atomic itself");
+  alignas(64) std::atomic<std::uint32_t> rings_{0};
+  std::atomic<std::uint32_t> sleeping_{0};
+};
+
+}  // namespace jointd::util

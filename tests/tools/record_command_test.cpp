@@ -1,0 +1,297 @@
+// tools/record_command (+ record_file, mcap_writer, plot_command): `jointctl record` against
+// jointd on its in-process rig while the arm moves. Issue 16's must-show: 10 s at 250 Hz (the
+// PUMA 560) and at 1 kHz (puma560_1khz, two buses) — every cycle in the file (rows = 10 s / period
+// = last − first cycle + 1), read back by Python's csv module; the MCAP file read by @mcap/core
+// (indexed and streamed); a trigger with pre-trigger samples; the plot drawn by matplotlib.
+// Every wait is for a fact (a ready line, an ack, an event, the summary line).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "daemon/dds/convert.hpp"
+#include "tests/daemon/dds/fake_port.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/loop_priority.hpp"
+#include "tests/tools/subprocess.hpp"
+#include "tools/dds_client.hpp"
+#include "tools/json.hpp"
+
+namespace jointd::test {
+namespace {
+
+using tools::Clock;
+namespace fs = std::filesystem;
+
+Clock::time_point in(double s) {
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+json::Value parse(const std::string& line) {
+  auto v = json::parse(line, nullptr);
+  return v ? *v : json::Value();
+}
+
+std::string temp_path(const std::string& name) {
+  return (fs::temp_directory_path() / ("jointd_record_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+// Debian's python3 (python3-matplotlib lives there); the csv module is in every python3.
+std::string python() { return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3"; }
+
+// Where scripts/test.sh installed @mcap/core (build/test-tools/node_modules), if it did.
+std::string mcap_node_modules() {
+  const std::string d = std::string(JOINTD_BINARY_DIR) + "/test-tools/node_modules";
+  return fs::exists(d + "/@mcap/core") ? d : std::string();
+}
+
+struct Arm {
+  int domain = unique_domain();
+  Child jointd;
+  void start(const std::string& config) {
+    std::vector<std::string> args{std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
+                                  "--rt-priority", kLoopPriority, "--duration", "300"};
+    if (!config.empty()) {
+      args.insert(args.end(), {"--config", config, "--in-process-rig"});
+    }
+    ASSERT_TRUE(jointd.start(args));
+    ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+  }
+  ~Arm() {
+    if (jointd.pid > 0) {
+      kill(jointd.pid, SIGTERM);
+      jointd.wait_exit(20);
+    }
+  }
+  Subprocess jointctl(std::vector<std::string> words) const {
+    words.insert(words.end(), {"--dds-domain", std::to_string(domain), "--timeout", "20"});
+    return Subprocess(JOINTCTL_PATH, words);
+  }
+};
+
+// Moves the arm back and forth (joints 1-3 by ±0.3 rad) until told to stop, each move to its
+// motion_finished event.
+class Mover {
+ public:
+  explicit Mover(int domain) : thread_([this, domain] { run(domain); }) {}
+  ~Mover() {
+    stop_ = true;
+    thread_.join();
+  }
+  int moves() const { return moves_; }
+  bool enabled() const { return enabled_; }
+
+ private:
+  void run(int domain) {
+    dds::ParticipantOptions o;
+    o.domain_id = domain;
+    tools::DdsClient c(o);
+    if (!c.wait_ready_for_commands(in(20))) return;
+    daemon::Command cmd;
+    cmd.kind = daemon::CommandKind::kEnable;
+    cmd.id = tools::fresh_command_id();
+    c.send(dds::to_msg(cmd));
+    if (!c.wait_ack(cmd.id, in(10))) return;
+    enabled_ = true;
+    for (double sign = 1; !stop_; sign = -sign) {
+      daemon::Command m;
+      m.kind = daemon::CommandKind::kMoveJoints;
+      m.id = tools::fresh_command_id();
+      m.dofs = 6;
+      m.positions = {0.3 * sign, -0.2 * sign, 0.2 * sign, 0, 0, 0};
+      c.send(dds::to_msg(m));
+      const auto ack = c.wait_ack(m.id, in(10));
+      if (!ack || !ack->accepted()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));  // still enabling: again
+        continue;
+      }
+      jointd_msgs::Event e;
+      while (!stop_ && c.next_event(e, in(0.2)))
+        if (e.kind() == static_cast<std::uint8_t>(daemon::EventKind::kMotionFinished) &&
+            e.command_id() == m.id)
+          break;
+      ++moves_;
+    }
+  }
+  std::atomic<bool> stop_{false};
+  std::atomic<int> moves_{0};
+  std::atomic<bool> enabled_{false};
+  std::thread thread_;
+};
+
+struct Rate {
+  const char* config;  // "" : jointd's default, the PUMA 560 at 250 Hz
+  double period;
+};
+
+class RecordTenSeconds : public ::testing::TestWithParam<Rate> {};
+
+TEST_P(RecordTenSeconds, EveryCycleIsInTheCsv) {
+  Arm arm;
+  arm.start(GetParam().config);
+  const std::string csv = temp_path("ten.csv");
+  Mover mover(arm.domain);
+  Subprocess rec = arm.jointctl({"record", "--output", csv, "--duration", "10"});
+  const std::optional<std::string> line = rec.read_line(std::chrono::seconds(90));
+  ASSERT_TRUE(line) << rec.finish("", std::chrono::seconds(5)).err;
+  const auto r = rec.finish("", std::chrono::seconds(10));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  json::Value summary = parse(*line);
+  const double expected = std::round(10.0 / GetParam().period);
+  EXPECT_EQ(summary["samples"].as_number(), expected) << *line;
+  EXPECT_EQ(summary["missing_cycles"].as_number(), 0) << *line;
+  EXPECT_EQ(summary["gaps"].as_number(), 0) << *line;
+  EXPECT_EQ(summary["last_cycle"].as_number() - summary["first_cycle"].as_number() + 1, expected);
+  EXPECT_EQ(summary["stopped_by"].as_string(), "duration");
+
+  const auto check = run_program(python(), {JOINTD_SOURCE_DIR "/tests/tools/check_record_csv.py", csv}, "",
+                                 std::chrono::seconds(60));
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  json::Value c = parse(check.out);
+  EXPECT_EQ(c["rows"].as_number(), expected) << check.out.substr(0, 400);
+  EXPECT_TRUE(c["consecutive"].as_bool());
+  EXPECT_EQ(c["last_cycle"].as_number() - c["first_cycle"].as_number() + 1, expected);
+  EXPECT_EQ(c["first_cycle"].as_number(), summary["first_cycle"].as_number());
+  EXPECT_TRUE(c["all_numbers"].as_bool());
+  EXPECT_EQ(c["first_time"].as_number(), 0);
+  EXPECT_GT(c["moving_rows"].as_number(), expected / 4) << "the arm hardly moved";
+  // 4 + 14 signals x 6 joints (7 joint, 5 motor) + latency, exec
+  EXPECT_EQ(c["columns"].as_array().size(), 4u + 12u * 6u + 2u);
+  EXPECT_GT(mover.moves(), 2);
+  fs::remove(csv);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rates, RecordTenSeconds,
+                         ::testing::Values(Rate{"", 0.004}, Rate{"puma560_1khz", 0.001}),
+                         [](const auto& p) {
+                           return std::string(p.param.period == 0.001 ? "Puma1kHz" : "Puma250Hz");
+                         });
+
+TEST(Record, McapIsReadByAnIndependentReader) {
+  const std::string modules = mcap_node_modules();
+  if (modules.empty()) GTEST_SKIP() << "@mcap/core not installed (scripts/test.sh installs it into build/test-tools)";
+  Arm arm;
+  arm.start("");
+  Mover mover(arm.domain);
+  const std::string file = temp_path("two.mcap");
+  Subprocess rec = arm.jointctl({"record", "--output", file, "--duration", "2", "--signals",
+                                 "position,setpoint_position,following_error,j2.motor_torque_command,latency"});
+  const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
+  ASSERT_TRUE(line);
+  EXPECT_EQ(rec.finish("", std::chrono::seconds(10)).exit_code, 0);
+  json::Value summary = parse(*line);
+  EXPECT_EQ(summary["samples"].as_number(), 500) << *line;
+  setenv("NODE_PATH", modules.c_str(), 1);
+  const auto check = run_program("node", {JOINTD_SOURCE_DIR "/tests/tools/check_record_mcap.mjs", file}, "",
+                                 std::chrono::seconds(60));
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  json::Value c = parse(check.out);
+  EXPECT_EQ(c["messages"].as_number(), 500) << check.out.substr(0, 600);
+  EXPECT_EQ(c["streamed_messages"].as_number(), 500);
+  EXPECT_EQ(c["statistics_messages"].as_number(), 500);
+  EXPECT_TRUE(c["footer"].as_bool());
+  EXPECT_TRUE(c["consecutive"].as_bool());
+  EXPECT_EQ(c["first_cycle"].as_number(), summary["first_cycle"].as_number());
+  EXPECT_EQ(json::dump(c["topics"]), "[\"/jointd/record\"]");
+  EXPECT_EQ(json::dump(c["message_encodings"]), "[\"json\"]");
+  EXPECT_EQ(json::dump(c["schema_encodings"]), "[\"jsonschema\"]");
+  json::Value& m = c["first_message"];
+  EXPECT_TRUE(m["joints"]["j3"]["following_error"].is_number()) << json::dump(m);
+  EXPECT_TRUE(m["motors"]["j2"]["motor_torque_command"].is_number()) << json::dump(m);
+  EXPECT_EQ(m["motors"]["j1"].type(), json::Type::kNull) << "only j2's motor signal was asked for";
+  EXPECT_TRUE(m["loop"]["latency"].is_number());
+  fs::remove(file);
+}
+
+// A trigger on the following error, with 0.2 s before it, until the move finishes; then plotted.
+TEST(Record, TriggerKeepsWhatCameBeforeAndThePlotIsDrawn) {
+  Arm arm;
+  arm.start("");
+  const std::string csv = temp_path("trigger.csv");
+  Subprocess rec = arm.jointctl({"record", "--output", csv, "--trigger", "abs(j1.following_error)>0.0002",
+                                 "--pre", "0.2", "--until", "finished"});
+  Mover mover(arm.domain);
+  const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
+  ASSERT_TRUE(line);
+  EXPECT_EQ(rec.finish("", std::chrono::seconds(10)).exit_code, 0);
+  json::Value summary = parse(*line);
+  EXPECT_EQ(summary["stopped_by"].as_string(), "finished") << *line;
+  EXPECT_EQ(summary["missing_cycles"].as_number(), 0);
+  EXPECT_EQ(summary["first_cycle"].as_number(), summary["trigger_cycle"].as_number() - 50) << *line;
+  const auto check = run_program(python(), {JOINTD_SOURCE_DIR "/tests/tools/check_record_csv.py", csv}, "",
+                                 std::chrono::seconds(60));
+  json::Value c = parse(check.out);
+  EXPECT_NEAR(c["first_time"].as_number(), -0.2, 1e-9);
+  EXPECT_TRUE(c["consecutive"].as_bool());
+
+  for (const char* ext : {".png", ".svg"}) {
+    const std::string out = temp_path(std::string("plot") + ext);
+    Subprocess plot(JOINTCTL_PATH, {"plot", csv, "--output", out});
+    const auto p = plot.finish("", std::chrono::seconds(120));
+    if (p.exit_code == 2 && p.err.find("matplotlib") != std::string::npos)
+      GTEST_SKIP() << "python3-matplotlib not installed (scripts/test.sh installs it)";
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+    std::string bytes;
+    if (FILE* f = std::fopen(out.c_str(), "rb")) {
+      char buf[65536];
+      for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
+      std::fclose(f);
+    }
+    if (std::string(ext) == ".png") {
+      EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    } else {
+      for (const char* title : {"j1: setpoint vs actual", "j6: following error", "j3: effort",
+                                "time (s)", "setpoint", "actual"})
+        EXPECT_NE(bytes.find(title), std::string::npos) << title;
+    }
+    fs::remove(out);
+  }
+  fs::remove(csv);
+}
+
+TEST(Record, UsageErrorsNameTheArgument) {
+  const auto run = [](std::vector<std::string> w) {
+    return run_program(JOINTCTL_PATH, w, "", std::chrono::seconds(30));
+  };
+  auto r = run({"record", "--output", "x.txt"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--output x.txt: the format comes from the extension, .csv or .mcap"), std::string::npos) << r.err;
+  r = run({"record", "--output", "x.csv", "--until", "later"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--until later: expected finished or fault"), std::string::npos) << r.err;
+  r = run({"record", "--output", "x.csv", "--pre", "1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pre needs --trigger"), std::string::npos) << r.err;
+  r = run({"plot", "x.mcap"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("x.mcap: jointctl plot reads a record CSV"), std::string::npos) << r.err;
+}
+
+TEST(Record, UnknownSignalsAndTriggersAreRefusedWithTheNames) {
+  Arm arm;
+  arm.start("");
+  auto r = arm.jointctl({"record", "--output", temp_path("x.csv"), "--signals", "position,torque"})
+               .finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown signal 'torque'"), std::string::npos) << r.err;
+  r = arm.jointctl({"record", "--output", temp_path("x.csv"), "--trigger", "j9.position>1"})
+          .finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--trigger 'j9.position>1': signal 'j9.position': no joint called 'j9'"),
+            std::string::npos) << r.err;
+  r = arm.jointctl({"record", "--output", temp_path("x.csv"), "--trigger", "position>abc"})
+          .finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'abc' is not a number"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace jointd::test

@@ -1,0 +1,97 @@
+# jointctl plot's drawing (embedded in jointctl, run by Debian's python3 with python3-matplotlib):
+# a `jointctl record` CSV -> PNG or SVG (by the output's extension). One row per joint: setpoint
+# vs actual position, following error, effort; one shared time axis.
+#   python3 -c SCRIPT RECORD.csv OUT.png|OUT.svg [JOINT,JOINT,...]
+# Exit: 0 drawn, 2 bad input (said on stderr), 3 matplotlib missing.
+import csv
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:
+    print(f"matplotlib: {e}", file=sys.stderr)
+    sys.exit(3)
+
+
+def fail(text):
+    print(text, file=sys.stderr)
+    sys.exit(2)
+
+
+def main():
+    path, out = sys.argv[1], sys.argv[2]
+    wanted = [j for j in sys.argv[3].split(",") if j] if len(sys.argv) > 3 else []
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    if not rows:
+        fail(f"{path}: no samples (a header line and no rows, or an empty file)")
+    columns = rows[0].keys()
+    if "time" not in columns:
+        fail(f"{path}: no 'time' column: not a jointctl record CSV")
+    joints = []
+    for c in columns:
+        name, _, kind = c.rpartition(".")
+        if kind in ("position", "setpoint_position", "following_error", "effort") and name not in joints:
+            joints.append(name)
+    if wanted:
+        unknown = [j for j in wanted if j not in joints]
+        if unknown:
+            fail(f"--joints: {', '.join(unknown)} not in {path} (joints there: {', '.join(joints)})")
+        joints = wanted
+    if not joints:
+        fail(f"{path}: no joint columns to plot (record with position, setpoint_position, "
+             "following_error or effort)")
+    try:
+        t = [float(r["time"]) for r in rows]
+        series = lambda c: [float(r[c]) for r in rows] if c in columns else None
+    except ValueError as e:
+        fail(f"{path}: {e}")
+
+    panels = [("position", "position (rad | m)"), ("following_error", "following error (mrad | mm)"),
+              ("effort", "effort (N m | N)")]
+    fig, axes = plt.subplots(len(joints), 3, sharex=True, squeeze=False,
+                             figsize=(15, 2.4 * len(joints) + 1.0))
+    for i, j in enumerate(joints):
+        ax = axes[i][0]
+        sp, q = series(f"{j}.setpoint_position"), series(f"{j}.position")
+        if sp is not None:
+            ax.plot(t, sp, label="setpoint", color="tab:blue", linestyle="--")
+        if q is not None:
+            ax.plot(t, q, label="actual", color="tab:orange")
+        ax.set_title(f"{j}: setpoint vs actual")
+        ax.set_ylabel(panels[0][1])
+        ax.legend(loc="best", fontsize="small")
+        ax = axes[i][1]
+        e = series(f"{j}.following_error")
+        if e is not None:
+            ax.plot(t, [1e3 * v for v in e], label="setpoint - actual", color="tab:red")
+            ax.legend(loc="best", fontsize="small")
+        ax.set_title(f"{j}: following error")
+        ax.set_ylabel(panels[1][1])
+        ax = axes[i][2]
+        tau = series(f"{j}.effort")
+        if tau is not None:
+            ax.plot(t, tau, label="effort", color="tab:green")
+            ax.legend(loc="best", fontsize="small")
+        ax.set_title(f"{j}: effort")
+        ax.set_ylabel(panels[2][1])
+        for a in axes[i]:
+            a.grid(True, alpha=0.3)
+    for a in axes[-1]:
+        a.set_xlabel("time (s)")
+    cycles = series("cycle")
+    span = f", cycles {int(cycles[0])}..{int(cycles[-1])}" if cycles else ""
+    fig.suptitle(f"{path}: {len(rows)} samples{span}")
+    fig.tight_layout()
+    try:
+        fig.savefig(out)
+    except (OSError, ValueError) as e:
+        fail(f"{out}: {e}")
+
+
+main()
