@@ -121,6 +121,7 @@ int run_record(Args& args, std::istream&, std::ostream& out, std::ostream& err) 
     return 2;
   }
 
+  err << "jointctl record: recording jointd/record into " << output << '\n' << std::flush;
   InterruptScope interrupt;
   const std::int64_t wall_offset = clock_ns(CLOCK_REALTIME) - clock_ns(CLOCK_MONOTONIC);
   const auto duration_ns = static_cast<std::int64_t>(std::llround(duration * 1e9));
@@ -154,6 +155,7 @@ int run_record(Args& args, std::istream&, std::ostream& out, std::ostream& err) 
       }
       started = true;
       t0 = s.stamp_ns;
+      while (!before.empty() && t0 - before.front().stamp_ns > pre_ns) before.pop_front();
       trigger_cycle = s.cycle;
       for (const daemon::RecordSample& b : before) put(b);
       before.clear();

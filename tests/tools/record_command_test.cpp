@@ -78,10 +78,12 @@ struct Arm {
 };
 
 // Moves the arm back and forth (joints 1-3 by ±0.3 rad) until told to stop, each move to its
-// motion_finished event.
+// motion_finished event. Gated: it enables, then waits for go() before the first move.
 class Mover {
  public:
-  explicit Mover(int domain) : thread_([this, domain] { run(domain); }) {}
+  explicit Mover(int domain, bool gated = false)
+      : go_(!gated), thread_([this, domain] { run(domain); }) {}
+  void go() { go_ = true; }
   ~Mover() {
     stop_ = true;
     thread_.join();
@@ -101,6 +103,7 @@ class Mover {
     c.send(dds::to_msg(cmd));
     if (!c.wait_ack(cmd.id, in(10))) return;
     enabled_ = true;
+    while (!go_ && !stop_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     for (double sign = 1; !stop_; sign = -sign) {
       daemon::Command m;
       m.kind = daemon::CommandKind::kMoveJoints;
@@ -114,14 +117,17 @@ class Mover {
         continue;
       }
       jointd_msgs::Event e;
-      while (!stop_ && c.next_event(e, in(0.2)))
+      while (!stop_) {
+        if (!c.next_event(e, in(0.2))) continue;  // a slice: stop_ is looked at
         if (e.kind() == static_cast<std::uint8_t>(daemon::EventKind::kMotionFinished) &&
             e.command_id() == m.id)
           break;
+      }
       ++moves_;
     }
   }
   std::atomic<bool> stop_{false};
+  std::atomic<bool> go_;
   std::atomic<int> moves_{0};
   std::atomic<bool> enabled_{false};
   std::thread thread_;
@@ -190,7 +196,7 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   json::Value summary = parse(*line);
   EXPECT_EQ(summary["samples"].as_number(), 500) << *line;
   setenv("NODE_PATH", modules.c_str(), 1);
-  const auto check = run_program("node", {JOINTD_SOURCE_DIR "/tests/tools/check_record_mcap.mjs", file}, "",
+  const auto check = run_program(access("/usr/bin/node", X_OK) == 0 ? "/usr/bin/node" : "/usr/local/bin/node", {JOINTD_SOURCE_DIR "/tests/tools/check_record_mcap.mjs", file}, "",
                                  std::chrono::seconds(60));
   ASSERT_EQ(check.exit_code, 0) << check.err;
   json::Value c = parse(check.out);
@@ -216,11 +222,27 @@ TEST(Record, TriggerKeepsWhatCameBeforeAndThePlotIsDrawn) {
   Arm arm;
   arm.start("");
   const std::string csv = temp_path("trigger.csv");
+  Mover mover(arm.domain, true);
+  while (!mover.enabled()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   Subprocess rec = arm.jointctl({"record", "--output", csv, "--trigger", "abs(j1.following_error)>0.0002",
                                  "--pre", "0.2", "--until", "finished"});
-  Mover mover(arm.domain);
+  ASSERT_TRUE(rec.wait_for_stderr("recording", std::chrono::seconds(30)));
+  {
+    // 0.3 s of loop time recorded before the move starts, so the 0.2 s before the trigger are there.
+    dds::ParticipantOptions o;
+    o.domain_id = arm.domain;
+    tools::DdsClient c(o);
+    jointd_msgs::Status s;
+    ASSERT_TRUE(c.next_status(s, in(20)));
+    const std::int64_t from = s.stamp_ns();
+    while (c.next_status(s, in(20)) && s.stamp_ns() - from < 300'000'000) {
+    }
+    ASSERT_GE(s.stamp_ns() - from, 300'000'000);
+  }
+  mover.go();
   const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
-  ASSERT_TRUE(line);
+  ASSERT_TRUE(line) << "moves: " << mover.moves() << ", enabled " << mover.enabled() << "; "
+                    << rec.finish("", std::chrono::seconds(5)).err;
   EXPECT_EQ(rec.finish("", std::chrono::seconds(10)).exit_code, 0);
   json::Value summary = parse(*line);
   EXPECT_EQ(summary["stopped_by"].as_string(), "finished") << *line;
