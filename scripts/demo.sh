@@ -49,11 +49,20 @@ for _ in $(seq 200); do grep -q "real-time thread" "$work/jointd.log" && break; 
 cat "$work/jointd.log"
 brief
 
-say "Enable, then a jerk-limited move through a waypoint (jointctl waits for the motion to finish)"
+say "Enable, then a jerk-limited move through a waypoint, recorded cycle by cycle (jointctl record)"
 show ctl enable
+ctl record --output "$work/move.csv" --until finished 2>"$work/record.log" >"$work/record.json" &
+rec=$!
+for _ in $(seq 200); do grep -q "recording" "$work/record.log" && break; sleep 0.05; done
 show ctl move --positions 0.6,-0.5,0.7,0.3,-0.4,0.5 --waypoint 0.3,-0.2,0.3,0.1,-0.2,0.2 \
   --speed-scale 0.6 --wait
+wait "$rec"
+cat "$work/record.json"
 brief
+
+say "The move drawn (jointctl plot: setpoint vs actual, following error, effort per joint)"
+show "$jointctl" plot "$work/move.csv" --output "$build/demo-move.png"
+echo "(the plot: $build/demo-move.png)"
 
 say "A target outside joint 3's range is refused with the reason (exit status 1), nothing moves"
 ctl move --positions 0,0,4,0,0,0 || echo "(exit status $?)"

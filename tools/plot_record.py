@@ -4,6 +4,7 @@
 #   python3 -c SCRIPT RECORD.csv OUT.png|OUT.svg [JOINT,JOINT,...]
 # Exit: 0 drawn, 2 bad input (said on stderr), 3 matplotlib missing.
 import csv
+import os
 import sys
 
 try:
@@ -86,8 +87,8 @@ def main():
         a.set_xlabel("time (s)")
     cycles = series("cycle")
     span = f", cycles {int(cycles[0])}..{int(cycles[-1])}" if cycles else ""
-    fig.suptitle(f"{path}: {len(rows)} samples{span}")
-    fig.tight_layout()
+    fig.suptitle(f"{os.path.basename(path)}: {len(rows)} samples{span}")
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
     try:
         fig.savefig(out)
     except (OSError, ValueError) as e:
