@@ -94,6 +94,27 @@ if command -v tshark >/dev/null; then
   tshark -r "$work/can0.pcap" -d "can.subdissector,canopen" 2>/dev/null | sed -n '1,6p' | sed 's/^/  /'
 fi
 
+say "The hydraulic arm: jointsim serves hydraulic2's two CiA 408 valves, jointd closes the loops"
+"$build/bin/jointsim" --config "$root/config/robots/hydraulic2.yaml" 2>"$work/hsim.log" &
+sim=$!
+for _ in $(seq 100); do grep -q "jointsim: ready" "$work/hsim.log" && break; sleep 0.1; done
+hdomain=$((domain + 1))
+"$build/bin/jointd" --config hydraulic2 --dds-domain "$hdomain" 2>"$work/hjointd.log" &
+jd=$!
+for _ in $(seq 200); do grep -q "real-time thread" "$work/hjointd.log" && break; sleep 0.1; done
+grep -E "operational|booted" "$work/hjointd.log"
+hctl() { "$jointctl" "$@" --dds-domain "$hdomain"; }
+show hctl enable
+show hctl move --positions 0.1,-0.2 --waypoint 0.2,0.1 --speed-scale 0.6 --wait
+hctl status | python3 -c '
+import json, sys
+s = json.loads(sys.stdin.readline())
+for j in s["joints"]:
+    print("  %-6s at %8.4f m, setpoint %8.4f m, spool %+.4f (per unit)" %
+          (j["name"], j["position"], j["setpoint_position"], j["effort"]))'
+kill -TERM "$jd"; wait "$jd" || true; jd=
+kill -TERM "$sim"; wait "$sim" || true; sim=
+
 say "Offline calculators (jointctl: JSON Lines in, JSON Lines out)"
 say "PUMA 560: forward kinematics at q = 0 and at a working pose (tool pose, 4x4, metres)"
 printf '%s\n' '{"q": [0, 0, 0, 0, 0, 0]}' '{"q": [0.3, -0.6, 0.9, 0.2, 0.7, -0.4]}' |
