@@ -275,6 +275,17 @@ void Controller::read_drives() {
     h.emcy_code = ns.emcy_active ? ns.last_emcy.error_code : fb.error_code;
     h.pressure_loss =
         d.valve && ns.emcy_active && h.emcy_code == cia408::emcy_code::kSupplyPressure;
+    if (d.transducer_node) {
+      // The piston read by an encoder node: that node's silence or EMCY is this axis' fault
+      // (the valve itself stays ACTIVE on a frozen reading).
+      const canopen::NodeStatus& ts = master.status(*d.transducer_node);
+      h.comm_fault = h.comm_fault || ts.comm_fault();
+      if (ts.emcy_active && !h.emergency) {
+        h.emergency = true;
+        h.emcy_code = ts.last_emcy.error_code;
+      }
+      feedback_seen_ = feedback_seen_ && ts.tpdos_received > 0;
+    }
   }
   feedback_.has_velocity = std::all_of(config_.drives.begin(), config_.drives.end(),
                                        [](const DriveBinding& d) { return d.has_velocity; });

@@ -159,15 +159,18 @@ struct ValveFaultOutcome {
   double speed_after = INFINITY;  // the true pistons' fastest speed 1 s after the fault, m/s
 };
 
-ValveFaultOutcome valve_fault_mid_move(const std::string& spec) {
-  Arm arm("hydraulic2");
+ValveFaultOutcome valve_fault_mid_move(const std::string& spec,
+                                       const std::string& robot = "hydraulic2") {
+  Arm arm(robot);
   ValveFaultOutcome out;
   if (!arm.boot() || !arm.enable()) {
     ADD_FAILURE() << "no start";
     return out;
   }
-  VectorJ target(2);
-  target << 0.2, 0.25;
+  const int n = arm.controller.config().robot.nq;
+  VectorJ target = VectorJ::Zero(n);
+  target[0] = 0.2;
+  target[1] = 0.25;
   EXPECT_TRUE(arm.send(arm.move_to(target, 0.6)).accepted());
   arm.run_until([&] { return arm.controller.status().trajectory_time > 0.4; }, 2000);
   std::string why;
@@ -184,7 +187,15 @@ ValveFaultOutcome valve_fault_mid_move(const std::string& spec) {
   out.fault = arm.controller.status().fault;
   for (const Event& e : arm.events)
     if (e.kind == EventKind::kFault && out.text.empty()) out.text = describe(e, arm.controller.info());
-  out.speed_after = arm.rig.rig().hydraulic_arm()->state().qd.cwiseAbs().maxCoeff();
+  const auto* h = arm.rig.rig().hydraulic_arm();
+  out.speed_after = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const DriveBinding& d = arm.controller.config().drives[static_cast<std::size_t>(j)];
+    out.speed_after =
+        std::max(out.speed_after,
+                 std::abs(h ? h->state().qd[j]
+                            : arm.rig.rig().rig(d.bus).plant(d.node).measure().velocity));
+  }
   return out;
 }
 
@@ -206,6 +217,20 @@ TEST(ValveAxis, EachValveFaultStopsTheArmWithItsCauseNamed) {
     std::printf("%-28s %s; pistons at %.2g m/s 1 s later\n", c.spec, o.text.c_str(),
                 o.speed_after);
   }
+}
+
+// mixed3's reach is read by a CiA 406 encoder node (node 12): its failure or silence is the
+// reach's fault, though the reach's valve stays ACTIVE on the frozen reading.
+TEST(ValveAxis, TheEncoderNodeOfAPistonIsSupervisedAsItsAxis) {
+  const ValveFaultOutcome failed = valve_fault_mid_move("transducer_failure:node=12", "mixed3");
+  EXPECT_EQ(failed.fault, FaultKind::kDriveFault) << failed.text;
+  EXPECT_NE(failed.text.find("on joint 2 (reach): code 0x7300"), std::string::npos) << failed.text;
+  EXPECT_LT(failed.speed_after, 1e-3);
+  const ValveFaultOutcome silent = valve_fault_mid_move("silent:node=12", "mixed3");
+  EXPECT_EQ(silent.fault, FaultKind::kCommunication) << silent.text;
+  EXPECT_NE(silent.text.find("on joint 2 (reach)"), std::string::npos) << silent.text;
+  EXPECT_LT(silent.speed_after, 1e-3);
+  std::printf("%s\n%s\n", failed.text.c_str(), silent.text.c_str());
 }
 
 }  // namespace
