@@ -54,6 +54,7 @@ struct Arm {
     c.id = ++id;
     c.kind = k;
     c.dofs = controller.config().robot.nq;
+    c.speed_scale = speed_scale;
     for (int j = 0; j < c.dofs; ++j) {
       const auto& l = controller.config().robot.joints[static_cast<std::size_t>(j)].limits;
       // Alternating signs keep YG-1's parallelogram angle θ2 + θ3 near zero (coupled limit).
@@ -66,6 +67,8 @@ struct Arm {
   InProcessRig rig;
   Controller controller;
   std::uint64_t id = 0;
+  // The valves' flow at full spool is below hydraulic2's velocity limits: their moves run at 0.6.
+  double speed_scale = 1.0;
 };
 
 // The bridge's side of the recorder: drain, sleep on the doorbell.
@@ -93,6 +96,7 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
                         bool record = false) {
   auto consumer = record ? std::make_unique<Consumer>() : nullptr;
   Arm arm(robot);
+  if (robot == "hydraulic2" || robot == "mixed3") arm.speed_scale = 0.6;
   arm.send(CommandKind::kEnable);
   for (int k = 0; k < 100; ++k) arm.cycle();
   std::vector<double> samples;
@@ -175,6 +179,12 @@ BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_1khz_moving_recorder_on,
                   std::string("puma560_1khz"), Situation::kMoving, true)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, yg1_moving, std::string("yg1"), Situation::kMoving)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+// Hydraulic axes (CiA 408 valves, jointd's PID to the spool) beside the electric ones.
+BENCHMARK_CAPTURE(BM_ControllerCycle, hydraulic2_moving, std::string("hydraulic2"),
+                  Situation::kMoving)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, mixed3_moving, std::string("mixed3"), Situation::kMoving)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, yg1_new_target_every_100, std::string("yg1"),
                   Situation::kNewTargetEvery100)
