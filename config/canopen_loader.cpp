@@ -161,6 +161,7 @@ cia408::ValveConfig read_valve(const YamlNode& v, const canopen::NodeConfig& n,
   c.scaling.spool_full_scale =
       static_cast<double>(m.required("spool_full_scale").integer(1, 32767));
   if (auto h = m.optional("hold_spool")) c.hold_spool = h->number_in(-1.0, 1.0);
+  if (auto o = m.optional("overlap")) c.overlap = o->number_in(0.0, 0.5);
   c.set_point = cia408::default_set_point(c.mode);
   if (auto s = m.optional("set_point")) c.set_point = read_entry(*s);
   if (!mapped(n.rpdos, c.set_point))

@@ -1,5 +1,6 @@
 #include "drivers/cia408/valve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -47,6 +48,12 @@ std::vector<canopen::SdoWrite> valve_boot_writes(const ValveConfig& c) {
       static_cast<std::uint16_t>(spool_to_set_point(c.scaling, c.hold_spool)), 2,
       "spool hold set point (0x6314:1)"));
   return w;
+}
+
+double overlap_compensated(double spool, double overlap) {
+  if (spool == 0.0 || overlap <= 0.0) return spool;
+  const double c = std::clamp(spool, -1.0, 1.0);
+  return (c > 0 ? overlap : -overlap) + c * (1.0 - overlap);
 }
 
 bool Valve::bind(const canopen::ObjectSlots& valve, const canopen::ObjectSlots* transducer,
@@ -102,7 +109,9 @@ void Valve::write(const ValveCommand& c, const ProcessData& fb, ProcessData& out
     out[sp] = following ? position_to_counts(config_.scaling, c.position)
                         : fb[static_cast<std::size_t>(position_slot_)];
   } else {
-    out[sp] = following ? spool_to_set_point(config_.scaling, c.spool) : 0;
+    out[sp] = following ? spool_to_set_point(config_.scaling,
+                                             overlap_compensated(c.spool, config_.overlap))
+                        : 0;
   }
 }
 

@@ -38,12 +38,20 @@ struct ValveConfig {
   ControlMode mode = ControlMode::kSpoolClosedLoop;
   ValveScaling scaling;
   double hold_spool = 0.0;  // per unit, 0x6314:1: the spool in HOLD
+  // The spool's overlap (per unit of stroke, 0..0.5): the lands cover the ports that far around
+  // centre, so no oil flows there. A command is sent past it (overlap_compensated) so that flow
+  // starts with the first bit of command; 0: a zero-lapped (servo) valve, nothing added.
+  double overlap = 0.0;
   // The RPDO entry that carries the set point (modes 1, 2: spool; 9: axis demand) and the TPDO
   // entry that carries the spool actual value (optional: not every valve maps it).
   canopen::PdoEntry set_point{obj::kSpoolSetPoint, obj::kChannel, 16, true};
   canopen::PdoEntry spool_actual{obj::kSpoolActual, obj::kChannel, 16, true};
   TransducerConfig transducer;
 };
+
+// The spool sent for a commanded c ∈ [−1, 1]: 0 for 0, else sign(c)·overlap + c·(1 − overlap) —
+// continuous in c away from 0, full stroke at ±1, the deadband jumped at the first step.
+double overlap_compensated(double spool, double overlap);
 
 // The default set point entry for a mode (spool set point, or the axis demand for mode 9).
 canopen::PdoEntry default_set_point(ControlMode mode);

@@ -141,6 +141,27 @@ TEST(Valve, SpoolSetPointOnlyWhenActiveAndSaturated) {
   EXPECT_DOUBLE_EQ(f.position, -0.12345);
 }
 
+// An overlapped spool: the command is sent past the lands, so flow starts with the first bit
+// of command, full stroke stays full stroke, and centre stays centre.
+TEST(Valve, AnOverlappedSpoolIsCommandedPastItsLands) {
+  EXPECT_EQ(overlap_compensated(0.0, 0.1), 0.0);
+  EXPECT_DOUBLE_EQ(overlap_compensated(0.01, 0.1), 0.109);
+  EXPECT_DOUBLE_EQ(overlap_compensated(-0.5, 0.1), -0.55);
+  EXPECT_DOUBLE_EQ(overlap_compensated(1.0, 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(overlap_compensated(-3.0, 0.1), -1.0);
+  EXPECT_DOUBLE_EQ(overlap_compensated(0.3, 0.0), 0.3) << "a zero-lapped valve: as commanded";
+  ValveConfig c = config(ControlMode::kSpoolClosedLoop, 10000);
+  c.overlap = 0.1;
+  Images im(c);
+  Valve v(c);
+  ASSERT_TRUE(v.bind(im.valve, nullptr, nullptr));
+  im.fb[canopen::slot::kStatusword] = sw::for_state(DeviceState::kActive);
+  v.write({ValveRequest::kActive, 0.5, 0}, im.fb, im.out);
+  EXPECT_EQ(im.out[im.at(obj::kSpoolSetPoint)], 5500);
+  v.write({ValveRequest::kActive, 0.0, 0}, im.fb, im.out);
+  EXPECT_EQ(im.out[im.at(obj::kSpoolSetPoint)], 0);
+}
+
 TEST(Valve, AxisDemandHoldsTheActualPositionUntilActive) {
   const ValveConfig c = config(ControlMode::kAxisPosition);
   Images im(c);
