@@ -30,18 +30,24 @@ class Doorbell {
   // between makes wait() return at once, so no news is ever slept through.
   std::uint32_t ticket() const noexcept { return rings_.load(std::memory_order_seq_cst); }
 
-  // Sleeps until a ring after `ticket`, or the timeout. True if rung.
+  // Sleeps until a ring after `ticket`, or the timeout. True if rung. A futex wait can end
+  // early without a ring (a signal, a spurious wake-up): it sleeps again for what is left, so
+  // false means the whole timeout passed.
   bool wait(std::uint32_t ticket, std::chrono::nanoseconds timeout) noexcept {
     if (rings_.load(std::memory_order_seq_cst) != ticket) return true;
     if (timeout.count() <= 0) return false;
-    timespec ts{static_cast<time_t>(timeout.count() / 1'000'000'000),
-                static_cast<long>(timeout.count() % 1'000'000'000)};
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
     sleeping_.fetch_add(1, std::memory_order_seq_cst);
-    // The kernel compares rings_ with ticket atomically: a ring after the load above makes
-    // FUTEX_WAIT return EAGAIN at once.
-    if (rings_.load(std::memory_order_seq_cst) == ticket)
+    for (;;) {
+      const auto left = deadline - std::chrono::steady_clock::now();
+      // The kernel compares rings_ with ticket atomically: a ring after the load below makes
+      // FUTEX_WAIT return EAGAIN at once.
+      if (rings_.load(std::memory_order_seq_cst) != ticket || left.count() <= 0) break;
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+      timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
       (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&rings_), FUTEX_WAIT_PRIVATE,
                     ticket, &ts, nullptr, 0);
+    }
     sleeping_.fetch_sub(1, std::memory_order_seq_cst);
     return rings_.load(std::memory_order_seq_cst) != ticket;
   }
