@@ -9,7 +9,7 @@ jointd_library(jointd_recorder recorder.cpp)
 target_link_libraries(jointd_recorder PUBLIC jointd_daemon_api jointd_drivers)
 
 jointd_library(jointd_check_config check_config.cpp)
-target_link_libraries(jointd_check_config PUBLIC jointd_startup)
+target_link_libraries(jointd_check_config PUBLIC jointd_startup jointd_dds_core)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp
   valve_axis.cpp)

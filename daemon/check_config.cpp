@@ -3,8 +3,11 @@
 #include <cmath>
 #include <iomanip>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "daemon/controller_config.hpp"
+#include "daemon/dds/security.hpp"
 #include "daemon/startup.hpp"
 #include "daemon/units_table.hpp"
 #include "drivers/canopen/emcy.hpp"
@@ -110,6 +113,33 @@ void print_controller(std::ostream& out, const ControllerConfig& c) {
   }
 }
 
+// Which DDS mode the daemon would run in; a security directory is checked as starting checks it.
+void print_dds_mode(std::ostream& out, const CheckConfigOptions& o, const std::string& robot,
+                    std::vector<std::string>& refusals) {
+  if (!o.dds) {
+    out << "DDS: off (--no-dds)\n";
+    return;
+  }
+  out << "DDS: domain " << o.dds_domain << ", controller " << (o.name.empty() ? robot : o.name)
+      << (o.name.empty() ? " (the robot's name; --name to change)" : "") << ", "
+      << (o.dds_profile.empty() ? "loopback only" : "profile " + o.dds_profile) << '\n';
+  if (o.security_dir.empty()) {
+    out << "  security: unsecured (the default): any process that joins the domain may command "
+           "the arm; --security DIR authenticates, access-controls and encrypts\n";
+    return;
+  }
+  try {
+    const dds::SecurityFiles f = dds::load_security_dir(o.security_dir);
+    out << "  security: secured with " << f.dir << " as " << f.subject
+        << " (PKI-DH authentication, Access-Permissions, AES-GCM-GMAC): files present, key "
+           "owner-only, governance and permissions S/MIME; signatures, chains and validity are "
+           "checked by Fast DDS at start\n";
+  } catch (const dds::SecurityError& e) {
+    out << "  security: secured with " << o.security_dir << ", refused\n";
+    refusals.push_back(e.what());
+  }
+}
+
 }  // namespace
 
 int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostream& err) {
@@ -129,6 +159,8 @@ int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostr
     out << start.bus_budget;
     print_controller(out, c);
     print_servo_gains(out, start.gains);
+    std::vector<std::string> refusals = start.refusals;
+    print_dds_mode(out, options, c.robot.name, refusals);
     if (start.in_process) {
       out << "drives: served by the in-process rig\n";
       for (const std::string& note : start.rig_notes) out << "  " << note << '\n';
@@ -137,9 +169,9 @@ int check_config(const CheckConfigOptions& options, std::ostream& out, std::ostr
              "device type (0x1000), identity (0x1018), that it takes the SDO writes and PDO "
              "mappings above, and that its scaling matches the motor\n";
     }
-    if (!start.refusals.empty()) {
-      for (const std::string& r : start.refusals) err << r << '\n';
-      err << "configuration refused: " << start.refusals.size() << " problem(s)\n";
+    if (!refusals.empty()) {
+      for (const std::string& r : refusals) err << r << '\n';
+      err << "configuration refused: " << refusals.size() << " problem(s)\n";
       return 2;
     }
     out << "configuration ok\n";

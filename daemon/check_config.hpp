@@ -1,7 +1,8 @@
 // `jointd --check-config`: read the whole configuration the daemon would run (robot, drive train,
 // CANopen buses), validate it, and print what follows from it: the joint limits, the joint limits
 // the motors can guarantee through the transmission, the worst-case load of every CAN bus, and
-// each position loop as the book's models see it (daemon/servo_gains.hpp).
+// each position loop as the book's models see it (daemon/servo_gains.hpp), and the DDS mode
+// (unsecured or secured, with the security directory's files checked as starting checks them).
 #pragma once
 
 #include <iosfwd>
@@ -14,6 +15,12 @@ struct CheckConfigOptions {
   std::string config_file;             // robot YAML (with transmission:, canopen: sections)
   std::optional<std::string> bus_uri;  // --bus: overrides the bus of a single-bus config
   bool in_process_rig = false;         // --in-process-rig, or no --config: the rig is checked too
+  // DDS: how the daemon would meet its clients (the mode is printed, the security files checked).
+  bool dds = true;
+  int dds_domain = 0;
+  std::string dds_profile = {};
+  std::string security_dir = {};  // "": unsecured
+  std::string name = {};          // "": the robot's
 };
 
 // Runs prepare_startup (daemon/startup.hpp), the checks starting runs. 0: the configuration

@@ -12,6 +12,8 @@
 #include "config/diagnostics.hpp"
 #include "daemon/controller.hpp"
 #include "daemon/dds/bridge.hpp"
+#include "daemon/dds/presence.hpp"
+#include "daemon/dds/security.hpp"
 #include "daemon/in_process_rig.hpp"
 #include "daemon/startup.hpp"
 #include "daemon/logging_port.hpp"
@@ -61,6 +63,39 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     return 2;
   }
   const ControllerConfig& config = startup.config;
+
+  // DDS: this controller's name must be nobody else's on the domain, and a secured identity
+  // must be accepted, before the drives are touched. The participant that listens for a
+  // namesake stays until the bridge's own is up, so the name is never unclaimed.
+  const std::string name = o.name.empty() ? config.robot.name : o.name;
+  dds::ParticipantOptions participant;
+  participant.domain_id = o.dds_domain;
+  participant.profile_file = o.dds_profile;
+  participant.security_dir = o.security_dir;
+  participant.controller = name;
+  participant.presence = dds::this_process(name, config.robot.name, !o.security_dir.empty());
+  dds::PresenceListener presence;
+  dds::ParticipantPtr claim;
+  if (o.dds) {
+    try {
+      claim = dds::create_participant(participant, &presence);
+    } catch (const dds::SecurityError& e) {
+      say(e.what());
+      say("refusing to start without the DDS Security asked for (--security " + o.security_dir +
+          ")");
+      return 2;
+    } catch (const std::exception& e) {
+      say("DDS: " + std::string(e.what()));
+      return 1;
+    }
+    dds::ControllerPresence self = *participant.presence;
+    self.guid = dds::participant_guid(*claim);
+    if (const auto other = dds::namesake(presence, self, dds::kNameClaimWindow)) {
+      say("controller name " + name + " is taken on DDS domain " + std::to_string(o.dds_domain) +
+          ": jointd " + other->describe() + " has it; start this one with another --name");
+      return 2;
+    }
+  }
 
   // Buses: the in-process rig's, or the file's (jointsim over UDP, a SocketCAN interface).
   std::unique_ptr<InProcessRig> rig = std::move(startup.rig);
@@ -137,12 +172,17 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       bo.ack_observer = &journal;
       bo.wake = bell.get();
       bo.recorder = cycle_recorder.get();
-      bo.participant.domain_id = o.dds_domain;
-      bo.participant.profile_file = o.dds_profile;
+      bo.participant = participant;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
+      claim.reset();
       bridge->start();
-      say("DDS domain " + std::to_string(o.dds_domain) +
-          (o.dds_profile.empty() ? " (loopback only)" : " (profile " + o.dds_profile + ")"));
+      say("DDS domain " + std::to_string(o.dds_domain) + ", controller " + name +
+          (o.dds_profile.empty() ? " (loopback only" : " (profile " + o.dds_profile) +
+          (o.security_dir.empty() ? ", unsecured)"
+                                  : ", secured with " + o.security_dir + ")"));
+    } catch (const dds::SecurityError& e) {
+      say(e.what());
+      return 2;
     } catch (const std::exception& e) {
       say("DDS: " + std::string(e.what()));
       return 1;

@@ -19,6 +19,8 @@ struct DaemonOptions {
   int dds_domain = 0;
   std::string dds_profile;  // Fast DDS XML profile file: widens the loopback-only default
   bool dds = true;
+  std::string security_dir;  // DDS Security identity directory (dds/security.hpp); "": unsecured
+  std::string name;          // the controller's name on the domain; "": the robot's
   double duration = -1;  // s of run time, < 0: until stopped
   RealtimeOptions realtime;
 };

@@ -18,6 +18,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: jointd [--config FILE|NAME] [--bus URI] [--in-process-rig] [--can-trace FILE.pcap]\n"
     "              [--dds-domain N] [--dds-profile FILE] [--no-dds] [--duration S]\n"
+    "              [--name NAME] [--security DIR | --security-if-present DIR]\n"
     "              [--rt-priority N] [--cpu N] [--check-config] [--version]\n"
     "  --config        robot YAML (transmission:, canopen:, controller:, safety: sections);\n"
     "                  default: the shipped puma560 on the in-process rig\n"
@@ -28,6 +29,12 @@ constexpr const char* kUsage =
     "  --dds-domain N  DDS domain id (default 0); DDS is loopback-only unless --dds-profile\n"
     "  --dds-profile F Fast DDS XML profiles file (participant profile \"jointd\")\n"
     "  --no-dds        no DDS interface (the journal still gets events)\n"
+    "  --name NAME     the controller's name on the DDS domain (default: the robot's); its\n"
+    "                  topics' partition; refused when another jointd has it\n"
+    "  --security DIR  DDS Security: authentication, access control, encryption with the\n"
+    "                  identity in DIR (scripts/security-init.sh; docs/dds.md, \"Secured\")\n"
+    "  --security-if-present DIR  the same when DIR exists, unsecured when it does not (the\n"
+    "                  systemd unit: /etc/jointd/security)\n"
     "  --duration S    stop after S >= 0 seconds (demos, tests); default: until SIGINT/SIGTERM\n"
     "  --rt-priority N SCHED_FIFO priority 1..99 of the loop (default 80); 0: no real-time\n"
     "                  scheduling (the loop runs SCHED_OTHER, memory still locked)\n"
@@ -70,6 +77,9 @@ int main(int argc, char** argv) {
     const double domain = args.number_option("--dds-domain", 0);
     const std::optional<std::string> profile = args.option("--dds-profile");
     o.dds = !args.flag("--no-dds");
+    const std::optional<std::string> name = args.option("--name");
+    const std::optional<std::string> security = args.option("--security");
+    const std::optional<std::string> security_if_present = args.option("--security-if-present");
     // NaN: not given (number_option refuses a NaN the user types).
     const double duration = args.number_option("--duration", NAN);
     const double prio = args.number_option("--rt-priority", 80);
@@ -102,6 +112,23 @@ int main(int argc, char** argv) {
         throw tools::UsageError("--dds-profile " + *profile + ": " + std::strerror(errno));
       o.dds_profile = *profile;
     }
+    if (name) {
+      if (name->empty() || name->find_first_of(" \t\n*?[]") != std::string::npos)
+        throw tools::UsageError("--name wants a controller name without blanks or wildcards, got '" +
+                                *name + "'");
+      o.name = *name;
+    }
+    if (security && security_if_present)
+      throw tools::UsageError("--security and --security-if-present: give one");
+    if (security) {
+      if (security->empty()) throw tools::UsageError("--security needs a directory, got ''");
+      o.security_dir = *security;  // checked file by file at start (dds/security.hpp)
+    } else if (security_if_present && !security_if_present->empty() &&
+               access(security_if_present->c_str(), F_OK) == 0) {
+      o.security_dir = *security_if_present;
+    }
+    if (!o.security_dir.empty() && !o.dds)
+      throw tools::UsageError("--security " + o.security_dir + " and --no-dds contradict each other");
     if (!std::isnan(duration)) {
       if (duration < 0)
         throw tools::UsageError("--duration wants seconds >= 0, got " + number_text(duration) +
@@ -126,6 +153,11 @@ int main(int argc, char** argv) {
       c.config_file = o.config.value_or("puma560");
       c.bus_uri = o.bus_uri;
       c.in_process_rig = o.in_process_rig || !o.config;
+      c.dds = o.dds;
+      c.dds_domain = o.dds_domain;
+      c.dds_profile = o.dds_profile;
+      c.security_dir = o.security_dir;
+      c.name = o.name;
       return daemon::check_config(c, std::cout, std::cerr);
     }
     const tools::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libsystemd-dev tshark python3
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
+  libssl-dev openssl
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -10,7 +10,8 @@ target_link_libraries(jointd_robot_calculators PUBLIC jointd_tools_core jointd_r
 # The DDS client subcommands (status, events, enable ... move, jog): a library so tests run them
 # in process against a bridge. The offline calculators above do not depend on DDS.
 jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cpp
-  events_command.cpp motion_commands.cpp record_command.cpp record_file.cpp mcap_writer.cpp)
+  events_command.cpp list_command.cpp motion_commands.cpp record_command.cpp record_file.cpp
+  mcap_writer.cpp)
 target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers)
 
 # jointctl plot's drawing script, embedded (tools/plot_record.py; python3-matplotlib runs it).

@@ -70,14 +70,23 @@ constexpr Command kCommands[] = {
      "                       [--timeout S]\n"
      "  prints one status snapshot (K with --count; all until stopped with --watch) as JSON:\n"
      "  state, motion, fault as names; joints and motors with their names; loop statistics\n"
-     "  exit status: 0 ok, 2 usage error or no jointd answered within the timeout (default 3 s)\n"},
+     "  exit status: 0 ok, 2 usage error or no jointd answered within the timeout (default 3 s)\n"
+     "  every DDS command also takes --controller NAME (the controller to talk to, see\n"
+     "  `jointctl list`; without it the only one answering, refused if several answer) and\n"
+     "  --security DIR (the identity to act with; default $JOINTD_SECURITY)\n"},
+    {"list", "the controllers answering on the DDS domain", run_list,
+     "usage: jointctl list [--dds-domain N] [--dds-profile FILE] [--security DIR] [--timeout S]\n"
+     "  one JSON object per jointd: {\"name\", \"robot\", \"host\", \"pid\", \"security\"}\n"
+     "  exit status: 0 one or more answered, 2 usage error or none within the timeout\n"},
     {"events", "a running jointd's events (the last 100, then new ones with --follow)",
      run_events,
      "usage: jointctl events [--follow] [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
      "  one JSON object per event: {\"stamp_ns\", \"kind\", \"text\", ...}\n"},
     {"enable", "enable the drives (inactive -> active, holding where the arm is)", run_enable,
      "usage: jointctl enable [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
-     "  prints the ack: {\"id\", \"accepted\", \"code\", \"reason\"}\n"
+     "                       [--controller NAME] [--security DIR]\n"
+     "  prints the ack: {\"id\", \"accepted\", \"code\", \"reason\"}; a command the permissions\n"
+     "  refuse: {\"accepted\": false, \"code\": \"not_permitted\", \"error\": ...}, exit 1\n"
      "  exit status: 0 accepted, 1 refused, 2 usage error or no answer within the timeout\n"},
     {"disable", "disable the drives (a jerk-limited stop first if moving)", run_disable,
      "usage: jointctl disable [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"},

@@ -1,5 +1,7 @@
 #include "tools/dds_client.hpp"
 
+#include <algorithm>
+#include <ostream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +19,9 @@
 
 #include "daemon/dds/convert.hpp"
 #include "daemon/dds/safe_type.hpp"
+#include "daemon/dds/security.hpp"
 #include "daemon/dds/topics.hpp"
+#include "tools/json.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "idl/jointd_recordPubSubTypes.h"
 
@@ -60,6 +64,8 @@ bool take(fdds::DataReader* r, T& out, Clock::time_point deadline) {
 }  // namespace
 
 struct DdsClient::Impl {
+  dds::ParticipantOptions options;
+  dds::PresenceListener presence;  // outlives the participant
   dds::ParticipantPtr participant;
   fdds::DataReader *status = nullptr, *events = nullptr, *info = nullptr, *acks = nullptr;
   fdds::DataWriter* commands = nullptr;
@@ -72,15 +78,55 @@ struct DdsClient::Impl {
     auto* topic = make_topic(*participant, dds::kRecordTopic,
                              new dds::SafeType<jointd_msgs::RecordBatchPubSubType>());
     record = subscriber->create_datareader(topic, dds::reader_qos(dds::TopicKind::kRecord));
-    if (record == nullptr) throw std::runtime_error("DDS: cannot create the jointd/record reader");
+    if (record == nullptr) refused("read", dds::kRecordTopic);
     return record;
+  }
+
+  // A refused endpoint: secured, that is the permissions' doing.
+  [[noreturn]] void refused(const char* verb, std::string_view topic) const {
+    if (options.security_dir.empty())
+      throw std::runtime_error(std::string("DDS: cannot create the ") + verb + "r of " +
+                               std::string(topic));
+    std::string subject = "the identity in " + options.security_dir;
+    try {
+      subject = dds::load_security_dir(options.security_dir).subject;
+    } catch (const std::exception&) {
+    }
+    throw PermissionError(std::string("not permitted to ") + verb + " " + std::string(topic) +
+                          " as " + subject);
   }
 };
 
-DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_unique<Impl>()) {
-  dds::ParticipantOptions o = options;
-  if (o.name == "jointd") o.name = "jointctl";
-  impl_->participant = dds::create_participant(o);
+DdsClient::DdsClient(const dds::ParticipantOptions& options, Deferred)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  if (impl_->options.name == "jointd") impl_->options.name = "jointctl";
+  impl_->options.presence.reset();  // clients are no controllers
+  impl_->participant = dds::create_participant(impl_->options, &impl_->presence);
+}
+
+DdsClient::DdsClient(const dds::ParticipantOptions& options) : DdsClient(options, Deferred{}) {
+  open(options.controller, true);
+}
+
+std::vector<dds::ControllerPresence> DdsClient::wait_controllers(
+    Clock::time_point deadline, std::chrono::milliseconds settle) {
+  std::vector<dds::ControllerPresence> all = impl_->presence.wait_controllers(deadline, settle);
+  // One per process (a starting jointd announces itself from two participants for a moment).
+  std::vector<dds::ControllerPresence> one;
+  for (const dds::ControllerPresence& c : all) {
+    const bool seen = std::any_of(one.begin(), one.end(), [&](const dds::ControllerPresence& o) {
+      return o.name == c.name && o.host == c.host && o.pid == c.pid;
+    });
+    if (!seen) one.push_back(c);
+  }
+  return one;
+}
+
+void DdsClient::open(const std::string& controller, bool commands) {
+  // Secured, a refused endpoint is said once, as PermissionError, not in Fast DDS's log too.
+  std::optional<dds::FastDdsErrorLog> quiet;
+  if (!impl_->options.security_dir.empty()) quiet.emplace();
   fdds::DomainParticipant& p = *impl_->participant;
   auto* status_topic =
       make_topic(p, dds::kStatusTopic, new dds::SafeType<jointd_msgs::StatusPubSubType>());
@@ -88,22 +134,46 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : impl_(std::make_u
       make_topic(p, dds::kEventsTopic, new dds::SafeType<jointd_msgs::EventPubSubType>());
   auto* info_topic =
       make_topic(p, dds::kInfoTopic, new dds::SafeType<jointd_msgs::ControllerInfoPubSubType>());
-  auto* command_topic = make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
-  auto* ack_topic =
-      make_topic(p, dds::kCommandAckTopic, new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
-  fdds::Subscriber* sub = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  fdds::Publisher* pub = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::Subscriber* sub = p.create_subscriber(dds::subscriber_qos(controller));
+  fdds::Publisher* pub = p.create_publisher(dds::publisher_qos(controller));
   if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");
   impl_->subscriber = sub;
-  // The ack reader before the command writer: the daemon then learns of it no later.
-  impl_->acks = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
+  if (commands) {
+    auto* ack_topic = make_topic(p, dds::kCommandAckTopic,
+                                 new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
+    // The ack reader before the command writer: the daemon then learns of it no later.
+    impl_->acks = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
+    if (!impl_->acks) {
+      // Refused acks and commands: the commands are what the user is refused.
+      auto* command_topic =
+          make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
+      if (!pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands)))
+        impl_->refused("write", dds::kCommandTopic);
+      impl_->refused("read", dds::kCommandAckTopic);
+    }
+  }
   impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
+  if (!impl_->info) impl_->refused("read", dds::kInfoTopic);
   impl_->status = sub->create_datareader(status_topic, dds::reader_qos(dds::TopicKind::kStreaming));
+  if (!impl_->status) impl_->refused("read", dds::kStatusTopic);
   impl_->events = sub->create_datareader(events_topic, dds::reader_qos(dds::TopicKind::kEvents));
-  impl_->commands =
-      pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
-  if (!impl_->acks || !impl_->info || !impl_->status || !impl_->events || !impl_->commands)
-    throw std::runtime_error("DDS: cannot create readers / writers");
+  if (!impl_->events) impl_->refused("read", dds::kEventsTopic);
+  if (commands) {
+    auto* command_topic =
+        make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
+    impl_->commands =
+        pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
+    if (!impl_->commands) impl_->refused("write", dds::kCommandTopic);
+  }
+}
+
+std::string DdsClient::silence_hint() const {
+  if (!impl_->options.security_dir.empty()) return "";
+  for (const dds::ControllerPresence& c : impl_->presence.controllers())
+    if (c.secured)
+      return " (jointd " + c.name + " runs secured: it answers authenticated participants "
+             "only; give --security DIR)";
+  return "";
 }
 
 DdsClient::~DdsClient() = default;
@@ -121,7 +191,7 @@ const daemon::ControllerInfo* DdsClient::info() const {
 }
 
 bool DdsClient::wait_ready_for_commands(Clock::time_point deadline) {
-  if (!wait_info(deadline)) return false;
+  if (!wait_info(deadline) || impl_->commands == nullptr) return false;
   for (;;) {
     fdds::PublicationMatchedStatus w;
     fdds::SubscriptionMatchedStatus r;
@@ -189,10 +259,52 @@ Clock::time_point DdsCommandOptions::deadline() const {
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
 }
 
+std::unique_ptr<DdsClient> connect(const DdsCommandOptions& o, bool commands,
+                                   std::string_view command, std::ostream& out, std::ostream& err,
+                                   int& exit_status) {
+  auto client = std::make_unique<DdsClient>(o.participant, DdsClient::Deferred{});
+  std::string name;
+  if (o.controller) {
+    name = *o.controller;
+  } else {
+    const std::vector<dds::ControllerPresence> found =
+        client->wait_controllers(o.deadline(), kControllerSettle);
+    if (found.empty()) {
+      err << "jointctl " << command << ": " << o.no_answer() << '\n';
+      exit_status = 2;
+      return nullptr;
+    }
+    if (found.size() > 1) {
+      err << "jointctl " << command << ": " << found.size() << " controllers answer on DDS domain "
+          << o.participant.domain_id << ":";
+      for (const dds::ControllerPresence& c : found) err << ' ' << c.describe() << ';';
+      err << " name one with --controller NAME\n";
+      exit_status = 2;
+      return nullptr;
+    }
+    name = found.front().name;
+  }
+  try {
+    client->open(name, commands);
+  } catch (const PermissionError& e) {
+    json::Value v = json::Value::object();
+    v["accepted"] = false;
+    v["code"] = "not_permitted";
+    v["reason"] = e.what();
+    v["error"] = e.what();
+    out << json::dump(v) << '\n' << std::flush;
+    err << "jointctl " << command << ": " << e.what() << '\n';
+    exit_status = 1;
+    return nullptr;
+  }
+  return client;
+}
+
 std::string DdsCommandOptions::no_answer() const {
   std::ostringstream s;
-  s << "no jointd on DDS domain " << participant.domain_id << " answered within " << timeout_s
-    << " s";
+  s << "no jointd";
+  if (controller) s << " named " << *controller;
+  s << " on DDS domain " << participant.domain_id << " answered within " << timeout_s << " s";
   return s.str();
 }
 

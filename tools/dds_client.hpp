@@ -1,13 +1,18 @@
-// jointctl's side of jointd's DDS topics (docs/dds.md): one loopback-only participant with a
-// reader or writer on every jointd topic, and blocking waits with deadlines. Not thread-safe:
-// one command uses it from one thread.
+// jointctl's side of jointd's DDS topics (docs/dds.md): one loopback-only participant (secured
+// with --security) with a reader or writer on every jointd topic of one controller (its
+// partition), and blocking waits with deadlines. Not thread-safe: one command uses it from one
+// thread.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <iosfwd>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "daemon/api/controller_port.hpp"
 #include "daemon/dds/participant.hpp"
@@ -18,10 +23,29 @@ namespace jointd::tools {
 
 using Clock = std::chrono::steady_clock;
 
+// An endpoint the permissions refuse: "not permitted to write jointd/command as CN=observer".
+struct PermissionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class DdsClient {
  public:
-  explicit DdsClient(const dds::ParticipantOptions& options);  // throws std::runtime_error
+  // The participant and every endpoint, in options.controller's partition. Throws
+  // std::runtime_error (PermissionError for a refused endpoint).
+  explicit DdsClient(const dds::ParticipantOptions& options);
+  // The participant only: find the controllers (wait_controllers), then open() one.
+  struct Deferred {};
+  DdsClient(const dds::ParticipantOptions& options, Deferred);
   ~DdsClient();
+
+  // The controllers answering (presence.hpp): waits for the first until the deadline, then
+  // `settle` for those answering the same discovery round.
+  std::vector<dds::ControllerPresence> wait_controllers(Clock::time_point deadline,
+                                                        std::chrono::milliseconds settle);
+  // The endpoints in `controller`'s partition: the readers of status, events and info, and with
+  // `commands` the ack reader and the command writer. Throws PermissionError when the
+  // permissions of a secured participant refuse one.
+  void open(const std::string& controller, bool commands);
 
   // jointd/info (transient local): arrives once the daemon is discovered.
   std::optional<daemon::ControllerInfo> wait_info(Clock::time_point deadline);
@@ -42,6 +66,8 @@ class DdsClient {
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
   const daemon::ControllerInfo* info() const;  // once wait_info succeeded
+  // Said after "no jointd answered" when an unsecured client heard a secured controller.
+  std::string silence_hint() const;
 
   // jointd/record (the per-cycle recorder): the reader is created by the first call of either.
   // True once it has matched the daemon's writer (samples written from then on arrive).
@@ -57,13 +83,25 @@ class DdsClient {
 std::uint64_t fresh_command_id();
 
 // The shared options of the DDS subcommands: --dds-domain N, --dds-profile FILE,
-// --timeout S (default 3).
+// --timeout S (default 3), --security DIR (or $JOINTD_SECURITY), --controller NAME.
 struct DdsCommandOptions {
   dds::ParticipantOptions participant;
   double timeout_s = 3;
+  std::optional<std::string> controller;  // --controller; none: the only one answering
   Clock::time_point deadline() const;
   // "no jointd on DDS domain 7 answered within 3 s"
   std::string no_answer() const;
 };
+
+// How long an unnamed command listens for further controllers after the first answered: they
+// answer the same discovery round within milliseconds (docs/dds.md, "Named controllers").
+inline constexpr std::chrono::milliseconds kControllerSettle{300};
+
+// jointctl's way to one controller: --controller NAME, or the only one answering. Null when
+// none answers or several answer and none is named (said on err, exit_status 2), or the
+// permissions refuse an endpoint (a JSON refusal on out, exit_status 1).
+std::unique_ptr<DdsClient> connect(const DdsCommandOptions& o, bool commands,
+                                   std::string_view command, std::ostream& out, std::ostream& err,
+                                   int& exit_status);
 
 }  // namespace jointd::tools

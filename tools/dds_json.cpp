@@ -1,6 +1,7 @@
 #include "tools/dds_json.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "daemon/api/command.hpp"
@@ -20,6 +21,17 @@ DdsCommandOptions read_dds_options(Args& args) {
   if (auto p = args.option("--dds-profile")) o.participant.profile_file = *p;
   o.timeout_s = args.number_option("--timeout", 3);
   if (!(o.timeout_s > 0)) throw UsageError("--timeout: expected seconds > 0");
+  if (auto c = args.option("--controller")) {
+    if (c->empty()) throw UsageError("--controller: expected a controller's name, found ''");
+    o.controller = *c;
+  }
+  // The identity to act with: --security DIR, else $JOINTD_SECURITY (docs/dds.md, "Secured").
+  if (auto d = args.option("--security")) {
+    if (d->empty()) throw UsageError("--security: expected a directory, found ''");
+    o.participant.security_dir = *d;
+  } else if (const char* env = std::getenv("JOINTD_SECURITY"); env != nullptr && *env != '\0') {
+    o.participant.security_dir = env;
+  }
   return o;
 }
 

@@ -12,9 +12,12 @@ int run_events(Args& args, std::istream&, std::ostream& out, std::ostream& err) 
   const bool follow = args.flag("--follow");
   args.finish();
 
-  DdsClient client(o.participant);
+  int status = 0;
+  const std::unique_ptr<DdsClient> c = connect(o, false, "events", out, err, status);
+  if (!c) return status;
+  DdsClient& client = *c;
   if (!client.wait_info(o.deadline())) {
-    err << "jointctl events: " << o.no_answer() << '\n';
+    err << "jointctl events: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
   const auto deadline = o.deadline();

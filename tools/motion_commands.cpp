@@ -150,9 +150,12 @@ std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, dae
 
 int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_view name,
                  std::ostream& out, std::ostream& err) {
-  DdsClient client(o.participant);
+  int status = 0;
+  const std::unique_ptr<DdsClient> connected = connect(o, true, name, out, err, status);
+  if (!connected) return status;
+  DdsClient& client = *connected;
   if (!client.wait_ready_for_commands(o.deadline())) {
-    err << "jointctl " << name << ": " << o.no_answer() << '\n';
+    err << "jointctl " << name << ": " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
   // The loop's clock now, so faults from before this command are not taken for its own.
@@ -245,9 +248,12 @@ namespace {
 int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double renew_period_s,
                       double duration_s, std::ostream& out, std::ostream& err) {
   const InterruptScope interrupt;
-  DdsClient client(o.participant);
+  int connect_status = 0;
+  const std::unique_ptr<DdsClient> connected = connect(o, true, "jog", out, err, connect_status);
+  if (!connected) return connect_status;
+  DdsClient& client = *connected;
   if (!client.wait_ready_for_commands(o.deadline())) {
-    err << "jointctl jog: " << o.no_answer() << '\n';
+    err << "jointctl jog: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
   const auto seconds = [](double s) {

@@ -15,10 +15,13 @@ int run_status(Args& args, std::istream&, std::ostream& out, std::ostream& err) 
   if (!watch && count == 0) throw UsageError("--count 0 needs --watch");
   args.finish();
 
-  DdsClient client(o.participant);
+  int status = 0;
+  const std::unique_ptr<DdsClient> c = connect(o, false, "status", out, err, status);
+  if (!c) return status;
+  DdsClient& client = *c;
   const std::optional<daemon::ControllerInfo> info = client.wait_info(o.deadline());
   if (!info) {
-    err << "jointctl status: " << o.no_answer() << '\n';
+    err << "jointctl status: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
   jointd_msgs::Status s;

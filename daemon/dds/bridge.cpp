@@ -19,6 +19,7 @@
 #include "daemon/dds/convert.hpp"
 #include "daemon/dds/record_convert.hpp"
 #include "daemon/dds/safe_type.hpp"
+#include "daemon/dds/security.hpp"
 #include "daemon/dds/topics.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "idl/jointd_recordPubSubTypes.h"
@@ -99,22 +100,25 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
                              ? make_topic(dp, kRecordTopic, new jointd_msgs::RecordBatchPubSubType())
                              : nullptr;
 
-    publisher = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    subscriber = dp.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher == nullptr || subscriber == nullptr)
+    // jointd's topics in the partition of the controller's name; rt/joint_states in the default
+    // one, for ROS 2 (topics.hpp).
+    publisher = dp.create_publisher(publisher_qos(options.participant.controller));
+    subscriber = dp.create_subscriber(subscriber_qos(options.participant.controller));
+    fdds::Publisher* ros_publisher = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr || ros_publisher == nullptr)
       throw std::runtime_error("DDS: cannot create publisher / subscriber");
-    const auto writer = [&](fdds::Topic* t, TopicKind k) {
-      fdds::DataWriter* w = publisher->create_datawriter(t, writer_qos(k));
-      if (w == nullptr) throw std::runtime_error("DDS: cannot create writer on " + t->get_name());
+    const auto writer = [&](fdds::Topic* t, TopicKind k, fdds::Publisher* pub) {
+      fdds::DataWriter* w = pub->create_datawriter(t, writer_qos(k));
+      if (w == nullptr) refused("write", t->get_name());
       return w;
     };
     if (options.publish_joint_states)
-      joint_states = writer(joint_states_topic, TopicKind::kStreaming);
-    status = writer(status_topic, TopicKind::kStreaming);
-    events = writer(events_topic, TopicKind::kEvents);
-    info = writer(info_topic, TopicKind::kInfo);
-    acks = writer(ack_topic, TopicKind::kAcks);
-    if (record_topic != nullptr) record = writer(record_topic, TopicKind::kRecord);
+      joint_states = writer(joint_states_topic, TopicKind::kStreaming, ros_publisher);
+    status = writer(status_topic, TopicKind::kStreaming, publisher);
+    events = writer(events_topic, TopicKind::kEvents, publisher);
+    info = writer(info_topic, TopicKind::kInfo, publisher);
+    acks = writer(ack_topic, TopicKind::kAcks, publisher);
+    if (record_topic != nullptr) record = writer(record_topic, TopicKind::kRecord, publisher);
     // The topic's keep-last history would let a burst from several clients overwrite commands
     // before this thread took them — lost without an ack or a journal line. Keep all (bounded):
     // what does not fit stays unacknowledged, and reliability sends it again.
@@ -125,8 +129,17 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     command_qos.resource_limits().max_samples_per_instance = kCommandBacklog;
     commands = subscriber->create_datareader(command_topic, command_qos, this,
                                              fdds::StatusMask::data_available());
-    if (commands == nullptr) throw std::runtime_error("DDS: cannot create the command reader");
+    if (commands == nullptr) refused("read", command_topic->get_name());
     stamp_offset_ns = now_ns(CLOCK_REALTIME) - now_ns(CLOCK_MONOTONIC);
+  }
+
+  // Secured, a refused endpoint is the permissions' doing (the one likely cause).
+  [[noreturn]] void refused(const char* verb, const std::string& topic) const {
+    if (options.participant.security_dir.empty())
+      throw std::runtime_error(std::string("DDS: cannot create the ") + verb + "r of " + topic);
+    throw SecurityError(std::string("not permitted to ") + verb + " " + topic +
+                        " by the permissions in " + options.participant.security_dir +
+                        "/permissions.p7s");
   }
 
   // Fast DDS thread: only wake the bridge thread.

@@ -1,11 +1,14 @@
 #include "daemon/dds/participant.hpp"
 
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "daemon/dds/security.hpp"
 
 namespace jointd::dds {
 
@@ -53,15 +56,18 @@ ParticipantPtr create_participant(const ParticipantOptions& o,
                                   fdds::DomainParticipantListener* listener) {
   if (o.domain_id < 0 || o.domain_id > 232)
     throw std::runtime_error("DDS domain id " + std::to_string(o.domain_id) + " outside 0..232");
+  // The files first: a refusal names the file, before Fast DDS is asked anything.
+  std::optional<SecurityFiles> security;
+  if (!o.security_dir.empty()) security = load_security_dir(o.security_dir);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* p = nullptr;
+  fdds::DomainParticipantQos q;
   if (!o.profile_file.empty()) {
     if (factory->load_XML_profiles_file(o.profile_file) !=
         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profile file " + o.profile_file +
                                ": cannot be read or is not a Fast DDS XML profiles file");
-    p = factory->create_participant_with_profile(o.domain_id, o.profile_name, listener);
-    if (p == nullptr)
+    if (factory->get_participant_qos_from_profile(o.profile_name, q) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("DDS profile file " + o.profile_file +
                                ": no usable participant profile '" + o.profile_name + "'");
   } else {
@@ -71,12 +77,22 @@ ParticipantPtr create_participant(const ParticipantOptions& o,
       throw std::runtime_error(
           std::string("ROS_DISCOVERY_SERVER is set (") + s +
           "): unset it, or name an XML profile file to use a discovery server deliberately");
-    fdds::DomainParticipantQos q = loopback_participant_qos(o.name);
+    q = loopback_participant_qos(o.name);
     q.wire_protocol().participant_id = o.participant_id;
-    p = factory->create_participant(o.domain_id, q, listener);
-    if (p == nullptr)
-      throw std::runtime_error("Fast DDS could not create a participant on domain " +
-                               std::to_string(o.domain_id));
+  }
+  if (o.presence) announce(q, *o.presence);
+  if (security) apply_security(q, *security);
+  // Fast DDS says why it refuses a secured participant only in its log.
+  std::optional<FastDdsErrorLog> log;
+  if (security) log.emplace();
+  fdds::DomainParticipant* p = factory->create_participant(o.domain_id, q, listener);
+  if (p == nullptr) {
+    if (security) throw SecurityError(describe_refusal(*security, log->lines()));
+    if (!o.profile_file.empty())
+      throw std::runtime_error("DDS profile file " + o.profile_file + ": participant profile '" +
+                               o.profile_name + "' refused by Fast DDS");
+    throw std::runtime_error("Fast DDS could not create a participant on domain " +
+                             std::to_string(o.domain_id));
   }
   return ParticipantPtr(p);
 }

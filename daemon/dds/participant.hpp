@@ -4,11 +4,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "daemon/dds/presence.hpp"
 
 namespace jointd::dds {
 
@@ -22,6 +25,13 @@ struct ParticipantOptions {
   // profile `profile_name` in it, and nothing of the loopback configuration below applies.
   std::string profile_file;
   std::string profile_name = "jointd";
+  // DDS Security (security.hpp): the identity directory; empty: unsecured.
+  std::string security_dir;
+  // The partition of jointd's topics: the controller's name (presence.hpp); empty: the default
+  // partition. Used by the bridge and the clients for their publishers and subscribers.
+  std::string controller;
+  // jointd: announced with the participant's discovery (presence.hpp).
+  std::optional<ControllerPresence> presence;
 };
 
 // UDPv4 only (builtin transports off: no shared memory, no default 0.0.0.0 sockets), whitelist
@@ -39,7 +49,8 @@ using ParticipantPtr =
     std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter>;
 
 // Throws std::runtime_error saying what was wrong (bad domain id, profile file not loadable,
-// unknown profile, ROS_DISCOVERY_SERVER set without a profile, Fast DDS refused).
+// unknown profile, ROS_DISCOVERY_SERVER set without a profile, Fast DDS refused); SecurityError
+// (security.hpp) for a security directory or identity refused, naming the file.
 ParticipantPtr create_participant(
     const ParticipantOptions& options,
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);

@@ -52,6 +52,18 @@ fdds::DataWriterQos writer_qos(TopicKind kind) {
   return q;
 }
 
+fdds::PublisherQos publisher_qos(const std::string& controller) {
+  fdds::PublisherQos q = fdds::PUBLISHER_QOS_DEFAULT;
+  if (!controller.empty()) q.partition().push_back(controller.c_str());
+  return q;
+}
+
+fdds::SubscriberQos subscriber_qos(const std::string& controller) {
+  fdds::SubscriberQos q = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!controller.empty()) q.partition().push_back(controller.c_str());
+  return q;
+}
+
 fdds::DataReaderQos reader_qos(TopicKind kind) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   apply(q, kind);

@@ -2,10 +2,13 @@
 // its clients cannot drift apart.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
 namespace jointd::dds {
 
@@ -36,6 +39,12 @@ enum class TopicKind {
 inline constexpr int kRecordBacklog = 256;  // jointd/record batches queued per writer / reader
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(TopicKind kind);
+// Every jointd/* topic of a controller is in the partition of its name (docs/dds.md, "Named
+// controllers"), so two controllers on one domain never see each other's commands and a client
+// that names one hears only it; "" is the default partition. rt/joint_states stays in the
+// default partition, where a plain ROS 2 reader looks.
+eprosima::fastdds::dds::PublisherQos publisher_qos(const std::string& controller);
+eprosima::fastdds::dds::SubscriberQos subscriber_qos(const std::string& controller);
 eprosima::fastdds::dds::DataReaderQos reader_qos(TopicKind kind);
 
 }  // namespace jointd::dds

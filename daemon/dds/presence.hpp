@@ -1,0 +1,76 @@
+// Which controllers are on the domain (docs/dds.md, "Named controllers"). Every jointd announces
+// its name, host, pid, robot and security mode as properties of its participant (sent with
+// discovery); a PresenceListener records those of the participants it discovers. jointd refuses
+// a name another jointd already has; jointctl picks the controller it talks to from them.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace jointd::dds {
+
+struct ControllerPresence {
+  std::string name;   // the controller's name: its topics' partition
+  std::string robot;  // the robot file's name
+  std::string host;
+  long pid = 0;
+  bool secured = false;
+  std::int64_t started_ns = 0;  // CLOCK_REALTIME at start: the older of two namesakes keeps it
+  std::string guid;             // the participant's, as Fast DDS prints it
+
+  // "puma560 (robot puma560, host rig1, pid 4242, secured)"
+  std::string describe() const;
+};
+
+// This process as a controller called `name`: host name, pid, now.
+ControllerPresence this_process(const std::string& name, const std::string& robot, bool secured);
+
+// The participant's GUID as ControllerPresence::guid holds it.
+std::string participant_guid(const eprosima::fastdds::dds::DomainParticipant& participant);
+
+// Puts the presence into the participant's QoS as propagated properties (jointd.*).
+void announce(eprosima::fastdds::dds::DomainParticipantQos& qos, const ControllerPresence& p);
+
+// Records the controllers among the participants discovered (those with a jointd.controller
+// property); forgets those that leave. Safe to read from any thread.
+class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+
+  // The controllers discovered so far, by name (ties: by start).
+  std::vector<ControllerPresence> controllers() const;
+  // Waits until at least one controller is known or the deadline passes; then, if one is, for
+  // `settle` more, so that the others answering the same discovery round are known too.
+  std::vector<ControllerPresence> wait_controllers(std::chrono::steady_clock::time_point deadline,
+                                                   std::chrono::milliseconds settle) const;
+  // Participants discovered at all (controllers or not).
+  int participants_seen() const;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::vector<ControllerPresence> controllers_;
+  int participants_seen_ = 0;
+};
+
+// How long jointd listens for a namesake before it takes its name: one participant announcement
+// period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least
+// once even if our first announcements crossed its own. It usually answers within milliseconds.
+inline constexpr std::chrono::milliseconds kNameClaimWindow{1200};
+
+// The other controller with our name that keeps it (it started first, or at the same instant
+// with the smaller GUID), if one answers within `window`; nullopt: the name is ours.
+std::optional<ControllerPresence> namesake(const PresenceListener& listener,
+                                           const ControllerPresence& self,
+                                           std::chrono::milliseconds window);
+
+}  // namespace jointd::dds
