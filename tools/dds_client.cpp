@@ -67,6 +67,7 @@ struct DdsClient::Impl {
   dds::ParticipantOptions options;
   dds::PresenceListener presence;  // outlives the participant
   dds::ParticipantPtr participant;
+  Clock::time_point created;
   fdds::DataReader *status = nullptr, *events = nullptr, *info = nullptr, *acks = nullptr;
   fdds::DataWriter* commands = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -103,6 +104,7 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options, Deferred)
   if (impl_->options.name == "jointd") impl_->options.name = "jointctl";
   impl_->options.presence.reset();  // clients are no controllers
   impl_->participant = dds::create_participant(impl_->options, &impl_->presence);
+  impl_->created = Clock::now();
 }
 
 DdsClient::DdsClient(const dds::ParticipantOptions& options) : DdsClient(options, Deferred{}) {
@@ -110,8 +112,9 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : DdsClient(options
 }
 
 std::vector<dds::ControllerPresence> DdsClient::wait_controllers(
-    Clock::time_point deadline, std::chrono::milliseconds settle) {
-  std::vector<dds::ControllerPresence> all = impl_->presence.wait_controllers(deadline, settle);
+    Clock::time_point deadline, std::chrono::milliseconds window) {
+  std::vector<dds::ControllerPresence> all =
+      impl_->presence.wait_controllers(deadline, impl_->created + window);
   // One per process (a starting jointd announces itself from two participants for a moment).
   std::vector<dds::ControllerPresence> one;
   for (const dds::ControllerPresence& c : all) {
@@ -268,7 +271,7 @@ std::unique_ptr<DdsClient> connect(const DdsCommandOptions& o, bool commands,
     name = *o.controller;
   } else {
     const std::vector<dds::ControllerPresence> found =
-        client->wait_controllers(o.deadline(), kControllerSettle);
+        client->wait_controllers(o.deadline(), kControllerWindow);
     if (found.empty()) {
       err << "jointctl " << command << ": " << o.no_answer() << '\n';
       exit_status = 2;

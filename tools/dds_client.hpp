@@ -39,9 +39,10 @@ class DdsClient {
   ~DdsClient();
 
   // The controllers answering (presence.hpp): waits for the first until the deadline, then
-  // `settle` for those answering the same discovery round.
+  // until `window` after this participant was created, so that every controller on the
+  // domain has announced itself at least once (one announcement period).
   std::vector<dds::ControllerPresence> wait_controllers(Clock::time_point deadline,
-                                                        std::chrono::milliseconds settle);
+                                                        std::chrono::milliseconds window);
   // The endpoints in `controller`'s partition: the readers of status, events and info, and with
   // `commands` the ack reader and the command writer. Throws PermissionError when the
   // permissions of a secured participant refuse one.
@@ -93,9 +94,11 @@ struct DdsCommandOptions {
   std::string no_answer() const;
 };
 
-// How long an unnamed command listens for further controllers after the first answered: they
-// answer the same discovery round within milliseconds (docs/dds.md, "Named controllers").
-inline constexpr std::chrono::milliseconds kControllerSettle{300};
+// How long an unnamed command listens for the controllers on the domain before it picks the
+// only one: every one announces itself once per announcement period (1 s), and a first
+// answer says nothing of the others (docs/dds.md, "Named controllers"). --controller NAME does
+// not wait.
+inline constexpr std::chrono::milliseconds kControllerWindow = dds::kNameClaimWindow;
 
 // jointctl's way to one controller: --controller NAME, or the only one answering. Null when
 // none answers or several answer and none is named (said on err, exit_status 2), or the

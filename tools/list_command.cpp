@@ -14,7 +14,7 @@ int run_list(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (o.controller) throw UsageError("list takes no --controller: it lists them all");
   DdsClient client(o.participant, DdsClient::Deferred{});
   const std::vector<dds::ControllerPresence> found =
-      client.wait_controllers(o.deadline(), kControllerSettle);
+      client.wait_controllers(o.deadline(), kControllerWindow);
   if (found.empty()) {
     err << "jointctl list: " << o.no_answer() << '\n';
     return 2;

@@ -86,6 +86,10 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
 
   Impl(daemon::ControllerPort& p, BridgeOptions o)
       : port(p), options(std::move(o)), bell(options.wake ? *options.wake : own_bell) {
+    // Every bridge is a controller clients can find (presence.hpp); jointd names its own.
+    if (!options.participant.presence)
+      options.participant.presence = this_process(options.participant.controller, port.info().robot,
+                                                  !options.participant.security_dir.empty());
     participant = create_participant(options.participant);
     fdds::DomainParticipant& dp = *participant;
     auto* joint_states_topic =

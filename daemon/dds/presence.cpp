@@ -130,13 +130,14 @@ std::vector<ControllerPresence> PresenceListener::controllers() const {
 }
 
 std::vector<ControllerPresence> PresenceListener::wait_controllers(
-    std::chrono::steady_clock::time_point deadline, std::chrono::milliseconds settle) const {
+    std::chrono::steady_clock::time_point deadline,
+    std::chrono::steady_clock::time_point all_by) const {
   {
     std::unique_lock<std::mutex> l(mutex_);
     if (!changed_.wait_until(l, deadline, [&] { return !controllers_.empty(); }))
       return {};
   }
-  std::this_thread::sleep_until(std::min(deadline, std::chrono::steady_clock::now() + settle));
+  std::this_thread::sleep_until(std::min(deadline, all_by));
   return controllers();
 }
 

@@ -48,10 +48,11 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
 
   // The controllers discovered so far, by name (ties: by start).
   std::vector<ControllerPresence> controllers() const;
-  // Waits until at least one controller is known or the deadline passes; then, if one is, for
-  // `settle` more, so that the others answering the same discovery round are known too.
-  std::vector<ControllerPresence> wait_controllers(std::chrono::steady_clock::time_point deadline,
-                                                   std::chrono::milliseconds settle) const;
+  // Waits until at least one controller is known or the deadline passes; then, if one is,
+  // until `all_by` (not past the deadline), so that the others are known too.
+  std::vector<ControllerPresence> wait_controllers(
+      std::chrono::steady_clock::time_point deadline,
+      std::chrono::steady_clock::time_point all_by) const;
   // Participants discovered at all (controllers or not).
   int participants_seen() const;
 

@@ -21,3 +21,11 @@ jointd_test(test_dds_loopback_capture loopback_capture_test.cpp ${PROJECT_SOURCE
 add_dependencies(test_dds_loopback_capture dds_bridge_helper)
 target_compile_definitions(test_dds_loopback_capture PRIVATE
   DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
+
+# Named controllers and DDS Security end to end: jointd and jointctl as programs (security
+# with the test bench scripts/security-init.sh makes; the capture SKIPPED without tshark).
+jointd_test(test_dds_presence_process presence_process_test.cpp LIBS jointd_tools_core)
+add_dependencies(test_dds_presence_process jointd jointctl)
+jointd_test(test_dds_security_process security_process_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_core jointd_tools_core)
+add_dependencies(test_dds_security_process jointd jointctl)

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <mutex>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -69,7 +71,8 @@ void move_to_target(int domain, const std::string& identity) {
                 "20"},
                domain, identity);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
-  const json::Value* q = last_json_line(r.out).find("positions");
+  const json::Value done = last_json_line(r.out);
+  const json::Value* q = done.find("positions");
   ASSERT_TRUE(q && q->is_array() && q->as_array().size() == 6) << r.out;
   for (std::size_t j = 0; j < 6; ++j)
     EXPECT_NEAR(q->as_array()[j].as_number(), kTarget[j], 2e-3) << "joint " << j + 1;
@@ -109,16 +112,32 @@ TEST(DdsSecurityProcess, ObserverReadsStatusButItsCommandIsRefusedAndNeverExecut
   EXPECT_NE(jd.err.find("DDS: 0 commands received"), std::string::npos) << jd.err;
 }
 
-// Counts the endpoints on jointd's topics that a participant discovers.
+// The participants (GUID prefixes) whose endpoints on jointd's topics a participant discovers.
 struct EndpointCounter : dds::PresenceListener {
-  std::atomic<int> jointd_endpoints{0};
+  std::mutex mutex;
+  std::vector<std::string> owners;
+  void seen(const std::string& topic, const eprosima::fastrtps::rtps::GUID_t& guid) {
+    if (topic.rfind("jointd/", 0) != 0) return;
+    std::ostringstream s;
+    s << guid.guidPrefix;
+    std::lock_guard<std::mutex> l(mutex);
+    owners.push_back(s.str());
+  }
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
-    if (std::string(info.info.topicName().c_str()).rfind("jointd/", 0) == 0) ++jointd_endpoints;
+    seen(info.info.topicName().c_str(), info.info.guid());
   }
   void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
-    if (std::string(info.info.topicName().c_str()).rfind("jointd/", 0) == 0) ++jointd_endpoints;
+    seen(info.info.topicName().c_str(), info.info.guid());
+  }
+  // Endpoints of the controllers heard of (not of the unsecured jointctl runs also heard).
+  int of_controllers() {
+    int n = 0;
+    std::lock_guard<std::mutex> l(mutex);
+    for (const dds::ControllerPresence& c : controllers())
+      n += static_cast<int>(std::count(owners.begin(), owners.end(), c.guid.substr(0, c.guid.find('|'))));
+    return n;
   }
 };
 
@@ -147,8 +166,12 @@ TEST(DdsSecurityProcess, NoCertificateOrAnotherCaSeesNoJointdTopicAndCannotComma
   // Meanwhile an operator of the right CA went through discovery and matching with jointd
   // (the fact that discovery ran while the others listened): the state is unchanged by them.
   EXPECT_EQ(state_of(domain, pki.a + "/operator"), "inactive");
-  EXPECT_GE(plain.participants_seen(), 1);  // it heard jointd's (clear) participant announcement
-  EXPECT_EQ(plain.jointd_endpoints.load(), 0);
+  // It heard jointd's participant announcement (that is in the clear), nothing more.
+  ASSERT_EQ(plain.controllers().size(), 1u);
+  EXPECT_TRUE(plain.controllers().front().secured);
+  EXPECT_EQ(plain.of_controllers(), 0);
+  // And it could have: the unsecured jointctl runs' endpoints it did discover.
+  EXPECT_FALSE(plain.owners.empty());
   kill(jd.pid, SIGTERM);
   EXPECT_EQ(jd.wait_exit(15), 0) << jd.err;
   EXPECT_NE(jd.err.find("DDS: 0 commands received"), std::string::npos) << jd.err;
