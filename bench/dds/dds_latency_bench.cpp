@@ -11,6 +11,8 @@
 //                        apart) in the same helper and run, so both see the same load
 // Run: bench_dds --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (JOINTD_BENCH_DDS_POLL_US=N: no doorbell, the bridge polls every N µs — the old way)
+// (JOINTD_BENCH_DDS_SECURITY=DIR: secured, DIR made by scripts/security-init.sh, the helper as
+//  DIR/jointd, the client as DIR/operator; BM_BareLatency is skipped: no bench/* permissions)
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <unistd.h>
@@ -49,11 +51,17 @@ struct Remote {
       args.push_back("--poll-us");
       args.push_back(poll);
     }
+    const char* security = std::getenv("JOINTD_BENCH_DDS_SECURITY");
+    if (security != nullptr) {
+      args.push_back("--security");
+      args.push_back(std::string(security) + "/jointd");
+    }
     helper = std::make_unique<test::Subprocess>(DDS_BRIDGE_HELPER_PATH, args);
     if (helper->read_line(std::chrono::seconds(10)) != std::optional<std::string>("ready"))
       throw std::runtime_error("dds_bridge_helper did not start");
     dds::ParticipantOptions o;
     o.domain_id = domain;
+    if (security != nullptr) o.security_dir = std::string(security) + "/operator";
     client = std::make_unique<tools::DdsClient>(o);
     if (!client->wait_ready_for_commands(tools::Clock::now() + std::chrono::seconds(10)))
       throw std::runtime_error("no answer from dds_bridge_helper");
@@ -155,6 +163,10 @@ BENCHMARK(BM_StatusLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Ite
 
 void BM_BareLatency(benchmark::State& state) {
   remote();
+  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
+    state.SkipWithError("secured: the reference pair runs unsecured only");
+    return;
+  }
   BareReader& b = bare();
   measure_latency(state, [&](jointd_msgs::Status& s, tools::Clock::time_point d) {
     return b.next(s, d);

@@ -348,6 +348,7 @@ TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   for (int k = 0; k < kClients; ++k) {
     dds::ParticipantOptions po;
     po.domain_id = domain;
+    po.controller = "puma560";  // jointd's topics are in the partition of its name
     clients.push_back(std::make_unique<tools::DdsClient>(po));
   }
   for (auto& client : clients)
@@ -507,6 +508,7 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   dds::ParticipantOptions po;
   po.domain_id = domain;
+  po.controller = "puma560";  // jointd's topics are in the partition of its name
   tools::DdsClient client(po);
   ASSERT_TRUE(client.wait_info(tools::Clock::now() + std::chrono::seconds(20)));
   Child jog;

@@ -12,6 +12,7 @@
 # Exit 77 (skipped) without systemd-analyze.
 set -euo pipefail
 build=$1
+src=$(cd "$(dirname "$0")/../.." && pwd)
 command -v systemd-analyze >/dev/null || { echo "SKIPPED: no systemd-analyze"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -46,6 +47,11 @@ check_prefix() {
     fail "tmpfiles does not create $sysconf/jointd"
   grep -q -- "--config $sysconf/jointd/robot.yaml" <<<"$pre" || fail "robot file not in $sysconf/jointd"
   grep -q '^u jointd ' "$dest$prefix/lib/sysusers.d/jointd.conf" || fail "no jointd user"
+  # DDS Security from $sysconf/jointd/security when present, in both ExecStartPre and ExecStart.
+  local sec="--security-if-present $sysconf/jointd/security"
+  grep -q -- "$sec" <<<"$pre" || fail "ExecStartPre does not pass $sec"
+  grep -q -- "$sec" <<<"$(key ExecStart "$unit")" || fail "ExecStart does not pass $sec"
+  grep -q "jointd/security" "$dest$env" || fail "the defaults file does not document the security directory"
   grep -q '^Type=notify' "$unit" && grep -q '^WatchdogSec=' "$unit" || fail "unit lost Type=notify/WatchdogSec"
   # verify on the installed tree: the unit as systemd would load it from there.
   local out
@@ -55,6 +61,22 @@ check_prefix() {
   # ExecStartPre really passes on a shipped robot file, run from the installed binary.
   "$dest$exe" --check-config --config "$dest$prefix/share/jointd/robots/puma560.yaml" >/dev/null ||
     fail "ExecStartPre's --check-config fails on puma560.yaml"
+  # The mode ExecStartPre reports: unsecured without the directory, secured with one.
+  "$dest$exe" --check-config --config "$dest$prefix/share/jointd/robots/puma560.yaml" \
+    --security-if-present "$dest$sysconf/jointd/security" | grep -q "security: unsecured" ||
+    fail "--check-config without $sysconf/jointd/security does not say unsecured"
+  mkdir -p "$dest$sysconf/jointd"
+  bash "$src/scripts/security-init.sh" "$work/pki" >/dev/null
+  cp -r "$work/pki/jointd" "$dest$sysconf/jointd/security"
+  "$dest$exe" --check-config --config "$dest$prefix/share/jointd/robots/puma560.yaml" \
+    --security-if-present "$dest$sysconf/jointd/security" | grep -q "security: secured with" ||
+    fail "--check-config with $sysconf/jointd/security does not say secured"
+  chmod 644 "$dest$sysconf/jointd/security/key.pem"
+  if "$dest$exe" --check-config --config "$dest$prefix/share/jointd/robots/puma560.yaml" \
+      --security-if-present "$dest$sysconf/jointd/security" >/dev/null 2>"$work/err"; then
+    fail "a key readable by others passed --check-config"
+  fi
+  grep -q "key.pem: the private key is readable" "$work/err" || fail "the open key is not named"
   local score
   score=$(systemd-analyze security --offline=true "$unit" 2>&1 | sed -n 's/.*Overall exposure level for .*: \([0-9.]*\) .*/\1/p')
   echo "$prefix: systemd-analyze security $score"

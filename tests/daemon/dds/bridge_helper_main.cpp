@@ -4,7 +4,7 @@
 // writes the same snapshot on a bare Fast DDS writer (topic bench/bare_status, same type and QoS
 // as jointd/status): bench_dds's reference pair. Prints "ready" when the bridge runs; exits when
 // stdin closes.
-//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]
+//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] [--security DIR]
 //   --fault-on-move  a move is accepted, then faults (following error on joint 2)
 //   --poll-us N      no doorbell: the bridge polls every N µs (the old way, for comparison)
 #include <time.h>
@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   using namespace jointd;
   if (argc < 2) {
     std::cerr
-        << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N]\n";
+        << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] "
+           "[--security DIR]\n";
     return 2;
   }
   bool fault_on_move = false;
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
     } else if (a == "--poll-us" && i + 1 < argc) {
       o.poll_period = std::chrono::microseconds(std::atoi(argv[++i]));
       poll = true;
+    } else if (a == "--security" && i + 1 < argc) {
+      o.participant.security_dir = argv[++i];
     } else {
       std::cerr << "dds_bridge_helper: unknown option " << a << '\n';
       return 2;
@@ -97,7 +100,8 @@ int main(int argc, char** argv) {
   fdds::Publisher* bare_pub = dp.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   fdds::DataWriter* bare = bare_pub->create_datawriter(
       bare_topic, jointd::dds::writer_qos(jointd::dds::TopicKind::kStreaming));
-  if (bare == nullptr) {
+  // Secured, the jointd identity may not write bench/*: no reference pair then.
+  if (bare == nullptr && o.participant.security_dir.empty()) {
     std::cerr << "dds_bridge_helper: cannot create the bare writer\n";
     return 1;
   }
@@ -118,7 +122,7 @@ int main(int argc, char** argv) {
         s.stamp_ns = monotonic_ns();
       });
       jointd::dds::to_msg(s, port.info(), bare_msg);
-      bare->write(&bare_msg);
+      if (bare != nullptr) bare->write(&bare_msg);
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
