@@ -179,7 +179,13 @@ std::string DdsClient::silence_hint() const {
   return "";
 }
 
-DdsClient::~DdsClient() = default;
+DdsClient::~DdsClient() {
+  // Secured, tearing down logs the matches it ends ("Cannot find local reader ..."): not errors
+  // of the command, kept off stderr.
+  std::optional<dds::FastDdsErrorLog> quiet;
+  if (!impl_->options.security_dir.empty()) quiet.emplace();
+  impl_.reset();
+}
 
 std::optional<daemon::ControllerInfo> DdsClient::wait_info(Clock::time_point deadline) {
   if (impl_->controller) return impl_->controller;
