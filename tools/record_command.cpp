@@ -96,10 +96,13 @@ int run_record(Args& args, std::istream&, std::ostream& out, std::ostream& err) 
   const std::string signal_list = args.option("--signals").value_or("");
   args.finish();
 
-  DdsClient client(o.participant);
+  int status = 0;
+  const std::unique_ptr<DdsClient> connected = connect(o, false, "record", err, err, status);
+  if (!connected) return status;
+  DdsClient& client = *connected;
   const std::optional<daemon::ControllerInfo> info = client.wait_info(o.deadline());
   if (!info) {
-    err << "jointctl record: " << o.no_answer() << '\n';
+    err << "jointctl record: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
   std::vector<Signal> signals = select_signals(*info, signal_list);
