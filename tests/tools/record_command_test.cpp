@@ -81,8 +81,9 @@ struct Arm {
 // motion_finished event. Gated: it enables, then waits for go() before the first move.
 class Mover {
  public:
-  explicit Mover(int domain, bool gated = false)
-      : go_(!gated), thread_([this, domain] { run(domain); }) {}
+  // `controller`: jointd's name (its robot's), the partition of its topics.
+  explicit Mover(int domain, bool gated = false, std::string controller = "puma560")
+      : go_(!gated), thread_([this, domain, controller] { run(domain, controller); }) {}
   void go() { go_ = true; }
   ~Mover() {
     stop_ = true;
@@ -92,9 +93,10 @@ class Mover {
   bool enabled() const { return enabled_; }
 
  private:
-  void run(int domain) {
+  void run(int domain, const std::string& controller) {
     dds::ParticipantOptions o;
     o.domain_id = domain;
+    o.controller = controller;
     tools::DdsClient c(o);
     if (!c.wait_ready_for_commands(in(20))) return;
     daemon::Command cmd;
@@ -144,7 +146,7 @@ TEST_P(RecordTenSeconds, EveryCycleIsInTheCsv) {
   Arm arm;
   arm.start(GetParam().config);
   const std::string csv = temp_path("ten.csv");
-  Mover mover(arm.domain);
+  Mover mover(arm.domain, false, *GetParam().config ? GetParam().config : "puma560");
   Subprocess rec = arm.jointctl({"record", "--output", csv, "--duration", "10"});
   const std::optional<std::string> line = rec.read_line(std::chrono::seconds(90));
   ASSERT_TRUE(line) << rec.finish("", std::chrono::seconds(5)).err;
@@ -231,6 +233,7 @@ TEST(Record, TriggerKeepsWhatCameBeforeAndThePlotIsDrawn) {
     // 0.3 s of loop time recorded before the move starts, so the 0.2 s before the trigger are there.
     dds::ParticipantOptions o;
     o.domain_id = arm.domain;
+    o.controller = "puma560";  // jointd's name: the partition of its topics
     tools::DdsClient c(o);
     jointd_msgs::Status s;
     ASSERT_TRUE(c.next_status(s, in(20)));
