@@ -51,6 +51,7 @@ struct JogFixture : ::testing::Test {
     ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
     dds::ParticipantOptions o;
     o.domain_id = domain;
+    o.controller = "puma560";  // jointd's name: the partition of its topics
     client = std::make_unique<tools::DdsClient>(o);
   }
   void TearDown() override {
