@@ -375,43 +375,30 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       const std::string path =
           "canopen.buses[" + std::to_string(b) + "].drives[" + std::to_string(k) + "]";
       const std::optional<cia408::ValveConfig>& valve = c.canopen.valves[b][k];
-      const auto names_a_motor = [&] {
-        for (int m = 0; m < n; ++m) {
-          const auto mk = static_cast<std::size_t>(m);
-          if ((mk < c.drive_train.motors.size() && c.drive_train.motors[mk].name == node.name) ||
-              c.robot.joints[mk].name == node.name)
-            return true;
-        }
-        return false;
+      // Whether this node is named for motor m: the motor's own name, or its joint's.
+      const auto names_motor = [&](int m) {
+        const auto mk = static_cast<std::size_t>(m);
+        return (mk < c.drive_train.motors.size() && !c.drive_train.motors[mk].name.empty() &&
+                c.drive_train.motors[mk].name == node.name) ||
+               c.robot.joints[mk].name == node.name;
       };
+      int motor = -1;
+      for (int m = 0; m < n; ++m)
+        if (names_motor(m)) motor = m;
       // A valve for no joint of the arm (a gripper's): booted with its valve settings, not
       // driven by the loop.
-      if (valve && !names_a_motor()) continue;
+      if (valve && motor < 0) continue;
       if (!config::is_cia402(node) && !valve) {
         // A device of another profile without a valve: key (an encoder node, a valve jointd
         // does not drive) is booted with its bus at the CiA 301 layer (NMT, PDO maps,
         // heartbeat times) but turns no motor.
-        for (int m = 0; m < n; ++m) {
-          const auto mk = static_cast<std::size_t>(m);
-          const bool named =
-              (mk < c.drive_train.motors.size() && c.drive_train.motors[mk].name == node.name) ||
-              c.robot.joints[mk].name == node.name;
-          if (named)
+        for (int m = 0; m < n; ++m)
+          if (names_motor(m))
             diag.add(can_node->line(), can_node->column(), path + ".device_type",
                      "a CiA 402 drive, or a CiA 408 valve with a valve: key, for motor " +
                          std::to_string(m + 1) + " (" + node.name + ")",
                      "profile " + std::to_string(*node.expected_device_type & 0xFFFF));
-        }
         continue;
-      }
-      int motor = -1;
-      for (int m = 0; m < n; ++m) {
-        const auto mk = static_cast<std::size_t>(m);
-        const std::string motor_name =
-            mk < c.drive_train.motors.size() ? c.drive_train.motors[mk].name : std::string();
-        if ((!motor_name.empty() && motor_name == node.name) ||
-            c.robot.joints[mk].name == node.name)
-          motor = m;
       }
       if (motor < 0) {
         diag.add(can_node->line(), can_node->column(), path + ".name",
