@@ -1,4 +1,4 @@
-jointd_library(jointd_config_core diagnostics.cpp yaml_node.cpp)
+jointd_library(jointd_config_core diagnostics.cpp yaml_node.cpp yaml_edit.cpp)
 target_link_libraries(jointd_config_core PUBLIC yaml-cpp)
 
 jointd_library(jointd_robot_config robot_loader.cpp)

@@ -10,7 +10,11 @@ std::string Problem::str() const {
     s += ':' + std::to_string(line);
     if (column > 0) s += ':' + std::to_string(column);
   }
-  s += ": ";
+  return s + ": " + sentence();
+}
+
+std::string Problem::sentence() const {
+  std::string s;
   if (!path.empty()) s += path + ": ";
   s += "expected " + expected;
   if (!found.empty()) s += ", found " + found;

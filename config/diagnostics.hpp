@@ -18,6 +18,8 @@ struct Problem {
 
   // "puma560.yaml:14:7: joints[2].limits.velocity: expected a positive number, found -3"
   std::string str() const;
+  // Without the place: "joints[2].limits.velocity: expected a positive number, found -3"
+  std::string sentence() const;
 };
 
 class ConfigError : public std::runtime_error {

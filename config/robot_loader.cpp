@@ -18,6 +18,12 @@
 
 namespace jointd::config {
 
+double read_rate_limit(const YamlNode& n, bool revolute) {
+  const double out = revolute ? n.angle() : n.number();
+  if (n.is_scalar() && !(out > 0.0)) n.problem("a positive limit", n.describe());
+  return out;
+}
+
 namespace {
 
 // Keys at the top level that other readers own (transmission, drives: later stages).
@@ -116,9 +122,7 @@ kin::JointLimits read_limits(const YamlNode& node, kin::JointType type) {
   if (min_node.is_scalar() && max_node.is_scalar() && lim.position_min > lim.position_max)
     max_node.problem("max >= min (" + min_node.raw().Scalar() + ")", max_node.describe());
   auto positive = [&](const char* key, double& out) {
-    const YamlNode n = m.required(key);
-    out = value(n);
-    if (n.is_scalar() && !(out > 0.0)) n.problem("a positive limit", n.describe());
+    out = read_rate_limit(m.required(key), revolute);
   };
   positive("velocity", lim.velocity);
   positive("acceleration", lim.acceleration);

@@ -12,6 +12,9 @@ namespace jointd::config {
 // Reads the robot part of a parsed description; problems go into root.diagnostics().
 // Top-level keys owned by other readers (transmission, drives, ...) are allowed and left alone.
 kin::Model read_robot_model(const YamlNode& root);
+// A joint's velocity, acceleration or jerk limit (> 0; a revolute joint's may be "90 deg"): the
+// loader's reading, shared with the live parameters.
+double read_rate_limit(const YamlNode& n, bool revolute);
 
 // Parse + read + throw ConfigError listing every problem.
 kin::Model load_robot_model(const std::string& file);

@@ -12,7 +12,7 @@ jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_startup jointd_dds_core)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp
-  valve_axis.cpp)
+  valve_axis.cpp params/tunables.cpp params/param_table.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
   jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config
   jointd_plant_config)
@@ -28,11 +28,16 @@ target_link_libraries(jointd_units_table PUBLIC jointd_controller)
 jointd_library(jointd_servo_gains servo_gains.cpp)
 target_link_libraries(jointd_servo_gains PUBLIC jointd_units_table jointd_tuning jointd_rig_plants)
 
+# Live parameters (jointctl param): checked as the file is, off the loop (daemon/params).
+jointd_library(jointd_live_params params/live_parameters.cpp params/parameter_port.cpp)
+target_link_libraries(jointd_live_params PUBLIC jointd_servo_gains jointd_controller
+  jointd_tools_core)
+
 jointd_library(jointd_startup startup.cpp)
 target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_servo_gains jointd_controller jointd_in_process_rig jointd_drivers)
 
 jointd_library(jointd_daemon_run daemon_run.cpp realtime_loop.cpp logging_port.cpp)
-target_link_libraries(jointd_daemon_run PUBLIC jointd_startup jointd_recorder
+target_link_libraries(jointd_daemon_run PUBLIC jointd_startup jointd_recorder jointd_live_params
   jointd_dds_bridge jointd_drivers PkgConfig::systemd Threads::Threads)
 
 # sanitizer_options.cpp: Fast DDS 2.9.1 under ASan/TSan (it only works linked into the program).

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "daemon/api/command_check.hpp"
+#include "daemon/params/param_table.hpp"
 #include "daemon/valve_axis.hpp"
 
 namespace jointd::daemon {
@@ -72,6 +73,8 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
                        l.max};
     info_.coupled_limits.push_back(std::move(c));
   }
+
+  for (const ParamSpec& p : param_table(config_)) info_.param_names.push_back(p.name);
 
   input_.dofs = n;
   input_.has_position_limits = true;
@@ -162,6 +165,14 @@ bool Controller::boot_step(std::int64_t now_ns) {
 // --- the port -----------------------------------------------------------------------------
 
 std::optional<CommandAck> Controller::submit(const Command& command) {
+  if (command.kind == CommandKind::kSetParams) {  // only through submit_change
+    CommandAck a;
+    a.id = command.id;
+    a.code = AckCode::kInvalidParameter;
+    constexpr char kWhy[] = "a parameter change goes through set_parameter (name and value)";
+    std::copy(std::begin(kWhy), std::end(kWhy), a.text.begin());
+    return a;
+  }
   if (auto refused = check_command(command, info_)) return refused;
   if (!commands_.push(command)) {
     CommandAck a;
@@ -169,6 +180,20 @@ std::optional<CommandAck> Controller::submit(const Command& command) {
     a.code = AckCode::kBusy;
     return a;
   }
+  return std::nullopt;
+}
+
+std::optional<CommandAck> Controller::submit_change(std::uint64_t id, const ParamChange& change) {
+  CommandAck busy;
+  busy.id = id;
+  busy.code = AckCode::kBusy;
+  if (param_change_id_ != 0) return busy;
+  param_change_ = change;  // published to the loop by the ring's push below
+  Command c;
+  c.id = id;
+  c.kind = CommandKind::kSetParams;
+  if (!commands_.push(c)) return busy;
+  param_change_id_ = id;
   return std::nullopt;
 }
 
@@ -430,6 +455,8 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       pending_reset_ = c;  // answered when the reset took, or with what still holds
       last_command_id_ = c.id;
       return;
+    case CommandKind::kSetParams:
+      return set_params(c, now_ns);
     case CommandKind::kHome:
       if (state_ != ControllerState::kActive || motion_ != MotionState::kIdle)
         return ack(c, AckCode::kWrongState);
@@ -453,9 +480,11 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       for (int j = 0; j < n; ++j) {
         const auto k = static_cast<std::size_t>(j);
         const kin::JointLimits& l = config_.robot.joints[k].limits;
-        next.max_velocity[k] = l.velocity * c.speed_scale;
-        next.max_acceleration[k] = l.acceleration * c.speed_scale;
-        next.max_jerk[k] = l.jerk * c.speed_scale;
+        // The operator's override scales every motion's own fraction.
+        const double scale = c.speed_scale * config_.speed_override;
+        next.max_velocity[k] = l.velocity * scale;
+        next.max_acceleration[k] = l.acceleration * scale;
+        next.max_jerk[k] = l.jerk * scale;
       }
       next.synchronization =
           c.synchronization == SyncMode::kPhase  ? planner::Synchronization::kPhase
@@ -492,6 +521,36 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       return ack(c, AckCode::kAccepted);
     }
   }
+}
+
+void Controller::set_params(const Command& c, std::int64_t now_ns) {
+  const ParamChange& change = param_change_;
+  const bool moving = motion_ != MotionState::kIdle || state_ == ControllerState::kStopping;
+  if (change.at_rest_only && moving) return ack(c, AckCode::kMoving, -1, change.param);
+  apply_tunables(change.values, config_);
+  // What the loop derived from them at start.
+  servo_model_.pid = config_.pid;
+  servo_model_.dynamics_feedforward = first_unhomed() < 0 ? config_.feedforward : 0.0;
+  const auto& s = config_.supervisor;
+  supervisor_.following_error = s.following_error;
+  supervisor_.min_following_error = s.min_following_error;
+  supervisor_.max_velocity = s.max_velocity;
+  supervisor_.max_step = s.max_step;
+  for (int j = 0; j < config_.robot.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const kin::JointLimits& l = config_.robot.joints[k].limits;
+    path_stop_limits_.max_acceleration[k] = l.acceleration;
+    path_stop_limits_.max_jerk[k] = l.jerk;
+  }
+  Event e;
+  e.stamp_ns = now_ns;
+  e.kind = EventKind::kParamChanged;
+  e.joint = change.param;
+  e.value = change.value;
+  e.previous = change.previous;
+  e.command_id = c.id;
+  emit(e);
+  ack(c, AckCode::kAccepted);
 }
 
 Controller::PathCheck Controller::check_path(const planner::InputParameter& in) {

@@ -24,6 +24,7 @@
 #include "daemon/api/controller_port.hpp"
 #include "daemon/controller_config.hpp"
 #include "daemon/node_recovery.hpp"
+#include "daemon/params/tunables.hpp"
 #include "drivers/can/bus.hpp"
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
@@ -77,7 +78,14 @@ class Controller final : public ControllerPort {
   bool latest_status(Status& out) override { return snapshots_.take(out); }
   bool pop_event(Event& out) override { return events_.pop(out); }
   std::optional<CommandAck> submit(const Command& command) override;
-  bool pop_ack(CommandAck& out) override { return acks_.pop(out); }
+  bool pop_ack(CommandAck& out) override {
+    if (!acks_.pop(out)) return false;
+    if (out.id == param_change_id_) param_change_id_ = 0;  // the loop is done with param_change_
+    return true;
+  }
+  // A checked live-parameter change (daemon/params/live_parameters.hpp) as command `id`, taken
+  // between two cycles; at most one in flight (the caller waits for its ack), else busy.
+  std::optional<CommandAck> submit_change(std::uint64_t id, const ParamChange& change);
 
  private:
   void read_drives();
@@ -103,6 +111,7 @@ class Controller final : public ControllerPort {
   void hold_here();       // setpoint := measured joint state, at rest
   void restore_limits();  // a joint back inside its range gets its own limits again
   void set_limits(double speed_scale);
+  void set_params(const Command& c, std::int64_t now_ns);  // kSetParams
   // A stop that keeps to the planned path (path_stop.hpp); then_disable: inactive once at rest.
   void start_path_stop(bool then_disable);
   // Each joint braked on its own (velocity interface): a jog reaching a limit.
@@ -208,6 +217,10 @@ class Controller final : public ControllerPort {
   LoopStats loop_;
   util::TripleBuffer<Status> snapshots_;
   util::SpscRing<Command, 32> commands_;
+  // Written by submit_change before its kSetParams command is queued, read by the loop when it
+  // takes that command; untouched by submit_change until that command's ack (one in flight).
+  ParamChange param_change_;
+  std::uint64_t param_change_id_ = 0;  // the port's thread: the change in flight (0: none)
   util::SpscRing<CommandAck, 64> acks_;
   util::SpscRing<Event, 256> events_;
 };

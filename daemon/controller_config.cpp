@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "config/robot_loader.hpp"
+#include "control/pid/pid_keys.hpp"
 #include "config/transmission_loader.hpp"
 #include "drivers/can/bus_uri.hpp"
 
@@ -20,27 +21,12 @@ bool maps(const std::vector<canopen::PdoConfig>& pdos, std::uint16_t index) {
   return false;
 }
 
-// controller.pid.<drive>: LinuxCNC's pid names.
+// controller.pid.<drive>: LinuxCNC's pid names (control/pid/pid_keys.hpp).
 control::PidParameters read_pid(const config::YamlNode& node) {
   control::PidParameters p;
   config::MapReader r(node);
-  const auto num = [&](std::string_view key, double& out, bool non_negative) {
-    if (auto v = r.optional(key)) out = non_negative ? v->non_negative() : v->number();
-  };
-  num("Pgain", p.pgain, false);
-  num("Igain", p.igain, false);
-  num("Dgain", p.dgain, false);
-  num("bias", p.bias, false);
-  num("FF0", p.ff0, false);
-  num("FF1", p.ff1, false);
-  num("FF2", p.ff2, false);
-  num("deadband", p.deadband, true);
-  num("maxerror", p.maxerror, true);
-  num("maxerrorI", p.maxerror_i, true);
-  num("maxerrorD", p.maxerror_d, true);
-  num("maxcmdD", p.maxcmd_d, true);
-  num("maxcmdDD", p.maxcmd_dd, true);
-  num("maxoutput", p.maxoutput, true);
+  for (const control::PidKey& k : control::kPidKeys)
+    if (auto v = r.optional(k.name)) p.*k.member = k.non_negative ? v->non_negative() : v->number();
   r.finish();
   return p;
 }
@@ -50,6 +36,7 @@ void read_controller(const config::YamlNode& node, ControllerConfig& c,
                      std::optional<config::YamlNode>& homing_order) {
   config::MapReader r(node);
   if (auto v = r.optional("feedforward")) c.feedforward = v->number_in(0.0, 1.0);
+  if (auto v = r.optional("speed_override")) c.speed_override = v->number_in(0.01, 1.0);
   if (auto v = r.optional("velocity_filter")) c.velocity_filter = v->non_negative();
   if (auto v = r.optional("enable_timeout")) c.enable_timeout = v->positive();
   if (auto v = r.optional("jog_timeout")) c.jog_timeout = v->positive();
@@ -195,10 +182,7 @@ void read_safety(const config::YamlNode& node, ControllerConfig& c) {
     for (int j = 0; j < n; ++j) {
       const auto k = static_cast<std::size_t>(j);
       if (s.min_following_error[k] > s.following_error[k])
-        v->problem("min_following_error <= following_error (the limit at rest is the smaller)",
-                   std::to_string(s.min_following_error[k]) + " > " +
-                       std::to_string(s.following_error[k]) + " on joint " +
-                       std::to_string(j + 1));
+        v->problem(kFollowingErrorOrder, following_error_order_found(s, j));
     }
   }
   if (!min_given) s.min_following_error = s.following_error;
@@ -290,6 +274,46 @@ void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
 }
 
 }  // namespace
+
+const char* pgain_required(AxisMode mode) {
+  return mode == AxisMode::kTorque
+             ? "gains for a cst drive (jointd closes its position loop): at least Pgain"
+             : "gains for a valve in a spool mode (jointd closes its position loop): at least "
+               "Pgain";
+}
+
+std::vector<PidProblem> pid_problems(ControllerConfig& c, int motor) {
+  std::vector<PidProblem> out;
+  const auto m = static_cast<std::size_t>(motor);
+  if (c.mode[m] == AxisMode::kSpool) {
+    // The output is the spool, per unit of its stroke: it saturates at ±1 whatever is asked,
+    // so the integrator's anti-wind-up must know that bound.
+    double& maxoutput = c.pid[m].maxoutput;
+    if (maxoutput > 1.0)
+      out.push_back({"maxoutput at most 1 for a valve (the spool's full stroke)",
+                     std::to_string(maxoutput)});
+    if (maxoutput == 0.0) maxoutput = 1.0;
+  }
+  const char* bad = control::pid_parameter_problem(c.pid[m]);
+  if (*bad != '\0') out.push_back({"usable PID parameters", bad});
+  return out;
+}
+
+void derive_step_bounds(ControllerConfig& c) {
+  auto& s = c.supervisor;
+  // A sample's timing on the drive's grid reads 0.75–1.34× the true step: 1.5× the fastest
+  // allowed step between two samples is no motion.
+  for (int j = 0; j < c.robot.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    s.max_step[k] = 1.5 * s.max_velocity[k] * (1.0 + s.velocity_margin) * c.period;
+  }
+}
+
+std::string following_error_order_found(const control::safety::SupervisorModel& s, int j) {
+  const auto k = static_cast<std::size_t>(j);
+  return std::to_string(s.min_following_error[k]) + " > " + std::to_string(s.following_error[k]) +
+         " on joint " + std::to_string(j + 1);
+}
 
 ControllerConfig load_controller_config(const std::string& file_or_name,
                                         const std::optional<std::string>& bus_uri) {
@@ -544,37 +568,18 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
       continue;
     }
     c.pid[static_cast<std::size_t>(motor)] = read_pid(node);
-    if (c.mode[static_cast<std::size_t>(motor)] == AxisMode::kSpool) {
-      // The output is the spool, per unit of its stroke: it saturates at ±1 whatever is asked,
-      // so the integrator's anti-wind-up must know that bound.
-      double& maxoutput = c.pid[static_cast<std::size_t>(motor)].maxoutput;
-      if (maxoutput > 1.0)
-        problem(node, "maxoutput at most 1 for a valve (the spool's full stroke)",
-                std::to_string(maxoutput));
-      if (maxoutput == 0.0) maxoutput = 1.0;
-    }
-    const char* bad = control::pid_parameter_problem(c.pid[static_cast<std::size_t>(motor)]);
-    if (*bad != '\0') problem(node, "usable PID parameters", bad);
+    for (const PidProblem& p : pid_problems(c, motor)) problem(node, p.expected, p.found);
   }
   for (int m = 0; m < n; ++m) {
     const auto mk = static_cast<std::size_t>(m);
     if ((c.mode[mk] == AxisMode::kTorque || c.mode[mk] == AxisMode::kSpool) &&
         c.pid[mk].pgain == 0.0 && !bound_by[mk].empty())
       diag.add(can_node->line(), can_node->column(), "controller.pid." + bound_by[mk],
-               c.mode[mk] == AxisMode::kTorque
-                   ? "gains for a cst drive (jointd closes its position loop): at least Pgain"
-                   : "gains for a valve in a spool mode (jointd closes its position loop): at "
-                     "least Pgain",
-               "none");
+               pgain_required(c.mode[mk]), "none");
   }
   if (auto node = top("safety")) read_safety(*node, c);
   diag.throw_if_any();
-  // A sample's timing on the drive's grid reads 0.75–1.34× the true step: 1.5× the fastest
-  // allowed step between two samples is no motion.
-  for (int j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    s.max_step[k] = 1.5 * s.max_velocity[k] * (1.0 + s.velocity_margin) * c.period;
-  }
+  derive_step_bounds(c);
   derive_drive_stops(c, diag);
   diag.throw_if_any();
   return c;

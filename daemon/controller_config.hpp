@@ -4,7 +4,8 @@
 // daemon never starts half-configured.
 //
 // Sections read here (docs/controller.md):
-//   controller: {feedforward, velocity_filter, enable_timeout, pid: {<drive>: {Pgain, ...}}}
+//   controller: {feedforward, speed_override, velocity_filter, enable_timeout,
+//                pid: {<drive>: {Pgain, ...}}}
 //   safety: {following_error, min_following_error (one value or one per joint),
 //            position_margin, velocity_margin, max_consecutive_overruns, max_cycle_gap,
 //            reactions: {<fault kind>: {category: 0|1|2, path: bool}}}
@@ -50,6 +51,9 @@ struct ControllerConfig {
   std::array<control::servo::AxisMode, kMaxJoints> mode{};
   std::array<control::PidParameters, kMaxJoints> pid{};
   double feedforward = 1.0;
+  // controller.speed_override (0.01..1): every move's and jog's speed_scale is multiplied by
+  // it (the operator's override; live: jointctl param set controller.speed_override 0.5).
+  double speed_override = 1.0;
   double velocity_filter = 0.0;
   double enable_timeout = 2.0;  // s for every drive to reach "operation enabled"
   double jog_timeout = 0.2;     // s a jog runs without being renewed (deadman)
@@ -79,6 +83,26 @@ struct ControllerConfig {
       reaction_by_drive{};
   bool drive_position_limits = false;  // write the joint box as the drives' 0x607D
 };
+
+// What is wrong with motor m's PID parameters, as the file's loader and the live parameters
+// both say it (a valve's maxoutput 0 becomes its full stroke, 1, on the way).
+struct PidProblem {
+  std::string expected, found;
+};
+std::vector<PidProblem> pid_problems(ControllerConfig& c, int motor);
+// What a cst drive's or a valve's loop needs at least (Pgain): the sentence's "expected".
+const char* pgain_required(control::servo::AxisMode mode);
+
+// The supervisor's encoder-jump bound per joint (max_step), from its speed limit; allocates
+// nothing (the live parameters re-derive it between two cycles).
+void derive_step_bounds(ControllerConfig& c);
+
+// The check of safety.min_following_error against following_error, joint j: what is expected,
+// and what was found ("0.2 > 0.1 on joint 2"); the file's loader and the live parameters say
+// the same.
+inline constexpr const char* kFollowingErrorOrder =
+    "min_following_error <= following_error (the limit at rest is the smaller)";
+std::string following_error_order_found(const control::safety::SupervisorModel& s, int j);
 
 // bus_uri overrides the bus of a single-bus configuration (jointd --bus).
 ControllerConfig load_controller_config(const std::string& file,

@@ -17,6 +17,7 @@
 #include "daemon/in_process_rig.hpp"
 #include "daemon/startup.hpp"
 #include "daemon/logging_port.hpp"
+#include "daemon/params/parameter_port.hpp"
 #include "daemon/recorder.hpp"
 #include "drivers/util/doorbell.hpp"
 #include "drivers/can/bus_uri.hpp"
@@ -163,7 +164,8 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   auto bell = std::make_unique<util::Doorbell>();
 
   // DDS: the bridge is the port's one reader; events also go to the journal.
-  LoggingPort port(controller, stderr, origin_ns);
+  ParameterPort params(controller);  // live parameters (jointctl param), checked off the loop
+  LoggingPort port(params, stderr, origin_ns);
   CommandJournal journal(stderr);  // every command's outcome, floods folded into counts
   std::unique_ptr<dds::DdsBridge> bridge;
   if (o.dds) {

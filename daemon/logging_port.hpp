@@ -23,6 +23,11 @@ class LoggingPort final : public ControllerPort {
   bool pop_event(Event& out) override;
   std::optional<CommandAck> submit(const Command& c) override { return inner_.submit(c); }
   bool pop_ack(CommandAck& out) override { return inner_.pop_ack(out); }
+  std::optional<CommandAck> set_parameter(std::uint64_t id, std::string_view name,
+                                          std::string_view text, std::string& why) override {
+    return inner_.set_parameter(id, name, text, why);
+  }
+  bool parameters(ParamList& out) override { return inner_.parameters(out); }
 
  private:
   ControllerPort& inner_;

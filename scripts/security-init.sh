@@ -55,15 +55,15 @@ rule() {  # publish|subscribe TOPIC...
 grant_rules() {
   case "$1" in
     jointd)
-      rule publish jointd/status jointd/events jointd/info jointd/command_ack jointd/record \
+      rule publish jointd/status jointd/events jointd/info jointd/params jointd/command_ack jointd/record \
         rt/joint_states
       rule subscribe jointd/command ;;
     operator)
       rule publish jointd/command
-      rule subscribe jointd/status jointd/events jointd/info jointd/command_ack jointd/record \
+      rule subscribe jointd/status jointd/events jointd/info jointd/params jointd/command_ack jointd/record \
         rt/joint_states ;;
     observer)
-      rule subscribe jointd/status jointd/events jointd/info jointd/record rt/joint_states ;;
+      rule subscribe jointd/status jointd/events jointd/info jointd/params jointd/record rt/joint_states ;;
   esac
 }
 

@@ -11,8 +11,9 @@ target_link_libraries(jointd_robot_calculators PUBLIC jointd_tools_core jointd_r
 # in process against a bridge. The offline calculators above do not depend on DDS.
 jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cpp
   events_command.cpp list_command.cpp motion_commands.cpp record_command.cpp record_file.cpp
-  mcap_writer.cpp)
-target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers)
+  mcap_writer.cpp param_command.cpp)
+target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers
+  jointd_controller)
 
 # jointctl plot's drawing script, embedded (tools/plot_record.py; python3-matplotlib runs it).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_record.py JOINTD_PLOT_SCRIPT)

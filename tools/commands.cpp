@@ -78,6 +78,20 @@ constexpr Command kCommands[] = {
      "usage: jointctl list [--dds-domain N] [--dds-profile FILE] [--security DIR] [--timeout S]\n"
      "  one JSON object per jointd: {\"name\", \"robot\", \"host\", \"pid\", \"security\"}\n"
      "  exit status: 0 one or more answered, 2 usage error or none within the timeout\n"},
+    {"param", "a running jointd's live parameters: list, get, set between two cycles, save",
+     run_param,
+     "usage: jointctl param list | get NAME | set NAME VALUE | save FILE [--from ORIGINAL]\n"
+     "                     [--controller NAME] [--dds-domain N] [--security DIR] [--timeout S]\n"
+     "  NAME: the robot file's key path: controller.pid.<drive>.<Pgain|Igain|Dgain|FF0|FF1|FF2|\n"
+     "  bias|deadband|maxerror|maxerrorI|maxerrorD|maxcmdD|maxcmdDD|maxoutput>,\n"
+     "  controller.feedforward, controller.speed_override, safety.following_error.<joint>,\n"
+     "  safety.min_following_error.<joint>, joints.<joint>.limits.<velocity|acceleration|jerk>\n"
+     "  list / get: one JSON object per parameter {\"name\", \"value\", \"unit\", \"at_rest_only\"}\n"
+     "  set: VALUE as written in the file; checked as the file is (same sentences), applied\n"
+     "  between two cycles, an event; limits and following errors only at rest; prints the ack\n"
+     "  save: the robot file jointd started with (or --from ORIGINAL) with the values now,\n"
+     "  comments and layout kept; one JSON line per change, then {\"saved\", \"changed\"}\n"
+     "  exit status: 0 ok, 1 refused / unknown / not written, 2 usage error or no answer\n"},
     {"events", "a running jointd's events (the last 100, then new ones with --follow)",
      run_events,
      "usage: jointctl events [--follow] [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"

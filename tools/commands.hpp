@@ -50,6 +50,7 @@ int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream
 int run_status(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_events(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_list(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_param(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_enable(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_disable(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_stop(Args& args, std::istream& in, std::ostream& out, std::ostream& err);

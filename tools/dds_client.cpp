@@ -72,6 +72,7 @@ struct DdsClient::Impl {
   fdds::DataWriter* commands = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   fdds::DataReader* record = nullptr;
+  fdds::DataReader* params = nullptr;
   std::optional<daemon::ControllerInfo> controller;
 
   fdds::DataReader* record_reader() {
@@ -81,6 +82,15 @@ struct DdsClient::Impl {
     record = subscriber->create_datareader(topic, dds::reader_qos(dds::TopicKind::kRecord));
     if (record == nullptr) refused("read", dds::kRecordTopic);
     return record;
+  }
+
+  fdds::DataReader* params_reader() {
+    if (params != nullptr) return params;
+    auto* topic = make_topic(*participant, dds::kParamsTopic,
+                             new dds::SafeType<jointd_msgs::ParamListPubSubType>());
+    params = subscriber->create_datareader(topic, dds::reader_qos(dds::TopicKind::kInfo));
+    if (params == nullptr) refused("read", dds::kParamsTopic);
+    return params;
   }
 
   // A refused endpoint: secured, that is the permissions' doing.
@@ -249,6 +259,12 @@ bool DdsClient::record_matched() {
   impl_->record_reader()->get_subscription_matched_status(r);
   return r.current_count > 0;
 }
+
+bool DdsClient::next_params(jointd_msgs::ParamList& out, Clock::time_point deadline) {
+  return take(impl_->params_reader(), out, deadline);
+}
+
+void DdsClient::open_params() { impl_->params_reader(); }
 
 bool DdsClient::next_record_batch(jointd_msgs::RecordBatch& out, Clock::time_point deadline) {
   return take(impl_->record_reader(), out, deadline);

@@ -75,6 +75,11 @@ class DdsClient {
   bool record_matched();
   bool next_record_batch(jointd_msgs::RecordBatch& out, Clock::time_point deadline);
 
+  // jointd/params (transient local: the newest list arrives once matched). open_params() makes
+  // the reader early (before a set, so the list it causes is not missed).
+  void open_params();
+  bool next_params(jointd_msgs::ParamList& out, Clock::time_point deadline);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

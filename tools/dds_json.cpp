@@ -140,6 +140,11 @@ json::Value event_json(const jointd_msgs::Event& e) {
       v["node"] = e.code();
       v["seconds"] = e.value();
       break;
+    case EventKind::kParamChanged:
+      v["param_index"] = e.joint();  // ControllerInfo.param_names; the text names it
+      v["value"] = e.value();
+      v["command_id"] = e.command_id();
+      break;
   }
   return v;
 }

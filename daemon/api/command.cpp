@@ -20,6 +20,8 @@ std::string_view to_string(CommandKind k) {
       return "reset_fault";
     case CommandKind::kHome:
       return "home";
+    case CommandKind::kSetParams:
+      return "set_param";
   }
   return "unknown";
 }
@@ -46,6 +48,10 @@ std::string_view to_string(AckCode c) {
       return "still_stopping";
     case AckCode::kNotHomed:
       return "not_homed";
+    case AckCode::kInvalidParameter:
+      return "invalid_parameter";
+    case AckCode::kMoving:
+      return "moving";
   }
   return "unknown";
 }

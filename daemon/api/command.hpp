@@ -23,6 +23,8 @@ enum class CommandKind : std::uint8_t {
   kQuickStop,   // drives' quick stop (CiA 402), controller → kFault(kQuickStop)
   kResetFault,  // kFault → kInactive, when the cause is gone
   kHome,        // kActive at rest: home the drives that need it, one after another
+  kSetParams,   // a live parameter change, checked off the loop (daemon/params), applied
+                // between two cycles; queued by Controller::submit_change only
 };
 std::string_view to_string(CommandKind k);
 
@@ -52,6 +54,9 @@ enum class AckCode : std::uint8_t {
   kFaultActive,        // reset_fault while the cause is still present
   kStillStopping,      // reset_fault while the fault's stop is still bringing the arm to rest
   kNotHomed,           // a motion before the joint's incremental encoder was homed (joint)
+  kInvalidParameter,   // a live parameter change refused by its checks (text: the sentence)
+  kMoving,             // a parameter that may change only at rest, while the arm moves (value:
+                       // the parameter's index, ControllerInfo.param_names)
 };
 std::string_view to_string(AckCode c);
 

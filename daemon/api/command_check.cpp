@@ -55,6 +55,15 @@ std::optional<CommandAck> check_positions(const Command& c, const JointArray& q,
 
 }  // namespace
 
+std::optional<CommandAck> ControllerPort::set_parameter(std::uint64_t id, std::string_view,
+                                                        std::string_view, std::string& why) {
+  why = "this controller has no live parameters";
+  CommandAck a;
+  a.id = id;
+  a.code = AckCode::kInvalidParameter;
+  return a;
+}
+
 double coupled_value(const CoupledLimitInfo& c, const JointArray& q) {
   double v = 0;
   for (std::size_t j = 0; j < c.coefficients.size() && j < q.size(); ++j)
@@ -128,6 +137,14 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
       }
     case AckCode::kStillStopping:
       return "the arm is still stopping on its path: reset once it is at rest";
+    case AckCode::kInvalidParameter:
+      return std::string(a.text.data(), strnlen(a.text.data(), a.text.size()));
+    case AckCode::kMoving:
+      return (a.value >= 0 && a.value < static_cast<double>(info.param_names.size())
+                  ? info.param_names[static_cast<std::size_t>(a.value)]
+                  : std::string("this parameter")) +
+             " may change only at rest (the motion under way was planned and is supervised "
+             "with the old value): stop first";
     case AckCode::kNotHomed:
       return (has_joint ? joint(a.joint) : std::string("a joint")) +
              " not homed (its encoder is incremental): run jointctl home first";

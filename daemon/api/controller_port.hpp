@@ -6,10 +6,12 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "daemon/api/command.hpp"
 #include "daemon/api/event.hpp"
+#include "daemon/api/parameters.hpp"
 #include "daemon/api/status.hpp"
 
 namespace jointd::daemon {
@@ -32,6 +34,9 @@ struct ControllerInfo {
   // device-specific EMCY code means (event.cpp). Not carried over DDS (like coupled_limits).
   std::vector<std::uint16_t> motor_profiles;
   double cycle_period_s = 0.004;
+  // The live parameters' names (daemon/params/param_table.hpp), by index: what an event or a
+  // refusal about parameter k names.
+  std::vector<std::string> param_names;
 };
 
 // coefficients · q for a joint array of the arm's size.
@@ -49,6 +54,14 @@ class ControllerPort {
   // nullopt, and the loop's ack arrives later through pop_ack.
   virtual std::optional<CommandAck> submit(const Command& command) = 0;
   virtual bool pop_ack(CommandAck& out) = 0;
+
+  // Live parameters (jointctl param; daemon/params): `name := text` as command `id`. Refused at
+  // once — an ack, with the whole sentence in `why` — or nullopt: the loop's ack follows
+  // through pop_ack. By default a port has none.
+  virtual std::optional<CommandAck> set_parameter(std::uint64_t id, std::string_view name,
+                                                  std::string_view text, std::string& why);
+  // The parameters and their values, when they changed since the last call (else false).
+  virtual bool parameters(ParamList& /*out*/) { return false; }
 };
 
 }  // namespace jointd::daemon

@@ -26,6 +26,8 @@ std::string_view to_string(EventKind k) {
       return "late_cycle";
     case EventKind::kNodeRebooted:
       return "node_rebooted";
+    case EventKind::kParamChanged:
+      return "param_changed";
   }
   return "unknown";
 }
@@ -137,6 +139,14 @@ std::string describe(const Event& e, const ControllerInfo& info) {
       std::snprintf(buf, sizeof buf, ": node %u booted again, operational after %.3f s",
                     static_cast<unsigned>(e.code), e.value);
       return joint_name(e.joint, info) + buf;
+    case EventKind::kParamChanged:
+      std::snprintf(buf, sizeof buf, " %.9g -> %.9g (command %llu)", e.previous, e.value,
+                    static_cast<unsigned long long>(e.command_id));
+      return "parameter " +
+             (e.joint >= 0 && e.joint < static_cast<int>(info.param_names.size())
+                  ? info.param_names[static_cast<std::size_t>(e.joint)]
+                  : std::to_string(e.joint)) +
+             buf;
   }
   return buf;
 }

@@ -20,6 +20,8 @@ enum class EventKind : std::uint8_t {
   kLateCycle,       // a cycle woke `value` s after its deadline (more than two periods)
   kNodeRebooted,    // reset_fault booted a node again: joint (its motor's), code = node id,
                     // value = s from reset communication to its first TPDO
+  kParamChanged,    // a live parameter took its new value between two cycles: joint = its
+                    // index (ControllerInfo.param_names), value (new), previous
 };
 std::string_view to_string(EventKind k);
 
@@ -38,6 +40,7 @@ struct Event {
   std::uint8_t category = kNoCategory;  // kFault: the stop category taken (0, 1, 2)
   bool path = false;          // kFault: the stop keeps to the path
   bool at_rest = false;       // kFault: nothing was moving (no stop to make)
+  double previous = 0;        // kParamChanged: the value before
 };
 
 struct ControllerInfo;

@@ -61,7 +61,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   fdds::DataWriter *joint_states = nullptr, *status = nullptr, *events = nullptr, *info = nullptr,
-                   *acks = nullptr, *record = nullptr;
+                   *acks = nullptr, *record = nullptr, *params = nullptr;
   fdds::DataReader* commands = nullptr;
 
   std::thread thread;
@@ -100,6 +100,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     auto* command_topic =
         make_topic(dp, kCommandTopic, new SafeType<jointd_msgs::CommandPubSubType>());
     auto* ack_topic = make_topic(dp, kCommandAckTopic, new jointd_msgs::CommandAckPubSubType());
+    auto* params_topic = make_topic(dp, kParamsTopic, new jointd_msgs::ParamListPubSubType());
     auto* record_topic = options.recorder != nullptr
                              ? make_topic(dp, kRecordTopic, new jointd_msgs::RecordBatchPubSubType())
                              : nullptr;
@@ -121,6 +122,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     status = writer(status_topic, TopicKind::kStreaming, publisher);
     events = writer(events_topic, TopicKind::kEvents, publisher);
     info = writer(info_topic, TopicKind::kInfo, publisher);
+    params = writer(params_topic, TopicKind::kInfo, publisher);
     acks = writer(ack_topic, TopicKind::kAcks, publisher);
     if (record_topic != nullptr) record = writer(record_topic, TopicKind::kRecord, publisher);
     // The topic's keep-last history would let a burst from several clients overwrite commands
@@ -179,6 +181,17 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
 
   void handle(const jointd_msgs::Command& m) {
     count([](BridgeCounters& c) { ++c.commands_received; });
+    if (m.kind() == static_cast<std::uint8_t>(daemon::CommandKind::kSetParams)) {
+      std::string why;
+      if (std::optional<daemon::CommandAck> r =
+              port.set_parameter(m.id(), m.param_name(), m.param_value(), why)) {
+        r->state = last_state;
+        publish_ack(*r, why.empty() ? daemon::describe(*r, port.info()) : why, false);
+        return;
+      }
+      ++in_flight;
+      return;
+    }
     DecodedCommand d = from_msg(m, port.info());
     if (!d.command) {
       d.refusal.state = last_state;
@@ -206,6 +219,14 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     ++in_flight;
   }
 
+  // jointd/params: at start and after every change the loop took.
+  void publish_params() {
+    daemon::ParamList list;
+    if (!port.parameters(list)) return;
+    jointd_msgs::ParamList m = to_msg(list);
+    params->write(&m);
+  }
+
   void publish_status() {
     const daemon::ControllerInfo& ci = port.info();
     to_msg(snapshot, ci, status_msg);
@@ -226,6 +247,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
       publish_loop_acks();  // between commands too: in a flood they free room for the next ones
     }
     publish_loop_acks();
+    publish_params();
     daemon::Event event;
     while (port.pop_event(event)) {
       jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));

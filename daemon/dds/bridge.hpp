@@ -4,7 +4,10 @@
 //   jointd/status       full snapshot (best effort), at most max_status_rate_hz
 //   jointd/events       reliable, transient local, keep last 100 (late joiners get them)
 //   jointd/info         ControllerInfo, reliable, transient local, written once at start()
-//   jointd/command      in: reliable, keep last 10; decoded, checked, submitted
+//   jointd/params       the live parameters (ControllerPort::parameters): reliable, transient
+//                       local, keep last 1; at start and after each change the loop took
+//   jointd/command      in: reliable, keep last 10; decoded, checked, submitted (set_param:
+//                       handed to ControllerPort::set_parameter)
 //   jointd/command_ack  out: reliable, transient local (last 32); refusals at once, the loop's
 //                       acks as pop_ack yields them
 //   jointd/record       out: reliable, keep all: the recorder's per-cycle samples in batches

@@ -21,6 +21,7 @@ jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info) {
   m.max_acceleration(info.max_acceleration);
   m.max_jerk(info.max_jerk);
   m.cycle_period_s(info.cycle_period_s);
+  m.param_names(info.param_names);
   return m;
 }
 
@@ -35,7 +36,32 @@ daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
   info.max_acceleration = m.max_acceleration();
   info.max_jerk = m.max_jerk();
   info.cycle_period_s = m.cycle_period_s();
+  info.param_names = m.param_names();
   return info;
+}
+
+jointd_msgs::ParamList to_msg(const daemon::ParamList& l) {
+  jointd_msgs::ParamList m;
+  m.file(l.file);
+  m.version(l.version);
+  for (const daemon::ParamEntry& e : l.entries) {
+    jointd_msgs::Param p;
+    p.name(e.name);
+    p.value(e.value);
+    p.unit(e.unit);
+    p.at_rest_only(e.at_rest_only);
+    m.params().push_back(std::move(p));
+  }
+  return m;
+}
+
+daemon::ParamList from_msg(const jointd_msgs::ParamList& m) {
+  daemon::ParamList l;
+  l.file = m.file();
+  l.version = m.version();
+  for (const jointd_msgs::Param& p : m.params())
+    l.entries.push_back({p.name(), p.value(), p.unit(), p.at_rest_only()});
+  return l;
 }
 
 namespace {
@@ -203,11 +229,13 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 }  // namespace
 
 DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
+  // set_param (8) is no Command for the ring: the bridge hands its name and value to
+  // ControllerPort::set_parameter before it decodes anything else.
   if (m.kind() > static_cast<std::uint8_t>(CommandKind::kHome))
     return refuse(m,
                   "unknown command kind " + std::to_string(m.kind()) +
                       " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
-                      "6 reset_fault, 7 home)",
+                      "6 reset_fault, 7 home, 8 set_param)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
   const std::string name(daemon::to_string(kind));

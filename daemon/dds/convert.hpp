@@ -18,6 +18,8 @@ namespace jointd::dds {
 
 jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info);
 daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& msg);
+jointd_msgs::ParamList to_msg(const daemon::ParamList& list);
+daemon::ParamList from_msg(const jointd_msgs::ParamList& msg);
 
 // `out` is reused between calls (its sequences keep their capacity). Joints: status.dofs;
 // motors: info.motor_names.size() (both capped at kMaxJoints).

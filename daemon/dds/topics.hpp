@@ -19,6 +19,7 @@ inline constexpr std::string_view kInfoTopic = "jointd/info";
 inline constexpr std::string_view kCommandTopic = "jointd/command";
 inline constexpr std::string_view kCommandAckTopic = "jointd/command_ack";
 inline constexpr std::string_view kRecordTopic = "jointd/record";  // the per-cycle recorder
+inline constexpr std::string_view kParamsTopic = "jointd/params";  // the live parameters (kInfo)
 
 inline constexpr int kEventHistory = 100;   // jointd/events: a late joiner gets the last 100
 inline constexpr int kCommandHistory = 10;  // jointd/command

@@ -1,4 +1,4 @@
-jointd_test(test_config_core yaml_node_test.cpp LIBS jointd_config_core)
+jointd_test(test_config_core yaml_node_test.cpp yaml_edit_test.cpp LIBS jointd_config_core)
 jointd_test(test_robot_config robot_loader_test.cpp LIBS jointd_robot_config)
 
 jointd_test(test_transmission_config transmission_loader_test.cpp LIBS jointd_transmission_config)

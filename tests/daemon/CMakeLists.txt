@@ -37,3 +37,6 @@ jointd_test(test_units_table units_table_test.cpp LIBS jointd_units_table jointd
 jointd_test(test_servo_gains servo_gains_test.cpp LIBS jointd_servo_gains jointd_check_config)
 jointd_test(test_recorder recorder_test.cpp LIBS jointd_recorder jointd_controller
   jointd_in_process_rig)
+# Live parameters (jointctl param): checked as the file is, applied between two cycles.
+jointd_test(test_live_parameters params/live_parameters_test.cpp LIBS jointd_live_params
+  jointd_in_process_rig)
