@@ -62,3 +62,10 @@ jointd_test(test_record_command record_command_test.cpp
 add_dependencies(test_record_command jointd jointctl)
 target_compile_definitions(test_record_command PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
+
+# jointctl param (list, get, set, save) against jointd running hydraulic2 on its in-process rig.
+jointd_test(test_param_command param_command_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+add_dependencies(test_param_command jointd jointctl)
+target_compile_definitions(test_param_command PRIVATE
+  JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
