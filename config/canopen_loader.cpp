@@ -1,5 +1,6 @@
 #include "config/canopen_loader.hpp"
 
+#include "config/robot_file.hpp"
 #include "drivers/canopen/od_address.hpp"
 
 #include <charconv>
@@ -404,32 +405,26 @@ std::uint16_t profile_of(const canopen::NodeConfig& node) {
                                    : 402;
 }
 
-CanopenConfig load_canopen(const std::string& file) {
-  Diagnostics diag(file);
-  const std::optional<YAML::Node> root = parse_yaml_file(file, diag);
-  diag.throw_if_any();
-  if (!root->IsMap() || !(*root)["canopen"]) {
-    diag.add(1, 1, "canopen", "a 'canopen:' section", "nothing");
-    diag.throw_if_any();
+namespace {
+CanopenConfig read_or_throw(const RobotFile& f) {
+  f.throw_if_any();
+  const std::optional<YamlNode> section = f.section("canopen");
+  if (!section) {
+    f.diagnostics().add(1, 1, "canopen", "a 'canopen:' section", "nothing");
+    f.throw_if_any();
   }
-  const YamlNode section((*root)["canopen"], "canopen", &diag);
-  CanopenConfig c = read_canopen(section);
-  diag.throw_if_any();
+  CanopenConfig c = read_canopen(*section);
+  f.throw_if_any();
   return c;
+}
+}  // namespace
+
+CanopenConfig load_canopen(const std::string& file) {
+  return read_or_throw(RobotFile::open(file));
 }
 
 CanopenConfig load_canopen_string(const std::string& text, const std::string& name) {
-  Diagnostics diag(name);
-  const std::optional<YAML::Node> root = parse_yaml_string(text, diag);
-  diag.throw_if_any();
-  if (!root->IsMap() || !(*root)["canopen"]) {
-    diag.add(1, 1, "canopen", "a 'canopen:' section", "nothing");
-    diag.throw_if_any();
-  }
-  const YamlNode section((*root)["canopen"], "canopen", &diag);
-  CanopenConfig c = read_canopen(section);
-  diag.throw_if_any();
-  return c;
+  return read_or_throw(RobotFile::from_string(text, name));
 }
 
 }  // namespace jointd::config

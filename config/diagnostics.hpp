@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace jointd::config {
@@ -22,6 +23,14 @@ struct Problem {
   std::string sentence() const;
 };
 
+// Where a key stood, kept with a value a later stage checks (a drive's name against the buses,
+// an EDS path), so its problem still names file:line:col.
+struct Mark {
+  int line = 0;
+  int column = 0;
+  std::string path;
+};
+
 class ConfigError : public std::runtime_error {
  public:
   explicit ConfigError(std::vector<Problem> problems);
@@ -36,6 +45,9 @@ class Diagnostics {
  public:
   explicit Diagnostics(std::string file) : file_(std::move(file)) {}
   void add(int line, int column, std::string path, std::string expected, std::string found);
+  void add(const Mark& at, std::string expected, std::string found) {
+    add(at.line, at.column, at.path, std::move(expected), std::move(found));
+  }
   const std::string& file() const { return file_; }
   bool empty() const { return problems_.empty(); }
   std::size_t size() const { return problems_.size(); }

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "config/robot_file.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/inertia.hpp"
 
@@ -27,8 +28,8 @@ double read_rate_limit(const YamlNode& n, bool revolute) {
 namespace {
 
 // Keys at the top level that other readers own (transmission, drives: later stages).
-constexpr const char* kForeignTopLevelKeys[] = {"transmission", "drives", "canopen", "rig", "buses", "controller",
-                                                "safety", "daemon"};
+constexpr const char* kForeignTopLevelKeys[] = {"transmission", "drives",     "canopen", "rig",
+                                                "buses",        "controller", "safety",  "daemon"};
 
 Eigen::Vector3d vec3(const YamlNode& n) {
   const auto a = n.fixed_numbers<3>();
@@ -93,13 +94,13 @@ kin::LinkInertia read_link(const YamlNode& node) {
     // A published data set may violate the triangle inequality; accepting it takes a stated
     // reason (never for an indefinite tensor, which breaks the dynamics).
     const std::optional<YamlNode> excuse = m.optional("nonphysical_inertia_ok");
-    const bool excused = excuse && !excuse->string().empty() &&
-                         why.find("triangle inequality") != std::string::npos;
+    const bool excused =
+        excuse && !excuse->string().empty() && why.find("triangle inequality") != std::string::npos;
     if (!why.empty() && !excused) {
       std::ostringstream os;
       os.precision(6);
-      os << "[" << link.inertia.row(0) << "; " << link.inertia.row(1) << "; "
-         << link.inertia.row(2) << "]";
+      os << "[" << link.inertia.row(0) << "; " << link.inertia.row(1) << "; " << link.inertia.row(2)
+         << "]";
       node.problem("an inertia tensor with " + why +
                        (why.find("triangle") != std::string::npos
                             ? " (or 'nonphysical_inertia_ok: <reason>' to accept published data)"
@@ -138,7 +139,7 @@ kin::Joint read_joint(const YamlNode& node) {
   j.name = m.required("name").string();
   if (auto t = m.optional("type"))
     j.type = t->choice({"revolute", "prismatic"}) == 0 ? kin::JointType::kRevolute
-                                                        : kin::JointType::kPrismatic;
+                                                       : kin::JointType::kPrismatic;
   j.dh.alpha = m.required("alpha").angle();
   j.dh.a = m.required("a").number();
   if (auto d = m.optional("d")) j.dh.d = d->number();
@@ -235,22 +236,20 @@ kin::Model read_robot_model(const YamlNode& root) {
 }
 
 namespace {
-kin::Model read_or_throw(const std::optional<YAML::Node>& root, Diagnostics& diag) {
+kin::Model read_or_throw(const RobotFile& f) {
   kin::Model model;
-  if (root) model = read_robot_model(YamlNode(*root, "", &diag));
-  diag.throw_if_any();
+  if (f.parsed()) model = read_robot_model(f.root());
+  f.throw_if_any();
   return model;
 }
 }  // namespace
 
 kin::Model load_robot_model_from_string(const std::string& text, const std::string& name) {
-  Diagnostics diag(name);
-  return read_or_throw(parse_yaml_string(text, diag), diag);
+  return read_or_throw(RobotFile::from_string(text, name));
 }
 
 kin::Model load_robot_model(const std::string& file) {
-  Diagnostics diag(file);
-  return read_or_throw(parse_yaml_file(file, diag), diag);
+  return read_or_throw(RobotFile::open(file));
 }
 
 std::string resolve_robot_path(const std::string& name_or_path) {

@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 
+#include "config/robot_file.hpp"
 #include "kinematics/transmission/coupling.hpp"
 #include "kinematics/transmission/reducer.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
@@ -448,13 +449,12 @@ std::optional<tr::Transmission> read_transmission(const YamlNode& section,
 
 std::optional<tr::Transmission> load_transmission(const std::string& file,
                                                   const kin::Model& model) {
-  Diagnostics diag(file);
-  const std::optional<YAML::Node> root = parse_yaml_file(file, diag);
-  diag.throw_if_any();
-  if (!root->IsMap() || !(*root)["transmission"]) return std::nullopt;
-  const YamlNode section((*root)["transmission"], "transmission", &diag);
-  std::optional<tr::Transmission> t = read_transmission(section, model);
-  diag.throw_if_any();
+  const RobotFile f = RobotFile::open(file);
+  f.throw_if_any();
+  const std::optional<YamlNode> section = f.section("transmission");
+  if (!section) return std::nullopt;
+  std::optional<tr::Transmission> t = read_transmission(*section, model);
+  f.throw_if_any();
   return t;
 }
 

@@ -30,6 +30,7 @@ class YamlNode {
   const YAML::Node& raw() const { return node_; }
   int line() const;
   int column() const;
+  Mark mark() const { return Mark{line(), column(), path_}; }
   bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }
   bool is_scalar() const { return node_.IsScalar(); }
@@ -37,8 +38,8 @@ class YamlNode {
 
   // Scalars. A number must be finite ("nan", ".inf" are reported).
   double number() const;
-  double positive() const;      // > 0
-  double non_negative() const;  // >= 0
+  double positive() const;                       // > 0
+  double non_negative() const;                   // >= 0
   double number_in(double lo, double hi) const;  // lo <= x <= hi
   std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
   bool boolean() const;

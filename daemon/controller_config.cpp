@@ -358,7 +358,7 @@ ControllerConfig load_controller_config(const std::string& file_or_name,
     s.coupled_min[k] = l.min;
     s.coupled_max[k] = l.max;
   }
-  if (root) c.plants = config::read_plant_config(config::YamlNode(*root, "", &diag), c.robot);
+  if (root) c.plants = rig::read_plant_config(config::YamlNode(*root, "", &diag), c.robot);
   diag.throw_if_any();
   const auto top = [&](const char* key) -> std::optional<config::YamlNode> {
     if (!root || !root->IsMap() || !(*root)[key]) return std::nullopt;

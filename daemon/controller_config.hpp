@@ -16,12 +16,12 @@
 #include <vector>
 
 #include "config/canopen_loader.hpp"
-#include "config/plant_loader.hpp"
 #include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_model.hpp"
 #include "kinematics/model.hpp"
 #include "kinematics/transmission/transmission.hpp"
+#include "rig/plants/plant_loader.hpp"
 
 namespace jointd::daemon {
 
@@ -44,7 +44,7 @@ struct ControllerConfig {
   config::CanopenConfig canopen;
   // drives.plants, when the file has one: the motors' and cylinders' models, which the gain
   // table checks the loops against (daemon/servo_gains.hpp) and the rig simulates.
-  std::optional<config::PlantConfig> plants;
+  std::optional<rig::PlantConfig> plants;
   std::vector<DriveBinding> drives;  // one per motor, in motor order
   double period = 0.004;             // 1 / canopen.cycle_rate
   // servo (control/servo): modes from the drives, gains from controller.pid

@@ -12,7 +12,8 @@ std::atomic<int> g_instances{0};  // hubs are process-wide names: one set per in
 }
 
 InProcessRig::InProcessRig(const std::string& file, const std::vector<rig::FaultSpec>& faults) {
-  const std::size_t buses = rig::configured_bus_count(file);
+  rig::RigConfig config = rig::load_rig(file);  // read once: its buses, then its rig
+  const std::size_t buses = config.canopen.buses.size();
   const int id = g_instances.fetch_add(1);
   std::vector<can::Bus*> rig_buses;
   for (std::size_t b = 0; b < buses; ++b) {
@@ -21,7 +22,7 @@ InProcessRig::InProcessRig(const std::string& file, const std::vector<rig::Fault
     rig_side_.push_back(std::make_unique<can::LoopbackBus>(hub));
     rig_buses.push_back(rig_side_.back().get());
   }
-  rig_ = std::make_unique<rig::ConfiguredRig>(file, rig_buses, faults);
+  rig_ = std::make_unique<rig::ConfiguredRig>(std::move(config), rig_buses, faults);
 }
 
 std::vector<can::Bus*> InProcessRig::controller_buses() {

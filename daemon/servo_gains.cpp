@@ -27,7 +27,7 @@ tuning::DcMotor dc_motor(const rig::DcMotorParams& m) {
           .f = m.viscous_friction};
 }
 
-void electric_row(const ControllerConfig& c, const config::AxisPlantConfig& plant, double J_L,
+void electric_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, double J_L,
                   AxisGains& r) {
   const auto k = static_cast<std::size_t>(r.joint);
   tuning::DcAxis axis;
@@ -65,7 +65,7 @@ void electric_row(const ControllerConfig& c, const config::AxisPlantConfig& plan
   }
 }
 
-void hydraulic_row(const ControllerConfig& c, const config::AxisPlantConfig& plant, AxisGains& r) {
+void hydraulic_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, AxisGains& r) {
   const auto k = static_cast<std::size_t>(r.joint);
   r.cylinder = rig::hydraulic_cylinder(plant.hydraulic);
   r.loop = AxisGains::Loop::kHydraulic;
@@ -105,9 +105,9 @@ std::vector<AxisGains> servo_gains(const ControllerConfig& c) {
     r.drive = c.canopen.buses[d.bus].nodes[d.node].name;
     if (k < units.size()) r.per_joint = units[k].per_joint;
     r.omega_mech = std::numeric_limits<double>::infinity();
-    const config::AxisPlantConfig* plant =
+    const rig::AxisPlantConfig* plant =
         c.plants && k < c.plants->axes.size() ? &c.plants->axes[k] : nullptr;
-    if (plant && plant->kind == config::PlantKind::kHydraulic) {
+    if (plant && plant->kind == rig::PlantKind::kHydraulic) {
       hydraulic_row(c, *plant, r);
     } else {
       if (plant) electric_row(c, *plant, M(j, j), r);

@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "config/diagnostics.hpp"
-#include "config/rig_loader.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/cia402/power_state.hpp"
@@ -92,7 +91,7 @@ class QueueBus final : public can::Bus {
 void usage(std::ostream& out) {
   out << "usage: jointsim --config FILE [--bus URI] [--fault SPEC]... [--realtime]\n"
          "                [--cycle S] [--duration S] [--rt-priority N] [--drive-states] [--quiet]\n"
-         "  --config FILE  robot YAML with a canopen: section (and optional rig: plants)\n"
+         "  --config FILE  robot YAML with a canopen: section (and optional drives: plants:)\n"
          "  --bus URI      serve on this bus (single-bus configs); default: the other end of\n"
          "                 the config's (udp ports swapped: the file names jointd's end):\n"
          "                 udp://127.0.0.1:PORT?local=PORT, loopback://NAME, socketcan://can0\n"
@@ -283,10 +282,10 @@ int main(int argc, char** argv) {
     }
     faults.push_back(*f);
   }
-  // Open the buses first (the rig serves on them), then build the rig the file describes.
-  std::size_t bus_count = 0;
-  if (!say_config_errors(args.config, [&] { bus_count = rig::configured_bus_count(args.config); }))
-    return 2;
+  // Read the file once; open its buses (the rig serves on them), then build the rig it describes.
+  std::optional<rig::RigConfig> cfg;
+  if (!say_config_errors(args.config, [&] { cfg = rig::load_rig(args.config); })) return 2;
+  const std::size_t bus_count = cfg->canopen.buses.size();
   if (bus_count == 0) {
     std::cerr << "jointsim: " << args.config << ": canopen: has no buses\n";
     return 2;
@@ -296,16 +295,15 @@ int main(int argc, char** argv) {
               << " has " << bus_count << " buses\n";
     return 2;
   }
-  const config::RigConfig cfg = config::load_rig(args.config);
   std::vector<ServedBus> served;
   std::vector<can::Bus*> rig_buses;
   for (std::size_t b = 0; b < bus_count; ++b) {
     // The file names the controller's end of each bus; jointsim serves the other end.
     std::string uri = args.bus;
     if (uri.empty()) {
-      const auto parsed = can::parse_bus_uri(cfg.canopen.buses[b].uri, &error);
+      const auto parsed = can::parse_bus_uri(cfg->canopen.buses[b].uri, &error);
       if (!parsed) {
-        std::cerr << "jointsim: " << args.config << ": bus '" << cfg.canopen.buses[b].uri
+        std::cerr << "jointsim: " << args.config << ": bus '" << cfg->canopen.buses[b].uri
                   << "': " << error << "\n";
         return 2;
       }
@@ -323,7 +321,7 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<rig::ConfiguredRig> configured;
   if (!say_config_errors(args.config, [&] {
-        configured = std::make_unique<rig::ConfiguredRig>(args.config, rig_buses, faults);
+        configured = std::make_unique<rig::ConfiguredRig>(std::move(*cfg), rig_buses, faults);
       }))
     return 2;
   for (std::size_t b = 0; b < served.size(); ++b) served[b].rig = &configured->rig(b);

@@ -20,6 +20,10 @@ endfunction()
 
 jointd_test(test_support support/alloc_counter_test.cpp)
 
+# The folder graph: no cycle among the library folders, no include from config/ into rig/.
+add_test(NAME folder_includes COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/folder_includes.cmake)
+
 foreach(dir kinematics control drivers config rig daemon daemon/dds tools systemd scripts docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

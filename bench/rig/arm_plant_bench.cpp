@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "kinematics/forward_dynamics.hpp"
 #include "rig/plants/arm_plant.hpp"
 #include "rig/plants/flexible_joint.hpp"
@@ -25,9 +25,9 @@ std::string robot(const char* name) {
 
 void BM_FlexiblePuma560Cycle(benchmark::State& state) {
   kin::Model model;
-  const config::PlantConfig cfg = config::load_plant_config(robot("puma560"), &model);
+  const rig::PlantConfig cfg = rig::load_plant_config(robot("puma560"), &model);
   rig::ArmPlant plant(model);
-  config::apply_plant_config(cfg, plant);
+  rig::apply_plant_config(cfg, plant);
   VectorJ q0(6);
   q0 << 0.1, -0.8, 1.2, 0.2, 0.5, -0.3;
   rig::ArmPlantState s = rig::make_arm_state(plant, q0);
@@ -54,7 +54,7 @@ BENCHMARK(BM_FlexiblePuma560Cycle)->Unit(benchmark::kMicrosecond);
 
 void BM_Puma560ForwardDynamics(benchmark::State& state) {
   kin::Model model;
-  config::load_plant_config(robot("puma560"), &model);
+  rig::load_plant_config(robot("puma560"), &model);
   kin::Data data(model);
   VectorJ q(6), qd(6), tau(6), qdd(6);
   q << 0.1, -0.8, 1.2, 0.2, 0.5, -0.3;
@@ -68,7 +68,7 @@ void BM_Puma560ForwardDynamics(benchmark::State& state) {
 BENCHMARK(BM_Puma560ForwardDynamics)->Unit(benchmark::kNanosecond);
 
 void BM_HydraulicAxisCycle(benchmark::State& state) {
-  const config::PlantConfig cfg = config::load_plant_config(robot("hydraulic2"));
+  const rig::PlantConfig cfg = rig::load_plant_config(robot("hydraulic2"));
   const rig::HydraulicServoParams& p = cfg.axes[0].hydraulic;
   rig::HydraulicServoState s = rig::hydraulic_centred_state(p);
   const int sub = static_cast<int>(std::ceil(1e-3 / cfg.substep - 1e-9));
@@ -86,9 +86,9 @@ BENCHMARK(BM_HydraulicAxisCycle)->Unit(benchmark::kMicrosecond);
 
 void BM_Hydraulic2ArmCycle(benchmark::State& state) {
   kin::Model model;
-  const config::PlantConfig cfg = config::load_plant_config(robot("hydraulic2"), &model);
+  const rig::PlantConfig cfg = rig::load_plant_config(robot("hydraulic2"), &model);
   rig::HydraulicArmPlant plant(model);
-  config::apply_plant_config(cfg, plant);
+  rig::apply_plant_config(cfg, plant);
   rig::HydraulicArmState s = rig::make_hydraulic_arm_state(plant, VectorJ::Zero(2));
   long k = 0;
   for (auto _ : state) {

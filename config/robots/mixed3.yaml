@@ -31,9 +31,9 @@ joints:
 tool: {xyz: [0, 0, 0.15], rpy: [0, 0, 0]}
 
 # The valves, the wrist's servo and the reach's linear encoder on the CAN bus
-# (config/canopen_loader.hpp; docs/hydraulics.md). jointsim serves them with the plants of rig:
-# below: each cylinder on its own (valve, chambers, leakage, end stops, moving mass, friction),
-# the wrist's DC motor on its own.
+# (config/canopen_loader.hpp; docs/hydraulics.md). jointsim serves them with the plants of
+# drives: plants: drives: below: each cylinder on its own (valve, chambers, leakage, end stops,
+# moving mass, friction), the wrist's DC motor on its own.
 canopen:
   cycle_rate: 500
   buses:
@@ -82,29 +82,29 @@ canopen:
           tpdo:
             - {number: 1, transmission_type: 1, map: [position_value]}
 
-# The rig's plants (config/rig_loader.hpp): hydraulic2's cylinders; a 200 W servo on the wrist
-# turning it directly (its inertia with the wrist's own).
-rig:
-  step: 1.0e-4
-  drives:
-    - name: lift
-      plant: hydraulic
-      hydraulic: {supply_pressure: 14.0e6, valve_coefficient: 3.78e-4, spool_max: 1.0e-3,
-                  spool_time_constant: 2.0e-3, bulk_modulus: 1.4e9, piston_area: 3.1e-3,
-                  stroke: 0.5, dead_volume: 1.0e-4, leakage: 1.0e-12, mass: 480,
-                  viscous_friction: 3000, coulomb_friction: 400, friction_velocity: 1.0e-3}
-    - name: reach
-      plant: hydraulic
-      hydraulic: {supply_pressure: 14.0e6, valve_coefficient: 2.52e-4, spool_max: 1.0e-3,
-                  spool_time_constant: 2.0e-3, bulk_modulus: 1.4e9, piston_area: 1.6e-3,
-                  stroke: 0.6, dead_volume: 8.0e-5, leakage: 1.0e-12, mass: 175,
-                  viscous_friction: 1500, coulomb_friction: 200, friction_velocity: 1.0e-3}
-    - name: wrist
-      plant: dc_motor
-      motor: {resistance: 1.3, torque_constant: 0.11, back_emf_constant: 0.11, inertia: 0.05,
-              friction: 1.0e-3, current_limit: 17, voltage_limit: 48}
-      max_torque: 1.8
-      loops: {position_p: 30, velocity_p: 5, velocity_i: 50}
+# The rig's plants (rig/plants/plant_loader.hpp): no coupled arm (no axes:), each drive on its
+# own plant — hydraulic2's cylinders; a 200 W servo on the wrist turning it directly (its inertia
+# with the wrist's own).
+drives:
+  plants:
+    step: 1.0e-4
+    drives:
+      - name: lift
+        hydraulic: {supply_pressure: 14.0e6, valve_coefficient: 3.78e-4, spool_max: 1.0e-3,
+                    spool_time_constant: 2.0e-3, bulk_modulus: 1.4e9, piston_area: 3.1e-3,
+                    stroke: 0.5, dead_volume: 1.0e-4, leakage: 1.0e-12, mass: 480,
+                    viscous_friction: 3000, coulomb_friction: 400, friction_velocity: 1.0e-3}
+      - name: reach
+        hydraulic: {supply_pressure: 14.0e6, valve_coefficient: 2.52e-4, spool_max: 1.0e-3,
+                    spool_time_constant: 2.0e-3, bulk_modulus: 1.4e9, piston_area: 1.6e-3,
+                    stroke: 0.6, dead_volume: 8.0e-5, leakage: 1.0e-12, mass: 175,
+                    viscous_friction: 1500, coulomb_friction: 200, friction_velocity: 1.0e-3}
+      - name: wrist
+        motor: {resistance: 1.3, inductance: 0, torque_constant: 0.11, back_emf_constant: 0.11,
+                rotor_inertia: 0.05, viscous_friction: 1.0e-3, current_limit: 17,
+                voltage_limit: 48}
+        max_torque: 1.8
+        loops: {position_p: 30, velocity_p: 5, velocity_i: 50}
 
 # jointd's position loops: the valves' as hydraulic2's (P on the piston to the spool, FF1 the
 # valve's inverted flow gain); the wrist's drive closes its own (csp).

@@ -125,6 +125,8 @@ class DriveNode {
   void report_emcy(std::uint16_t code, std::int64_t now_ns, can::Bus& out);
 
   std::uint8_t node() const { return options_.node; }
+  // What the node was built with (its loops, limits, units).
+  const DriveNodeOptions& options() const { return options_; }
   canopen::NmtState nmt() const { return nmt_; }
   cia402::PowerState power() const { return power_; }
   std::uint16_t statusword() const;

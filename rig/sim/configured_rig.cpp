@@ -4,11 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
-
-#include "config/plant_loader.hpp"
-#include "config/robot_loader.hpp"
-#include "config/transmission_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "rig/sim/default_plant.hpp"
 #include "rig/sim/eds_node.hpp"
 
@@ -16,21 +12,17 @@ namespace jointd::rig {
 
 ConfiguredRig::~ConfiguredRig() = default;
 
-std::size_t configured_bus_count(const std::string& config_file) {
-  return config::load_rig(config_file).canopen.buses.size();
-}
-
 namespace {
 
 // Whether every joint (or its motor) has a drive named for it, all on one bus.
-bool drives_cover_arm(const config::RigConfig& c, const kin::Model& m,
+bool drives_cover_arm(const RigConfig& c, const kin::Model& m,
                       const transmission::Transmission* t) {
   std::optional<std::size_t> bus;
   for (int j = 0; j < m.nq; ++j) {
     const auto k = static_cast<std::size_t>(j);
     const std::string motor = t && k < t->motors.size() ? t->motors[k].name : std::string();
     bool found = false;
-    for (const config::RigDrive& d : c.drives)
+    for (const RigDrive& d : c.drives)
       if (d.name == m.joints[k].name || (!motor.empty() && d.name == motor)) {
         if (bus && *bus != d.bus) return false;
         bus = d.bus;
@@ -48,8 +40,13 @@ double ConfiguredRig::cycle() const {
 }
 
 ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus*>& buses,
-                             const std::vector<FaultSpec>& faults) {
-  config_ = config::load_rig(file);
+                             const std::vector<FaultSpec>& faults)
+    : ConfiguredRig(load_rig(file), buses, faults) {}
+
+ConfiguredRig::ConfiguredRig(RigConfig config, const std::vector<can::Bus*>& buses,
+                             const std::vector<FaultSpec>& faults)
+    : config_(std::move(config)) {
+  const std::string& file = config_.file;
   if (buses.size() != config_.canopen.buses.size())
     throw std::invalid_argument(std::to_string(config_.canopen.buses.size()) +
                                 " buses configured, " + std::to_string(buses.size()) + " given");
@@ -57,17 +54,17 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
   // drives named after its joints; other drives keep their single-axis plants. Without it, the
   // arm plant is derived from the file (rig/sim/default_plant.hpp) when a drive on one bus is
   // named for every joint (or motor).
-  std::optional<config::PlantConfig> arm_config;
-  const YAML::Node root = YAML::LoadFile(file);
+  std::optional<PlantConfig> arm_config;
   std::optional<transmission::Transmission> train;
   bool any_valve = false;
   for (const auto& bus_valves : config_.canopen.valves)
     for (const auto& v : bus_valves) any_valve = any_valve || v.has_value();
-  std::optional<config::PlantConfig> hydraulic_config;
-  if (root.IsMap() && root["drives"] && root["drives"]["plants"]) {
-    arm_config = config::load_plant_config(file, &arm_model_);
+  std::optional<PlantConfig> hydraulic_config;
+  if (config_.model) arm_model_ = *config_.model;
+  if (config_.plants && !config_.plants->axes.empty()) {
+    arm_config = config_.plants;
     std::size_t hydraulic = 0;
-    for (const auto& a : arm_config->axes) hydraulic += a.kind == config::PlantKind::kHydraulic;
+    for (const auto& a : arm_config->axes) hydraulic += a.kind == PlantKind::kHydraulic;
     if (hydraulic == arm_config->axes.size()) {
       hydraulic_config = std::move(arm_config);
       arm_config.reset();
@@ -75,29 +72,30 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
     } else if (hydraulic > 0) {
       throw std::invalid_argument(
           "drives: plants: mixes electric and hydraulic axes; the rig couples all-electric or "
-          "all-hydraulic arms only (a mixed arm: give each drive its plant in rig: drives:)");
+          "all-hydraulic arms only (a mixed arm: give each drive its plant in drives: plants: "
+          "drives:)");
     } else {
-      train = config::load_transmission(file, arm_model_);
+      train = config_.train;
       notes_.push_back("arm plant: the file's drives: plants:");
     }
-  } else if (root.IsMap() && root["joints"] && any_valve) {
+  } else if (config_.model && any_valve) {
     notes_.push_back(
-        "valves on the bus and no drives: plants: every drive turns its own plant (rig: drives:)");
-  } else if (root.IsMap() && root["joints"]) {
-    arm_model_ = config::load_robot_model(file);
-    train = config::load_transmission(file, arm_model_);
+        "valves on the bus and no drives: plants: axes: every drive turns its own plant "
+        "(drives: plants: drives:)");
+  } else if (config_.model) {
+    train = config_.train;
     if (drives_cover_arm(config_, arm_model_, train ? &*train : nullptr)) {
       arm_config = derive_plant_config(arm_model_, train ? &*train : nullptr, notes_);
     } else {
       notes_.push_back(
           "no drives: plants: and not every joint has a drive on one bus: each drive turns a "
-          "bare motor (rig: drives: sizes them)");
+          "bare motor (drives: plants: drives: sizes them)");
       train.reset();
     }
   }
   if (hydraulic_config) {
     hydraulic_plant_ = std::make_unique<HydraulicArmPlant>(arm_model_);
-    config::apply_plant_config(*hydraulic_config, *hydraulic_plant_);
+    apply_plant_config(*hydraulic_config, *hydraulic_plant_);
     hydraulic_plant_->substep = hydraulic_config->substep;
     hydraulic_axes_ = std::make_unique<HydraulicArmAxes>(
         *hydraulic_plant_,
@@ -105,7 +103,7 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
   }
   if (arm_config) {
     arm_plant_ = std::make_unique<ArmPlant>(arm_model_);
-    config::apply_plant_config(*arm_config, *arm_plant_);
+    apply_plant_config(*arm_config, *arm_plant_);
     arm_plant_->substep = arm_config->substep;
     // The motors turn the joints through the file's drive train (ball screws, couplings), as
     // the controller assumes.
@@ -162,7 +160,7 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
       o.cia402 = false;
       return o;
     };
-    for (const config::RigDrive& d : config_.drives) {
+    for (const RigDrive& d : config_.drives) {
       if (d.bus != b) continue;
       const auto& node = bc.nodes[d.node];
       if (transducer_of(node.id)) continue;
@@ -181,11 +179,11 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
           }
           continue;
         }
-        if (d.plant != config::RigDrive::Plant::kHydraulic)
+        if (d.plant != RigDrive::Plant::kHydraulic)
           throw std::invalid_argument(
               "valve " + node.name + " (node " + std::to_string(node.id) +
-              ") needs a cylinder: name it for a joint of drives: plants: (all hydraulic) or give "
-              "it rig: drives: - plant: hydraulic");
+              ") needs a cylinder: name it for a joint of drives: plants: axes: (all hydraulic) or "
+              "give it drives: plants: drives: - hydraulic:");
         auto plant = std::make_unique<HydraulicAxis>(d.hydraulic);
         valve_plants.emplace_back(node.id, plant.get());
         rig.add_node(o, std::move(plant));
@@ -200,23 +198,24 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
           static_cast<std::int64_t>(std::llround(dc.scaling.counts_per_rad * 2 * std::numbers::pi));
       o.velocity_units_per_rad_s = dc.scaling.velocity_units_per_rad_s;
       o.rated_torque_nm = dc.scaling.rated_torque_nm;
-      o.max_torque_nm = d.max_torque;
-      o.position_loop.pgain = d.position_p;
-      o.velocity_loop.pgain = d.velocity_p;
-      o.velocity_loop.igain = d.velocity_i;
+      o.max_torque_nm = d.max_torque.value_or(d.default_max_torque);
+      o.position_loop.pgain = d.position_p.value_or(kDefaultPositionP);
+      o.velocity_loop.pgain = d.velocity_p.value_or(kDefaultVelocityP);
+      o.velocity_loop.igain = d.velocity_i.value_or(kDefaultVelocityI);
       o.encoder.noise_counts = d.encoder_noise;
       o.encoder.seed = node.id;
-      if (d.eds) apply_eds(*d.eds, &o);  // rig: drives: - eds: (rig/sim/eds_node.hpp)
+      if (d.eds) apply_eds(*d.eds, &o);  // drives: plants: drives: - eds: (rig/sim/eds_node.hpp)
       if (const int axis = arm_axis_of(node.name); axis >= 0) {
-        // Loops sized on the rotor (the arm behind the flexspline is seen through i²).
+        // Loops the file does not give sized on the rotor (the arm behind the flexspline is seen
+        // through i²); the file's own values win.
         const auto& m = arm_plant_->axes[static_cast<std::size_t>(axis)].motor;
-        o.max_torque_nm = m.torque_constant * m.current_limit;
-        o.velocity_loop.pgain = 200.0 * m.rotor_inertia;
-        o.velocity_loop.igain = 20.0 * o.velocity_loop.pgain;
-        o.position_loop.pgain = 30.0;
+        o.max_torque_nm = d.max_torque.value_or(m.torque_constant * m.current_limit);
+        o.velocity_loop.pgain = d.velocity_p.value_or(200.0 * m.rotor_inertia);
+        o.velocity_loop.igain = d.velocity_i.value_or(20.0 * o.velocity_loop.pgain);
+        o.position_loop.pgain = d.position_p.value_or(30.0);
         // `transmission: motors: - encoder: {type: incremental, home_position: φ}` with
-        // `rig: incremental_encoders: unreferenced`: the drive counts from an unknown value until
-        // homed; its index pulse is at the home mark φ.
+        // `drives: plants: incremental_encoders: unreferenced`: the drive counts from an unknown
+        // value until homed; its index pulse is at the home mark φ.
         if (config_.incremental_unreferenced && drive_train_ &&
             static_cast<std::size_t>(axis) < drive_train_->motors.size()) {
           const transmission::Encoder& e =
@@ -237,13 +236,13 @@ ConfiguredRig::ConfiguredRig(const std::string& file, const std::vector<can::Bus
         continue;
       }
       std::unique_ptr<AxisPlant> plant;
-      if (d.plant == config::RigDrive::Plant::kHydraulic)
+      if (d.plant == RigDrive::Plant::kHydraulic)
         plant = std::make_unique<HydraulicAxis>(d.hydraulic);
       else
         plant = std::make_unique<DcMotorAxis>(d.motor, d.current_loop, d.load_torque);
       rig.add_node(o, std::move(plant));
     }
-    for (const config::RigDrive& d : config_.drives) {
+    for (const RigDrive& d : config_.drives) {
       if (d.bus != b) continue;
       const auto& node = bc.nodes[d.node];
       const auto k = transducer_of(node.id);

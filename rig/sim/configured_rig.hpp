@@ -5,7 +5,7 @@
 // A node with a `valve:` key is a CiA 408 valve: on a file whose `drives: plants:` are all
 // hydraulic the valves named after joints share one hydraulic arm (HydraulicArmAxes: the
 // cylinders drive the chain under gravity); otherwise each valve drives its own cylinder from
-// `rig: drives: - plant: hydraulic` (a mixed arm: valves and CiA 402 drives side by side, each
+// `drives: plants: drives: - hydraulic:` (a mixed arm: valves and CiA 402 drives side by side, each
 // on its own plant). A valve whose transducer is a separate node makes that node a CiA 406
 // encoder watching the valve's cylinder.
 #pragma once
@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "config/rig_loader.hpp"
 #include "kinematics/model.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "rig/node/arm_axes.hpp"
@@ -22,21 +21,25 @@
 #include "rig/plants/arm_plant.hpp"
 #include "rig/sim/fault.hpp"
 #include "rig/sim/rig.hpp"
+#include "rig/sim/rig_loader.hpp"
 
 namespace jointd::rig {
 
 class ConfiguredRig {
  public:
-  // Reads the file (config::ConfigError on a bad one). `buses`: one per canopen bus, in order,
-  // not owned. Throws std::invalid_argument naming what does not fit (a fault's node, hydraulic
-  // arm axes, arm drives split over buses).
+  // The rig of a file read by load_rig (the caller opens config.canopen.buses first).
+  // `buses`: one per canopen bus, in order, not owned. Throws std::invalid_argument naming what
+  // does not fit (a fault's node, hydraulic arm axes, arm drives split over buses).
+  ConfiguredRig(RigConfig config, const std::vector<can::Bus*>& buses,
+                const std::vector<FaultSpec>& faults = {});
+  // Reads the file (config::ConfigError on a bad one), then as above.
   ConfiguredRig(const std::string& config_file, const std::vector<can::Bus*>& buses,
                 const std::vector<FaultSpec>& faults = {});
   ~ConfiguredRig();
 
   std::size_t bus_count() const { return rigs_.size(); }
   Rig& rig(std::size_t b) { return *rigs_[b]; }
-  const config::RigConfig& config() const { return config_; }
+  const RigConfig& config() const { return config_; }
   // 1 / canopen.cycle_rate (0.002 when the file gives none).
   double cycle() const;
   // The coupled arm (null when the drives turn bare motors: not every joint has a drive).
@@ -47,7 +50,7 @@ class ConfiguredRig {
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
-  config::RigConfig config_;
+  RigConfig config_;
   kin::Model arm_model_;
   std::unique_ptr<transmission::Transmission> drive_train_;
   std::unique_ptr<ArmPlant> arm_plant_;
@@ -57,8 +60,5 @@ class ConfiguredRig {
   std::vector<std::unique_ptr<Rig>> rigs_;
   std::vector<std::string> notes_;
 };
-
-// Number of buses the file's canopen: section has (for opening them before constructing).
-std::size_t configured_bus_count(const std::string& config_file);
 
 }  // namespace jointd::rig

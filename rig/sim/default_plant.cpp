@@ -65,7 +65,7 @@ void pad_massless_links(kin::Model& m, std::vector<std::string>& notes) {
 
 }  // namespace
 
-config::PlantConfig derive_plant_config(kin::Model& model, const transmission::Transmission* t,
+PlantConfig derive_plant_config(kin::Model& model, const transmission::Transmission* t,
                                         std::vector<std::string>& notes) {
   const int n = model.nq;
   notes.emplace_back(
@@ -99,11 +99,11 @@ config::PlantConfig derive_plant_config(kin::Model& model, const transmission::T
     const MatrixJ& h = kin::mass_matrix(model, data, q);
     for (int j = 0; j < n; ++j) load_max[j] = std::max(load_max[j], h(j, j));
   }
-  config::PlantConfig pc;
+  PlantConfig pc;
   for (int j = 0; j < n; ++j) {
-    config::AxisPlantConfig a;
+    AxisPlantConfig a;
     a.joint = model.joints[static_cast<std::size_t>(j)].name;
-    a.kind = config::PlantKind::kElectric;
+    a.kind = PlantKind::kElectric;
     const double i = ratio[j];
     AxisDriveParams& e = a.electric;
     // A rotor matched to the heaviest load it sees through the ratio (inertia ratio 1).

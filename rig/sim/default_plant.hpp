@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "kinematics/model.hpp"
 #include "kinematics/transmission/transmission.hpp"
 
@@ -18,7 +18,7 @@ namespace jointd::rig {
 
 // `model` may be padded (massless links); `t`: the file's transmission, null for none.
 // Throws std::invalid_argument when the joint ranges leave the transmission's valid range.
-config::PlantConfig derive_plant_config(kin::Model& model, const transmission::Transmission* t,
+PlantConfig derive_plant_config(kin::Model& model, const transmission::Transmission* t,
                                         std::vector<std::string>& notes);
 
 }  // namespace jointd::rig

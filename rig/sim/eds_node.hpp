@@ -1,4 +1,4 @@
-// A rig drive node described by a vendor's EDS (`rig: drives: - {name, eds: FILE}`): the
+// A rig drive node described by a vendor's EDS (`drives: plants: drives: - {name, eds: FILE}`): the
 // dictionary, identity, device type, default values and default PDO maps from the file
 // (DriveNodeOptions::dictionary), and — on a CiA 402 drive — the scaling the device's own objects
 // say (0x608F / 0x6091 / 0x6092, 0x6076), so a robot file that disagrees with the drive is

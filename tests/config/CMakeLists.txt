@@ -4,9 +4,6 @@ jointd_test(test_robot_config robot_loader_test.cpp LIBS jointd_robot_config)
 jointd_test(test_transmission_config transmission_loader_test.cpp LIBS jointd_transmission_config)
 jointd_test(test_canopen_config canopen_loader_test.cpp LIBS jointd_canopen_config)
 
-jointd_test(test_plant_config plant_loader_test.cpp LIBS jointd_plant_config)
-
 # EDS import: the INI reader, the CiA 306 loader, the drive entry from an EDS, the entry writer.
 jointd_test(test_eds_config ini_reader_test.cpp eds_loader_test.cpp eds_drive_entry_test.cpp
   canopen_writer_test.cpp LIBS jointd_canopen_config)
-jointd_test(test_rig_config rig_loader_test.cpp LIBS jointd_rig_config)

@@ -890,7 +890,8 @@ std::string unreferenced_puma(const std::string& dir) {
   const std::string home = "home_position: 0}";
   for (std::size_t at = s.find(home); at != std::string::npos; at = s.find(home, at + 1))
     s.replace(at, home.size(), "home_position: 0.5}");
-  s += "rig:\n  incremental_encoders: unreferenced\n";
+  const std::string plants = "\n  plants:\n";
+  s.insert(s.find(plants) + plants.size(), "    incremental_encoders: unreferenced\n");
   const std::string file = dir + "/puma_unreferenced.yaml";
   std::ofstream(file) << s;
   return file;

@@ -78,9 +78,8 @@ TEST_F(Commission, AWrongRatioAMissingNodeAndAnUnlistedOneAreListed) {
   text.replace(at, 22, "counts_per_rev: 4096");
   const std::size_t valve =
       text.find("        # canopen: buses: - drives: entry\n", text.find("- name: j6\n", canopen));
-  const std::size_t rig = text.find("rig:\n");
-  ASSERT_TRUE(valve != std::string::npos && rig != std::string::npos);
-  text.replace(valve, rig - valve,
+  ASSERT_NE(valve, std::string::npos);
+  text.replace(valve, text.size() - valve,  // the valve's entry ends the file
                "        - name: j7\n          node: 11\n          scaling: {counts_per_rev: 4096, "
                "rated_torque: 1}\n");
   const test::RunResult r = commission(write("wrong", text), "--json");

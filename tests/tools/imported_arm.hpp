@@ -48,10 +48,13 @@ inline ImportedArm imported_arm(const std::string& jointctl, const std::string& 
     std::istringstream lines(a.entries[k]);
     for (std::string line; std::getline(lines, line);) y << "        " << line << "\n";
   }
-  y << "rig:\n  drives:\n";
+  // The rig's nodes from the same EDS files, in puma560's drives: plants: (after its axes).
+  std::string text = y.str();
+  std::string rig_drives = "    drives:\n";
   for (int k = 0; k < 7; ++k)
-    y << "    - {name: " << names[k] << ", eds: " << corpus(eds[k]) << "}\n";
-  a.text = y.str();
+    rig_drives += "      - {name: " + std::string(names[k]) + ", eds: " + corpus(eds[k]) + "}\n";
+  text.insert(text.find("\ncanopen:") + 1, rig_drives);
+  a.text = text;
   return a;
 }
 

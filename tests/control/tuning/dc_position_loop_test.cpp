@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "kinematics/data.hpp"
 #include "kinematics/mass_matrix.hpp"
 #include "rig/plants/dc_motor.hpp"
@@ -17,14 +17,14 @@ namespace {
 // The waist of the book's arc-welding arm (ch. 4 §5.7) as config/robots/arcwelder5.yaml ships it.
 struct Waist {
   kin::Model model;
-  config::AxisPlantConfig plant;
+  rig::AxisPlantConfig plant;
   DcAxis axis;
   double K_p = 0.0;
 };
 
 Waist shipped_waist() {
   Waist w;
-  const config::PlantConfig pc = config::load_plant_config(
+  const rig::PlantConfig pc = rig::load_plant_config(
       std::string(JOINTD_SOURCE_DIR) + "/config/robots/arcwelder5.yaml", &w.model);
   w.plant = pc.axes.at(0);
   const rig::DcMotorParams& m = w.plant.electric.motor;

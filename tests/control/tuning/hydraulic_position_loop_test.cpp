@@ -7,14 +7,14 @@
 #include <complex>
 #include <cstdio>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "rig/plants/hydraulic_servo.hpp"
 
 namespace jointd::control::tuning {
 namespace {
 
-config::PlantConfig shipped_hydraulic2() {
-  return config::load_plant_config(std::string(JOINTD_SOURCE_DIR) +
+rig::PlantConfig shipped_hydraulic2() {
+  return rig::load_plant_config(std::string(JOINTD_SOURCE_DIR) +
                                    "/config/robots/hydraulic2.yaml");
 }
 
@@ -60,7 +60,7 @@ TEST(HydraulicPositionLoop, FormulaTerms) {
 // its tanh regularisation has the slope F_c/v_s (4e5 N·s/m for the lift) at ẏ = 0, a numerical
 // stand-in for sticking that (4-36), a model with viscous friction b, does not have.
 TEST(HydraulicPositionLoop, OmegaHIsTheRigPlantsEigenvalue) {
-  for (const config::AxisPlantConfig& axis : shipped_hydraulic2().axes) {
+  for (const rig::AxisPlantConfig& axis : shipped_hydraulic2().axes) {
     rig::HydraulicServoParams p = axis.hydraulic;
     p.coulomb_friction = 0.0;
     const rig::HydraulicServoState s = rig::hydraulic_centred_state(p);

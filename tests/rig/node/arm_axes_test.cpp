@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "tests/rig/support/rig_harness.hpp"
 
 namespace jointd::rig {
@@ -19,10 +19,10 @@ using cia402::PowerState;
 
 TEST(ArmAxes, MasterHoldsAndMovesTheArcWelderThroughTheRig) {
   kin::Model model;
-  const auto pc = config::load_plant_config(
+  const auto pc = rig::load_plant_config(
       std::string(JOINTD_SOURCE_DIR) + "/config/robots/arcwelder5.yaml", &model);
   ArmPlant plant(model);
-  config::apply_plant_config(pc, plant);
+  rig::apply_plant_config(pc, plant);
   plant.substep = pc.substep;
   VectorJ q0 = VectorJ::Zero(model.nq);
   if (model.nq > 1) q0[1] = 0.2;  // lower arm out of the vertical: gravity loads it
@@ -82,10 +82,10 @@ namespace {
 // amplifier is on but gives no torque turns, and that joint falls.
 TEST(ArmAxes, HoldingBrakesKeepTheArmUpWhileTheAmplifiersAreOff) {
   kin::Model model;
-  const auto pc = config::load_plant_config(
+  const auto pc = rig::load_plant_config(
       std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", &model);
   ArmPlant plant(model);
-  config::apply_plant_config(pc, plant);
+  rig::apply_plant_config(pc, plant);
   plant.substep = pc.substep;
   VectorJ q0 = VectorJ::Zero(model.nq);
   q0[1] = -0.5;  // shoulder out of balance: gravity loads joints 2 and 3

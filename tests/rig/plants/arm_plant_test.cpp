@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "config/transmission_loader.hpp"
 #include "kinematics/mass_matrix.hpp"
 
@@ -153,12 +153,12 @@ TEST(FlexibleArm, ConstantRatioTransmissionEqualsTheFlexsplineRatio) {
   // PUMA's transmission section is six plain reducers with the same ratios as its plants: the
   // motor-side spring through transmission::to_motor/to_joint must give the same motion.
   kin::Model m;
-  const config::PlantConfig cfg = config::load_plant_config(robot_file("puma560"), &m);
+  const rig::PlantConfig cfg = rig::load_plant_config(robot_file("puma560"), &m);
   const auto tr = config::load_transmission(robot_file("puma560"), m);
   ASSERT_TRUE(tr.has_value());
   ArmPlant a(m), b(m);
-  config::apply_plant_config(cfg, a);
-  config::apply_plant_config(cfg, b);
+  rig::apply_plant_config(cfg, a);
+  rig::apply_plant_config(cfg, b);
   b.transmission = &*tr;
   VectorJ q0(6);
   q0 << 0.1, -0.8, 1.2, 0.2, 0.5, -0.3;
@@ -180,11 +180,11 @@ TEST(FlexibleArm, BallScrewArmThroughItsTransmission) {
   // YG-1: the lower and upper arm are driven by ball screws (configuration-dependent ratio) and
   // the wrist through a differential coupling.
   kin::Model m;
-  const config::PlantConfig cfg = config::load_plant_config(robot_file("yg1"), &m);
+  const rig::PlantConfig cfg = rig::load_plant_config(robot_file("yg1"), &m);
   const auto tr = config::load_transmission(robot_file("yg1"), m);
   ASSERT_TRUE(tr.has_value());
   ArmPlant plant(m);
-  config::apply_plant_config(cfg, plant);
+  rig::apply_plant_config(cfg, plant);
   plant.transmission = &*tr;
   VectorJ q0 = VectorJ::Zero(m.nq);
   q0[1] = 0.1;

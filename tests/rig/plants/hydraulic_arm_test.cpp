@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::rig {
@@ -15,9 +15,9 @@ namespace {
 
 struct Hydraulic2 {
   kin::Model model;
-  config::PlantConfig cfg;
+  rig::PlantConfig cfg;
   Hydraulic2() {
-    cfg = config::load_plant_config(
+    cfg = rig::load_plant_config(
         std::string(JOINTD_SOURCE_DIR) + "/config/robots/hydraulic2.yaml", &model);
   }
 };
@@ -25,7 +25,7 @@ struct Hydraulic2 {
 TEST(HydraulicArm, PressuresHoldTheLiftAgainstGravity) {
   Hydraulic2 h;
   HydraulicArmPlant plant(h.model);
-  config::apply_plant_config(h.cfg, plant);
+  rig::apply_plant_config(h.cfg, plant);
   const VectorJ q0 = VectorJ::Zero(2);
   HydraulicArmState s = make_hydraulic_arm_state(plant, q0);
   // The lift carries both links (450 kg): P1 − P2 = m g / A; the horizontal reach is unloaded.
@@ -42,7 +42,7 @@ TEST(HydraulicArm, PressuresHoldTheLiftAgainstGravity) {
 TEST(HydraulicArm, OpenValveLiftsAtTheLoadedOrificeVelocity) {
   Hydraulic2 h;
   HydraulicArmPlant plant(h.model);
-  config::apply_plant_config(h.cfg, plant);
+  rig::apply_plant_config(h.cfg, plant);
   HydraulicArmState s = make_hydraulic_arm_state(plant, VectorJ::Zero(2));
   HydraulicArmCommand cmd;
   cmd.valve[0] = 0.3;
@@ -66,7 +66,7 @@ TEST(HydraulicArm, OpenValveLiftsAtTheLoadedOrificeVelocity) {
 TEST(HydraulicArm, EndStopAndNoAllocation) {
   Hydraulic2 h;
   HydraulicArmPlant plant(h.model);
-  config::apply_plant_config(h.cfg, plant);
+  rig::apply_plant_config(h.cfg, plant);
   HydraulicArmState s = make_hydraulic_arm_state(plant, VectorJ::Zero(2));
   HydraulicArmCommand cmd;
   cmd.valve[1] = 1.0;

@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 #include "rig/plants/rk4.hpp"
 #include "tests/support/robots.hpp"
 
@@ -61,9 +61,9 @@ class ElectricConfigs : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ElectricConfigs, EveryModeIsInsideTheRk4RegionAtTheSubstep) {
   kin::Model model;
-  const config::PlantConfig c = config::load_plant_config(robot_file(GetParam()), &model);
+  const rig::PlantConfig c = rig::load_plant_config(robot_file(GetParam()), &model);
   ArmPlant plant(model);
-  config::apply_plant_config(c, plant);
+  rig::apply_plant_config(c, plant);
   std::mt19937_64 rng(5);
   Worst worst;
   for (int k = 0; k < 6; ++k) {
@@ -79,8 +79,8 @@ TEST_P(ElectricConfigs, EveryModeIsInsideTheRk4RegionAtTheSubstep) {
 }
 
 TEST_P(ElectricConfigs, CurrentLoopsSettleAtTheSubstep) {
-  const config::PlantConfig c = config::load_plant_config(robot_file(GetParam()));
-  for (const config::AxisPlantConfig& a : c.axes) {
+  const rig::PlantConfig c = rig::load_plant_config(robot_file(GetParam()));
+  for (const rig::AxisPlantConfig& a : c.axes) {
     const DcMotorParams& m = a.electric.motor;
     DcMotorElectricalState e;
     const double target = 0.5 * m.current_limit;
@@ -100,8 +100,8 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ElectricConfigs,
                          ::testing::Values("puma560", "yg1", "arcwelder5"));
 
 TEST(HydraulicConfig, OilColumnsAreInsideTheRk4RegionAtTheSubstep) {
-  const config::PlantConfig c = config::load_plant_config(robot_file("hydraulic2"));
-  for (const config::AxisPlantConfig& a : c.axes) {
+  const rig::PlantConfig c = rig::load_plant_config(robot_file("hydraulic2"));
+  for (const rig::AxisPlantConfig& a : c.axes) {
     const HydraulicServoParams& p = a.hydraulic;
     for (double y : {0.0, 0.49 * p.stroke, -0.49 * p.stroke}) {
       for (double cmd : {0.0, 0.5, -1.0}) {

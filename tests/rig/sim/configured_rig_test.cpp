@@ -30,7 +30,8 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-// arcwelder5 with the waist's encoder made incremental (index at φ = 0.25), and `extra` appended.
+// arcwelder5 with the waist's encoder made incremental (index at φ = 0.25), and `extra` keys
+// added to its drives: plants: section.
 std::string arc_welder_with_incremental_waist(const std::string& extra) {
   std::string text = read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/arcwelder5.yaml");
   const std::string absolute = "encoder: {type: absolute, counts_per_rev: 8192}";
@@ -38,8 +39,11 @@ std::string arc_welder_with_incremental_waist(const std::string& extra) {
   EXPECT_NE(at, std::string::npos);
   text.replace(at, absolute.size(),
                "encoder: {type: incremental, counts_per_rev: 8192, home_position: 0.25}");
+  const std::string plants = "\n  plants:\n";
+  EXPECT_NE(text.find(plants), std::string::npos);
+  text.insert(text.find(plants) + plants.size(), extra);
   const std::string file = "/tmp/configured_rig_" + std::to_string(getpid()) + ".yaml";
-  std::ofstream(file) << text << extra;
+  std::ofstream(file) << text;
   return file;
 }
 
@@ -49,7 +53,7 @@ double shaft_counts(const DriveNode& n) {
 
 TEST(ConfiguredRig, IncrementalEncoderInTheTransmissionStartsUnreferencedWhenAsked) {
   const std::string file =
-      arc_welder_with_incremental_waist("\nrig:\n  incremental_encoders: unreferenced\n");
+      arc_welder_with_incremental_waist("    incremental_encoders: unreferenced\n");
   can::LoopbackBus bus("configured-rig-incremental");
   ConfiguredRig rig(file, {&bus});
   std::remove(file.c_str());
@@ -74,9 +78,38 @@ TEST(ConfiguredRig, EncodersReadReferencedByDefault) {
   EXPECT_NEAR(static_cast<double>(waist.od().get(0x6064)), shaft_counts(waist), 1.0);
 }
 
+// An arm axis' drive: the loops and torque limit the file gives win over those the rig sizes on
+// the rotor (issue 15: they were overwritten with constants); the others stay sized.
+TEST(ConfiguredRig, TheFilesLoopsWinOnAnArmAxis) {
+  const std::string file = arc_welder_with_incremental_waist(
+      "    drives:\n"
+      "      - {name: waist, max_torque: 2.5,\n"
+      "         loops: {position_p: 12, velocity_p: 0.7, velocity_i: 3}}\n"
+      "      - {name: lower_arm, loops: {position_p: 18}}\n");
+  can::LoopbackBus bus("configured-rig-loops");
+  ConfiguredRig rig(file, {&bus});
+  std::remove(file.c_str());
+  ASSERT_NE(rig.arm(), nullptr);
+  const DriveNodeOptions& waist = rig.rig(0).node(0).options();
+  EXPECT_DOUBLE_EQ(waist.position_loop.pgain, 12.0);
+  EXPECT_DOUBLE_EQ(waist.velocity_loop.pgain, 0.7);
+  EXPECT_DOUBLE_EQ(waist.velocity_loop.igain, 3.0);
+  EXPECT_DOUBLE_EQ(waist.max_torque_nm, 2.5);
+  // lower_arm: the file's position loop; velocity loop and limit sized on its rotor.
+  const DriveNodeOptions& lower = rig.rig(0).node(1).options();
+  ASSERT_TRUE(rig.config().plants);
+  const DcMotorParams& m = rig.config().plants->axes[1].electric.motor;
+  EXPECT_DOUBLE_EQ(lower.position_loop.pgain, 18.0);
+  EXPECT_DOUBLE_EQ(lower.velocity_loop.pgain, 200.0 * m.rotor_inertia);
+  EXPECT_DOUBLE_EQ(lower.velocity_loop.igain, 20.0 * lower.velocity_loop.pgain);
+  EXPECT_DOUBLE_EQ(lower.max_torque_nm, m.torque_constant * m.current_limit);
+  // A third axis the file says nothing about: all sized on the rotor.
+  EXPECT_DOUBLE_EQ(rig.rig(0).node(2).options().position_loop.pgain, 30.0);
+}
+
 TEST(ConfiguredRig, IncrementalEncodersKeyIsChecked) {
   const std::string file =
-      arc_welder_with_incremental_waist("\nrig:\n  incremental_encoders: sometimes\n");
+      arc_welder_with_incremental_waist("    incremental_encoders: sometimes\n");
   can::LoopbackBus bus("configured-rig-bad");
   try {
     ConfiguredRig rig(file, {&bus});
@@ -220,7 +253,10 @@ TEST(ConfiguredRig, MixedArmServesValvesAServoAndAnEncoderNode) {
 
 TEST(ConfiguredRig, AValveWithoutACylinderIsRefused) {
   std::string text = read(std::string(JOINTD_SOURCE_DIR) + "/config/robots/mixed3.yaml");
-  text = text.substr(0, text.find("\nrig:"));
+  // Without the drives: plants: drives: entries that give the valves their cylinders.
+  const std::size_t drives = text.find("\ndrives:\n");
+  ASSERT_NE(drives, std::string::npos);
+  text.erase(drives, text.find("\ncontroller:") - drives);
   const std::string file = "/tmp/configured_rig_valve_" + std::to_string(getpid()) + ".yaml";
   std::ofstream(file) << text;
   can::LoopbackBus bus("configured-rig-no-cylinder");

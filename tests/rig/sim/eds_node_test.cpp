@@ -1,7 +1,8 @@
-// Rig nodes described by an EDS (`rig: drives: - eds:`): the dictionary, identity, defaults and
-// PDO maps are the file's; the entries jointctl canopen eds prints for them boot through the
-// master's BootSequence (what jointd runs at start) to operational, with PDOs flowing, and the
-// CiA 408 valve is a CiA 301 node: it boots, its TPDO carries its own object, nothing moves.
+// Rig nodes described by an EDS (`drives: plants: drives: - eds:`): the dictionary, identity,
+// defaults and PDO maps are the file's; the entries jointctl canopen eds prints for them boot
+// through the master's BootSequence (what jointd runs at start) to operational, with PDOs flowing,
+// and the CiA 408 valve is a CiA 301 node: it boots, its TPDO carries its own object, nothing
+// moves.
 #include "rig/sim/eds_node.hpp"
 
 #include <gtest/gtest.h>
@@ -50,9 +51,9 @@ std::string imported_file(const std::string& tag) {
     EXPECT_TRUE(e.problems.empty()) << d.eds;
     config::write_drive_entry(y, e.node, e.drive, 8, e.comments);
   }
-  y << "rig:\n  drives:\n";
+  y << "drives:\n  plants:\n    drives:\n";
   for (const Imported& d : kDevices)
-    y << "    - {name: " << d.name << ", eds: " << kCorpus << d.eds << "}\n";
+    y << "      - {name: " << d.name << ", eds: " << kCorpus << d.eds << "}\n";
   const std::string file = std::string(JOINTD_BINARY_DIR) + "/eds_node_" + tag + "_" +
                            std::to_string(getpid()) + ".yaml";
   std::ofstream(file) << y.str();
@@ -103,7 +104,7 @@ TEST(EdsNode, ImportedEntriesBootToOperationalWithPdos) {
   const std::string file = imported_file("eds-boot");
   can::LoopbackBus rig_bus("eds-boot"), master_bus("eds-boot");
   ConfiguredRig rig(file, {&rig_bus});
-  const config::RigConfig cfg = config::load_rig(file);
+  const RigConfig cfg = load_rig(file);
   std::remove(file.c_str());
   canopen::BootSequence boot(cfg.canopen.buses[0]);
   Rig& r = rig.rig(0);

@@ -25,11 +25,11 @@ canopen:
             - {number: 1, transmission_type: 1, map: [controlword, target_position]}
           tpdo:
             - {number: 1, transmission_type: 1, map: [statusword, position_actual, torque_actual]}
-rig:
-  step: 0.0005
-  drives:
-    - name: joint1
-      plant: dc_motor
-      motor: {resistance: 1.0, inductance: 0.001, torque_constant: 0.1, back_emf_constant: 0.1,
-              inertia: 1e-4, current_limit: 30, voltage_limit: 48}
-      current_loop: {kp: 1, ki: 1000}
+drives:
+  plants:
+    step: 0.0005
+    drives:
+      - name: joint1
+        motor: {resistance: 1.0, inductance: 0.001, torque_constant: 0.1, back_emf_constant: 0.1,
+                rotor_inertia: 1e-4, current_limit: 30, voltage_limit: 48}
+        current_loop: {kp: 1, ki: 1000}

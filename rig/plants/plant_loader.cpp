@@ -1,16 +1,20 @@
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 
 #include <cstdint>
 #include <limits>
 
+#include "config/robot_file.hpp"
 #include "config/robot_loader.hpp"
 
-namespace jointd::config {
+namespace jointd::rig {
 namespace {
 
-rig::DcMotorParams read_motor(const YamlNode& n) {
+using config::MapReader;
+using config::YamlNode;
+
+DcMotorParams read_motor(const YamlNode& n) {
   MapReader m(n);
-  rig::DcMotorParams p;
+  DcMotorParams p;
   p.resistance = m.required("resistance").positive();
   p.inductance = m.required("inductance").non_negative();
   p.torque_constant = m.required("torque_constant").positive();
@@ -28,9 +32,9 @@ rig::DcMotorParams read_motor(const YamlNode& n) {
 // (hydraulic2.yaml once said counts_per_rev for counts per metre).
 // per_metre null: a motor-shaft encoder (counts per revolution, into the result); else a
 // linear scale (counts per metre, into *per_metre).
-rig::EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
+EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
   MapReader m(n);
-  rig::EncoderParams e;
+  EncoderParams e;
   const bool linear = per_metre != nullptr;
   const char* other = linear ? "counts_per_rev" : "counts_per_metre";
   if (auto wrong = m.optional(other)) {
@@ -40,8 +44,8 @@ rig::EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
                             "counts per revolution)",
                    linear ? "'counts_per_rev'" : "'counts_per_metre'");
   } else {
-    const std::int64_t counts =
-        m.required(linear ? "counts_per_metre" : "counts_per_rev").integer(1, std::int64_t{1} << 40);
+    const std::int64_t counts = m.required(linear ? "counts_per_metre" : "counts_per_rev")
+                                    .integer(1, std::int64_t{1} << 40);
     (linear ? *per_metre : e.counts_per_rev) = counts;
   }
   if (auto s = m.optional("noise_counts")) e.noise_counts = s->non_negative();
@@ -49,6 +53,41 @@ rig::EncoderParams read_encoder(const YamlNode& n, std::int64_t* per_metre) {
     e.seed = static_cast<std::uint64_t>(s->integer(0, std::numeric_limits<std::int64_t>::max()));
   m.finish();
   return e;
+}
+
+CurrentLoopParams read_current_loop(const YamlNode& n) {
+  MapReader cl(n);
+  CurrentLoopParams p;
+  p.kp = cl.required("kp").non_negative();
+  p.ki = cl.required("ki").non_negative();
+  cl.finish();
+  return p;
+}
+
+HydraulicServoParams read_hydraulic(const YamlNode& n) {
+  MapReader m(n);
+  HydraulicServoParams p;
+  p.supply_pressure = m.required("supply_pressure").positive();
+  if (auto v = m.optional("tank_pressure")) p.tank_pressure = v->non_negative();
+  p.valve_coefficient = m.required("valve_coefficient").positive();
+  p.spool_max = m.required("spool_max").positive();
+  if (auto v = m.optional("spool_time_constant")) p.spool_time_constant = v->non_negative();
+  p.bulk_modulus = m.required("bulk_modulus").positive();
+  p.piston_area = m.required("piston_area").positive();
+  p.stroke = m.required("stroke").positive();
+  p.dead_volume = m.required("dead_volume").positive();
+  if (auto v = m.optional("leakage")) p.leakage = v->non_negative();
+  p.mass = m.required("mass").positive();
+  if (auto v = m.optional("viscous_friction")) p.viscous_friction = v->non_negative();
+  if (auto v = m.optional("coulomb_friction")) p.coulomb_friction = v->non_negative();
+  if (auto v = m.optional("friction_velocity")) p.friction_velocity = v->positive();
+  if (auto v = m.optional("laminar_pressure")) p.laminar_pressure = v->positive();
+  if (p.tank_pressure >= p.supply_pressure) {
+    m.required("tank_pressure")
+        .problem("tank_pressure < supply_pressure", std::to_string(p.tank_pressure));
+  }
+  m.finish();
+  return p;
 }
 
 AxisPlantConfig read_axis(const YamlNode& n, const kin::Model& model, std::size_t index) {
@@ -79,12 +118,7 @@ AxisPlantConfig read_axis(const YamlNode& n, const kin::Model& model, std::size_
   } else if (electric) {
     a.kind = PlantKind::kElectric;
     a.electric.motor = read_motor(m.required("motor"));
-    if (auto c = m.optional("current_loop")) {
-      MapReader cl(*c);
-      a.electric.current_loop.kp = cl.required("kp").non_negative();
-      a.electric.current_loop.ki = cl.required("ki").non_negative();
-      cl.finish();
-    }
+    if (auto c = m.optional("current_loop")) a.electric.current_loop = read_current_loop(*c);
     {
       MapReader f(m.required("flexspline"));
       a.electric.flexspline.stiffness = f.required("stiffness").positive();
@@ -105,53 +139,74 @@ AxisPlantConfig read_axis(const YamlNode& n, const kin::Model& model, std::size_
   return a;
 }
 
-PlantConfig load_impl(const std::optional<YAML::Node>& root, Diagnostics& diag,
-                      kin::Model* model_out) {
+PlantConfig load_impl(const config::RobotFile& f, kin::Model* model_out) {
   PlantConfig config;
-  if (root) {
-    const YamlNode r(*root, "", &diag);
-    const kin::Model model = read_robot_model(r);
+  if (f.parsed()) {
+    const YamlNode r = f.root();
+    const kin::Model model = config::read_robot_model(r);
     std::optional<PlantConfig> c = read_plant_config(r, model);
-    if (c) {
+    if (c && !c->axes.empty()) {
       config = std::move(*c);
-    } else if (diag.empty()) {
-      r.problem("a drives: plants: section (rig plant parameters)", "none");
+    } else if (f.diagnostics().empty()) {
+      r.problem(c ? "drives: plants: axes: (the arm's plants, one per joint)"
+                  : "a drives: plants: section (rig plant parameters)",
+                "none");
     }
     if (model_out) *model_out = model;
   }
-  diag.throw_if_any();
+  f.throw_if_any();
   return config;
+}
+
+// One drives: plants: drives: entry. Its name and EDS path are checked by the rig (against the
+// canopen: drives, relative to the file), so their marks are kept.
+DrivePlantConfig read_drive(const YamlNode& n) {
+  MapReader m(n);
+  DrivePlantConfig d;
+  if (!m.valid()) return d;
+  const YamlNode name = m.required("name");
+  d.name = name.string();
+  d.name_at = name.mark();
+  const bool electric = m.has("motor");
+  const bool hydraulic = m.has("hydraulic");
+  if (electric && hydraulic)
+    n.problem("at most one of motor: (a DC motor) or hydraulic: (servo valve + cylinder)", "both");
+  if (electric) {
+    d.kind = PlantKind::kElectric;
+    d.motor = read_motor(m.required("motor"));
+  } else if (hydraulic) {
+    d.kind = PlantKind::kHydraulic;
+    d.hydraulic = read_hydraulic(m.required("hydraulic"));
+  }
+  if (auto c = m.optional("current_loop")) d.current_loop = read_current_loop(*c);
+  if (auto v = m.optional("load_torque")) d.load_torque = v->number();
+  if (auto v = m.optional("max_torque")) d.max_torque = v->positive();
+  if (auto loops = m.optional("loops")) {
+    MapReader lm(*loops);
+    if (auto v = lm.optional("position_p")) d.position_p = v->non_negative();
+    if (auto v = lm.optional("velocity_p")) d.velocity_p = v->non_negative();
+    if (auto v = lm.optional("velocity_i")) d.velocity_i = v->non_negative();
+    lm.finish();
+  }
+  if (auto v = m.optional("encoder_noise")) d.encoder_noise = v->non_negative();
+  if (auto e = m.optional("eds")) {
+    d.eds = e->string();
+    d.eds_at = e->mark();
+  }
+  m.finish();
+  return d;
 }
 
 }  // namespace
 
-rig::HydraulicServoParams read_hydraulic(const YamlNode& n) {
-  MapReader m(n);
-  rig::HydraulicServoParams p;
-  p.supply_pressure = m.required("supply_pressure").positive();
-  if (auto v = m.optional("tank_pressure")) p.tank_pressure = v->non_negative();
-  p.valve_coefficient = m.required("valve_coefficient").positive();
-  p.spool_max = m.required("spool_max").positive();
-  if (auto v = m.optional("spool_time_constant")) p.spool_time_constant = v->non_negative();
-  p.bulk_modulus = m.required("bulk_modulus").positive();
-  p.piston_area = m.required("piston_area").positive();
-  p.stroke = m.required("stroke").positive();
-  p.dead_volume = m.required("dead_volume").positive();
-  if (auto v = m.optional("leakage")) p.leakage = v->non_negative();
-  p.mass = m.required("mass").positive();
-  if (auto v = m.optional("viscous_friction")) p.viscous_friction = v->non_negative();
-  if (auto v = m.optional("coulomb_friction")) p.coulomb_friction = v->non_negative();
-  if (auto v = m.optional("friction_velocity")) p.friction_velocity = v->positive();
-  if (auto v = m.optional("laminar_pressure")) p.laminar_pressure = v->positive();
-  if (p.tank_pressure >= p.supply_pressure) {
-    m.required("tank_pressure")
-        .problem("tank_pressure < supply_pressure", std::to_string(p.tank_pressure));
-  }
-  m.finish();
-  return p;
-}
-
 std::optional<PlantConfig> read_plant_config(const YamlNode& root, const kin::Model& model) {
+  if (root.is_map() && root.raw()["rig"]) {
+    YamlNode(root.raw()["rig"], "rig", root.diagnostics())
+        .problem(
+            "the rig's settings under drives: plants: (step, incremental_encoders, drives: "
+            "with motor: keys as the axes' — docs/robot-description.md)",
+            "a top-level rig: section");
+  }
   if (!root.is_map() || !root.raw()["drives"]) return std::nullopt;
   const YAML::Node drives = root.raw()["drives"];
   if (!drives.IsMap() || !drives["plants"]) return std::nullopt;
@@ -160,12 +215,16 @@ std::optional<PlantConfig> read_plant_config(const YamlNode& root, const kin::Mo
   PlantConfig c;
   if (auto s = m.optional("substep")) c.substep = s->number_in(1e-6, 1e-2);
   if (auto b = m.optional("balancer")) c.balancer = b->boolean();
-  const YamlNode axes = m.required("axes");
-  if (!axes.is_missing()) {
-    const std::vector<YamlNode> list = axes.elements();
+  if (auto s = m.optional("step")) c.step = s->number_in(1e-6, 0.01);
+  if (auto e = m.optional("incremental_encoders"))
+    c.incremental_unreferenced = e->choice({"homed", "unreferenced"}) == 1;
+  if (auto list = m.optional("drives"))
+    for (const YamlNode& d : list->elements()) c.drives.push_back(read_drive(d));
+  if (auto axes = m.optional("axes")) {
+    const std::vector<YamlNode> list = axes->elements();
     if (list.size() != model.joints.size()) {
-      axes.problem(std::to_string(model.joints.size()) + " axes (one per joint)",
-                   std::to_string(list.size()));
+      axes->problem(std::to_string(model.joints.size()) + " axes (one per joint)",
+                    std::to_string(list.size()));
     }
     for (std::size_t k = 0; k < list.size(); ++k) c.axes.push_back(read_axis(list[k], model, k));
   }
@@ -174,17 +233,15 @@ std::optional<PlantConfig> read_plant_config(const YamlNode& root, const kin::Mo
 }
 
 PlantConfig load_plant_config(const std::string& file, kin::Model* model_out) {
-  Diagnostics diag(file);
-  return load_impl(parse_yaml_file(file, diag), diag, model_out);
+  return load_impl(config::RobotFile::open(file), model_out);
 }
 
 PlantConfig load_plant_config_from_string(const std::string& text, const std::string& name,
                                           kin::Model* model_out) {
-  Diagnostics diag(name);
-  return load_impl(parse_yaml_string(text, diag), diag, model_out);
+  return load_impl(config::RobotFile::from_string(text, name), model_out);
 }
 
-void apply_plant_config(const PlantConfig& config, rig::ArmPlant& plant) {
+void apply_plant_config(const PlantConfig& config, ArmPlant& plant) {
   plant.substep = config.substep;
   plant.balancer = config.balancer;
   for (std::size_t k = 0; k < config.axes.size() && k < plant.axes.size(); ++k) {
@@ -192,11 +249,11 @@ void apply_plant_config(const PlantConfig& config, rig::ArmPlant& plant) {
   }
 }
 
-void apply_plant_config(const PlantConfig& config, rig::HydraulicArmPlant& plant) {
+void apply_plant_config(const PlantConfig& config, HydraulicArmPlant& plant) {
   plant.substep = config.substep;
   for (std::size_t k = 0; k < config.axes.size() && k < plant.axes.size(); ++k) {
     if (config.axes[k].kind == PlantKind::kHydraulic) plant.axes[k] = config.axes[k].hydraulic;
   }
 }
 
-}  // namespace jointd::config
+}  // namespace jointd::rig

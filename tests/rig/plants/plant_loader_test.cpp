@@ -1,4 +1,4 @@
-#include "config/plant_loader.hpp"
+#include "rig/plants/plant_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include "config/robot_loader.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
-namespace jointd::config {
+namespace jointd::rig {
 namespace {
 
 std::string robot_file(const std::string& name) {
@@ -28,7 +28,7 @@ TEST(PlantConfig, ArcWelderWaistIsTheBooks) {
   const PlantConfig c = load_plant_config(robot_file("arcwelder5"));
   const AxisPlantConfig& w = c.axes[0];
   ASSERT_EQ(w.kind, PlantKind::kElectric);
-  const rig::DcMotorParams& m = w.electric.motor;
+  const DcMotorParams& m = w.electric.motor;
   ASSERT_TRUE(w.position_gain.has_value());
   EXPECT_NEAR(*w.position_gain * m.torque_constant / m.resistance, 50.0, 0.05);  // K_m
   EXPECT_NEAR(m.viscous_friction + m.torque_constant * m.back_emf_constant / m.resistance, 0.142,
@@ -41,7 +41,7 @@ TEST(PlantConfig, ArcWelderWaistIsTheBooks) {
 }
 
 TEST(PlantConfig, HydraulicArmLoadsAsARobotAndMovesAlongItsAxes) {
-  const kin::Model m = load_robot_model(robot_file("hydraulic2"));
+  const kin::Model m = config::load_robot_model(robot_file("hydraulic2"));
   ASSERT_EQ(m.nq, 2);
   EXPECT_EQ(m.joints[0].type, kin::JointType::kPrismatic);
   EXPECT_EQ(m.joints[1].type, kin::JointType::kPrismatic);
@@ -84,7 +84,7 @@ const char* kMotor =
 std::string error_of(const std::string& text) {
   try {
     load_plant_config_from_string(text, "test.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -98,7 +98,7 @@ TEST(PlantConfig, ReadsAMinimalElectricAxis) {
   ASSERT_EQ(c.axes.size(), 1u);
   EXPECT_DOUBLE_EQ(c.axes[0].electric.flexspline.ratio, -50.0);
   EXPECT_DOUBLE_EQ(c.substep, 2.5e-4);
-  rig::ArmPlant plant(load_robot_model_from_string(with_axis(""), "t.yaml"));
+  ArmPlant plant(config::load_robot_model_from_string(with_axis(""), "t.yaml"));
   (void)plant;
 }
 
@@ -159,4 +159,4 @@ TEST(PlantConfig, ReportsBadInputWithItsPlace) {
 }
 
 }  // namespace
-}  // namespace jointd::config
+}  // namespace jointd::rig
