@@ -10,40 +10,17 @@
 
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/frame_text.hpp"
+#include "drivers/cia402/objects.hpp"
 
 namespace jointd::config {
 
 namespace {
 
-struct NamedObject {
-  const char* name;
-  canopen::PdoEntry entry;
-};
-constexpr NamedObject kObjects[] = {
-    {"controlword", {0x6040, 0, 16, false}},
-    {"statusword", {0x6041, 0, 16, false}},
-    {"mode", {0x6060, 0, 8, true}},
-    {"mode_display", {0x6061, 0, 8, true}},
-    {"position_actual", {0x6064, 0, 32, true}},
-    {"velocity_actual", {0x606C, 0, 32, true}},
-    {"torque_actual", {0x6077, 0, 16, true}},
-    {"current_actual", {0x6078, 0, 16, true}},
-    {"target_position", {0x607A, 0, 32, true}},
-    {"target_velocity", {0x60FF, 0, 32, true}},
-    {"target_torque", {0x6071, 0, 16, true}},
-    {"velocity_offset", {0x60B1, 0, 32, true}},
-    {"torque_offset", {0x60B2, 0, 16, true}},
-    {"error_code", {0x603F, 0, 16, false}},
-    {"following_error", {0x60F4, 0, 32, true}},
-    {"digital_inputs", {0x60FD, 0, 32, false}},
-    {"digital_outputs", {0x60FE, 1, 32, false}},
-};
-
-// A map entry's name: the CiA 402 objects above, the CiA 408 valve's (cia408::kObjects), the
-// CiA 406 encoder's position value.
+// A map entry's name: the CiA 402 drive's (cia402::kObjects), the CiA 408 valve's
+// (cia408::kObjects), the CiA 406 encoder's position value.
 bool named_entry(const std::string& name, canopen::PdoEntry* entry) {
-  for (const NamedObject& o : kObjects)
-    if (name == o.name) return *entry = o.entry, true;
+  if (const cia402::ProfileObject* o = cia402::find_object(name))
+    return *entry = {o->index, o->sub, o->bits, o->is_signed}, true;
   if (const cia408::ProfileObject* o = cia408::find_object(name))
     return *entry = {o->index, o->sub, o->bits, o->is_signed}, true;
   if (name == "position_value") return *entry = cia408::kEncoderPositionValue, true;
@@ -382,10 +359,9 @@ CanopenConfig read_canopen(const YamlNode& section) {
 }
 
 std::string pdo_entry_name(const canopen::PdoEntry& e) {
-  for (const NamedObject& o : kObjects)
-    if (o.entry.index == e.index && o.entry.sub == e.sub && o.entry.bits == e.bits &&
-        o.entry.is_signed == e.is_signed)
-      return o.name;
+  if (const cia402::ProfileObject* o = cia402::find_object(e.index, e.sub);
+      o && o->bits == e.bits && o->is_signed == e.is_signed)
+    return std::string(o->name);
   if (const cia408::ProfileObject* o = cia408::find_object(e.index, e.sub);
       o && o->bits == e.bits && o->is_signed == e.is_signed)
     return std::string(o->name);

@@ -21,6 +21,7 @@ jointd_library(jointd_drivers
   canopen/sdo_abort.cpp
   canopen/sdo_client.cpp
   canopen/process_data.cpp
+  canopen/profile_object.cpp
   canopen/pdo.cpp
   canopen/boot_sequence.cpp
   canopen/master.cpp
@@ -28,6 +29,7 @@ jointd_library(jointd_drivers
   canopen/scanner.cpp
   canopen/frame_text.cpp
   canopen/od_address.cpp
+  cia402/objects.cpp
   cia402/power_state.cpp
   cia402/modes.cpp
   cia402/scaling.cpp

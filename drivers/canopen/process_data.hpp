@@ -1,6 +1,7 @@
 // The process image of one node: a fixed array of integer values, one slot per mapped object.
-// Well-known CiA 402 objects have fixed slots so drive code addresses them without lookups;
-// other mapped objects get slots at configuration time.
+// Well-known CiA 402 objects have fixed slots so drive code addresses them without lookups (the
+// rows of cia402::kObjects, drivers/cia402/objects.hpp, in order); other mapped objects get
+// slots at configuration time.
 #pragma once
 
 #include <array>
@@ -49,12 +50,5 @@ class ObjectSlots {
  private:
   std::array<std::uint32_t, kMaxSlots> keys_{};  // index << 8 | sub, 0 = free
 };
-
-// Data type facts for CiA 402 objects the mapping may omit: bits and signedness; 0 bits if unknown.
-struct ObjectType {
-  std::uint8_t bits = 0;
-  bool is_signed = false;
-};
-ObjectType known_object_type(std::uint16_t index, std::uint8_t sub);
 
 }  // namespace jointd::canopen

@@ -3,15 +3,11 @@
 namespace jointd::cia408 {
 
 const ProfileObject* find_object(std::string_view name) {
-  for (const ProfileObject& o : kObjects)
-    if (o.name == name) return &o;
-  return nullptr;
+  return canopen::find_object(kObjects, name);
 }
 
 const ProfileObject* find_object(std::uint16_t index, std::uint8_t sub) {
-  for (const ProfileObject& o : kObjects)
-    if (o.index == index && o.sub == sub) return &o;
-  return nullptr;
+  return canopen::find_object(kObjects, index, sub);
 }
 
 std::string_view emcy_text(std::uint16_t code) {

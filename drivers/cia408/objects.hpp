@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "drivers/canopen/profile_object.hpp"
+
 namespace jointd::cia408 {
 
 // 0x1000 low word of a valve.
@@ -43,19 +45,8 @@ std::string_view emcy_text(std::uint16_t code);
 
 inline constexpr std::int8_t kDeviceModeSetPointViaBus = 1;  // 0x6042
 
-// One row per object the profile uses: the robot file's name for it in a PDO map, where it is,
-// its type, whether the master writes it (read-write on the device), whether it is process data
-// (PDO-mappable; the others are parameters written by SDO at boot).
-struct ProfileObject {
-  std::string_view name;
-  std::uint16_t index;
-  std::uint8_t sub;
-  std::uint8_t bits;
-  bool is_signed;
-  bool master_writes;
-  bool pdo;
-  std::string_view what;
-};
+// One row per object the profile uses (drivers/canopen/profile_object.hpp).
+using canopen::ProfileObject;
 
 inline constexpr ProfileObject kObjects[] = {
     {"device_control_word", obj::kDeviceControlWord, 0, 16, false, true, true,

@@ -118,24 +118,17 @@ void DriveNode::install_cia402_objects() {
       65535, std::lround(1000.0 * options_.max_torque_nm / options_.rated_torque_nm));
   const auto decel =
       static_cast<std::int64_t>(std::lround(100.0 * options_.velocity_units_per_rad_s));
+  // The process data (controlword, statusword, targets, actual values): the profile's table.
+  for (const cia402::ProfileObject& o : cia402::kObjects)
+    od_.add(o.index, o.sub, integer_type(o.bits, o.is_signed), o.master_writes ? A::kRw : A::kRo, 0,
+            o.pdo);
   od_.add_ranged(0x6007, 0, T::kI16, A::kRw, 1, 0, 3);
-  od_.add(0x603F, 0, T::kU16, A::kRo, 0, true);
-  od_.add(0x6040, 0, T::kU16, A::kRw, 0, true);
-  od_.add(0x6041, 0, T::kU16, A::kRo, 0, true);
   od_.add_ranged(0x605A, 0, T::kI16, A::kRw, 2, 0, 8);
   od_.add_ranged(0x605E, 0, T::kI16, A::kRw, 2, 0, 4);
-  od_.add(0x6060, 0, T::kI8, A::kRw, 0, true);
-  od_.add(0x6061, 0, T::kI8, A::kRo, 0, true);
-  od_.add(0x6064, 0, T::kI32, A::kRo, 0, true);
   od_.add(0x6065, 0, T::kU32, A::kRw, 0xFFFFFFFFll);  // following error window (max = off)
-  od_.add(0x606C, 0, T::kI32, A::kRo, 0, true);
-  od_.add(0x6071, 0, T::kI16, A::kRw, 0, true);
   od_.add_ranged(0x6072, 0, T::kU16, A::kRw, std::min<std::int64_t>(max_pm, 0xFFFF), 0, 0xFFFF,
                  true);
   od_.add_ranged(0x6076, 0, T::kU32, A::kRw, rated_mnm, 1, 0xFFFFFFFFll);
-  od_.add(0x6077, 0, T::kI16, A::kRo, 0, true);
-  od_.add(0x6078, 0, T::kI16, A::kRo, 0, true);
-  od_.add(0x607A, 0, T::kI32, A::kRw, 0, true);
   od_.add(obj::kHomeOffset, 0, T::kI32, A::kRw, 0);
   // Software position limits: the full INTEGER32 range is "no limit" (the default).
   od_.add(obj::kSoftwarePositionLimit, 0, T::kU8, A::kConst, 2);
@@ -151,15 +144,9 @@ void DriveNode::install_cia402_objects() {
   od_.add_ranged(obj::kHomingSpeeds, obj::kHomingSpeedZero, T::kU32, A::kRw, half_rev_s, 1,
                  0xFFFFFFFFll);
   od_.add_ranged(obj::kHomingAcceleration, 0, T::kU32, A::kRw, decel, 1, 0xFFFFFFFFll);
-  od_.add(0x60B1, 0, T::kI32, A::kRw, 0, true);
-  od_.add(0x60B2, 0, T::kI16, A::kRw, 0, true);
-  od_.add(0x60F4, 0, T::kI32, A::kRo, 0, true);
-  od_.add(0x60FD, 0, T::kU32, A::kRo, 0, true);
-  // Digital outputs: bit 0 sets the holding brake. Sub 2's bit 0 lets the master hold it
-  // (0x60FE:1) while the motor is powered; unpowered, the drive always holds it.
-  od_.add(0x60FE, 1, T::kU32, A::kRw, 0, true);
+  // Digital outputs: bit 0 sets the holding brake (0x60FE:1, a process-data row). Sub 2's bit 0
+  // lets the master hold it while the motor is powered; unpowered, the drive always holds it.
   od_.add(0x60FE, 2, T::kU32, A::kRw, 0, false);
-  od_.add(0x60FF, 0, T::kI32, A::kRw, 0, true);
   od_.add(obj::kSupportedDriveModes, 0, T::kU32, A::kConst,
           (1u << 5) | (1u << 7) | (1u << 8) | (1u << 9));  // homing, CSP, CSV, CST
 }

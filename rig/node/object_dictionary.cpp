@@ -10,6 +10,12 @@ namespace jointd::rig {
 
 namespace abort = canopen::sdo_abort;
 
+DataType integer_type(std::uint8_t bits, bool is_signed) {
+  if (bits == 8) return is_signed ? DataType::kI8 : DataType::kU8;
+  if (bits == 16) return is_signed ? DataType::kI16 : DataType::kU16;
+  return is_signed ? DataType::kI32 : DataType::kU32;
+}
+
 std::size_t type_size(DataType t) {
   switch (t) {
     case DataType::kU8:

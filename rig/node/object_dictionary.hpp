@@ -17,6 +17,8 @@ enum class DataType : std::uint8_t { kU8, kI8, kU16, kI16, kU32, kI32, kString }
 enum class Access : std::uint8_t { kRo, kRw, kConst };  // kConst: fixed by the device
 
 std::size_t type_size(DataType t);  // bytes; 0 for strings (variable)
+// The integer type of a profile table's row (8, 16 or 32 bits).
+DataType integer_type(std::uint8_t bits, bool is_signed);
 
 struct ObjectEntry {
   std::uint16_t index = 0;

@@ -14,11 +14,6 @@ namespace obj = cia408::obj;
 namespace ab = canopen::sdo_abort;
 
 namespace {
-DataType type_of(const cia408::ProfileObject& o) {
-  if (o.bits == 8) return o.is_signed ? DataType::kI8 : DataType::kU8;
-  if (o.bits == 16) return o.is_signed ? DataType::kI16 : DataType::kU16;
-  return o.is_signed ? DataType::kI32 : DataType::kU32;
-}
 bool controlling(DeviceState s) {
   return s == DeviceState::kHold || s == DeviceState::kActive;
 }
@@ -27,7 +22,8 @@ bool controlling(DeviceState s) {
 void ValveDevice::install(ObjectDictionary& od) const {
   for (const cia408::ProfileObject& o : cia408::kObjects) {
     if (o.sub != 0 && !od.find(o.index, 0)) od.add(o.index, 0, DataType::kU8, Access::kConst, 1);
-    od.add(o.index, o.sub, type_of(o), o.master_writes ? Access::kRw : Access::kRo, 0, o.pdo);
+    od.add(o.index, o.sub, integer_type(o.bits, o.is_signed),
+           o.master_writes ? Access::kRw : Access::kRo, 0, o.pdo);
   }
   od.put(obj::kDeviceMode, 0, cia408::kDeviceModeSetPointViaBus);
   od.find(obj::kDeviceMode, 0)->default_value = cia408::kDeviceModeSetPointViaBus;

@@ -45,6 +45,7 @@ jointd_test(test_drivers_cia402
   cia402/power_state_test.cpp
   cia402/scaling_test.cpp
   cia402/drive_test.cpp
+  cia402/objects_test.cpp
   LIBS jointd_drivers_test_support)
 
 jointd_test(test_drivers_cia408

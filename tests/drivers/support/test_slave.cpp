@@ -6,6 +6,7 @@
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/canopen/heartbeat.hpp"
 #include "drivers/canopen/sdo_abort.hpp"
+#include "drivers/cia402/objects.hpp"
 #include "rig/node/drive_state_machine.hpp"
 
 namespace jointd::test {
@@ -25,28 +26,9 @@ std::uint64_t from_le(const std::vector<std::uint8_t>& b) {
   for (std::size_t i = 0; i < b.size() && i < 8; ++i) v |= std::uint64_t{b[i]} << (8 * i);
   return v;
 }
-bool mappable(std::uint16_t index) {
-  switch (index) {
-    case 0x6040:
-    case 0x6041:
-    case 0x6060:
-    case 0x6061:
-    case 0x6064:
-    case 0x606C:
-    case 0x6077:
-    case 0x607A:
-    case 0x60FF:
-    case 0x6071:
-    case 0x60B1:
-    case 0x60B2:
-    case 0x603F:
-    case 0x6078:
-    case 0x60F4:
-    case 0x60FD:
-      return true;
-    default:
-      return false;
-  }
+// PDO-mappable: the profile's process data (drivers/cia402/objects.hpp).
+bool mappable(std::uint16_t index, std::uint8_t sub) {
+  return cia402::find_object(index, sub) != nullptr;
 }
 }  // namespace
 
@@ -89,26 +71,12 @@ void TestSlave::install_defaults() {
   }
   const std::string user = "initial user data";
   set(0x2000, 0, std::vector<std::uint8_t>(user.begin(), user.end()), true);  // a writable string
+  for (const cia402::ProfileObject& o : cia402::kObjects)  // the process data
+    set_u(o.index, o.sub, 0, o.bits / 8, o.master_writes);
   set_u(0x6007, 0, 1, 2);
-  set_u(0x603F, 0, 0, 2, false);
-  set_u(0x6040, 0, 0, 2);
-  set_u(0x6041, 0, 0, 2, false);
   set_u(0x605A, 0, 2, 2);
   set_u(0x605E, 0, 2, 2);
-  set_u(0x6060, 0, 0, 1);
-  set_u(0x6061, 0, 0, 1, false);
-  set_u(0x6064, 0, 0, 4, false);
-  set_u(0x606C, 0, 0, 4, false);
-  set_u(0x6071, 0, 0, 2);
   set_u(0x6076, 0, 1000, 4);
-  set_u(0x6077, 0, 0, 2, false);
-  set_u(0x6078, 0, 0, 2, false);
-  set_u(0x607A, 0, 0, 4);
-  set_u(0x60B1, 0, 0, 4);
-  set_u(0x60B2, 0, 0, 2);
-  set_u(0x60F4, 0, 0, 4, false);
-  set_u(0x60FD, 0, 0, 4, false);
-  set_u(0x60FF, 0, 0, 4);
 }
 
 bool TestSlave::has(std::uint16_t index, std::uint8_t sub) const {
@@ -457,7 +425,7 @@ std::uint32_t TestSlave::check_write(std::uint16_t index, std::uint8_t sub,
       if (get_u32(index, 0) != 0) return abort::kDeviceState;
       const std::uint16_t obj = static_cast<std::uint16_t>(value >> 16);
       if (!has(obj, static_cast<std::uint8_t>(value >> 8))) return abort::kNoObject;
-      if (!mappable(obj)) return abort::kNotMappable;
+      if (!mappable(obj, static_cast<std::uint8_t>(value >> 8))) return abort::kNotMappable;
     } else {
       if (value > 8) return abort::kValueRange;
       std::uint32_t bits = 0;

@@ -105,6 +105,20 @@ TEST_F(NodeTest, BootUpMessageThenNmtStates) {
   EXPECT_EQ(h.rig.node(0).od().get(0x6060), 0);
 }
 
+// The drive's process data is the profile's table (drivers/cia402/objects.hpp), type and
+// access as the table says, every row PDO-mappable.
+TEST_F(NodeTest, ProcessDataObjectsAreTheProfileTables) {
+  add();
+  const ObjectDictionary& od = h.rig.node(0).od();
+  for (const cia402::ProfileObject& o : cia402::kObjects) {
+    const ObjectEntry* e = od.find(o.index, o.sub);
+    ASSERT_NE(e, nullptr) << o.name;
+    EXPECT_EQ(e->type, integer_type(o.bits, o.is_signed)) << o.name;
+    EXPECT_EQ(e->access, o.master_writes ? Access::kRw : Access::kRo) << o.name;
+    EXPECT_EQ(e->mappable, o.pdo) << o.name;
+  }
+}
+
 TEST_F(NodeTest, IdentityObjectsReadBySdo) {
   add(2);
   h.advance(0.001);
