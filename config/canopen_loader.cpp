@@ -1,5 +1,6 @@
 #include "config/canopen_loader.hpp"
 
+#include "config/robot_file.hpp"
 #include "drivers/canopen/od_address.hpp"
 
 #include <charconv>
@@ -9,40 +10,17 @@
 
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/frame_text.hpp"
+#include "drivers/cia402/objects.hpp"
 
 namespace jointd::config {
 
 namespace {
 
-struct NamedObject {
-  const char* name;
-  canopen::PdoEntry entry;
-};
-constexpr NamedObject kObjects[] = {
-    {"controlword", {0x6040, 0, 16, false}},
-    {"statusword", {0x6041, 0, 16, false}},
-    {"mode", {0x6060, 0, 8, true}},
-    {"mode_display", {0x6061, 0, 8, true}},
-    {"position_actual", {0x6064, 0, 32, true}},
-    {"velocity_actual", {0x606C, 0, 32, true}},
-    {"torque_actual", {0x6077, 0, 16, true}},
-    {"current_actual", {0x6078, 0, 16, true}},
-    {"target_position", {0x607A, 0, 32, true}},
-    {"target_velocity", {0x60FF, 0, 32, true}},
-    {"target_torque", {0x6071, 0, 16, true}},
-    {"velocity_offset", {0x60B1, 0, 32, true}},
-    {"torque_offset", {0x60B2, 0, 16, true}},
-    {"error_code", {0x603F, 0, 16, false}},
-    {"following_error", {0x60F4, 0, 32, true}},
-    {"digital_inputs", {0x60FD, 0, 32, false}},
-    {"digital_outputs", {0x60FE, 1, 32, false}},
-};
-
-// A map entry's name: the CiA 402 objects above, the CiA 408 valve's (cia408::kObjects), the
-// CiA 406 encoder's position value.
+// A map entry's name: the CiA 402 drive's (cia402::kObjects), the CiA 408 valve's
+// (cia408::kObjects), the CiA 406 encoder's position value.
 bool named_entry(const std::string& name, canopen::PdoEntry* entry) {
-  for (const NamedObject& o : kObjects)
-    if (name == o.name) return *entry = o.entry, true;
+  if (const cia402::ProfileObject* o = cia402::find_object(name))
+    return *entry = {o->index, o->sub, o->bits, o->is_signed}, true;
   if (const cia408::ProfileObject* o = cia408::find_object(name))
     return *entry = {o->index, o->sub, o->bits, o->is_signed}, true;
   if (name == "position_value") return *entry = cia408::kEncoderPositionValue, true;
@@ -381,10 +359,9 @@ CanopenConfig read_canopen(const YamlNode& section) {
 }
 
 std::string pdo_entry_name(const canopen::PdoEntry& e) {
-  for (const NamedObject& o : kObjects)
-    if (o.entry.index == e.index && o.entry.sub == e.sub && o.entry.bits == e.bits &&
-        o.entry.is_signed == e.is_signed)
-      return o.name;
+  if (const cia402::ProfileObject* o = cia402::find_object(e.index, e.sub);
+      o && o->bits == e.bits && o->is_signed == e.is_signed)
+    return std::string(o->name);
   if (const cia408::ProfileObject* o = cia408::find_object(e.index, e.sub);
       o && o->bits == e.bits && o->is_signed == e.is_signed)
     return std::string(o->name);
@@ -404,32 +381,26 @@ std::uint16_t profile_of(const canopen::NodeConfig& node) {
                                    : 402;
 }
 
-CanopenConfig load_canopen(const std::string& file) {
-  Diagnostics diag(file);
-  const std::optional<YAML::Node> root = parse_yaml_file(file, diag);
-  diag.throw_if_any();
-  if (!root->IsMap() || !(*root)["canopen"]) {
-    diag.add(1, 1, "canopen", "a 'canopen:' section", "nothing");
-    diag.throw_if_any();
+namespace {
+CanopenConfig read_or_throw(const RobotFile& f) {
+  f.throw_if_any();
+  const std::optional<YamlNode> section = f.section("canopen");
+  if (!section) {
+    f.diagnostics().add(1, 1, "canopen", "a 'canopen:' section", "nothing");
+    f.throw_if_any();
   }
-  const YamlNode section((*root)["canopen"], "canopen", &diag);
-  CanopenConfig c = read_canopen(section);
-  diag.throw_if_any();
+  CanopenConfig c = read_canopen(*section);
+  f.throw_if_any();
   return c;
+}
+}  // namespace
+
+CanopenConfig load_canopen(const std::string& file) {
+  return read_or_throw(RobotFile::open(file));
 }
 
 CanopenConfig load_canopen_string(const std::string& text, const std::string& name) {
-  Diagnostics diag(name);
-  const std::optional<YAML::Node> root = parse_yaml_string(text, diag);
-  diag.throw_if_any();
-  if (!root->IsMap() || !(*root)["canopen"]) {
-    diag.add(1, 1, "canopen", "a 'canopen:' section", "nothing");
-    diag.throw_if_any();
-  }
-  const YamlNode section((*root)["canopen"], "canopen", &diag);
-  CanopenConfig c = read_canopen(section);
-  diag.throw_if_any();
-  return c;
+  return read_or_throw(RobotFile::from_string(text, name));
 }
 
 }  // namespace jointd::config
