@@ -183,217 +183,257 @@ bool restrict_to_square_at_least(double s2, double s2_scale, double& lo, double&
   return below || above;
 }
 
-void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
-  const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D;
-  const double V = q.V, A = q.A, B = q.B, J = q.J;
+// One direction's UDDU problem with the terms its cases share (computed once per direction).
+// The cases below are named for the limits their profiles reach (ReachedLimits, the paper's
+// names); each profile's phase times follow the pattern +J, hold, -J, cruise, -J, hold, +J, and
+// control/planner/README.md ("Step 1: the UDDU cases") derives each case's polynomial.
+struct Uddu {
+  const Problem& q;
+  double sign;  // +1 up, -1 down (the problem is then the mirrored one)
+  CandidateSink& sink;
   // Reciprocals once: the phase-time lambdas run for every root and polishing step.
-  const double iJ = 1.0 / J, iAJ = 1.0 / (A * J), iBJ = 1.0 / (B * J);
-  JointLimits lim{V, q.Vmin, A, -B, J};
+  double iJ, iAJ, iBJ;
+  double A2, B2, a02, af2;
+  // The part of ACC0's and ACC1's constant coefficient that is free of A, B and D.
+  double X;
+  // Widening of a root bracket beyond the case's acceleration range (rounding).
+  double bracket;
 
-  // --- cruise at V: time-optimal velocity changes to (V, 0) and from it (all *_VEL cases).
-  if (V > 0.0) {
-    const VelocityChange f = time_optimal_velocity_change(v0, a0, V, 0.0, lim);
-    const VelocityChange l = time_optimal_velocity_change(V, 0.0, vf, af, lim);
-    if ((f.j[0] >= 0.0 || f.duration == 0.0) && (l.j[0] <= 0.0 || l.duration == 0.0)) {
-      auto times = [&](double tc, double* t) {
-        const double tt[7] = {f.t[0], f.t[1], f.t[2], tc, l.t[0], l.t[1], l.t[2]};
-        for (int k = 0; k < 7; ++k) t[k] = tt[k];
+  Uddu(const Problem& problem, double direction, CandidateSink& candidates)
+      : q(problem), sign(direction), sink(candidates) {
+    const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, A = q.A, B = q.B, J = q.J;
+    iJ = 1.0 / J;
+    iAJ = 1.0 / (A * J);
+    iBJ = 1.0 / (B * J);
+    A2 = A * A;
+    B2 = B * B;
+    a02 = a0 * a0;
+    af2 = af * af;
+    X = 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a02 * v0 + 12 * J * af2 * vf +
+        3 * a02 * a02 - 3 * af2 * af2;
+    bracket = 1e-9 * (A + B);
+  }
+};
+
+// ACC0_ACC1_VEL, ACC1_VEL, ACC0_VEL, VEL: cruise at V between the time-optimal velocity
+// changes to (V, 0) and from it; the cruise time closes the position.
+void profiles_vel(const Uddu& c) {
+  const Problem& q = c.q;
+  const double V = q.V, J = q.J;
+  if (!(V > 0.0)) return;
+  const JointLimits lim{V, q.Vmin, q.A, -q.B, J};
+  const VelocityChange f = time_optimal_velocity_change(q.v0, q.a0, V, 0.0, lim);
+  const VelocityChange l = time_optimal_velocity_change(V, 0.0, q.vf, q.af, lim);
+  if (!((f.j[0] >= 0.0 || f.duration == 0.0) && (l.j[0] <= 0.0 || l.duration == 0.0))) return;
+  auto times = [&](double tc, double* t) {
+    const double tt[7] = {f.t[0], f.t[1], f.t[2], tc, l.t[0], l.t[1], l.t[2]};
+    for (int k = 0; k < 7; ++k) t[k] = tt[k];
+  };
+  // Polishing the cruise absorbs the rounding of the ramps' velocity over a long cruise.
+  double tc = (q.D - f.displacement - l.displacement) / V;
+  double res, path;
+  if (!polish(tc, 1.0 / J, times, c.sink, c.sign, res, path)) return;
+  double t[7];
+  times(tc, t);
+  const bool acc0 = f.t[1] > 0.0, acc1 = l.t[1] > 0.0;
+  c.sink.offer(t, c.sign,
+               acc0 && acc1 ? ReachedLimits::kAcc0Acc1Vel
+               : acc1       ? ReachedLimits::kAcc1Vel
+               : acc0       ? ReachedLimits::kAcc0Vel
+                            : ReachedLimits::kVel,
+               res, path);
+}
+
+// ACC0_ACC1: a0 -> A, hold h1, A -> -B, hold h2, -B -> af. Quadratic in h1.
+void profiles_acc0_acc1(const Uddu& c) {
+  const Problem& q = c.q;
+  const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D, A = q.A, B = q.B, J = q.J;
+  const double iJ = c.iJ, iBJ = c.iBJ;
+  auto times = [&](double h1, double* t) {
+    const double h2 =
+        (A * A - B * B + J * (A * h1 + v0 - vf) - 0.5 * a0 * a0 + 0.5 * af * af) * iBJ;
+    t[0] = (A - a0) * iJ;
+    t[1] = h1;
+    t[2] = (A + B) * iJ;
+    t[3] = 0.0;
+    t[4] = 0.0;
+    t[5] = h2;
+    t[6] = (af + B) * iJ;
+  };
+  const double c2 = 0.5 * A * J * J * (A + B);
+  const double c1 = 0.5 * J * (A + B) * (2 * A * A + A * B + 2 * J * v0 - a0 * a0);
+  const double A2 = c.A2, B2 = c.B2, a02 = c.a02, af2 = c.af2;
+  const double c0 = (12 * A2 * A2 + 24 * A2 * A * B + 12 * A2 * B2 + 24 * A2 * J * v0 -
+                     12 * A2 * a02 + 48 * A * B * J * v0 - 24 * A * B * a02 + 12 * B2 * J * v0 +
+                     12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
+                     24 * B * J * a0 * v0 + 24 * B * J * af * vf + 8 * B * a02 * a0 -
+                     8 * B * af2 * af + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf -
+                     12 * J * a02 * v0 + 12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2) /
+                    24.0;
+  const double disc = c1 * c1 - 4 * c2 * c0;
+  if (!(disc >= 0.0)) return;
+  const double sq = std::sqrt(disc);
+  const double qq = -0.5 * (c1 + std::copysign(sq, c1));
+  const double roots[2] = {qq / c2, qq != 0.0 ? c0 / qq : 0.0};
+  for (double h1 : roots) {
+    if (!std::isfinite(h1) || h1 < -1e-9 * (A + B) / J) continue;
+    h1 = std::max(h1, 0.0);
+    double res, path;
+    if (!polish(h1, A / J, times, c.sink, c.sign, res, path)) continue;
+    double t[7];
+    times(h1, t);
+    c.sink.offer(t, c.sign, ReachedLimits::kAcc0Acc1, res, path);
+    if (c.sink.done()) return;
+  }
+}
+
+// Polishes and offers each root x of a one-parameter case (times(x, t) gives its phase times).
+template <class Times>
+void offer_roots(const Uddu& c, const double* roots, int n, const Times& times,
+                 ReachedLimits limits) {
+  const double step_scale = c.q.A + c.q.B;
+  for (int i = 0; i < n; ++i) {
+    double x = roots[i];
+    double res, path;
+    if (!polish(x, step_scale, times, c.sink, c.sign, res, path)) continue;
+    double t[7];
+    times(x, t);
+    c.sink.offer(t, c.sign, limits, res, path);
+    if (c.sink.done()) return;
+  }
+}
+
+// ACC0: a0 -> A, hold h1, A -> w, w -> af. Quartic in the turning acceleration w.
+void profiles_acc0(const Uddu& c) {
+  const Problem& q = c.q;
+  const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D, A = q.A, B = q.B, J = q.J;
+  const double iJ = c.iJ, iAJ = c.iAJ, A2 = c.A2, a02 = c.a02, af2 = c.af2;
+  auto times = [&](double w, double* t) {
+    t[0] = (A - a0) * iJ;
+    t[1] = (-A2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2 + w * w) * iAJ;
+    t[2] = (A - w) * iJ;
+    t[3] = t[4] = t[5] = 0.0;
+    t[6] = (af - w) * iJ;
+  };
+  const double c0 =
+      -(-12 * A2 * J * v0 - 12 * A2 * J * vf + 6 * A2 * a02 + 6 * A2 * af2 + 24 * A * D * J * J +
+        24 * A * J * a0 * v0 - 24 * A * J * af * vf - 8 * A * a02 * a0 + 8 * A * af2 * af + c.X) /
+      12.0;
+  const double coef[5] = {c0, -2 * A * (2 * J * vf - af2), A2 + 2 * J * vf - af2, -2 * A, 1.0};
+  double roots[4];
+  // The hold t[1] >= 0 needs w^2 >= A^2 + J (v0 - vf) - a0^2/2 + af^2/2.
+  double lo = -B - c.bracket, hi = std::min(A, af) + c.bracket;
+  const int n = restrict_to_square_at_least(A2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2,
+                                            A2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
+                    ? real_roots_in(coef, 4, lo, hi, roots)
+                    : 0;
+  offer_roots(c, roots, n, times, ReachedLimits::kAcc0);
+}
+
+// ACC1: a0 -> u, u -> -B, hold h2, -B -> af. Quartic in the turning acceleration u.
+void profiles_acc1(const Uddu& c) {
+  const Problem& q = c.q;
+  const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D, A = q.A, B = q.B, J = q.J;
+  const double iJ = c.iJ, iBJ = c.iBJ, B2 = c.B2, a02 = c.a02, af2 = c.af2;
+  auto times = [&](double u, double* t) {
+    t[0] = (u - a0) * iJ;
+    t[1] = 0.0;
+    t[2] = (u + B) * iJ;
+    t[3] = t[4] = 0.0;
+    t[5] = (-B2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2 + u * u) * iBJ;
+    t[6] = (af + B) * iJ;
+  };
+  const double c0 =
+      (12 * B2 * J * v0 + 12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
+       24 * B * J * a0 * v0 + 24 * B * J * af * vf + 8 * B * a02 * a0 - 8 * B * af2 * af + c.X) /
+      12.0;
+  const double coef[5] = {c0, 2 * B * (2 * J * v0 - a02), B2 + 2 * J * v0 - a02, 2 * B, 1.0};
+  double roots[4];
+  // The hold t[5] >= 0 needs u^2 >= B^2 - J (v0 - vf) + a0^2/2 - af^2/2.
+  double lo = std::max(a0, -B) - c.bracket, hi = A + c.bracket;
+  const int n = restrict_to_square_at_least(B2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2,
+                                            B2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
+                    ? real_roots_in(coef, 4, lo, hi, roots)
+                    : 0;
+  offer_roots(c, roots, n, times, ReachedLimits::kAcc1);
+}
+
+// NONE: a0 -> u (+J), u -> w (-J), w -> af (+J), no limit held, with u^2 - w^2 = K.
+void profiles_none(const Uddu& c) {
+  const Problem& q = c.q;
+  const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D, A = q.A, J = q.J;
+  const double iJ = c.iJ, a02 = c.a02, af2 = c.af2;
+  const double K = J * (vf - v0) + 0.5 * (a02 - af2);
+  const double p1 = 2 * J * v0 - a02;
+  const double q0 = p1 + K;
+  const double p0 = -(6 * D * J * J + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af -
+                      2 * a02 * a0 + 3 * a02 * af - af2 * af) /
+                    6.0;
+  // End position residual zero: P(u) + w Q(u) = 0 with P = u^3 + p1 u + p0, Q = -(u^2 + q0);
+  // eliminating w with w^2 = u^2 - K gives a quartic in u.
+  const double coef[5] = {p0 * p0 + K * q0 * q0, 2 * p1 * p0, K * K, 2 * p0, -K};
+  double roots[6];
+  // w is real only where u^2 >= K.
+  double lo = a0 - c.bracket, hi = A + c.bracket;
+  const int n_poly = restrict_to_square_at_least(K, std::fabs(J * (vf - v0)) + a02 + af2, lo, hi)
+                         ? real_roots_in(coef, 4, lo, hi, roots)
+                         : 0;
+  int n = n_poly;
+  // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
+  roots[n++] = a0;
+  if (af > a0) roots[n++] = af;  // af == a0 would be the same seed again
+  for (int i = 0; i < n; ++i) {
+    const double u0 = roots[i];
+    const double den = u0 * u0 + q0;
+    double w_candidates[3];
+    int nw = 0;
+    const double w2 = u0 * u0 - K;
+    if (i < n_poly && std::fabs(den) > 1e-9 * (u0 * u0 + std::fabs(q0))) {
+      w_candidates[nw++] = (u0 * u0 * u0 + p1 * u0 + p0) / den;
+    } else if (w2 >= -1e-12 * (u0 * u0 + std::fabs(K))) {
+      w_candidates[nw++] = std::sqrt(std::max(w2, 0.0));
+      if (w2 > 0.0) w_candidates[nw++] = -w_candidates[0];  // w = 0 only once
+    }
+    for (int k = 0; k < nw; ++k) {
+      const double ws = w_candidates[k];
+      // Parametrize by the larger of |u|, |w| so the other follows smoothly from u^2-w^2=K.
+      const bool by_u = std::fabs(u0) >= std::fabs(ws);
+      const double su = u0 >= 0 ? 1.0 : -1.0, sw = ws >= 0 ? 1.0 : -1.0;
+      auto times = [&](double x, double* t) {
+        double u, w;
+        if (by_u) {
+          u = x;
+          w = sw * std::sqrt(std::max(u * u - K, 0.0));
+        } else {
+          w = x;
+          u = su * std::sqrt(std::max(w * w + K, 0.0));
+        }
+        t[0] = (u - a0) * iJ;
+        t[1] = 0.0;
+        t[2] = (u - w) * iJ;
+        t[3] = t[4] = t[5] = 0.0;
+        t[6] = (af - w) * iJ;
       };
-      // Polishing the cruise absorbs the rounding of the ramps' velocity over a long cruise.
-      double tc = (D - f.displacement - l.displacement) / V;
+      double x = by_u ? u0 : ws;
       double res, path;
-      if (polish(tc, 1.0 / J, times, sink, sign, res, path)) {
-        double t[7];
-        times(tc, t);
-        const bool acc0 = f.t[1] > 0.0, acc1 = l.t[1] > 0.0;
-        sink.offer(t, sign,
-                   acc0 && acc1 ? ReachedLimits::kAcc0Acc1Vel
-                   : acc1       ? ReachedLimits::kAcc1Vel
-                   : acc0       ? ReachedLimits::kAcc0Vel
-                                : ReachedLimits::kVel,
-                   res, path);
-      }
-    }
-  }
-
-  const double bracket = 1e-9 * (A + B);
-
-  if (sink.done()) return;
-  // --- ACC0_ACC1: a0 -> A, hold h1, A -> -B, hold h2, -B -> af. Quadratic in h1.
-  {
-    auto times = [&](double h1, double* t) {
-      const double h2 =
-          (A * A - B * B + J * (A * h1 + v0 - vf) - 0.5 * a0 * a0 + 0.5 * af * af) * iBJ;
-      t[0] = (A - a0) * iJ;
-      t[1] = h1;
-      t[2] = (A + B) * iJ;
-      t[3] = 0.0;
-      t[4] = 0.0;
-      t[5] = h2;
-      t[6] = (af + B) * iJ;
-    };
-    const double c2 = 0.5 * A * J * J * (A + B);
-    const double c1 = 0.5 * J * (A + B) * (2 * A * A + A * B + 2 * J * v0 - a0 * a0);
-    const double A2 = A * A, B2 = B * B, a02 = a0 * a0, af2 = af * af;
-    const double c0 = (12 * A2 * A2 + 24 * A2 * A * B + 12 * A2 * B2 + 24 * A2 * J * v0 -
-                       12 * A2 * a02 + 48 * A * B * J * v0 - 24 * A * B * a02 + 12 * B2 * J * v0 +
-                       12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
-                       24 * B * J * a0 * v0 + 24 * B * J * af * vf + 8 * B * a02 * a0 -
-                       8 * B * af2 * af + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf -
-                       12 * J * a02 * v0 + 12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2) /
-                      24.0;
-    const double disc = c1 * c1 - 4 * c2 * c0;
-    if (disc >= 0.0) {
-      const double sq = std::sqrt(disc);
-      const double qq = -0.5 * (c1 + std::copysign(sq, c1));
-      const double roots[2] = {qq / c2, qq != 0.0 ? c0 / qq : 0.0};
-      for (double h1 : roots) {
-        if (!std::isfinite(h1) || h1 < -1e-9 * (A + B) / J) continue;
-        h1 = std::max(h1, 0.0);
-        double res, path;
-        if (!polish(h1, A / J, times, sink, sign, res, path)) continue;
-        double t[7];
-        times(h1, t);
-        sink.offer(t, sign, ReachedLimits::kAcc0Acc1, res, path);
-        if (sink.done()) return;
-      }
-    }
-  }
-
-  const double A2 = A * A, B2 = B * B, a02 = a0 * a0, af2 = af * af;
-  const double X = 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a02 * v0 +
-                   12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2;
-
-  if (sink.done()) return;
-  // --- ACC0: a0 -> A, hold h1, A -> w, w -> af. Quartic in w.
-  {
-    auto times = [&](double w, double* t) {
-      t[0] = (A - a0) * iJ;
-      t[1] = (-A2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2 + w * w) * iAJ;
-      t[2] = (A - w) * iJ;
-      t[3] = t[4] = t[5] = 0.0;
-      t[6] = (af - w) * iJ;
-    };
-    const double c0 =
-        -(-12 * A2 * J * v0 - 12 * A2 * J * vf + 6 * A2 * a02 + 6 * A2 * af2 + 24 * A * D * J * J +
-          24 * A * J * a0 * v0 - 24 * A * J * af * vf - 8 * A * a02 * a0 + 8 * A * af2 * af + X) /
-        12.0;
-    const double c[5] = {c0, -2 * A * (2 * J * vf - af2), A2 + 2 * J * vf - af2, -2 * A, 1.0};
-    double roots[4];
-    // The hold t[1] >= 0 needs w^2 >= A^2 + J (v0 - vf) - a0^2/2 + af^2/2.
-    double lo = -B - bracket, hi = std::min(A, af) + bracket;
-    const int n = restrict_to_square_at_least(A2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2,
-                                              A2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
-                      ? real_roots_in(c, 4, lo, hi, roots)
-                      : 0;
-    for (int i = 0; i < n; ++i) {
-      double w = roots[i];
-      double res, path;
-      if (!polish(w, A + B, times, sink, sign, res, path)) continue;
+      if (!polish(x, q.A + q.B, times, c.sink, c.sign, res, path)) continue;
       double t[7];
-      times(w, t);
-      sink.offer(t, sign, ReachedLimits::kAcc0, res, path);
-      if (sink.done()) return;
+      times(x, t);
+      c.sink.offer(t, c.sign, ReachedLimits::kNone, res, path);
+      if (c.sink.done()) return;
     }
   }
+}
 
-  if (sink.done()) return;
-  // --- ACC1: a0 -> u, u -> -B, hold h2, -B -> af. Quartic in u.
-  {
-    auto times = [&](double u, double* t) {
-      t[0] = (u - a0) * iJ;
-      t[1] = 0.0;
-      t[2] = (u + B) * iJ;
-      t[3] = t[4] = 0.0;
-      t[5] = (-B2 + J * (v0 - vf) - 0.5 * a02 + 0.5 * af2 + u * u) * iBJ;
-      t[6] = (af + B) * iJ;
-    };
-    const double c0 =
-        (12 * B2 * J * v0 + 12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
-         24 * B * J * a0 * v0 + 24 * B * J * af * vf + 8 * B * a02 * a0 - 8 * B * af2 * af + X) /
-        12.0;
-    const double c[5] = {c0, 2 * B * (2 * J * v0 - a02), B2 + 2 * J * v0 - a02, 2 * B, 1.0};
-    double roots[4];
-    // The hold t[5] >= 0 needs u^2 >= B^2 - J (v0 - vf) + a0^2/2 - af^2/2.
-    double lo = std::max(a0, -B) - bracket, hi = A + bracket;
-    const int n = restrict_to_square_at_least(B2 - J * (v0 - vf) + 0.5 * a02 - 0.5 * af2,
-                                              B2 + std::fabs(J * (v0 - vf)) + a02 + af2, lo, hi)
-                      ? real_roots_in(c, 4, lo, hi, roots)
-                      : 0;
-    for (int i = 0; i < n; ++i) {
-      double u = roots[i];
-      double res, path;
-      if (!polish(u, A + B, times, sink, sign, res, path)) continue;
-      double t[7];
-      times(u, t);
-      sink.offer(t, sign, ReachedLimits::kAcc1, res, path);
-      if (sink.done()) return;
-    }
-  }
-
-  if (sink.done()) return;
-  // --- NONE: a0 -> u (+J), u -> w (-J), w -> af (+J), with u^2 - w^2 = K.
-  {
-    const double K = J * (vf - v0) + 0.5 * (a02 - af2);
-    const double p1 = 2 * J * v0 - a02;
-    const double q0 = p1 + K;
-    const double p0 = -(6 * D * J * J + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af -
-                        2 * a02 * a0 + 3 * a02 * af - af2 * af) /
-                      6.0;
-    // End position residual zero: P(u) + w Q(u) = 0 with P = u^3 + p1 u + p0, Q = -(u^2 + q0);
-    // eliminating w with w^2 = u^2 - K gives a quartic in u.
-    const double c[5] = {p0 * p0 + K * q0 * q0, 2 * p1 * p0, K * K, 2 * p0, -K};
-    double roots[6];
-    // w is real only where u^2 >= K.
-    double lo = a0 - bracket, hi = A + bracket;
-    const int n_poly = restrict_to_square_at_least(K, std::fabs(J * (vf - v0)) + a02 + af2, lo, hi)
-                           ? real_roots_in(c, 4, lo, hi, roots)
-                           : 0;
-    int n = n_poly;
-    // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
-    roots[n++] = a0;
-    if (af > a0) roots[n++] = af;  // af == a0 would be the same seed again
-    for (int i = 0; i < n; ++i) {
-      const double u0 = roots[i];
-      const double den = u0 * u0 + q0;
-      double w_candidates[3];
-      int nw = 0;
-      const double w2 = u0 * u0 - K;
-      if (i < n_poly && std::fabs(den) > 1e-9 * (u0 * u0 + std::fabs(q0))) {
-        w_candidates[nw++] = (u0 * u0 * u0 + p1 * u0 + p0) / den;
-      } else if (w2 >= -1e-12 * (u0 * u0 + std::fabs(K))) {
-        w_candidates[nw++] = std::sqrt(std::max(w2, 0.0));
-        if (w2 > 0.0) w_candidates[nw++] = -w_candidates[0];  // w = 0 only once
-      }
-      for (int k = 0; k < nw; ++k) {
-        const double ws = w_candidates[k];
-        // Parametrize by the larger of |u|, |w| so the other follows smoothly from u^2-w^2=K.
-        const bool by_u = std::fabs(u0) >= std::fabs(ws);
-        const double su = u0 >= 0 ? 1.0 : -1.0, sw = ws >= 0 ? 1.0 : -1.0;
-        auto times = [&](double x, double* t) {
-          double u, w;
-          if (by_u) {
-            u = x;
-            w = sw * std::sqrt(std::max(u * u - K, 0.0));
-          } else {
-            w = x;
-            u = su * std::sqrt(std::max(w * w + K, 0.0));
-          }
-          t[0] = (u - a0) * iJ;
-          t[1] = 0.0;
-          t[2] = (u - w) * iJ;
-          t[3] = t[4] = t[5] = 0.0;
-          t[6] = (af - w) * iJ;
-        };
-        double x = by_u ? u0 : ws;
-        double res, path;
-        if (!polish(x, A + B, times, sink, sign, res, path)) continue;
-        double t[7];
-        times(x, t);
-        sink.offer(t, sign, ReachedLimits::kNone, res, path);
-        if (sink.done()) return;
-      }
-    }
+// Every extremal UDDU profile of one direction, the cases in the order of their limits; a
+// target at rest stops at the first profile found (sink.done(), asked after each case).
+void solve_uddu(const Problem& q, double sign, CandidateSink& sink) {
+  const Uddu c(q, sign, sink);
+  profiles_vel(c);
+  for (void (*solve_case)(const Uddu&) :
+       {profiles_acc0_acc1, profiles_acc0, profiles_acc1, profiles_none}) {
+    if (sink.done()) return;
+    solve_case(c);
   }
 }
 

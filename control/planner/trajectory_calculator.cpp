@@ -20,6 +20,12 @@ bool within_position_limits(const InputParameter& in, const Trajectory& traj, in
   return e.min >= in.position_min[i] - tol && e.max <= in.position_max[i] + tol;
 }
 
+bool all_within_position_limits(const InputParameter& in, const Trajectory& traj) {
+  for (int i = 0; i < in.dofs; ++i)
+    if (!within_position_limits(in, traj, i)) return false;
+  return true;
+}
+
 // Copies the joints in use (the rest of out is not read: every query stops at dofs).
 void copy_used(const Trajectory& from, Trajectory& to) {
   to.dofs = from.dofs;
@@ -85,98 +91,111 @@ Result TrajectoryCalculator::calculate_position(const InputParameter& in, Trajec
     copy_used(traj, out);
     return Result::kWorking;
   }
-  if (in.synchronization == Synchronization::kPhase && phase_synchronize(in, traj)) {
-    for (int i = 0; i < n; ++i)
-      if (!within_position_limits(in, traj, i)) goto time_sync;
+  // Phase synchronization where the joints' requests are collinear and the scaled profiles stay
+  // inside the position limits; time synchronization otherwise.
+  if (in.synchronization == Synchronization::kPhase && phase_synchronize(in, traj) &&
+      all_within_position_limits(in, traj)) {
     copy_used(traj, out);
     return Result::kWorking;
   }
-time_sync:
-  // Smallest duration >= every minimum that no joint blocks; candidates are the minima and the
-  // upper ends of blocked intervals.
-  {
-    const double t_lower = *std::max_element(t_min.begin(), t_min.begin() + n);
-    // A duration a joint's step 2 could not realize is skipped (narrow blocked intervals that
-    // step 1 misses); after the candidates, durations grow geometrically.
-    double floor = t_lower;
-    bool strict = false;
-    constexpr int kPositionRetries = 8;
-    int position_retries = 0;
-    bool last_outside = false;
-    for (int attempt = 0; attempt < 64; ++attempt) {
-      double best = INFINITY;
-      auto try_candidate = [&](double T) {
-        if (T < floor || (strict && T <= floor) || T >= best) return;
-        for (int i = 0; i < n; ++i)
-          if (step1_[i].blocks(T)) return;
-        best = T;
-      };
-      for (int i = 0; i < n; ++i) {
-        try_candidate(t_min[i]);
-        for (int b = 0; b < step1_[i].blocked_count; ++b) try_candidate(step1_[i].blocked[b].upper);
-      }
-      // Past a step-2 miss a hair longer; past a position-limit violation a tenth longer per
-      // retry (the profile has to change visibly).
-      if (strict)
-        try_candidate(floor * (1.0 + (last_outside ? 0.1 * position_retries
-                                                   : 1e-6 * std::ldexp(1.0, attempt))) +
-                      1e-12);
-      if (!std::isfinite(best)) continue;
-      traj.duration = best;
-      int failed = -1;
-      for (int i = 0; i < n && failed < 0; ++i) {
-        const ExtremalProfiles& ep = step1_[i];
-        if (same_duration(ep.optimal.duration, best)) {
-          traj.profiles[i] = ep.optimal;
-          continue;
-        }
-        bool done = false;
-        for (int b = 0; b < ep.blocked_count && !done; ++b)
-          if (same_duration(ep.blocked[b].upper, best)) {
-            traj.profiles[i] = ep.upper_profiles[b];
-            done = true;
-          }
-        if (done) continue;
-        if (!fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
-                                    traj.profiles[i])) {
-          failed = i;
-        } else if (!within_position_limits(in, traj, i)) {
-          // Another solution of this duration may stay inside (left as it is otherwise: the
-          // check below reports it).
-          const PositionRange range{in.position_min[i], in.position_max[i]};
-          Profile inside;
-          if (fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
-                                     inside, &range))
-            traj.profiles[i] = inside;
-        }
-      }
-      if (failed >= 0) {
-        floor = best;
-        strict = true;
-        last_outside = false;
-        failed_joint_ = failed;
-        continue;
-      }
-      // A synchronized joint's profile must stay inside its position limits too. One that
-      // leaves them at this duration may not at a longer one (its cruise is slower): a few
-      // longer durations are tried before the target is declared unreachable within them.
-      int outside = -1;
-      for (int i = 0; i < n && outside < 0; ++i)
-        if (!within_position_limits(in, traj, i)) outside = i;
-      if (outside >= 0) {
-        failed_joint_ = outside;
-        if (++position_retries > kPositionRetries) return Result::kErrorPositionLimits;
-        floor = best;
-        strict = true;
-        last_outside = true;
-        continue;
-      }
-      failed_joint_ = -1;
-      copy_used(traj, out);
-      return Result::kWorking;
+  return time_synchronize(in, t_min, out);
+}
+
+// The smallest duration >= every joint's minimum that no joint blocks; candidates are the
+// minima and the upper ends of blocked intervals, then longer durations where a joint's step 2
+// missed (narrow blocked intervals that step 1 does not see) or a profile left the position
+// limits.
+Result TrajectoryCalculator::time_synchronize(const InputParameter& in,
+                                              const std::array<double, kMaxDofs>& t_min,
+                                              Trajectory& out) {
+  const int n = in.dofs;
+  Trajectory& traj = work_;
+  // Past a step-2 miss the next duration is longer by 1e-6 * 2^attempt (relative): a hair at
+  // first (the bands step 1 misses are ~0.2 % of t_min wide), doubling so that a band of any
+  // width is crossed in a few tries. 64 attempts hold the at most 3 kMaxDofs candidates and
+  // the growth: its factors multiply to 1e13 by attempt 30 (a microsecond grown past
+  // kMaxDuration), so the budget ends only a search that no duration can satisfy.
+  constexpr int kAttempts = 64;
+  // Past a position-limit violation the k-th retry is 10 k % longer (the profile must change
+  // visibly: a longer duration cruises slower and may stay inside). 8 retries reach about 18
+  // times the first duration; a joint still outside then cannot be kept inside by waiting.
+  constexpr int kPositionRetries = 8;
+  const double t_lower = *std::max_element(t_min.begin(), t_min.begin() + n);
+  double floor = t_lower;
+  bool strict = false;
+  int position_retries = 0;
+  bool last_outside = false;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    double best = INFINITY;
+    auto try_candidate = [&](double T) {
+      if (T < floor || (strict && T <= floor) || T >= best) return;
+      for (int i = 0; i < n; ++i)
+        if (step1_[i].blocks(T)) return;
+      best = T;
+    };
+    for (int i = 0; i < n; ++i) {
+      try_candidate(t_min[i]);
+      for (int b = 0; b < step1_[i].blocked_count; ++b) try_candidate(step1_[i].blocked[b].upper);
     }
-    return position_retries > 0 ? Result::kErrorPositionLimits : Result::kErrorSynchronization;
+    if (strict)
+      try_candidate(floor * (1.0 + (last_outside ? 0.1 * position_retries
+                                                 : 1e-6 * std::ldexp(1.0, attempt))) +
+                    1e-12);
+    if (!std::isfinite(best)) continue;
+    traj.duration = best;
+    int failed = -1;
+    for (int i = 0; i < n && failed < 0; ++i) {
+      const ExtremalProfiles& ep = step1_[i];
+      if (same_duration(ep.optimal.duration, best)) {
+        traj.profiles[i] = ep.optimal;
+        continue;
+      }
+      bool done = false;
+      for (int b = 0; b < ep.blocked_count && !done; ++b)
+        if (same_duration(ep.blocked[b].upper, best)) {
+          traj.profiles[i] = ep.upper_profiles[b];
+          done = true;
+        }
+      if (done) continue;
+      if (!fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
+                                  traj.profiles[i])) {
+        failed = i;
+      } else if (!within_position_limits(in, traj, i)) {
+        // Another solution of this duration may stay inside (left as it is otherwise: the
+        // check below reports it).
+        const PositionRange range{in.position_min[i], in.position_max[i]};
+        Profile inside;
+        if (fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
+                                   inside, &range))
+          traj.profiles[i] = inside;
+      }
+    }
+    if (failed >= 0) {
+      floor = best;
+      strict = true;
+      last_outside = false;
+      failed_joint_ = failed;
+      continue;
+    }
+    // A synchronized joint's profile must stay inside its position limits too. One that
+    // leaves them at this duration may not at a longer one (its cruise is slower): a few
+    // longer durations are tried before the target is declared unreachable within them.
+    int outside = -1;
+    for (int i = 0; i < n && outside < 0; ++i)
+      if (!within_position_limits(in, traj, i)) outside = i;
+    if (outside >= 0) {
+      failed_joint_ = outside;
+      if (++position_retries > kPositionRetries) return Result::kErrorPositionLimits;
+      floor = best;
+      strict = true;
+      last_outside = true;
+      continue;
+    }
+    failed_joint_ = -1;
+    copy_used(traj, out);
+    return Result::kWorking;
   }
+  return position_retries > 0 ? Result::kErrorPositionLimits : Result::kErrorSynchronization;
 }
 
 // Collinear (dp, v0, a0, vf, af) across joints: one reference profile scaled per joint keeps the

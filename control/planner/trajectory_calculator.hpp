@@ -24,6 +24,8 @@ class TrajectoryCalculator {
   Result calculate_position(const InputParameter& in, Trajectory& out);
   Result calculate_velocity(const InputParameter& in, Trajectory& out);
   bool phase_synchronize(const InputParameter& in, Trajectory& out);
+  Result time_synchronize(const InputParameter& in, const std::array<double, kMaxDofs>& t_min,
+                          Trajectory& out);
 
   std::array<ExtremalProfiles, kMaxDofs> step1_{};
   Trajectory work_{};
