@@ -84,7 +84,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     input_.position_max[static_cast<std::size_t>(j)] =
         info_.position_max[static_cast<std::size_t>(j)];
   }
-  set_limits(1.0);
+  set_limits(input_, 1.0);
   path_stop_limits_.dofs = n;
   for (int j = 0; j < n; ++j) {
     const kin::JointLimits& l = config_.robot.joints[static_cast<std::size_t>(j)].limits;
@@ -320,14 +320,14 @@ bool Controller::tracking() const {
   return state_ == ControllerState::kActive || state_ == ControllerState::kStopping;
 }
 
-void Controller::set_limits(double s) {
+void Controller::set_limits(planner::InputParameter& in, double s) const {
   const int n = config_.robot.nq;
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<std::size_t>(j);
     const kin::JointLimits& l = config_.robot.joints[k].limits;
-    input_.max_velocity[k] = l.velocity * s;
-    input_.max_acceleration[k] = l.acceleration * s;
-    input_.max_jerk[k] = l.jerk * s;
+    in.max_velocity[k] = l.velocity * s;
+    in.max_acceleration[k] = l.acceleration * s;
+    in.max_jerk[k] = l.jerk * s;
   }
 }
 
@@ -477,15 +477,8 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
         return ack(c, AckCode::kAccepted);
       }
       planner::InputParameter next = input_;
-      for (int j = 0; j < n; ++j) {
-        const auto k = static_cast<std::size_t>(j);
-        const kin::JointLimits& l = config_.robot.joints[k].limits;
-        // The operator's override scales every motion's own fraction.
-        const double scale = c.speed_scale * config_.speed_override;
-        next.max_velocity[k] = l.velocity * scale;
-        next.max_acceleration[k] = l.acceleration * scale;
-        next.max_jerk[k] = l.jerk * scale;
-      }
+      // The operator's override scales every motion's own fraction.
+      set_limits(next, c.speed_scale * config_.speed_override);
       next.synchronization =
           c.synchronization == SyncMode::kPhase  ? planner::Synchronization::kPhase
           : c.synchronization == SyncMode::kNone ? planner::Synchronization::kNone

@@ -110,7 +110,8 @@ class Controller final : public ControllerPort {
   bool tracking() const;
   void hold_here();       // setpoint := measured joint state, at rest
   void restore_limits();  // a joint back inside its range gets its own limits again
-  void set_limits(double speed_scale);
+  // The planner limits of `in`: the file's velocity, acceleration and jerk, times speed_scale.
+  void set_limits(control::planner::InputParameter& in, double speed_scale) const;
   void set_params(const Command& c, std::int64_t now_ns);  // kSetParams
   // A stop that keeps to the planned path (path_stop.hpp); then_disable: inactive once at rest.
   void start_path_stop(bool then_disable);
