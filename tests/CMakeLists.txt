@@ -18,7 +18,7 @@ function(jointd_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-jointd_test(test_support support/alloc_counter_test.cpp)
+jointd_test(test_support support/alloc_counter_test.cpp support/sweep_size_test.cpp)
 
 # The folder graph: no cycle among the library folders, no include from config/ into rig/.
 add_test(NAME folder_includes COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

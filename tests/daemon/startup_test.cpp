@@ -16,6 +16,7 @@
 #include "daemon/check_config.hpp"
 #include "tests/daemon/support/arm.hpp"
 #include "tests/daemon/support/generated_arm.hpp"
+#include "tests/support/sweep_size.hpp"
 
 namespace jointd::daemon {
 namespace {
@@ -99,8 +100,7 @@ TEST(Startup, ShippedRobotsStartAndCheck) {
 }
 
 TEST(Startup, GeneratedArmsStartCheckAndMoveOnTheDefaultRig) {
-  const char* env = std::getenv("JOINTD_ARM_SEEDS");
-  const unsigned seeds = env ? static_cast<unsigned>(std::atoi(env)) : 30;
+  const auto seeds = static_cast<unsigned>(jointd::test::sweep_size("JOINTD_ARM_SEEDS", 30));
   unsigned moved = 0;
   for (unsigned seed = 1; seed <= seeds; ++seed) {
     const GeneratedArm g = generate_arm(seed);

@@ -8,6 +8,7 @@
 #include "control/planner/brake.hpp"
 #include "control/planner/fixed_duration_profile.hpp"
 #include "planner_checks.hpp"
+#include "tests/support/sweep_size.hpp"
 
 namespace jointd::control::planner {
 namespace {
@@ -15,10 +16,7 @@ namespace {
 using test::Rng;
 
 // Larger sweeps: JOINTD_PLANNER_SWEEP=<cases> (default 50 000 per family).
-int sweep_cases() {
-  const char* env = std::getenv("JOINTD_PLANNER_SWEEP");
-  return env ? std::atoi(env) : 50000;
-}
+int sweep_cases() { return jointd::test::sweep_size("JOINTD_PLANNER_SWEEP", 50000); }
 
 Trajectory single(const Profile& p) {
   Trajectory t;

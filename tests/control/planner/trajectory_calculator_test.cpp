@@ -10,15 +10,15 @@
 #include "control/planner/fixed_duration_profile.hpp"
 #include "control/planner/velocity_change.hpp"
 #include "planner_checks.hpp"
+#include "tests/support/sweep_size.hpp"
 
 namespace jointd::control::planner {
 namespace {
 
 using test::Rng;
 
-int sweep_cases() {
-  const char* env = std::getenv("JOINTD_PLANNER_SWEEP");
-  return env ? std::atoi(env) : 25000;  // 4 families: 100 000 requests of 1-7 joints
+int sweep_cases() {  // 4 families: 100 000 requests of 1-7 joints
+  return jointd::test::sweep_size("JOINTD_PLANNER_SWEEP", 25000);
 }
 
 void sweep(std::uint64_t seed, bool moving, Synchronization sync) {
