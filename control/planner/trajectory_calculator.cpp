@@ -116,9 +116,10 @@ Result TrajectoryCalculator::time_synchronize(const InputParameter& in,
   // the growth: its factors multiply to 1e13 by attempt 30 (a microsecond grown past
   // kMaxDuration), so the budget ends only a search that no duration can satisfy.
   constexpr int kAttempts = 64;
-  // Past a position-limit violation the k-th retry is 10 k % longer (the profile must change
-  // visibly: a longer duration cruises slower and may stay inside). 8 retries reach about 18
-  // times the first duration; a joint still outside then cannot be kept inside by waiting.
+  // Past a position-limit violation the k-th retry is 10 k % longer than the one before (the
+  // profile must change visibly: a longer duration cruises slower and may stay inside). 8
+  // retries reach about 18 times the first duration; a joint still outside then is taken as
+  // not kept inside by waiting longer.
   constexpr int kPositionRetries = 8;
   const double t_lower = *std::max_element(t_min.begin(), t_min.begin() + n);
   double floor = t_lower;
