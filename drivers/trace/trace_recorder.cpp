@@ -56,7 +56,9 @@ void TraceRecorder::drain() {
 
 void TraceRecorder::run() {
   while (!stop_.load(std::memory_order_acquire)) {
-    if (!paused_.load(std::memory_order_relaxed)) drain();
+    const bool paused = paused_.load(std::memory_order_acquire);
+    if (!paused) drain();
+    pause_seen_.store(paused, std::memory_order_release);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   drain();

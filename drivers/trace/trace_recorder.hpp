@@ -46,8 +46,10 @@ class TraceRecorder {
   std::uint64_t written() const { return written_.load(std::memory_order_relaxed); }
   bool running() const { return thread_.joinable(); }
 
-  // Test hook: hold the writer thread so a producer can fill the ring.
-  void pause_writer(bool paused) { paused_.store(paused, std::memory_order_relaxed); }
+  // Test hook: hold the writer thread so a producer can fill the ring. writer_paused() is true
+  // once the writer has seen the pause (no drain is running or will run until it is lifted).
+  void pause_writer(bool paused) { paused_.store(paused, std::memory_order_release); }
+  bool writer_paused() const { return pause_seen_.load(std::memory_order_acquire); }
 
  private:
   void run();
@@ -58,7 +60,7 @@ class TraceRecorder {
   CandumpWriter candump_;
   std::unique_ptr<util::SpscRing<can::CanFrame, kRingCapacity>> ring_;
   std::thread thread_;
-  std::atomic<bool> stop_{false}, paused_{false};
+  std::atomic<bool> stop_{false}, paused_{false}, pause_seen_{false};
   std::atomic<std::uint64_t> recorded_{0}, dropped_{0}, written_{0};
 };
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "drivers/can/loopback_bus.hpp"
 #include "tests/support/alloc_counter.hpp"
@@ -53,7 +55,11 @@ TEST(TraceRecorder, FullRingDropsAndCountsNeverBlocks) {
   o.candump_path = std::string(JOINTD_BINARY_DIR) + "/trace_recorder_drop.log";
   ASSERT_TRUE(rec.start(o, &e)) << e;
   rec.pause_writer(true);
-  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // Until the writer has seen the pause it may still be draining what is pushed below.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!rec.writer_paused() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::yield();
+  ASSERT_TRUE(rec.writer_paused()) << "the writer thread never saw the pause";
   const std::size_t n = TraceRecorder::kRingCapacity + 500;
   std::size_t refused = 0;
   for (std::size_t i = 0; i < n; ++i) refused += rec.record(can::make_frame(0x80, {})) ? 0 : 1;
