@@ -65,6 +65,8 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
     info_.max_velocity.push_back(joint.limits.velocity);
     info_.max_acceleration.push_back(joint.limits.acceleration);
     info_.max_jerk.push_back(joint.limits.jerk);
+    info_.min_following_error.push_back(
+        config_.supervisor.min_following_error[static_cast<std::size_t>(j)]);
   }
 
   for (const kin::CoupledLimit& l : config_.robot.coupled_limits) {
@@ -393,6 +395,13 @@ void Controller::ack(const Command& c, AckCode code, int joint, double value, st
 
 void Controller::start_path_stop(bool then_disable) {
   disable_after_stop_ = disable_after_stop_ || then_disable;
+  if (motion_ == MotionState::kStepping) {
+    // A step has no planned path to keep to: each joint brakes from where the step has it
+    // (at rest already after a position step: the stop ends at once, holding the step).
+    planner_.reset();
+    start_velocity_stop();
+    return;
+  }
   if (motion_ == MotionState::kIdle || path_stopping_) return;
   // The trajectory keeps its request; only its clock slows (path_stop.hpp), so input_ stays
   // as it is until the arm is at rest.
@@ -463,6 +472,8 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       motion_command_ = c.id;
       start_homing(now_ns);
       return ack(c, AckCode::kAccepted);
+    case CommandKind::kStep:
+      return start_step(c, now_ns);
     case CommandKind::kMoveJoints:
     case CommandKind::kJog: {
       if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
@@ -551,6 +562,78 @@ void Controller::set_params(const Command& c, std::int64_t now_ns) {
   e.command_id = c.id;
   emit(e);
   ack(c, AckCode::kAccepted);
+}
+
+void Controller::start_step(const Command& c, std::int64_t now_ns) {
+  if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
+  if (motion_ != MotionState::kIdle)
+    return ack(c, AckCode::kNotAtRest, -1, static_cast<double>(motion_));
+  if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
+  const int n = config_.robot.nq;
+  // From rest: every joint slower than 1 % of its limit (the supervisor's windowed speed).
+  for (int j = 0; j < n; ++j)
+    if (std::abs(qd_supervised_[j]) >
+        0.01 * config_.robot.joints[static_cast<std::size_t>(j)].limits.velocity)
+      return ack(c, AckCode::kNotAtRest, j, qd_supervised_[j]);
+  const int j = c.step_joint;
+  const auto k = static_cast<std::size_t>(j);
+  const kin::JointLimits& l = config_.robot.joints[k].limits;
+  // Where the step leaves the joint: the new setpoint, or after a velocity step its travel
+  // and the jerk-limited stop that ends it.
+  const double v = c.step_amplitude;
+  double end = setpoint_.position[j] + v;
+  if (c.step_mode == StepMode::kVelocity) {
+    const double brake = v * v / (2 * l.acceleration) + std::abs(v) * l.acceleration / l.jerk;
+    end = setpoint_.position[j] + v * c.step_duration + (v > 0 ? brake : -brake);
+  }
+  if (!(end >= l.position_min && end <= l.position_max))
+    return ack(c, AckCode::kStepOutsideLimits, j, end);
+  planner::JointArray q_end{};
+  for (int i = 0; i < n; ++i) q_end[static_cast<std::size_t>(i)] = setpoint_.position[i];
+  q_end[k] = end;
+  const auto& m = config_.supervisor;
+  for (int i = 0; i < m.coupled_count; ++i) {
+    const double value = safety::coupled_value(m, i, q_end);
+    if (value < m.coupled_min[static_cast<std::size_t>(i)] ||
+        value > m.coupled_max[static_cast<std::size_t>(i)])
+      return ack(c, AckCode::kStepOutsideLimits, j, end);
+  }
+  planner_.reset();  // the next request plans from where the step leaves the joint
+  step_joint_ = j;
+  step_velocity_ = c.step_mode == StepMode::kVelocity ? v : 0.0;
+  step_end_ns_ = now_ns + seconds_to_ns(c.step_duration);
+  if (c.step_mode == StepMode::kPosition) {
+    setpoint_.position[j] += v;
+    input_.current_position[k] = input_.target_position[k] = setpoint_.position[j];
+  }
+  motion_ = MotionState::kStepping;
+  motion_command_ = c.id;
+  disable_after_stop_ = false;
+  ack(c, AckCode::kAccepted);
+}
+
+void Controller::step_setpoint(std::int64_t now_ns) {
+  const int j = step_joint_;
+  const auto k = static_cast<std::size_t>(j);
+  if (step_velocity_ != 0.0) {
+    // The velocity setpoint steps; the position setpoint integrates it, so the loop's
+    // following error is what it would be on a ramp.
+    setpoint_.position[j] += step_velocity_ * config_.period;
+    setpoint_.velocity[j] = step_velocity_;
+    setpoint_.acceleration[j] = 0.0;
+    input_.current_position[k] = input_.target_position[k] = setpoint_.position[j];
+    input_.current_velocity[k] = step_velocity_;
+    input_.current_acceleration[k] = 0.0;
+  }
+  if (now_ns < step_end_ns_) return;
+  motion_finished(now_ns);
+  if (step_velocity_ != 0.0) {
+    // The held velocity ends in a jerk-limited stop (the planner again).
+    start_path_stop(false);
+    enter(ControllerState::kStopping, now_ns);
+  } else {
+    motion_ = MotionState::kIdle;  // holding the step's setpoint
+  }
 }
 
 Controller::PathCheck Controller::check_path(const planner::InputParameter& in) {
@@ -992,6 +1075,10 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
     return;
   }
   if (motion_ == MotionState::kIdle) return;  // holding setpoint_
+  if (motion_ == MotionState::kStepping) {
+    step_setpoint(now_ns);
+    return;
+  }
   if (motion_ == MotionState::kJogging) {
     if (now_ns > jog_deadline_ns_) {
       // Deadman: the client stopped renewing its jog (gone, or let go): stop on the path.

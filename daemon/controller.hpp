@@ -116,6 +116,9 @@ class Controller final : public ControllerPort {
   void start_path_stop(bool then_disable);
   // Each joint braked on its own (velocity interface): a jog reaching a limit.
   void start_velocity_stop();
+  // The step test (CommandKind::kStep): checks and starts it; each cycle of it.
+  void start_step(const Command& c, std::int64_t now_ns);
+  void step_setpoint(std::int64_t now_ns);
   void step_path_stop(std::int64_t now_ns);
   void stopped_on_path(std::int64_t now_ns);
   // The drive of motor m still follows commands (heard from, not in fault, enabled).
@@ -182,6 +185,9 @@ class Controller final : public ControllerPort {
   bool brakes_engaged_ = true;  // what the drives are told (0x60FE:1 bit 0) / assumed to do
   std::int64_t brakes_released_ns_ = 0, brakes_engaged_ns_ = 0;
   double jog_speed_scale_ = 1.0;
+  int step_joint_ = 0;              // the joint a step moves
+  double step_velocity_ = 0.0;      // a velocity step's setpoint velocity (0: a position step)
+  std::int64_t step_end_ns_ = 0;    // the step's window ends
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
 
   ControllerState state_ = ControllerState::kUnconfigured;

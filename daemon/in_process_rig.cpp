@@ -31,17 +31,6 @@ std::vector<can::Bus*> InProcessRig::controller_buses() {
   return out;
 }
 
-void InProcessRig::step(double dt) {
-  if (rig_->bus_count() == 1) {
-    rig_->rig(0).step(dt);
-    return;
-  }
-  // An arm split over buses (puma560_1khz): the buses' rigs take their substeps in turn, so the
-  // drives on every bus act on the shared arm plant within one substep of each other.
-  const double sub = rig_->config().step_s;
-  const auto n = std::max<std::int64_t>(1, std::llround(dt / sub));
-  for (std::int64_t i = 0; i < n; ++i)
-    for (std::size_t b = 0; b < rig_->bus_count(); ++b) rig_->rig(b).step(sub);
-}
+void InProcessRig::step(double dt) { rig_->step(dt); }
 
 }  // namespace jointd::daemon

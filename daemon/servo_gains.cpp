@@ -84,7 +84,7 @@ void hydraulic_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant,
 
 }  // namespace
 
-std::vector<AxisGains> servo_gains(const ControllerConfig& c) {
+std::vector<AxisGains> servo_gains(const ControllerConfig& c, const VectorJ* pose) {
   const int n = c.robot.nq;
   const std::vector<JointUnits> units = joint_units(c);
   VectorJ mid(n);
@@ -93,7 +93,7 @@ std::vector<AxisGains> servo_gains(const ControllerConfig& c) {
     mid[j] = 0.5 * (l.position_min + l.position_max);
   }
   kin::Data data(c.robot);
-  const MatrixJ M = kin::mass_matrix(c.robot, data, mid);
+  const MatrixJ M = kin::mass_matrix(c.robot, data, pose && pose->size() == n ? *pose : mid);
   std::vector<AxisGains> rows;
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<std::size_t>(j);

@@ -50,7 +50,8 @@ struct AxisGains {
   bool has_velocity_gain = false;                            // K_v comes from the file
 };
 
-std::vector<AxisGains> servo_gains(const ControllerConfig& c);
+// pose: the arm's inertia there instead of at mid-range (jointctl step: the pose it stepped at).
+std::vector<AxisGains> servo_gains(const ControllerConfig& c, const VectorJ* pose = nullptr);
 void print_servo_gains(std::ostream& out, const std::vector<AxisGains>& rows);
 // One sentence per loop the gains make unstable (the axis, the gain, the limit).
 std::vector<std::string> unstable_loops(const std::vector<AxisGains>& rows);

@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -363,14 +364,25 @@ int main(int argc, char** argv) {
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   auto rig_time = [&] { return served[0].rig->now(); };
+  // Virtual time, several buses: a cycle is stepped once every bus has brought its SYNC (the
+  // master sends them together), all buses' rigs together, substeps interleaved
+  // (ConfiguredRig::step); a bus whose SYNC has not come kBusWaitNs after another's is left
+  // behind for that cycle (counted: `late`).
+  constexpr std::int64_t kBusWaitNs = 20'000'000;
+  std::vector<int> pending(served.size(), 0);
+  std::int64_t first_pending_wall = -1;
+  std::uint64_t late = 0;
+  const auto after_step = [&] {
+    for (ServedBus& s : served) {
+      print_new_faults(s, args.quiet);
+      if (args.drive_states) print_drive_states(s);
+    }
+  };
   while (!g_stop.load() && (args.duration < 0 || rig_time() < args.duration)) {
     if (args.realtime) {
-      for (ServedBus& s : served) {
-        s.queue->pull(s.rig->now_ns());
-        s.rig->step(static_cast<double>(period_ns) * 1e-9);
-        print_new_faults(s, args.quiet);
-        if (args.drive_states) print_drive_states(s);
-      }
+      for (ServedBus& s : served) s.queue->pull(s.rig->now_ns());
+      configured->step(static_cast<double>(period_ns) * 1e-9);
+      after_step();
       ++cycles;
       next.tv_nsec += period_ns;
       if (next.tv_nsec >= 1'000'000'000) {
@@ -399,34 +411,64 @@ int main(int argc, char** argv) {
       nanosleep(&d, nullptr);
     }
     const std::int64_t wall = monotonic_ns();
-    for (ServedBus& s : served) {
-      const int syncs = s.queue->pull(s.rig->now_ns());
-      if (syncs > 0) {
-        last_sync_wall = wall;
-        for (int k = 0; k < syncs; ++k) {
-          s.queue->allow_syncs(1);
-          s.rig->step(cycle);
-          if (args.drive_states) print_drive_states(s);
-        }
-        s.queue->allow_syncs(-1);
-      } else if (wall - last_sync_wall < kSyncLockNs) {
-        continue;  // cyclic operation: the rig waits for the next SYNC, however late it is
-      } else if (wall - last_step_wall >= period_ns) {
-        s.rig->step(static_cast<double>(wall - last_step_wall) *
-                    1e-9);  // no master cycle: wall clock
-      } else {
-        s.rig->step(s.rig->options().step_s);  // answer SDO/NMT promptly
-        continue;
+    bool any = false, all = true;
+    for (std::size_t b = 0; b < served.size(); ++b) {
+      pending[b] += served[b].queue->pull(served[b].rig->now_ns());
+      any = any || pending[b] > 0;
+      all = all && pending[b] > 0;
+    }
+    if (any) {
+      if (first_pending_wall < 0) first_pending_wall = wall;
+      if (!all && wall - first_pending_wall < kBusWaitNs) continue;  // the other bus' SYNC
+      if (!all) ++late;
+      last_sync_wall = wall;
+      int k = 0;  // whole cycles every bus has (at least one: the late case)
+      for (int p : pending)
+        if (p > 0) k = k == 0 ? p : std::min(k, p);
+      if (!all) k = 1;
+      for (int c = 0; c < k; ++c) {
+        // Each rig cycle answers its own SYNC with the state after the previous cycle.
+        for (std::size_t b = 0; b < served.size(); ++b)
+          served[b].queue->allow_syncs(pending[b] > 0 ? 1 : -1);
+        configured->step(cycle);
+        for (int& p : pending) p = std::max(0, p - 1);
+        after_step();
+        ++cycles;
       }
-      print_new_faults(s, args.quiet);
-      if (args.drive_states) print_drive_states(s);
+      // SYNCs still queued wait for their cycle; frames of a bus without one flow.
+      for (std::size_t b = 0; b < served.size(); ++b)
+        served[b].queue->allow_syncs(pending[b] > 0 ? 0 : -1);
+      first_pending_wall = -1;
+      for (int p : pending)
+        if (p > 0) first_pending_wall = wall;
+    } else if (wall - last_sync_wall < kSyncLockNs) {
+      continue;  // cyclic operation: the rig waits for the next SYNC, however late it is
+    } else if (wall - last_step_wall >= period_ns) {
+      configured->step(static_cast<double>(wall - last_step_wall) *
+                       1e-9);  // no master cycle: wall clock
+      after_step();
+    } else {
+      configured->step(configured->config().step_s);  // answer SDO/NMT promptly
+      continue;
     }
     if (wall - last_step_wall >= period_ns) last_step_wall = wall;
-    ++cycles;
   }
   for (ServedBus& s : served) print_new_faults(s, args.quiet);
-  std::fprintf(stderr, "jointsim: stopped at t=%.3f s after %llu cycles (%llu overruns)\n",
+  // The arm's true joint angles where it stopped (the plant's, not an encoder's): what a move
+  // really reached (the process tests read this line).
+  if (const rig::ArmAxes* arm = configured->arm()) {
+    std::string q;
+    for (Eigen::Index j = 0; j < arm->state().q.size(); ++j) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%s%.9g", j ? "," : "", arm->state().q[j]);
+      q += v;
+    }
+    std::fprintf(stderr, "jointsim: true joint positions %s\n", q.c_str());
+  }
+  std::fprintf(stderr,
+               "jointsim: stopped at t=%.3f s after %llu cycles (%llu overruns, %llu late: "
+               "stepped without every bus' SYNC)\n",
                rig_time(), static_cast<unsigned long long>(cycles),
-               static_cast<unsigned long long>(overruns));
+               static_cast<unsigned long long>(overruns), static_cast<unsigned long long>(late));
   return 0;
 }

@@ -35,6 +35,7 @@ target_sources(jointctl PRIVATE
   commission_command.cpp
   tune_command.cpp
   plot_command.cpp
+  step_command.cpp
 )
 target_include_directories(jointctl PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(jointctl PRIVATE

@@ -147,6 +147,23 @@ constexpr Command kCommands[] = {
      "  matplotlib (python3-matplotlib) draws one row per joint on a shared time axis;\n"
      "  default output FILE.png. JOINTD_PYTHON names another python3.\n"
      "  exit status: 0 drawn, 1 drawing failed, 2 usage error, bad file or no matplotlib\n"},
+    {"step", "a step on one joint: rise, overshoot, settling, period, omega0/xi vs the model",
+     run_step,
+     "usage: jointctl step --joint J --amplitude A [--mode position|velocity] [--duration S]\n"
+     "                     [--output FILE.csv|FILE.mcap] [--robot FILE|NAME] [--json]\n"
+     "                     [--controller NAME] [--dds-domain N] [--timeout S]\n"
+     "  On an enabled arm at rest: the controller steps joint J's setpoint by A (rad or m; with\n"
+     "  --mode velocity its velocity setpoint by A per s, held --duration, then a jerk-limited\n"
+     "  stop) past the planner, every supervision on. A is at most half the joint's\n"
+     "  following-error limit at rest (velocity: half its velocity limit); where the step ends\n"
+     "  must be inside the limits. The recorder's samples over --duration S (default 2, velocity\n"
+     "  0.5) give rise time (10-90 %), overshoot, settling time (2 %), steady-state error, the\n"
+     "  period and the omega0/xi they imply, printed beside what the axis' model predicts at\n"
+     "  this pose (DC: omega0 (4-24), xi (4-25); hydraulic: (4-37) from omega_h, zeta_h, K_v)\n"
+     "  from --robot (default: the shipped robot of the controller's name). --output keeps the\n"
+     "  record; --json prints one object instead of the table.\n"
+     "  exit status: 0 measured, 1 refused (the reason printed), faulted or too short,\n"
+     "  2 usage error or no jointd answered\n"},
     {"tune", "gains from the book's models: each axis' loop now and for a wanted omega0/xi",
      run_tune,
      "usage: jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N]\n"

@@ -62,6 +62,8 @@ int run_jog(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 // The per-cycle recorder (record_command.cpp) and its plot (plot_command.cpp).
 int run_record(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_plot(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+// The step test (step_command.cpp): a step on one joint, recorded, measured, beside the model.
+int run_step(Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 // All commands, in the order `jointctl --help` lists them.
 std::span<const Command> commands();

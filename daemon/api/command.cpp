@@ -22,6 +22,8 @@ std::string_view to_string(CommandKind k) {
       return "home";
     case CommandKind::kSetParams:
       return "set_param";
+    case CommandKind::kStep:
+      return "step";
   }
   return "unknown";
 }
@@ -52,6 +54,12 @@ std::string_view to_string(AckCode c) {
       return "invalid_parameter";
     case AckCode::kMoving:
       return "moving";
+    case AckCode::kNotAtRest:
+      return "not_at_rest";
+    case AckCode::kStepTooLarge:
+      return "step_too_large";
+    case AckCode::kStepOutsideLimits:
+      return "step_outside_limits";
   }
   return "unknown";
 }

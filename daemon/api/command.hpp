@@ -25,10 +25,15 @@ enum class CommandKind : std::uint8_t {
   kHome,        // kActive at rest: home the drives that need it, one after another
   kSetParams,   // a live parameter change, checked off the loop (daemon/params), applied
                 // between two cycles; queued by Controller::submit_change only
+  kStep,        // kActive at rest: one joint's setpoint stepped past the planner (step test)
 };
 std::string_view to_string(CommandKind k);
 
 enum class SyncMode : std::uint8_t { kTime, kPhase, kNone };
+
+// kStep: what steps — the joint's position setpoint (held there), or its velocity setpoint
+// (held for step_duration, the position integrating it; then a jerk-limited stop).
+enum class StepMode : std::uint8_t { kPosition, kVelocity };
 
 struct Command {
   std::uint64_t id = 0;  // chosen by the client; echoed in the ack
@@ -41,6 +46,12 @@ struct Command {
   SyncMode synchronization = SyncMode::kTime;
   int waypoint_count = 0;  // kMoveJoints: passed through without stopping, in order
   std::array<JointArray, kMaxWaypoints> waypoints{};
+  // kStep (jointctl step): every supervision stays on; the bridge bounds the amplitude
+  // (command_check.hpp), the loop checks rest and the step's end against the limits.
+  int step_joint = -1;            // index
+  double step_amplitude = 0.0;    // rad (m), or rad/s (m/s) for StepMode::kVelocity
+  StepMode step_mode = StepMode::kPosition;
+  double step_duration = 0.0;     // s: the step's window (velocity: how long it is held)
 };
 
 enum class AckCode : std::uint8_t {
@@ -57,6 +68,9 @@ enum class AckCode : std::uint8_t {
   kInvalidParameter,   // a live parameter change refused by its checks (text: the sentence)
   kMoving,             // a parameter that may change only at rest, while the arm moves (value:
                        // the parameter's index, ControllerInfo.param_names)
+  kNotAtRest,          // a step while a joint still moves (joint, value = its speed)
+  kStepTooLarge,       // a step's amplitude above its bound (joint, value = the amplitude)
+  kStepOutsideLimits,  // where the step ends is outside the joint's limits (joint, value)
 };
 std::string_view to_string(AckCode c);
 

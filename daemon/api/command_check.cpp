@@ -30,6 +30,10 @@ enum Quantity : std::uint8_t {
   kWaypoint,
   kCoupledTarget,    // joint = the coupled limit's index
   kCoupledWaypoint,  // joint = the coupled limit's index, state = the waypoint
+  kStepJoint,        // value = the joint number given (from 1)
+  kStepAmplitude,
+  kStepMode,
+  kStepDuration,
 };
 
 std::optional<CommandAck> check_coupled(const Command& c, const JointArray& q,
@@ -71,7 +75,35 @@ double coupled_value(const CoupledLimitInfo& c, const JointArray& q) {
   return v;
 }
 
+double step_bound(const ControllerInfo& info, int j, StepMode mode) {
+  const auto k = static_cast<std::size_t>(j);
+  if (mode == StepMode::kVelocity) return kStepFraction * info.max_velocity.at(k);
+  return kStepFraction * (k < info.min_following_error.size() ? info.min_following_error[k] : 0.0);
+}
+
+namespace {
+
+std::optional<CommandAck> check_step(const Command& c, const ControllerInfo& info) {
+  const int n = static_cast<int>(info.joint_names.size());
+  if (c.step_joint < 0 || c.step_joint >= n)
+    return refuse(c, AckCode::kBadShape, -1, c.step_joint + 1, kStepJoint);
+  if (c.step_mode != StepMode::kPosition && c.step_mode != StepMode::kVelocity)
+    return refuse(c, AckCode::kBadShape, c.step_joint, static_cast<double>(c.step_mode),
+                  kStepMode);
+  if (!std::isfinite(c.step_amplitude) || c.step_amplitude == 0.0)
+    return refuse(c, AckCode::kBadShape, c.step_joint, c.step_amplitude, kStepAmplitude);
+  if (!(c.step_duration > 0.0 && c.step_duration <= kMaxStepDuration))
+    return refuse(c, AckCode::kBadShape, c.step_joint, c.step_duration, kStepDuration);
+  if (std::abs(c.step_amplitude) > step_bound(info, c.step_joint, c.step_mode))
+    return refuse(c, AckCode::kStepTooLarge, c.step_joint, c.step_amplitude,
+                  static_cast<std::uint8_t>(c.step_mode));
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& info) {
+  if (c.kind == CommandKind::kStep) return check_step(c, info);
   const bool needs_joints = c.kind == CommandKind::kMoveJoints || c.kind == CommandKind::kJog;
   if (!needs_joints) return std::nullopt;
   const int n = static_cast<int>(info.joint_names.size());
@@ -164,6 +196,34 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
         return buf;
       }
       return "the planned path leaves a coupled limit";
+    case AckCode::kNotAtRest:
+      if (!has_joint) return "the arm is moving: a step starts from rest (wait, or stop first)";
+      std::snprintf(buf, sizeof buf,
+                    "%s still moves (%.3g per s): a step starts from rest (wait, or stop first)",
+                    joint(a.joint).c_str(), a.value);
+      return buf;
+    case AckCode::kStepTooLarge: {
+      const auto mode = static_cast<StepMode>(a.detail);
+      if (!has_joint) return std::string(to_string(a.code));
+      if (mode == StepMode::kVelocity)
+        std::snprintf(buf, sizeof buf,
+                      "%s: velocity step %.6g above %.6g, half the joint's velocity limit %.6g",
+                      joint(a.joint).c_str(), a.value, step_bound(info, a.joint, mode),
+                      info.max_velocity[a.joint]);
+      else
+        std::snprintf(buf, sizeof buf,
+                      "%s: step %.6g above %.6g, half the following-error limit at rest %.6g "
+                      "(safety: min_following_error)",
+                      joint(a.joint).c_str(), a.value, step_bound(info, a.joint, mode),
+                      2.0 * step_bound(info, a.joint, mode));
+      return buf;
+    }
+    case AckCode::kStepOutsideLimits:
+      if (!has_joint) return std::string(to_string(a.code));
+      std::snprintf(buf, sizeof buf, "%s: the step would end at %.6g, outside [%.6g, %.6g]",
+                    joint(a.joint).c_str(), a.value, info.position_min[a.joint],
+                    info.position_max[a.joint]);
+      return buf;
     case AckCode::kBadShape:
     case AckCode::kOutsideLimits:
       break;
@@ -213,6 +273,22 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
                     what.c_str(), l.name.c_str(), a.value, l.min, l.max);
       return buf;
     }
+    case kStepJoint:
+      std::snprintf(buf, sizeof buf, "step: joint %.0f outside 1..%zu", a.value,
+                    info.joint_names.size());
+      return buf;
+    case kStepAmplitude:
+      std::snprintf(buf, sizeof buf, "%s: step amplitude %.6g: expected a finite number, not 0",
+                    joint(a.joint).c_str(), a.value);
+      return buf;
+    case kStepMode:
+      std::snprintf(buf, sizeof buf, "step mode %.0f unknown (known: 0 position, 1 velocity)",
+                    a.value);
+      return buf;
+    case kStepDuration:
+      std::snprintf(buf, sizeof buf, "step duration %.6g s outside (0, %.6g]", a.value,
+                    kMaxStepDuration);
+      return buf;
     default:
       break;
   }

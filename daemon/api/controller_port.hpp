@@ -33,6 +33,9 @@ struct ControllerInfo {
   // Per motor, the CiA device profile of its drive (402, or 408 for a valve): what a drive's
   // device-specific EMCY code means (event.cpp). Not carried over DDS (like coupled_limits).
   std::vector<std::uint16_t> motor_profiles;
+  // Per joint, the following-error limit at rest (safety min_following_error): a position
+  // step's bound (command_check.hpp). Not carried over DDS.
+  std::vector<double> min_following_error;
   double cycle_period_s = 0.004;
   // The live parameters' names (daemon/params/param_table.hpp), by index: what an event or a
   // refusal about parameter k names.

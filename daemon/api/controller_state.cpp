@@ -36,6 +36,8 @@ std::string_view to_string(MotionState s) {
       return "stopping";
     case MotionState::kHoming:
       return "homing";
+    case MotionState::kStepping:
+      return "stepping";
   }
   return "unknown";
 }

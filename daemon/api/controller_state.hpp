@@ -33,6 +33,7 @@ enum class MotionState : std::uint8_t {
   kJogging,   // following a velocity target
   kStopping,  // braking to rest with the jerk limits
   kHoming,    // the drives that need it search their home, one after another
+  kStepping,  // a step test: one joint's setpoint stepped past the planner (Command kStep)
 };
 std::string_view to_string(MotionState s);
 

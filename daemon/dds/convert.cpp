@@ -207,6 +207,12 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
       m.waypoints().push_back(std::move(wp));
     }
   }
+  if (c.kind == CommandKind::kStep) {
+    m.step_joint(c.step_joint);
+    m.step_amplitude(c.step_amplitude);
+    m.step_mode(static_cast<std::uint8_t>(c.step_mode));
+    m.step_duration(c.step_duration);
+  }
   return m;
 }
 
@@ -231,11 +237,11 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
   // set_param (8) is no Command for the ring: the bridge hands its name and value to
   // ControllerPort::set_parameter before it decodes anything else.
-  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kHome))
+  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kStep))
     return refuse(m,
                   "unknown command kind " + std::to_string(m.kind()) +
                       " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
-                      "6 reset_fault, 7 home, 8 set_param)",
+                      "6 reset_fault, 7 home, 8 set_param, 9 step)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
   const std::string name(daemon::to_string(kind));
@@ -286,6 +292,12 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
     c.has_velocities = true;
     c.dofs = static_cast<int>(n);
   } else {
+    if (kind == CommandKind::kStep) {
+      c.step_joint = m.step_joint();
+      c.step_amplitude = m.step_amplitude();
+      c.step_mode = static_cast<daemon::StepMode>(m.step_mode());
+      c.step_duration = m.step_duration();
+    }
     if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())
       return refuse(m, name + " takes no joint values (got " +
                            std::to_string(m.positions().size()) + " positions, " +

@@ -1,5 +1,6 @@
 #include "rig/sim/configured_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,6 +35,17 @@ bool drives_cover_arm(const RigConfig& c, const kin::Model& m,
 }
 
 }  // namespace
+
+void ConfiguredRig::step(double dt) {
+  if (rigs_.size() == 1) {
+    rigs_[0]->step(dt);
+    return;
+  }
+  const double sub = config_.step_s;
+  const auto n = std::max<std::int64_t>(1, std::llround(dt / sub));
+  for (std::int64_t i = 0; i < n; ++i)
+    for (auto& r : rigs_) r->step(sub);
+}
 
 double ConfiguredRig::cycle() const {
   return config_.canopen.cycle_rate_hz > 0 ? 1.0 / config_.canopen.cycle_rate_hz : 0.002;

@@ -39,6 +39,11 @@ class ConfiguredRig {
 
   std::size_t bus_count() const { return rigs_.size(); }
   Rig& rig(std::size_t b) { return *rigs_[b]; }
+  // Advances every bus' rig by dt. An arm split over buses (puma560_1khz): the rigs take their
+  // substeps in turn, so the drives on every bus act on the shared arm plant within one substep
+  // of each other (stepping one bus' rig a whole period while the other's waits would let the
+  // arm move that long on the other drives' stale torques).
+  void step(double dt);
   const RigConfig& config() const { return config_; }
   // 1 / canopen.cycle_rate (0.002 when the file gives none).
   double cycle() const;

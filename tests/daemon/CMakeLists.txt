@@ -6,6 +6,9 @@ jointd_test(test_valve_axis valve_axis_test.cpp LIBS jointd_controller jointd_in
 # Every fault kind x PUMA 560 / YG-1 on the rig (docs/safety.md, the fault matrix).
 jointd_test(test_controller_fault_matrix controller_fault_matrix_test.cpp LIBS jointd_controller
   jointd_in_process_rig)
+# The step test (CommandKind::kStep) on the rig's DC axis against (4-24)/(4-25).
+jointd_test(test_controller_step controller_step_test.cpp LIBS jointd_controller
+  jointd_in_process_rig jointd_servo_gains)
 # Runs the programs: needs jointd, jointsim and jointctl built first.
 jointd_test(test_jointd_process jointd_process_test.cpp
   ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_tools_core jointd_dds_commands)

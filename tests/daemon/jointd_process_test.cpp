@@ -637,3 +637,122 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
 
 }  // namespace
 }  // namespace jointd::test
+
+namespace jointd::test {
+namespace {
+
+// A shipped arm's file with its buses on free UDP ports (jointd's end as the file says;
+// jointsim serves the mirror of each).
+std::string on_free_ports(const std::string& robot) {
+  std::ifstream in(std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + robot + ".yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::regex uri(R"(uri: udp://127\.0\.0\.1:\d+\?local=\d+)");
+  std::string out;
+  std::sregex_iterator it(text.begin(), text.end(), uri), end;
+  std::size_t at = 0;
+  for (; it != end; ++it) {
+    out += text.substr(at, static_cast<std::size_t>(it->position()) - at);
+    const int sim = free_udp_port(), jd = free_udp_port();
+    out += "uri: udp://127.0.0.1:" + std::to_string(sim) + "?local=" + std::to_string(jd);
+    at = static_cast<std::size_t>(it->position() + it->length());
+  }
+  out += text.substr(at);
+  const std::string file = std::string(JOINTD_BINARY_DIR) + "/jointsim-" + robot + "-" +
+                           std::to_string(getpid()) + ".yaml";
+  std::ofstream(file) << out;
+  return file;
+}
+
+// The numbers after `key` on the line that has it ("1,2,3" or "12 overruns").
+std::vector<double> numbers_after(const std::string& text, const std::string& key) {
+  std::vector<double> v;
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return v;
+  std::istringstream line(text.substr(at + key.size(), text.find('\n', at) - at - key.size()));
+  std::string item;
+  while (std::getline(line, item, ',')) v.push_back(std::stod(item));
+  return v;
+}
+
+struct UdpArm {
+  const char* robot;
+  bool realtime;  // jointsim paced by its own clock, else locked to the SYNCs
+};
+
+class ServedOverUdp : public ::testing::TestWithParam<UdpArm> {};
+
+// The PUMA 560 at 250 Hz on one bus and at 1 kHz on two (puma560_1khz: three drives each),
+// served by jointsim over UDP: a move ends on the target in the rig's TRUE joint angles (the
+// plant's, printed by jointsim when it stops) as closely at 1 kHz as at 250 Hz. Every wait is
+// for a fact: jointsim ready, jointd's real-time thread, the move's end, the arm at rest.
+TEST_P(ServedOverUdp, AMoveEndsOnTheTargetInTheRigsTrueAngles) {
+  const UdpArm p = GetParam();
+  const int domain = domain_for(1);
+  const std::string file = on_free_ports(p.robot);
+  Child sim, jd;
+  std::vector<std::string> sim_args{kBin + "jointsim", "--config", file};
+  if (p.realtime) sim_args.push_back("--realtime");
+  ASSERT_TRUE(sim.start(sim_args));
+  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+  // A name of its own: the other tests of this domain range may run a PUMA at the same time.
+  const std::string name = std::string(p.robot) + "-udp-" + std::to_string(getpid());
+  ASSERT_TRUE(jd.start({kBin + "jointd", "--config", file, "--dds-domain", std::to_string(domain),
+                        "--name", name, "--rt-priority", test::kLoopPriority}));
+  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  RunResult r = jointctl({"enable", "--timeout", "10", "--controller", name}, domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const std::vector<double> target{0.3, -0.2, 0.25, 0.1, -0.1, 0.2};
+  r = jointctl({"move", "--positions", "0.3,-0.2,0.25,0.1,-0.1,0.2", "--speed-scale", "0.5",
+                "--wait", "--timeout", "20", "--controller", name},
+               domain);
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  // At rest on the target: every joint's following error below 0.1 mrad in one snapshot.
+  {
+    dds::ParticipantOptions o;
+    o.domain_id = domain;
+    o.controller = name;
+    tools::DdsClient client(o);
+    const auto deadline = tools::Clock::now() + std::chrono::seconds(20);
+    jointd_msgs::Status s;
+    bool rest = false;
+    while (!rest && client.next_status(s, deadline)) {
+      rest = s.joints().size() == 6;
+      for (const auto& j : s.joints())
+        rest = rest && std::abs(j.following_error()) < 1e-4 && std::abs(j.velocity()) < 1e-3;
+    }
+    ASSERT_TRUE(rest) << "the arm did not come to rest";
+  }
+  kill(sim.pid, SIGTERM);
+  ASSERT_EQ(sim.wait_exit(10), 0) << sim.err;
+  const std::vector<double> truth = numbers_after(sim.err, "jointsim: true joint positions ");
+  ASSERT_EQ(truth.size(), 6u) << sim.err;
+  double worst = 0;
+  for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(truth[j] - target[j]));
+  kill(jd.pid, SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  // What the cycles were: jointsim's late (a bus' SYNC missing), jointd's overruns and latency.
+  const std::size_t at = jd.err.find("stopped after");
+  const std::size_t sim_at = sim.err.find("jointsim: stopped");
+  std::printf("%s %s: true end error %.3g rad; %s; %s\n", p.robot,
+              p.realtime ? "realtime" : "virtual time", worst,
+              at == std::string::npos ? "?" : jd.err.substr(at, jd.err.find('\n', at) - at).c_str(),
+              sim_at == std::string::npos
+                  ? "?"
+                  : sim.err.substr(sim_at, sim.err.find('\n', sim_at) - sim_at).c_str());
+  EXPECT_LT(worst, 1e-3) << "the rig's true angles off the target";
+  std::remove(file.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Puma, ServedOverUdp,
+    ::testing::Values(UdpArm{"puma560", false}, UdpArm{"puma560_1khz", false},
+                      UdpArm{"puma560_1khz", true}),
+    [](const auto& i) {
+      return std::string(i.param.robot == std::string("puma560") ? "At250Hz" : "At1kHz") +
+             (i.param.realtime ? "Realtime" : "VirtualTime");
+    });
+
+}  // namespace
+}  // namespace jointd::test

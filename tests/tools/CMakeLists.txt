@@ -69,3 +69,10 @@ jointd_test(test_param_command param_command_test.cpp
 add_dependencies(test_param_command jointd jointctl)
 target_compile_definitions(test_param_command PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
+
+# jointctl step against jointd on its in-process rig (the DC axis against (4-24)/(4-25)).
+jointd_test(test_step_command step_command_test.cpp
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+add_dependencies(test_step_command jointd jointctl)
+target_compile_definitions(test_step_command PRIVATE
+  JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
