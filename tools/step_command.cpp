@@ -179,11 +179,18 @@ void print_text(std::ostream& out, const std::string& label, const json::Value& 
 
 int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
+  // The robot file first: an unreadable one is the error to report, whatever else is missing.
+  const std::optional<std::string> robot = args.option("--robot");
+  std::optional<std::string> robot_path;
+  if (robot) {
+    robot_path = config::resolve_robot_path(*robot);
+    if (!std::filesystem::exists(*robot_path))
+      throw UsageError("--robot: '" + *robot + "' is neither a shipped robot nor a readable file");
+  }
   const std::string joint_text = args.required_option("--joint");
   const double amplitude = args.number_option("--amplitude", NAN);
   const std::string mode_text = args.option("--mode").value_or("position");
   const std::optional<std::string> output = args.option("--output");
-  const std::optional<std::string> robot = args.option("--robot");
   const bool as_json = args.flag("--json");
   daemon::StepMode mode = daemon::StepMode::kPosition;
   if (mode_text == "velocity")
@@ -200,13 +207,6 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
                      "], found " + fmt(duration));
   if (output && !is_record_extension(*output))
     throw UsageError("--output " + *output + ": the format comes from the extension, .csv or .mcap");
-  std::optional<std::string> robot_path;
-  if (robot) {
-    robot_path = config::resolve_robot_path(*robot);
-    if (!std::filesystem::exists(*robot_path))
-      throw UsageError("--robot: '" + *robot + "' is neither a shipped robot nor a readable file");
-  }
-
   int status = 0;
   const std::unique_ptr<DdsClient> connected = connect(o, true, "step", out, err, status);
   if (!connected) return status;

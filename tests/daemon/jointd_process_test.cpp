@@ -655,7 +655,11 @@ std::string on_free_ports(const std::string& robot) {
   for (; it != end; ++it) {
     out += text.substr(at, static_cast<std::size_t>(it->position()) - at);
     const int sim = free_udp_port(), jd = free_udp_port();
-    out += "uri: udp://127.0.0.1:" + std::to_string(sim) + "?local=" + std::to_string(jd);
+    // Across processes on these shared cores a wake-up can be a few ms late: the move's
+    // accuracy is what is tested here, not the TPDO timeout (3 SYNCs = 3 ms at 1 kHz), so the
+    // bus allows 25 SYNCs as the interop test does (a 2.7 ms late wake faulted the 1 kHz run).
+    out += "uri: udp://127.0.0.1:" + std::to_string(sim) + "?local=" + std::to_string(jd) +
+           "\n      tpdo_timeout_syncs: 25";
     at = static_cast<std::size_t>(it->position() + it->length());
   }
   out += text.substr(at);
