@@ -87,12 +87,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
         info_.position_max[static_cast<std::size_t>(j)];
   }
   set_limits(input_, 1.0);
-  path_stop_limits_.dofs = n;
-  for (int j = 0; j < n; ++j) {
-    const kin::JointLimits& l = config_.robot.joints[static_cast<std::size_t>(j)].limits;
-    path_stop_limits_.max_acceleration[static_cast<std::size_t>(j)] = l.acceleration;
-    path_stop_limits_.max_jerk[static_cast<std::size_t>(j)] = l.jerk;
-  }
+  set_path_stop_limits();
   for (int m = 0; m < n; ++m) set_homed(m, true);
   for (int m : config_.homing_order) set_homed(m, false);
   for (VectorJ& q : q_history_) q.setZero(n);
@@ -527,6 +522,16 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
   }
 }
 
+void Controller::set_path_stop_limits() {
+  path_stop_limits_.dofs = config_.robot.nq;
+  for (int j = 0; j < config_.robot.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const kin::JointLimits& l = config_.robot.joints[k].limits;
+    path_stop_limits_.max_acceleration[k] = l.acceleration;
+    path_stop_limits_.max_jerk[k] = l.jerk;
+  }
+}
+
 void Controller::set_params(const Command& c, std::int64_t now_ns) {
   const ParamChange& change = param_change_;
   const bool moving = motion_ != MotionState::kIdle || state_ == ControllerState::kStopping;
@@ -540,12 +545,7 @@ void Controller::set_params(const Command& c, std::int64_t now_ns) {
   supervisor_.min_following_error = s.min_following_error;
   supervisor_.max_velocity = s.max_velocity;
   supervisor_.max_step = s.max_step;
-  for (int j = 0; j < config_.robot.nq; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    const kin::JointLimits& l = config_.robot.joints[k].limits;
-    path_stop_limits_.max_acceleration[k] = l.acceleration;
-    path_stop_limits_.max_jerk[k] = l.jerk;
-  }
+  set_path_stop_limits();
   Event e;
   e.stamp_ns = now_ns;
   e.kind = EventKind::kParamChanged;

@@ -113,6 +113,7 @@ class Controller final : public ControllerPort {
   // The planner limits of `in`: the file's velocity, acceleration and jerk, times speed_scale.
   void set_limits(control::planner::InputParameter& in, double speed_scale) const;
   void set_params(const Command& c, std::int64_t now_ns);  // kSetParams
+  void set_path_stop_limits();  // from the joints' acceleration and jerk limits (no allocation)
   // A stop that keeps to the planned path (path_stop.hpp); then_disable: inactive once at rest.
   void start_path_stop(bool then_disable);
   // Each joint braked on its own (velocity interface): a jog reaching a limit.
