@@ -51,37 +51,6 @@ std::string format(double v) {
   return buf;
 }
 
-// The robot file's key path of a live parameter (param_table.hpp's names), and for a per-joint
-// safety value, the joint: safety.following_error holds one value or one per joint.
-struct FileKey {
-  std::vector<std::string> path;
-  int joint = -1;  // a per-joint safety key
-};
-
-FileKey file_key(const daemon::ParamSpec& p, const daemon::ControllerConfig& c) {
-  using K = daemon::ParamSpec::Kind;
-  FileKey k;
-  std::vector<std::string> parts;
-  std::stringstream s(p.name);
-  for (std::string w; std::getline(s, w, '.');) parts.push_back(w);
-  switch (p.kind) {
-    case K::kFollowingError:
-    case K::kMinFollowingError:
-      k.path = {"safety", parts[1]};
-      k.joint = p.index;
-      break;
-    case K::kVelocity:
-    case K::kAcceleration:
-    case K::kJerk:
-      k.path = {"joints", "[name=" + c.robot.joints[static_cast<std::size_t>(p.index)].name + "]",
-                "limits", parts.back()};
-      break;
-    default:
-      k.path = parts;
-  }
-  return k;
-}
-
 int save(const DdsCommandOptions& o, const std::string& output, std::optional<std::string> from,
          std::ostream& out, std::ostream& err) {
   int status = 0;
@@ -123,8 +92,9 @@ int save(const DdsCommandOptions& o, const std::string& output, std::optional<st
       return 1;
     }
     const daemon::Tunables in_file = daemon::tunables_of(c);
+    const std::vector<daemon::ParamSpec> table = daemon::param_table(c);
     std::map<std::string, config::YamlEdit> edits;  // per file key
-    for (const daemon::ParamSpec& p : daemon::param_table(c)) {
+    for (const daemon::ParamSpec& p : table) {
       const auto it = now.find(p.name);
       if (it == now.end()) {
         err << "jointctl param save: " << p.name << " is in " << original
@@ -141,21 +111,20 @@ int save(const DdsCommandOptions& o, const std::string& output, std::optional<st
         line["to"] = it->second;
         out << json::dump(line) << '\n';
       }
-      const FileKey key = file_key(p, c);
-      if (key.joint < 0) {
-        edits[p.name] = {key.path, format(it->second)};
+      if (!p.file_per_joint) {
+        edits[p.name] = {p.file_path, format(it->second)};
         continue;
       }
       // One value per joint, written whole: a single number when they are all equal.
       std::vector<double> v;
-      for (const daemon::ParamSpec& q : daemon::param_table(c))
+      for (const daemon::ParamSpec& q : table)
         if (q.kind == p.kind) v.push_back(now[q.name]);
       bool same = true;
       for (double x : v) same = same && x == v.front();
       std::string text_value = same ? format(v.front()) : "[";
       for (std::size_t j = 0; !same && j < v.size(); ++j)
         text_value += (j ? ", " : "") + format(v[j]) + (j + 1 == v.size() ? "]" : "");
-      edits[key.path[0] + "." + key.path[1]] = {key.path, text_value};
+      edits[p.file_path[0] + "." + p.file_path[1]] = {p.file_path, text_value};
     }
     if (edits.empty()) {
       if (round == 0 && !write()) return 1;  // nothing changed: FILE is the file's copy

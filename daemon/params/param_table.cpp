@@ -1,5 +1,8 @@
 #include "daemon/params/param_table.hpp"
 
+#include <tuple>
+#include <utility>
+
 #include "config/robot_loader.hpp"
 
 namespace jointd::daemon {
@@ -15,20 +18,25 @@ std::vector<ParamSpec> param_table(const ControllerConfig& c) {
     const DriveBinding& d = c.drives[mk];
     const std::string drive = c.canopen.buses[d.bus].nodes[d.node].name;
     for (const control::PidKey& k : control::kPidKeys)
-      t.push_back({"controller.pid." + drive + "." + k.name, K::kPid, m, &k, "", false});
+      t.push_back({"controller.pid." + drive + "." + k.name, K::kPid, m, &k, "", false,
+                   {"controller", "pid", drive, k.name}});
   }
-  t.push_back({"controller.feedforward", K::kFeedforward, -1, nullptr, "", false});
-  t.push_back({"controller.speed_override", K::kSpeedOverride, -1, nullptr, "", false});
+  t.push_back({"controller.feedforward", K::kFeedforward, -1, nullptr, "", false,
+               {"controller", "feedforward"}});
+  t.push_back({"controller.speed_override", K::kSpeedOverride, -1, nullptr, "", false,
+               {"controller", "speed_override"}});
   for (int j = 0; j < n; ++j) {
     const kin::Joint& joint = c.robot.joints[static_cast<std::size_t>(j)];
     const std::string u = joint.type == kin::JointType::kRevolute ? "rad" : "m";
-    t.push_back({"safety.following_error." + joint.name, K::kFollowingError, j, nullptr, u, true});
-    t.push_back(
-        {"safety.min_following_error." + joint.name, K::kMinFollowingError, j, nullptr, u, true});
-    const std::string limits = "joints." + joint.name + ".limits.";
-    t.push_back({limits + "velocity", K::kVelocity, j, nullptr, u + "/s", true});
-    t.push_back({limits + "acceleration", K::kAcceleration, j, nullptr, u + "/s^2", true});
-    t.push_back({limits + "jerk", K::kJerk, j, nullptr, u + "/s^3", true});
+    for (const auto& [key, kind] : {std::pair{"following_error", K::kFollowingError},
+                                    std::pair{"min_following_error", K::kMinFollowingError}})
+      t.push_back({std::string("safety.") + key + "." + joint.name, kind, j, nullptr, u, true,
+                   {"safety", key}, true});
+    for (const auto& [key, kind, unit] :
+         {std::tuple{"velocity", K::kVelocity, "/s"}, std::tuple{"acceleration", K::kAcceleration, "/s^2"},
+          std::tuple{"jerk", K::kJerk, "/s^3"}})
+      t.push_back({"joints." + joint.name + ".limits." + key, kind, j, nullptr, u + unit, true,
+                   {"joints", "[name=" + joint.name + "]", "limits", key}});
   }
   return t;
 }

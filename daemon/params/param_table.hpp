@@ -35,6 +35,11 @@ struct ParamSpec {
   // Refused while the arm moves: the motion under way was planned and is supervised with the
   // old limits. Gains, the feed-forward fraction and the override may change at any time.
   bool at_rest_only = false;
+  // Where it stands in the robot file (config/yaml_edit paths; "[name=j1]" picks a joint), for
+  // `jointctl param save`. file_per_joint: the key holds one value for every joint, or a list of
+  // one per joint (safety.following_error), not this parameter alone.
+  std::vector<std::string> file_path;
+  bool file_per_joint = false;
 };
 
 std::vector<ParamSpec> param_table(const ControllerConfig& c);
