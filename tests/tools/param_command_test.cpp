@@ -92,7 +92,9 @@ TEST_F(ParamFixture, SetsChecksRefusesAndSaves) {
 
   // While moving, a limit is refused; at rest it is taken.
   ASSERT_EQ(jointctl({"enable"}).exit_status, 0);
-  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--speed-scale", "0.3"}).exit_status, 0);
+  // Slow (0.02 m/s, about 4 s): still moving when the next jointctl has found jointd (up to
+  // its 1 s discovery mode).
+  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--speed-scale", "0.05"}).exit_status, 0);
   r = jointctl({"param", "set", "safety.following_error.reach", "0.03"});
   EXPECT_EQ(r.exit_status, 1) << r.out;
   EXPECT_NE(r.out.find("\"code\":\"moving\""), std::string::npos) << r.out;
