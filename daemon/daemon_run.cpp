@@ -173,6 +173,9 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       dds::BridgeOptions bo;
       bo.ack_observer = &journal;
       bo.wake = bell.get();
+      // The loop rings once per period: the bridge watches for the ring of a snapshot it is
+      // to publish instead of sleeping through it (BridgeOptions::loop_period).
+      bo.loop_period = std::chrono::nanoseconds(static_cast<std::int64_t>(config.period * 1e9));
       bo.recorder = cycle_recorder.get();
       bo.participant = participant;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
+#include <utility>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -21,6 +23,7 @@
 #include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/security.hpp"
 #include "daemon/dds/topics.hpp"
+#include "drivers/util/doorbell.hpp"
 #include "tools/json.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "idl/jointd_recordPubSubTypes.h"
@@ -32,8 +35,14 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
+// The participant's topic of that name, made (and its type registered) on first use: several
+// command channels share one.
 fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
                         fdds::TopicDataType* type) {
+  if (auto* existing = dynamic_cast<fdds::Topic*>(p.lookup_topicdescription(std::string(name)))) {
+    delete type;
+    return existing;
+  }
   fdds::TypeSupport ts(type);
   if (ts.register_type(&p) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("DDS: cannot register type " + ts.get_type_name());
@@ -58,6 +67,19 @@ bool take(fdds::DataReader* r, T& out, Clock::time_point deadline) {
     r->wait_for_unread_message(
         eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1'000'000'000),
                                        static_cast<std::uint32_t>(ns % 1'000'000'000)));
+  }
+}
+
+// Looks for a sample on `r` without sleeping until `until` (see kAckWatch).
+template <class T>
+bool take_watching(fdds::DataReader* r, T& out, Clock::time_point until) {
+  for (;;) {
+    fdds::SampleInfo si;
+    while (r->take_next_sample(&out, &si) == ReturnCode_t::RETCODE_OK) {
+      if (si.valid_data) return true;
+    }
+    if (Clock::now() >= until) return false;
+    for (int i = 0; i < 64; ++i) util::cpu_relax();  // the receive thread needs the reader's lock
   }
 }
 
@@ -93,6 +115,23 @@ struct DdsClient::Impl {
     return params;
   }
 
+  // The ack reader and the command writer in the partition of `sub` and `pub`.
+  std::pair<fdds::DataReader*, fdds::DataWriter*> command_endpoints(fdds::Subscriber* sub,
+                                                                    fdds::Publisher* pub) {
+    auto* ack_topic = make_topic(*participant, dds::kCommandAckTopic,
+                                 new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
+    auto* command_topic =
+        make_topic(*participant, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
+    // The ack reader before the command writer: the daemon then learns of it no later.
+    fdds::DataReader* r = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
+    fdds::DataWriter* w =
+        pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
+    // Refused acks and commands: the commands are what the user is refused.
+    if (!w) refused("write", dds::kCommandTopic);
+    if (!r) refused("read", dds::kCommandAckTopic);
+    return {r, w};
+  }
+
   // A refused endpoint: secured, that is the permissions' doing.
   [[noreturn]] void refused(const char* verb, std::string_view topic) const {
     if (options.security_dir.empty())
@@ -121,11 +160,10 @@ DdsClient::DdsClient(const dds::ParticipantOptions& options) : DdsClient(options
   open(options.controller, true);
 }
 
-std::vector<dds::ControllerPresence> DdsClient::wait_controllers(
-    Clock::time_point deadline, std::chrono::milliseconds window) {
-  std::vector<dds::ControllerPresence> all =
-      impl_->presence.wait_controllers(deadline, impl_->created + window);
-  // One per process (a starting jointd announces itself from two participants for a moment).
+namespace {
+
+// One per process (a starting jointd announces itself from two participants for a moment).
+std::vector<dds::ControllerPresence> one_per_process(std::vector<dds::ControllerPresence> all) {
   std::vector<dds::ControllerPresence> one;
   for (const dds::ControllerPresence& c : all) {
     const bool seen = std::any_of(one.begin(), one.end(), [&](const dds::ControllerPresence& o) {
@@ -135,6 +173,19 @@ std::vector<dds::ControllerPresence> DdsClient::wait_controllers(
   }
   return one;
 }
+
+}  // namespace
+
+std::vector<dds::ControllerPresence> DdsClient::wait_controllers(
+    Clock::time_point deadline, std::chrono::milliseconds window) {
+  return one_per_process(impl_->presence.wait_controllers(deadline, impl_->created + window));
+}
+
+std::vector<dds::ControllerPresence> DdsClient::controllers() const {
+  return one_per_process(impl_->presence.controllers());
+}
+
+Clock::time_point DdsClient::created() const { return impl_->created; }
 
 void DdsClient::open(const std::string& controller, bool commands) {
   // Secured, a refused endpoint is said once, as PermissionError, not in Fast DDS's log too.
@@ -151,33 +202,49 @@ void DdsClient::open(const std::string& controller, bool commands) {
   fdds::Publisher* pub = p.create_publisher(dds::publisher_qos(controller));
   if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");
   impl_->subscriber = sub;
-  if (commands) {
-    auto* ack_topic = make_topic(p, dds::kCommandAckTopic,
-                                 new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
-    // The ack reader before the command writer: the daemon then learns of it no later.
-    impl_->acks = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
-    if (!impl_->acks) {
-      // Refused acks and commands: the commands are what the user is refused.
-      auto* command_topic =
-          make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
-      if (!pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands)))
-        impl_->refused("write", dds::kCommandTopic);
-      impl_->refused("read", dds::kCommandAckTopic);
-    }
-  }
+  if (commands) std::tie(impl_->acks, impl_->commands) = impl_->command_endpoints(sub, pub);
   impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
   if (!impl_->info) impl_->refused("read", dds::kInfoTopic);
   impl_->status = sub->create_datareader(status_topic, dds::reader_qos(dds::TopicKind::kStreaming));
   if (!impl_->status) impl_->refused("read", dds::kStatusTopic);
   impl_->events = sub->create_datareader(events_topic, dds::reader_qos(dds::TopicKind::kEvents));
   if (!impl_->events) impl_->refused("read", dds::kEventsTopic);
-  if (commands) {
-    auto* command_topic =
-        make_topic(p, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
-    impl_->commands =
-        pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
-    if (!impl_->commands) impl_->refused("write", dds::kCommandTopic);
-  }
+}
+
+std::unique_ptr<CommandChannel> DdsClient::open_commands(const std::string& controller) {
+  std::optional<dds::FastDdsErrorLog> quiet;
+  if (!impl_->options.security_dir.empty()) quiet.emplace();
+  std::unique_ptr<CommandChannel> c(new CommandChannel());
+  c->controller_ = controller;
+  c->subscriber_ = impl_->participant->create_subscriber(dds::subscriber_qos(controller));
+  c->publisher_ = impl_->participant->create_publisher(dds::publisher_qos(controller));
+  if (c->subscriber_ == nullptr || c->publisher_ == nullptr)
+    throw std::runtime_error("DDS: cannot create endpoints");
+  std::tie(c->acks_, c->commands_) = impl_->command_endpoints(c->subscriber_, c->publisher_);
+  return c;
+}
+
+CommandChannel::~CommandChannel() = default;  // the endpoints go with the participant
+
+bool CommandChannel::matched() const {
+  fdds::PublicationMatchedStatus w;
+  fdds::SubscriptionMatchedStatus r;
+  commands_->get_publication_matched_status(w);
+  acks_->get_subscription_matched_status(r);
+  return w.current_count > 0 && r.current_count > 0;
+}
+
+void CommandChannel::send(const jointd_msgs::Command& command) {
+  jointd_msgs::Command copy = command;
+  commands_->write(&copy);
+}
+
+std::optional<jointd_msgs::CommandAck> CommandChannel::take_ack(std::uint64_t id) {
+  jointd_msgs::CommandAck a;
+  fdds::SampleInfo si;
+  while (acks_->take_next_sample(&a, &si) == ReturnCode_t::RETCODE_OK)
+    if (si.valid_data && a.id() == id) return a;
+  return std::nullopt;
 }
 
 std::string DdsClient::silence_hint() const {
@@ -248,6 +315,10 @@ bool DdsClient::next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadlin
 std::optional<jointd_msgs::CommandAck> DdsClient::wait_ack(std::uint64_t id,
                                                            Clock::time_point deadline) {
   jointd_msgs::CommandAck a;
+  const Clock::time_point watch_until = std::min(deadline, Clock::now() + kAckWatch);
+  while (take_watching(impl_->acks, a, watch_until)) {
+    if (a.id() == id) return a;
+  }
   while (next_ack(a, deadline)) {
     if (a.id() == id) return a;
   }
@@ -312,17 +383,22 @@ std::unique_ptr<DdsClient> connect(const DdsCommandOptions& o, bool commands,
   try {
     client->open(name, commands);
   } catch (const PermissionError& e) {
-    json::Value v = json::Value::object();
-    v["accepted"] = false;
-    v["code"] = "not_permitted";
-    v["reason"] = e.what();
-    v["error"] = e.what();
-    out << json::dump(v) << '\n' << std::flush;
-    err << "jointctl " << command << ": " << e.what() << '\n';
-    exit_status = 1;
+    exit_status = say_not_permitted(e, command, out, err);
     return nullptr;
   }
   return client;
+}
+
+int say_not_permitted(const PermissionError& e, std::string_view command, std::ostream& out,
+                      std::ostream& err) {
+  json::Value v = json::Value::object();
+  v["accepted"] = false;
+  v["code"] = "not_permitted";
+  v["reason"] = e.what();
+  v["error"] = e.what();
+  out << json::dump(v) << '\n' << std::flush;
+  err << "jointctl " << command << ": " << e.what() << '\n';
+  return 1;
 }
 
 std::string DdsCommandOptions::no_answer() const {

@@ -19,6 +19,13 @@
 #include "idl/jointd_msgs.h"
 #include "idl/jointd_record.h"
 
+namespace eprosima::fastdds::dds {
+class DataReader;
+class DataWriter;
+class Publisher;
+class Subscriber;
+}  // namespace eprosima::fastdds::dds
+
 namespace jointd::tools {
 
 using Clock = std::chrono::steady_clock;
@@ -27,6 +34,8 @@ using Clock = std::chrono::steady_clock;
 struct PermissionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+class CommandChannel;
 
 class DdsClient {
  public:
@@ -43,10 +52,17 @@ class DdsClient {
   // domain has announced itself at least once (one announcement period).
   std::vector<dds::ControllerPresence> wait_controllers(Clock::time_point deadline,
                                                         std::chrono::milliseconds window);
+  // The controllers answering so far (one per process); never waits.
+  std::vector<dds::ControllerPresence> controllers() const;
+  // When the participant was created (the announcement window counts from it).
+  Clock::time_point created() const;
   // The endpoints in `controller`'s partition: the readers of status, events and info, and with
   // `commands` the ack reader and the command writer. Throws PermissionError when the
   // permissions of a secured participant refuse one.
   void open(const std::string& controller, bool commands);
+  // Only a command writer and an ack reader in `controller`'s partition, as many as wanted (one
+  // per controller: jointctl stop reaching several). Throws PermissionError as open() does.
+  std::unique_ptr<CommandChannel> open_commands(const std::string& controller);
 
   // jointd/info (transient local): arrives once the daemon is discovered.
   std::optional<daemon::ControllerInfo> wait_info(Clock::time_point deadline);
@@ -63,7 +79,9 @@ class DdsClient {
   void send(const jointd_msgs::Command& command);
   // The next jointd/command_ack sample, whatever its id.
   bool next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadline);
-  // The ack with this id (acks of other ids are skipped).
+  // The ack with this id (acks of other ids are skipped). For its first kAckWatch it looks for
+  // the ack without sleeping: an ack that comes within that time is seen when it arrives, not
+  // when the kernel wakes this thread (≈ 30-50 µs here).
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
   const daemon::ControllerInfo* info() const;  // once wait_info succeeded
@@ -83,6 +101,33 @@ class DdsClient {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+// How long wait_ack watches before it sleeps: a cycle or two of a 250 Hz loop (its ack comes
+// with the cycle after the command; the bridge's own refusals at once). A one-shot command's
+// CPU cost, at most this per command.
+inline constexpr std::chrono::milliseconds kAckWatch{5};
+
+// One controller's command writer and ack reader (DdsClient::open_commands); lives no longer
+// than its DdsClient. Never waits: the caller polls.
+class CommandChannel {
+ public:
+  ~CommandChannel();
+  const std::string& controller() const { return controller_; }
+  // Both endpoints matched with the controller's: a command sent now reaches it.
+  bool matched() const;
+  void send(const jointd_msgs::Command& command);
+  // The ack with this id if it has arrived (acks of other ids are dropped).
+  std::optional<jointd_msgs::CommandAck> take_ack(std::uint64_t id);
+
+ private:
+  friend class DdsClient;
+  CommandChannel() = default;
+  std::string controller_;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* commands_ = nullptr;
+  eprosima::fastdds::dds::DataReader* acks_ = nullptr;
 };
 
 // A command id no other client is likely to pick: 53 random bits (exact in JSON), never 0.
@@ -111,5 +156,10 @@ inline constexpr std::chrono::milliseconds kControllerWindow = dds::kNameClaimWi
 std::unique_ptr<DdsClient> connect(const DdsCommandOptions& o, bool commands,
                                    std::string_view command, std::ostream& out, std::ostream& err,
                                    int& exit_status);
+
+// A refused endpoint as jointctl says it: a JSON refusal (code not_permitted) on out, the
+// sentence on err. Returns the exit status (1).
+int say_not_permitted(const PermissionError& e, std::string_view command, std::ostream& out,
+                      std::ostream& err);
 
 }  // namespace jointd::tools

@@ -7,11 +7,13 @@
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 #include "daemon/api/command.hpp"
 #include "daemon/api/event.hpp"
 #include "daemon/dds/convert.hpp"
+#include "drivers/util/doorbell.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
 #include "tools/interrupt.hpp"
@@ -176,6 +178,87 @@ int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_
   return wait_for_motion(client, o, c.id, t0, before, out, err);
 }
 
+// stop / quick-stop, an operator's stop: to the named controller, or — unnamed — to every
+// controller answering, with no window first (docs/dds.md, "An operator's stop"). Only a
+// command writer and an ack reader per controller (no info, status or events); each controller
+// gets the command as soon as its endpoints have matched, and each ack is printed as it comes,
+// unnamed with "controller": NAME. Named, done at its ack; unnamed, once every controller
+// discovered has answered and the announcement window (kControllerWindow) is over, so every
+// controller on the domain has announced itself. Exit 0 all accepted, 1 one refused, 2 one (or,
+// unnamed, every one) silent.
+int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, std::ostream& out,
+         std::ostream& err) {
+  struct Target {
+    std::unique_ptr<CommandChannel> channel;
+    std::uint64_t id = 0;  // 0: not sent yet
+    Clock::time_point sent;
+    bool answered = false;
+  };
+  DdsClient client(o.participant, DdsClient::Deferred{});
+  const bool named = o.controller.has_value();
+  std::vector<Target> targets;
+  const auto add = [&](const std::string& controller) {
+    for (const Target& t : targets)
+      if (t.channel->controller() == controller) return;
+    Target t;
+    t.channel = client.open_commands(controller);
+    targets.push_back(std::move(t));
+  };
+  const Clock::time_point deadline = o.deadline();
+  const Clock::time_point window_over = client.created() + kControllerWindow;
+  int status = 0;
+  try {
+    if (named) add(*o.controller);
+    for (;;) {
+      if (!named)
+        for (const dds::ControllerPresence& c : client.controllers()) add(c.name);
+      bool all_answered = !targets.empty(), watching = false;
+      for (Target& t : targets) {
+        if (t.answered) continue;
+        all_answered = false;
+        if (t.id == 0) {
+          if (!t.channel->matched()) continue;
+          daemon::Command c;
+          c.kind = kind;
+          c.id = t.id = fresh_command_id();
+          t.sent = Clock::now();
+          t.channel->send(dds::to_msg(c));
+        }
+        if (const std::optional<jointd_msgs::CommandAck> ack = t.channel->take_ack(t.id)) {
+          json::Value v = ack_json(*ack);
+          if (!named) v["controller"] = t.channel->controller();
+          out << json::dump(v) << '\n' << std::flush;
+          t.answered = true;
+          if (!ack->accepted()) status = 1;
+        } else if (Clock::now() - t.sent < kAckWatch) {
+          watching = true;
+        }
+      }
+      const Clock::time_point now = Clock::now();
+      if (all_answered && (named || now >= window_over)) return status;
+      if (now >= deadline) break;
+      if (watching) {
+        for (int i = 0; i < 64; ++i) util::cpu_relax();  // the ack is due: look again at once
+      } else {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));  // matching, discovery
+      }
+    }
+  } catch (const PermissionError& e) {
+    return say_not_permitted(e, name, out, err);
+  }
+  bool silent_one = false;
+  for (const Target& t : targets) {
+    if (t.answered) continue;
+    silent_one = true;
+    err << "jointctl " << name << ": jointd " << t.channel->controller() << " on DDS domain "
+        << o.participant.domain_id << " did not answer " << daemon::to_string(kind);
+    if (t.id != 0) err << " (command " << t.id << ")";
+    err << " within " << o.timeout_s << " s\n";
+  }
+  if (!silent_one) err << "jointctl " << name << ": " << o.no_answer() << client.silence_hint() << '\n';
+  return 2;
+}
+
 int simple(CommandKind kind, std::string_view name, Args& args, std::ostream& out,
            std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
@@ -194,10 +277,14 @@ int run_disable(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kDisable, "disable", a, out, err);
 }
 int run_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
-  return simple(CommandKind::kStop, "stop", a, out, err);
+  const DdsCommandOptions o = read_dds_options(a);
+  a.finish();
+  return halt(CommandKind::kStop, "stop", o, out, err);
 }
 int run_quick_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
-  return simple(CommandKind::kQuickStop, "quick-stop", a, out, err);
+  const DdsCommandOptions o = read_dds_options(a);
+  a.finish();
+  return halt(CommandKind::kQuickStop, "quick-stop", o, out, err);
 }
 int run_reset_fault(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kResetFault, "reset-fault", a, out, err);

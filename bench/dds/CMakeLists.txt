@@ -5,3 +5,12 @@ if(TARGET dds_bridge_helper)
   target_compile_definitions(bench_dds PRIVATE
     DDS_BRIDGE_HELPER_PATH="$<TARGET_FILE:dds_bridge_helper>")
 endif()
+
+# jointctl stop against jointd, one fresh process per run (a plain program printing a table).
+if(TARGET jointd AND TARGET jointctl)
+  add_executable(bench_stop stop_latency_bench.cpp)
+  target_include_directories(bench_stop PRIVATE ${PROJECT_SOURCE_DIR})
+  jointd_target_warnings(bench_stop)
+  add_dependencies(bench_stop jointd jointctl)
+  target_compile_definitions(bench_stop PRIVATE JOINTD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+endif()

@@ -2,15 +2,20 @@
 // (tests/daemon/dds dds_bridge_helper: DdsBridge on a fake controller writing a snapshot every
 // 2 ms, no rate cap) in a child process, the client here.
 //   BM_CommandRoundTrip: jointd/command written -> its jointd/command_ack taken (enable; the fake
-//                        loop acks inside submit(), so this is DDS + bridge wake-up, twice)
+//                        loop acks inside submit(), so this is DDS both ways and the bridge's
+//                        turn in its command listener); in_listener_pct: the commands the
+//                        listener took itself
 //   BM_StatusLatency:    snapshot written into the port (CLOCK_MONOTONIC stamp) and the bridge's
-//                        doorbell rung -> jointd/status sample taken here
+//                        doorbell rung -> jointd/status sample taken here; watched_pct: the
+//                        rings the bridge saw while watching, watch_cpu_pct: the CPU that
+//                        watching costs (of one CPU), helper_cpu_pct: the whole helper's CPU
 //   BM_BareLatency:      the reference: the same snapshot written by the helper's loop thread on
 //                        a bare Fast DDS writer (bench/bare_status, same type and QoS) -> taken
 //                        here by a bare reader the same way; the two streams alternate (1 ms
 //                        apart) in the same helper and run, so both see the same load
 // Run: bench_dds --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// (JOINTD_BENCH_DDS_POLL_US=N: no doorbell, the bridge polls every N µs — the old way)
+// (JOINTD_BENCH_DDS_POLL_US=N: no doorbell, the bridge polls every N µs — the old way;
+//  JOINTD_BENCH_DDS_NO_WATCH=1: the bridge sleeps until rung, no watching)
 // (JOINTD_BENCH_DDS_SECURITY=DIR: secured, DIR made by scripts/security-init.sh, the helper as
 //  DIR/jointd, the client as DIR/operator; BM_BareLatency is skipped: no bench/* permissions)
 #include <benchmark/benchmark.h>
@@ -19,7 +24,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -51,6 +58,7 @@ struct Remote {
       args.push_back("--poll-us");
       args.push_back(poll);
     }
+    if (std::getenv("JOINTD_BENCH_DDS_NO_WATCH") != nullptr) args.push_back("--no-watch");
     const char* security = std::getenv("JOINTD_BENCH_DDS_SECURITY");
     if (security != nullptr) {
       args.push_back("--security");
@@ -65,6 +73,19 @@ struct Remote {
     client = std::make_unique<tools::DdsClient>(o);
     if (!client->wait_ready_for_commands(tools::Clock::now() + std::chrono::seconds(10)))
       throw std::runtime_error("no answer from dds_bridge_helper");
+  }
+  // The helper's "counters" line as numbers (empty if it does not answer).
+  std::map<std::string, double> counters() {
+    std::map<std::string, double> m;
+    if (!helper->write_stdin("counters\n")) return m;
+    const std::optional<std::string> line = helper->read_line(std::chrono::seconds(2));
+    if (!line) return m;
+    std::istringstream words(*line);
+    for (std::string w; words >> w;) {
+      const auto eq = w.find('=');
+      if (eq != std::string::npos) m[w.substr(0, eq)] = std::stod(w.substr(eq + 1));
+    }
+    return m;
   }
 };
 
@@ -84,12 +105,18 @@ void BM_CommandRoundTrip(benchmark::State& state) {
   daemon::Command c;
   c.kind = daemon::CommandKind::kEnable;
   std::uint64_t lost = 0;
+  const auto before = r.counters();
   for (auto _ : state) {
     c.id = tools::fresh_command_id();
     r.client->send(dds::to_msg(c));
     if (!r.client->wait_ack(c.id, tools::Clock::now() + std::chrono::seconds(2))) ++lost;
   }
+  const auto after = r.counters();
   state.counters["lost"] = static_cast<double>(lost);
+  if (!before.empty() && !after.empty())
+    state.counters["in_listener_pct"] =
+        100.0 * (after.at("commands_in_listener") - before.at("commands_in_listener")) /
+        static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_CommandRoundTrip)->Unit(benchmark::kMicrosecond)->Iterations(300);
 
@@ -155,9 +182,18 @@ void measure_latency(benchmark::State& state, Next next) {
 
 void BM_StatusLatency(benchmark::State& state) {
   Remote& r = remote();
+  const auto before = r.counters();
   measure_latency(state, [&](jointd_msgs::Status& s, tools::Clock::time_point d) {
     return r.client->next_status(s, d);
   });
+  const auto after = r.counters();
+  if (before.empty() || after.empty()) return;
+  const auto d = [&](const char* k) { return after.at(k) - before.at(k); };
+  const double wall = d("wall_ns");
+  state.counters["watch_cpu_pct"] = 100.0 * d("watch_ns") / wall;
+  state.counters["helper_cpu_pct"] = 100.0 * d("cpu_ns") / wall;
+  const double windows = d("rings_watched") + d("watches_missed");
+  state.counters["watched_pct"] = windows > 0 ? 100.0 * d("rings_watched") / windows : 0;
 }
 BENCHMARK(BM_StatusLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Iterations(1000);
 

@@ -1,7 +1,11 @@
 #include "daemon/dds/bridge.hpp"
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <ctime>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +61,7 @@ fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
 struct DdsBridge::Impl : fdds::DataReaderListener {
   daemon::ControllerPort& port;
   BridgeOptions options;
+  Reannouncer reannouncer;  // the participant's listener: outlives it
   ParticipantPtr participant;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -68,8 +73,12 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   util::Doorbell own_bell;  // when the loop gives none: rung by the listener and stop() only
   util::Doorbell& bell;
   std::atomic<bool> stopping{false};
+  // Held for a turn (every port call and everything below): by the bridge thread or by the
+  // command listener, never both. True between start() and stop(): the listener may take turns.
+  std::mutex turn_mutex;
+  std::atomic<bool> listener_turns{false};
 
-  // Bridge-thread data.
+  // Turn data (under turn_mutex).
   std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − CLOCK_MONOTONIC, for ROS 2 stamps
   daemon::Status snapshot;
   bool snapshot_pending = false;
@@ -78,6 +87,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   jointd_msgs::Status status_msg;
   sensor_msgs::msg::dds_::JointState_ joint_state_msg;
   jointd_msgs::RecordBatch record_batch;
+  jointd_msgs::Command command_msg;
   std::chrono::steady_clock::time_point record_flush_due{};  // of the batch being filled
   std::uint64_t record_batches = 0;
 
@@ -90,7 +100,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     if (!options.participant.presence)
       options.participant.presence = this_process(options.participant.controller, port.info().robot,
                                                   !options.participant.security_dir.empty());
-    participant = create_participant(options.participant);
+    participant = create_participant(options.participant, &reannouncer);
     fdds::DomainParticipant& dp = *participant;
     auto* joint_states_topic =
         make_topic(dp, kJointStatesTopic, new sensor_msgs::msg::dds_::JointState_PubSubType());
@@ -148,8 +158,22 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
                         "/permissions.p7s");
   }
 
-  // Fast DDS thread: only wake the bridge thread.
-  void on_data_available(fdds::DataReader*) override { bell.ring(); }
+  // Fast DDS's receive thread: the command's turn here and now when the turn mutex is free
+  // (one wake-up less before its ack); else the bridge thread, in its turn, takes it (a ring
+  // after its ticket: it looks again before it sleeps). try_lock, never lock: this thread must
+  // not wait for the bridge thread, which may be waiting for a Fast DDS lock this one holds.
+  void on_data_available(fdds::DataReader*) override {
+    if (listener_turns.load() && turn_mutex.try_lock()) {
+      std::lock_guard<std::mutex> l(turn_mutex, std::adopt_lock);
+      if (listener_turns.load()) {
+        const std::uint64_t n = take_commands();
+        count([n](BridgeCounters& c) { c.commands_in_listener += n; });
+        if (options.ack_observer != nullptr) options.ack_observer->on_turn();
+        return;
+      }
+    }
+    bell.ring();
+  }
 
   template <class F>
   void count(F f) {
@@ -157,7 +181,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     f(counters);
   }
 
-  // Bridge-thread data: commands submitted whose loop ack has not come back yet.
+  // Turn data: commands submitted whose loop ack has not come back yet.
   int in_flight = 0;
 
   void publish_ack(const daemon::CommandAck& a, const std::string& reason, bool from_loop) {
@@ -238,23 +262,34 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     count([](BridgeCounters& c) { ++c.status_published; });
   }
 
-  void spin_once() {
-    jointd_msgs::Command cmd;
+  // Every command received, handled; the loop's acks published. Returns the commands taken.
+  std::uint64_t take_commands() {
+    std::uint64_t n = 0;
     fdds::SampleInfo si;
-    while (commands->take_next_sample(&cmd, &si) ==
+    while (commands->take_next_sample(&command_msg, &si) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (si.valid_data) handle(cmd);
+      if (si.valid_data) {
+        handle(command_msg);
+        ++n;
+      }
       publish_loop_acks();  // between commands too: in a flood they free room for the next ones
     }
     publish_loop_acks();
     publish_params();
+    return n;
+  }
+
+  // One turn of the bridge thread. True if the loop had a new snapshot.
+  bool spin_once() {
+    take_commands();
     daemon::Event event;
     while (port.pop_event(event)) {
       jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));
       events->write(&m);
       count([](BridgeCounters& c) { ++c.events_published; });
     }
-    if (port.latest_status(snapshot)) {
+    const bool fresh = port.latest_status(snapshot);
+    if (fresh) {
       snapshot_pending = true;
       last_state = static_cast<std::uint8_t>(snapshot.state);
     }
@@ -268,7 +303,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
     drain_recorder(now, false);
+    reannouncer.poll(*participant, now);  // a newcomer may have missed the first answer
     if (options.ack_observer != nullptr) options.ack_observer->on_turn();
+    return fresh;
   }
 
   // Every sample the loop recorded goes into a batch; a batch is written when full or due. With
@@ -314,12 +351,55 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     return d;
   }
 
+  // Whether the ring expected at `at` brings a snapshot that is to be published then.
+  bool worth_watching(std::chrono::steady_clock::time_point at) const {
+    return options.max_status_rate_hz <= 0 || at + options.watch_window >= next_status_due;
+  }
+
+  // Sleeps until rung or `deadline`; with the loop's period known, watches for the ring due at
+  // `expected` (see BridgeOptions::loop_period) instead of sleeping through it.
+  void sleep(std::uint32_t ticket, std::chrono::steady_clock::time_point deadline,
+             std::optional<std::chrono::steady_clock::time_point> expected) {
+    if (expected && worth_watching(*expected)) {
+      const auto from = *expected - options.watch_window;
+      const auto until = std::min(*expected + options.watch_window, deadline);
+      if (from < until && until > std::chrono::steady_clock::now()) {
+        if (bell.wait_until(ticket, from)) return;  // a command, or the loop early
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool rung = bell.watch(ticket, until);
+        const auto spent = std::chrono::steady_clock::now() - t0;
+        count([&](BridgeCounters& c) {
+          c.watch_ns += static_cast<std::uint64_t>(
+              std::chrono::duration_cast<std::chrono::nanoseconds>(spent).count());
+          ++(rung ? c.rings_watched : c.watches_missed);
+        });
+        if (rung) return;
+      }
+    }
+    bell.wait_until(ticket, deadline);
+  }
+
   void run() {
+    // Watching: the sleep before a window must end on time, not up to the default 50 µs late.
+    if (options.wake != nullptr && options.loop_period.count() > 0)
+      (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    std::optional<std::chrono::steady_clock::time_point> expected;  // the loop's next ring
     while (!stopping.load(std::memory_order_relaxed)) {
       const std::uint32_t ticket = bell.ticket();  // before looking: no ring is slept through
-      spin_once();
-      bell.wait(ticket, sleep_budget());
+      const auto woke = std::chrono::steady_clock::now();
+      bool fresh = false;
+      std::chrono::nanoseconds budget;
+      {
+        std::lock_guard<std::mutex> l(turn_mutex);
+        fresh = spin_once();
+        budget = sleep_budget();
+      }
+      // A new snapshot: the loop rang at `woke` or a little before (exactly, when watched).
+      if (fresh && options.wake != nullptr && options.loop_period.count() > 0)
+        expected = woke + options.loop_period;
+      sleep(ticket, std::chrono::steady_clock::now() + budget, expected);
     }
+    std::lock_guard<std::mutex> l(turn_mutex);
     spin_once();  // what came in while stopping (acks, last events)
     drain_recorder(std::chrono::steady_clock::now(), true);
   }
@@ -340,10 +420,16 @@ void DdsBridge::start() {
   jointd_msgs::ControllerInfo m = to_msg(impl_->port.info());
   impl_->info->write(&m);
   impl_->thread = std::thread([this] { impl_->run(); });
+  impl_->listener_turns = true;
 }
 
 void DdsBridge::stop() {
   if (!impl_->thread.joinable()) return;
+  {
+    // Once this holds the mutex no listener turn runs, and none starts after it.
+    std::lock_guard<std::mutex> l(impl_->turn_mutex);
+    impl_->listener_turns = false;
+  }
   impl_->stopping = true;
   impl_->bell.ring();
   impl_->thread.join();

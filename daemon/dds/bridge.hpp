@@ -12,10 +12,17 @@
 //                       acks as pop_ack yields them
 //   jointd/record       out: reliable, keep all: the recorder's per-cycle samples in batches
 //                       (when BridgeOptions::recorder is set and a client listens)
-// All ControllerPort calls happen on the bridge thread (the port's contract). The thread sleeps
-// on a Doorbell: the loop rings it after every cycle (BridgeOptions::wake), Fast DDS's listener
-// when a command arrives; without a loop doorbell it looks every poll_period. Every command the bridge takes gets exactly one
-// ack, and an AckObserver (jointd's journal) is told each one.
+// ControllerPort calls are made one thread at a time (the port's contract), by one of two
+// non-real-time threads under one mutex (the turn mutex, nothing else takes it): the bridge
+// thread, and Fast DDS's receive thread when a command arrives — that one takes and submits the
+// command itself (and publishes the acks already there) rather than waking the bridge thread, so
+// a command's ack costs one thread wake-up less; if the bridge thread is in its turn, the
+// listener rings it instead and it takes the command. The bridge thread sleeps on a Doorbell:
+// the loop rings it after every cycle (BridgeOptions::wake); without a loop doorbell it looks
+// every poll_period. Knowing the loop's period (BridgeOptions::loop_period) it watches for the
+// next ring without sleeping in a short window around the time it is due (Doorbell::watch).
+// Every command the bridge takes gets exactly one ack, and an AckObserver (jointd's journal) is
+// told each one.
 #pragma once
 
 #include <atomic>
@@ -34,8 +41,9 @@
 namespace jointd::dds {
 
 // Told every command's outcome as its ack is published — refusals by the bridge's own checks,
-// by submit(), and the loop's acks alike — on the bridge thread. on_turn() once per bridge turn
-// and after the last one, so an observer that holds lines back can write them when due.
+// by submit(), and the loop's acks alike — in a bridge turn (the bridge thread's or the command
+// listener's: one at a time, never concurrently). on_turn() once per turn and after the last
+// one, so an observer that holds lines back can write them when due.
 class AckObserver {
  public:
   virtual ~AckObserver() = default;
@@ -52,9 +60,18 @@ struct BridgeOptions {
   // Rung by the loop after each cycle's snapshot, events and acks are in the port: the bridge
   // then sleeps until news (no timer). Must outlive the bridge. Null: it polls (poll_period).
   util::Doorbell* wake = nullptr;
-  // Longest sleep between two looks at the port when there is no `wake` (commands wake the
-  // thread at once either way).
+  // Longest sleep between two looks at the port when there is no `wake` (commands are taken at
+  // once either way).
   std::chrono::microseconds poll_period{1000};
+  // The loop's period, when it rings `wake` once per cycle (jointd: the config's period). The
+  // bridge then expects the next ring one period after the last new snapshot's and watches for
+  // it without sleeping (Doorbell::watch) from watch_window before that instant to watch_window
+  // after — only when that snapshot is due for publication — so the snapshot goes out without
+  // the kernel waking a sleeping thread (≈ 30-50 µs on this VM). The cost: up to 2 ×
+  // watch_window of one CPU per published snapshot, counted in BridgeCounters::watch_ns
+  // (docs/dds.md, "The bridge"). 0: no watching, the thread sleeps until rung.
+  std::chrono::nanoseconds loop_period{0};
+  std::chrono::nanoseconds watch_window{std::chrono::microseconds(50)};
   // The loop's per-cycle samples, drained onto jointd/record (null: no recorder topic data).
   // Must outlive the bridge.
   daemon::Recorder* recorder = nullptr;
@@ -76,6 +93,10 @@ struct BridgeCounters {
   std::uint64_t in_flight = 0;         // submitted, the loop's ack not yet published
   std::uint64_t record_samples = 0;    // recorder samples published on jointd/record
   std::uint64_t record_batches_failed = 0;  // batches the writer refused (samples lost)
+  std::uint64_t commands_in_listener = 0;   // commands taken by the listener's own turn
+  std::uint64_t watch_ns = 0;               // time spent watching for the loop's ring
+  std::uint64_t rings_watched = 0;          // the loop's rings seen while watching
+  std::uint64_t watches_missed = 0;         // windows that ended without the ring
 };
 
 class DdsBridge {

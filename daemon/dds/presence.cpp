@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <vector>
 #include <ctime>
 #include <sstream>
 #include <thread>
@@ -144,6 +145,24 @@ std::vector<ControllerPresence> PresenceListener::wait_controllers(
 int PresenceListener::participants_seen() const {
   std::lock_guard<std::mutex> l(mutex_);
   return participants_seen_;
+}
+
+void Reannouncer::on_participant_discovery(fdds::DomainParticipant*,
+                                           rtps::ParticipantDiscoveryInfo&& info) {
+  if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
+  // Later than any earlier one due: each newcomer gets its announcement once it listens.
+  due_ns_.store((std::chrono::steady_clock::now() + kReannounceDelay).time_since_epoch().count());
+}
+
+bool Reannouncer::poll(fdds::DomainParticipant& participant,
+                       std::chrono::steady_clock::time_point now) {
+  std::int64_t due = due_ns_.load();
+  if (due == 0 || now.time_since_epoch().count() < due) return false;
+  if (!due_ns_.compare_exchange_strong(due, 0)) return false;  // a newcomer since: its turn later
+  fdds::DomainParticipantQos q = participant.get_qos();
+  const std::string text = "jointd.announcement " + std::to_string(++announcements_);
+  q.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(text.begin(), text.end()));
+  return participant.set_qos(q) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 std::optional<ControllerPresence> namesake(const PresenceListener& listener,

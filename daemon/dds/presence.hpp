@@ -4,6 +4,7 @@
 // a name another jointd already has; jointctl picks the controller it talks to from them.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -62,6 +63,29 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
   std::vector<ControllerPresence> controllers_;
   int participants_seen_ = 0;
 };
+
+// Fast DDS 2.9 starts a new participant's reception only after its first announcement has gone
+// out (RTPSParticipantImpl::enable: the builtin protocols, then "start reception"), so when a
+// controller answers that announcement at once (≈ 0.3 ms here) the newcomer sometimes drops the
+// answer and hears of the controller only at its next periodic announcement, up to 1 s later:
+// jointctl's bimodal 0.07 s / 0.7-0.95 s (docs/dds.md, "An operator's stop"). A Reannouncer,
+// the listener of a controller's participant, notes each new participant; poll() — from a
+// thread of the owner's, often — then announces the participant again kReannounceDelay later
+// (its user data changed: one DATA(p) to every peer), when the newcomer listens.
+class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  // Announces `participant` again if one is due by `now`. True if it did.
+  bool poll(eprosima::fastdds::dds::DomainParticipant& participant,
+            std::chrono::steady_clock::time_point now);
+  std::uint64_t announcements() const { return announcements_.load(); }
+
+ private:
+  std::atomic<std::int64_t> due_ns_{0};  // steady_clock; 0: none due
+  std::atomic<std::uint64_t> announcements_{0};
+};
+inline constexpr std::chrono::milliseconds kReannounceDelay{5};
 
 // How long jointd listens for a namesake before it takes its name: one participant announcement
 // period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least

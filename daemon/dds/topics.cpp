@@ -42,11 +42,33 @@ void apply(Qos& q, TopicKind kind) {
   }
 }
 
+// Commands and acks go out the moment their endpoints match (a one-shot jointctl), when the
+// other side may not have matched yet and drops the first DATA. Fast DDS repairs that only at
+// its defaults' pace: the writer's heartbeat every 3 s, the reader's first ACKNACK 70 ms after
+// it matched, 5 ms before answering a heartbeat or a NACK. These answer at once, send the first
+// ACKNACK / heartbeat after 1 ms (not 0: Fast DDS repeats the first ACKNACK, doubling its delay,
+// until the writer's heartbeat comes — from 0 that is a flood) and repeat the heartbeat every
+// 10 ms — only while a sample is unacknowledged, so a few packets per command (docs/dds.md,
+// "An operator's stop").
+const eprosima::fastrtps::Duration_t kRepairHeartbeat(0, 10'000'000);
+const eprosima::fastrtps::Duration_t kFirstRepair(0, 1'000'000);
+const eprosima::fastrtps::Duration_t kAtOnce(0, 0);
+
+bool prompt_repair(TopicKind kind) {
+  return kind == TopicKind::kCommands || kind == TopicKind::kAcks;
+}
+
 }  // namespace
 
 fdds::DataWriterQos writer_qos(TopicKind kind) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   apply(q, kind);
+  if (prompt_repair(kind)) {
+    auto& t = q.reliable_writer_qos().times;
+    t.initialHeartbeatDelay = kFirstRepair;
+    t.heartbeatPeriod = kRepairHeartbeat;
+    t.nackResponseDelay = kAtOnce;
+  }
   // Writers never block the bridge thread for long when a reliable reader is slow.
   q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100'000'000);
   return q;
@@ -67,6 +89,11 @@ fdds::SubscriberQos subscriber_qos(const std::string& controller) {
 fdds::DataReaderQos reader_qos(TopicKind kind) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   apply(q, kind);
+  if (prompt_repair(kind)) {
+    auto& t = q.reliable_reader_qos().times;
+    t.initialAcknackDelay = kFirstRepair;
+    t.heartbeatResponseDelay = kAtOnce;
+  }
   return q;
 }
 

@@ -1,7 +1,10 @@
 // One thread (the DDS bridge) sleeps until another (the real-time loop, Fast DDS's listener)
 // has news for it. ring() never blocks, never allocates and takes no lock: an atomic increment,
 // and one FUTEX_WAKE system call only while the sleeper is actually asleep. Several threads may
-// ring; one thread waits.
+// ring; one thread waits. A waiter that knows when the next ring is due (the loop rings once per
+// period) may watch for it without sleeping (watch()): it then sees the ring at once instead of
+// being woken by the kernel (≈ 30-50 µs for an idle vCPU here), at the cost of the CPU time it
+// watches.
 #pragma once
 
 #include <linux/futex.h>
@@ -15,6 +18,16 @@
 #include <ctime>
 
 namespace jointd::util {
+
+// One pause of a busy-waiting thread (x86 PAUSE, Arm YIELD): lets the other hyperthread run and
+// spares the memory bus while it watches a flag.
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
 
 class Doorbell {
  public:
@@ -34,9 +47,23 @@ class Doorbell {
   // early without a ring (a signal, a spurious wake-up): it sleeps again for what is left, so
   // false means the whole timeout passed.
   bool wait(std::uint32_t ticket, std::chrono::nanoseconds timeout) noexcept {
+    return wait_until(ticket, std::chrono::steady_clock::now() + timeout);
+  }
+
+  // Watches for a ring after `ticket` without sleeping until `until`: true if rung. The ringer
+  // then makes no system call (nobody sleeps). Keep the window short: it holds a CPU.
+  bool watch(std::uint32_t ticket, std::chrono::steady_clock::time_point until) const noexcept {
+    for (;;) {
+      if (rings_.load(std::memory_order_acquire) != ticket) return true;
+      if (std::chrono::steady_clock::now() >= until) return false;
+      for (int i = 0; i < 16; ++i) cpu_relax();  // a few hundred ns between two clock reads
+    }
+  }
+
+  // wait() to an absolute deadline.
+  bool wait_until(std::uint32_t ticket, std::chrono::steady_clock::time_point deadline) noexcept {
     if (rings_.load(std::memory_order_seq_cst) != ticket) return true;
-    if (timeout.count() <= 0) return false;
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     sleeping_.fetch_add(1, std::memory_order_seq_cst);
     for (;;) {
       const auto left = deadline - std::chrono::steady_clock::now();

@@ -1,17 +1,24 @@
 // A stand-in jointd for the cross-process tests and the latency measurement: a DdsBridge on a
 // FakePort whose "loop" writes a snapshot every 2 ms and rings the bridge's doorbell as jointd's
-// loop does, and accepts every command (moves finish at once). Halfway between two snapshots it
-// writes the same snapshot on a bare Fast DDS writer (topic bench/bare_status, same type and QoS
-// as jointd/status): bench_dds's reference pair. Prints "ready" when the bridge runs; exits when
-// stdin closes.
-//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] [--security DIR]
+// loop does (paced the same way: absolute CLOCK_MONOTONIC deadlines, the bridge told the
+// period), and accepts every command (moves finish at once). Half a period after each snapshot
+// it writes the same snapshot on a bare Fast DDS writer (topic bench/bare_status, same type and
+// QoS as jointd/status): bench_dds's reference pair. Prints "ready" when the bridge runs; a line
+// "counters" on stdin prints "counters K=V ..." (the bridge's watch counters and this process's
+// CPU time); exits when stdin closes.
+//   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] [--no-watch]
+//                     [--security DIR]
 //   --fault-on-move  a move is accepted, then faults (following error on joint 2)
 //   --poll-us N      no doorbell: the bridge polls every N µs (the old way, for comparison)
+//   --no-watch       the bridge is not told the loop's period: it sleeps until rung
+#include <sys/prctl.h>
 #include <time.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -25,11 +32,21 @@
 #include "tests/daemon/dds/fake_port.hpp"
 
 namespace {
-std::int64_t monotonic_ns() {
+std::int64_t clock_ns(clockid_t clock) {
   timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(clock, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
+std::int64_t monotonic_ns() { return clock_ns(CLOCK_MONOTONIC); }
+
+// Sleeps to an absolute CLOCK_MONOTONIC instant, as jointd's Pacer does.
+void sleep_until_ns(std::int64_t t) {
+  const timespec ts{static_cast<time_t>(t / 1'000'000'000), static_cast<long>(t % 1'000'000'000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+constexpr std::int64_t kPeriodNs = 2'000'000;  // the fake loop's cycle
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,11 +54,12 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr
         << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] "
-           "[--security DIR]\n";
+           "[--no-watch] [--security DIR]\n";
     return 2;
   }
   bool fault_on_move = false;
   bool poll = false;
+  bool watch = true;
   util::Doorbell bell;
   jointd::dds::BridgeOptions o;
   o.participant.domain_id = std::atoi(argv[1]);
@@ -55,6 +73,8 @@ int main(int argc, char** argv) {
     } else if (a == "--poll-us" && i + 1 < argc) {
       o.poll_period = std::chrono::microseconds(std::atoi(argv[++i]));
       poll = true;
+    } else if (a == "--no-watch") {
+      watch = false;
     } else if (a == "--security" && i + 1 < argc) {
       o.participant.security_dir = argv[++i];
     } else {
@@ -89,6 +109,7 @@ int main(int argc, char** argv) {
   // Snapshots stamped with this host's CLOCK_MONOTONIC, so a reader can measure the latency.
   port.update_current([](daemon::Status& s) { s.stamp_ns = monotonic_ns(); });
   if (!poll) o.wake = &bell;
+  if (!poll && watch) o.loop_period = std::chrono::nanoseconds(kPeriodNs);
   jointd::dds::DdsBridge bridge(port, o);
   // The reference pair's writer, on the bridge's own participant.
   namespace fdds = eprosima::fastdds::dds;
@@ -107,15 +128,20 @@ int main(int argc, char** argv) {
   }
   bridge.start();
   std::thread loop([&] {
+    // jointd's loop runs SCHED_FIFO where it may, which has no timer slack; this one need not be
+    // real-time, only as punctual.
+    (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     jointd_msgs::Status bare_msg;
-    for (;;) {
+    std::int64_t next = monotonic_ns() + kPeriodNs;
+    for (;; next += kPeriodNs) {
+      sleep_until_ns(next);
       port.update_current([](daemon::Status& s) {
         ++s.sequence;
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
       bell.ring();
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      sleep_until_ns(next + kPeriodNs / 2);
       daemon::Status s;
       port.update_current([&](daemon::Status& c) {
         s = c;
@@ -123,11 +149,18 @@ int main(int argc, char** argv) {
       });
       jointd::dds::to_msg(s, port.info(), bare_msg);
       if (bare != nullptr) bare->write(&bare_msg);
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (monotonic_ns() > next + 10 * kPeriodNs) next = monotonic_ns();  // far behind: restart
     }
   });
   std::cout << "ready" << std::endl;
   for (std::string line; std::getline(std::cin, line);) {
+    if (line != "counters") continue;
+    const jointd::dds::BridgeCounters c = bridge.counters();
+    std::cout << "counters watch_ns=" << c.watch_ns << " rings_watched=" << c.rings_watched
+              << " watches_missed=" << c.watches_missed
+              << " commands_in_listener=" << c.commands_in_listener
+              << " cpu_ns=" << clock_ns(CLOCK_PROCESS_CPUTIME_ID)
+              << " wall_ns=" << monotonic_ns() << std::endl;
   }
   port.close();
   loop.join();

@@ -2,11 +2,13 @@
 // PUMA 560 and the YG-1 on their in-process rigs, on one DDS domain, jointctl in other
 // processes. Unnamed, status and enable refuse naming both; with --controller each gets only its
 // own status and commands; `list` shows both; a third jointd taking a name already on the domain
-// refuses to start, naming the other's host and pid.
+// refuses to start, naming the other's host and pid; an unnamed stop reaches every one.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <map>
+#include <sstream>
 
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/support/child_process.hpp"
@@ -113,12 +115,43 @@ TEST(NamedControllersProcess, TwoArmsOnOneDomainAreToldApartAndANameIsTakenOnce)
   ASSERT_TRUE(other.wait_for("real-time thread", 30)) << other.err;
   EXPECT_EQ(state_of("puma-b", domain), "inactive");
 
+  // An operator's stop, unnamed: it reaches all three at once (no refusal for several), one ack
+  // line each naming its controller; the inactive one refuses it (exit 1). Each journal has
+  // exactly that command, by the id its ack line gives.
+  r = jointctl({"stop", "--timeout", "10"}, domain);
+  EXPECT_EQ(r.exit_status, 1) << r.out << r.err;
+  std::map<std::string, json::Value> acks;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    const std::optional<json::Value> v = json::parse(line);
+    ASSERT_TRUE(v && v->find("controller")) << line;
+    EXPECT_TRUE(acks.emplace(v->find("controller")->as_string(), *v).second) << r.out;
+  }
+  ASSERT_EQ(acks.size(), 3u) << r.out << r.err;
+  const auto journal_line = [&](const std::string& controller) {
+    const json::Value& ack = acks.at(controller);
+    return "jointd: command " +
+           std::to_string(static_cast<std::uint64_t>(ack.find("id")->as_number())) +
+           (ack.find("accepted")->as_bool() ? " accepted" : " refused (wrong_state)");
+  };
+  EXPECT_TRUE(acks.at("puma560").find("accepted")->as_bool()) << r.out;
+  EXPECT_TRUE(acks.at("yg1").find("accepted")->as_bool()) << r.out;
+  EXPECT_EQ(acks.at("puma-b").find("code")->as_string(), "wrong_state") << r.out;
+  EXPECT_TRUE(puma.wait_for(journal_line("puma560"), 10)) << puma.err;
+  EXPECT_TRUE(yg1.wait_for(journal_line("yg1"), 10)) << yg1.err;
+  EXPECT_TRUE(other.wait_for(journal_line("puma-b"), 10)) << other.err;
+  // Named, only that one.
+  r = jointctl({"stop", "--controller", "yg1", "--timeout", "10"}, domain);
+  EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
+  EXPECT_EQ(last_json_line(r.out).find("controller"), nullptr) << r.out;
+
   for (Child* c : {&puma, &yg1, &other}) {
     kill(c->pid, SIGTERM);
     EXPECT_EQ(c->wait_exit(15), 0) << c->err;
   }
-  EXPECT_NE(yg1.err.find("DDS: 1 commands received"), std::string::npos) << yg1.err;
-  EXPECT_NE(puma.err.find("DDS: 1 commands received"), std::string::npos) << puma.err;
+  EXPECT_NE(yg1.err.find("DDS: 3 commands received"), std::string::npos) << yg1.err;
+  EXPECT_NE(puma.err.find("DDS: 2 commands received"), std::string::npos) << puma.err;
+  EXPECT_NE(other.err.find("DDS: 1 commands received"), std::string::npos) << other.err;
 }
 
 }  // namespace
