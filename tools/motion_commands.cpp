@@ -208,10 +208,14 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
   const Clock::time_point window_over = client.created() + kControllerWindow;
   int status = 0;
   try {
-    if (named) add(*o.controller);
     for (;;) {
-      if (!named)
-        for (const dds::ControllerPresence& c : client.controllers()) add(c.name);
+      // Endpoints made once their controller is known are matched sooner (measured: p50 55
+      // against 90 ms) than ones made before: their announcement goes to it directly instead
+      // of with the first discovery exchange. A named controller that does not announce
+      // itself gets its endpoints after kControllerWindow anyway.
+      for (const dds::ControllerPresence& c : client.controllers())
+        if (!named || c.name == *o.controller) add(c.name);
+      if (named && targets.empty() && Clock::now() >= window_over) add(*o.controller);
       bool all_answered = !targets.empty(), watching = false;
       for (Target& t : targets) {
         if (t.answered) continue;

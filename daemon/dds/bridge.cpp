@@ -303,7 +303,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
     drain_recorder(now, false);
-    reannouncer.poll(*participant, now);  // a newcomer may have missed the first answer
+    // A newcomer may have missed the first answers: the command reader and the ack writer are
+    // what a client's command needs matched.
+    reannouncer.poll(*participant, *acks, *commands, now);
     if (options.ack_observer != nullptr) options.ack_observer->on_turn();
     return fresh;
   }

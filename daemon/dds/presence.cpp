@@ -9,6 +9,10 @@
 #include <thread>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
 namespace jointd::dds {
@@ -154,15 +158,25 @@ void Reannouncer::on_participant_discovery(fdds::DomainParticipant*,
   due_ns_.store((std::chrono::steady_clock::now() + kReannounceDelay).time_since_epoch().count());
 }
 
-bool Reannouncer::poll(fdds::DomainParticipant& participant,
-                       std::chrono::steady_clock::time_point now) {
+bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter& writer,
+                       fdds::DataReader& reader, std::chrono::steady_clock::time_point now) {
   std::int64_t due = due_ns_.load();
   if (due == 0 || now.time_since_epoch().count() < due) return false;
   if (!due_ns_.compare_exchange_strong(due, 0)) return false;  // a newcomer since: its turn later
-  fdds::DomainParticipantQos q = participant.get_qos();
   const std::string text = "jointd.announcement " + std::to_string(++announcements_);
-  q.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(text.begin(), text.end()));
-  return participant.set_qos(q) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  const std::vector<eprosima::fastrtps::rtps::octet> data(text.begin(), text.end());
+  // Each a changed user data: the participant's DATA(p) first (the newcomer must know it
+  // before it takes the endpoints' announcements), then the endpoints'.
+  fdds::DomainParticipantQos pq = participant.get_qos();
+  pq.user_data().data_vec(data);
+  fdds::DataWriterQos wq = writer.get_qos();
+  wq.user_data().data_vec(data);
+  fdds::DataReaderQos rq = reader.get_qos();
+  rq.user_data().data_vec(data);
+  using eprosima::fastrtps::types::ReturnCode_t;
+  return participant.set_qos(pq) == ReturnCode_t::RETCODE_OK &&
+         writer.set_qos(wq) == ReturnCode_t::RETCODE_OK &&
+         reader.set_qos(rq) == ReturnCode_t::RETCODE_OK;
 }
 
 std::optional<ControllerPresence> namesake(const PresenceListener& listener,

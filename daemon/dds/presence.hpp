@@ -16,6 +16,11 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+namespace eprosima::fastdds::dds {
+class DataReader;
+class DataWriter;
+}  // namespace eprosima::fastdds::dds
+
 namespace jointd::dds {
 
 struct ControllerPresence {
@@ -71,13 +76,17 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
 // jointctl's bimodal 0.07 s / 0.7-0.95 s (docs/dds.md, "An operator's stop"). A Reannouncer,
 // the listener of a controller's participant, notes each new participant; poll() — from a
 // thread of the owner's, often — then announces the participant again kReannounceDelay later
-// (its user data changed: one DATA(p) to every peer), when the newcomer listens.
+// (its user data changed: one DATA(p) to every peer), when the newcomer listens, and the given
+// writer and reader too: the newcomer also dropped the first heartbeats of the endpoint
+// discovery, and without a new DATA(w) / DATA(r) (each with a heartbeat) it would ask for
+// the controller's endpoints only when its first ACKNACK is due, 70 ms later.
 class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   // Announces `participant` again if one is due by `now`. True if it did.
   bool poll(eprosima::fastdds::dds::DomainParticipant& participant,
+            eprosima::fastdds::dds::DataWriter& writer, eprosima::fastdds::dds::DataReader& reader,
             std::chrono::steady_clock::time_point now);
   std::uint64_t announcements() const { return announcements_.load(); }
 
