@@ -85,7 +85,11 @@ ParticipantPtr create_participant(const ParticipantOptions& o,
   // Fast DDS says why it refuses a secured participant only in its log.
   std::optional<FastDdsErrorLog> log;
   if (security) log.emplace();
-  fdds::DomainParticipant* p = factory->create_participant(o.domain_id, q, listener);
+  // Everything but data_on_readers: a participant listener with it would be called in place
+  // of every reader's own on_data_available (the bridge's command listener then never ran).
+  fdds::StatusMask mask = fdds::StatusMask::all();
+  mask >> fdds::StatusMask::data_on_readers();
+  fdds::DomainParticipant* p = factory->create_participant(o.domain_id, q, listener, mask);
   if (p == nullptr) {
     if (security) throw SecurityError(describe_refusal(*security, log->lines()));
     if (!o.profile_file.empty())
