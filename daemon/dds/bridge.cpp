@@ -353,6 +353,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     return d;
   }
 
+  // How late the sleep before a watch window ended, smoothed (the bridge thread's).
+  std::chrono::nanoseconds timer_late{0};
+
   // Whether the ring expected at `at` brings a snapshot that is to be published then.
   bool worth_watching(std::chrono::steady_clock::time_point at) const {
     return options.max_status_rate_hz <= 0 || at + options.watch_window >= next_status_due;
@@ -363,11 +366,13 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   void sleep(std::uint32_t ticket, std::chrono::steady_clock::time_point deadline,
              std::optional<std::chrono::steady_clock::time_point> expected) {
     if (expected && worth_watching(*expected)) {
-      const auto from = *expected - options.watch_window;
+      // The sleep before the window ends late by about what it did last time: start it earlier.
+      const auto from = *expected - options.watch_window - timer_late;
       const auto until = std::min(*expected + options.watch_window, deadline);
       if (from < until && until > std::chrono::steady_clock::now()) {
         if (bell.wait_until(ticket, from)) return;  // a command, or the loop early
         const auto t0 = std::chrono::steady_clock::now();
+        timer_late = (7 * timer_late + std::max(std::chrono::nanoseconds(0), t0 - from)) / 8;
         const bool rung = bell.watch(ticket, until);
         const auto spent = std::chrono::steady_clock::now() - t0;
         count([&](BridgeCounters& c) {
@@ -396,9 +401,14 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
         fresh = spin_once();
         budget = sleep_budget();
       }
-      // A new snapshot: the loop rang at `woke` or a little before (exactly, when watched).
-      if (fresh && options.wake != nullptr && options.loop_period.count() > 0)
-        expected = woke + options.loop_period;
+      // A new snapshot: the loop rang at its stamp (or, unstamped, at `woke` or a little before:
+      // the kernel's wake-up is late).
+      if (fresh && options.wake != nullptr && options.loop_period.count() > 0) {
+        const std::int64_t rang = bell.last_ring_ns();
+        expected = (rang > 0 ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(rang))
+                             : woke) +
+                   options.loop_period;
+      }
       sleep(ticket, std::chrono::steady_clock::now() + budget, expected);
     }
     std::lock_guard<std::mutex> l(turn_mutex);

@@ -39,6 +39,18 @@ class Doorbell {
                     INT_MAX, nullptr, nullptr, 0);
   }
 
+  // ring(), saying when (CLOCK_MONOTONIC ns: steady_clock's): a periodic ringer (the loop) lets
+  // the waiter know when the next ring is due (last_ring_ns() + period) even when the kernel
+  // woke it late.
+  void ring(std::int64_t stamp_ns) noexcept {
+    last_ring_ns_.store(stamp_ns, std::memory_order_relaxed);
+    ring();
+  }
+  // The stamp of the last ring(stamp_ns); 0 before any.
+  std::int64_t last_ring_ns() const noexcept {
+    return last_ring_ns_.load(std::memory_order_relaxed);
+  }
+
   // The waiter: take a ticket BEFORE looking for news, then wait(ticket, ...) after — a ring in
   // between makes wait() return at once, so no news is ever slept through.
   std::uint32_t ticket() const noexcept { return rings_.load(std::memory_order_seq_cst); }
@@ -85,6 +97,7 @@ class Doorbell {
                 "the futex word is the atomic itself");
   alignas(64) std::atomic<std::uint32_t> rings_{0};
   std::atomic<std::uint32_t> sleeping_{0};
+  std::atomic<std::int64_t> last_ring_ns_{0};
 };
 
 }  // namespace jointd::util

@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
-      bell.ring();
+      bell.ring(monotonic_ns());
       sleep_until_ns(next + kPeriodNs / 2);
       daemon::Status s;
       port.update_current([&](daemon::Status& c) {
