@@ -222,7 +222,9 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
         shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
       controller.cycle(clock_now(), timing);
       cycle_recorder->push(controller.status());
-      bell->ring(now);  // the bridge publishes while the rig steps (stamped: see loop_period)
+      // The bridge publishes while the rig steps; told when the next cycle starts, it wakes with
+      // it (BridgeOptions::loop_period).
+      bell->ring(pacer.next_deadline_ns());
       if (rig) rig->step(config.period);
       pacer.done();
       shared.cycles.store(controller.status().loop.cycles, std::memory_order_relaxed);

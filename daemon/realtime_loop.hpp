@@ -32,6 +32,8 @@ class Pacer {
   CycleTiming wait();
   void done();
   std::int64_t period_ns() const { return period_ns_; }
+  // The deadline the next wait() sleeps to (CLOCK_MONOTONIC ns).
+  std::int64_t next_deadline_ns() const { return next_ns_; }
   // Wake-up latency distribution: 1 µs bins up to 1 ms, then 100 µs bins up to 10 ms, the last
   // bin open. Quantile q in [0, 1] in µs (the bin's upper edge), 0 before any cycle.
   double latency_quantile_us(double q) const;

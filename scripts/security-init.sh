@@ -56,8 +56,8 @@ grant_rules() {
   case "$1" in
     jointd)
       rule publish jointd/status jointd/events jointd/info jointd/params jointd/command_ack jointd/record \
-        rt/joint_states
-      rule subscribe jointd/command ;;
+        rt/joint_states jointd/beacon
+      rule subscribe jointd/command jointd/beacon ;;
     operator)
       rule publish jointd/command
       rule subscribe jointd/status jointd/events jointd/info jointd/params jointd/command_ack jointd/record \

@@ -70,24 +70,19 @@ bool take(fdds::DataReader* r, T& out, Clock::time_point deadline) {
   }
 }
 
-// Looks for a sample on `r` without sleeping until `until` (see kAckWatch).
-template <class T>
-bool take_watching(fdds::DataReader* r, T& out, Clock::time_point until) {
-  for (;;) {
-    fdds::SampleInfo si;
-    while (r->take_next_sample(&out, &si) == ReturnCode_t::RETCODE_OK) {
-      if (si.valid_data) return true;
-    }
-    if (Clock::now() >= until) return false;
-    for (int i = 0; i < 64; ++i) util::cpu_relax();  // the receive thread needs the reader's lock
-  }
-}
+// Rung by Fast DDS's receive thread when an ack arrives: wait_ack watches this atomic, not the
+// reader (a reader polled in a loop holds the lock the receive thread needs to deliver).
+struct AckBell : fdds::DataReaderListener {
+  util::Doorbell bell;
+  void on_data_available(fdds::DataReader*) override { bell.ring(); }
+};
 
 }  // namespace
 
 struct DdsClient::Impl {
   dds::ParticipantOptions options;
   dds::PresenceListener presence;  // outlives the participant
+  AckBell ack_bell;                 // so does this
   dds::ParticipantPtr participant;
   Clock::time_point created;
   fdds::DataReader *status = nullptr, *events = nullptr, *info = nullptr, *acks = nullptr;
@@ -115,15 +110,20 @@ struct DdsClient::Impl {
     return params;
   }
 
-  // The ack reader and the command writer in the partition of `sub` and `pub`.
+  // The ack reader (ringing `bell` when given) and the command writer in the partition of
+  // `sub` and `pub`.
   std::pair<fdds::DataReader*, fdds::DataWriter*> command_endpoints(fdds::Subscriber* sub,
-                                                                    fdds::Publisher* pub) {
+                                                                    fdds::Publisher* pub,
+                                                                    AckBell* bell) {
     auto* ack_topic = make_topic(*participant, dds::kCommandAckTopic,
                                  new dds::SafeType<jointd_msgs::CommandAckPubSubType>());
     auto* command_topic =
         make_topic(*participant, dds::kCommandTopic, new jointd_msgs::CommandPubSubType());
     // The ack reader before the command writer: the daemon then learns of it no later.
-    fdds::DataReader* r = sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks));
+    fdds::DataReader* r =
+        sub->create_datareader(ack_topic, dds::reader_qos(dds::TopicKind::kAcks), bell,
+                               bell != nullptr ? fdds::StatusMask::data_available()
+                                               : fdds::StatusMask::none());
     fdds::DataWriter* w =
         pub->create_datawriter(command_topic, dds::writer_qos(dds::TopicKind::kCommands));
     // Refused acks and commands: the commands are what the user is refused.
@@ -202,7 +202,7 @@ void DdsClient::open(const std::string& controller, bool commands) {
   fdds::Publisher* pub = p.create_publisher(dds::publisher_qos(controller));
   if (sub == nullptr || pub == nullptr) throw std::runtime_error("DDS: cannot create endpoints");
   impl_->subscriber = sub;
-  if (commands) std::tie(impl_->acks, impl_->commands) = impl_->command_endpoints(sub, pub);
+  if (commands) std::tie(impl_->acks, impl_->commands) = impl_->command_endpoints(sub, pub, &impl_->ack_bell);
   impl_->info = sub->create_datareader(info_topic, dds::reader_qos(dds::TopicKind::kInfo));
   if (!impl_->info) impl_->refused("read", dds::kInfoTopic);
   impl_->status = sub->create_datareader(status_topic, dds::reader_qos(dds::TopicKind::kStreaming));
@@ -220,7 +220,7 @@ std::unique_ptr<CommandChannel> DdsClient::open_commands(const std::string& cont
   c->publisher_ = impl_->participant->create_publisher(dds::publisher_qos(controller));
   if (c->subscriber_ == nullptr || c->publisher_ == nullptr)
     throw std::runtime_error("DDS: cannot create endpoints");
-  std::tie(c->acks_, c->commands_) = impl_->command_endpoints(c->subscriber_, c->publisher_);
+  std::tie(c->acks_, c->commands_) = impl_->command_endpoints(c->subscriber_, c->publisher_, nullptr);
   return c;
 }
 
@@ -315,14 +315,15 @@ bool DdsClient::next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadlin
 std::optional<jointd_msgs::CommandAck> DdsClient::wait_ack(std::uint64_t id,
                                                            Clock::time_point deadline) {
   jointd_msgs::CommandAck a;
-  const Clock::time_point watch_until = std::min(deadline, Clock::now() + kAckWatch);
-  while (take_watching(impl_->acks, a, watch_until)) {
-    if (a.id() == id) return a;
+  util::Doorbell& bell = impl_->ack_bell.bell;
+  for (;;) {
+    const std::uint32_t ticket = bell.ticket();  // before looking: no ack is slept through
+    fdds::SampleInfo si;
+    while (impl_->acks->take_next_sample(&a, &si) == ReturnCode_t::RETCODE_OK)
+      if (si.valid_data && a.id() == id) return a;
+    if (Clock::now() >= deadline) return std::nullopt;
+    bell.wait_until(ticket, deadline);
   }
-  while (next_ack(a, deadline)) {
-    if (a.id() == id) return a;
-  }
-  return std::nullopt;
 }
 
 bool DdsClient::record_matched() {

@@ -79,9 +79,10 @@ class DdsClient {
   void send(const jointd_msgs::Command& command);
   // The next jointd/command_ack sample, whatever its id.
   bool next_ack(jointd_msgs::CommandAck& out, Clock::time_point deadline);
-  // The ack with this id (acks of other ids are skipped). For its first kAckWatch it looks for
-  // the ack without sleeping: an ack that comes within that time is seen when it arrives, not
-  // when the kernel wakes this thread (≈ 30-50 µs here).
+  // The ack with this id (acks of other ids are skipped). It sleeps on a doorbell the ack
+  // reader's listener rings, not polling the reader. Watching for the ack without sleeping was
+  // slower here (bench_dds, 2 CPUs: round trip 315-436 µs against 190): the watching thread
+  // holds the CPU that Fast DDS's receive threads need.
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
   const daemon::ControllerInfo* info() const;  // once wait_info succeeded
@@ -103,10 +104,6 @@ class DdsClient {
   std::unique_ptr<Impl> impl_;
 };
 
-// How long wait_ack watches before it sleeps: a cycle or two of a 250 Hz loop (its ack comes
-// with the cycle after the command; the bridge's own refusals at once). A one-shot command's
-// CPU cost, at most this per command.
-inline constexpr std::chrono::milliseconds kAckWatch{5};
 
 // One controller's command writer and ack reader (DdsClient::open_commands); lives no longer
 // than its DdsClient. Never waits: the caller polls.

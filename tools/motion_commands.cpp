@@ -13,7 +13,6 @@
 #include "daemon/api/command.hpp"
 #include "daemon/api/event.hpp"
 #include "daemon/dds/convert.hpp"
-#include "drivers/util/doorbell.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
 #include "tools/interrupt.hpp"
@@ -216,7 +215,7 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
       for (const dds::ControllerPresence& c : client.controllers())
         if (!named || c.name == *o.controller) add(c.name);
       if (named && targets.empty() && Clock::now() >= window_over) add(*o.controller);
-      bool all_answered = !targets.empty(), watching = false;
+      bool all_answered = !targets.empty();
       for (Target& t : targets) {
         if (t.answered) continue;
         all_answered = false;
@@ -234,18 +233,12 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
           out << json::dump(v) << '\n' << std::flush;
           t.answered = true;
           if (!ack->accepted()) status = 1;
-        } else if (Clock::now() - t.sent < kAckWatch) {
-          watching = true;
         }
       }
       const Clock::time_point now = Clock::now();
       if (all_answered && (named || now >= window_over)) return status;
       if (now >= deadline) break;
-      if (watching) {
-        for (int i = 0; i < 64; ++i) util::cpu_relax();  // the ack is due: look again at once
-      } else {
-        std::this_thread::sleep_for(std::chrono::microseconds(200));  // matching, discovery
-      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));  // matching, discovery, ack
     }
   } catch (const PermissionError& e) {
     return say_not_permitted(e, name, out, err);

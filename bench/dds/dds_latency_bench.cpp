@@ -5,6 +5,10 @@
 //                        loop acks inside submit(), so this is DDS both ways and the bridge's
 //                        turn in its command listener); in_listener_pct: the commands the
 //                        listener took itself
+//   BM_BareRoundTrip:    its reference: a bare command writer -> the helper's bare reader, whose
+//                        listener answers in Fast DDS's receive thread -> a bare ack reader here
+//                        (bench/bare_command, bench/bare_ack; jointd/command's and
+//                        jointd/command_ack's QoS), waited for the client's way
 //   BM_StatusLatency:    snapshot written into the port (CLOCK_MONOTONIC stamp) and the bridge's
 //                        doorbell rung -> jointd/status sample taken here; watched_pct: the
 //                        rings the bridge saw while watching, watch_cpu_pct: the CPU that
@@ -27,8 +31,13 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <thread>
 #include <vector>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -156,6 +165,68 @@ BareReader& bare() {
   return b;
 }
 
+// The reference round trip's endpoints, on the bare reader's participant.
+struct BareEcho {
+  fdds::DataWriter* commands = nullptr;
+  fdds::DataReader* acks = nullptr;
+  BareEcho() {
+    fdds::DomainParticipant& p = *bare().participant;
+    fdds::TypeSupport command_type(new jointd_msgs::CommandPubSubType());
+    command_type.register_type(&p);
+    fdds::TypeSupport ack_type(new jointd_msgs::CommandAckPubSubType());
+    ack_type.register_type(&p);
+    fdds::Topic* ct = p.create_topic("bench/bare_command", command_type.get_type_name(),
+                                     fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* at =
+        p.create_topic("bench/bare_ack", ack_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    acks = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
+               ->create_datareader(at, dds::reader_qos(dds::TopicKind::kAcks));
+    commands = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
+                   ->create_datawriter(ct, dds::writer_qos(dds::TopicKind::kCommands));
+    if (commands == nullptr || acks == nullptr) throw std::runtime_error("bare echo");
+    // Matched both ways before timing starts.
+    const auto deadline = tools::Clock::now() + std::chrono::seconds(10);
+    for (;;) {
+      fdds::PublicationMatchedStatus w;
+      fdds::SubscriptionMatchedStatus r;
+      commands->get_publication_matched_status(w);
+      acks->get_subscription_matched_status(r);
+      if (w.current_count > 0 && r.current_count > 0) break;
+      if (tools::Clock::now() > deadline) throw std::runtime_error("bare echo: not matched");
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  // The ack of `id`, or false by the deadline.
+  bool wait(std::uint64_t id, tools::Clock::time_point deadline) {
+    jointd_msgs::CommandAck a;
+    for (;;) {
+      fdds::SampleInfo si;
+      while (acks->take_next_sample(&a, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        if (si.valid_data && a.id() == id) return true;
+      if (tools::Clock::now() >= deadline) return false;
+      acks->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    }
+  }
+};
+
+void BM_BareRoundTrip(benchmark::State& state) {
+  remote();
+  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
+    state.SkipWithError("secured: the reference pair runs unsecured only");
+    return;
+  }
+  static BareEcho e;
+  jointd_msgs::Command c;
+  std::uint64_t lost = 0;
+  for (auto _ : state) {
+    c.id(tools::fresh_command_id());
+    e.commands->write(&c);
+    if (!e.wait(c.id(), tools::Clock::now() + std::chrono::seconds(2))) ++lost;
+  }
+  state.counters["lost"] = static_cast<double>(lost);
+}
+BENCHMARK(BM_BareRoundTrip)->Unit(benchmark::kMicrosecond)->Iterations(300);
+
 template <class Next>
 void measure_latency(benchmark::State& state, Next next) {
   jointd_msgs::Status s;
@@ -209,6 +280,66 @@ void BM_BareLatency(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_BareLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Iterations(1000);
+
+// Both streams in one loop, sample by sample: a jointd/status sample, then the bare sample the
+// helper writes half a period later, and so on — each arrives while it is waited for, and the
+// two see the same moment's load. ratio_p50: the status p50 over the bare pair's p50, the
+// figure the issue asks about (within 10 %: ratio_p50 <= 1.10).
+void BM_StatusVsBare(benchmark::State& state) {
+  Remote& r = remote();
+  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
+    state.SkipWithError("secured: the reference pair runs unsecured only");
+    return;
+  }
+  BareReader& b = bare();
+  jointd_msgs::Status s;
+  // In phase: each reader's queue emptied just after the other's sample was taken (its own next
+  // sample is then half a period away); a sample found there had waited, and is not counted.
+  std::uint64_t out_of_phase = 0;
+  const auto drain_status = [&] {
+    while (r.client->next_status(s, tools::Clock::now())) ++out_of_phase;
+  };
+  const auto drain_bare = [&] {
+    while (b.next(s, tools::Clock::now())) ++out_of_phase;
+  };
+  if (!r.client->next_status(s, tools::Clock::now() + std::chrono::seconds(2))) {
+    state.SkipWithError("no status within 2 s");
+    return;
+  }
+  drain_status();
+  drain_bare();
+  out_of_phase = 0;
+  std::vector<double> status_us, bare_us;
+  status_us.reserve(1000);
+  bare_us.reserve(1000);
+  const auto latency_us = [&] { return static_cast<double>(monotonic_ns() - s.stamp_ns()) * 1e-3; };
+  for (auto _ : state) {
+    if (!b.next(s, tools::Clock::now() + std::chrono::seconds(2))) {
+      state.SkipWithError("no bare sample within 2 s");
+      break;
+    }
+    bare_us.push_back(latency_us());
+    drain_status();
+    if (!r.client->next_status(s, tools::Clock::now() + std::chrono::seconds(2))) {
+      state.SkipWithError("no status within 2 s");
+      break;
+    }
+    status_us.push_back(latency_us());
+    drain_bare();
+  }
+  state.counters["out_of_phase"] = static_cast<double>(out_of_phase);
+  if (status_us.empty() || bare_us.empty()) return;
+  const auto p = [](std::vector<double>& v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  state.counters["status_p50_us"] = p(status_us, 0.5);
+  state.counters["bare_p50_us"] = p(bare_us, 0.5);
+  state.counters["status_p99_us"] = p(status_us, 0.99);
+  state.counters["bare_p99_us"] = p(bare_us, 0.99);
+  state.counters["ratio_p50"] = state.counters["status_p50_us"] / state.counters["bare_p50_us"];
+}
+BENCHMARK(BM_StatusVsBare)->Unit(benchmark::kMicrosecond)->Iterations(1000);
 
 }  // namespace
 

@@ -65,6 +65,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   ParticipantPtr participant;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  fdds::DataWriter* beacon_writer = nullptr;  // kBeaconTopic: may be null, as the reader
+  fdds::DataReader* beacon_reader = nullptr;
   fdds::DataWriter *joint_states = nullptr, *status = nullptr, *events = nullptr, *info = nullptr,
                    *acks = nullptr, *record = nullptr, *params = nullptr;
   fdds::DataReader* commands = nullptr;
@@ -146,6 +148,14 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     commands = subscriber->create_datareader(command_topic, command_qos, this,
                                              fdds::StatusMask::data_available());
     if (commands == nullptr) refused("read", command_topic->get_name());
+    // Not there (permissions written before it existed): the participant's announcements only.
+    if (fdds::Topic* t = dp.create_topic(std::string(kBeaconTopic), info_topic->get_type_name(),
+                                         fdds::TOPIC_QOS_DEFAULT)) {
+      std::optional<FastDdsErrorLog> quiet;
+      if (!options.participant.security_dir.empty()) quiet.emplace();
+      beacon_writer = publisher->create_datawriter(t, writer_qos(TopicKind::kStreaming));
+      beacon_reader = subscriber->create_datareader(t, reader_qos(TopicKind::kStreaming));
+    }
     stamp_offset_ns = now_ns(CLOCK_REALTIME) - now_ns(CLOCK_MONOTONIC);
   }
 
@@ -281,13 +291,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
 
   // One turn of the bridge thread. True if the loop had a new snapshot.
   bool spin_once() {
-    take_commands();
-    daemon::Event event;
-    while (port.pop_event(event)) {
-      jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));
-      events->write(&m);
-      count([](BridgeCounters& c) { ++c.events_published; });
-    }
+    // The loop's new snapshot first: it is what a client waits for the moment the loop rings
+    // (status latency); the cycle's commands' acks and events follow within microseconds.
     const bool fresh = port.latest_status(snapshot);
     if (fresh) {
       snapshot_pending = true;
@@ -302,10 +307,16 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
             now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
+    take_commands();
+    daemon::Event event;
+    while (port.pop_event(event)) {
+      jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));
+      events->write(&m);
+      count([](BridgeCounters& c) { ++c.events_published; });
+    }
     drain_recorder(now, false);
-    // A newcomer may have missed the first answers: the command reader and the ack writer are
-    // what a client's command needs matched.
-    reannouncer.poll(*participant, *acks, *commands, now);
+    // A newcomer may have missed the first answers (presence.hpp, Reannouncer).
+    reannouncer.poll(*participant, beacon_writer, beacon_reader, now);
     if (options.ack_observer != nullptr) options.ack_observer->on_turn();
     return fresh;
   }
@@ -353,26 +364,21 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     return d;
   }
 
-  // How late the sleep before a watch window ended, smoothed (the bridge thread's).
-  std::chrono::nanoseconds timer_late{0};
-
   // Whether the ring expected at `at` brings a snapshot that is to be published then.
   bool worth_watching(std::chrono::steady_clock::time_point at) const {
     return options.max_status_rate_hz <= 0 || at + options.watch_window >= next_status_due;
   }
 
-  // Sleeps until rung or `deadline`; with the loop's period known, watches for the ring due at
-  // `expected` (see BridgeOptions::loop_period) instead of sleeping through it.
+  // Sleeps until rung or `deadline`. With the loop's next deadline known (`expected`, see
+  // BridgeOptions::loop_period), it sleeps until that instant — the loop's own timer expiry — and
+  // then watches for the loop's ring without sleeping, for at most watch_window.
   void sleep(std::uint32_t ticket, std::chrono::steady_clock::time_point deadline,
              std::optional<std::chrono::steady_clock::time_point> expected) {
     if (expected && worth_watching(*expected)) {
-      // The sleep before the window ends late by about what it did last time: start it earlier.
-      const auto from = *expected - options.watch_window - timer_late;
       const auto until = std::min(*expected + options.watch_window, deadline);
-      if (from < until && until > std::chrono::steady_clock::now()) {
-        if (bell.wait_until(ticket, from)) return;  // a command, or the loop early
+      if (*expected < until && until > std::chrono::steady_clock::now()) {
+        if (bell.wait_until(ticket, *expected)) return;  // a command, or the loop early
         const auto t0 = std::chrono::steady_clock::now();
-        timer_late = (7 * timer_late + std::max(std::chrono::nanoseconds(0), t0 - from)) / 8;
         const bool rung = bell.watch(ticket, until);
         const auto spent = std::chrono::steady_clock::now() - t0;
         count([&](BridgeCounters& c) {
@@ -387,13 +393,13 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   }
 
   void run() {
-    // Watching: the sleep before a window must end on time, not up to the default 50 µs late.
+    // Watching: the sleep before a window must end when the loop's does, not up to the default
+    // 50 µs of timer slack later.
     if (options.wake != nullptr && options.loop_period.count() > 0)
       (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     std::optional<std::chrono::steady_clock::time_point> expected;  // the loop's next ring
     while (!stopping.load(std::memory_order_relaxed)) {
       const std::uint32_t ticket = bell.ticket();  // before looking: no ring is slept through
-      const auto woke = std::chrono::steady_clock::now();
       bool fresh = false;
       std::chrono::nanoseconds budget;
       {
@@ -401,13 +407,10 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
         fresh = spin_once();
         budget = sleep_budget();
       }
-      // A new snapshot: the loop rang at its stamp (or, unstamped, at `woke` or a little before:
-      // the kernel's wake-up is late).
+      // A new snapshot: the loop said when its next cycle starts.
       if (fresh && options.wake != nullptr && options.loop_period.count() > 0) {
-        const std::int64_t rang = bell.last_ring_ns();
-        expected = (rang > 0 ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(rang))
-                             : woke) +
-                   options.loop_period;
+        const std::int64_t due = bell.next_due_ns();
+        if (due > 0) expected = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(due));
       }
       sleep(ticket, std::chrono::steady_clock::now() + budget, expected);
     }

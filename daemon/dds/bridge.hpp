@@ -63,15 +63,16 @@ struct BridgeOptions {
   // Longest sleep between two looks at the port when there is no `wake` (commands are taken at
   // once either way).
   std::chrono::microseconds poll_period{1000};
-  // The loop's period, when it rings `wake` once per cycle (jointd: the config's period). The
-  // bridge then expects the next ring one period after the last new snapshot's and watches for
-  // it without sleeping (Doorbell::watch) from watch_window before that instant to watch_window
-  // after — only when that snapshot is due for publication — so the snapshot goes out without
-  // the kernel waking a sleeping thread (≈ 30-50 µs on this VM). The cost: up to 2 ×
-  // watch_window of one CPU per published snapshot, counted in BridgeCounters::watch_ns
-  // (docs/dds.md, "The bridge"). 0: no watching, the thread sleeps until rung.
+  // The loop's period, when it rings `wake` once per cycle with its next deadline
+  // (Doorbell::ring(next_due_ns); jointd: the config's period; 0: not known). The bridge then
+  // sleeps until the loop's next deadline — the same timer expiry as the loop's — and watches for
+  // its ring without sleeping (Doorbell::watch) for at most watch_window, only when that
+  // snapshot is due for publication: the snapshot goes out without the kernel waking a sleeping
+  // thread (≈ 30-50 µs on this VM). The cost: the loop's wake-up to ring time (≤ watch_window)
+  // of one CPU per published snapshot, counted in BridgeCounters::watch_ns (docs/dds.md, "The
+  // bridge"). 0: no watching, the thread sleeps until rung.
   std::chrono::nanoseconds loop_period{0};
-  std::chrono::nanoseconds watch_window{std::chrono::microseconds(50)};
+  std::chrono::nanoseconds watch_window{std::chrono::microseconds(200)};
   // The loop's per-cycle samples, drained onto jointd/record (null: no recorder topic data).
   // Must outlive the bridge.
   daemon::Recorder* recorder = nullptr;

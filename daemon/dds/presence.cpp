@@ -116,6 +116,9 @@ void PresenceListener::on_participant_discovery(fdds::DomainParticipant*,
       p.started_ns = std::atoll(value.c_str());
     }
   }
+  // A changed announcement (a controller's re-announcement: its user data) that does not carry
+  // the properties leaves what is known of the participant as it was.
+  if (!named && info.status != Status::DISCOVERED_PARTICIPANT) return;
   controllers_.erase(std::remove_if(controllers_.begin(), controllers_.end(), same),
                      controllers_.end());
   if (named) controllers_.push_back(std::move(p));
@@ -154,29 +157,41 @@ int PresenceListener::participants_seen() const {
 void Reannouncer::on_participant_discovery(fdds::DomainParticipant*,
                                            rtps::ParticipantDiscoveryInfo&& info) {
   if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
-  // Later than any earlier one due: each newcomer gets its announcement once it listens.
-  due_ns_.store((std::chrono::steady_clock::now() + kReannounceDelay).time_since_epoch().count());
+  newcomer_ns_.store(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
-bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter& writer,
-                       fdds::DataReader& reader, std::chrono::steady_clock::time_point now) {
-  std::int64_t due = due_ns_.load();
-  if (due == 0 || now.time_since_epoch().count() < due) return false;
-  if (!due_ns_.compare_exchange_strong(due, 0)) return false;  // a newcomer since: its turn later
+bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter* writer,
+                       fdds::DataReader* reader, std::chrono::steady_clock::time_point now) {
+  const std::int64_t newcomer = newcomer_ns_.load();
+  if (newcomer == 0) return false;
+  if (newcomer != schedule_from_ns_) {  // a newcomer since: its schedule from the start
+    schedule_from_ns_ = newcomer;
+    step_ = 0;
+  }
+  if (step_ >= kReannounceAfterMs.size()) return false;
+  const std::int64_t due = newcomer + std::int64_t{kReannounceAfterMs[step_]} * 1'000'000;
+  if (now.time_since_epoch().count() < due) return false;
+  ++step_;
   const std::string text = "jointd.announcement " + std::to_string(++announcements_);
   const std::vector<eprosima::fastrtps::rtps::octet> data(text.begin(), text.end());
   // Each a changed user data: the participant's DATA(p) first (the newcomer must know it
-  // before it takes the endpoints' announcements), then the endpoints'.
+  // before it takes the endpoints' announcements), then the beacon's DATA(w) and DATA(r), each
+  // with the heartbeat that has the newcomer ask for every endpoint announcement it missed.
+  using eprosima::fastrtps::types::ReturnCode_t;
   fdds::DomainParticipantQos pq = participant.get_qos();
   pq.user_data().data_vec(data);
-  fdds::DataWriterQos wq = writer.get_qos();
-  wq.user_data().data_vec(data);
-  fdds::DataReaderQos rq = reader.get_qos();
-  rq.user_data().data_vec(data);
-  using eprosima::fastrtps::types::ReturnCode_t;
-  return participant.set_qos(pq) == ReturnCode_t::RETCODE_OK &&
-         writer.set_qos(wq) == ReturnCode_t::RETCODE_OK &&
-         reader.set_qos(rq) == ReturnCode_t::RETCODE_OK;
+  bool ok = participant.set_qos(pq) == ReturnCode_t::RETCODE_OK;
+  if (writer != nullptr) {
+    fdds::DataWriterQos wq = writer->get_qos();
+    wq.user_data().data_vec(data);
+    ok = writer->set_qos(wq) == ReturnCode_t::RETCODE_OK && ok;
+  }
+  if (reader != nullptr) {
+    fdds::DataReaderQos rq = reader->get_qos();
+    rq.user_data().data_vec(data);
+    ok = reader->set_qos(rq) == ReturnCode_t::RETCODE_OK && ok;
+  }
+  return ok;
 }
 
 std::optional<ControllerPresence> namesake(const PresenceListener& listener,

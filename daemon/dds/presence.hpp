@@ -4,6 +4,7 @@
 // a name another jointd already has; jointctl picks the controller it talks to from them.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -75,26 +76,34 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
 // answer and hears of the controller only at its next periodic announcement, up to 1 s later:
 // jointctl's bimodal 0.07 s / 0.7-0.95 s (docs/dds.md, "An operator's stop"). A Reannouncer,
 // the listener of a controller's participant, notes each new participant; poll() — from a
-// thread of the owner's, often — then announces the participant again kReannounceDelay later
+// thread of the owner's, often — then announces the participant again kReannounceAfterMs later
 // (its user data changed: one DATA(p) to every peer), when the newcomer listens, and the given
-// writer and reader too: the newcomer also dropped the first heartbeats of the endpoint
-// discovery, and without a new DATA(w) / DATA(r) (each with a heartbeat) it would ask for
-// the controller's endpoints only when its first ACKNACK is due, 70 ms later.
+// writer and reader too (the beacon, kBeaconTopic): the newcomer also dropped the first
+// heartbeats of the endpoint discovery, and without a new DATA(w) / DATA(r) (each with a
+// heartbeat) it would ask for the controller's endpoints only when its first ACKNACK is due,
+// 70 ms later, or at the next heartbeat, 1 s later.
 class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   // Announces `participant` again if one is due by `now`. True if it did.
   bool poll(eprosima::fastdds::dds::DomainParticipant& participant,
-            eprosima::fastdds::dds::DataWriter& writer, eprosima::fastdds::dds::DataReader& reader,
+            eprosima::fastdds::dds::DataWriter* writer, eprosima::fastdds::dds::DataReader* reader,
             std::chrono::steady_clock::time_point now);
   std::uint64_t announcements() const { return announcements_.load(); }
 
  private:
-  std::atomic<std::int64_t> due_ns_{0};  // steady_clock; 0: none due
+  std::atomic<std::int64_t> newcomer_ns_{0};  // the last newcomer's discovery (steady_clock)
   std::atomic<std::uint64_t> announcements_{0};
+  std::int64_t schedule_from_ns_ = 0;  // poll()'s thread: the newcomer being served
+  std::size_t step_ = 0;               // and how many of its announcements went out
 };
-inline constexpr std::chrono::milliseconds kReannounceDelay{5};
+// After a newcomer: three packets to each peer every 10-25 ms over its first 100 ms (its
+// reception and endpoint discovery start 5-50 ms after its first announcement, the later under
+// load), then twice more. Only the beacon's QoS changes: changing that of the command reader and
+// ack writer this often left clients discovering the controller meanwhile never matched (Fast
+// DDS 2.9; test_dds_commands).
+inline constexpr std::array<int, 9> kReannounceAfterMs{5, 15, 30, 45, 60, 80, 100, 150, 250};
 
 // How long jointd listens for a namesake before it takes its name: one participant announcement
 // period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least

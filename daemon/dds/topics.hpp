@@ -20,6 +20,10 @@ inline constexpr std::string_view kCommandTopic = "jointd/command";
 inline constexpr std::string_view kCommandAckTopic = "jointd/command_ack";
 inline constexpr std::string_view kRecordTopic = "jointd/record";  // the per-cycle recorder
 inline constexpr std::string_view kParamsTopic = "jointd/params";  // the live parameters (kInfo)
+// A writer and a reader of jointd's that nobody else matches (no samples): their changed QoS is
+// what re-sends the controller's endpoint announcements to a newcomer (presence.hpp,
+// Reannouncer) without touching the endpoints clients are matched with.
+inline constexpr std::string_view kBeaconTopic = "jointd/beacon";
 
 inline constexpr int kEventHistory = 100;   // jointd/events: a late joiner gets the last 100
 inline constexpr int kCommandHistory = 10;  // jointd/command

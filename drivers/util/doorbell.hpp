@@ -2,12 +2,13 @@
 // has news for it. ring() never blocks, never allocates and takes no lock: an atomic increment,
 // and one FUTEX_WAKE system call only while the sleeper is actually asleep. Several threads may
 // ring; one thread waits. A waiter that knows when the next ring is due (the loop rings once per
-// period) may watch for it without sleeping (watch()): it then sees the ring at once instead of
-// being woken by the kernel (≈ 30-50 µs for an idle vCPU here), at the cost of the CPU time it
-// watches.
+// period, and says when the next is due) may wake when the ringer does and watch for the ring
+// without sleeping (watch()): it then sees the ring at once instead of being woken by the kernel
+// (≈ 30-50 µs for an idle vCPU here), at the cost of the CPU time it watches.
 #pragma once
 
 #include <linux/futex.h>
+#include <sched.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -39,17 +40,15 @@ class Doorbell {
                     INT_MAX, nullptr, nullptr, 0);
   }
 
-  // ring(), saying when (CLOCK_MONOTONIC ns: steady_clock's): a periodic ringer (the loop) lets
-  // the waiter know when the next ring is due (last_ring_ns() + period) even when the kernel
-  // woke it late.
-  void ring(std::int64_t stamp_ns) noexcept {
-    last_ring_ns_.store(stamp_ns, std::memory_order_relaxed);
+  // ring(), saying when the ringer's next ring is due (CLOCK_MONOTONIC ns, steady_clock's): a
+  // periodic ringer (the loop) gives its next deadline, so the waiter can wake at that very
+  // instant — the same timer expiry as the ringer's — and watch() for the ring.
+  void ring(std::int64_t next_due_ns) noexcept {
+    next_due_ns_.store(next_due_ns, std::memory_order_relaxed);
     ring();
   }
-  // The stamp of the last ring(stamp_ns); 0 before any.
-  std::int64_t last_ring_ns() const noexcept {
-    return last_ring_ns_.load(std::memory_order_relaxed);
-  }
+  // The next_due_ns of the last ring(next_due_ns); 0 before any.
+  std::int64_t next_due_ns() const noexcept { return next_due_ns_.load(std::memory_order_relaxed); }
 
   // The waiter: take a ticket BEFORE looking for news, then wait(ticket, ...) after — a ring in
   // between makes wait() return at once, so no news is ever slept through.
@@ -68,7 +67,9 @@ class Doorbell {
     for (;;) {
       if (rings_.load(std::memory_order_acquire) != ticket) return true;
       if (std::chrono::steady_clock::now() >= until) return false;
-      for (int i = 0; i < 16; ++i) cpu_relax();  // a few hundred ns between two clock reads
+      // The ringer may have been woken onto this very CPU: give it the CPU (a non-real-time
+      // ringer would otherwise wait for this watch to end); a few hundred ns when it is not.
+      sched_yield();
     }
   }
 
@@ -77,15 +78,19 @@ class Doorbell {
     if (rings_.load(std::memory_order_seq_cst) != ticket) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     sleeping_.fetch_add(1, std::memory_order_seq_cst);
+    // An absolute CLOCK_MONOTONIC timeout (FUTEX_WAIT_BITSET): the timer expires at the very
+    // instant asked, as the loop's clock_nanosleep does, not "now + what was left" a little later.
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        deadline.time_since_epoch()).count();
+    const timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
     for (;;) {
-      const auto left = deadline - std::chrono::steady_clock::now();
       // The kernel compares rings_ with ticket atomically: a ring after the load below makes
-      // FUTEX_WAIT return EAGAIN at once.
-      if (rings_.load(std::memory_order_seq_cst) != ticket || left.count() <= 0) break;
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
-      timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
-      (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&rings_), FUTEX_WAIT_PRIVATE,
-                    ticket, &ts, nullptr, 0);
+      // the wait return EAGAIN at once.
+      if (rings_.load(std::memory_order_seq_cst) != ticket ||
+          std::chrono::steady_clock::now() >= deadline)
+        break;
+      (void)syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&rings_), FUTEX_WAIT_BITSET_PRIVATE,
+                    ticket, &ts, nullptr, FUTEX_BITSET_MATCH_ANY);
     }
     sleeping_.fetch_sub(1, std::memory_order_seq_cst);
     return rings_.load(std::memory_order_seq_cst) != ticket;
@@ -97,7 +102,7 @@ class Doorbell {
                 "the futex word is the atomic itself");
   alignas(64) std::atomic<std::uint32_t> rings_{0};
   std::atomic<std::uint32_t> sleeping_{0};
-  std::atomic<std::int64_t> last_ring_ns_{0};
+  std::atomic<std::int64_t> next_due_ns_{0};
 };
 
 }  // namespace jointd::util

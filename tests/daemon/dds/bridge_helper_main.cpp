@@ -22,6 +22,10 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -126,6 +130,44 @@ int main(int argc, char** argv) {
     std::cerr << "dds_bridge_helper: cannot create the bare writer\n";
     return 1;
   }
+  // The reference round trip: a bare command reader whose listener answers each command with a
+  // bare ack of its id in Fast DDS's receive thread (bench/bare_command -> bench/bare_ack, the
+  // QoS of jointd/command and jointd/command_ack): what DDS alone costs a command's round trip.
+  struct Echo : fdds::DataReaderListener {
+    fdds::DataWriter* acks = nullptr;
+    jointd_msgs::Command command;
+    jointd_msgs::CommandAck ack;
+    void on_data_available(fdds::DataReader* r) override {
+      fdds::SampleInfo si;
+      while (r->take_next_sample(&command, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) {
+          ack.id(command.id());
+          ack.accepted(true);
+          acks->write(&ack);
+        }
+    }
+  } echo;
+  fdds::DataReader* bare_commands = nullptr;
+  if (bare != nullptr) {
+    fdds::TypeSupport command_type(new jointd_msgs::CommandPubSubType());
+    command_type.register_type(&dp);
+    fdds::TypeSupport ack_type(new jointd_msgs::CommandAckPubSubType());
+    ack_type.register_type(&dp);
+    fdds::Topic* command_topic = dp.create_topic("bench/bare_command",
+                                                 command_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* ack_topic =
+        dp.create_topic("bench/bare_ack", ack_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    echo.acks = bare_pub->create_datawriter(ack_topic,
+                                            jointd::dds::writer_qos(jointd::dds::TopicKind::kAcks));
+    fdds::Subscriber* bare_sub = dp.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    bare_commands = bare_sub->create_datareader(
+        command_topic, jointd::dds::reader_qos(jointd::dds::TopicKind::kCommands), &echo,
+        fdds::StatusMask::data_available());
+    if (echo.acks == nullptr || bare_commands == nullptr) {
+      std::cerr << "dds_bridge_helper: cannot create the bare echo\n";
+      return 1;
+    }
+  }
   bridge.start();
   std::thread loop([&] {
     // jointd's loop runs SCHED_FIFO where it may, which has no timer slack; this one need not be
@@ -140,7 +182,7 @@ int main(int argc, char** argv) {
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
-      bell.ring(monotonic_ns());
+      bell.ring(next + kPeriodNs);  // as jointd: its next deadline
       sleep_until_ns(next + kPeriodNs / 2);
       daemon::Status s;
       port.update_current([&](daemon::Status& c) {
@@ -164,6 +206,7 @@ int main(int argc, char** argv) {
   }
   port.close();
   loop.join();
+  if (bare_commands != nullptr) bare_commands->set_listener(nullptr);
   bridge.stop();
   return 0;
 }

@@ -46,6 +46,26 @@ TEST(Doorbell, ARingWakesTheSleeper) {
 
 // Many rings from two threads, one waiter counting what it saw: it never sleeps while a ring
 // is unseen (it ends when the last ring's ticket is reached, long before any timeout).
+// The loop's way: ring(next_due_ns) says when its next ring is due; the waiter sleeps to that
+// absolute instant (not a moment later), then watches until the ring comes.
+TEST(Doorbell, AWaiterWakesAtTheDueInstantAndWatchesForTheRing) {
+  Doorbell b;
+  const auto due = steady_clock::now() + milliseconds(20);
+  b.ring(duration_cast<nanoseconds>(due.time_since_epoch()).count());
+  EXPECT_EQ(b.next_due_ns(), duration_cast<nanoseconds>(due.time_since_epoch()).count());
+  const std::uint32_t t = b.ticket();
+  EXPECT_FALSE(b.wait_until(t, due));
+  const auto woke = steady_clock::now();
+  EXPECT_GE(woke, due);  // never before the instant asked
+  std::thread ringer([&] {
+    std::this_thread::sleep_until(woke + milliseconds(5));
+    b.ring();
+  });
+  EXPECT_TRUE(b.watch(t, steady_clock::now() + seconds(10)));
+  ringer.join();
+  EXPECT_FALSE(b.watch(b.ticket(), steady_clock::now() + milliseconds(1)));  // no ring: ends
+}
+
 TEST(Doorbell, NoRingIsLostUnderContention) {
   Doorbell b;
   constexpr int kRings = 20000;
