@@ -8,6 +8,7 @@
 // pose of the step): (4-22)'s ω0 (4-24) / ξ (4-25) for a DC axis, (4-37) from ω_h / ζ_h and K_v
 // for a hydraulic one.
 // Exit status: 0 measured, 1 refused, faulted or not measurable, 2 usage error / no answer.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -25,6 +26,8 @@
 #include "daemon/controller_config.hpp"
 #include "daemon/dds/convert.hpp"
 #include "daemon/dds/record_convert.hpp"
+#include "daemon/params/param_table.hpp"
+#include "daemon/params/tunables.hpp"
 #include "daemon/servo_gains.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
@@ -67,6 +70,8 @@ struct Model {
   std::string loop;        // "PD torque", "P voltage", "hydraulic P", or empty: none
   std::string gains_from;  // "controller.pid.j1"
   std::string note;        // why there is no prediction
+  std::string gains = "file";  // "jointd/params": the running values, or "file"
+  std::string gains_note;      // why the file's gains
   json::Value params = json::Value::object();
   std::optional<tuning::StepFigures> predicted;  // normalised: a unit step from 0
 };
@@ -152,7 +157,8 @@ void print_text(std::ostream& out, const std::string& label, const json::Value& 
       << fmt(f.initial, "%.6g") << ", " << head.find("samples")->as_number() << " samples at "
       << fmt(1.0 / head.find("cycle_period")->as_number(), "%.0f") << " Hz\n";
   out << "  " << std::left << std::setw(22) << "" << std::setw(16) << "measured"
-      << "model (" << m.loop << (m.gains_from.empty() ? "" : ", " + m.gains_from) << ")\n";
+      << "model (" << m.loop
+      << (m.gains_from.empty() ? "" : ", " + m.gains_from + " from " + m.gains) << ")\n";
   const tuning::StepFigures* p = m.predicted ? &*m.predicted : nullptr;
   const double amp = f.target - f.initial;
   row(out, "rise time 10-90 %", f.rise_time, p ? p->rise_time : std::nullopt, "s");
@@ -173,6 +179,29 @@ void print_text(std::ostream& out, const std::string& label, const json::Value& 
         << fmt(m.params.find("K_v_limit")->as_number()) << ")\n";
   if (!f.settled_in_record) out << "  not settled within the record: give a longer --duration\n";
   if (!m.note.empty()) out << "  model: " << m.note << '\n';
+  if (!m.gains_note.empty()) out << "  model: " << m.gains_note << '\n';
+}
+
+// The values jointd runs with (jointd/params: a `param set` since start-up shows there) written
+// into the file's configuration, so the model is of the loop being stepped. Empty when they
+// were applied, else why the file's values stay.
+std::string with_live_values(DdsClient& client, const DdsCommandOptions& o,
+                             daemon::ControllerConfig& c) {
+  client.open_params();
+  jointd_msgs::ParamList msg;
+  if (!client.next_params(msg, std::min(o.deadline(), Clock::now() + std::chrono::seconds(2))))
+    return "no jointd/params within 2 s: the file's gains";
+  const daemon::ParamList live = dds::from_msg(msg);
+  daemon::Tunables t = daemon::tunables_of(c);
+  for (const daemon::ParamSpec& p : daemon::param_table(c)) {
+    const auto e = std::find_if(live.entries.begin(), live.entries.end(),
+                                [&](const daemon::ParamEntry& x) { return x.name == p.name; });
+    if (e == live.entries.end())
+      return p.name + " is not among jointd's parameters (not the file it runs?): the file's gains";
+    daemon::slot(t, p) = e->value;
+  }
+  daemon::apply_tunables(t, c);
+  return "";
 }
 
 }  // namespace
@@ -230,12 +259,13 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
     if (std::filesystem::exists(p)) robot_path = p;
   }
   std::optional<daemon::ControllerConfig> config;
-  std::string model_note;
+  std::string model_note, live_model_note;
   if (robot_path) {
     config = daemon::load_controller_config(*robot_path);  // ConfigError: exit 2
     if (config->robot.nq != n)
       throw UsageError("--robot " + *robot_path + ": " + std::to_string(config->robot.nq) +
                        " joints, the controller has " + std::to_string(n));
+    live_model_note = with_live_values(client, o, *config);
   } else {
     model_note = "no robot file for '" + info.robot + "': give --robot for the model's figures";
   }
@@ -388,10 +418,13 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   VectorJ pose(n);
   for (int i = 0; i < n; ++i) pose[i] = before.back().joints[static_cast<std::size_t>(i)].position;
   Model m;
-  if (config)
+  if (config) {
     m = axis_model(*config, j, pose, mode, duration);
-  else
+    m.gains = live_model_note.empty() ? "jointd/params" : "file";
+    m.gains_note = live_model_note;
+  } else {
     m.note = model_note;
+  }
   const std::string unit = std::string(
       config && config->robot.joints[k].type != kin::JointType::kRevolute ? "m" : "rad") +
       (velocity ? "/s" : "");
@@ -402,6 +435,8 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
     json::Value model = json::Value::object();
     model["loop"] = m.loop.empty() ? json::Value() : json::Value(m.loop);
     model["gains_from"] = m.gains_from;
+    if (config) model["gains"] = m.gains;
+    if (!m.gains_note.empty()) model["gains_note"] = m.gains_note;
     if (robot_path) model["robot"] = *robot_path;
     for (const auto& [key, v] : m.params.as_object()) model[key] = v;
     model["predicted"] = m.predicted ? figures_json(*m.predicted) : json::Value();

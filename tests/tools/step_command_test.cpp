@@ -1,7 +1,8 @@
 // tools/step_command: `jointctl step` against jointd on its in-process rig, end to end over DDS
 // (the kStep command, the recorder, the analysis, the model): the rig's DC axis — puma560_1khz's
 // j1 closed by jointd's PD through a cst drive — answers with the overshoot and period
-// (4-24)/(4-25) predict, within 5 %; the text table and --json; the record file; refusals with
+// (4-24)/(4-25) predict, within 5 %; a Pgain doubled by `param set` changes the next step as
+// the model says; the text table and --json; the record file; refusals with
 // their sentence (exit 1) and usage errors (exit 2). Every wait is for a fact.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -118,12 +119,44 @@ TEST(StepCommand, TheDcAxisMatchesTheModelWithinFivePercent) {
     EXPECT_GE(rows, 5000) << csv;
   }
   fs::remove(csv);
+  EXPECT_EQ(j["model"]["gains"].as_string(), "jointd/params");  // as the file: nothing set yet
+
+  // A gain changed live changes the next step as the model says: Pgain doubled, ω0 (4-24) grows
+  // by √2 and ξ (4-25) shrinks by √2 (more overshoot, a shorter period); the model is of the
+  // running gains (jointd/params), not the file's.
+  const double omega0_before = m["omega0"].as_number(), xi_before = m["xi"].as_number();
+  r = d.jointctl({"param", "set", "controller.pid.j1.Pgain", "0.099"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    r = d.jointctl({"step", "--joint", "1", "--amplitude", "-0.02", "--duration", "5", "--robot",
+                    d.file, "--json"});
+    if (r.exit_code == 0 || r.out.find("still moves") == std::string::npos) break;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  j = parse(r.out);
+  m = j["measured"];
+  p = j["model"]["predicted"];
+  ASSERT_TRUE(m.find("period") && m["period"].is_number() && p.is_object()) << r.out;
+  std::printf("after param set Pgain 0.0495 -> 0.099: measured omega0 %.3f (x%.4f) xi %.4f "
+              "(x%.4f); model omega0 %.3f xi %.4f\n",
+              m["omega0"].as_number(), m["omega0"].as_number() / omega0_before,
+              m["xi"].as_number(), m["xi"].as_number() / xi_before,
+              j["model"]["omega0"].as_number(), j["model"]["xi"].as_number());
+  EXPECT_EQ(j["model"]["gains"].as_string(), "jointd/params");
+  EXPECT_NEAR(m["omega0"].as_number() / omega0_before, std::sqrt(2.0), 0.05 * std::sqrt(2.0));
+  EXPECT_NEAR(m["xi"].as_number() / xi_before, 1 / std::sqrt(2.0), 0.05 / std::sqrt(2.0));
+  EXPECT_NEAR(m["overshoot"].as_number(), p["overshoot"].as_number(),
+              0.05 * p["overshoot"].as_number());
+  EXPECT_NEAR(m["period"].as_number(), p["period"].as_number(), 0.05 * p["period"].as_number());
+  EXPECT_NEAR(j["model"]["omega0"].as_number(), omega0_before * std::sqrt(2.0),
+              0.05 * omega0_before * std::sqrt(2.0));
 
   // The table for people: the same figures, measured beside the model.
-  r = d.jointctl({"step", "--joint", "1", "--amplitude", "-0.02", "--duration", "4", "--robot",
+  r = d.jointctl({"step", "--joint", "1", "--amplitude", "0.02", "--duration", "4", "--robot",
                   d.file});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  for (const char* row : {"step joint 1 (j1), position -0.02 rad", "measured", "model (PD torque",
+  for (const char* row : {"step joint 1 (j1), position 0.02 rad", "measured",
+                          "model (PD torque, controller.pid.j1 from jointd/params)",
                           "rise time 10-90 %", "overshoot", "settling time 2 %",
                           "steady-state error", "period", "omega0", "xi"})
     EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
