@@ -98,12 +98,12 @@ class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
   std::int64_t schedule_from_ns_ = 0;  // poll()'s thread: the newcomer being served
   std::size_t step_ = 0;               // and how many of its announcements went out
 };
-// After a newcomer: three packets to each peer every 10-25 ms over its first 100 ms (its
-// reception and endpoint discovery start 5-50 ms after its first announcement, the later under
-// load), then twice more. Only the beacon's QoS changes: changing that of the command reader and
-// ack writer this often left clients discovering the controller meanwhile never matched (Fast
-// DDS 2.9; test_dds_commands).
-inline constexpr std::array<int, 9> kReannounceAfterMs{5, 15, 30, 45, 60, 80, 100, 150, 250};
+// After a newcomer: once, 5 ms later. A schedule of 9 over 250 ms (the beacon's QoS changed each
+// time) ended jointctl stop's 1 s mode (bench_stop p99 1044 -> 123-141 ms) but left clients that
+// were discovering jointd meanwhile unmatched (Fast DDS 2.9; test_dds_bridge / test_dds_commands
+// under ctest -j2: 3 of 17 failed); changing the command reader's and ack writer's QoS that
+// often did the same. So once, until a way that does not disturb discovery is found.
+inline constexpr std::array<int, 1> kReannounceAfterMs{5};
 
 // How long jointd listens for a namesake before it takes its name: one participant announcement
 // period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least
