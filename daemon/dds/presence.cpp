@@ -154,9 +154,13 @@ int PresenceListener::participants_seen() const {
   return participants_seen_;
 }
 
-void Reannouncer::on_participant_discovery(fdds::DomainParticipant*,
+void Reannouncer::on_participant_discovery(fdds::DomainParticipant* self,
                                            rtps::ParticipantDiscoveryInfo&& info) {
   if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
+  // Fast DDS 2.9's GUID prefix: vendor (2 bytes), host (2), process (4), participant (4).
+  const auto& mine = self->guid().guidPrefix.value;
+  const auto& theirs = info.info.m_guid.guidPrefix.value;
+  newcomer_in_process_.store(std::equal(mine + 2, mine + 8, theirs + 2));
   newcomer_ns_.store(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
@@ -168,7 +172,9 @@ bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter* w
     schedule_from_ns_ = newcomer;
     step_ = 0;
   }
-  if (step_ >= kReannounceAfterMs.size()) return false;
+  // A newcomer of this very process: once (see kReannounceAfterMs).
+  if (step_ >= (newcomer_in_process_.load() ? std::size_t{1} : kReannounceAfterMs.size()))
+    return false;
   const std::int64_t due = newcomer + std::int64_t{kReannounceAfterMs[step_]} * 1'000'000;
   if (now.time_since_epoch().count() < due) return false;
   ++step_;

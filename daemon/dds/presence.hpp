@@ -94,16 +94,20 @@ class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
 
  private:
   std::atomic<std::int64_t> newcomer_ns_{0};  // the last newcomer's discovery (steady_clock)
+  std::atomic<bool> newcomer_in_process_{false};  // and whether it is of this process
   std::atomic<std::uint64_t> announcements_{0};
   std::int64_t schedule_from_ns_ = 0;  // poll()'s thread: the newcomer being served
   std::size_t step_ = 0;               // and how many of its announcements went out
 };
-// After a newcomer: once, 5 ms later. A schedule of 9 over 250 ms (the beacon's QoS changed each
-// time) ended jointctl stop's 1 s mode (bench_stop p99 1044 -> 123-141 ms) but left clients that
-// were discovering jointd meanwhile unmatched (Fast DDS 2.9; test_dds_bridge / test_dds_commands
-// under ctest -j2: 3 of 17 failed); changing the command reader's and ack writer's QoS that
-// often did the same. So once, until a way that does not disturb discovery is found.
-inline constexpr std::array<int, 1> kReannounceAfterMs{5};
+// After a newcomer: three packets to each peer every 10-25 ms over its first 100 ms (its
+// reception and endpoint discovery start 5-50 ms after its first announcement, the later under
+// load), then twice more (bench_stop: the 1 s mode gone, p99 1044 -> 123-141 ms). A newcomer of
+// this same process (tests: a bridge and its clients in one process) gets the first only: with
+// the whole schedule, in-process clients discovering the controller meanwhile were left
+// unmatched (Fast DDS 2.9's intraprocess path; test_dds_bridge / test_dds_commands under ctest
+// -j2: 3 of 17 failed). Changing the command reader's and ack writer's QoS instead of the
+// beacon's did that to clients of other processes too.
+inline constexpr std::array<int, 9> kReannounceAfterMs{5, 15, 30, 45, 60, 80, 100, 150, 250};
 
 // How long jointd listens for a namesake before it takes its name: one participant announcement
 // period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least

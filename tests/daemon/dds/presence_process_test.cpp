@@ -2,11 +2,13 @@
 // PUMA 560 and the YG-1 on their in-process rigs, on one DDS domain, jointctl in other
 // processes. Unnamed, status and enable refuse naming both; with --controller each gets only its
 // own status and commands; `list` shows both; a third jointd taking a name already on the domain
-// refuses to start, naming the other's host and pid; an unnamed stop reaches every one.
+// refuses to start, naming the other's host and pid; an unnamed stop reaches every one; clients
+// that arrive together, while jointd re-announces itself to the first, are all answered.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -152,6 +154,30 @@ TEST(NamedControllersProcess, TwoArmsOnOneDomainAreToldApartAndANameIsTakenOnce)
   EXPECT_NE(yg1.err.find("DDS: 3 commands received"), std::string::npos) << yg1.err;
   EXPECT_NE(puma.err.find("DDS: 2 commands received"), std::string::npos) << puma.err;
   EXPECT_NE(other.err.find("DDS: 1 commands received"), std::string::npos) << other.err;
+}
+
+// jointd re-announces itself over 250 ms after each newcomer (dds::Reannouncer): clients that
+// discover it meanwhile — four at once, three times — must all be matched and answered.
+TEST(NamedControllersProcess, ClientsArrivingTogetherAreAllAnswered) {
+  const int domain = unique_domain();
+  Child puma;
+  ASSERT_TRUE(puma.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
+                          "120", "--rt-priority", kLoopPriority}));
+  ASSERT_TRUE(puma.wait_for("real-time thread", 30)) << puma.err;
+  for (int round = 0; round < 3; ++round) {
+    std::vector<std::future<RunResult>> runs;
+    for (int i = 0; i < 4; ++i)
+      runs.push_back(std::async(std::launch::async, [&] {
+        return jointctl({"status", "--controller", "puma560", "--timeout", "10"}, domain);
+      }));
+    for (auto& f : runs) {
+      const RunResult r = f.get();
+      EXPECT_EQ(r.exit_status, 0) << "round " << round << ": " << r.err;
+      EXPECT_EQ(joint_names(last_json_line(r.out)).size(), 6u) << r.out;
+    }
+  }
+  kill(puma.pid, SIGTERM);
+  EXPECT_EQ(puma.wait_exit(20), 0) << puma.err;
 }
 
 }  // namespace
