@@ -64,6 +64,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(systemd REQUIRED IMPORTED_TARGET libsystemd)
@@ -87,7 +88,7 @@ function(jointd_library name)
 endfunction()
 
 # Folders join the build as they are filled (architecture.md's layout).
-foreach(dir kinematics control drivers config rig idl daemon daemon/dds tools systemd)
+foreach(dir cli kinematics control drivers config rig idl daemon daemon/dds tools systemd)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,5 +1,5 @@
 jointd_library(jointd_config_core diagnostics.cpp yaml_node.cpp yaml_edit.cpp robot_file.cpp)
-target_link_libraries(jointd_config_core PUBLIC yaml-cpp)
+target_link_libraries(jointd_config_core PUBLIC jointd_cli yaml-cpp)
 
 jointd_library(jointd_robot_config robot_loader.cpp)
 target_link_libraries(jointd_robot_config PUBLIC jointd_config_core jointd_kinematics)

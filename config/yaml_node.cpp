@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "cli/suggest.hpp"
+
 namespace jointd::config {
 
 namespace {
@@ -23,21 +25,6 @@ std::optional<double> parse_double(std::string_view s) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
   return v;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string format_number(double v) {
@@ -167,16 +154,8 @@ std::size_t YamlNode::choice(std::initializer_list<std::string_view> words) cons
   }
   if (missing_ || !node_.IsScalar()) return 0;
   std::string expected = "one of";
-  std::string hint;
-  std::size_t best = 3;  // the nearest word within 2 edits, as for unknown keys
-  for (std::string_view w : words) {
-    expected += " '" + std::string(w) + "'";
-    if (const std::size_t d = edit_distance(s, w); d < best) {
-      best = d;
-      hint = std::string(w);
-    }
-  }
-  if (!hint.empty()) expected += " (did you mean '" + hint + "'?)";
+  for (std::string_view w : words) expected += " '" + std::string(w) + "'";
+  expected += cli::did_you_mean(s, std::vector<std::string>(words.begin(), words.end()));
   problem(expected, describe());
   return 0;
 }
@@ -310,17 +289,7 @@ void MapReader::finish() {
   if (!valid_ || node_.diag_ == nullptr) return;
   for (const Entry& e : entries_) {
     if (e.used) continue;
-    std::string hint;
-    std::size_t best = 3;
-    for (const std::string& k : asked_) {
-      const std::size_t d = edit_distance(e.key, k);
-      if (d < best) {
-        best = d;
-        hint = k;
-      }
-    }
-    std::string expected = "a known key";
-    if (!hint.empty()) expected += " (did you mean '" + hint + "'?)";
+    const std::string expected = "a known key" + cli::did_you_mean(e.key, asked_);
     node_.diag_->add(e.line, e.column, child_path(e.key), expected,
                      "unknown key '" + e.key + "'");
   }

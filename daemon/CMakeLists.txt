@@ -30,8 +30,7 @@ target_link_libraries(jointd_servo_gains PUBLIC jointd_units_table jointd_tuning
 
 # Live parameters (jointctl param): checked as the file is, off the loop (daemon/params).
 jointd_library(jointd_live_params params/live_parameters.cpp params/parameter_port.cpp)
-target_link_libraries(jointd_live_params PUBLIC jointd_servo_gains jointd_controller
-  jointd_tools_core)
+target_link_libraries(jointd_live_params PUBLIC jointd_servo_gains jointd_controller jointd_cli)
 
 jointd_library(jointd_startup startup.cpp)
 target_link_libraries(jointd_startup PUBLIC jointd_units_table jointd_servo_gains jointd_controller jointd_in_process_rig jointd_drivers)

@@ -11,7 +11,7 @@
 #include "daemon/check_config.hpp"
 #include "daemon/daemon_run.hpp"
 #include "drivers/can/bus_uri.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/interrupt.hpp"
 
 namespace {
@@ -58,13 +58,13 @@ bool is_integer(double v) {
 int main(int argc, char** argv) {
   using namespace jointd;
   try {
-    tools::Args args(argc - 1, argv + 1);
+    cli::Args args(argc - 1, argv + 1);
     if (args.wants_help()) {
       std::cout << kUsage;
       return 0;
     }
     if (args.flag("--version")) {
-      if (args.words().size() > 1) throw tools::UsageError("--version takes no other options");
+      if (args.words().size() > 1) throw cli::UsageError("--version takes no other options");
       std::cout << "jointd " << JOINTD_VERSION << '\n';
       return 0;
     }
@@ -89,54 +89,54 @@ int main(int argc, char** argv) {
     if (o.bus_uri) {
       std::string why;
       if (!can::parse_bus_uri(*o.bus_uri, &why))
-        throw tools::UsageError("--bus '" + *o.bus_uri + "': " + why);
+        throw cli::UsageError("--bus '" + *o.bus_uri + "': " + why);
       const bool loopback = o.bus_uri->rfind("loopback://", 0) == 0;
       if (!loopback && !o.config && !check)
-        throw tools::UsageError("--bus " + *o.bus_uri +
+        throw cli::UsageError("--bus " + *o.bus_uri +
                                 " needs --config: without one jointd runs the shipped puma560 on "
                                 "its in-process rig and would not use the bus");
       if (!loopback && o.in_process_rig)
-        throw tools::UsageError("--in-process-rig and --bus " + *o.bus_uri +
+        throw cli::UsageError("--in-process-rig and --bus " + *o.bus_uri +
                                 " contradict each other: the in-process rig is the bus");
     }
     if (trace) {
-      if (trace->empty()) throw tools::UsageError("--can-trace needs a file name, got ''");
+      if (trace->empty()) throw cli::UsageError("--can-trace needs a file name, got ''");
       o.can_trace = *trace;
     }
     if (domain < 0 || domain > 232 || !is_integer(domain))
-      throw tools::UsageError("--dds-domain wants an integer 0..232, got " + number_text(domain));
+      throw cli::UsageError("--dds-domain wants an integer 0..232, got " + number_text(domain));
     o.dds_domain = static_cast<int>(domain);
     if (profile) {
-      if (profile->empty()) throw tools::UsageError("--dds-profile needs a file name, got ''");
+      if (profile->empty()) throw cli::UsageError("--dds-profile needs a file name, got ''");
       if (access(profile->c_str(), R_OK) != 0)
-        throw tools::UsageError("--dds-profile " + *profile + ": " + std::strerror(errno));
+        throw cli::UsageError("--dds-profile " + *profile + ": " + std::strerror(errno));
       o.dds_profile = *profile;
     }
     if (name) {
       if (name->empty() || name->find_first_of(" \t\n*?[]") != std::string::npos)
-        throw tools::UsageError("--name wants a controller name without blanks or wildcards, got '" +
+        throw cli::UsageError("--name wants a controller name without blanks or wildcards, got '" +
                                 *name + "'");
       o.name = *name;
     }
     if (security && security_if_present)
-      throw tools::UsageError("--security and --security-if-present: give one");
+      throw cli::UsageError("--security and --security-if-present: give one");
     if (security) {
-      if (security->empty()) throw tools::UsageError("--security needs a directory, got ''");
+      if (security->empty()) throw cli::UsageError("--security needs a directory, got ''");
       o.security_dir = *security;  // checked file by file at start (dds/security.hpp)
     } else if (security_if_present && !security_if_present->empty() &&
                access(security_if_present->c_str(), F_OK) == 0) {
       o.security_dir = *security_if_present;
     }
     if (!o.security_dir.empty() && !o.dds)
-      throw tools::UsageError("--security " + o.security_dir + " and --no-dds contradict each other");
+      throw cli::UsageError("--security " + o.security_dir + " and --no-dds contradict each other");
     if (!std::isnan(duration)) {
       if (duration < 0)
-        throw tools::UsageError("--duration wants seconds >= 0, got " + number_text(duration) +
+        throw cli::UsageError("--duration wants seconds >= 0, got " + number_text(duration) +
                                 " (leave it out to run until SIGINT/SIGTERM)");
       o.duration = duration;
     }
     if (prio < 0 || prio > 99 || !is_integer(prio))
-      throw tools::UsageError(
+      throw cli::UsageError(
           "--rt-priority wants an integer 0..99 (0: normal scheduling, no "
           "SCHED_FIFO), got " +
           number_text(prio));
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     if (!std::isnan(cpu)) {
       const long cpus = sysconf(_SC_NPROCESSORS_CONF);
       if (cpu < 0 || !is_integer(cpu) || (cpus > 0 && cpu >= static_cast<double>(cpus)))
-        throw tools::UsageError("--cpu wants a CPU number 0.." + std::to_string(cpus - 1) +
+        throw cli::UsageError("--cpu wants a CPU number 0.." + std::to_string(cpus - 1) +
                                 ", got " + number_text(cpu));
       o.realtime.cpu = static_cast<int>(cpu);
     }
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     }
     const tools::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly
     return daemon::run_daemon(o, tools::InterruptScope::flag());
-  } catch (const tools::UsageError& e) {
+  } catch (const cli::UsageError& e) {
     std::cerr << "jointd: " << e.what() << "\n" << kUsage;
     return 2;
   }

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "config/diagnostics.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
@@ -120,70 +122,41 @@ struct Args {
   double cycle = 0, duration = -1;
 };
 
-bool parse_seconds(const std::string& flag, const char* text, double* out, std::string* error) {
+// A positive number of seconds (--cycle, --duration); `fallback` when absent.
+double seconds_option(cli::Args& args, std::string_view flag, double fallback) {
+  const std::optional<std::string> text = args.option(flag);
+  if (!text) return fallback;
   char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(v > 0) || v > 1e9) {
-    error->assign(flag)
-        .append(" wants a positive number of seconds, got '")
-        .append(text)
-        .append("'");
-    return false;
-  }
-  *out = v;
-  return true;
+  const double v = std::strtod(text->c_str(), &end);
+  if (end == text->c_str() || *end != '\0' || !(v > 0) || v > 1e9)
+    throw cli::UsageError(std::string(flag) + " wants a positive number of seconds, got '" +
+                          *text + "'");
+  return v;
 }
 
-bool parse_args(int argc, char** argv, Args* a, std::string* error) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char** out) {
-      if (i + 1 >= argc) {
-        error->assign(arg).append(" needs a value");
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
-    const char* v = nullptr;
-    if (arg == "--config") {
-      if (!value(&v)) return false;
-      a->config = v;
-    } else if (arg == "--bus") {
-      if (!value(&v)) return false;
-      a->bus = v;
-    } else if (arg == "--fault") {
-      if (!value(&v)) return false;
-      a->faults.push_back(v);
-    } else if (arg == "--realtime") {
-      a->realtime = true;
-    } else if (arg == "--quiet") {
-      a->quiet = true;
-    } else if (arg == "--drive-states") {
-      a->drive_states = true;
-    } else if (arg == "--rt-priority") {
-      if (!value(&v)) return false;
-      char* end = nullptr;
-      const long p = std::strtol(v, &end, 10);
-      if (end == v || *end != '\0' || p < 0 || p > 99) {
-        error->assign("--rt-priority wants an integer 0..99, got '").append(v).append("'");
-        return false;
-      }
-      a->rt_priority = static_cast<int>(p);
-    } else if (arg == "--cycle") {
-      if (!value(&v) || !parse_seconds(arg, v, &a->cycle, error)) return false;
-    } else if (arg == "--duration") {
-      if (!value(&v) || !parse_seconds(arg, v, &a->duration, error)) return false;
-    } else {
-      error->assign("unknown argument '").append(arg).append("'");
-      return false;
-    }
+// The command line (interfaces.md), read with the parser jointd and jointctl use.
+Args parse_args(int argc, char** argv) {
+  cli::Args args(argc - 1, argv + 1);
+  Args a;
+  const std::optional<std::string> config = args.option("--config");
+  a.bus = args.option("--bus").value_or("");
+  a.faults = args.repeated_option("--fault");
+  a.realtime = args.flag("--realtime");
+  a.quiet = args.flag("--quiet");
+  a.drive_states = args.flag("--drive-states");
+  if (const std::optional<std::string> p = args.option("--rt-priority")) {
+    char* end = nullptr;
+    const long v = std::strtol(p->c_str(), &end, 10);
+    if (end == p->c_str() || *end != '\0' || v < 0 || v > 99)
+      throw cli::UsageError("--rt-priority wants an integer 0..99, got '" + *p + "'");
+    a.rt_priority = static_cast<int>(v);
   }
-  if (a->config.empty()) {
-    *error = "--config FILE is required";
-    return false;
-  }
-  return true;
+  a.cycle = seconds_option(args, "--cycle", 0);
+  a.duration = seconds_option(args, "--duration", -1);
+  args.finish();
+  if (!config) throw cli::UsageError("--config FILE is required");
+  a.config = *config;
+  return a;
 }
 
 // Runs a configuration step; on an error prints it (config errors carry file:line themselves)
@@ -262,18 +235,19 @@ void print_new_faults(ServedBus& s, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      usage(std::cout);
-      return 0;
-    }
+  if (cli::Args(argc - 1, argv + 1).wants_help()) {
+    usage(std::cout);
+    return 0;
+  }
   Args args;
-  std::string error;
-  if (!parse_args(argc, argv, &args, &error)) {
-    std::cerr << "jointsim: " << error << "\n";
+  try {
+    args = parse_args(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "jointsim: " << e.what() << "\n";
     usage(std::cerr);
     return 2;
   }
+  std::string error;
   std::vector<rig::FaultSpec> faults;
   for (const std::string& text : args.faults) {
     auto f = rig::parse_fault(text, &error);

@@ -1,6 +1,6 @@
 # jointctl: the operator CLI (interfaces.md) and its framework library.
-jointd_library(jointd_tools_core json.cpp jsonl.cpp args.cpp suggest.cpp interrupt.cpp)
-target_link_libraries(jointd_tools_core PUBLIC Eigen3::Eigen)
+jointd_library(jointd_tools_core json.cpp jsonl.cpp interrupt.cpp)
+target_link_libraries(jointd_tools_core PUBLIC jointd_cli nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 # The robot calculators (fk, ik, jacobian, dynamics), a library so tests run them in process.
 jointd_library(jointd_robot_calculators robot_input.cpp fk_command.cpp ik_command.cpp

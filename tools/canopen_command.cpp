@@ -22,7 +22,7 @@
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/cia408/device_state.hpp"
 #include "drivers/trace/trace_recorder.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
@@ -53,16 +53,16 @@ struct BusUnavailable : std::runtime_error {
 // (jointd, jointsim), which then forwards a copy of its traffic (drivers/can/udp_bus.hpp).
 class Session {
  public:
-  explicit Session(Args& args) {
+  explicit Session(cli::Args& args) {
     const auto uri = args.option("--bus");
     if (!uri)
-      throw UsageError(
+      throw cli::UsageError(
           "--bus URI is required (socketcan://can0, udp://127.0.0.1:15001?local=15000, "
           "loopback://NAME)");
     trace_path_ = args.option("--trace").value_or("");
     std::string e;
     auto parsed = can::parse_bus_uri(*uri, &e);
-    if (!parsed) throw UsageError(e);
+    if (!parsed) throw cli::UsageError(e);
     uri_ = *parsed;
   }
   // Opened after args.finish() so usage errors come first. `listen_only`: the command never
@@ -70,7 +70,7 @@ class Session {
   void open(bool listen_only, std::string_view command, std::ostream& err) {
     std::string e;
     if (uri_.tap && !listen_only)
-      throw UsageError(std::string(command) + " sends frames, and tap=1 is a read-only listener");
+      throw cli::UsageError(std::string(command) + " sends frames, and tap=1 is a read-only listener");
     if (uri_.tap && uri_.kind == can::BusUri::Kind::kLoopback)
       throw BusUnavailable(uri_.text +
                            ": a loopback bus lives inside one process (jointd's in-process rig), "
@@ -103,7 +103,7 @@ class Session {
       (log ? o.candump_path : o.pcap_path) = trace_path_;
       o.interface = std::string(raw_->name());
       o.time_offset_ns = wall_minus_steady_ns();
-      if (!recorder_.start(o, &e)) throw UsageError(e);
+      if (!recorder_.start(o, &e)) throw cli::UsageError(e);
       traced_ = std::make_unique<trace::TracingBus>(*raw_, recorder_);
     }
   }
@@ -131,7 +131,7 @@ ValueType parse_type(const std::optional<std::string>& t) {
       {"string", ValueType::kString}, {"hex", ValueType::kHex}};
   for (const auto& [name, type] : kTypes)
     if (*t == name) return type;
-  throw UsageError("--type '" + *t + "' is not one of u8 u16 u32 i8 i16 i32 string hex");
+  throw cli::UsageError("--type '" + *t + "' is not one of u8 u16 u32 i8 i16 i32 string hex");
 }
 
 std::vector<std::uint8_t> encode_value(const std::string& v, ValueType type) {
@@ -145,7 +145,7 @@ std::vector<std::uint8_t> encode_value(const std::string& v, ValueType type) {
       ok = false;
     }
     if (!ok || used != v.size() || x < lo || x > hi)
-      throw UsageError("value '" + v + "' is not an integer in " + std::to_string(lo) + ".." +
+      throw cli::UsageError("value '" + v + "' is not an integer in " + std::to_string(lo) + ".." +
                        std::to_string(hi));
     std::vector<std::uint8_t> b;
     for (int i = 0; i < bytes; ++i)
@@ -166,7 +166,7 @@ std::vector<std::uint8_t> encode_value(const std::string& v, ValueType type) {
     case ValueType::kI32:
       return integer(-2147483648LL, 2147483647LL, 4);
     case ValueType::kString:
-      if (v.empty()) throw UsageError("an empty string cannot be written by SDO");
+      if (v.empty()) throw cli::UsageError("an empty string cannot be written by SDO");
       return {v.begin(), v.end()};
     case ValueType::kHex: {
       std::vector<std::uint8_t> b;
@@ -174,11 +174,11 @@ std::vector<std::uint8_t> encode_value(const std::string& v, ValueType type) {
       for (char c : v)
         if (c != ' ' && c != ':') digits += c;
       if (digits.empty() || digits.size() % 2)
-        throw UsageError("hex value '" + v + "' needs an even number of hex digits");
+        throw cli::UsageError("hex value '" + v + "' needs an even number of hex digits");
       for (std::size_t i = 0; i < digits.size(); i += 2) {
         const std::string pair = digits.substr(i, 2);
         if (pair.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-          throw UsageError("hex value '" + v + "' has a non-hex character");
+          throw cli::UsageError("hex value '" + v + "' has a non-hex character");
         b.push_back(static_cast<std::uint8_t>(std::stoul(pair, nullptr, 16)));
       }
       return b;
@@ -186,7 +186,7 @@ std::vector<std::uint8_t> encode_value(const std::string& v, ValueType type) {
     case ValueType::kAuto:
       break;
   }
-  throw UsageError(
+  throw cli::UsageError(
       "sdo write needs --type (u8 u16 u32 i8 i16 i32 string hex): the object's size matters");
 }
 
@@ -203,7 +203,7 @@ json::Value value_json(std::span<const std::uint8_t> d, ValueType type) {
   for (std::size_t i = 0; i < d.size() && i < 8; ++i) u |= std::uint64_t{d[i]} << (8 * i);
   auto sign = [&](int bits) {
     const std::uint64_t m = std::uint64_t{1} << (bits - 1);
-    return static_cast<double>(static_cast<std::int64_t>((u ^ m) - m));
+    return static_cast<std::int64_t>((u ^ m) - m);
   };
   switch (type) {
     case ValueType::kI8:
@@ -221,7 +221,7 @@ json::Value value_json(std::span<const std::uint8_t> d, ValueType type) {
     case ValueType::kHex:
       break;
     default:
-      if (d.size() <= 4 && type != ValueType::kString) o["value"] = static_cast<double>(u);
+      if (d.size() <= 4 && type != ValueType::kString) o["value"] = u;
       bool printable = d.size() > 4;
       for (std::uint8_t c : d) printable = printable && ((c >= 0x20 && c < 0x7F) || c == 0);
       if (printable) {
@@ -284,12 +284,12 @@ int run_passive_scan(Session& s, const std::vector<std::uint8_t>& asked, double 
   if (as_json) {
     json::Value r = json::Value::object();
     r["bus"] = std::string(bus.name());
-    r["asked"] = static_cast<double>(asked.size());
+    r["asked"] = asked.size();
     r["passive"] = why;
     json::Value nodes = json::Value::array();
     for (std::uint8_t n : found) {
       json::Value e = json::Value::object();
-      e["node"] = static_cast<double>(n);
+      e["node"] = n;
       e["nmt"] = std::string(canopen::to_string(nmt[n]));
       e["heartbeat_heard"] = nmt[n] != NmtState::kUnknown;
       if (!seen[n].empty()) e["heard"] = seen[n];
@@ -315,20 +315,20 @@ int run_passive_scan(Session& s, const std::vector<std::uint8_t>& asked, double 
   return found.empty() ? 1 : 0;
 }
 
-int run_scan(Args& args, std::ostream& out, std::ostream& err) {
+int run_scan(cli::Args& args, std::ostream& out, std::ostream& err) {
   Session s(args);
   const bool as_json = args.flag("--json");
   const bool passive = args.flag("--passive");
   canopen::ScanOptions o;
   if (auto n = args.option("--nodes")) o.nodes = parse_nodes(*n);
   const double timeout = args.number_option("--timeout", 0.05);
-  if (!(timeout > 0 && timeout <= 10)) throw UsageError("--timeout must be in (0, 10] seconds");
+  if (!(timeout > 0 && timeout <= 10)) throw cli::UsageError("--timeout must be in (0, 10] seconds");
   o.timing.timeout_ns = static_cast<std::int64_t>(timeout * 1e9);
   o.timing.retries = static_cast<int>(args.number_option("--retries", 0));
   // Passive, the whole scan is listening: long enough for slow heartbeats.
   const double listen = args.number_option("--listen", NAN);
   if (!std::isnan(listen) && !(listen >= 0 && listen <= 3600))
-    throw UsageError("--listen must be in [0, 3600] seconds");
+    throw cli::UsageError("--listen must be in [0, 3600] seconds");
   o.listen_ns = static_cast<std::int64_t>((std::isnan(listen) ? 0.2 : listen) * 1e9);
   args.finish();
   s.open(/*listen_only=*/true, "scan", err);
@@ -352,15 +352,15 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
   if (as_json) {
     json::Value r = json::Value::object();
     r["bus"] = std::string(bus.name());
-    r["asked"] = static_cast<double>(scan.candidates());
+    r["asked"] = scan.candidates();
     json::Value nodes = json::Value::array();
     for (const auto& e : found) {
       json::Value n = json::Value::object();
-      n["node"] = static_cast<double>(e.node);
+      n["node"] = e.node;
       n["nmt"] = std::string(canopen::to_string(e.nmt));
       n["heartbeat_heard"] = e.nmt != NmtState::kUnknown;
       n["device_type"] = hex(e.device_type, 8);
-      n["profile"] = static_cast<double>(e.device_type & 0xFFFF);
+      n["profile"] = e.device_type & 0xFFFF;
       n["device_name"] = e.device_name;
       n["device"] = std::string(canopen::device_kind(e.device_type));
       if (e.has_status_word) {
@@ -416,27 +416,27 @@ int run_scan(Args& args, std::ostream& out, std::ostream& err) {
   return found.empty() ? 1 : 0;
 }
 
-int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
+int run_sdo(cli::Args& args, std::ostream& out, std::ostream& err) {
   // Options first, so their values are not taken for positionals.
   Session s(args);
   const bool as_json = args.flag("--json");
   const ValueType type = parse_type(args.option("--type"));
   const double timeout = args.number_option("--timeout", 0.5);
-  if (!(timeout > 0 && timeout <= 60)) throw UsageError("--timeout must be in (0, 60] seconds");
+  if (!(timeout > 0 && timeout <= 60)) throw cli::UsageError("--timeout must be in (0, 60] seconds");
   const int retries = static_cast<int>(args.number_option("--retries", 1));
   const auto verb = args.positional(1);
   if (!verb || (*verb != "read" && *verb != "write"))
-    throw UsageError("usage: jointctl canopen sdo read|write NODE INDEX[:SUB] [VALUE] --bus URI");
+    throw cli::UsageError("usage: jointctl canopen sdo read|write NODE INDEX[:SUB] [VALUE] --bus URI");
   const bool write = *verb == "write";
   const auto node_s = args.positional(2), obj_s = args.positional(3);
   const auto value_s = write ? args.positional(4) : std::nullopt;
   if (!node_s || !obj_s || (write && !value_s))
-    throw UsageError(std::string("usage: jointctl canopen sdo ") + *verb + " NODE INDEX[:SUB]" +
+    throw cli::UsageError(std::string("usage: jointctl canopen sdo ") + *verb + " NODE INDEX[:SUB]" +
                      (write ? " VALUE --type T" : "") + " --bus URI");
   const std::uint8_t node = parse_node(*node_s);
   std::string bad;
   const auto object = canopen::parse_od_address(*obj_s, &bad);
-  if (!object) throw UsageError(bad);
+  if (!object) throw cli::UsageError(bad);
   const std::uint16_t index = object->index;
   const std::uint8_t sub = object->sub;
   std::vector<std::uint8_t> data;
@@ -446,7 +446,7 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
   canopen::SdoClient c(node, canopen::SdoTiming{static_cast<std::int64_t>(timeout * 1e9), retries});
   if (write) {
     if (c.download(index, sub, data, steady_ns()) != canopen::SdoStart::kOk)
-      throw UsageError("value too long for one SDO transfer (max " +
+      throw cli::UsageError("value too long for one SDO transfer (max " +
                        std::to_string(canopen::SdoClient::kMaxData) + " bytes)");
   } else {
     c.upload(index, sub, steady_ns());
@@ -469,36 +469,36 @@ int run_sdo(Args& args, std::ostream& out, std::ostream& err) {
   json::Value r = write ? json::Value::object() : value_json(c.data(), type);
   if (as_json) {
     json::Value head = json::Value::object();
-    head["node"] = static_cast<double>(node);
+    head["node"] = node;
     head["index"] = hex(index, 4);
-    head["sub"] = static_cast<double>(sub);
-    if (write) head["written"] = static_cast<double>(data.size());
-    for (auto& m : r.as_object()) head[m.first] = m.second;
+    head["sub"] = sub;
+    if (write) head["written"] = data.size();
+    for (const auto& [k, v] : r.items()) head[k] = v;
     out << json::dump(head) << "\n";
   } else if (write) {
     out << where << ": wrote " << data.size() << " bytes\n";
   } else {
     out << where << " = ";
-    const json::Value* v = r.find("value");
-    const json::Value* t = r.find("text");
+    const json::Value* v = json::find(r, "value");
+    const json::Value* t = json::find(r, "text");
     if (t)
-      out << '"' << t->as_string() << "\" ";
+      out << '"' << t->get<std::string>() << "\" ";
     else if (v && v->is_number())
-      out << static_cast<long long>(v->as_number()) << " ";
+      out << static_cast<long long>(v->get<double>()) << " ";
     else if (v && v->is_string())
-      out << '"' << v->as_string() << "\" ";
-    out << "[" << r.find("bytes")->as_string() << "] (" << c.data().size() << " bytes)\n";
+      out << '"' << v->get<std::string>() << "\" ";
+    out << "[" << r.at("bytes").get<std::string>() << "] (" << c.data().size() << " bytes)\n";
   }
   return 0;
 }
 
-int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
+int run_monitor(cli::Args& args, std::ostream& out, std::ostream& err) {
   Session s(args);
   const bool as_json = args.flag("--json");
   const double duration = args.number_option("--duration", 0);
   const double count = args.number_option("--count", 0);
   if (duration < 0 || count < 0)
-    throw UsageError("--duration and --count must be >= 0 (0: no limit)");
+    throw cli::UsageError("--duration and --count must be >= 0 (0: no limit)");
   args.finish();
   s.open(/*listen_only=*/true, "monitor", err);
   can::Bus& bus = s.bus();
@@ -521,7 +521,7 @@ int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
         r["id"] = hex(f.id, f.extended() ? 8 : 3);
         r["frame"] = canopen::raw_frame_text(f);
         r["kind"] = std::string(canopen::to_string(c.kind));
-        if (c.node) r["node"] = static_cast<double>(c.node);
+        if (c.node) r["node"] = c.node;
         r["text"] = canopen::describe_frame(f);
         out << json::dump(r) << "\n";
       } else {
@@ -544,12 +544,12 @@ int run_monitor(Args& args, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
+int run_canopen(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   (void)in;
   const InterruptScope interrupt;  // Ctrl-C ends a scan or a monitor cleanly
   const auto sub = args.positional(0);
   if (!sub)
-    throw UsageError(
+    throw cli::UsageError(
         "usage: jointctl canopen scan|sdo|monitor --bus URI ... (see jointctl canopen --help)");
   try {
     if (*sub == "scan") return run_scan(args, out, err);
@@ -560,7 +560,7 @@ int run_canopen(Args& args, std::istream& in, std::ostream& out, std::ostream& e
     err << "canopen " << *sub << ": " << e.what() << "\n";
     return 1;
   }
-  throw UsageError("canopen: unknown subcommand '" + *sub + "' (scan, sdo, monitor, eds)");
+  throw cli::UsageError("canopen: unknown subcommand '" + *sub + "' (scan, sdo, monitor, eds)");
 }
 
 }  // namespace jointd::tools

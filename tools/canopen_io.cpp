@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/interrupt.hpp"
 
 namespace jointd::tools {
@@ -24,7 +24,7 @@ std::uint8_t parse_node(const std::string& s) {
   } catch (...) {
   }
   if (used != s.size() || v < 1 || v > 127)
-    throw UsageError("node '" + s + "' must be a number 1..127");
+    throw cli::UsageError("node '" + s + "' must be a number 1..127");
   return static_cast<std::uint8_t>(v);
 }
 
@@ -39,7 +39,7 @@ std::vector<std::uint8_t> parse_nodes(const std::string& s) {
     if (dash != std::string::npos && dash > 0) {
       const std::uint8_t a = parse_node(item.substr(0, dash)),
                          b = parse_node(item.substr(dash + 1));
-      if (b < a) throw UsageError("node range '" + item + "' runs backwards");
+      if (b < a) throw cli::UsageError("node range '" + item + "' runs backwards");
       for (unsigned n = a; n <= b; ++n) out.push_back(static_cast<std::uint8_t>(n));
     } else {
       out.push_back(parse_node(item));

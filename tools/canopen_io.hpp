@@ -17,7 +17,7 @@ std::int64_t steady_ns();
 inline std::string hex(std::uint32_t v, int digits) {  // "0x0000ABCD"
   return canopen::hex_text(v, digits);
 }
-// "5" or "0x10": a node id 1..127 (UsageError otherwise).
+// "5" or "0x10": a node id 1..127 (cli::UsageError otherwise).
 std::uint8_t parse_node(const std::string& s);
 // "1-5,9,0x10"
 std::vector<std::uint8_t> parse_nodes(const std::string& s);

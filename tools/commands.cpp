@@ -145,7 +145,8 @@ constexpr Command kCommands[] = {
     {"plot", "draw a record CSV: setpoint vs actual, following error, effort per joint", run_plot,
      "usage: jointctl plot FILE.csv [--output OUT.png|OUT.svg] [--joints j1,j2]\n"
      "  matplotlib (python3-matplotlib) draws one row per joint on a shared time axis;\n"
-     "  default output FILE.png. JOINTD_PYTHON names another python3.\n"
+     "  a panels CSV (\"# TITLE\", time, columns PANEL|UNIT|LABEL; the rig's examples) one\n"
+     "  panel per PANEL. Default output FILE.png. JOINTD_PYTHON names another python3.\n"
      "  exit status: 0 drawn, 1 drawing failed, 2 usage error, bad file or no matplotlib\n"},
     {"step", "a step on one joint: rise, overshoot, settling, period, omega0/xi vs the model",
      run_step,

@@ -19,7 +19,7 @@
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/cia402/objects.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
@@ -245,10 +245,10 @@ void compare(const canopen::NodeConfig& file_node, const cia402::DriveConfig& fi
       row("quick stop decel (0x6085)", std::to_string(*v) + " units/s² now", "-", true);
   }
   json::Value j = json::Value::object();
-  j["node"] = static_cast<double>(node.id);
+  j["node"] = node.id;
   j["name"] = node.name;
   j["device_type"] = hex(s.device_type, 8);
-  j["differences"] = static_cast<double>(r.differences.size() - before);
+  j["differences"] = r.differences.size() - before;
   r.nodes.push_back(j);
   if (r.differences.size() != before) config::write_drive_entry(r.yaml, node, drive, 8);
 }
@@ -305,20 +305,20 @@ void suggest_new(const NodeFacts& f, Report& r) {
 
 }  // namespace
 
-int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
+int run_commission(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   (void)in;
   const InterruptScope interrupt;
   const std::string robot = robot_path_option(args);
   const auto bus_override = args.option("--bus");
   const bool as_json = args.flag("--json");
   const double timeout = args.number_option("--timeout", 0.1);
-  if (!(timeout > 0 && timeout <= 10)) throw UsageError("--timeout must be in (0, 10] seconds");
+  if (!(timeout > 0 && timeout <= 10)) throw cli::UsageError("--timeout must be in (0, 10] seconds");
   std::vector<std::uint8_t> candidates;
   if (auto n = args.option("--nodes")) candidates = parse_nodes(*n);
   args.finish();
   const config::CanopenConfig cfg = config::load_canopen(robot);  // ConfigError: exit 2
   if (bus_override && cfg.buses.size() != 1)
-    throw UsageError("--bus overrides the bus of a single-bus file; " + robot + " has " +
+    throw cli::UsageError("--bus overrides the bus of a single-bus file; " + robot + " has " +
                      std::to_string(cfg.buses.size()));
   const canopen::SdoTiming timing{static_cast<std::int64_t>(timeout * 1e9), 1};
   Report r;
@@ -327,7 +327,7 @@ int run_commission(Args& args, std::istream& in, std::ostream& out, std::ostream
     const std::string uri = bus_override ? *bus_override : bc.uri;
     std::string e;
     const std::unique_ptr<can::Bus> bus = can::open_bus(uri, &e);
-    if (!bus) throw UsageError("bus " + bc.name + " (" + uri + "): " + e);
+    if (!bus) throw cli::UsageError("bus " + bc.name + " (" + uri + "): " + e);
     canopen::ScanOptions so;
     so.nodes = candidates;
     so.timing = timing;

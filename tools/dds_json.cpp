@@ -11,23 +11,23 @@
 
 namespace jointd::tools {
 
-DdsCommandOptions read_dds_options(Args& args) {
+DdsCommandOptions read_dds_options(cli::Args& args) {
   DdsCommandOptions o;
   const double domain = args.number_option("--dds-domain", 0);
   if (domain < 0 || domain > 232 || std::floor(domain) != domain)
-    throw UsageError("--dds-domain: expected an integer in 0..232, found " +
-                     json::dump(json::Value(domain)));
+    throw cli::UsageError("--dds-domain: expected an integer in 0..232, found " +
+                     json::describe(json::Value(domain)));
   o.participant.domain_id = static_cast<int>(domain);
   if (auto p = args.option("--dds-profile")) o.participant.profile_file = *p;
   o.timeout_s = args.number_option("--timeout", 3);
-  if (!(o.timeout_s > 0)) throw UsageError("--timeout: expected seconds > 0");
+  if (!(o.timeout_s > 0)) throw cli::UsageError("--timeout: expected seconds > 0");
   if (auto c = args.option("--controller")) {
-    if (c->empty()) throw UsageError("--controller: expected a controller's name, found ''");
+    if (c->empty()) throw cli::UsageError("--controller: expected a controller's name, found ''");
     o.controller = *c;
   }
   // The identity to act with: --security DIR, else $JOINTD_SECURITY (docs/dds.md, "Secured").
   if (auto d = args.option("--security")) {
-    if (d->empty()) throw UsageError("--security: expected a directory, found ''");
+    if (d->empty()) throw cli::UsageError("--security: expected a directory, found ''");
     o.participant.security_dir = *d;
   } else if (const char* env = std::getenv("JOINTD_SECURITY"); env != nullptr && *env != '\0') {
     o.participant.security_dir = env;

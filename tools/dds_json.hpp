@@ -4,14 +4,14 @@
 
 #include "daemon/api/controller_port.hpp"
 #include "idl/jointd_msgs.h"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::tools {
 
 // --dds-domain N (0..232, default 0), --dds-profile FILE, --timeout S (> 0, default 3).
-DdsCommandOptions read_dds_options(Args& args);
+DdsCommandOptions read_dds_options(cli::Args& args);
 
 json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerInfo& info);
 json::Value event_json(const jointd_msgs::Event& e);

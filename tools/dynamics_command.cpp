@@ -14,7 +14,7 @@
 
 namespace jointd::tools {
 
-int run_dynamics(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
+int run_dynamics(cli::Args& args, std::istream& in, std::ostream& out, std::ostream&) {
   const kin::Model model = load_robot_option(args);
   const bool terms = args.flag("--terms");
   args.finish();

@@ -6,16 +6,16 @@
 #include "config/canopen_writer.hpp"
 #include "config/eds_drive_entry.hpp"
 #include "config/eds_loader.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/commands.hpp"
 
 namespace jointd::tools {
 
-int run_canopen_eds(Args& args, std::ostream& out, std::ostream& err) {
+int run_canopen_eds(cli::Args& args, std::ostream& out, std::ostream& err) {
   config::EdsEntryOptions o;
   if (auto name = args.option("--name")) {
     if (name->empty() || name->find_first_of(" :#{}[],") != std::string::npos)
-      throw UsageError("--name '" + *name + "' must be a plain word (the joint or motor name)");
+      throw cli::UsageError("--name '" + *name + "' must be a plain word (the joint or motor name)");
     o.name = *name;
   }
   if (auto node = args.option("--node")) {
@@ -26,7 +26,7 @@ int run_canopen_eds(Args& args, std::ostream& out, std::ostream& err) {
     } catch (...) {
     }
     if (used != node->size() || v < 1 || v > 127)
-      throw UsageError("--node '" + *node + "' must be a node id 1..127");
+      throw cli::UsageError("--node '" + *node + "' must be a node id 1..127");
     o.node = static_cast<std::uint8_t>(v);
   }
   if (auto mode = args.option("--mode")) {
@@ -37,10 +37,10 @@ int run_canopen_eds(Args& args, std::ostream& out, std::ostream& err) {
     else if (*mode == "cst")
       o.mode = cia402::Mode::kCyclicTorque;
     else
-      throw UsageError("--mode '" + *mode + "' is not one of csp csv cst");
+      throw cli::UsageError("--mode '" + *mode + "' is not one of csp csv cst");
   }
   const auto file = args.positional(1);
-  if (!file) throw UsageError("usage: jointctl canopen eds FILE.eds [--name NAME] [--node N]");
+  if (!file) throw cli::UsageError("usage: jointctl canopen eds FILE.eds [--name NAME] [--node N]");
   args.finish();
   const config::Eds eds = config::load_eds(*file);  // ConfigError: exit 2 with file:line
   const config::EdsDriveEntry e = config::drive_entry_from_eds(eds, o);

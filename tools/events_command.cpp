@@ -7,7 +7,7 @@
 
 namespace jointd::tools {
 
-int run_events(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_events(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   const bool follow = args.flag("--follow");
   args.finish();

@@ -9,7 +9,7 @@
 
 namespace jointd::tools {
 
-int run_fk(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
+int run_fk(cli::Args& args, std::istream& in, std::ostream& out, std::ostream&) {
   const kin::Model model = load_robot_option(args);
   const bool all_frames = args.flag("--all-frames");
   args.finish();

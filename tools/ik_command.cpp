@@ -22,7 +22,7 @@ std::optional<std::int8_t> flag_sign(const json::Value& flags, std::string_view 
   if (!v) return std::nullopt;
   if (*v != 1.0 && *v != -1.0)
     throw InputError("key 'flags." + std::string(key) + "': expected 1 or -1, found " +
-                     json::dump(json::Value(*v)));
+                     json::describe(json::Value(*v)));
   return static_cast<std::int8_t>(*v);
 }
 
@@ -33,7 +33,7 @@ std::string reason(const kin::Model& model, const kin::IkSolutions& s) {
     case kin::IkResult::kOrientationUnreachable:
       return "orientation_unreachable: a " + std::to_string(model.nq) +
              "-axis arm cannot take this orientation at this position (5-DOF condition off by " +
-             json::dump(json::Value(s.residual)) + ")";
+             json::describe(json::Value(s.residual)) + ")";
     case kin::IkResult::kOutsideJointLimits: {
       std::string r = "outside_joint_limits: every branch violates ";
       if (s.limiting_joint >= model.nq)
@@ -53,7 +53,7 @@ std::string reason(const kin::Model& model, const kin::IkSolutions& s) {
 
 }  // namespace
 
-int run_ik(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
+int run_ik(cli::Args& args, std::istream& in, std::ostream& out, std::ostream&) {
   const kin::Model model = load_robot_option(args);
   args.finish();
   const auto puma = kin::puma560_geometry(model);
@@ -64,7 +64,7 @@ int run_ik(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
     const Pose T = get_pose(line, "pose");
     const std::optional<VectorJ> seed = get_optional_joint_vector(line, "q_seed", model.nq);
     std::optional<std::int8_t> want_arm, want_elbow, want_wrist;
-    if (const json::Value* f = line.find("flags")) {
+    if (const json::Value* f = json::find(line, "flags")) {
       if (!f->is_object()) throw InputError("key 'flags': expected an object");
       check_keys(*f, {"arm", "elbow", "wrist"});
       want_arm = flag_sign(*f, "arm");
@@ -96,7 +96,7 @@ int run_ik(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
       }
       result["method"] = puma ? "analytic_puma560" : "analytic_yg1";
       if (s.count == 0) result["reason"] = reason(model, s);
-      else if (solutions.as_array().empty()) result["reason"] = "no branch has the requested flags";
+      else if (solutions.empty()) result["reason"] = "no branch has the requested flags";
     } else {
       VectorJ q = seed.value_or(VectorJ::Zero(model.nq));
       kin::NumericIkOptions o;

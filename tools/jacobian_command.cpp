@@ -9,11 +9,11 @@
 
 namespace jointd::tools {
 
-int run_jacobian(Args& args, std::istream& in, std::ostream& out, std::ostream&) {
+int run_jacobian(cli::Args& args, std::istream& in, std::ostream& out, std::ostream&) {
   const kin::Model model = load_robot_option(args);
   const std::string frame = args.option("--frame").value_or("base");
   if (frame != "base" && frame != "tool")
-    throw UsageError("--frame: expected 'base' or 'tool', found '" + frame + "'");
+    throw cli::UsageError("--frame: expected 'base' or 'tool', found '" + frame + "'");
   args.finish();
   const kin::ReferenceFrame ref = frame == "tool" ? kin::ReferenceFrame::kTool : kin::ReferenceFrame::kBase;
   kin::Data data(model);

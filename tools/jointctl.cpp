@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "config/diagnostics.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/commands.hpp"
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   const bool help_for = name == "help";
   const std::string command_name = help_for ? argv[2] : name;
   if (name == "--version") {
-    jointd::tools::Args none(std::vector<std::string>{});
+    jointd::cli::Args none(std::vector<std::string>{});
     return jointd::tools::run_version(none, std::cin, std::cout, std::cerr);
   }
   const Command* command = jointd::tools::find_command(command_name);
@@ -65,18 +65,18 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const Command& c : jointd::tools::commands()) names.emplace_back(c.name);
     std::cerr << "jointctl: unknown command '" << command_name << "'"
-              << jointd::tools::did_you_mean(command_name, names) << "\n\n";
+              << jointd::cli::did_you_mean(command_name, names) << "\n\n";
     print_usage(std::cerr);
     return kUsageExit;
   }
-  jointd::tools::Args args(argc - 2, argv + 2);
+  jointd::cli::Args args(argc - 2, argv + 2);
   if (help_for || args.wants_help()) {
     print_command_help(*command, std::cout);
     return 0;
   }
   try {
     return command->run(args, std::cin, std::cout, std::cerr);
-  } catch (const jointd::tools::UsageError& e) {
+  } catch (const jointd::cli::UsageError& e) {
     std::cerr << "jointctl " << name << ": " << e.what() << "\n(see 'jointctl " << name
               << " --help')\n";
     return kUsageExit;

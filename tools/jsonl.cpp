@@ -3,7 +3,7 @@
 #include <istream>
 #include <ostream>
 
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 namespace jointd::tools {
 
@@ -21,7 +21,7 @@ std::string error_line(std::size_t line_no, std::string_view what,
   json::Value e = json::Value::object();
   e["error"] = "line " + std::to_string(line_no) + ": " + std::string(what);
   if (fields && fields->is_object())
-    for (const auto& [key, value] : fields->as_object()) e[key] = value;
+    for (const auto& [key, value] : fields->items()) e[key] = value;
   return json::dump(e);
 }
 
@@ -39,8 +39,8 @@ int run_jsonl(std::istream& in, std::ostream& out, const LineHandler& handle) {
     json::ParseError perr;
     const std::optional<json::Value> input = json::parse(line, &perr);
     if (!input) {
-      text = error_line(line_no, "invalid JSON at column " + std::to_string(perr.column) +
-                                     ": expected " + perr.expected + ", found " + perr.found);
+      text = error_line(line_no, "invalid JSON at column " + std::to_string(perr.column) + ": " +
+                                     perr.reason);
     } else if (!input->is_object()) {
       text = error_line(line_no, "expected a JSON object, found " + json::describe(*input));
     } else {
@@ -97,13 +97,13 @@ const json::Value& object_of(const json::Value& obj) {
 
 // The value at key, or nullptr if absent or null (optional getters treat both as not given).
 const json::Value* optional_member(const json::Value& obj, std::string_view key) {
-  const json::Value* v = object_of(obj).find(key);
+  const json::Value* v = json::find(object_of(obj), key);
   return (v == nullptr || v->is_null()) ? nullptr : v;
 }
 
 const json::Value& required_member(const json::Value& obj, std::string_view key,
                                    const std::string& wanted) {
-  const json::Value* v = object_of(obj).find(key);
+  const json::Value* v = json::find(object_of(obj), key);
   if (v == nullptr) throw InputError("missing " + key_name(key) + ": expected " + wanted);
   return *v;
 }
@@ -115,13 +115,13 @@ const json::Value& required_member(const json::Value& obj, std::string_view key,
 
 double number_of(const json::Value& v, std::string_view key) {
   if (!v.is_number()) wrong(key_name(key), "a number", json::describe(v));
-  return v.as_number();
+  return v.get<double>();
 }
 
 std::vector<double> vector_of(const json::Value& v, std::string_view key, std::size_t n) {
   const std::string wanted = numbers_wanted(n);
   if (!v.is_array()) wrong(key_name(key), wanted, json::describe(v));
-  const json::Array& a = v.as_array();
+  const json::Value& a = v;
   if (n != 0 && a.size() != n) wrong(key_name(key), wanted, elements(a.size()));
   std::vector<double> out;
   out.reserve(a.size());
@@ -130,7 +130,7 @@ std::vector<double> vector_of(const json::Value& v, std::string_view key, std::s
       wrong(key_name(key) + " element [" + std::to_string(i) + "]", "a number",
             json::describe(a[i]));
     }
-    out.push_back(a[i].as_number());
+    out.push_back(a[i].get<double>());
   }
   return out;
 }
@@ -161,27 +161,27 @@ std::optional<std::vector<double>> get_optional_vector(const json::Value& obj, s
 std::string get_string(const json::Value& obj, std::string_view key) {
   const json::Value& v = required_member(obj, key, "a string");
   if (!v.is_string()) wrong(key_name(key), "a string", json::describe(v));
-  return v.as_string();
+  return v.get<std::string>();
 }
 
 std::optional<std::string> get_optional_string(const json::Value& obj, std::string_view key) {
   const json::Value* v = optional_member(obj, key);
   if (v == nullptr) return std::nullopt;
   if (!v->is_string()) wrong(key_name(key), "a string", json::describe(*v));
-  return v->as_string();
+  return v->get<std::string>();
 }
 
 bool get_bool(const json::Value& obj, std::string_view key) {
   const json::Value& v = required_member(obj, key, "true or false");
-  if (!v.is_bool()) wrong(key_name(key), "true or false", json::describe(v));
-  return v.as_bool();
+  if (!v.is_boolean()) wrong(key_name(key), "true or false", json::describe(v));
+  return v.get<bool>();
 }
 
 std::optional<bool> get_optional_bool(const json::Value& obj, std::string_view key) {
   const json::Value* v = optional_member(obj, key);
   if (v == nullptr) return std::nullopt;
-  if (!v->is_bool()) wrong(key_name(key), "true or false", json::describe(*v));
-  return v->as_bool();
+  if (!v->is_boolean()) wrong(key_name(key), "true or false", json::describe(*v));
+  return v->get<bool>();
 }
 
 Eigen::MatrixXd get_matrix(const json::Value& obj, std::string_view key, int rows, int cols) {
@@ -190,7 +190,7 @@ Eigen::MatrixXd get_matrix(const json::Value& obj, std::string_view key, int row
                              std::to_string(cols) + " numbers)";
   const json::Value& v = required_member(obj, key, wanted);
   if (!v.is_array()) wrong(key_name(key), wanted, json::describe(v));
-  const json::Array& a = v.as_array();
+  const json::Value& a = v;
   if (a.size() != static_cast<std::size_t>(rows)) {
     wrong(key_name(key), wanted, std::to_string(a.size()) + (a.size() == 1 ? " row" : " rows"));
   }
@@ -200,7 +200,7 @@ Eigen::MatrixXd get_matrix(const json::Value& obj, std::string_view key, int row
     const std::string where = key_name(key) + " row [" + std::to_string(r) + "]";
     if (!row.is_array())
       wrong(where, numbers_wanted(static_cast<std::size_t>(cols)), json::describe(row));
-    const json::Array& ra = row.as_array();
+    const json::Value& ra = row;
     if (ra.size() != static_cast<std::size_t>(cols)) {
       wrong(where, numbers_wanted(static_cast<std::size_t>(cols)), elements(ra.size()));
     }
@@ -210,22 +210,22 @@ Eigen::MatrixXd get_matrix(const json::Value& obj, std::string_view key, int row
         wrong(key_name(key) + " element [" + std::to_string(r) + "][" + std::to_string(c) + "]",
               "a number", json::describe(e));
       }
-      m(r, c) = e.as_number();
+      m(r, c) = e.get<double>();
     }
   }
   return m;
 }
 
 void check_keys(const json::Value& obj, std::initializer_list<std::string_view> known) {
-  for (const json::Member& m : object_of(obj).as_object()) {
+  for (const auto& [key, value] : object_of(obj).items()) {
     bool ok = false;
-    for (std::string_view k : known) ok = ok || k == m.first;
+    for (std::string_view k : known) ok = ok || k == key;
     if (ok) continue;
     std::vector<std::string> names(known.begin(), known.end());
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    const std::string shown = m.first.size() > 40 ? m.first.substr(0, 40) + "..." : m.first;
-    throw InputError("unknown " + key_name(shown) + did_you_mean(m.first, names) +
+    const std::string shown = key.size() > 40 ? key.substr(0, 40) + "..." : key;
+    throw InputError("unknown " + key_name(shown) + cli::did_you_mean(key, names) +
                      "; known keys: " + list);
   }
 }

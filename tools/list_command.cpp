@@ -8,10 +8,10 @@
 
 namespace jointd::tools {
 
-int run_list(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_list(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   const DdsCommandOptions o = read_dds_options(args);
   args.finish();
-  if (o.controller) throw UsageError("list takes no --controller: it lists them all");
+  if (o.controller) throw cli::UsageError("list takes no --controller: it lists them all");
   DdsClient client(o.participant, DdsClient::Deferred{});
   const std::vector<dds::ControllerPresence> found =
       client.wait_controllers(o.deadline(), kControllerWindow);
@@ -24,7 +24,7 @@ int run_list(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
     v["name"] = c.name;
     v["robot"] = c.robot;
     v["host"] = c.host;
-    v["pid"] = static_cast<double>(c.pid);
+    v["pid"] = c.pid;
     v["security"] = c.secured ? "secured" : "unsecured";
     out << json::dump(v) << '\n';
   }

@@ -38,10 +38,10 @@ daemon::JointArray parse_list(std::string_view option, const std::string& text, 
     double d = 0;
     const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
     if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(d))
-      throw UsageError(std::string(option) + ": value " + std::to_string(count + 1) +
+      throw cli::UsageError(std::string(option) + ": value " + std::to_string(count + 1) +
                        " is not a finite number in '" + text + "'");
     if (count == kMaxJoints)
-      throw UsageError(std::string(option) + ": more than " + std::to_string(kMaxJoints) +
+      throw cli::UsageError(std::string(option) + ": more than " + std::to_string(kMaxJoints) +
                        " values");
     a[static_cast<std::size_t>(count++)] = d;
     if (comma == std::string::npos) break;
@@ -54,7 +54,7 @@ daemon::SyncMode parse_sync(const std::string& s) {
   if (s == "time") return daemon::SyncMode::kTime;
   if (s == "phase") return daemon::SyncMode::kPhase;
   if (s == "none") return daemon::SyncMode::kNone;
-  throw UsageError("--sync: expected time, phase or none, found '" + s + "'");
+  throw cli::UsageError("--sync: expected time, phase or none, found '" + s + "'");
 }
 
 json::Value positions_json(const jointd_msgs::Status& s) {
@@ -256,7 +256,7 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
   return 2;
 }
 
-int simple(CommandKind kind, std::string_view name, Args& args, std::ostream& out,
+int simple(CommandKind kind, std::string_view name, cli::Args& args, std::ostream& out,
            std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   args.finish();
@@ -267,27 +267,27 @@ int simple(CommandKind kind, std::string_view name, Args& args, std::ostream& ou
 
 }  // namespace
 
-int run_enable(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_enable(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kEnable, "enable", a, out, err);
 }
-int run_disable(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_disable(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kDisable, "disable", a, out, err);
 }
-int run_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_stop(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   const DdsCommandOptions o = read_dds_options(a);
   a.finish();
   return halt(CommandKind::kStop, "stop", o, out, err);
 }
-int run_quick_stop(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_quick_stop(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   const DdsCommandOptions o = read_dds_options(a);
   a.finish();
   return halt(CommandKind::kQuickStop, "quick-stop", o, out, err);
 }
-int run_reset_fault(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_reset_fault(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   return simple(CommandKind::kResetFault, "reset-fault", a, out, err);
 }
 
-int run_home(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_home(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   const bool wait = args.flag("--wait");
   args.finish();
@@ -296,7 +296,7 @@ int run_home(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   return send_command(c, o, wait, "home", out, err);
 }
 
-int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_move(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   daemon::Command c;
   c.kind = CommandKind::kMoveJoints;
@@ -308,19 +308,19 @@ int run_move(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (auto s = args.option("--sync")) c.synchronization = parse_sync(*s);
   const std::vector<std::string> waypoints = args.repeated_option("--waypoint");
   if (waypoints.size() > static_cast<std::size_t>(daemon::kMaxWaypoints))
-    throw UsageError(std::to_string(waypoints.size()) + " --waypoint: at most " +
+    throw cli::UsageError(std::to_string(waypoints.size()) + " --waypoint: at most " +
                      std::to_string(daemon::kMaxWaypoints));
   for (const std::string& w : waypoints) {
     int n = 0;
     c.waypoints[static_cast<std::size_t>(c.waypoint_count)] = parse_list("--waypoint", w, n);
     if (n != c.dofs)
-      throw UsageError("--waypoint " + std::to_string(c.waypoint_count + 1) + ": " +
+      throw cli::UsageError("--waypoint " + std::to_string(c.waypoint_count + 1) + ": " +
                        std::to_string(n) + " values, --positions has " + std::to_string(c.dofs));
     ++c.waypoint_count;
   }
   const bool wait = args.flag("--wait");
   args.finish();
-  if (!positions) throw UsageError("missing --positions (required)");
+  if (!positions) throw cli::UsageError("missing --positions (required)");
   return send_command(c, o, wait, "move", out, err);
 }
 
@@ -396,7 +396,7 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
 
 }  // namespace
 
-int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_jog(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   daemon::Command c;
   c.kind = CommandKind::kJog;
@@ -407,14 +407,14 @@ int run_jog(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   const double renew = args.number_option("--renew-period", 0.05);
   const double duration = args.number_option("--duration", NAN);  // NaN: until Ctrl-C
   args.finish();
-  if (!velocities) throw UsageError("missing --velocities (required)");
+  if (!velocities) throw cli::UsageError("missing --velocities (required)");
   if (!(renew > 0 && renew <= 1))
-    throw UsageError("--renew-period: expected seconds in (0, 1], found " +
-                     json::dump(json::Value(renew)) +
+    throw cli::UsageError("--renew-period: expected seconds in (0, 1], found " +
+                     json::describe(json::Value(renew)) +
                      " (the controller ends a jog not renewed within 0.2 s)");
   if (!std::isnan(duration) && !(duration > 0))
-    throw UsageError("--duration: expected seconds > 0, found " +
-                     json::dump(json::Value(duration)) + " (leave it out to jog until Ctrl-C)");
+    throw cli::UsageError("--duration: expected seconds > 0, found " +
+                     json::describe(json::Value(duration)) + " (leave it out to jog until Ctrl-C)");
   return jog_until_stopped(c, o, renew, duration, out, err);
 }
 

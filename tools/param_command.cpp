@@ -19,7 +19,7 @@
 #include "daemon/params/param_table.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 namespace jointd::tools {
 
@@ -145,30 +145,30 @@ int save(const DdsCommandOptions& o, const std::string& output, std::optional<st
   json::Value summary = json::Value::object();
   summary["saved"] = output;
   summary["from"] = original;
-  summary["changed"] = static_cast<double>(changed);
+  summary["changed"] = changed;
   out << json::dump(summary) << '\n';
   return 0;
 }
 
 }  // namespace
 
-int run_param(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
+int run_param(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err) {
   const DdsCommandOptions o = read_dds_options(a);
   const std::optional<std::string> from = a.option("--from");
   const std::optional<std::string> verb = a.positional(0);
-  if (!verb) throw UsageError("param: expected list, get NAME, set NAME VALUE or save FILE");
+  if (!verb) throw cli::UsageError("param: expected list, get NAME, set NAME VALUE or save FILE");
   const std::optional<std::string> first = a.positional(1);
   const std::optional<std::string> second = a.positional(2);
   a.finish();
   const std::vector<std::string> verbs{"list", "get", "set", "save"};
   if (*verb == "save") {
-    if (!first) throw UsageError("param save: expected the output FILE");
+    if (!first) throw cli::UsageError("param save: expected the output FILE");
     return save(o, *first, from, out, err);
   }
-  if (from) throw UsageError("param " + *verb + ": --from is for save only");
+  if (from) throw cli::UsageError("param " + *verb + ": --from is for save only");
   if (*verb == "list" || *verb == "get") {
-    if (*verb == "get" && !first) throw UsageError("param get: expected a parameter NAME");
-    if (*verb == "list" && first) throw UsageError("param list takes no NAME: " + *first);
+    if (*verb == "get" && !first) throw cli::UsageError("param get: expected a parameter NAME");
+    if (*verb == "list" && first) throw cli::UsageError("param list takes no NAME: " + *first);
     int status = 0;
     const std::unique_ptr<DdsClient> client = connect(o, false, "param " + *verb, out, err, status);
     if (!client) return status;
@@ -184,7 +184,7 @@ int run_param(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
       names.push_back(e.name);
     }
     if (*verb == "list") return 0;
-    const std::string why = "unknown parameter '" + *first + "'" + did_you_mean(*first, names) +
+    const std::string why = "unknown parameter '" + *first + "'" + cli::did_you_mean(*first, names) +
                             " (jointctl param list names them)";
     json::Value v = json::Value::object();
     v["name"] = *first;
@@ -194,7 +194,7 @@ int run_param(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
     return 1;
   }
   if (*verb == "set") {
-    if (!first || !second) throw UsageError("param set: expected NAME VALUE");
+    if (!first || !second) throw cli::UsageError("param set: expected NAME VALUE");
     int status = 0;
     const std::unique_ptr<DdsClient> client = connect(o, true, "param set", out, err, status);
     if (!client) return status;
@@ -220,7 +220,7 @@ int run_param(Args& a, std::istream&, std::ostream& out, std::ostream& err) {
     if (!ack->accepted()) err << "jointctl param set: " << ack->reason() << '\n';
     return ack->accepted() ? 0 : 1;
   }
-  throw UsageError("unknown verb '" + *verb + "'" + did_you_mean(*verb, verbs) +
+  throw cli::UsageError("unknown verb '" + *verb + "'" + cli::did_you_mean(*verb, verbs) +
                    " (list, get, set, save)");
 }
 

@@ -111,12 +111,12 @@ json::Value plan_line(const json::Value& line, double sample_dt) {
 
 }  // namespace
 
-int run_plan(Args& args, std::istream& in, std::ostream& out, std::ostream& /*err*/) {
+int run_plan(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& /*err*/) {
   double dt = args.number_option("--sample", NAN);
   if (std::isnan(dt)) {
     dt = 0.0;  // no sampling
   } else if (!(dt > 0.0)) {
-    throw UsageError("--sample: expected a positive time step in seconds");
+    throw cli::UsageError("--sample: expected a positive time step in seconds");
   }
   args.finish();
   return run_jsonl(in, out, [dt](const json::Value& line) { return plan_line(line, dt); });

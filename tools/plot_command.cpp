@@ -1,5 +1,6 @@
 // jointctl plot: a record CSV drawn by matplotlib (Debian's python3-matplotlib) into a PNG or SVG:
-// per joint setpoint vs actual, following error, effort, on one time axis (tools/plot_record.py).
+// per joint setpoint vs actual, following error, effort, on one time axis; or a panels CSV (the
+// rig's examples) one panel per column group (tools/plot_record.py).
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,14 +34,14 @@ std::string python() {
 
 }  // namespace
 
-int run_plot(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_plot(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   const std::optional<std::string> input = args.positional(0);
-  if (!input) throw UsageError("expected the record file: jointctl plot FILE.csv [--output OUT.png|OUT.svg]");
+  if (!input) throw cli::UsageError("expected the record file: jointctl plot FILE.csv [--output OUT.png|OUT.svg]");
   if (!ends_with(*input, ".csv"))
-    throw UsageError(*input + ": jointctl plot reads a record CSV (jointctl record --output FILE.csv)");
+    throw cli::UsageError(*input + ": jointctl plot reads a record CSV (jointctl record --output FILE.csv)");
   std::string output = args.option("--output").value_or(input->substr(0, input->size() - 4) + ".png");
   if (!ends_with(output, ".png") && !ends_with(output, ".svg"))
-    throw UsageError("--output " + output + ": the format comes from the extension, .png or .svg");
+    throw cli::UsageError("--output " + output + ": the format comes from the extension, .png or .svg");
   const std::string joints = args.option("--joints").value_or("");
   args.finish();
 

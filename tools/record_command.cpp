@@ -45,7 +45,7 @@ struct Trigger {
 Trigger parse_trigger(const daemon::ControllerInfo& info, const std::string& text) {
   const std::size_t op = text.find_first_of("<>");
   if (op == std::string::npos || op == 0 || op + 1 == text.size())
-    throw UsageError("--trigger '" + text + "': expected SIGNAL>VALUE or SIGNAL<VALUE, e.g. "
+    throw cli::UsageError("--trigger '" + text + "': expected SIGNAL>VALUE or SIGNAL<VALUE, e.g. "
                      "'following_error>0.001' or 'abs(j2.following_error)>0.001'");
   Trigger t;
   t.above = text[op] == '>';
@@ -62,37 +62,37 @@ Trigger parse_trigger(const daemon::ControllerInfo& info, const std::string& tex
     used = 0;
   }
   if (used != value.size() || !std::isfinite(t.value))
-    throw UsageError("--trigger '" + text + "': '" + value + "' is not a number");
+    throw cli::UsageError("--trigger '" + text + "': '" + value + "' is not a number");
   try {
     t.signals = signals_named(info, name);
-  } catch (const UsageError& e) {
-    throw UsageError("--trigger '" + text + "': " + e.what());
+  } catch (const cli::UsageError& e) {
+    throw cli::UsageError("--trigger '" + text + "': " + e.what());
   }
   return t;
 }
 
-double finite_option(Args& args, std::string_view name) {
+double finite_option(cli::Args& args, std::string_view name) {
   const double v = args.number_option(name, 0);
   if (!std::isfinite(v) || v < 0)
-    throw UsageError(std::string(name) + ": expected a number of seconds >= 0");
+    throw cli::UsageError(std::string(name) + ": expected a number of seconds >= 0");
   return v;
 }
 
 }  // namespace
 
-int run_record(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   const std::string output = args.required_option("--output");
   if (!is_record_extension(output))
-    throw UsageError("--output " + output +
+    throw cli::UsageError("--output " + output +
                      ": the format comes from the extension, .csv or .mcap");
   const double duration = finite_option(args, "--duration");
   const std::optional<std::string> until = args.option("--until");
   if (until && *until != "finished" && *until != "fault")
-    throw UsageError("--until " + *until + ": expected finished or fault");
+    throw cli::UsageError("--until " + *until + ": expected finished or fault");
   const std::optional<std::string> trigger_text = args.option("--trigger");
   const double pre = finite_option(args, "--pre");
-  if (pre > 0 && !trigger_text) throw UsageError("--pre needs --trigger");
+  if (pre > 0 && !trigger_text) throw cli::UsageError("--pre needs --trigger");
   const std::string signal_list = args.option("--signals").value_or("");
   args.finish();
 

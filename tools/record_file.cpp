@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "daemon/api/controller_state.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/json.hpp"
 #include "tools/mcap_writer.hpp"
 
@@ -130,9 +130,9 @@ class McapRecordWriter final : public RecordWriter {
       v["properties"] = std::move(p);
       return v;
     };
-    if (joints.is_object() && !joints.as_object().empty()) props["joints"] = object_of(joints);
-    if (motors.is_object() && !motors.as_object().empty()) props["motors"] = object_of(motors);
-    if (!loop.as_object().empty()) props["loop"] = loop;
+    if (joints.is_object() && !joints.empty()) props["joints"] = object_of(joints);
+    if (motors.is_object() && !motors.empty()) props["motors"] = object_of(motors);
+    if (!loop.empty()) props["loop"] = loop;
     json::Value schema = json::Value::object();
     schema["type"] = "object";
     schema["properties"] = props;
@@ -203,13 +203,13 @@ std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::strin
   if (kind == nullptr) {
     std::string known;
     for (const SignalKind& k : signal_kinds()) known += (known.empty() ? "" : ", ") + std::string(k.name);
-    throw UsageError("unknown signal '" + std::string(name) + "' (kinds: " + known +
+    throw cli::UsageError("unknown signal '" + std::string(name) + "' (kinds: " + known +
                      "; per joint or motor as NAME.KIND, e.g. " +
                      (info.joint_names.empty() ? std::string("j1") : info.joint_names[0]) +
                      ".following_error)");
   }
   if (kind->owner == SignalOwner::kLoop) {
-    if (!who.empty()) throw UsageError("signal '" + std::string(name) + "': " + std::string(kind_name) + " belongs to the loop, not to " + std::string(who));
+    if (!who.empty()) throw cli::UsageError("signal '" + std::string(name) + "': " + std::string(kind_name) + " belongs to the loop, not to " + std::string(who));
     out.push_back({kind, -1, std::string(kind->name)});
     return out;
   }
@@ -222,7 +222,7 @@ std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::strin
   if (out.empty()) {
     std::string known;
     for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw UsageError("signal '" + std::string(name) + "': no " +
+    throw cli::UsageError("signal '" + std::string(name) + "': no " +
                      (kind->owner == SignalOwner::kJoint ? "joint" : "motor") + " called '" +
                      std::string(who) + "' (" + known + ")");
   }
@@ -242,7 +242,7 @@ std::vector<Signal> select_signals(const daemon::ControllerInfo& info, std::stri
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view item = list.substr(start, comma - start);
-    if (item.empty()) throw UsageError("--signals: empty entry in '" + std::string(list) + "'");
+    if (item.empty()) throw cli::UsageError("--signals: empty entry in '" + std::string(list) + "'");
     for (Signal& s : signals_named(info, item)) {
       bool dup = false;
       for (const Signal& o : out) dup = dup || o.name == s.name;

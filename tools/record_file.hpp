@@ -39,7 +39,7 @@ struct Signal {
 double signal_value(const Signal& s, const daemon::RecordSample& sample);
 
 // `list`: comma-separated kinds ("position,setpoint_position") or full names
-// ("j2.following_error"); empty: every signal. Throws UsageError naming a wrong entry.
+// ("j2.following_error"); empty: every signal. Throws cli::UsageError naming a wrong entry.
 std::vector<Signal> select_signals(const daemon::ControllerInfo& info, std::string_view list);
 // One signal by its name or kind; a kind alone means every joint's (or motor's).
 std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::string_view name);

@@ -9,17 +9,17 @@
 
 namespace jointd::tools {
 
-std::string robot_path_option(Args& args) {
+std::string robot_path_option(cli::Args& args) {
   const std::string robot = args.required_option("--robot");
   const std::string path = config::resolve_robot_path(robot);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw UsageError("--robot: '" + robot +
+    throw cli::UsageError("--robot: '" + robot +
                      "' is neither a shipped robot (puma560, yg1, arcwelder5) nor a readable file");
   return path;
 }
 
-kin::Model load_robot_option(Args& args) { return config::load_robot_model(robot_path_option(args)); }
+kin::Model load_robot_option(cli::Args& args) { return config::load_robot_model(robot_path_option(args)); }
 
 VectorJ to_vector(const std::vector<double>& v) {
   VectorJ out(static_cast<Eigen::Index>(v.size()));

@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "kinematics/model.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::tools {
 
 // --robot FILE|NAME (a shipped name resolves to config/robots/NAME.yaml): the file's path;
-// UsageError if the option is absent or names nothing readable.
-std::string robot_path_option(Args& args);
+// cli::UsageError if the option is absent or names nothing readable.
+std::string robot_path_option(cli::Args& args);
 // The same, loaded; config::ConfigError if the file is bad.
-kin::Model load_robot_option(Args& args);
+kin::Model load_robot_option(cli::Args& args);
 
 VectorJ to_vector(const std::vector<double>& v);
 // Exactly n numbers under key; InputError otherwise.

@@ -6,13 +6,13 @@
 
 namespace jointd::tools {
 
-int run_status(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_status(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   const bool watch = args.flag("--watch");
   const double count = args.number_option("--count", watch ? 0 : 1);
   if (count < 0 || count != static_cast<double>(static_cast<long long>(count)))
-    throw UsageError("--count: expected a whole number >= 0 (0 with --watch: until stopped)");
-  if (!watch && count == 0) throw UsageError("--count 0 needs --watch");
+    throw cli::UsageError("--count: expected a whole number >= 0 (0 with --watch: until stopped)");
+  if (!watch && count == 0) throw cli::UsageError("--count 0 needs --watch");
   args.finish();
 
   int status = 0;

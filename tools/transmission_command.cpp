@@ -49,7 +49,7 @@ std::string motor_label(const tr::Transmission& t, int j) {
     const tr::Result rj = tr::element_forward(t.elements[static_cast<std::size_t>(j)], phi[j], g);
     if (rj != tr::Result::kOk) {
       throw InputError("key 'motor': " + motor_label(t, j) + " reading " +
-                       json::dump(json::Value(phi[j])) + " is outside its " +
+                       json::describe(json::Value(phi[j])) + " is outside its " +
                        t.motors[static_cast<std::size_t>(j)].element + "'s valid range (" +
                        tr::to_string(rj) + ")");
     }
@@ -63,7 +63,7 @@ std::string motor_label(const tr::Transmission& t, int j) {
     double phi = 0.0;
     const tr::Result rj = tr::element_inverse(t.elements[static_cast<std::size_t>(j)], a[j], phi);
     if (rj != tr::Result::kOk) {
-      throw InputError("key 'joint': drive angle " + json::dump(json::Value(a[j])) + " rad of " +
+      throw InputError("key 'joint': drive angle " + json::describe(json::Value(a[j])) + " rad of " +
                        motor_label(t, j) + " is outside what its " +
                        t.motors[static_cast<std::size_t>(j)].element + " can reach (" +
                        tr::to_string(rj) + ")");
@@ -126,7 +126,7 @@ json::Value from_joint_side(const tr::Transmission& t, const json::Value& line) 
 json::Value limits_report(const tr::Transmission& t, const kin::Model& model) {
   const std::optional<tr::MotorRequirements> req = tr::motor_requirements(t, model);
   const std::optional<tr::DerivedJointLimits> lim = tr::joint_limits_from_motors(t, model);
-  if (!req || !lim) throw UsageError("the joint ranges leave a linkage's valid range");
+  if (!req || !lim) throw cli::UsageError("the joint ranges leave a linkage's valid range");
   json::Value out = json::Value::object();
   json::Value motors = json::Value::array();
   for (int j = 0; j < t.n; ++j) {
@@ -164,12 +164,12 @@ json::Value limits_report(const tr::Transmission& t, const kin::Model& model) {
 
 }  // namespace
 
-int run_transmission(Args& args, std::istream& in, std::ostream& out, std::ostream& /*err*/) {
+int run_transmission(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& /*err*/) {
   const bool limits = args.flag("--limits");
   const bool units = args.flag("--units");
   const std::string path = robot_path_option(args);
   args.finish();
-  if (limits && units) throw UsageError("--limits and --units: one table at a time");
+  if (limits && units) throw cli::UsageError("--limits and --units: one table at a time");
   if (units) {
     // The drives' scaling and binding are the controller's (one loader, one table).
     daemon::print_units_table(out, daemon::joint_units(daemon::load_controller_config(path)));
@@ -177,7 +177,7 @@ int run_transmission(Args& args, std::istream& in, std::ostream& out, std::ostre
   }
   const kin::Model model = config::load_robot_model(path);
   const std::optional<tr::Transmission> t = config::load_transmission(path, model);
-  if (!t) throw UsageError(path + " has no 'transmission:' section");
+  if (!t) throw cli::UsageError(path + " has no 'transmission:' section");
   if (limits) {
     out << json::dump(limits_report(*t, model)) << '\n';
     return 0;
@@ -185,21 +185,21 @@ int run_transmission(Args& args, std::istream& in, std::ostream& out, std::ostre
   return run_jsonl(in, out, [&](const json::Value& line) {
     check_keys(line, {"motor", "motor_velocity", "motor_acceleration", "joint_effort", "joint",
                       "joint_velocity", "joint_acceleration", "motor_effort"});
-    const bool motor = line.find("motor") != nullptr, joint = line.find("joint") != nullptr;
+    const bool motor = line.contains("motor"), joint = line.contains("joint");
     if (motor == joint) {
       throw InputError(motor ? "give either 'motor' or 'joint', not both"
                              : "missing key 'motor' or 'joint'");
     }
     if (motor) {
       for (const char* k : {"joint_velocity", "joint_acceleration", "motor_effort"}) {
-        if (line.find(k) != nullptr) {
+        if (line.contains(k)) {
           throw InputError(std::string("key '") + k + "' belongs with 'joint', not 'motor'");
         }
       }
       return from_motor_side(*t, line);
     }
     for (const char* k : {"motor_velocity", "motor_acceleration", "joint_effort"}) {
-      if (line.find(k) != nullptr) {
+      if (line.contains(k)) {
         throw InputError(std::string("key '") + k + "' belongs with 'motor', not 'joint'");
       }
     }

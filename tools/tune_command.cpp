@@ -130,14 +130,14 @@ json::Value hydraulic_axis(const daemon::AxisGains& r, std::optional<double> ome
 
 }  // namespace
 
-int run_tune(Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& /*err*/) {
+int run_tune(cli::Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& /*err*/) {
   const std::string path = robot_path_option(args);
   const std::optional<std::string> joint_text = args.option("--joint");
   const auto positive = [&](const char* name, double max) -> std::optional<double> {
     const double v = args.number_option(name, std::numeric_limits<double>::quiet_NaN());
     if (std::isnan(v)) return std::nullopt;  // not given
     if (!(v > 0.0) || v > max)
-      throw UsageError(std::string(name) + ": expected a number in (0, " + fmt(max) + "], got " +
+      throw cli::UsageError(std::string(name) + ": expected a number in (0, " + fmt(max) + "], got " +
                        fmt(v));
     return v;
   };
@@ -150,7 +150,7 @@ int run_tune(Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& 
     char* end = nullptr;
     const long j = std::strtol(joint_text->c_str(), &end, 10);
     if (end == joint_text->c_str() || *end != '\0' || j < 1 || j > c.robot.nq)
-      throw UsageError("--joint: expected a joint number 1.." + std::to_string(c.robot.nq) +
+      throw cli::UsageError("--joint: expected a joint number 1.." + std::to_string(c.robot.nq) +
                        ", got '" + *joint_text + "'");
     only = static_cast<int>(j) - 1;
   }
@@ -175,7 +175,7 @@ int run_tune(Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& 
       body["error"] = label(r) + ": no model of its motor or cylinder (drives: plants:)";
       refused = true;
     }
-    for (auto& [k, v] : body.as_object()) o[k] = v;
+    for (const auto& [k, v] : body.items()) o[k] = v;
     out << json::dump(o) << '\n';
   }
   return refused ? 1 : 0;

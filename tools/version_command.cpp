@@ -9,7 +9,7 @@
 
 namespace jointd::tools {
 
-int run_version(Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& /*err*/) {
+int run_version(cli::Args& args, std::istream& /*in*/, std::ostream& out, std::ostream& /*err*/) {
   args.finish();
   out << "jointd " << JOINTD_VERSION << '\n';
   return 0;

@@ -4,7 +4,7 @@
 
 #include "config/diagnostics.hpp"
 #include "daemon/servo_gains.hpp"
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 namespace jointd::daemon {
 
@@ -39,7 +39,7 @@ std::optional<ParamChange> LiveParameters::prepare(std::string_view name, std::s
   if (spec == table_.end()) {
     std::vector<std::string> names;
     for (const ParamSpec& p : table_) names.push_back(p.name);
-    why = "unknown parameter '" + std::string(name) + "'" + tools::did_you_mean(name, names) +
+    why = "unknown parameter '" + std::string(name) + "'" + cli::did_you_mean(name, names) +
           " (jointctl param list names them)";
     return std::nullopt;
   }

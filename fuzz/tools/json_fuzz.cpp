@@ -1,5 +1,6 @@
-// libFuzzer: any input either parses, and then dump -> parse gives the same value and the same
-// text again, or fails with a well-formed error (offset inside the input, expected and found set).
+// libFuzzer: our strict reader around nlohmann's parser (duplicate keys, depth, the byte order
+// mark, where an error is): any input either parses, and then dump -> parse gives the same value
+// and the same text again, or fails with a well-formed error (offset inside the input, a reason).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -17,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ParseError err;
   const std::optional<Value> v = parse(text, &err);
   if (!v) {
-    if (err.offset > size || err.expected.empty() || err.found.empty() || err.line < 1 ||
+    if (err.offset > size || err.reason.empty() || err.line < 1 ||
         err.column < 1 || err.column > err.offset + 1) {
       __builtin_trap();
     }

@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (auto t = tools::get_optional_number(line, "t")) r["t"] = *t;
     if (auto n = tools::get_optional_string(line, "name")) r["name"] = *n;
     if (auto f = tools::get_optional_bool(line, "flag")) r["flag"] = *f;
-    if (line.find("pose") != nullptr)
+    if (line.contains("pose"))
       r["pose"] = tools::to_json(tools::get_matrix(line, "pose", 2, 2));
     return r;
   });
@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ++lines;
     const std::optional<json::Value> v = json::parse(l);
     if (!v || !v->is_object()) __builtin_trap();
-    if (v->find("error") != nullptr) any_error = true;
+    if (v->contains("error")) any_error = true;
   }
   if (lines != expected_lines) __builtin_trap();
   if (rc != (any_error ? 1 : 0)) __builtin_trap();

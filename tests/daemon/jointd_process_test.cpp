@@ -49,12 +49,12 @@ void move_and_check(int domain) {
                domain);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const json::Value done = last_json_line(r.out);
-  const json::Value* q = done.find("positions");
+  const json::Value* q = json::find(done, "positions");
   ASSERT_TRUE(q && q->is_array()) << r.out;
   const double target[] = {0.3, -0.2, 0.25, 0.1, -0.1, 0.2};
-  ASSERT_EQ(q->as_array().size(), 6u);
+  ASSERT_EQ((*q).size(), 6u);
   for (std::size_t j = 0; j < 6; ++j)
-    EXPECT_NEAR(q->as_array()[j].as_number(), target[j], 2e-3) << "joint " << j + 1;
+    EXPECT_NEAR((*q)[j].get<double>(), target[j], 2e-3) << "joint " << j + 1;
   // Refused with the reason, exit 1; nothing moved.
   r = jointctl({"move", "--positions", "0.3,-0.2,9,0.1,-0.1,0.2"}, domain);
   EXPECT_EQ(r.exit_status, 1);
@@ -62,8 +62,8 @@ void move_and_check(int domain) {
   r = jointctl({"status", "--count", "1"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const json::Value s = last_json_line(r.out);
-  ASSERT_TRUE(s.find("state"));
-  EXPECT_EQ(s.find("state")->as_string(), "active");
+  ASSERT_TRUE(s.contains("state"));
+  EXPECT_EQ(s.at("state").get<std::string>(), "active");
 }
 
 TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
@@ -149,8 +149,8 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
   r = jointctl({"status", "--count", "1"}, domain);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const json::Value st = last_json_line(r.out);
-  ASSERT_TRUE(st.find("state"));
-  EXPECT_EQ(st.find("state")->as_string(), "active");
+  ASSERT_TRUE(st.contains("state"));
+  EXPECT_EQ(st.at("state").get<std::string>(), "active");
   jd.read_err();
   EXPECT_NE(jd.err.find("fault communication cleared"), std::string::npos) << jd.err;
   for (int node = 1; node <= 6; ++node)
@@ -585,9 +585,9 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
       run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--json", "--bus", jd_uri});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const json::Value serial = last_json_line(r.out);
-  EXPECT_EQ(serial.find("index")->as_string(), "0x1018") << r.out;
-  EXPECT_EQ(serial.find("sub")->as_number(), 4) << r.out;
-  EXPECT_EQ(serial.find("value")->as_number(), 3) << "jointsim's serial number is the node id";
+  EXPECT_EQ(serial.at("index").get<std::string>(), "0x1018") << r.out;
+  EXPECT_EQ(serial.at("sub").get<double>(), 4) << r.out;
+  EXPECT_EQ(serial.at("value").get<double>(), 3) << "jointsim's serial number is the node id";
   r = run_program({canopen, "canopen", "sdo", "read", "3", "4120", "--bus", jd_uri});
   EXPECT_EQ(r.exit_status, 1) << "0x4120, not decimal 4120 = 0x1018: no such object";
   EXPECT_NE(r.err.find("0x4120:0: SDO abort 0x06020000"), std::string::npos) << r.err;
@@ -603,14 +603,14 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   r = run_program({canopen, "canopen", "scan", "--json", "--listen", "0.5", "--bus", jd_uri});
   EXPECT_EQ(r.exit_status, 0) << r.err;
   const json::Value scan = last_json_line(r.out);
-  ASSERT_TRUE(scan.find("nodes")) << r.out;
+  ASSERT_TRUE(scan.contains("nodes")) << r.out;
   // The six drives, by heartbeat and TPDO, and jointd itself: the master's heartbeat (node 127).
-  const auto& nodes = scan.find("nodes")->as_array();
+  const auto& nodes = scan.at("nodes");
   ASSERT_EQ(nodes.size(), 7u) << r.out;
   for (std::size_t i = 0; i < 7; ++i) {
-    EXPECT_EQ(nodes[i].find("node")->as_number(), i < 6 ? i + 1.0 : 127.0) << r.out;
-    EXPECT_EQ(nodes[i].find("nmt")->as_string(), "operational") << r.out;
-    EXPECT_EQ(nodes[i].find("heard") != nullptr, i < 6) << r.out;
+    EXPECT_EQ(nodes[i].at("node").get<double>(), i < 6 ? i + 1.0 : 127.0) << r.out;
+    EXPECT_EQ(nodes[i].at("nmt").get<std::string>(), "operational") << r.out;
+    EXPECT_EQ(nodes[i].contains("heard"), i < 6) << r.out;
   }
   r = run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--bus", jd_uri});
   EXPECT_EQ(r.exit_status, 1);

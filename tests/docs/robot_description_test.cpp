@@ -117,17 +117,17 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
                   "20"});
     ASSERT_EQ(r.exit_status, 0) << positions << "\n" << r.out << r.err << jd.err;
     const json::Value done = last_json_line(r.out);
-    const json::Value* q = done.find("positions");
-    ASSERT_TRUE(q && q->is_array() && q->as_array().size() == 3) << r.out;
+    const json::Value* q = json::find(done, "positions");
+    ASSERT_TRUE(q && q->is_array() && (*q).size() == 3) << r.out;
     for (std::size_t j = 0; j < 3; ++j)
-      EXPECT_NEAR(q->as_array()[j].as_number(), target[j], 2e-3)
+      EXPECT_NEAR((*q)[j].get<double>(), target[j], 2e-3)
           << "joint " << j + 1 << " after the move to " << positions;
   }
   r = jointctl({"status", "--count", "1"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const json::Value s = last_json_line(r.out);
-  ASSERT_TRUE(s.find("state")) << r.out;
-  EXPECT_EQ(s.find("state")->as_string(), "active");
+  ASSERT_TRUE(s.contains("state")) << r.out;
+  EXPECT_EQ(s.at("state").get<std::string>(), "active");
   kill(jd.pid, SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
   EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;

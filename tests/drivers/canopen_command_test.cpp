@@ -15,7 +15,7 @@
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/drivers/support/ready_pipe.hpp"
 #include "tests/drivers/support/udp_slave_server.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"
 #include "tests/support/cycle_clock.hpp"
@@ -67,13 +67,13 @@ class JointctlCanopen : public ::testing::Test {
   int run(std::vector<std::string> words) {
     words.insert(words.begin() + 1, {"--bus", "udp://127.0.0.1:" + std::to_string(slave_port_) +
                                                   "?local=" + std::to_string(master_port_)});
-    tools::Args args(words);
+    cli::Args args(words);
     std::istringstream in;
     out_.str("");
     err_.str("");
     try {
       return tools::run_canopen(args, in, out_, err_);
-    } catch (const tools::UsageError& e) {
+    } catch (const cli::UsageError& e) {
       err_ << e.what();
       return 2;
     }
@@ -90,21 +90,21 @@ TEST_F(JointctlCanopen, ScanFindsEveryNodeWithDeviceTypes) {
   EXPECT_LT(took, 2.0) << "125 absent nodes time out in parallel";
   const auto v = json::parse(out_.str());
   ASSERT_TRUE(v) << out_.str();
-  const auto& nodes = v->find("nodes")->as_array();
+  const auto& nodes = v->at("nodes");
   ASSERT_EQ(nodes.size(), 3u) << out_.str();
   const std::uint8_t ids[] = {2, 5, 9};
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(nodes[i].find("node")->as_number(), ids[i]);
-    EXPECT_EQ(nodes[i].find("device_type")->as_string(), "0x00020192");
-    EXPECT_EQ(nodes[i].find("profile")->as_number(), 402);
-    EXPECT_EQ(nodes[i].find("device_name")->as_string(), "udp servo " + std::to_string(ids[i]));
-    EXPECT_EQ(nodes[i].find("identity")->find("serial")->as_string(),
+    EXPECT_EQ(nodes[i].at("node").get<double>(), ids[i]);
+    EXPECT_EQ(nodes[i].at("device_type").get<std::string>(), "0x00020192");
+    EXPECT_EQ(nodes[i].at("profile").get<double>(), 402);
+    EXPECT_EQ(nodes[i].at("device_name").get<std::string>(), "udp servo " + std::to_string(ids[i]));
+    EXPECT_EQ(nodes[i].at("identity").at("serial").get<std::string>(),
               "0x00001B" + std::string(ids[i] == 9   ? "61"
                                        : ids[i] == 5 ? "5D"
                                                      : "5A"));
-    EXPECT_EQ(nodes[i].find("nmt")->as_string(), "pre-operational");
+    EXPECT_EQ(nodes[i].at("nmt").get<std::string>(), "pre-operational");
   }
-  EXPECT_EQ(v->find("asked")->as_number(), 127);
+  EXPECT_EQ(v->at("asked").get<double>(), 127);
 }
 
 TEST_F(JointctlCanopen, ScanOfAbsentNodesTimesOutCleanly) {
@@ -125,8 +125,8 @@ TEST_F(JointctlCanopen, SdoReadWriteAndAbort) {
   ASSERT_EQ(run({"sdo", "read", "5", "0x1017:0", "--json"}), 0) << err_.str();
   const auto v = json::parse(out_.str());
   ASSERT_TRUE(v) << out_.str();
-  EXPECT_EQ(v->find("value")->as_number(), 250);
-  EXPECT_EQ(v->find("bytes")->as_string(), "FA 00");
+  EXPECT_EQ(v->at("value").get<double>(), 250);
+  EXPECT_EQ(v->at("bytes").get<std::string>(), "FA 00");
   EXPECT_EQ(run({"sdo", "read", "5", "0x1234"}), 1);
   EXPECT_NE(err_.str().find("SDO abort 0x06020000 object does not exist"), std::string::npos)
       << err_.str();
@@ -145,9 +145,9 @@ TEST_F(JointctlCanopen, ObjectIndicesAreHexSubIndicesDecimalOrHex) {
     ASSERT_EQ(run({"sdo", "read", "5", object, "--json"}), 0) << object << ": " << err_.str();
     const auto v = json::parse(out_.str());
     ASSERT_TRUE(v) << out_.str();
-    EXPECT_EQ(v->find("index")->as_string(), "0x1018") << object;
-    EXPECT_EQ(v->find("sub")->as_number(), 4) << object;
-    EXPECT_EQ(v->find("value")->as_number(), 7005) << object;
+    EXPECT_EQ(v->at("index").get<std::string>(), "0x1018") << object;
+    EXPECT_EQ(v->at("sub").get<double>(), 4) << object;
+    EXPECT_EQ(v->at("value").get<double>(), 7005) << object;
   }
   // 0x6041 written in decimal: refused with both readings, nothing sent (usage error, exit 2).
   EXPECT_EQ(run({"sdo", "write", "5", "4119", "100", "--type", "u16"}), 1)
@@ -180,17 +180,17 @@ TEST_F(JointctlCanopen, ABusAnotherProcessHoldsIsTappedReadOnly) {
   std::istringstream lines(out_.str());
   std::string line;
   while (std::getline(lines, line))
-    if (json::parse(line)->find("kind")->as_string() == "heartbeat") ++heartbeats;
+    if (json::parse(line)->at("kind").get<std::string>() == "heartbeat") ++heartbeats;
   EXPECT_GE(heartbeats, 3 * 10) << "3 nodes at 20 ms for 0.3 s, forwarded by the holder";
 
   ASSERT_EQ(run({"scan", "--json", "--listen", "0.3"}), 0) << err_.str();
   const auto v = json::parse(out_.str());
   ASSERT_TRUE(v) << out_.str();
-  EXPECT_NE(v->find("passive")->as_string().find("read-only tap"), std::string::npos);
-  const auto& nodes = v->find("nodes")->as_array();
+  EXPECT_NE(v->at("passive").get<std::string>().find("read-only tap"), std::string::npos);
+  const auto& nodes = v->at("nodes");
   ASSERT_EQ(nodes.size(), 3u) << out_.str();
-  EXPECT_EQ(nodes[1].find("node")->as_number(), 5);
-  EXPECT_EQ(nodes[1].find("nmt")->as_string(), "pre-operational");
+  EXPECT_EQ(nodes[1].at("node").get<double>(), 5);
+  EXPECT_EQ(nodes[1].at("nmt").get<std::string>(), "pre-operational");
 
   EXPECT_EQ(run({"sdo", "read", "5", "1018:4"}), 1) << "bus unavailable is not a usage error";
   EXPECT_NE(err_.str().find("has to send, which a read-only tap never does"), std::string::npos)
@@ -201,7 +201,7 @@ TEST_F(JointctlCanopen, ABusAnotherProcessHoldsIsTappedReadOnly) {
 }
 
 TEST_F(JointctlCanopen, ALoopbackBusCannotBeTappedAndSaysWhy) {
-  tools::Args args({"monitor", "--bus", "loopback://rig?tap=1", "--duration", "0.1"});
+  cli::Args args({"monitor", "--bus", "loopback://rig?tap=1", "--duration", "0.1"});
   std::istringstream in;
   EXPECT_EQ(tools::run_canopen(args, in, out_, err_), 1);
   EXPECT_NE(err_.str().find("lives inside one process"), std::string::npos) << err_.str();
@@ -217,11 +217,11 @@ TEST_F(JointctlCanopen, MonitorDecodesLiveFramesAndTraces) {
     ++lines;
     const auto v = json::parse(line);
     ASSERT_TRUE(v) << line;
-    if (v->find("kind")->as_string() == "heartbeat") {
+    if (v->at("kind").get<std::string>() == "heartbeat") {
       ++heartbeats;
       // The slaves start with their boot-up message (the monitor may start before it goes out),
       // then report pre-operational.
-      const std::string text = v->find("text")->as_string();
+      const std::string text = v->at("text").get<std::string>();
       EXPECT_TRUE(text.find("pre-operational") != std::string::npos ||
                   text.find("boot-up") != std::string::npos)
           << text;

@@ -1,4 +1,4 @@
-jointd_test(test_tools_core json_test.cpp jsonl_test.cpp args_test.cpp suggest_test.cpp
+jointd_test(test_tools_core json_test.cpp jsonl_test.cpp
             LIBS jointd_tools_core)
 
 # End to end: runs the built jointctl (and a JSON Lines echo program for the interactive pipe
@@ -51,6 +51,11 @@ foreach(t eds_command commission_command)
   add_dependencies(test_${t} jointctl jointsim jointd)
   target_compile_definitions(test_${t} PRIVATE JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 endforeach()
+
+# jointctl plot's panels layout (the rig's examples), the program.
+jointd_test(test_plot_command plot_command_test.cpp)
+add_dependencies(test_plot_command jointctl)
+target_compile_definitions(test_plot_command PRIVATE JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 
 # jointctl tune, in process (its source compiled into the test).
 jointd_test(test_tune_command tune_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/tune_command.cpp

@@ -22,7 +22,7 @@ struct CommandOutput {
 // `words`: what follows the subcommand's name on the command line.
 inline CommandOutput run_command(tools::CommandFn fn, std::vector<std::string> words,
                                  const std::string& input) {
-  tools::Args args(std::move(words));
+  cli::Args args(std::move(words));
   std::istringstream in(input);
   std::ostringstream out, err;
   CommandOutput r;
@@ -40,7 +40,7 @@ inline CommandOutput run_command(tools::CommandFn fn, std::vector<std::string> w
 
 inline std::vector<double> numbers(const json::Value& v) {
   std::vector<double> out;
-  for (const json::Value& x : v.as_array()) out.push_back(x.as_number());
+  for (const json::Value& x : v) out.push_back(x.get<double>());
   return out;
 }
 

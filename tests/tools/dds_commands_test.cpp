@@ -11,7 +11,7 @@
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/tools/command_runner.hpp"
 #include "tests/tools/subprocess.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tools/commands.hpp"
 
 namespace jointd::test {
@@ -45,27 +45,27 @@ TEST(JointctlDds, StatusPrintsStateNamesAndJointNames) {
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(r.lines.size(), 2u) << r.raw;
   json::Value s = r.lines[1];
-  EXPECT_EQ(s["state"].as_string(), "active");
-  EXPECT_EQ(s["motion"].as_string(), "moving");
-  EXPECT_EQ(s["fault"].as_string(), "none");
-  ASSERT_EQ(s["joints"].as_array().size(), 3u);
-  EXPECT_EQ(s["joints"][0]["name"].as_string(), "waist");
-  EXPECT_EQ(s["joints"][2]["name"].as_string(), "elbow");
-  EXPECT_DOUBLE_EQ(s["joints"][2]["position"].as_number(), numbered_status(0).joints[2].position);
-  EXPECT_EQ(s["motors"][1]["name"].as_string(), "m_shoulder");
-  EXPECT_EQ(s["motors"][1]["drive_state"].as_string(), "operation enabled");
-  EXPECT_GT(s["sequence"].as_number(), r.lines[0]["sequence"].as_number());
+  EXPECT_EQ(s["state"].get<std::string>(), "active");
+  EXPECT_EQ(s["motion"].get<std::string>(), "moving");
+  EXPECT_EQ(s["fault"].get<std::string>(), "none");
+  ASSERT_EQ(s["joints"].size(), 3u);
+  EXPECT_EQ(s["joints"][0]["name"].get<std::string>(), "waist");
+  EXPECT_EQ(s["joints"][2]["name"].get<std::string>(), "elbow");
+  EXPECT_DOUBLE_EQ(s["joints"][2]["position"].get<double>(), numbered_status(0).joints[2].position);
+  EXPECT_EQ(s["motors"][1]["name"].get<std::string>(), "m_shoulder");
+  EXPECT_EQ(s["motors"][1]["drive_state"].get<std::string>(), "operation enabled");
+  EXPECT_GT(s["sequence"].get<double>(), r.lines[0]["sequence"].get<double>());
 }
 
 TEST(JointctlDds, EnablePrintsTheAck) {
   CommandOutput r = run_command(tools::run_enable, daemon_accepting().with({}), "");
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
-  EXPECT_EQ(r.lines[0]["code"].as_string(), "accepted");
-  EXPECT_EQ(r.lines[0]["reason"].as_string(), "accepted");
-  EXPECT_EQ(r.lines[0].find("error"), nullptr) << "accepted: no error";
-  EXPECT_GT(r.lines[0]["id"].as_number(), 0);
+  EXPECT_TRUE(r.lines[0]["accepted"].get<bool>());
+  EXPECT_EQ(r.lines[0]["code"].get<std::string>(), "accepted");
+  EXPECT_EQ(r.lines[0]["reason"].get<std::string>(), "accepted");
+  EXPECT_FALSE(r.lines[0].contains("error")) << "accepted: no error";
+  EXPECT_GT(r.lines[0]["id"].get<double>(), 0);
 }
 
 TEST(JointctlDds, MoveOutsideTheLimitsIsRefusedWithTheReason) {
@@ -73,13 +73,13 @@ TEST(JointctlDds, MoveOutsideTheLimitsIsRefusedWithTheReason) {
       run_command(tools::run_move, daemon_accepting().with({"--positions", "0,0,3"}), "");
   EXPECT_EQ(r.code, 1) << r.err;
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_FALSE(r.lines[0]["accepted"].as_bool());
-  EXPECT_EQ(r.lines[0]["code"].as_string(), "outside_limits");
-  EXPECT_EQ(r.lines[0]["reason"].as_string(),
+  EXPECT_FALSE(r.lines[0]["accepted"].get<bool>());
+  EXPECT_EQ(r.lines[0]["code"].get<std::string>(), "outside_limits");
+  EXPECT_EQ(r.lines[0]["reason"].get<std::string>(),
             "joint 3 (elbow): target position 3 outside [-2.5, 2.5]");
   // The one error shape of every command: the sentence under "error"; joints numbered from 1.
-  EXPECT_EQ(r.lines[0]["error"].as_string(), r.lines[0]["reason"].as_string());
-  EXPECT_EQ(r.lines[0]["joint"].as_number(), 3);
+  EXPECT_EQ(r.lines[0]["error"].get<std::string>(), r.lines[0]["reason"].get<std::string>());
+  EXPECT_EQ(r.lines[0]["joint"].get<double>(), 3);
 }
 
 TEST(JointctlDds, JogWithTheWrongCountIsRefused) {
@@ -87,7 +87,7 @@ TEST(JointctlDds, JogWithTheWrongCountIsRefused) {
       run_command(tools::run_jog, daemon_accepting().with({"--velocities", "0.1"}), "");
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_EQ(r.lines[0]["reason"].as_string(),
+  EXPECT_EQ(r.lines[0]["reason"].get<std::string>(),
             "jog velocities: expected 3 values (one per joint), got 1");
 }
 
@@ -100,17 +100,17 @@ TEST(JointctlDds, MoveWaitPrintsTheFinalPositionsAndEventsHaveTheFinish) {
                   "");
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(r.lines.size(), 2u) << r.raw;
-  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
-  const double id = r.lines[0]["id"].as_number();
-  EXPECT_EQ(r.lines[1]["id"].as_number(), id);
-  EXPECT_TRUE(r.lines[1]["finished"].as_bool());
+  EXPECT_TRUE(r.lines[0]["accepted"].get<bool>());
+  const double id = r.lines[0]["id"].get<double>();
+  EXPECT_EQ(r.lines[1]["id"].get<double>(), id);
+  EXPECT_TRUE(r.lines[1]["finished"].get<bool>());
   EXPECT_EQ(numbers(r.lines[1]["positions"]), (std::vector<double>{0.5, 0.25, -0.5}));
 
   CommandOutput ev = run_command(tools::run_events, d.with({}), "");
   ASSERT_EQ(ev.code, 0) << ev.err;
   bool seen = false;
   for (json::Value e : ev.lines)
-    seen |= e["kind"].as_string() == "motion_finished" && e["command_id"].as_number() == id;
+    seen |= e["kind"].get<std::string>() == "motion_finished" && e["command_id"].get<double>() == id;
   EXPECT_TRUE(seen) << ev.raw;
 }
 
@@ -120,11 +120,11 @@ TEST(JointctlDds, MoveWaitReportsAFault) {
       run_command(tools::run_move, faulty.with({"--positions", "0.1,0.1,0.1", "--wait"}), "");
   EXPECT_EQ(r.code, 1) << r.err;
   ASSERT_EQ(r.lines.size(), 2u) << r.raw;
-  EXPECT_TRUE(r.lines[0]["accepted"].as_bool());
-  EXPECT_FALSE(r.lines[1]["finished"].as_bool());
-  EXPECT_EQ(r.lines[1]["fault"].as_string(), "following_error");
-  EXPECT_EQ(r.lines[1]["reason"].as_string(), "fault following_error on joint 2 (shoulder): 0.05");
-  EXPECT_EQ(r.lines[1]["error"].as_string(), r.lines[1]["reason"].as_string());
+  EXPECT_TRUE(r.lines[0]["accepted"].get<bool>());
+  EXPECT_FALSE(r.lines[1]["finished"].get<bool>());
+  EXPECT_EQ(r.lines[1]["fault"].get<std::string>(), "following_error");
+  EXPECT_EQ(r.lines[1]["reason"].get<std::string>(), "fault following_error on joint 2 (shoulder): 0.05");
+  EXPECT_EQ(r.lines[1]["error"].get<std::string>(), r.lines[1]["reason"].get<std::string>());
 }
 
 TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
@@ -232,7 +232,7 @@ TEST(JointctlDds, UsageErrorsNameTheProblem) {
   const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
     try {
       run_command(fn, std::move(words), "");
-    } catch (const tools::UsageError& e) {
+    } catch (const cli::UsageError& e) {
       return std::string(e.what());
     }
     return std::string("no usage error");

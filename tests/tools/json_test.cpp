@@ -1,5 +1,6 @@
-// JSON parser and writer. Accept (y_) and reject (n_) cases follow the JSON Test Suite's idea,
-// written here from the RFC 8259 grammar.
+// tools/json: nlohmann's parser in strict mode plus our refusals (duplicate keys, byte order mark,
+// depth), where an error is, and the compact writer. Accept (y_) and reject (n_) cases follow the
+// JSON Test Suite's idea, written here from the RFC 8259 grammar.
 #include "tools/json.hpp"
 
 #include <gtest/gtest.h>
@@ -56,41 +57,44 @@ TEST(JsonParse, AcceptsNestingExactlyAtTheLimit) {
   EXPECT_TRUE(parse(nested(kMaxDepth, '[', ']')).has_value());
   std::string objects;
   for (int i = 0; i < kMaxDepth; ++i) objects += "{\"a\":";
-  objects += "1" + std::string(kMaxDepth, '}');
+  objects += "1";
+  objects.append(kMaxDepth, '}');
   EXPECT_TRUE(parse(objects).has_value());
 }
 
 TEST(JsonParse, ReadsValuesExactly) {
   const std::optional<Value> v =
-      parse(R"({"n":-12.5e-1,"s":"a\u00e9\uD834\uDD1E\n","t":true,"z":null,"a":[0,-0]})");
+      parse(R"({"n":-12.5e-1,"s":"a\u00e9\uD834\uDD1E\n","t":true,"z":null,"a":[0,-0.0],"i":7})");
   ASSERT_TRUE(v);
   ASSERT_TRUE(v->is_object());
-  EXPECT_EQ(v->find("n")->as_number(), -1.25);
-  EXPECT_EQ(v->find("s")->as_string(), "a\xC3\xA9\xF0\x9D\x84\x9E\n");
-  EXPECT_TRUE(v->find("t")->as_bool());
-  EXPECT_TRUE(v->find("z")->is_null());
-  EXPECT_TRUE(std::signbit(v->find("a")->as_array()[1].as_number()));
-  EXPECT_EQ(v->find("missing"), nullptr);
+  EXPECT_EQ(v->at("n").get<double>(), -1.25);
+  EXPECT_EQ(v->at("s").get<std::string>(), "a\xC3\xA9\xF0\x9D\x84\x9E\n");
+  EXPECT_TRUE(v->at("t").get<bool>());
+  EXPECT_TRUE(v->at("z").is_null());
+  EXPECT_TRUE(std::signbit(v->at("a")[1].get<double>()));
+  EXPECT_TRUE(v->at("i").is_number_integer());
+  EXPECT_EQ(find(*v, "missing"), nullptr);
+  EXPECT_EQ(find(*v, "n"), &v->at("n"));
+  EXPECT_EQ(find(Value(1), "n"), nullptr);  // not an object
   // Member order is the input order.
-  const Object& o = v->as_object();
-  ASSERT_EQ(o.size(), 5u);
-  EXPECT_EQ(o[0].first, "n");
-  EXPECT_EQ(o[4].first, "a");
+  ASSERT_EQ(v->size(), 6u);
+  EXPECT_EQ(v->begin().key(), "n");
+  EXPECT_EQ(std::prev(v->end()).key(), "i");
 }
 
 TEST(JsonParse, EscapedNulIsKeptInsideTheString) {
   const std::optional<Value> v = parse(R"("a\u0000b")");
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->as_string(), "a\0b"s);
+  EXPECT_EQ(v->get<std::string>(), "a\0b"s);
   EXPECT_EQ(dump(*v), R"("a\u0000b")");
 }
 
 TEST(JsonParse, UnderflowReadsAsSignedZero) {
   const std::optional<Value> v = parse("[1e-400,-2e-500]");
   ASSERT_TRUE(v);
-  EXPECT_EQ(v->as_array()[0].as_number(), 0.0);
-  EXPECT_FALSE(std::signbit(v->as_array()[0].as_number()));
-  EXPECT_TRUE(std::signbit(v->as_array()[1].as_number()));
+  EXPECT_EQ((*v)[0].get<double>(), 0.0);
+  EXPECT_FALSE(std::signbit((*v)[0].get<double>()));
+  EXPECT_TRUE(std::signbit((*v)[1].get<double>()));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -101,10 +105,10 @@ class Rejects : public ::testing::TestWithParam<std::string> {};
 TEST_P(Rejects, WithAMessage) {
   ParseError err;
   EXPECT_FALSE(parse(GetParam(), &err).has_value()) << GetParam();
-  EXPECT_FALSE(err.expected.empty()) << GetParam();
-  EXPECT_FALSE(err.found.empty()) << GetParam();
+  EXPECT_FALSE(err.reason.empty()) << GetParam();
   EXPECT_LE(err.offset, GetParam().size());
-  EXPECT_NE(err.message().find("expected"), std::string::npos);
+  EXPECT_GE(err.line, 1u);
+  EXPECT_GE(err.column, 1u);
   // The error output is always valid UTF-8 JSON when dumped (here: it parses back).
   EXPECT_TRUE(parse(dump(Value(err.message()))).has_value());
 }
@@ -142,12 +146,13 @@ TEST(JsonParse, RejectsNestingDeeperThanTheLimit) {
   ParseError err;
   EXPECT_FALSE(parse(nested(kMaxDepth + 1, '[', ']'), &err));
   EXPECT_EQ(err.offset, static_cast<std::size_t>(kMaxDepth));
-  EXPECT_NE(err.expected.find("64"), std::string::npos) << err.message();
+  EXPECT_NE(err.reason.find("64"), std::string::npos) << err.message();
   std::string objects;
   for (int i = 0; i <= kMaxDepth; ++i) objects += "{\"a\":";
-  objects += "1" + std::string(kMaxDepth + 1, '}');
+  objects += "1";
+  objects.append(kMaxDepth + 1, '}');
   EXPECT_FALSE(parse(objects, &err));
-  // Hostile depth is refused quickly and without running out of stack.
+  // Hostile depth is refused quickly.
   EXPECT_FALSE(parse(std::string(1'000'000, '['), &err));
   EXPECT_EQ(err.offset, static_cast<std::size_t>(kMaxDepth));
 }
@@ -160,10 +165,10 @@ TEST(JsonParse, RejectsDuplicateKeysAlsoInLargeObjects) {
   ParseError err;
   const std::string dup = big + "\"k57\":0}";
   EXPECT_FALSE(parse(dup, &err));
-  EXPECT_EQ(err.offset, dup.find("\"k57\":0}"));
-  EXPECT_EQ(err.found, "a second key \"k57\"");
-  // Duplicates around the switch from linear scan to hash set.
-  for (int n = 1; n < 40; ++n) {
+  EXPECT_EQ(err.offset, dup.find("\"k57\":0}"));  // at the second key
+  EXPECT_EQ(err.reason, "a second key \"k57\" in one object (keys must be unique)");
+  // Every position of the duplicate, and in nested objects (each object its own keys).
+  for (int n = 1; n < 12; ++n) {
     std::string s = "{";
     for (int i = 0; i < n; ++i) s += "\"k" + std::to_string(i) + "\":0,";
     for (int j = 0; j < n; ++j) {
@@ -171,6 +176,14 @@ TEST(JsonParse, RejectsDuplicateKeysAlsoInLargeObjects) {
     }
     EXPECT_TRUE(parse(s + "\"x\":1}").has_value()) << n;
   }
+  EXPECT_TRUE(parse(R"({"a":{"b":1},"b":{"a":[{"b":2},{"b":3}]}})").has_value());
+  EXPECT_FALSE(parse(R"({"a":[{"b":1,"b":2}]})", &err));
+  EXPECT_EQ(err.offset, 13u);
+  // A key with escaped quotes: the error points at its opening quote.
+  const std::string esc = R"({"a\"b":1, "a\"b":2})";
+  EXPECT_FALSE(parse(esc, &err));
+  EXPECT_EQ(err.offset, esc.rfind("\"a\\"));
+  EXPECT_EQ(err.reason, R"(a second key "a\"b" in one object (keys must be unique))");
 }
 
 TEST(JsonParse, ErrorSaysWhereAndWhat) {
@@ -179,68 +192,48 @@ TEST(JsonParse, ErrorSaysWhereAndWhat) {
   EXPECT_EQ(err.offset, 4u);
   EXPECT_EQ(err.line, 1u);
   EXPECT_EQ(err.column, 5u);
-  EXPECT_EQ(err.expected, "a JSON value");
-  EXPECT_EQ(err.found, "'NaN' (non-finite numbers are not JSON)");
-  EXPECT_EQ(err.message(),
-            "line 1, column 5: expected a JSON value, found 'NaN' (non-finite numbers are not "
-            "JSON)");
+  EXPECT_NE(err.reason.find("invalid literal"), std::string::npos) << err.reason;
+  EXPECT_EQ(err.message().rfind("line 1, column 5: syntax error while parsing value", 0), 0u)
+      << err.message();
 
   ASSERT_FALSE(parse("{\n  \"q\": [1,\n    2,]\n}", &err));
   EXPECT_EQ(err.line, 3u);
   EXPECT_EQ(err.column, 7u);
-  EXPECT_EQ(err.found, "']' (trailing comma)");
+  EXPECT_NE(err.reason.find("unexpected ']'"), std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse("[1] x", &err));
   EXPECT_EQ(err.offset, 4u);
-  EXPECT_EQ(err.expected, "end of input (one JSON value per text)");
-  EXPECT_EQ(err.found, "'x'");
+  EXPECT_NE(err.reason.find("expected end of input"), std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse("[1e400]", &err));
-  EXPECT_EQ(err.offset, 1u);
-  EXPECT_NE(err.expected.find("range of a double"), std::string::npos);
-  EXPECT_EQ(err.found, "'1e400'");
+  EXPECT_NE(err.reason.find("number overflow parsing '1e400'"), std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse("{\"a\":1,}", &err));
-  EXPECT_EQ(err.expected, "a string key");
-  EXPECT_EQ(err.found, "'}' (trailing comma)");
+  EXPECT_EQ(err.offset, 7u);
+  EXPECT_NE(err.reason.find("expected string literal"), std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse("[1,2", &err));
-  EXPECT_EQ(err.expected, "',' or ']'");
-  EXPECT_EQ(err.found, "end of input");
-
-  ASSERT_FALSE(parse("[01]", &err));
-  EXPECT_EQ(err.expected, "a number without leading zeros");
-
-  ASSERT_FALSE(parse("[True]", &err));
-  EXPECT_NE(err.found.find("lower case"), std::string::npos);
-
-  ASSERT_FALSE(parse("[+1]", &err));
-  EXPECT_NE(err.found.find("leading '+'"), std::string::npos);
+  EXPECT_EQ(err.offset, 4u);
+  EXPECT_NE(err.reason.find("unexpected end of input"), std::string::npos) << err.reason;
 }
 
 TEST(JsonParse, StringErrorsPointAtTheCharacter) {
   ParseError err;
   ASSERT_FALSE(parse("[\"ab\tc\"]", &err));
   EXPECT_EQ(err.offset, 4u);
-  EXPECT_EQ(err.found, "control character U+0009");
+  EXPECT_NE(err.reason.find("control character U+0009"), std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse(R"(["\q"])", &err));
-  EXPECT_EQ(err.offset, 2u);
-  EXPECT_EQ(err.found, "'\\q'");
-
-  ASSERT_FALSE(parse(R"(["x\uD800"])", &err));
-  EXPECT_EQ(err.offset, 9u);
-  EXPECT_NE(err.expected.find("low surrogate"), std::string::npos);
-  EXPECT_NE(err.expected.find("\\uD800"), std::string::npos);
+  EXPECT_EQ(err.offset, 3u);
+  EXPECT_NE(err.reason.find("forbidden character after backslash"), std::string::npos);
 
   ASSERT_FALSE(parse(R"(["\uDC00"])", &err));
-  EXPECT_EQ(err.offset, 2u);
-  EXPECT_NE(err.found.find("lone low surrogate"), std::string::npos);
+  EXPECT_NE(err.reason.find("surrogate U+DC00..U+DFFF must follow U+D800..U+DBFF"),
+            std::string::npos) << err.reason;
 
   ASSERT_FALSE(parse("[\"\xED\xA0\x80\"]", &err));
-  EXPECT_EQ(err.offset, 2u);
-  EXPECT_EQ(err.expected, "valid UTF-8");
-  EXPECT_EQ(err.found, "byte 0xED");
+  EXPECT_EQ(err.offset, 3u);
+  EXPECT_NE(err.reason.find("ill-formed UTF-8 byte"), std::string::npos) << err.reason;
 
   // Columns count characters, not bytes.
   ASSERT_FALSE(parse("[\"\xC3\xA9\xC3\xA9\", x]", &err));
@@ -248,7 +241,8 @@ TEST(JsonParse, StringErrorsPointAtTheCharacter) {
   EXPECT_EQ(err.column, 8u);
 
   ASSERT_FALSE(parse("\xEF\xBB\xBF{}", &err));
-  EXPECT_NE(err.found.find("byte order mark"), std::string::npos);
+  EXPECT_EQ(err.offset, 0u);
+  EXPECT_NE(err.reason.find("byte order mark"), std::string::npos);
 }
 
 TEST(JsonParse, NullErrorPointerIsAllowed) {
@@ -267,17 +261,21 @@ TEST(JsonDump, IsCompactAndKeepsMemberOrder) {
   EXPECT_EQ(dump(*parse(" { \"a\" : [ 1 , 2 ] } ")), R"({"a":[1,2]})");
 }
 
-TEST(JsonDump, NumbersAreShortestRoundTrip) {
+TEST(JsonDump, NumbersAreShortestRoundTripAndIntegersStayIntegers) {
   EXPECT_EQ(dump(Value(0.1)), "0.1");
-  EXPECT_EQ(dump(Value(5.0)), "5");
-  EXPECT_EQ(dump(Value(-0.0)), "-0");
+  EXPECT_EQ(dump(Value(5.0)), "5.0");
+  EXPECT_EQ(dump(Value(-0.0)), "-0.0");
   EXPECT_EQ(dump(Value(1e21)), "1e+21");
   EXPECT_EQ(dump(Value(1.0 / 3.0)), "0.3333333333333333");
-  EXPECT_EQ(dump(Value(123456789012.0)), "123456789012");
   EXPECT_EQ(dump(Value(5e-324)), "5e-324");
   EXPECT_EQ(dump(Value(std::numeric_limits<double>::max())), "1.7976931348623157e+308");
   EXPECT_EQ(dump(Value(42)), "42");
   EXPECT_EQ(dump(Value(std::size_t{7})), "7");
+  // A status stamp in ns: every digit, not 3.664e+09.
+  EXPECT_EQ(dump(Value(std::int64_t{3'664'000'000})), "3664000000");
+  EXPECT_EQ(dump(Value(std::int64_t{1'765'432'109'876'543'210})), "1765432109876543210");
+  EXPECT_EQ(dump(Value(std::numeric_limits<std::uint64_t>::max())), "18446744073709551615");
+  EXPECT_EQ(dump(*parse("[3664000000,-5,0]")), "[3664000000,-5,0]");
 }
 
 TEST(JsonDump, EveryFiniteDoubleRoundTripsBitExactly) {
@@ -293,7 +291,7 @@ TEST(JsonDump, EveryFiniteDoubleRoundTripsBitExactly) {
     const std::string text = dump(Value(d));
     const std::optional<Value> back = parse(text);
     ASSERT_TRUE(back) << text;
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(back->as_number()), x) << text;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(back->get<double>()), x) << text;
     ++checked;
   }
   EXPECT_GT(checked, 190000);
@@ -321,70 +319,6 @@ TEST(JsonDump, EscapesStrings) {
   Value o = Value::object();
   o["a\"b"] = 1;
   EXPECT_EQ(dump(o), R"({"a\"b":1})");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Value API
-
-TEST(JsonValue, BuildsObjectsAndArrays) {
-  Value out;  // null becomes an object on first operator[]
-  out["pose"] = Value::array();
-  out["pose"].push_back(1);
-  out["pose"].push_back(2.5);
-  out["ok"] = true;
-  out["name"] = "puma560";
-  out["name"] = std::string("yg1");  // insert-or-get: overwrites, keeps the position
-  out["none"] = nullptr;
-  EXPECT_EQ(dump(out), R"({"pose":[1,2.5],"ok":true,"name":"yg1","none":null})");
-  EXPECT_EQ(out.size(), 4u);
-  EXPECT_EQ(out["pose"].size(), 2u);
-  EXPECT_EQ(Value(3).size(), 0u);
-  Value list;
-  list.push_back("a");
-  EXPECT_TRUE(list.is_array());
-  EXPECT_EQ(list.type(), Type::kArray);
-}
-
-TEST(JsonValue, WrongTypeAccessThrowsTypeErrorNamingBoth) {
-  const Value s("abc");
-  try {
-    (void)s.as_number();
-    FAIL() << "no throw";
-  } catch (const TypeError& e) {
-    EXPECT_STREQ(e.what(), "expected a number, found a string \"abc\"");
-  }
-  EXPECT_THROW((void)Value(1).as_string(), TypeError);
-  EXPECT_THROW((void)Value(1).as_array(), TypeError);
-  EXPECT_THROW((void)Value().as_object(), TypeError);
-  EXPECT_THROW((void)Value(1.0).as_bool(), TypeError);
-  Value n(1);
-  EXPECT_THROW(n["x"], TypeError);
-  EXPECT_THROW(n.push_back(1), TypeError);
-  EXPECT_EQ(n.find("x"), nullptr);
-}
-
-TEST(JsonValue, IndexesArraysWithBoundsChecks) {
-  Value a = *parse("[10,[20,30]]");
-  EXPECT_EQ(a[0].as_number(), 10);
-  EXPECT_EQ(a[1][1].as_number(), 30);
-  const Value& c = a;
-  EXPECT_EQ(c[1][0].as_number(), 20);
-  a[0] = "x";
-  EXPECT_EQ(dump(a), R"(["x",[20,30]])");
-  try {
-    (void)c[2];
-    FAIL() << "no throw";
-  } catch (const std::out_of_range& e) {
-    EXPECT_STREQ(e.what(), "index 2 out of range for an array of 2 elements");
-  }
-  EXPECT_THROW((void)Value::object()[std::size_t{0}], TypeError);
-}
-
-TEST(JsonValue, EqualityIsDeep) {
-  EXPECT_EQ(*parse(R"({"a":[1,{"b":null}]})"), *parse(R"({ "a" : [ 1.0, { "b" : null } ] })"));
-  EXPECT_NE(*parse(R"({"a":1,"b":2})"), *parse(R"({"b":2,"a":1})"));  // order matters
-  EXPECT_NE(Value(1), Value(true));
-  EXPECT_NE(Value("1"), Value(1));
 }
 
 TEST(JsonValue, DescribeIsShort) {

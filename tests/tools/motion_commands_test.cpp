@@ -98,7 +98,7 @@ TEST_F(JogFixture, JogRunsWhileRenewedAndCtrlCStopsTheArm) {
   Subprocess jog = jointctl({"jog", "--velocities", "0.3,0,0,0,0,0", "--speed-scale", "0.5"});
   const std::optional<std::string> first = jog.read_line(std::chrono::seconds(30));
   ASSERT_TRUE(first);
-  EXPECT_TRUE(parse(*first)["accepted"].as_bool()) << *first;
+  EXPECT_TRUE(parse(*first)["accepted"].get<bool>()) << *first;
 
   // Jogging, joint 1 near its 0.3 rad/s (the measured velocity wobbles around it), for 1.5 s
   // of the loop's clock: many times the controller's renewal timeout (0.2 s), so the renewals
@@ -125,8 +125,8 @@ TEST_F(JogFixture, JogRunsWhileRenewedAndCtrlCStopsTheArm) {
   const std::vector<std::string> out = lines_of(r.out);
   ASSERT_EQ(out.size(), 1u) << r.out;  // the stop's ack (the jog's was read above)
   json::Value stop = parse(out[0]);
-  EXPECT_TRUE(stop["accepted"].as_bool()) << out[0];
-  EXPECT_NE(stop["id"].as_number(), parse(*first)["id"].as_number());
+  EXPECT_TRUE(stop["accepted"].get<bool>()) << out[0];
+  EXPECT_NE(stop["id"].get<double>(), parse(*first)["id"].get<double>());
   EXPECT_TRUE(status_where(at_rest, 10)) << "the arm did not come to rest";
 }
 
@@ -135,7 +135,7 @@ TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {
   const auto no = refused.finish("", std::chrono::seconds(30));
   EXPECT_EQ(no.exit_code, 1) << no.out << no.err;
   ASSERT_EQ(lines_of(no.out).size(), 1u) << no.out;
-  EXPECT_EQ(parse(lines_of(no.out)[0])["reason"].as_string(),
+  EXPECT_EQ(parse(lines_of(no.out)[0])["reason"].get<std::string>(),
             "jog is not possible in state inactive");
 
   enable();
@@ -144,8 +144,8 @@ TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::vector<std::string> out = lines_of(r.out);
   ASSERT_EQ(out.size(), 2u) << r.out;  // the jog's ack, the stop's ack
-  EXPECT_TRUE(parse(out[0])["accepted"].as_bool()) << out[0];
-  EXPECT_TRUE(parse(out[1])["accepted"].as_bool()) << out[1];
+  EXPECT_TRUE(parse(out[0])["accepted"].get<bool>()) << out[0];
+  EXPECT_TRUE(parse(out[1])["accepted"].get<bool>()) << out[1];
   EXPECT_TRUE(status_where(at_rest, 10)) << "the arm did not come to rest";
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "control/planner/trajectory_calculator.hpp"
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 #include "tests/tools/command_runner.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"
@@ -49,12 +49,12 @@ TEST(PlanCommand, DurationIsTheLibrarysSynchronizedDuration) {
   const Output r = run({}, std::string(kTwoJoints) + "\n");
   EXPECT_EQ(r.code, 0);
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_EQ(r.lines[0].find("result")->as_string(), "ok");
+  EXPECT_EQ(r.lines[0].at("result").get<std::string>(), "ok");
   cp::TrajectoryCalculator calc;
   cp::Trajectory traj;
   ASSERT_EQ(calc.calculate(two_joints_input(), traj), cp::Result::kWorking);
-  EXPECT_EQ(r.lines[0].find("duration")->as_number(), traj.duration);
-  EXPECT_EQ(r.lines[0].find("samples"), nullptr);  // only with --sample
+  EXPECT_EQ(r.lines[0].at("duration").get<double>(), traj.duration);
+  EXPECT_FALSE(r.lines[0].contains("samples"));  // only with --sample
 }
 
 TEST(PlanCommand, SynchronizationNoneIsTheSlowestJointAlone) {
@@ -72,7 +72,7 @@ TEST(PlanCommand, SynchronizationNoneIsTheSlowestJointAlone) {
     ASSERT_EQ(calc.calculate(one, traj), cp::Result::kWorking);
     slowest = std::max(slowest, traj.profiles[i].duration);
   }
-  EXPECT_NEAR(r.lines[0].find("duration")->as_number(), slowest, 1e-12);
+  EXPECT_NEAR(r.lines[0].at("duration").get<double>(), slowest, 1e-12);
 }
 
 TEST(PlanCommand, SamplesCoverTheTrajectoryFromStartToTarget) {
@@ -80,19 +80,19 @@ TEST(PlanCommand, SamplesCoverTheTrajectoryFromStartToTarget) {
   const Output r = run({"--sample", "0.01"}, std::string(kTwoJoints) + "\n");
   ASSERT_EQ(r.code, 0);
   ASSERT_EQ(r.lines.size(), 1u);
-  const double duration = r.lines[0].find("duration")->as_number();
-  const auto& samples = r.lines[0].find("samples")->as_array();
+  const double duration = r.lines[0].at("duration").get<double>();
+  const auto& samples = r.lines[0].at("samples");
   ASSERT_EQ(samples.size(), static_cast<std::size_t>(std::ceil(duration / dt - 1e-9)) + 1);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const json::Value& s = samples[k];
-    const double t = s.find("t")->as_number();
+    const double t = s.at("t").get<double>();
     EXPECT_NEAR(t, std::min(k * dt, duration), 1e-12);
     for (const char* key : {"position", "velocity", "acceleration", "jerk"})
-      ASSERT_EQ(numbers(*s.find(key)).size(), 2u) << key;
+      ASSERT_EQ(numbers(s.at(key)).size(), 2u) << key;
     // Within the limits at every sample.
-    const std::vector<double> v = numbers(*s.find("velocity"));
-    const std::vector<double> a = numbers(*s.find("acceleration"));
-    const std::vector<double> j = numbers(*s.find("jerk"));
+    const std::vector<double> v = numbers(s.at("velocity"));
+    const std::vector<double> a = numbers(s.at("acceleration"));
+    const std::vector<double> j = numbers(s.at("jerk"));
     EXPECT_LE(std::fabs(v[0]), 1 + 1e-9);
     EXPECT_LE(std::fabs(v[1]), 2 + 1e-9);
     EXPECT_LE(std::fabs(a[0]), 2 + 1e-9);
@@ -100,12 +100,12 @@ TEST(PlanCommand, SamplesCoverTheTrajectoryFromStartToTarget) {
     EXPECT_LE(std::fabs(j[0]), 10 * (1 + 1e-12));
     EXPECT_LE(std::fabs(j[1]), 20 * (1 + 1e-12));
   }
-  const std::vector<double> p0 = numbers(*samples.front().find("position"));
+  const std::vector<double> p0 = numbers(samples.front().at("position"));
   EXPECT_DOUBLE_EQ(p0[0], 0.0);
   EXPECT_DOUBLE_EQ(p0[1], 1.0);
-  EXPECT_DOUBLE_EQ(samples.back().find("t")->as_number(), duration);
-  const std::vector<double> pe = numbers(*samples.back().find("position"));
-  const std::vector<double> ve = numbers(*samples.back().find("velocity"));
+  EXPECT_DOUBLE_EQ(samples.back().at("t").get<double>(), duration);
+  const std::vector<double> pe = numbers(samples.back().at("position"));
+  const std::vector<double> ve = numbers(samples.back().at("velocity"));
   EXPECT_NEAR(pe[0], 1.5, 1e-8);
   EXPECT_NEAR(pe[1], -0.5, 1e-8);
   EXPECT_NEAR(ve[0], 0.0, 1e-8);
@@ -122,22 +122,22 @@ TEST(PlanCommand, PlannerRefusalIsAFailedLineWithTheSentenceAndTheResultName) {
   const Output r = run({}, std::string(kTwoJoints) + "\n" + line + "\n");
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(r.lines.size(), 2u);
-  EXPECT_EQ(r.lines[0].find("result")->as_string(), "ok");
+  EXPECT_EQ(r.lines[0].at("result").get<std::string>(), "ok");
   const json::Value& refused = r.lines[1];
-  ASSERT_TRUE(refused.find("error")) << json::dump(refused);
-  EXPECT_EQ(refused.find("error")->as_string(),
+  ASSERT_TRUE(refused.contains("error")) << json::dump(refused);
+  EXPECT_EQ(refused.at("error").get<std::string>(),
             "line 2: the planner refused: joint 2: a limit is not positive (max_* must be > 0, "
             "min_* < 0, position min < max)");
-  EXPECT_EQ(refused.find("result")->as_string(), "non_positive_limit");
-  EXPECT_EQ(refused.find("joint")->as_number(), 2.0);
-  EXPECT_EQ(refused.find("duration"), nullptr);
+  EXPECT_EQ(refused.at("result").get<std::string>(), "non_positive_limit");
+  EXPECT_EQ(refused.at("joint").get<double>(), 2.0);
+  EXPECT_FALSE(refused.contains("duration"));
   // A target velocity beyond the limit is named as such.
   std::string fast = kTwoJoints;
   fast.replace(fast.find("\"target_velocity\": [0, 0.3]"), 27, "\"target_velocity\": [0, 2.5]");
   const Output f = run({}, fast + "\n");
   EXPECT_EQ(f.code, 1);
-  EXPECT_EQ(f.lines[0].find("result")->as_string(), "target_velocity_outside_limits");
-  EXPECT_NE(f.lines[0].find("error")->as_string().find(
+  EXPECT_EQ(f.lines[0].at("result").get<std::string>(), "target_velocity_outside_limits");
+  EXPECT_NE(f.lines[0].at("error").get<std::string>().find(
                 "joint 2: the target velocity is outside [min_velocity, max_velocity]"),
             std::string::npos);
 }
@@ -154,11 +154,11 @@ TEST(PlanCommand, BadLinesAreReportedInPlaceAndTheBatchContinues) {
   const Output r = run({}, input);
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(r.lines.size(), 6u);
-  EXPECT_EQ(r.lines[0].find("result")->as_string(), "ok");
-  EXPECT_EQ(r.lines[5].find("result")->as_string(), "ok");
+  EXPECT_EQ(r.lines[0].at("result").get<std::string>(), "ok");
+  EXPECT_EQ(r.lines[5].at("result").get<std::string>(), "ok");
   auto error = [&](int i) {
-    const json::Value* e = r.lines[static_cast<std::size_t>(i)].find("error");
-    return e ? e->as_string() : std::string("(no error)");
+    const json::Value* e = json::find(r.lines[static_cast<std::size_t>(i)], "error");
+    return e ? e->get<std::string>() : std::string("(no error)");
   };
   EXPECT_NE(error(1).find("line 2"), std::string::npos) << error(1);
   EXPECT_NE(error(1).find("jerk"), std::string::npos) << error(1);
@@ -174,14 +174,14 @@ TEST(PlanCommand, TooManyJointsIsALineError) {
   const Output r = run({}, "{\"current_position\": " + nine + "}\n");
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(r.lines.size(), 1u);
-  EXPECT_NE(r.lines[0].find("error")->as_string().find("current_position"), std::string::npos);
+  EXPECT_NE(r.lines[0].at("error").get<std::string>().find("current_position"), std::string::npos);
 }
 
 TEST(PlanCommand, UsageErrorsThrowBeforeReadingInput) {
-  // jointctl turns UsageError into exit status 2 with nothing on stdout.
-  EXPECT_THROW(run({"--sample", "0"}, std::string(kTwoJoints) + "\n"), UsageError);
-  EXPECT_THROW(run({"--sample", "-1"}, std::string(kTwoJoints) + "\n"), UsageError);
-  EXPECT_THROW(run({"--robot", "puma560"}, std::string(kTwoJoints) + "\n"), UsageError);
+  // jointctl turns cli::UsageError into exit status 2 with nothing on stdout.
+  EXPECT_THROW(run({"--sample", "0"}, std::string(kTwoJoints) + "\n"), cli::UsageError);
+  EXPECT_THROW(run({"--sample", "-1"}, std::string(kTwoJoints) + "\n"), cli::UsageError);
+  EXPECT_THROW(run({"--robot", "puma560"}, std::string(kTwoJoints) + "\n"), cli::UsageError);
 }
 
 }  // namespace

@@ -154,25 +154,25 @@ TEST_P(RecordTenSeconds, EveryCycleIsInTheCsv) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   json::Value summary = parse(*line);
   const double expected = std::round(10.0 / GetParam().period);
-  EXPECT_EQ(summary["samples"].as_number(), expected) << *line;
-  EXPECT_EQ(summary["missing_cycles"].as_number(), 0) << *line;
-  EXPECT_EQ(summary["gaps"].as_number(), 0) << *line;
-  EXPECT_EQ(summary["last_cycle"].as_number() - summary["first_cycle"].as_number() + 1, expected);
-  EXPECT_EQ(summary["stopped_by"].as_string(), "duration");
+  EXPECT_EQ(summary["samples"].get<double>(), expected) << *line;
+  EXPECT_EQ(summary["missing_cycles"].get<double>(), 0) << *line;
+  EXPECT_EQ(summary["gaps"].get<double>(), 0) << *line;
+  EXPECT_EQ(summary["last_cycle"].get<double>() - summary["first_cycle"].get<double>() + 1, expected);
+  EXPECT_EQ(summary["stopped_by"].get<std::string>(), "duration");
 
   const auto check = run_program(python(), {JOINTD_SOURCE_DIR "/tests/tools/check_record_csv.py", csv}, "",
                                  std::chrono::seconds(60));
   ASSERT_EQ(check.exit_code, 0) << check.err;
   json::Value c = parse(check.out);
-  EXPECT_EQ(c["rows"].as_number(), expected) << check.out.substr(0, 400);
-  EXPECT_TRUE(c["consecutive"].as_bool());
-  EXPECT_EQ(c["last_cycle"].as_number() - c["first_cycle"].as_number() + 1, expected);
-  EXPECT_EQ(c["first_cycle"].as_number(), summary["first_cycle"].as_number());
-  EXPECT_TRUE(c["all_numbers"].as_bool());
-  EXPECT_EQ(c["first_time"].as_number(), 0);
-  EXPECT_GT(c["moving_rows"].as_number(), expected / 4) << "the arm hardly moved";
+  EXPECT_EQ(c["rows"].get<double>(), expected) << check.out.substr(0, 400);
+  EXPECT_TRUE(c["consecutive"].get<bool>());
+  EXPECT_EQ(c["last_cycle"].get<double>() - c["first_cycle"].get<double>() + 1, expected);
+  EXPECT_EQ(c["first_cycle"].get<double>(), summary["first_cycle"].get<double>());
+  EXPECT_TRUE(c["all_numbers"].get<bool>());
+  EXPECT_EQ(c["first_time"].get<double>(), 0);
+  EXPECT_GT(c["moving_rows"].get<double>(), expected / 4) << "the arm hardly moved";
   // 4 + 14 signals x 6 joints (7 joint, 5 motor) + latency, exec
-  EXPECT_EQ(c["columns"].as_array().size(), 4u + 12u * 6u + 2u);
+  EXPECT_EQ(c["columns"].size(), 4u + 12u * 6u + 2u);
   EXPECT_GT(mover.moves(), 2);
   fs::remove(csv);
 }
@@ -196,25 +196,25 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   ASSERT_TRUE(line);
   EXPECT_EQ(rec.finish("", std::chrono::seconds(10)).exit_code, 0);
   json::Value summary = parse(*line);
-  EXPECT_EQ(summary["samples"].as_number(), 500) << *line;
+  EXPECT_EQ(summary["samples"].get<double>(), 500) << *line;
   setenv("NODE_PATH", modules.c_str(), 1);
   const auto check = run_program(access("/usr/bin/node", X_OK) == 0 ? "/usr/bin/node" : "/usr/local/bin/node", {JOINTD_SOURCE_DIR "/tests/tools/check_record_mcap.mjs", file}, "",
                                  std::chrono::seconds(60));
   ASSERT_EQ(check.exit_code, 0) << check.err;
   json::Value c = parse(check.out);
-  EXPECT_EQ(c["messages"].as_number(), 500) << check.out.substr(0, 600);
-  EXPECT_EQ(c["streamed_messages"].as_number(), 500);
-  EXPECT_EQ(c["statistics_messages"].as_number(), 500);
-  EXPECT_TRUE(c["footer"].as_bool());
-  EXPECT_TRUE(c["consecutive"].as_bool());
-  EXPECT_EQ(c["first_cycle"].as_number(), summary["first_cycle"].as_number());
+  EXPECT_EQ(c["messages"].get<double>(), 500) << check.out.substr(0, 600);
+  EXPECT_EQ(c["streamed_messages"].get<double>(), 500);
+  EXPECT_EQ(c["statistics_messages"].get<double>(), 500);
+  EXPECT_TRUE(c["footer"].get<bool>());
+  EXPECT_TRUE(c["consecutive"].get<bool>());
+  EXPECT_EQ(c["first_cycle"].get<double>(), summary["first_cycle"].get<double>());
   EXPECT_EQ(json::dump(c["topics"]), "[\"/jointd/record\"]");
   EXPECT_EQ(json::dump(c["message_encodings"]), "[\"json\"]");
   EXPECT_EQ(json::dump(c["schema_encodings"]), "[\"jsonschema\"]");
   json::Value& m = c["first_message"];
   EXPECT_TRUE(m["joints"]["j3"]["following_error"].is_number()) << json::dump(m);
   EXPECT_TRUE(m["motors"]["j2"]["motor_torque_command"].is_number()) << json::dump(m);
-  EXPECT_EQ(m["motors"]["j1"].type(), json::Type::kNull) << "only j2's motor signal was asked for";
+  EXPECT_TRUE(m["motors"]["j1"].is_null()) << "only j2's motor signal was asked for";
   EXPECT_TRUE(m["loop"]["latency"].is_number());
   fs::remove(file);
 }
@@ -248,14 +248,14 @@ TEST(Record, TriggerKeepsWhatCameBeforeAndThePlotIsDrawn) {
                     << rec.finish("", std::chrono::seconds(5)).err;
   EXPECT_EQ(rec.finish("", std::chrono::seconds(10)).exit_code, 0);
   json::Value summary = parse(*line);
-  EXPECT_EQ(summary["stopped_by"].as_string(), "finished") << *line;
-  EXPECT_EQ(summary["missing_cycles"].as_number(), 0);
-  EXPECT_EQ(summary["first_cycle"].as_number(), summary["trigger_cycle"].as_number() - 50) << *line;
+  EXPECT_EQ(summary["stopped_by"].get<std::string>(), "finished") << *line;
+  EXPECT_EQ(summary["missing_cycles"].get<double>(), 0);
+  EXPECT_EQ(summary["first_cycle"].get<double>(), summary["trigger_cycle"].get<double>() - 50) << *line;
   const auto check = run_program(python(), {JOINTD_SOURCE_DIR "/tests/tools/check_record_csv.py", csv}, "",
                                  std::chrono::seconds(60));
   json::Value c = parse(check.out);
-  EXPECT_NEAR(c["first_time"].as_number(), -0.2, 1e-9);
-  EXPECT_TRUE(c["consecutive"].as_bool());
+  EXPECT_NEAR(c["first_time"].get<double>(), -0.2, 1e-9);
+  EXPECT_TRUE(c["consecutive"].get<bool>());
 
   for (const char* ext : {".png", ".svg"}) {
     const std::string out = temp_path(std::string("plot") + ext);

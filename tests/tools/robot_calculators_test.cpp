@@ -43,14 +43,14 @@ TEST(FkCommand, PoseMatchesTheLibraryAndBadLinesAreReportedInPlace) {
   const kin::Model m = test::shipped_robot("puma560");
   kin::Data d(m);
   kin::forward_kinematics(m, d, (VectorJ(6) << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6).finished());
-  const json::Value& pose = *r.lines[0].find("pose");
+  const json::Value& pose = r.lines[0].at("pose");
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
-      EXPECT_DOUBLE_EQ(pose.as_array()[static_cast<std::size_t>(i)].as_array()[static_cast<std::size_t>(j)].as_number(),
+      EXPECT_DOUBLE_EQ(pose[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>(),
                        d.oMtool.matrix()(i, j));
-  EXPECT_EQ(r.lines[0].find("frames")->as_array().size(), 6u);
-  EXPECT_NE(r.lines[1].find("error")->as_string().find("line 2: key 'q'"), std::string::npos);
-  EXPECT_NE(r.lines[2].find("error")->as_string().find("line 3"), std::string::npos);
+  EXPECT_EQ(r.lines[0].at("frames").size(), 6u);
+  EXPECT_NE(r.lines[1].at("error").get<std::string>().find("line 2: key 'q'"), std::string::npos);
+  EXPECT_NE(r.lines[2].at("error").get<std::string>().find("line 3"), std::string::npos);
 }
 
 TEST(IkCommand, EverySolutionReproducesThePoseAndFlagsFilter) {
@@ -60,18 +60,18 @@ TEST(IkCommand, EverySolutionReproducesThePoseAndFlagsFilter) {
   const std::string pose = matrix_json(kin::tool_pose(m, d, q).matrix());
   const Outcome all = run(run_ik, {"ik", "--robot", "puma560"}, "{\"pose\": " + pose + "}\n");
   ASSERT_EQ(all.code, 0);
-  const auto& sols = all.lines[0].find("solutions")->as_array();
+  const auto& sols = all.lines[0].at("solutions");
   ASSERT_GE(sols.size(), 2u);
   for (const json::Value& s : sols) {
     VectorJ qi(6);
-    for (int i = 0; i < 6; ++i) qi[i] = s.find("q")->as_array()[static_cast<std::size_t>(i)].as_number();
+    for (int i = 0; i < 6; ++i) qi[i] = s.at("q")[static_cast<std::size_t>(i)].get<double>();
     EXPECT_LT((kin::tool_pose(m, d, qi).matrix() - kin::tool_pose(m, d, q).matrix()).cwiseAbs().maxCoeff(), 1e-10);
   }
   const Outcome some = run(run_ik, {"ik", "--robot", "puma560"},
                        "{\"pose\": " + pose + ", \"flags\": {\"wrist\": -1}}\n");
-  for (const json::Value& s : some.lines[0].find("solutions")->as_array())
-    EXPECT_EQ(s.find("flags")->find("wrist")->as_number(), -1.0);
-  EXPECT_LT(some.lines[0].find("solutions")->as_array().size(), sols.size());
+  for (const json::Value& s : some.lines[0].at("solutions"))
+    EXPECT_EQ(s.at("flags").at("wrist").get<double>(), -1.0);
+  EXPECT_LT(some.lines[0].at("solutions").size(), sols.size());
 }
 
 TEST(IkCommand, UnreachableIsAnAnswerAndANonRotationIsAnError) {
@@ -80,17 +80,17 @@ TEST(IkCommand, UnreachableIsAnAnswerAndANonRotationIsAnError) {
                     "{\"pose\": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}\n");
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(r.lines.size(), 2u);
-  EXPECT_TRUE(r.lines[0].find("solutions")->as_array().empty());
-  EXPECT_NE(r.lines[0].find("reason"), nullptr);
-  EXPECT_NE(r.lines[1].find("error")->as_string().find("orthonormal"), std::string::npos);
+  EXPECT_TRUE(r.lines[0].at("solutions").empty());
+  EXPECT_TRUE(r.lines[0].contains("reason"));
+  EXPECT_NE(r.lines[1].at("error").get<std::string>().find("orthonormal"), std::string::npos);
 }
 
 TEST(JacobianAndDynamicsCommands, ShapesAndTerms) {
   const Outcome j = run(run_jacobian, {"jacobian", "--robot", "yg1", "--frame", "tool"},
                     "{\"q\": [0, 0.1, 0.2, 0.3, 0.4]}\n");
   ASSERT_EQ(j.code, 0);
-  EXPECT_EQ(j.lines[0].find("jacobian")->as_array().size(), 6u);
-  EXPECT_EQ(j.lines[0].find("jacobian")->as_array()[0].as_array().size(), 5u);
+  EXPECT_EQ(j.lines[0].at("jacobian").size(), 6u);
+  EXPECT_EQ(j.lines[0].at("jacobian")[0].size(), 5u);
   const Outcome dyn = run(run_dynamics, {"dynamics", "--robot", "puma560", "--terms"},
                       "{\"q\": [0,0,0,0,0,0], \"qd\": [0,0,0,0,0,0], \"qdd\": [0,0,0,0,0,0]}\n"
                       "{\"q\": [0,0,0,0,0,0], \"qd\": [0,0,0,0,0,0], \"qdd\": [0,0,0,0,0,0], \"wrench\": [1,2]}\n");
@@ -98,9 +98,9 @@ TEST(JacobianAndDynamicsCommands, ShapesAndTerms) {
   const json::Value& first = dyn.lines[0];
   // At rest τ = G.
   for (std::size_t i = 0; i < 6; ++i)
-    EXPECT_DOUBLE_EQ(first.find("tau")->as_array()[i].as_number(), first.find("gravity")->as_array()[i].as_number());
-  EXPECT_EQ(first.find("mass_matrix")->as_array().size(), 6u);
-  EXPECT_NE(dyn.lines[1].find("error")->as_string().find("wrench"), std::string::npos);
+    EXPECT_DOUBLE_EQ(first.at("tau")[i].get<double>(), first.at("gravity")[i].get<double>());
+  EXPECT_EQ(first.at("mass_matrix").size(), 6u);
+  EXPECT_NE(dyn.lines[1].at("error").get<std::string>().find("wrench"), std::string::npos);
 }
 
 // A gravity-only query needs only q: qd and qdd default to zero (they used to be demanded).
@@ -113,21 +113,21 @@ TEST(JacobianAndDynamicsCommands, DynamicsVelocityAndAccelerationDefaultToRest) 
           "{\"q\": [0, -0.5, 0.5, 0, 0, 0], \"qd\": [1]}\n");
   EXPECT_EQ(dyn.code, 1) << "only the short qd fails";
   ASSERT_EQ(dyn.lines.size(), 4u);
-  const auto& tau = dyn.lines[0].find("tau")->as_array();
-  const auto& gravity = dyn.lines[0].find("gravity")->as_array();
+  const auto& tau = dyn.lines[0].at("tau");
+  const auto& gravity = dyn.lines[0].at("gravity");
   for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_DOUBLE_EQ(tau[i].as_number(), gravity[i].as_number()) << i;
-    EXPECT_DOUBLE_EQ(tau[i].as_number(), dyn.lines[1].find("tau")->as_array()[i].as_number());
+    EXPECT_DOUBLE_EQ(tau[i].get<double>(), gravity[i].get<double>()) << i;
+    EXPECT_DOUBLE_EQ(tau[i].get<double>(), dyn.lines[1].at("tau")[i].get<double>());
   }
-  EXPECT_GT(std::abs(tau[1].as_number()), 1.0) << "the shoulder holds the arm against gravity";
-  EXPECT_NE(dyn.lines[2].find("tau")->as_array()[1].as_number(), tau[1].as_number())
+  EXPECT_GT(std::abs(tau[1].get<double>()), 1.0) << "the shoulder holds the arm against gravity";
+  EXPECT_NE(dyn.lines[2].at("tau")[1].get<double>(), tau[1].get<double>())
       << "qdd alone is used, qd taken as zero";
-  EXPECT_NE(dyn.lines[3].find("error")->as_string().find("key 'qd'"), std::string::npos);
+  EXPECT_NE(dyn.lines[3].at("error").get<std::string>().find("key 'qd'"), std::string::npos);
 }
 
 TEST(RobotOption, UnknownRobotIsAUsageErrorAndABadFileAConfigError) {
-  EXPECT_THROW(run(run_fk, {"fk", "--robot", "nosuch"}, ""), UsageError);
-  EXPECT_THROW(run(run_fk, {"fk"}, ""), UsageError);
+  EXPECT_THROW(run(run_fk, {"fk", "--robot", "nosuch"}, ""), cli::UsageError);
+  EXPECT_THROW(run(run_fk, {"fk"}, ""), cli::UsageError);
   const std::string bad = std::string(JOINTD_BINARY_DIR) + "/bad_robot.yaml";
   { std::ofstream(bad) << "name: x\njoints: [{name: a}]\n"; }
   EXPECT_THROW(run(run_fk, {"fk", "--robot", bad}, ""), config::ConfigError);

@@ -11,10 +11,10 @@ namespace {
 using test::run_command;
 
 double num(const json::Value& v, std::string_view a, std::string_view b = {}) {
-  const json::Value* x = v.find(a);
-  if (x && !b.empty()) x = x->find(b);
+  const json::Value* x = json::find(v, a);
+  if (x && !b.empty()) x = json::find(*x, b);
   EXPECT_NE(x, nullptr) << a << "." << b << " in " << json::dump(v);
-  return x ? x->as_number() : std::nan("");
+  return x ? x->get<double>() : std::nan("");
 }
 
 TEST(TuneCommand, ProposesTheWantedDcLoop) {
@@ -23,13 +23,13 @@ TEST(TuneCommand, ProposesTheWantedDcLoop) {
   ASSERT_EQ(r.code, 0) << r.raw << r.err;
   ASSERT_EQ(r.lines.size(), 1u);
   const json::Value& o = r.lines[0];
-  EXPECT_EQ(o.find("name")->as_string(), "lower_arm");
-  EXPECT_EQ(o.find("error"), nullptr);
+  EXPECT_EQ(o.at("name").get<std::string>(), "lower_arm");
+  EXPECT_FALSE(o.contains("error"));
   EXPECT_NEAR(num(o, "proposed", "omega0"), 60.0, 1e-9);
   EXPECT_NEAR(num(o, "proposed", "xi"), 0.7, 1e-9);
   // Pgain = J ω0² (a cst torque loop), J the motor-side inertia the command reports.
   EXPECT_NEAR(num(o, "proposed", "Pgain"), num(o, "J_motor") * 3600.0, 1e-9);
-  EXPECT_NE(o.find("proposed")->find("note"), nullptr);  // csp: gains for jointd's cst loop
+  EXPECT_TRUE(o.at("proposed").contains("note"));  // csp: gains for jointd's cst loop
 }
 
 TEST(TuneCommand, SaysWhenTheWantedLoopIsOutsideTheLimits) {
@@ -38,20 +38,20 @@ TEST(TuneCommand, SaysWhenTheWantedLoopIsOutsideTheLimits) {
                                         "1e5"}, "");
   ASSERT_EQ(r.code, 1) << r.raw;
   const json::Value& o = r.lines.at(0);
-  ASSERT_NE(o.find("error"), nullptr);
-  EXPECT_NE(o.find("error")->as_string().find("joint 1 (waist): the wanted omega0 1e+05 rad/s is "
+  ASSERT_TRUE(o.contains("error"));
+  EXPECT_NE(o.at("error").get<std::string>().find("joint 1 (waist): the wanted omega0 1e+05 rad/s is "
                                               "above"),
             std::string::npos)
       << json::dump(o);
   EXPECT_NEAR(num(o, "proposed", "omega0"), 0.5 * num(o, "omega_mech"), 1e-6);
   // The book's voltage loop: kp in V/rad, and K_m = kp K_a/R_a of the shipped K_m = 50 now.
-  EXPECT_NE(o.find("proposed")->find("kp"), nullptr);
+  EXPECT_TRUE(o.at("proposed").contains("kp"));
   EXPECT_GT(num(o, "now", "omega0"), 0.0);
   // ξ below what the back-EMF alone gives cannot be had without a negative D gain.
   const auto low = run_command(run_tune, {"--robot", "arcwelder5", "--joint", "1", "--omega",
                                           "20", "--zeta", "0.01"}, "");
   EXPECT_EQ(low.code, 1);
-  EXPECT_NE(low.lines.at(0).find("error")->as_string().find("is below"), std::string::npos);
+  EXPECT_NE(low.lines.at(0).at("error").get<std::string>().find("is below"), std::string::npos);
 }
 
 TEST(TuneCommand, DefaultsAndEveryAxis) {
@@ -65,9 +65,9 @@ TEST(TuneCommand, DefaultsAndEveryAxis) {
 }
 
 TEST(TuneCommand, BadArguments) {
-  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--omega", "-3"}, ""), UsageError);
-  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--joint", "7"}, ""), UsageError);
-  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--omgea", "3"}, ""), UsageError);
+  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--omega", "-3"}, ""), cli::UsageError);
+  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--joint", "7"}, ""), cli::UsageError);
+  EXPECT_THROW(run_command(run_tune, {"--robot", "puma560", "--omgea", "3"}, ""), cli::UsageError);
 }
 
 }  // namespace

@@ -32,15 +32,15 @@ RunResult jointctl(std::vector<std::string> words, int domain) {
 
 std::vector<std::string> joint_names(const json::Value& status) {
   std::vector<std::string> names;
-  if (const json::Value* j = status.find("joints"))
-    for (const json::Value& v : j->as_array()) names.push_back(v.find("name")->as_string());
+  if (const json::Value* j = json::find(status, "joints"))
+    for (const json::Value& v : (*j)) names.push_back(v.at("name").get<std::string>());
   return names;
 }
 
 std::string state_of(const std::string& controller, int domain) {
   const RunResult r = jointctl({"status", "--controller", controller, "--timeout", "10"}, domain);
   const json::Value s = last_json_line(r.out);
-  return s.find("state") ? s.find("state")->as_string() : "status failed: " + r.err;
+  return s.contains("state") ? s.at("state").get<std::string>() : "status failed: " + r.err;
 }
 
 TEST(NamedControllersProcess, TwoArmsOnOneDomainAreToldApartAndANameIsTakenOnce) {

@@ -58,7 +58,7 @@ std::string state_of(int domain, const std::string& identity) {
   const RunResult r = jointctl({"status", "--timeout", "10"}, domain, identity);
   if (r.exit_status != 0) return "status failed: " + r.err;
   const json::Value s = last_json_line(r.out);
-  return s.find("state") ? s.find("state")->as_string() : "no state in " + r.out;
+  return s.contains("state") ? s.at("state").get<std::string>() : "no state in " + r.out;
 }
 
 const double kTarget[] = {0.3141, -0.2718, 0.1414, 0.1732, -0.2236, 0.2449};
@@ -72,10 +72,10 @@ void move_to_target(int domain, const std::string& identity) {
                domain, identity);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const json::Value done = last_json_line(r.out);
-  const json::Value* q = done.find("positions");
-  ASSERT_TRUE(q && q->is_array() && q->as_array().size() == 6) << r.out;
+  const json::Value* q = json::find(done, "positions");
+  ASSERT_TRUE(q && q->is_array() && (*q).size() == 6) << r.out;
   for (std::size_t j = 0; j < 6; ++j)
-    EXPECT_NEAR(q->as_array()[j].as_number(), kTarget[j], 2e-3) << "joint " << j + 1;
+    EXPECT_NEAR((*q)[j].get<double>(), kTarget[j], 2e-3) << "joint " << j + 1;
 }
 
 TEST(DdsSecurityProcess, OperatorEnablesAndMovesASecuredJointd) {
@@ -102,9 +102,9 @@ TEST(DdsSecurityProcess, ObserverReadsStatusButItsCommandIsRefusedAndNeverExecut
   const RunResult r = jointctl({"enable", "--timeout", "10"}, domain, pki.a + "/observer");
   EXPECT_EQ(r.exit_status, 1) << r.out << r.err;
   const json::Value v = last_json_line(r.out);
-  ASSERT_TRUE(v.find("error")) << r.out;
-  EXPECT_EQ(v.find("error")->as_string(), "not permitted to write jointd/command as CN=observer");
-  EXPECT_EQ(v.find("code")->as_string(), "not_permitted");
+  ASSERT_TRUE(v.contains("error")) << r.out;
+  EXPECT_EQ(v.at("error").get<std::string>(), "not permitted to write jointd/command as CN=observer");
+  EXPECT_EQ(v.at("code").get<std::string>(), "not_permitted");
   // Never executed: still inactive, and the journal never heard of a command.
   EXPECT_EQ(state_of(domain, pki.a + "/operator"), "inactive");
   kill(jd.pid, SIGTERM);

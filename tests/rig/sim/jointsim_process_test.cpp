@@ -303,7 +303,7 @@ TEST(JointsimProcess, BadArgumentsExitWith2AndSayWhy) {
     const char* says;
   };
   const std::vector<Case> cases = {
-      {{"--bogus"}, "unknown argument '--bogus'"},
+      {{"--bogus"}, "unknown option '--bogus'"},
       {{}, "--config FILE is required"},
       {{"--config"}, "--config needs a value"},
       {{"--config", "/nonexistent.yaml"}, "/nonexistent.yaml"},

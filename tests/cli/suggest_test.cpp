@@ -1,8 +1,8 @@
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 #include <gtest/gtest.h>
 
-namespace jointd::tools {
+namespace jointd::cli {
 namespace {
 
 TEST(Suggest, FindsCloseNamesOnly) {
@@ -18,4 +18,4 @@ TEST(Suggest, FindsCloseNamesOnly) {
 }
 
 }  // namespace
-}  // namespace jointd::tools
+}  // namespace jointd::cli

@@ -1,8 +1,8 @@
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
 #include <algorithm>
 
-namespace jointd::tools {
+namespace jointd::cli {
 
 namespace {
 // Levenshtein distance with adjacent transpositions counted as one edit ("rboot" -> "robot").
@@ -48,4 +48,4 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   return m.empty() ? std::string() : " (did you mean '" + m + "'?)";
 }
 
-}  // namespace jointd::tools
+}  // namespace jointd::cli

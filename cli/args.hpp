@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-namespace jointd::tools {
+namespace jointd::cli {
 
 // A command-line mistake: jointctl prints the message and exits with status 2.
 struct UsageError : std::runtime_error {
@@ -65,4 +65,4 @@ class Args {
   std::vector<std::string> known_;  // names asked for, for "did you mean"
 };
 
-}  // namespace jointd::tools
+}  // namespace jointd::cli

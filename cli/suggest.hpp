@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace jointd::tools {
+namespace jointd::cli {
 
 // The candidate closest to word by edit distance, if close enough to be a likely typo
 // (distance <= max(1, length/3)); empty if none is.
@@ -14,4 +14,4 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
 // " (did you mean 'x'?)" or "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace jointd::tools
+}  // namespace jointd::cli

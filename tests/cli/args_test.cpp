@@ -1,11 +1,11 @@
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace jointd::tools {
+namespace jointd::cli {
 namespace {
 
 Args make(std::vector<std::string> words) {
@@ -116,4 +116,4 @@ TEST(Args, WantsHelp) {
 }
 
 }  // namespace
-}  // namespace jointd::tools
+}  // namespace jointd::cli

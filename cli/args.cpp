@@ -1,11 +1,11 @@
-#include "tools/args.hpp"
+#include "cli/args.hpp"
 
 #include <charconv>
 #include <cmath>
 
-#include "tools/suggest.hpp"
+#include "cli/suggest.hpp"
 
-namespace jointd::tools {
+namespace jointd::cli {
 
 namespace {
 // "-x", "--name"; but "-" (stdin) and negative numbers ("-0.5") are plain words.
@@ -144,4 +144,4 @@ void Args::finish() {
   }
 }
 
-}  // namespace jointd::tools
+}  // namespace jointd::cli

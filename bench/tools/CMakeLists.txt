@@ -1,1 +1,0 @@
-jointd_bench(bench_json json_bench.cpp LIBS jointd_tools_core)

@@ -1,0 +1,3 @@
+# The command line of jointd, jointctl and jointsim (one option parser) and the one "did you mean"
+# (options, subcommands, JSON and YAML keys): included by tools/, config/, daemon/ and rig/.
+jointd_library(jointd_cli args.cpp suggest.cpp)

@@ -1,0 +1,1 @@
+jointd_test(test_cli args_test.cpp suggest_test.cpp LIBS jointd_cli)
