@@ -2,7 +2,7 @@ add_subdirectory(plants)
 add_subdirectory(node)
 add_subdirectory(sim)
 add_subdirectory(waist)
-add_subdirectory(tools)
+add_subdirectory(examples)
 
 # jointsim: the rig as a program (lands in build/bin/).
 add_executable(jointsim jointsim.cpp)

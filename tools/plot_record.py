@@ -1,7 +1,11 @@
 # jointctl plot's drawing (embedded in jointctl, run by Debian's python3 with python3-matplotlib):
-# a `jointctl record` CSV -> PNG or SVG (by the output's extension). One row per joint: setpoint
-# vs actual position, following error, effort; one shared time axis.
-#   python3 -c SCRIPT RECORD.csv OUT.png|OUT.svg [JOINT,JOINT,...]
+# a CSV -> PNG or SVG (by the output's extension), one shared time axis. Two layouts:
+#   * a `jointctl record` CSV: one row per joint: setpoint vs actual position, following error,
+#     effort;
+#   * a panels CSV (the rig's examples, rig/examples/): an optional first line "# TITLE", a "time"
+#     column in s, and columns named "PANEL|UNIT|LABEL": one panel per PANEL, stacked in the order
+#     of first appearance, titled PANEL, its y axis in UNIT, a legend entry LABEL per column.
+#   python3 -c SCRIPT FILE.csv OUT.png|OUT.svg [JOINT,JOINT,...]
 # Exit: 0 drawn, 2 bad input (said on stderr), 3 matplotlib missing.
 import csv
 import os
@@ -24,16 +28,24 @@ def fail(text):
 def main():
     path, out = sys.argv[1], sys.argv[2]
     wanted = [j for j in sys.argv[3].split(",") if j] if len(sys.argv) > 3 else []
+    title = None
     try:
-        with open(path, newline="") as f:
+        with open(path, newline="", encoding="utf-8") as f:
+            first = f.readline()
+            if first.startswith("#"):
+                title = first[1:].strip()
+            else:
+                f.seek(0)
             rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
+    except (OSError, UnicodeDecodeError) as e:
+        fail(f"{path}: {getattr(e, 'strerror', None) or e}")
     if not rows:
         fail(f"{path}: no samples (a header line and no rows, or an empty file)")
     columns = rows[0].keys()
     if "time" not in columns:
         fail(f"{path}: no 'time' column: not a jointctl record CSV")
+    if any("|" in c for c in columns):
+        return plot_panels(path, out, rows, columns, title, wanted)
     joints = []
     for c in columns:
         name, _, kind = c.rpartition(".")
@@ -87,12 +99,49 @@ def main():
         a.set_xlabel("time (s)")
     cycles = series("cycle")
     span = f", cycles {int(cycles[0])}..{int(cycles[-1])}" if cycles else ""
-    fig.suptitle(f"{os.path.basename(path)}: {len(rows)} samples{span}")
+    fig.suptitle(title or f"{os.path.basename(path)}: {len(rows)} samples{span}")
+    save(fig, out)
+
+
+def save(fig, out):
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     try:
         fig.savefig(out)
     except (OSError, ValueError) as e:
         fail(f"{out}: {e}")
+
+
+def plot_panels(path, out, rows, columns, title, wanted):
+    if wanted:
+        fail(f"--joints: {path} is a panels CSV (columns PANEL|UNIT|LABEL), it has no joints")
+    panels = {}  # PANEL -> (UNIT, [(LABEL, column)]), in order of first appearance
+    for c in columns:
+        if c == "time":
+            continue
+        parts = c.split("|")
+        if len(parts) != 3 or not all(p.strip() for p in parts):
+            fail(f"{path}: column '{c}': expected PANEL|UNIT|LABEL")
+        panel, unit, label = (p.strip() for p in parts)
+        if panel in panels and panels[panel][0] != unit:
+            fail(f"{path}: column '{c}': panel '{panel}' is in {panels[panel][0]}, not {unit}")
+        panels.setdefault(panel, (unit, []))[1].append((label, c))
+    try:
+        t = [float(r["time"]) for r in rows]
+        data = {c: [float(r[c]) for r in rows] for _, (_, cs) in panels.items() for _, c in cs}
+    except (TypeError, ValueError) as e:
+        fail(f"{path}: {e}")
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
+                             figsize=(10, 2.6 * len(panels) + 1.0))
+    for ax, (panel, (unit, cs)) in zip((a[0] for a in axes), panels.items()):
+        for label, c in cs:
+            ax.plot(t, data[c], label=label, linewidth=1.2)
+        ax.set_title(panel)
+        ax.set_ylabel(unit)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    axes[-1][0].set_xlabel("time (s)")
+    fig.suptitle(title or f"{os.path.basename(path)}: {len(rows)} samples")
+    save(fig, out)
 
 
 main()

@@ -1,5 +1,0 @@
-jointd_library(jointd_rig_plot png_writer.cpp line_plot.cpp)
-
-add_executable(waist_example waist_example_main.cpp)
-target_link_libraries(waist_example PRIVATE jointd_rig_waist jointd_rig_plot jointd_robot_config)
-jointd_target_warnings(waist_example)

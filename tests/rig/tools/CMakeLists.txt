@@ -1,1 +1,0 @@
-jointd_test(test_rig_tools png_writer_test.cpp LIBS jointd_rig_plot)
