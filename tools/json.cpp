@@ -188,8 +188,37 @@ std::optional<Value> parse(std::string_view text, ParseError* error) {
   return std::nullopt;
 }
 
+namespace {
+
+// A double with an integral value prints as an integer ("15", not nlohmann's "15.0"), as
+// jointctl always has: scripts compare the text. Only where it reads back to the same double.
+bool has_integral_double(const Value& v) {
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    return std::isfinite(d) && d == std::floor(d) && std::abs(d) <= 9007199254740992.0 &&
+           !(d == 0.0 && std::signbit(d));
+  }
+  if (v.is_structured())
+    for (const Value& e : v) if (has_integral_double(e)) return true;
+  return false;
+}
+
+void integral_doubles_as_integers(Value& v) {
+  if (v.is_number_float()) {
+    if (has_integral_double(v)) v = static_cast<std::int64_t>(v.get<double>());
+    return;
+  }
+  if (v.is_structured())
+    for (Value& e : v) integral_doubles_as_integers(e);
+}
+
+}  // namespace
+
 std::string dump(const Value& value) {
-  return value.dump(-1, ' ', false, Value::error_handler_t::replace);
+  if (!has_integral_double(value)) return value.dump(-1, ' ', false, Value::error_handler_t::replace);
+  Value copy = value;
+  integral_doubles_as_integers(copy);
+  return copy.dump(-1, ' ', false, Value::error_handler_t::replace);
 }
 
 Value finite_or_null(double v) {

@@ -11,7 +11,7 @@
 // Every refusal says where: the byte offset, line and column (in characters, 1-based).
 //
 // dump(): compact, integers as integers (a stamp in ns prints all its digits), doubles in the
-// shortest form that reads back to the same double, NaN/±inf as null (JSON has neither), invalid
+// shortest form that reads back to the same double (an integral one as an integer: "15"), NaN/±inf as null (JSON has neither), invalid
 // UTF-8 in a string as U+FFFD, so the output is always valid JSON.
 #pragma once
 

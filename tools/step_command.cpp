@@ -152,10 +152,10 @@ void row(std::ostream& out, const char* what, const std::optional<double>& measu
 
 void print_text(std::ostream& out, const std::string& label, const json::Value& head,
                 const tuning::StepFigures& f, const Model& m, const std::string& unit) {
-  out << "step " << label << ", " << head.find("mode")->as_string()
-      << " " << fmt(head.find("amplitude")->as_number()) << " " << unit << " from "
-      << fmt(f.initial, "%.6g") << ", " << head.find("samples")->as_number() << " samples at "
-      << fmt(1.0 / head.find("cycle_period")->as_number(), "%.0f") << " Hz\n";
+  out << "step " << label << ", " << json::find(head, "mode")->get<std::string>()
+      << " " << fmt(json::find(head, "amplitude")->get<double>()) << " " << unit << " from "
+      << fmt(f.initial, "%.6g") << ", " << json::find(head, "samples")->get<double>() << " samples at "
+      << fmt(1.0 / json::find(head, "cycle_period")->get<double>(), "%.0f") << " Hz\n";
   out << "  " << std::left << std::setw(22) << "" << std::setw(16) << "measured"
       << "model (" << m.loop
       << (m.gains_from.empty() ? "" : ", " + m.gains_from + " from " + m.gains) << ")\n";
@@ -168,15 +168,15 @@ void print_text(std::ostream& out, const std::string& label, const json::Value& 
   row(out, "steady-state error", f.steady_state_error,
       p ? std::optional(amp * p->steady_state_error) : std::nullopt, unit.c_str());
   row(out, "period", f.period, p ? p->period : std::nullopt, "s");
-  const json::Value* w0 = m.params.find("omega0");
-  const json::Value* xi = m.params.find("xi");
-  row(out, "omega0", f.omega0, w0 ? std::optional(w0->as_number()) : std::nullopt, "rad/s");
-  row(out, "xi", f.xi, xi ? std::optional(xi->as_number()) : std::nullopt, "");
-  if (const json::Value* wh = m.params.find("omega_h"))
-    out << "  hydraulic: omega_h " << fmt(wh->as_number()) << " rad/s, zeta_h "
-        << fmt(m.params.find("zeta_h")->as_number()) << ", K_v "
-        << fmt(m.params.find("K_v")->as_number()) << " 1/s (limit "
-        << fmt(m.params.find("K_v_limit")->as_number()) << ")\n";
+  const json::Value* w0 = json::find(m.params, "omega0");
+  const json::Value* xi = json::find(m.params, "xi");
+  row(out, "omega0", f.omega0, w0 ? std::optional(w0->get<double>()) : std::nullopt, "rad/s");
+  row(out, "xi", f.xi, xi ? std::optional(xi->get<double>()) : std::nullopt, "");
+  if (const json::Value* wh = json::find(m.params, "omega_h"))
+    out << "  hydraulic: omega_h " << fmt(wh->get<double>()) << " rad/s, zeta_h "
+        << fmt(json::find(m.params, "zeta_h")->get<double>()) << ", K_v "
+        << fmt(json::find(m.params, "K_v")->get<double>()) << " 1/s (limit "
+        << fmt(json::find(m.params, "K_v_limit")->get<double>()) << ")\n";
   if (!f.settled_in_record) out << "  not settled within the record: give a longer --duration\n";
   if (!m.note.empty()) out << "  model: " << m.note << '\n';
   if (!m.gains_note.empty()) out << "  model: " << m.gains_note << '\n';
@@ -206,7 +206,7 @@ std::string with_live_values(DdsClient& client, const DdsCommandOptions& o,
 
 }  // namespace
 
-int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   // The robot file first: an unreadable one is the error to report, whatever else is missing.
   const std::optional<std::string> robot = args.option("--robot");
@@ -214,7 +214,7 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (robot) {
     robot_path = config::resolve_robot_path(*robot);
     if (!std::filesystem::exists(*robot_path))
-      throw UsageError("--robot: '" + *robot + "' is neither a shipped robot nor a readable file");
+      throw cli::UsageError("--robot: '" + *robot + "' is neither a shipped robot nor a readable file");
   }
   const std::string joint_text = args.required_option("--joint");
   const double amplitude = args.number_option("--amplitude", NAN);
@@ -225,17 +225,17 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (mode_text == "velocity")
     mode = daemon::StepMode::kVelocity;
   else if (mode_text != "position")
-    throw UsageError("--mode: expected position or velocity, found '" + mode_text + "'");
+    throw cli::UsageError("--mode: expected position or velocity, found '" + mode_text + "'");
   const double duration =
       args.number_option("--duration", mode == daemon::StepMode::kVelocity ? 0.5 : 2.0);
   args.finish();
   if (!std::isfinite(amplitude) || amplitude == 0.0)
-    throw UsageError("--amplitude: expected a finite number other than 0 (required)");
+    throw cli::UsageError("--amplitude: expected a finite number other than 0 (required)");
   if (!(duration > 0.0 && duration <= daemon::kMaxStepDuration))
-    throw UsageError("--duration: expected seconds in (0, " + fmt(daemon::kMaxStepDuration) +
+    throw cli::UsageError("--duration: expected seconds in (0, " + fmt(daemon::kMaxStepDuration) +
                      "], found " + fmt(duration));
   if (output && !is_record_extension(*output))
-    throw UsageError("--output " + *output + ": the format comes from the extension, .csv or .mcap");
+    throw cli::UsageError("--output " + *output + ": the format comes from the extension, .csv or .mcap");
   int status = 0;
   const std::unique_ptr<DdsClient> connected = connect(o, true, "step", out, err, status);
   if (!connected) return status;
@@ -249,7 +249,7 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   char* end = nullptr;
   const long jl = std::strtol(joint_text.c_str(), &end, 10);
   if (end == joint_text.c_str() || *end != '\0' || jl < 1 || jl > n)
-    throw UsageError("--joint: expected a joint number 1.." + std::to_string(n) + ", got '" +
+    throw cli::UsageError("--joint: expected a joint number 1.." + std::to_string(n) + ", got '" +
                      joint_text + "'");
   const int j = static_cast<int>(jl) - 1;
   const auto k = static_cast<std::size_t>(j);
@@ -263,7 +263,7 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   if (robot_path) {
     config = daemon::load_controller_config(*robot_path);  // ConfigError: exit 2
     if (config->robot.nq != n)
-      throw UsageError("--robot " + *robot_path + ": " + std::to_string(config->robot.nq) +
+      throw cli::UsageError("--robot " + *robot_path + ": " + std::to_string(config->robot.nq) +
                        " joints, the controller has " + std::to_string(n));
     live_model_note = with_live_values(client, o, *config);
   } else {
@@ -438,7 +438,7 @@ int run_step(Args& args, std::istream&, std::ostream& out, std::ostream& err) {
     if (config) model["gains"] = m.gains;
     if (!m.gains_note.empty()) model["gains_note"] = m.gains_note;
     if (robot_path) model["robot"] = *robot_path;
-    for (const auto& [key, v] : m.params.as_object()) model[key] = v;
+    for (const auto& [key, v] : m.params.items()) model[key] = v;
     model["predicted"] = m.predicted ? figures_json(*m.predicted) : json::Value();
     if (!m.note.empty()) model["note"] = m.note;
     o2["model"] = std::move(model);

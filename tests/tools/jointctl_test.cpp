@@ -127,7 +127,7 @@ TEST(JsonlPipe, BatchWritesOneLinePerInputLineAndExitStatus) {
   EXPECT_EQ(r.exit_code, 1);
   const std::vector<std::string> out = lines_of(r.out);
   ASSERT_EQ(out.size(), 4u) << r.out;
-  EXPECT_EQ(out[0], R"({"sum":6.0,"n":3})");
+  EXPECT_EQ(out[0], R"({"sum":6,"n":3})");
   EXPECT_EQ(out[1],
             R"({"error":"line 3: key 'q' element [1]: expected a number, found a string \"2\""})");
   EXPECT_EQ(out[2],
@@ -142,7 +142,7 @@ TEST(JsonlPipe, AllGoodExitsZero) {
   const auto r = run_program(kEcho, {}, "{\"q\":[]}\n{\"q\":[-1]}\n");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(lines_of(r.out),
-            (std::vector<std::string>{R"({"sum":0.0,"n":0})", R"({"sum":-1.0,"n":1})"}));
+            (std::vector<std::string>{R"({"sum":0,"n":0})", R"({"sum":-1,"n":1})"}));
 }
 
 TEST(JsonlPipe, AnswersEachLineBeforeTheNextIsSent) {
@@ -152,7 +152,7 @@ TEST(JsonlPipe, AnswersEachLineBeforeTheNextIsSent) {
     ASSERT_TRUE(p.write_stdin("{\"q\":[" + std::to_string(i) + ",1]}\n"));
     const std::optional<std::string> line = p.read_line(10s);
     ASSERT_TRUE(line.has_value()) << "no reply to line " << i << " while stdin is open";
-    EXPECT_EQ(*line, "{\"sum\":" + std::to_string(i + 1) + ".0,\"n\":2}");
+    EXPECT_EQ(*line, "{\"sum\":" + std::to_string(i + 1) + ",\"n\":2}");
   }
   ASSERT_TRUE(p.write_stdin("{\"q_sed\":[]}\n"));
   const std::optional<std::string> line = p.read_line(10s);

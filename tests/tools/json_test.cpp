@@ -263,7 +263,8 @@ TEST(JsonDump, IsCompactAndKeepsMemberOrder) {
 
 TEST(JsonDump, NumbersAreShortestRoundTripAndIntegersStayIntegers) {
   EXPECT_EQ(dump(Value(0.1)), "0.1");
-  EXPECT_EQ(dump(Value(5.0)), "5.0");
+  EXPECT_EQ(dump(Value(5.0)), "5");  // integral: as jointctl always printed it
+  EXPECT_EQ(dump(Value(9007199254740994.0)), "9.007199254740994e+15");  // beyond 2^53: a double
   EXPECT_EQ(dump(Value(-0.0)), "-0.0");
   EXPECT_EQ(dump(Value(1e21)), "1e+21");
   EXPECT_EQ(dump(Value(1.0 / 3.0)), "0.3333333333333333");

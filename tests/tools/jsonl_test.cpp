@@ -45,7 +45,7 @@ TEST(RunJsonl, OneOutputLinePerInputLineInOrder) {
   const RunResult r = run("{\"q\":[1,2,3,4,5,6]}\n{\"q\":[0,0,0,0,0,0.5]}\n");
   EXPECT_EQ(r.rc, 0);
   ASSERT_EQ(r.out.size(), 2u);
-  EXPECT_EQ(r.out[0], R"({"sum":21.0})");
+  EXPECT_EQ(r.out[0], R"({"sum":21})");
   EXPECT_EQ(r.out[1], R"({"sum":0.5})");
 }
 
@@ -55,7 +55,7 @@ TEST(RunJsonl, ErrorNamesLineKeyExpectedAndFound) {
   ASSERT_EQ(r.out.size(), 3u);
   EXPECT_EQ(r.out[1],
             R"({"error":"line 2: key 'q': expected an array of 6 numbers, found 5 elements"})");
-  EXPECT_EQ(r.out[2], R"({"sum":21.0})");  // the batch continues
+  EXPECT_EQ(r.out[2], R"({"sum":21})");  // the batch continues
 }
 
 TEST(RunJsonl, BadJsonAndNonObjectLinesAreErrorsForThatLine) {
@@ -68,7 +68,7 @@ TEST(RunJsonl, BadJsonAndNonObjectLinesAreErrorsForThatLine) {
             R"({"error":"line 2: invalid JSON at column 18: syntax error while parsing value - )"
             R"(invalid literal; last read: '5,N'"})");
   EXPECT_EQ(r.out[2], R"({"error":"line 3: expected a JSON object, found a string \"text\""})");
-  EXPECT_EQ(r.out[3], R"({"sum":6.0})");
+  EXPECT_EQ(r.out[3], R"({"sum":6})");
 }
 
 TEST(RunJsonl, BlankLinesAreSkippedButCounted) {
@@ -77,7 +77,7 @@ TEST(RunJsonl, BlankLinesAreSkippedButCounted) {
   ASSERT_EQ(r.out.size(), 2u);
   EXPECT_EQ(r.out[0],
             R"({"error":"line 4: key 'q': expected an array of 6 numbers, found an empty array"})");
-  EXPECT_EQ(r.out[1], R"({"sum":6.0})");
+  EXPECT_EQ(r.out[1], R"({"sum":6})");
 }
 
 TEST(RunJsonl, EmptyInputSucceedsWithNoOutput) {
@@ -90,7 +90,7 @@ TEST(RunJsonl, CrlfLinesWork) {
   const RunResult r = run("{\"q\":[1,2,3,4,5,6]}\r\n{\"q\":[1,2,3,4,5,6]}\r\n");
   EXPECT_EQ(r.rc, 0);
   ASSERT_EQ(r.out.size(), 2u);
-  EXPECT_EQ(r.out[1], R"({"sum":21.0})");
+  EXPECT_EQ(r.out[1], R"({"sum":21})");
 }
 
 TEST(RunJsonl, HandlerExceptionsBecomeErrorLines) {
@@ -145,7 +145,7 @@ TEST(RunJsonl, FlushesAfterEveryLine) {
   std::ostream out(&buf);
   EXPECT_EQ(run_jsonl(in, out, sum6), 1);
   ASSERT_EQ(buf.syncs, 3);
-  EXPECT_EQ(buf.at_sync[0], "{\"sum\":21.0}\n");
+  EXPECT_EQ(buf.at_sync[0], "{\"sum\":21}\n");
   EXPECT_EQ(lines_of(buf.at_sync[1]).size(), 2u);
 }
 

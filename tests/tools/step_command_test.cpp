@@ -94,22 +94,22 @@ TEST(StepCommand, TheDcAxisMatchesTheModelWithinFivePercent) {
   j = parse(r.out);
   json::Value m = j["measured"];
   json::Value p = j["model"]["predicted"];
-  ASSERT_TRUE(m.find("period") && m["period"].is_number()) << r.out;
+  ASSERT_TRUE(m.contains("period") && m["period"].is_number()) << r.out;
   ASSERT_TRUE(p.is_object()) << r.out;
   std::printf("jointctl step: measured overshoot %.4f period %.4f s omega0 %.3f xi %.4f; model "
               "overshoot %.4f period %.4f s omega0 %.3f xi %.4f; %g samples, %g missing\n",
-              m["overshoot"].as_number(), m["period"].as_number(), m["omega0"].as_number(),
-              m["xi"].as_number(), p["overshoot"].as_number(), p["period"].as_number(),
-              j["model"]["omega0"].as_number(), j["model"]["xi"].as_number(),
-              j["samples"].as_number(), j["missing_cycles"].as_number());
-  EXPECT_EQ(j["model"]["loop"].as_string(), "PD torque");
-  EXPECT_EQ(j["model"]["gains_from"].as_string(), "controller.pid.j1");
-  EXPECT_NEAR(m["overshoot"].as_number(), p["overshoot"].as_number(),
-              0.05 * p["overshoot"].as_number());
-  EXPECT_NEAR(m["period"].as_number(), p["period"].as_number(), 0.05 * p["period"].as_number());
-  EXPECT_EQ(j["samples"].as_number(), 5000);  // every cycle of the 5 s window at 1 kHz
-  EXPECT_EQ(j["missing_cycles"].as_number(), 0);
-  EXPECT_TRUE(m["settled"].as_bool());
+              m["overshoot"].get<double>(), m["period"].get<double>(), m["omega0"].get<double>(),
+              m["xi"].get<double>(), p["overshoot"].get<double>(), p["period"].get<double>(),
+              j["model"]["omega0"].get<double>(), j["model"]["xi"].get<double>(),
+              j["samples"].get<double>(), j["missing_cycles"].get<double>());
+  EXPECT_EQ(j["model"]["loop"].get<std::string>(), "PD torque");
+  EXPECT_EQ(j["model"]["gains_from"].get<std::string>(), "controller.pid.j1");
+  EXPECT_NEAR(m["overshoot"].get<double>(), p["overshoot"].get<double>(),
+              0.05 * p["overshoot"].get<double>());
+  EXPECT_NEAR(m["period"].get<double>(), p["period"].get<double>(), 0.05 * p["period"].get<double>());
+  EXPECT_EQ(j["samples"].get<double>(), 5000);  // every cycle of the 5 s window at 1 kHz
+  EXPECT_EQ(j["missing_cycles"].get<double>(), 0);
+  EXPECT_TRUE(m["settled"].get<bool>());
   // The record: the samples before the step and the step's, one row each.
   {
     std::ifstream f(csv);
@@ -119,12 +119,12 @@ TEST(StepCommand, TheDcAxisMatchesTheModelWithinFivePercent) {
     EXPECT_GE(rows, 5000) << csv;
   }
   fs::remove(csv);
-  EXPECT_EQ(j["model"]["gains"].as_string(), "jointd/params");  // as the file: nothing set yet
+  EXPECT_EQ(j["model"]["gains"].get<std::string>(), "jointd/params");  // as the file: nothing set yet
 
   // A gain changed live changes the next step as the model says: Pgain doubled, ω0 (4-24) grows
   // by √2 and ξ (4-25) shrinks by √2 (more overshoot, a shorter period); the model is of the
   // running gains (jointd/params), not the file's.
-  const double omega0_before = m["omega0"].as_number(), xi_before = m["xi"].as_number();
+  const double omega0_before = m["omega0"].get<double>(), xi_before = m["xi"].get<double>();
   r = d.jointctl({"param", "set", "controller.pid.j1.Pgain", "0.099"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   for (int attempt = 0; attempt < 10; ++attempt) {
@@ -136,19 +136,19 @@ TEST(StepCommand, TheDcAxisMatchesTheModelWithinFivePercent) {
   j = parse(r.out);
   m = j["measured"];
   p = j["model"]["predicted"];
-  ASSERT_TRUE(m.find("period") && m["period"].is_number() && p.is_object()) << r.out;
+  ASSERT_TRUE(m.contains("period") && m["period"].is_number() && p.is_object()) << r.out;
   std::printf("after param set Pgain 0.0495 -> 0.099: measured omega0 %.3f (x%.4f) xi %.4f "
               "(x%.4f); model omega0 %.3f xi %.4f\n",
-              m["omega0"].as_number(), m["omega0"].as_number() / omega0_before,
-              m["xi"].as_number(), m["xi"].as_number() / xi_before,
-              j["model"]["omega0"].as_number(), j["model"]["xi"].as_number());
-  EXPECT_EQ(j["model"]["gains"].as_string(), "jointd/params");
-  EXPECT_NEAR(m["omega0"].as_number() / omega0_before, std::sqrt(2.0), 0.05 * std::sqrt(2.0));
-  EXPECT_NEAR(m["xi"].as_number() / xi_before, 1 / std::sqrt(2.0), 0.05 / std::sqrt(2.0));
-  EXPECT_NEAR(m["overshoot"].as_number(), p["overshoot"].as_number(),
-              0.05 * p["overshoot"].as_number());
-  EXPECT_NEAR(m["period"].as_number(), p["period"].as_number(), 0.05 * p["period"].as_number());
-  EXPECT_NEAR(j["model"]["omega0"].as_number(), omega0_before * std::sqrt(2.0),
+              m["omega0"].get<double>(), m["omega0"].get<double>() / omega0_before,
+              m["xi"].get<double>(), m["xi"].get<double>() / xi_before,
+              j["model"]["omega0"].get<double>(), j["model"]["xi"].get<double>());
+  EXPECT_EQ(j["model"]["gains"].get<std::string>(), "jointd/params");
+  EXPECT_NEAR(m["omega0"].get<double>() / omega0_before, std::sqrt(2.0), 0.05 * std::sqrt(2.0));
+  EXPECT_NEAR(m["xi"].get<double>() / xi_before, 1 / std::sqrt(2.0), 0.05 / std::sqrt(2.0));
+  EXPECT_NEAR(m["overshoot"].get<double>(), p["overshoot"].get<double>(),
+              0.05 * p["overshoot"].get<double>());
+  EXPECT_NEAR(m["period"].get<double>(), p["period"].get<double>(), 0.05 * p["period"].get<double>());
+  EXPECT_NEAR(j["model"]["omega0"].get<double>(), omega0_before * std::sqrt(2.0),
               0.05 * omega0_before * std::sqrt(2.0));
 
   // The table for people: the same figures, measured beside the model.

@@ -126,26 +126,26 @@ TEST(NamedControllersProcess, TwoArmsOnOneDomainAreToldApartAndANameIsTakenOnce)
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);) {
     const std::optional<json::Value> v = json::parse(line);
-    ASSERT_TRUE(v && v->find("controller")) << line;
-    EXPECT_TRUE(acks.emplace(v->find("controller")->as_string(), *v).second) << r.out;
+    ASSERT_TRUE(v && v->contains("controller")) << line;
+    EXPECT_TRUE(acks.emplace(v->at("controller").get<std::string>(), *v).second) << r.out;
   }
   ASSERT_EQ(acks.size(), 3u) << r.out << r.err;
   const auto journal_line = [&](const std::string& controller) {
     const json::Value& ack = acks.at(controller);
     return "jointd: command " +
-           std::to_string(static_cast<std::uint64_t>(ack.find("id")->as_number())) +
-           (ack.find("accepted")->as_bool() ? " accepted" : " refused (wrong_state)");
+           std::to_string(ack.at("id").get<std::uint64_t>()) +
+           (ack.at("accepted").get<bool>() ? " accepted" : " refused (wrong_state)");
   };
-  EXPECT_TRUE(acks.at("puma560").find("accepted")->as_bool()) << r.out;
-  EXPECT_TRUE(acks.at("yg1").find("accepted")->as_bool()) << r.out;
-  EXPECT_EQ(acks.at("puma-b").find("code")->as_string(), "wrong_state") << r.out;
+  EXPECT_TRUE(acks.at("puma560").at("accepted").get<bool>()) << r.out;
+  EXPECT_TRUE(acks.at("yg1").at("accepted").get<bool>()) << r.out;
+  EXPECT_EQ(acks.at("puma-b").at("code").get<std::string>(), "wrong_state") << r.out;
   EXPECT_TRUE(puma.wait_for(journal_line("puma560"), 10)) << puma.err;
   EXPECT_TRUE(yg1.wait_for(journal_line("yg1"), 10)) << yg1.err;
   EXPECT_TRUE(other.wait_for(journal_line("puma-b"), 10)) << other.err;
   // Named, only that one.
   r = jointctl({"stop", "--controller", "yg1", "--timeout", "10"}, domain);
   EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
-  EXPECT_EQ(last_json_line(r.out).find("controller"), nullptr) << r.out;
+  EXPECT_FALSE(last_json_line(r.out).contains("controller")) << r.out;
 
   for (Child* c : {&puma, &yg1, &other}) {
     kill(c->pid, SIGTERM);
