@@ -2,7 +2,8 @@
 # loop, the DDS bridge and jointctl.
 jointd_library(jointd_daemon_api api/controller_state.cpp api/command.cpp api/event.cpp
   api/command_check.cpp)
-target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_safety jointd_drivers)
+target_link_libraries(jointd_daemon_api PUBLIC jointd_planner jointd_cartesian jointd_safety
+  jointd_drivers)
 
 # The per-cycle recorder's ring (daemon/recorder.hpp): the loop pushes, the DDS bridge drains.
 jointd_library(jointd_recorder recorder.cpp)
@@ -12,9 +13,10 @@ jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_startup jointd_dds_core)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp
-  valve_axis.cpp params/tunables.cpp params/param_table.cpp)
+  valve_axis.cpp params/tunables.cpp params/param_table.cpp cartesian_motion.cpp
+  controller_cartesian.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
-  jointd_planner jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config
+  jointd_planner jointd_cartesian jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config
   jointd_plant_config)
 
 jointd_library(jointd_in_process_rig in_process_rig.cpp)

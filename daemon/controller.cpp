@@ -42,6 +42,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
   servo_model_.dynamics_feedforward = config_.feedforward;
   servo_model_.velocity_filter = config_.velocity_filter;
   servo_ = std::make_unique<control::servo::ServoData>(servo_model_);
+  cartesian_ = std::make_unique<CartesianMotion>(config_.robot);
   for (VectorJ* v :
        {&feedback_.position, &feedback_.velocity, &feedback_.torque, &setpoint_.position,
         &setpoint_.velocity, &setpoint_.acceleration, &motor_command_.position,
@@ -354,6 +355,7 @@ void Controller::hold_here() {
   input_.control_interface = planner::ControlInterface::kPosition;
   input_.waypoint_count = 0;
   planner_.reset();
+  cartesian_->clear();
   motion_ = MotionState::kIdle;
 }
 
@@ -469,10 +471,15 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       return ack(c, AckCode::kAccepted);
     case CommandKind::kStep:
       return start_step(c, now_ns);
+    case CommandKind::kMoveLinear:
+    case CommandKind::kMoveCircular:
+      return handle_cartesian(c, now_ns);
     case CommandKind::kMoveJoints:
     case CommandKind::kJog: {
       if (state_ != ControllerState::kActive) return ack(c, AckCode::kWrongState);
-      if (motion_ == MotionState::kHoming) return ack(c, AckCode::kWrongState);
+      // A Cartesian move runs to its end (or a stop) before joint motion takes over.
+      if (motion_ == MotionState::kHoming || cartesian_->active())
+        return ack(c, AckCode::kWrongState);
       if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
       if (c.dofs != n) return ack(c, AckCode::kBadShape, -1, c.dofs);
       if (c.kind == CommandKind::kJog && motion_ == MotionState::kJogging &&
@@ -1056,6 +1063,10 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
   if (!tracking() && !fault_follows) {
     // Not following a plan: command where the arm is, so enabling never jumps.
     hold_here();
+    return;
+  }
+  if (cartesian_->active()) {
+    step_cartesian(now_ns);
     return;
   }
   if (path_stopping_) {

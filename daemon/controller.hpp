@@ -22,6 +22,7 @@
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_cycle.hpp"
 #include "daemon/api/controller_port.hpp"
+#include "daemon/cartesian_motion.hpp"
 #include "daemon/controller_config.hpp"
 #include "daemon/node_recovery.hpp"
 #include "daemon/params/tunables.hpp"
@@ -143,6 +144,10 @@ class Controller final : public ControllerPort {
   PathCheck check_path(const control::planner::InputParameter& in);
   // Index of the first coupled limit the planned trajectory leaves (−1: none).
   int first_coupled_violation(const control::planner::Trajectory& t) const;
+  // Cartesian moves (controller_cartesian.cpp): plan the command's path or refuse it; follow it
+  // one cycle (braking on the path while path_stopping_).
+  void handle_cartesian(const Command& c, std::int64_t now_ns);
+  void step_cartesian(std::int64_t now_ns);
 
   ControllerConfig config_;
   ControllerInfo info_;
@@ -191,6 +196,7 @@ class Controller final : public ControllerPort {
   double step_velocity_ = 0.0;      // a velocity step's setpoint velocity (0: a position step)
   std::int64_t step_end_ns_ = 0;    // the step's window ends
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
+  std::unique_ptr<CartesianMotion> cartesian_;  // the Cartesian move in progress, if active()
 
   ControllerState state_ = ControllerState::kUnconfigured;
   MotionState motion_ = MotionState::kIdle;

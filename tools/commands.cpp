@@ -120,6 +120,24 @@ constexpr Command kCommands[] = {
      "  radians (metres for prismatic joints); prints the ack as JSON; with --wait also waits\n"
      "  for the motion to finish (or a fault) and prints {\"id\", \"finished\", \"positions\"}\n"
      "  exit status: 0 accepted (and finished), 1 refused or fault, 2 usage error / no answer\n"},
+    {"move-linear", "move the tool point on a straight line to a pose (docs/cartesian.md)",
+     run_move_linear,
+     "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--speed-scale S] [--speed V]\n"
+     "                            [--acceleration A] [--jerk J] [--trapezoid] [--wait]\n"
+     "                            [--dds-domain N] [--timeout S]\n"
+     "  metres and radians in the base frame; rpy as in ROS / URDF (R = Rz(Y) Ry(P) Rx(R)),\n"
+     "  the orientation at the start kept when --rpy is left out, slerped otherwise. --speed\n"
+     "  (m/s), --acceleration, --jerk: the tool's limits (default 0.5, 2, 20); every joint's own\n"
+     "  limits hold along the whole path too. Refused before motion, with the point and why:\n"
+     "  out of reach, a singularity, a joint limit, a branch change. Output and exit as move.\n"},
+    {"move-circular", "move the tool point on an arc (through a via point, or about a centre)",
+     run_move_circular,
+     "usage: jointctl move-circular (--via X,Y,Z --xyz X,Y,Z | --centre X,Y,Z --angle A\n"
+     "                              [--axis X,Y,Z]) [--rpy R,P,Y] [--follow-path] [--speed V]\n"
+     "                              [--acceleration A] [--jerk J] [--trapezoid] [--wait] ...\n"
+     "  from the current pose through --via to --xyz, or about --centre by --angle radians\n"
+     "  (right-handed about --axis, default 0,0,1); the orientation slerps to --rpy (kept\n"
+     "  without it) or, with --follow-path, turns with the arc. Otherwise as move-linear.\n"},
     {"jog", "jog at joint velocities until Ctrl-C or --duration, then stop", run_jog,
      "usage: jointctl jog --velocities v1,v2,... [--speed-scale S] [--renew-period S]\n"
      "                    [--duration S] [--dds-domain N] [--timeout S]\n"

@@ -58,6 +58,8 @@ int run_quick_stop(cli::Args& args, std::istream& in, std::ostream& out, std::os
 int run_reset_fault(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_home(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_move(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_move_linear(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
+int run_move_circular(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_jog(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 // The per-cycle recorder (record_command.cpp) and its plot (plot_command.cpp).
 int run_record(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);

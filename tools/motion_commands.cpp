@@ -1,9 +1,11 @@
-// jointctl enable | disable | stop | quick-stop | reset-fault | home | move | jog: one command to the
+// jointctl enable | disable | stop | quick-stop | reset-fault | home | move | move-linear |
+// move-circular | jog: one command to the
 // daemon over DDS (jointd/command), its ack printed as JSON; `move --wait` also waits for the
 // motion to finish (or a fault) and prints the final joint positions; `jog` renews its command
 // until Ctrl-C or --duration, then sends stop and prints that ack too.
 // Exit status: 0 accepted (and finished), 1 refused or faulted, 2 usage error or no answer.
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -322,6 +324,85 @@ int run_move(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   args.finish();
   if (!positions) throw cli::UsageError("missing --positions (required)");
   return send_command(c, o, wait, "move", out, err);
+}
+
+namespace {
+
+// "X,Y,Z" of a Cartesian option: exactly three finite numbers.
+std::array<double, 3> parse_triple(std::string_view option, const std::string& text) {
+  int n = 0;
+  const daemon::JointArray a = parse_list(option, text, n);
+  if (n != 3)
+    throw cli::UsageError(std::string(option) + ": expected 3 values X,Y,Z, found " +
+                     std::to_string(n) + " in '" + text + "'");
+  return {a[0], a[1], a[2]};
+}
+
+// The options move-linear and move-circular share: orientation, limits, speed scale.
+void read_cartesian_options(cli::Args& args, daemon::Command& c) {
+  daemon::CartesianTarget& t = c.cartesian;
+  if (auto rpy = args.option("--rpy")) {
+    t.rpy = parse_triple("--rpy", *rpy);
+    t.has_rpy = true;
+  }
+  c.speed_scale = args.number_option("--speed-scale", 1.0);
+  t.max_speed = args.number_option("--speed", 0.0);
+  t.max_acceleration = args.number_option("--acceleration", 0.0);
+  t.max_jerk = args.number_option("--jerk", 0.0);
+  t.trapezoid = args.flag("--trapezoid");
+}
+
+}  // namespace
+
+int run_move_linear(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  daemon::Command c;
+  c.kind = CommandKind::kMoveLinear;
+  const std::optional<std::string> xyz = args.option("--xyz");
+  if (xyz) c.cartesian.xyz = parse_triple("--xyz", *xyz);
+  read_cartesian_options(args, c);
+  const bool wait = args.flag("--wait");
+  args.finish();
+  if (!xyz) throw cli::UsageError("missing --xyz (required)");
+  return send_command(c, o, wait, "move-linear", out, err);
+}
+
+int run_move_circular(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
+  DdsCommandOptions o = read_dds_options(args);
+  daemon::Command c;
+  c.kind = CommandKind::kMoveCircular;
+  daemon::CartesianTarget& t = c.cartesian;
+  const std::optional<std::string> xyz = args.option("--xyz");
+  const std::optional<std::string> via = args.option("--via");
+  const std::optional<std::string> centre = args.option("--centre");
+  const std::optional<std::string> axis = args.option("--axis");
+  const std::optional<std::string> angle = args.option("--angle");
+  if (xyz) t.xyz = parse_triple("--xyz", *xyz);
+  if (via) {
+    t.via = parse_triple("--via", *via);
+    t.has_via = true;
+  }
+  if (centre) {
+    t.centre = parse_triple("--centre", *centre);
+    t.has_centre = true;
+  }
+  if (axis) t.axis = parse_triple("--axis", *axis);
+  if (angle) {
+    int n = 0;
+    t.angle = parse_list("--angle", *angle, n)[0];
+    if (n != 1) throw cli::UsageError("--angle: expected one number (radians), found '" + *angle + "'");
+  }
+  t.orientation_follows_path = args.flag("--follow-path");
+  read_cartesian_options(args, c);
+  const bool wait = args.flag("--wait");
+  args.finish();
+  if (via.has_value() == centre.has_value())
+    throw cli::UsageError("give either --via X,Y,Z with --xyz X,Y,Z, or --centre X,Y,Z with --angle A");
+  if (via && !xyz) throw cli::UsageError("--via needs the arc's end point --xyz X,Y,Z");
+  if (centre && !angle) throw cli::UsageError("--centre needs --angle A (radians about --axis)");
+  if (centre && xyz) throw cli::UsageError("--xyz with --centre: the arc's end follows from --angle");
+  if (via && (angle || axis)) throw cli::UsageError("--angle and --axis go with --centre, not --via");
+  return send_command(c, o, wait, "move-circular", out, err);
 }
 
 namespace {

@@ -19,6 +19,7 @@
 #include "daemon/controller.hpp"
 #include "daemon/in_process_rig.hpp"
 #include "daemon/recorder.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "drivers/util/doorbell.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ namespace {
 using namespace jointd;
 using namespace jointd::daemon;
 
-enum class Situation { kHold, kMoving, kNewTargetEvery100, kQuickStopCycle };
+enum class Situation { kHold, kMoving, kNewTargetEvery100, kQuickStopCycle, kCartesianLines };
 
 std::string robot_file(const std::string& name) {
   return std::string(JOINTD_SOURCE_DIR) + "/config/robots/" + name + ".yaml";
@@ -64,6 +65,14 @@ struct Arm {
     }
     (void)controller.submit(c);  // refusals are counted by the loop's acks (see moves_accepted)
   }
+  // A straight line of the tool (docs/cartesian.md) to p, orientation kept.
+  void send_line(const Eigen::Vector3d& p) {
+    Command c;
+    c.id = ++id;
+    c.kind = CommandKind::kMoveLinear;
+    c.cartesian.xyz = {p.x(), p.y(), p.z()};
+    (void)controller.submit(c);
+  }
   InProcessRig rig;
   Controller controller;
   std::uint64_t id = 0;
@@ -99,6 +108,23 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
   if (robot == "hydraulic2" || robot == "mixed3") arm.speed_scale = 0.6;
   arm.send(CommandKind::kEnable);
   for (int k = 0; k < 100; ++k) arm.cycle();
+  // Cartesian lines: from a pose away from the wrist singularity of q = 0, 0.27 m back and forth.
+  Eigen::Vector3d line_a = Eigen::Vector3d::Zero(), line_b = Eigen::Vector3d::Zero();
+  if (s == Situation::kCartesianLines) {
+    Command c;
+    c.id = ++arm.id;
+    c.kind = CommandKind::kMoveJoints;
+    c.dofs = 6;
+    c.positions = {0.2, -0.5, 0.6, 0.1, 0.7, 0.2};
+    (void)arm.controller.submit(c);
+    for (int k = 0; k < 3000; ++k) arm.cycle();
+    kin::Data d(arm.controller.config().robot);
+    VectorJ q(6);
+    q << 0.2, -0.5, 0.6, 0.1, 0.7, 0.2;
+    line_a = kin::tool_pose(arm.controller.config().robot, d, q).p;
+    line_b = line_a + Eigen::Vector3d(0.15, 0.2, -0.1);
+  }
+  bool to_b = true;
   std::vector<double> samples;
   samples.reserve(1 << 20);
   std::uint64_t k = 0, accepted = 0, next_move = 0;
@@ -117,6 +143,13 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
         break;
       case Situation::kNewTargetEvery100:
         if (k % 100 == 0) arm.send(CommandKind::kMoveJoints, (k / 100) % 2 == 0 ? 0.3 : -0.3);
+        break;
+      case Situation::kCartesianLines:
+        if (arm.controller.status().motion == MotionState::kIdle && k >= next_move) {
+          arm.send_line(to_b ? line_b : line_a);
+          to_b = !to_b;
+          next_move = k + 2;
+        }
         break;
       case Situation::kQuickStopCycle: {
         const std::uint64_t phase = k % 200;
@@ -159,6 +192,11 @@ void BM_ControllerCycle(benchmark::State& state, const std::string& robot, Situa
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_hold, std::string("puma560"), Situation::kHold)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_moving, std::string("puma560"), Situation::kMoving)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+// Beside puma560_moving: the same cycle following straight lines of the tool (path point, IK,
+// Jacobian and its bias per cycle; the line planned in the cycle that accepts it).
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_cartesian_lines, std::string("puma560"),
+                  Situation::kCartesianLines)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_new_target_every_100, std::string("puma560"),
                   Situation::kNewTargetEvery100)

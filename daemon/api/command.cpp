@@ -24,6 +24,10 @@ std::string_view to_string(CommandKind k) {
       return "set_param";
     case CommandKind::kStep:
       return "step";
+    case CommandKind::kMoveLinear:
+      return "move_linear";
+    case CommandKind::kMoveCircular:
+      return "move_circular";
   }
   return "unknown";
 }
@@ -60,6 +64,8 @@ std::string_view to_string(AckCode c) {
       return "step_too_large";
     case AckCode::kStepOutsideLimits:
       return "step_outside_limits";
+    case AckCode::kCartesianRefused:
+      return "cartesian_refused";
   }
   return "unknown";
 }

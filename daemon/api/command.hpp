@@ -26,6 +26,8 @@ enum class CommandKind : std::uint8_t {
   kSetParams,   // a live parameter change, checked off the loop (daemon/params), applied
                 // between two cycles; queued by Controller::submit_change only
   kStep,        // kActive at rest: one joint's setpoint stepped past the planner (step test)
+  kMoveLinear,    // at rest: the tool point on a straight line to a pose (docs/cartesian.md)
+  kMoveCircular,  // at rest: the tool point on an arc (through a via point, or centre + angle)
 };
 std::string_view to_string(CommandKind k);
 
@@ -34,6 +36,21 @@ enum class SyncMode : std::uint8_t { kTime, kPhase, kNone };
 // kStep: what steps — the joint's position setpoint (held there), or its velocity setpoint
 // (held for step_duration, the position integrating it; then a jerk-limited stop).
 enum class StepMode : std::uint8_t { kPosition, kVelocity };
+// A Cartesian move's target (base frame, m and rad; rpy as in ROS/URDF: R = Rz(y)·Ry(p)·Rx(r)).
+// Limits left at 0 take the controller's defaults; speed_scale scales them and the joints'.
+struct CartesianTarget {
+  std::array<double, 3> xyz{};  // the end point (kMoveCircular with has_centre: unused)
+  std::array<double, 3> rpy{};
+  bool has_rpy = false;  // false: the orientation at the start is kept
+  // kMoveCircular: through via (has_via), or about centre by angle around axis (right-handed).
+  bool has_via = false, has_centre = false;
+  std::array<double, 3> via{}, centre{}, axis{0.0, 0.0, 1.0};
+  double angle = 0.0;
+  bool orientation_follows_path = false;  // the orientation turns with the arc
+  double max_speed = 0.0, max_acceleration = 0.0, max_jerk = 0.0;  // m/s, m/s², m/s³
+  bool trapezoid = false;  // the speed profile's acceleration steps (comparison only)
+  bool operator==(const CartesianTarget&) const = default;
+};
 
 struct Command {
   std::uint64_t id = 0;  // chosen by the client; echoed in the ack
@@ -52,6 +69,7 @@ struct Command {
   double step_amplitude = 0.0;    // rad (m), or rad/s (m/s) for StepMode::kVelocity
   StepMode step_mode = StepMode::kPosition;
   double step_duration = 0.0;     // s: the step's window (velocity: how long it is held)
+  CartesianTarget cartesian;  // kMoveLinear / kMoveCircular
 };
 
 enum class AckCode : std::uint8_t {
@@ -71,6 +89,7 @@ enum class AckCode : std::uint8_t {
   kNotAtRest,          // a step while a joint still moves (joint, value = its speed)
   kStepTooLarge,       // a step's amplitude above its bound (joint, value = the amplitude)
   kStepOutsideLimits,  // where the step ends is outside the joint's limits (joint, value)
+  kCartesianRefused,   // a Cartesian path that cannot be done: detail = cartesian::Result, text
 };
 std::string_view to_string(AckCode c);
 

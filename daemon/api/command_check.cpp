@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "control/cartesian/result.hpp"
 #include "control/planner/result.hpp"
 
 namespace jointd::daemon {
@@ -34,7 +35,30 @@ enum Quantity : std::uint8_t {
   kStepAmplitude,
   kStepMode,
   kStepDuration,
+  kCartesianNumber,  // joint = the field (kCartesianFields), value = the number
+  kCircleForm,       // move_circular without exactly one of via / centre
+  kCartesianLimit,   // a negative Cartesian limit (value)
 };
+
+// The Cartesian target's fields, in kCartesianNumber's joint.
+constexpr const char* kCartesianFields[] = {"xyz", "rpy", "via", "centre", "axis", "angle"};
+
+std::optional<CommandAck> check_cartesian(const Command& c) {
+  const CartesianTarget& t = c.cartesian;
+  const std::array<const std::array<double, 3>*, 5> triples{&t.xyz, &t.rpy, &t.via, &t.centre,
+                                                            &t.axis};
+  for (std::size_t f = 0; f < triples.size(); ++f)
+    for (double v : *triples[f])
+      if (!std::isfinite(v))
+        return refuse(c, AckCode::kBadShape, static_cast<int>(f), v, kCartesianNumber);
+  if (!std::isfinite(t.angle)) return refuse(c, AckCode::kBadShape, 5, t.angle, kCartesianNumber);
+  for (double v : {t.max_speed, t.max_acceleration, t.max_jerk})
+    if (!(v >= 0.0) || !std::isfinite(v))
+      return refuse(c, AckCode::kBadShape, -1, v, kCartesianLimit);
+  if (c.kind == CommandKind::kMoveCircular && t.has_via == t.has_centre)
+    return refuse(c, AckCode::kBadShape, -1, 0, kCircleForm);
+  return std::nullopt;
+}
 
 std::optional<CommandAck> check_coupled(const Command& c, const JointArray& q,
                                         const ControllerInfo& info, std::uint8_t what) {
@@ -55,6 +79,10 @@ std::optional<CommandAck> check_positions(const Command& c, const JointArray& q,
       return refuse(c, AckCode::kOutsideLimits, j, q[j], what);
   }
   return std::nullopt;
+}
+
+const char* cartesian_reason(std::uint8_t detail) {
+  return control::cartesian::to_string(static_cast<control::cartesian::Result>(detail));
 }
 
 }  // namespace
@@ -104,6 +132,11 @@ std::optional<CommandAck> check_step(const Command& c, const ControllerInfo& inf
 
 std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& info) {
   if (c.kind == CommandKind::kStep) return check_step(c, info);
+  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular) {
+    if (!(c.speed_scale > 0.0 && c.speed_scale <= 1.0))
+      return refuse(c, AckCode::kBadShape, -1, c.speed_scale, kSpeedScale);
+    return check_cartesian(c);
+  }
   const bool needs_joints = c.kind == CommandKind::kMoveJoints || c.kind == CommandKind::kJog;
   if (!needs_joints) return std::nullopt;
   const int n = static_cast<int>(info.joint_names.size());
@@ -224,6 +257,12 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
                     joint(a.joint).c_str(), a.value, info.position_min[a.joint],
                     info.position_max[a.joint]);
       return buf;
+    case AckCode::kCartesianRefused: {
+      const std::size_t len = strnlen(a.text.data(), a.text.size());
+      return "the Cartesian move is refused: " +
+             (len > 0 ? std::string(a.text.data(), len)
+                      : std::string(cartesian_reason(a.detail)));
+    }
     case AckCode::kBadShape:
     case AckCode::kOutsideLimits:
       break;
@@ -288,6 +327,16 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
     case kStepDuration:
       std::snprintf(buf, sizeof buf, "step duration %.6g s outside (0, %.6g]", a.value,
                     kMaxStepDuration);
+      return buf;
+    case kCartesianNumber:
+      std::snprintf(buf, sizeof buf, "Cartesian target: %s has a value that is not a finite number (%g)",
+                    a.joint >= 0 && a.joint < 6 ? kCartesianFields[a.joint] : "a field", a.value);
+      return buf;
+    case kCircleForm:
+      return "move_circular needs either a via point or a centre (with an angle), not both";
+    case kCartesianLimit:
+      std::snprintf(buf, sizeof buf, "a Cartesian limit must be a positive number (or 0 for the default), got %g",
+                    a.value);
       return buf;
     default:
       break;

@@ -199,6 +199,24 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
     m.velocities(std::vector<double>(c.velocities.begin(), c.velocities.begin() + n));
   m.speed_scale(c.speed_scale);
   m.synchronization(static_cast<std::uint8_t>(c.synchronization));
+  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular) {
+    const daemon::CartesianTarget& t = c.cartesian;
+    jointd_msgs::CartesianTarget& x = m.cartesian();
+    x.xyz(t.xyz);
+    x.rpy(t.rpy);
+    x.has_rpy(t.has_rpy);
+    x.has_via(t.has_via);
+    x.has_centre(t.has_centre);
+    x.via(t.via);
+    x.centre(t.centre);
+    x.axis(t.axis);
+    x.angle(t.angle);
+    x.orientation_follows_path(t.orientation_follows_path);
+    x.max_speed(t.max_speed);
+    x.max_acceleration(t.max_acceleration);
+    x.max_jerk(t.max_jerk);
+    x.trapezoid(t.trapezoid);
+  }
   if (c.kind == CommandKind::kMoveJoints) {
     const int w = std::clamp(c.waypoint_count, 0, daemon::kMaxWaypoints);
     for (int i = 0; i < w; ++i) {
@@ -237,11 +255,12 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
   // set_param (8) is no Command for the ring: the bridge hands its name and value to
   // ControllerPort::set_parameter before it decodes anything else.
-  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kStep))
+  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kMoveCircular))
     return refuse(m,
                   "unknown command kind " + std::to_string(m.kind()) +
                       " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
-                      "6 reset_fault, 7 home, 8 set_param, 9 step)",
+                      "6 reset_fault, 7 home, 8 set_param, 9 step, 10 move_linear, "
+                      "11 move_circular)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
   const std::string name(daemon::to_string(kind));
@@ -297,6 +316,24 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
       c.step_amplitude = m.step_amplitude();
       c.step_mode = static_cast<daemon::StepMode>(m.step_mode());
       c.step_duration = m.step_duration();
+    } else if (kind == CommandKind::kMoveLinear || kind == CommandKind::kMoveCircular) {
+      const jointd_msgs::CartesianTarget& x = m.cartesian();
+      daemon::CartesianTarget& t = c.cartesian;
+      t.xyz = x.xyz();
+      t.rpy = x.rpy();
+      t.has_rpy = x.has_rpy();
+      t.has_via = x.has_via();
+      t.has_centre = x.has_centre();
+      t.via = x.via();
+      t.centre = x.centre();
+      t.axis = x.axis();
+      t.angle = x.angle();
+      t.orientation_follows_path = x.orientation_follows_path();
+      t.max_speed = x.max_speed();
+      t.max_acceleration = x.max_acceleration();
+      t.max_jerk = x.max_jerk();
+      t.trapezoid = x.trapezoid();
+      c.dofs = static_cast<int>(n);
     }
     if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())
       return refuse(m, name + " takes no joint values (got " +

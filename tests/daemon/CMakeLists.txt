@@ -2,6 +2,9 @@ jointd_test(test_check_config check_config_test.cpp LIBS jointd_check_config)
 jointd_test(test_controller controller_test.cpp controller_config_test.cpp
   controller_threads_test.cpp LIBS jointd_controller
   jointd_in_process_rig)
+# Cartesian moves on the rig (ISO 9283 figures: docs/benchmarks.md).
+jointd_test(test_controller_cartesian controller_cartesian_test.cpp cartesian_motion_test.cpp
+  LIBS jointd_controller jointd_in_process_rig)
 jointd_test(test_valve_axis valve_axis_test.cpp LIBS jointd_controller jointd_in_process_rig)
 # Every fault kind x PUMA 560 / YG-1 on the rig (docs/safety.md, the fault matrix).
 jointd_test(test_controller_fault_matrix controller_fault_matrix_test.cpp LIBS jointd_controller
@@ -21,7 +24,7 @@ jointd_test(test_logging_port logging_port_test.cpp LIBS jointd_daemon_run)
 # Eigen's own heap check around the controller's cycle: the arm's libraries (kinematics,
 # transmission, servo, controller) compiled again with assertions and EIGEN_RUNTIME_NO_MALLOC.
 set(eigen_checked_sources)
-foreach(lib jointd_kinematics jointd_transmission jointd_servo jointd_controller)
+foreach(lib jointd_kinematics jointd_transmission jointd_servo jointd_cartesian jointd_controller)
   get_target_property(srcs ${lib} SOURCES)
   get_target_property(dir ${lib} SOURCE_DIR)
   foreach(s ${srcs})

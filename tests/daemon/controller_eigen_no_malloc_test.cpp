@@ -49,5 +49,55 @@ TEST(ControllerEigenNoMalloc, CycleThroughAMoveOnYg1) {
   EXPECT_TRUE(finished);
 }
 
+// A Cartesian line on the PUMA 560 under the guard: the cycle that plans it (path samples, IK,
+// the joints' rates, the profile) and every one that follows it (IK, Jacobian, bias).
+TEST(ControllerEigenNoMalloc, CycleThroughACartesianLineOnThePuma) {
+  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml";
+  InProcessRig rig(file);
+  Controller c(load_controller_config(file), rig.controller_buses());
+  c.start_boot(rig.now_ns());
+  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
+  ASSERT_TRUE(c.boot_ok());
+  const auto cycle = [&] {
+    Eigen::internal::set_is_malloc_allowed(false);
+    c.cycle(rig.now_ns());
+    Eigen::internal::set_is_malloc_allowed(true);
+    rig.step(c.period());
+  };
+  const auto finish = [&](std::uint64_t id) {
+    bool finished = false;
+    for (int k = 0; k < 3000 && !finished; ++k) {
+      cycle();
+      Event e;
+      while (c.pop_event(e))
+        finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == id);
+    }
+    return finished;
+  };
+  Command enable;
+  enable.id = 1;
+  enable.kind = CommandKind::kEnable;
+  ASSERT_FALSE(c.submit(enable));
+  for (int k = 0; k < 100 && c.state() != ControllerState::kActive; ++k) cycle();
+  ASSERT_EQ(c.state(), ControllerState::kActive);
+  Command move;
+  move.id = 2;
+  move.kind = CommandKind::kMoveJoints;
+  move.dofs = 6;
+  move.positions = {0.2, -0.5, 0.6, 0.1, 0.7, 0.2};
+  ASSERT_FALSE(c.submit(move));
+  ASSERT_TRUE(finish(2));
+  Command line;
+  line.id = 3;
+  line.kind = CommandKind::kMoveLinear;
+  line.cartesian.xyz = {0.55, 0.35, -0.3};
+  ASSERT_FALSE(c.submit(line));
+  CommandAck a;
+  EXPECT_TRUE(finish(3));
+  bool accepted = false;
+  while (c.pop_ack(a)) accepted = accepted || (a.id == 3 && a.accepted());
+  EXPECT_TRUE(accepted);
+}
+
 }  // namespace
 }  // namespace jointd::daemon

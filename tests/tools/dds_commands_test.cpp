@@ -194,6 +194,68 @@ TEST(JointctlDds, EachCommandReachesTheControllerAsTyped) {
   EXPECT_EQ(ids.size(), got.size()) << "every command gets a fresh id";
 }
 
+// move-linear and move-circular travel over DDS with every field of their target.
+TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
+  FakePort port;
+  accept_everything(port);
+  dds::BridgeOptions o;
+  o.participant.domain_id = unique_domain();
+  o.participant.participant_id = 0;
+  dds::DdsBridge bridge(port, o);
+  bridge.start();
+  const std::vector<std::string> domain = {"--dds-domain", std::to_string(o.participant.domain_id)};
+  const auto run = [&](tools::CommandFn fn, std::vector<std::string> words) {
+    words.insert(words.end(), domain.begin(), domain.end());
+    const CommandOutput r = run_command(fn, words, "");
+    EXPECT_EQ(r.code, 0) << r.err << r.raw;
+  };
+  run(tools::run_move_linear, {"--xyz", "0.4,-0.1,0.25", "--rpy", "0.1,0.2,0.3", "--speed",
+                               "0.2", "--speed-scale", "0.5"});
+  run(tools::run_move_circular, {"--via", "0.5,0.1,0.2", "--xyz", "0.4,0.2,0.2", "--trapezoid"});
+  run(tools::run_move_circular,
+      {"--centre", "0.4,0,0.2", "--angle", "1.5", "--axis", "0,0,-1", "--follow-path"});
+  const std::vector<daemon::Command> got = port.submitted();
+  ASSERT_EQ(got.size(), 3u);
+  using K = daemon::CommandKind;
+  EXPECT_EQ(got[0].kind, K::kMoveLinear);
+  EXPECT_EQ(got[0].cartesian.xyz, (std::array<double, 3>{0.4, -0.1, 0.25}));
+  EXPECT_TRUE(got[0].cartesian.has_rpy);
+  EXPECT_EQ(got[0].cartesian.rpy[2], 0.3);
+  EXPECT_EQ(got[0].cartesian.max_speed, 0.2);
+  EXPECT_EQ(got[0].speed_scale, 0.5);
+  EXPECT_EQ(got[1].kind, K::kMoveCircular);
+  EXPECT_TRUE(got[1].cartesian.has_via);
+  EXPECT_EQ(got[1].cartesian.via[1], 0.1);
+  EXPECT_TRUE(got[1].cartesian.trapezoid);
+  EXPECT_FALSE(got[1].cartesian.has_rpy);
+  EXPECT_TRUE(got[2].cartesian.has_centre);
+  EXPECT_EQ(got[2].cartesian.angle, 1.5);
+  EXPECT_EQ(got[2].cartesian.axis[2], -1.0);
+  EXPECT_TRUE(got[2].cartesian.orientation_follows_path);
+}
+
+TEST(JointctlDds, CartesianUsageErrorsNameTheOption) {
+  const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
+    try {
+      run_command(fn, std::move(words), "");
+    } catch (const cli::UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no usage error");
+  };
+  EXPECT_EQ(usage(tools::run_move_linear, {}), "missing --xyz (required)");
+  EXPECT_EQ(usage(tools::run_move_linear, {"--xyz", "0.4,0.1"}),
+            "--xyz: expected 3 values X,Y,Z, found 2 in '0.4,0.1'");
+  EXPECT_EQ(usage(tools::run_move_linear, {"--xyz", "0.4,0.1,0", "--rpy", "0,nan,0"}),
+            "--rpy: value 2 is not a finite number in '0,nan,0'");
+  EXPECT_EQ(usage(tools::run_move_circular, {"--xyz", "0.4,0.1,0"}),
+            "give either --via X,Y,Z with --xyz X,Y,Z, or --centre X,Y,Z with --angle A");
+  EXPECT_EQ(usage(tools::run_move_circular, {"--centre", "0.4,0.1,0"}),
+            "--centre needs --angle A (radians about --axis)");
+  EXPECT_EQ(usage(tools::run_move_circular, {"--via", "0.4,0.1,0"}),
+            "--via needs the arc's end point --xyz X,Y,Z");
+}
+
 // events --follow keeps printing: a move's finish shows up while it runs.
 TEST(JointctlDds, EventsFollowPrintsNewEvents) {
   const Daemon& d = daemon_accepting();

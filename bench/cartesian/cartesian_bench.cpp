@@ -1,0 +1,112 @@
+// Cartesian moves on the PUMA 560 (docs/cartesian.md): planning a line and an arc (sampling
+// the path with IK and the joints' rates, the path parameter's profile), and one cycle's
+// setpoint (path point → IK → Jacobian and its bias → q, q̇, q̈) beside the joint planner's.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "config/robot_loader.hpp"
+#include "control/cartesian/path_follower.hpp"
+#include "control/planner/planner.hpp"
+#include "kinematics/forward_kinematics.hpp"
+
+namespace {
+
+using namespace jointd;
+using namespace jointd::control::cartesian;
+
+struct Puma {
+  kin::Model model = config::load_robot_model(std::string(JOINTD_SOURCE_DIR) +
+                                              "/config/robots/puma560.yaml");
+  ArmIk ik = make_arm_ik(model);
+  VectorJ q0 = (VectorJ(6) << 0.2, -0.5, 0.6, 0.1, 0.7, 0.2).finished();
+  Pose start;
+  JointRateLimits joints;
+  Puma() {
+    kin::Data d(model);
+    start = kin::tool_pose(model, d, q0);
+    joints.dofs = 6;
+    for (int j = 0; j < 6; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      joints.velocity[k] = model.joints[k].limits.velocity;
+      joints.acceleration[k] = model.joints[k].limits.acceleration;
+      joints.jerk[k] = model.joints[k].limits.jerk;
+    }
+  }
+  Segment line() const {
+    Segment g;
+    Pose end = start;
+    end.p += Eigen::Vector3d(0.15, 0.2, -0.1);
+    make_line(start, end, g);
+    return g;
+  }
+  Segment arc() const {
+    Segment g;
+    make_arc_centre(start, start.p + Eigen::Vector3d(-0.1, 0.05, 0), Eigen::Vector3d::UnitZ(), 1.2,
+                    start.R, Orientation::kFollowPath, g);
+    return g;
+  }
+};
+
+void plan(benchmark::State& state, bool arc) {
+  Puma p;
+  const Segment g = arc ? p.arc() : p.line();
+  PlanScratch scratch(p.model);
+  PlannedPath path;
+  for (auto _ : state) {
+    const Refusal r = plan_path(p.model, p.ik, g, p.q0, p.joints, {}, scratch, path);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["samples"] = scratch.samples.count;
+  state.counters["length_m"] = g.length;
+}
+
+void BM_PlanLine(benchmark::State& state) { plan(state, false); }
+void BM_PlanArc(benchmark::State& state) { plan(state, true); }
+
+// One cycle's Cartesian setpoint, cycling over the whole line (restarting at its end).
+void BM_CartesianSetpoint(benchmark::State& state) {
+  Puma p;
+  PlanScratch scratch(p.model);
+  PlannedPath path;
+  plan_path(p.model, p.ik, p.line(), p.q0, p.joints, {}, scratch, path);
+  FollowState fs;
+  FollowScratch fscratch(p.model);
+  FollowOutput out;
+  start_follow(path, fs);
+  for (auto _ : state) {
+    if (follow_step(p.model, p.ik, path, 0.004, fs, fscratch, out) != FollowResult::kMoving)
+      start_follow(path, fs);
+    benchmark::DoNotOptimize(out.q);
+  }
+}
+
+// The joint-space setpoint it replaces: the planner's update() over a 6-joint move.
+void BM_JointSetpoint(benchmark::State& state) {
+  control::planner::Planner planner(0.004);
+  control::planner::InputParameter in;
+  in.dofs = 6;
+  for (int j = 0; j < 6; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    in.target_position[k] = 0.5 * (j + 1) * (j % 2 ? -1 : 1);
+    in.max_velocity[k] = 2.5;
+    in.max_acceleration[k] = 5;
+    in.max_jerk[k] = 50;
+  }
+  control::planner::OutputParameter out;
+  const control::planner::InputParameter start = in;
+  for (auto _ : state) {
+    if (planner.update(in, out) == control::planner::Result::kFinished) in = start;
+    else out.pass_to_input(in);
+    benchmark::DoNotOptimize(out.new_position);
+  }
+}
+
+BENCHMARK(BM_PlanLine)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanArc)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CartesianSetpoint)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_JointSetpoint)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

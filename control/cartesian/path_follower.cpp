@@ -1,0 +1,57 @@
+#include "control/cartesian/path_follower.hpp"
+
+#include <algorithm>
+
+namespace jointd::control::cartesian {
+
+void start_follow(const PlannedPath& path, FollowState& state) {
+  state.time = 0.0;
+  state.q = path.q_start;
+  state.stopping = false;
+  state.stop = {};
+}
+
+FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const PlannedPath& path,
+                         double dt, FollowState& state, FollowScratch& scratch,
+                         FollowOutput& out) {
+  FollowResult result = FollowResult::kMoving;
+  planner::JointArray p{}, v{}, a{}, j{};
+  double sdot = 1.0, sddot = 0.0;
+  if (state.stopping && !state.stop.done) {
+    planner::PathStopLimits limits;
+    limits.dofs = 1;
+    limits.max_acceleration[0] = path.max_acceleration;
+    limits.max_jerk[0] = path.max_jerk;
+    planner::PathAhead ahead{&path.trajectory, state.time,
+                             std::max(0.0, path.duration - state.time)};
+    const planner::PathStopStep step = planner::path_stop_step(limits, ahead, dt, state.stop);
+    state.time = std::min(path.duration, state.time + step.time_step);
+    sdot = state.stop.sdot;
+    sddot = state.stop.sddot;
+    if (state.stop.done) result = FollowResult::kStopped;
+  } else {
+    state.time = std::min(path.duration, state.time + dt);
+  }
+  path.trajectory.at_time(state.time, p, v, a, j);
+  if (state.time >= path.duration) {
+    result = state.stopping ? FollowResult::kStopped : FollowResult::kFinished;
+    v[0] = a[0] = 0.0;
+  }
+  out.s = p[0];
+  out.sd = v[0] * sdot;
+  out.sdd = a[0] * sdot * sdot + v[0] * sddot;
+  if (result != FollowResult::kMoving) out.sd = out.sdd = 0.0;
+  evaluate(path.segment, out.s, scratch.point);
+  out.pose = scratch.point.pose;
+  out.q = state.q;
+  out.ik = solve_near(model, scratch.data, ik, path.branch, scratch.point.pose, out.q, scratch.ik);
+  if (out.ik.result != Result::kOk) return FollowResult::kFailed;
+  joint_rates(model, scratch.data, out.q, scratch.point.d1, scratch.point.d2, ik.position_only,
+              scratch.rates);
+  out.qd = scratch.rates.d1 * out.sd;
+  out.qdd = scratch.rates.d2 * (out.sd * out.sd) + scratch.rates.d1 * out.sdd;
+  state.q = out.q;
+  return result;
+}
+
+}  // namespace jointd::control::cartesian

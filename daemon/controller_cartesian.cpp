@@ -1,0 +1,84 @@
+// The controller's Cartesian moves (docs/cartesian.md): the command's path planned from the
+// held joints or refused with its sentence (nothing moves), then followed each cycle through
+// CartesianMotion into the same joint setpoint the planner would fill; a stop or a fault's path
+// stop brakes the path parameter, so the tool comes to rest on the path.
+#include <array>
+
+#include "daemon/controller.hpp"
+
+namespace jointd::daemon {
+
+namespace cart = control::cartesian;
+namespace safety = control::safety;
+
+void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
+  (void)now_ns;
+  if (state_ != ControllerState::kActive || motion_ != MotionState::kIdle)
+    return ack(c, AckCode::kWrongState);
+  if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
+  const cart::Refusal r = cartesian_->start(c, setpoint_.position);
+  if (!r.ok()) {
+    const int n = config_.robot.nq;
+    std::array<const char*, kMaxJoints> names{};
+    for (int j = 0; j < n; ++j)
+      names[static_cast<std::size_t>(j)] = info_.joint_names[static_cast<std::size_t>(j)].c_str();
+    std::array<char, 224> text{};
+    cart::describe(r, names.data(), n, text.data(), text.size());
+    return ack(c, AckCode::kCartesianRefused, r.joint, r.point,
+               static_cast<std::uint8_t>(r.result), text.data());
+  }
+  planner_.reset();
+  motion_ = MotionState::kMoving;
+  motion_command_ = c.id;
+  disable_after_stop_ = false;
+  return ack(c, AckCode::kAccepted);
+}
+
+void Controller::step_cartesian(std::int64_t now_ns) {
+  if (motion_ == MotionState::kIdle) {  // a fault took the motion away: hold the setpoint
+    cartesian_->clear();
+    return;
+  }
+  if (path_stopping_) cartesian_->stop();
+  cart::FollowOutput o;
+  const cart::FollowResult r = cartesian_->step(config_.period, o);
+  if (r == cart::FollowResult::kFailed) {
+    // The path was checked when planned; losing it here leaves no path to stop on.
+    cartesian_->clear();
+    fault({safety::FaultKind::kPlanner, o.ik.joint, static_cast<double>(o.ik.result)}, now_ns);
+    fault_stop_ = FaultStop::kDrives;
+    path_stopping_ = false;
+    motion_ = MotionState::kIdle;
+    return;
+  }
+  const int n = config_.robot.nq;
+  setpoint_.position = o.q;
+  setpoint_.velocity = o.qd;
+  setpoint_.acceleration = o.qdd;
+  // The planner's state follows the path, so joint motion after it starts from here.
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    input_.current_position[k] = input_.target_position[k] = o.q[j];
+    input_.current_velocity[k] = o.qd[j];
+    input_.current_acceleration[k] = o.qdd[j];
+    input_.target_velocity[k] = input_.target_acceleration[k] = 0.0;
+  }
+  input_.control_interface = control::planner::ControlInterface::kPosition;
+  input_.waypoint_count = 0;
+  output_.time = cartesian_->time();
+  output_.duration = cartesian_->path().duration;
+  if (r == cart::FollowResult::kMoving) return;
+  cartesian_->clear();
+  if (r == cart::FollowResult::kStopped || path_stopping_) {
+    stopped_on_path(now_ns);
+    return;
+  }
+  setpoint_.velocity.setZero(n);
+  setpoint_.acceleration.setZero(n);
+  input_.current_velocity.fill(0.0);
+  input_.current_acceleration.fill(0.0);
+  motion_ = MotionState::kIdle;
+  motion_finished(now_ns);
+}
+
+}  // namespace jointd::daemon

@@ -1,0 +1,417 @@
+// Cartesian moves on the in-process rig, measured in the rig's TRUE joint angles (forward
+// kinematics of the plant's link angles, not the setpoints): ISO 9283 path accuracy AT_P along
+// a line on the PUMA 560 at 10 / 50 / 100 % speed, the cube diagonal's corner accuracy AP and
+// repeatability RP over 5 cycles, every joint's velocity and acceleration limit sampled per
+// cycle (including a line passing near a wrist singularity), refusals before motion, a stop
+// that ends on the line, and the book's semicircle on the flexible arc welder (trapezoidal vs
+// jerk-limited speed). Figures go to docs/benchmarks.md (printed with "[figure]").
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <deque>
+
+#include "daemon/api/command_check.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/ik_numeric.hpp"
+#include "tests/daemon/support/arm.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace jointd::daemon {
+namespace {
+
+Pose tool(const kin::Model& m, const VectorJ& q) {
+  kin::Data d(m);
+  return kin::tool_pose(m, d, q);
+}
+
+Command linear(const Arm& arm, const Eigen::Vector3d& p, double scale = 1.0) {
+  Command c = arm.kind(CommandKind::kMoveLinear);
+  c.cartesian.xyz = {p.x(), p.y(), p.z()};
+  c.speed_scale = scale;
+  return c;
+}
+
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * d)).norm();
+}
+
+// What one Cartesian move did, cycle by cycle.
+struct Motion {
+  bool finished = false;
+  int cycles = 0;
+  double at_p = 0;              // max distance of the true tool point from the line, m
+  double velocity_share = 0;    // max |q̇ setpoint| / limit over joints and cycles
+  double acceleration_share = 0;
+  double true_velocity_share = 0;  // the rig's joint speeds
+  double min_q5 = INFINITY;
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();  // the true tool point at rest after the move
+};
+
+// Sends c (expected accepted) and cycles until the motion is finished, then settles `settle`
+// cycles; a, b: the commanded line (AT_P).
+Motion run_move(Arm& arm, const Command& c, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                int settle = 50) {
+  const kin::Model& m = arm.controller.config().robot;
+  Motion r;
+  const CommandAck ack = arm.send(c);
+  EXPECT_TRUE(ack.accepted()) << describe(ack, arm.controller.info());
+  if (!ack.accepted()) return r;
+  const auto sample = [&] {
+    const Status& s = arm.controller.status();
+    const VectorJ qd_true = arm.truth_velocity();
+    for (int j = 0; j < m.nq; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const kin::JointLimits& l = m.joints[k].limits;
+      r.velocity_share =
+          std::max(r.velocity_share, std::abs(s.joints[k].setpoint_velocity) / l.velocity);
+      r.acceleration_share = std::max(
+          r.acceleration_share, std::abs(s.joints[k].setpoint_acceleration) / l.acceleration);
+      r.true_velocity_share = std::max(r.true_velocity_share, std::abs(qd_true[j]) / l.velocity);
+    }
+    if (m.nq >= 6) r.min_q5 = std::min(r.min_q5, std::abs(s.joints[4].setpoint_position));
+    r.at_p = std::max(r.at_p, distance_to_segment(tool(m, arm.truth()).p, a, b));
+  };
+  for (; r.cycles < 20000; ++r.cycles) {
+    arm.cycle();
+    sample();
+    bool done = false;
+    for (const Event& e : arm.events)
+      done = done || (e.kind == EventKind::kMotionFinished && e.command_id == ack.id);
+    if (done) {
+      r.finished = true;
+      break;
+    }
+    if (arm.controller.state() != ControllerState::kActive) break;
+  }
+  for (int k = 0; k < settle; ++k) {
+    arm.cycle();
+    sample();
+  }
+  r.end = tool(m, arm.truth()).p;
+  return r;
+}
+
+// The PUMA 560 enabled and moved (joint space) to q.
+void enable_at(Arm& arm, const VectorJ& q) {
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  ASSERT_TRUE(arm.send(arm.move_to(q)).accepted());
+  ASSERT_TRUE(arm.run_until(
+      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+}
+
+VectorJ joints(std::initializer_list<double> v) {
+  VectorJ q(static_cast<int>(v.size()));
+  int i = 0;
+  for (double x : v) q[i++] = x;
+  return q;
+}
+
+const VectorJ kPumaStart = joints({0.2, -0.5, 0.6, 0.1, 0.7, 0.2});
+
+TEST(ControllerCartesian, LineOnThePumaIsFollowedInTheTrueAnglesAtEverySpeed) {
+  for (double scale : {0.1, 0.5, 1.0}) {
+    Arm arm("puma560");
+    enable_at(arm, kPumaStart);
+    const kin::Model& m = arm.controller.config().robot;
+    const Eigen::Vector3d a = tool(m, arm.truth()).p;
+    const Eigen::Vector3d b = a + Eigen::Vector3d(0.15, 0.2, -0.1);
+    const Motion r = run_move(arm, linear(arm, b, scale), a, b);
+    ASSERT_TRUE(r.finished) << scale;
+    std::printf("[figure] puma560 line 0.269 m at %3.0f %%: AT_P %.4f mm, end %.4f mm, %d cycles, "
+                "max joint velocity %.1f %% / acceleration %.1f %% of the limit (setpoint), "
+                "true velocity %.1f %%\n",
+                scale * 100, r.at_p * 1e3, (r.end - b).norm() * 1e3, r.cycles,
+                r.velocity_share * 100, r.acceleration_share * 100, r.true_velocity_share * 100);
+    EXPECT_LE(r.velocity_share, scale * 1.0 + 1e-9);
+    EXPECT_LE(r.acceleration_share, scale * 1.0 + 1e-9);
+    EXPECT_LT((r.end - b).norm(), 1e-3);
+    if (scale <= 0.5) {
+      EXPECT_LT(r.at_p, 1e-4) << "ISO 9283 AT_P below 0.1 mm at " << scale;
+    }
+  }
+}
+
+TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLimits) {
+  Arm arm("puma560");
+  const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
+  enable_at(arm, q0);
+  const kin::Model& m = arm.controller.config().robot;
+  VectorJ q1 = q0;
+  q1[2] += 0.3;
+  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = tool(m, q1).p;
+  Command c = linear(arm, b);
+  c.cartesian.max_speed = 2.0;  // the tool would allow it: the wrist joints do not
+  const Motion r = run_move(arm, c, a, b);
+  ASSERT_TRUE(r.finished);
+  std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad): "
+              "%d cycles, max joint velocity %.1f %% / acceleration %.1f %% (setpoint), true %.1f "
+              "%%, AT_P %.4f mm\n",
+              r.min_q5, r.cycles, r.velocity_share * 100, r.acceleration_share * 100,
+              r.true_velocity_share * 100, r.at_p * 1e3);
+  EXPECT_LT(r.min_q5, 0.05);
+  EXPECT_LE(r.velocity_share, 1.0);
+  EXPECT_LE(r.acceleration_share, 1.0);
+  EXPECT_LT(r.true_velocity_share, 1.05) << "no spike in the rig's joints either";
+}
+
+// ISO 9283's cube: corners C1 and C7 of a 0.3 m cube in the PUMA's workspace, the move along
+// the diagonal over 80 % of its length (P1 → P5 of the standard's test plane), 5 cycles; AP =
+// distance of the attained barycentre from the commanded pose, RP = mean + 3 σ of the attained
+// poses' distances from their barycentre.
+TEST(ControllerCartesian, CubeDiagonalCornersAccuracyAndRepeatability) {
+  for (double scale : {0.1, 0.5, 1.0}) {
+    Arm arm("puma560");
+    enable_at(arm, kPumaStart);
+    const kin::Model& m = arm.controller.config().robot;
+    const Eigen::Vector3d centre(0.45, 0.25, -0.05);
+    const Eigen::Vector3d half_diagonal = 0.8 * 0.5 * Eigen::Vector3d(0.3, 0.3, 0.3);
+    const Eigen::Vector3d p1 = centre - half_diagonal, p5 = centre + half_diagonal;
+    // To P1 first (a line from wherever the arm stands).
+    ASSERT_TRUE(run_move(arm, linear(arm, p1, 0.5), tool(m, arm.truth()).p, p1).finished);
+    std::vector<Eigen::Vector3d> at_p5, at_p1;
+    double at_p = 0;
+    for (int cycle = 0; cycle < 5; ++cycle) {
+      const Motion out = run_move(arm, linear(arm, p5, scale), p1, p5);
+      ASSERT_TRUE(out.finished);
+      at_p5.push_back(out.end);
+      const Motion back = run_move(arm, linear(arm, p1, scale), p5, p1);
+      ASSERT_TRUE(back.finished);
+      at_p1.push_back(back.end);
+      at_p = std::max({at_p, out.at_p, back.at_p});
+      EXPECT_LE(std::max(out.velocity_share, back.velocity_share), scale + 1e-9);
+      EXPECT_LE(std::max(out.acceleration_share, back.acceleration_share), scale + 1e-9);
+    }
+    const auto ap_rp = [](const std::vector<Eigen::Vector3d>& poses, const Eigen::Vector3d& cmd) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& p : poses) mean += p;
+      mean /= static_cast<double>(poses.size());
+      double l = 0, l2 = 0;
+      for (const auto& p : poses) l += (p - mean).norm();
+      l /= static_cast<double>(poses.size());
+      for (const auto& p : poses) l2 += std::pow((p - mean).norm() - l, 2);
+      const double s = std::sqrt(l2 / static_cast<double>(poses.size() - 1));
+      return std::pair<double, double>{(mean - cmd).norm(), l + 3 * s};
+    };
+    const auto [ap5, rp5] = ap_rp(at_p5, p5);
+    const auto [ap1, rp1] = ap_rp(at_p1, p1);
+    std::printf("[figure] puma560 cube diagonal %.3f m at %3.0f %%: AT_P %.4f mm; AP %.4f / %.4f "
+                "mm, RP %.5f / %.5f mm (P5 / P1)\n",
+                (p5 - p1).norm(), scale * 100, at_p * 1e3, ap5 * 1e3, ap1 * 1e3, rp5 * 1e3,
+                rp1 * 1e3);
+    EXPECT_LT(std::max(ap5, ap1), 1e-3);
+    EXPECT_LT(std::max(rp5, rp1), 1e-4);
+  }
+}
+
+// A refused Cartesian move: its ack and sentence; the arm stays where it is (true angles).
+void expect_refused_and_still(Arm& arm, const Command& c, control::cartesian::Result why,
+                              const std::string& words) {
+  const VectorJ before = arm.truth(), setpoint = arm.setpoint();
+  const CommandAck a = arm.send(c);
+  EXPECT_EQ(a.code, AckCode::kCartesianRefused);
+  EXPECT_EQ(a.detail, static_cast<std::uint8_t>(why));
+  const std::string sentence = describe(a, arm.controller.info());
+  EXPECT_NE(sentence.find(words), std::string::npos) << sentence;
+  std::printf("[refused] %s\n", sentence.c_str());
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  EXPECT_LT((arm.truth() - before).cwiseAbs().maxCoeff(), 1e-5) << "nothing moves";
+  EXPECT_EQ((arm.setpoint() - setpoint).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(arm.controller.status().motion, MotionState::kIdle);
+}
+
+TEST(ControllerCartesian, MovesThatCannotBeDoneAreRefusedBeforeMotion) {
+  using control::cartesian::Result;
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  expect_refused_and_still(arm, linear(arm, {1.2, 0.3, 0.2}), Result::kUnreachable,
+                           "the end pose (1.2, 0.3, 0.2) m is out of reach");
+
+}
+
+TEST(ControllerCartesian, ALineThroughTheBaseAxisIsRefused) {
+  using control::cartesian::Result;
+  // At q1 = 0 the wrist centre lies in y = d3; to the other side of the base it crosses the
+  // cylinder of radius d3 about joint 1's axis above the shoulder.
+  Arm arm("puma560");
+  enable_at(arm, joints({0.0, -1.4, 0.3, 0.0, 0.8, 0.0}));
+  const Eigen::Vector3d a = tool(arm.controller.config().robot, arm.truth()).p;
+  expect_refused_and_still(arm, linear(arm, {-a.x(), 0.15005, a.z()}), Result::kSingularity,
+                           "base axis singularity");
+}
+
+TEST(ControllerCartesian, ALineLeavingTheWorkspaceMidWayIsRefused) {
+  using control::cartesian::Result;
+  Arm arm("puma560");
+  // Behind the base: joint 1 would pass its 160° limit between two poses it reaches.
+  enable_at(arm, joints({2.3, -0.4, 0.5, 0.0, 0.6, 0.0}));
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Vector3d here = tool(m, arm.truth()).p;
+  ASSERT_TRUE(run_move(arm, linear(arm, {-0.5, 0.35, here.z()}, 0.5), here, {-0.5, 0.35, here.z()})
+                  .finished);
+  expect_refused_and_still(arm, linear(arm, {-0.5, -0.35, here.z()}), Result::kJointLimit,
+                           "joint 1 (j1) leaves its range at point");
+}
+
+TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.2, 0.2, 0.05);
+  ASSERT_TRUE(arm.send(linear(arm, b)).accepted());
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        const Status& s = arm.controller.status();
+        return s.trajectory_time > 0.3 * s.trajectory_duration;
+      },
+      2000));
+  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kStop)).accepted());
+  double off_line = 0;
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        off_line = std::max(off_line, distance_to_segment(tool(m, arm.truth()).p, a, b));
+        return arm.controller.state() == ControllerState::kActive &&
+               arm.controller.status().motion == MotionState::kIdle;
+      },
+      2000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  const Eigen::Vector3d end = tool(m, arm.truth()).p;
+  std::printf("[figure] puma560 stop part-way: at rest %.1f mm before the end, %.4f mm off the "
+              "line (true)\n",
+              (b - end).norm() * 1e3, off_line * 1e3);
+  EXPECT_GT((b - end).norm(), 0.01) << "stopped short of the end";
+  EXPECT_LT(off_line, 1e-4);
+  EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
+}
+
+// Every cycle of a Cartesian move allocates nothing: the one that plans it (sampling, IK,
+// the profile), the ones following it, and a stop braking it on the path; then an arc.
+TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Vector3d a = tool(m, arm.truth()).p;
+  std::size_t allocations = 0;
+  const auto cycles = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      {
+        test::AllocationCounter counter;
+        arm.controller.cycle(arm.rig.now_ns());
+        allocations += counter.count();
+      }
+      arm.rig.step(arm.controller.period());
+      arm.drain();
+    }
+  };
+  Command line = linear(arm, a + Eigen::Vector3d(0.15, 0.2, -0.1));
+  line.id = 901;
+  ASSERT_FALSE(arm.controller.submit(line).has_value());
+  cycles(60);
+  Command stop = arm.kind(CommandKind::kStop);
+  stop.id = 902;
+  ASSERT_FALSE(arm.controller.submit(stop).has_value());
+  cycles(300);
+  EXPECT_EQ(arm.controller.status().motion, MotionState::kIdle);
+  Command arc = arm.kind(CommandKind::kMoveCircular);
+  arc.id = 903;
+  arc.cartesian.has_centre = true;
+  const Eigen::Vector3d here = tool(m, arm.truth()).p;
+  arc.cartesian.centre = {here.x() - 0.1, here.y(), here.z()};
+  arc.cartesian.angle = 1.0;
+  ASSERT_FALSE(arm.controller.submit(arc).has_value());
+  cycles(1500);
+  EXPECT_EQ(allocations, 0u);
+  bool accepted = false, finished = false;
+  for (const CommandAck& k : arm.acks) accepted = accepted || (k.id == 903 && k.accepted());
+  for (const Event& e : arm.events)
+    finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == 903);
+  EXPECT_TRUE(accepted);
+  EXPECT_TRUE(finished);
+}
+
+// The book's semicircle on the arc welder (ch. 4 §5.7): centre (1.05, 0, 0.6), R = 0.3, from
+// (0.75, 0, 0.6) through (1.05, 0.3, 0.6) to (1.35, 0, 0.6) at 0.3 m/s; the trapezoid (0.6 m/s²:
+// 0.5 s of acceleration) against the jerk-limited profile of the same phases (1.2 m/s² peak,
+// 4.8 m/s³). Vibration: the true tool point's error from the commanded one, minus its average
+// over 80 ms (one period of the waist's first mode, 12.6 Hz), largest magnitude.
+struct ArcRun {
+  bool finished = false;
+  double vibration = 0, max_error = 0, duration = 0;
+};
+
+ArcRun semicircle(bool trapezoid) {
+  Arm arm("arcwelder5");
+  ArcRun out;
+  EXPECT_TRUE(arm.boot());
+  EXPECT_TRUE(arm.enable());
+  const kin::Model& m = arm.controller.config().robot;
+  kin::Data data(m);
+  VectorJ q = VectorJ::Zero(m.nq);
+  Pose start = tool(m, q);
+  start.p = {0.75, 0.0, 0.6};
+  kin::NumericIkOptions o;
+  o.position_only = true;
+  EXPECT_EQ(kin::numeric_ik(m, data, start, q, o).status, kin::NumericIkStatus::kConverged);
+  EXPECT_TRUE(arm.send(arm.move_to(q, 0.3)).accepted());
+  EXPECT_TRUE(arm.run_until(
+      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  for (int k = 0; k < 250; ++k) arm.cycle();
+  Command c = arm.kind(CommandKind::kMoveCircular);
+  c.cartesian.has_via = true;
+  c.cartesian.via = {1.05, 0.3, 0.6};
+  c.cartesian.xyz = {1.35, 0.0, 0.6};
+  c.cartesian.max_speed = 0.3;
+  c.cartesian.max_acceleration = trapezoid ? 0.6 : 1.2;
+  c.cartesian.max_jerk = trapezoid ? 0.0 : 4.8;
+  c.cartesian.trapezoid = trapezoid;
+  const CommandAck a = arm.send(c);
+  EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+  if (!a.accepted()) return out;
+  const int window = static_cast<int>(std::lround(0.08 / arm.controller.period()));
+  std::deque<Eigen::Vector3d> errors;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int cycles = 0;
+  bool finished = false;
+  for (; cycles < 3000; ++cycles) {
+    arm.cycle();
+    const Eigen::Vector3d e = tool(m, arm.truth()).p - tool(m, arm.setpoint()).p;
+    out.max_error = std::max(out.max_error, e.norm());
+    errors.push_back(e);
+    sum += e;
+    if (static_cast<int>(errors.size()) > window) {
+      sum -= errors.front();
+      errors.pop_front();
+    }
+    if (static_cast<int>(errors.size()) == window) {
+      const Eigen::Vector3d mid = errors[static_cast<std::size_t>(window / 2)];
+      out.vibration = std::max(out.vibration, (mid - sum / window).norm());
+    }
+    for (const Event& ev : arm.events)
+      finished = finished || (ev.kind == EventKind::kMotionFinished && ev.command_id == a.id);
+    if (finished && out.duration == 0) out.duration = cycles * arm.controller.period();
+    if (finished && cycles * arm.controller.period() > out.duration + 1.0) break;  // the ringing after
+  }
+  out.finished = finished;
+  return out;
+}
+
+TEST(ControllerCartesian, BookSemicircleVibratesLessJerkLimited) {
+  const ArcRun trap = semicircle(true), smooth = semicircle(false);
+  ASSERT_TRUE(trap.finished);
+  ASSERT_TRUE(smooth.finished);
+  std::printf("[figure] arcwelder5 semicircle R 0.3 m at 0.3 m/s: trapezoid %.2f s, vibration "
+              "%.4f mm, max error %.3f mm; jerk-limited %.2f s, vibration %.4f mm, max error "
+              "%.3f mm\n",
+              trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, smooth.duration,
+              smooth.vibration * 1e3, smooth.max_error * 1e3);
+  // Measured: 0.0149 against 0.0199 mm (−25 %; the book's waist model alone: −69 %).
+  EXPECT_LT(smooth.vibration, trap.vibration);
+}
+
+}  // namespace
+}  // namespace jointd::daemon
