@@ -3,8 +3,7 @@
 // RNEA feed-forward, servo — runs a whole move under the guard (the rig steps outside it).
 #include <gtest/gtest.h>
 
-#include "daemon/controller.hpp"
-#include "daemon/in_process_rig.hpp"
+#include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
 namespace {
@@ -15,87 +14,67 @@ TEST(ControllerEigenNoMalloc, CheckIsLive) {
   Eigen::internal::set_is_malloc_allowed(true);
 }
 
-TEST(ControllerEigenNoMalloc, CycleThroughAMoveOnYg1) {
-  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/yg1.yaml";
-  InProcessRig rig(file);
-  Controller c(load_controller_config(file), rig.controller_buses());
-  c.start_boot(rig.now_ns());
-  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
-  ASSERT_TRUE(c.boot_ok());
-  Command enable;
-  enable.id = 1;
-  enable.kind = CommandKind::kEnable;
-  ASSERT_FALSE(c.submit(enable));
-  const auto cycle = [&] {
+// An Arm (support/arm.hpp: rig, controller, boot) whose every controller cycle runs under the
+// guard; the rig steps and the events are collected outside it.
+struct GuardedArm : Arm {
+  using Arm::Arm;
+  void guarded_cycle() {
     Eigen::internal::set_is_malloc_allowed(false);
-    c.cycle(rig.now_ns());
+    controller.cycle(rig.now_ns());
     Eigen::internal::set_is_malloc_allowed(true);
-    rig.step(c.period());
-  };
-  for (int k = 0; k < 100 && c.state() != ControllerState::kActive; ++k) cycle();
-  ASSERT_EQ(c.state(), ControllerState::kActive);
-  Command move;
-  move.id = 2;
-  move.kind = CommandKind::kMoveJoints;
-  move.dofs = 5;
-  move.positions = {0.4, 0.1, -0.1, 0.3, -0.5};
-  ASSERT_FALSE(c.submit(move));
-  bool finished = false;
-  for (int k = 0; k < 2000 && !finished; ++k) {
-    cycle();
-    Event e;
-    while (c.pop_event(e)) finished = finished || e.kind == EventKind::kMotionFinished;
+    rig.step(controller.period());
+    drain();
   }
-  EXPECT_TRUE(finished);
+  bool submit(Command c) { return !controller.submit(c); }
+  bool enable() {
+    Command e = kind(CommandKind::kEnable);
+    e.id = 1;
+    if (!submit(e)) return false;
+    for (int k = 0; k < 100 && controller.state() != ControllerState::kActive; ++k)
+      guarded_cycle();
+    return controller.state() == ControllerState::kActive;
+  }
+  // Cycles until command `id`'s motion finished (true) or 3000 cycles passed.
+  bool finish(std::uint64_t id) {
+    for (int k = 0; k < 3000; ++k) {
+      for (const Event& e : events)
+        if (e.kind == EventKind::kMotionFinished && e.command_id == id) return true;
+      guarded_cycle();
+    }
+    return false;
+  }
+};
+
+TEST(ControllerEigenNoMalloc, CycleThroughAMoveOnYg1) {
+  GuardedArm arm("yg1");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  Command move = arm.kind(CommandKind::kMoveJoints);
+  move.id = 2;
+  move.positions = {0.4, 0.1, -0.1, 0.3, -0.5};
+  ASSERT_TRUE(arm.submit(move));
+  EXPECT_TRUE(arm.finish(2));
 }
 
 // A Cartesian line on the PUMA 560 under the guard: the cycle that plans it (path samples, IK,
 // the joints' rates, the profile) and every one that follows it (IK, Jacobian, bias).
 TEST(ControllerEigenNoMalloc, CycleThroughACartesianLineOnThePuma) {
-  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml";
-  InProcessRig rig(file);
-  Controller c(load_controller_config(file), rig.controller_buses());
-  c.start_boot(rig.now_ns());
-  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
-  ASSERT_TRUE(c.boot_ok());
-  const auto cycle = [&] {
-    Eigen::internal::set_is_malloc_allowed(false);
-    c.cycle(rig.now_ns());
-    Eigen::internal::set_is_malloc_allowed(true);
-    rig.step(c.period());
-  };
-  const auto finish = [&](std::uint64_t id) {
-    bool finished = false;
-    for (int k = 0; k < 3000 && !finished; ++k) {
-      cycle();
-      Event e;
-      while (c.pop_event(e))
-        finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == id);
-    }
-    return finished;
-  };
-  Command enable;
-  enable.id = 1;
-  enable.kind = CommandKind::kEnable;
-  ASSERT_FALSE(c.submit(enable));
-  for (int k = 0; k < 100 && c.state() != ControllerState::kActive; ++k) cycle();
-  ASSERT_EQ(c.state(), ControllerState::kActive);
-  Command move;
+  GuardedArm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  Command move = arm.kind(CommandKind::kMoveJoints);
   move.id = 2;
-  move.kind = CommandKind::kMoveJoints;
-  move.dofs = 6;
   move.positions = {0.2, -0.5, 0.6, 0.1, 0.7, 0.2};
-  ASSERT_FALSE(c.submit(move));
-  ASSERT_TRUE(finish(2));
+  ASSERT_TRUE(arm.submit(move));
+  ASSERT_TRUE(arm.finish(2));
   Command line;
   line.id = 3;
   line.kind = CommandKind::kMoveLinear;
   line.cartesian.xyz = {0.55, 0.35, -0.3};
-  ASSERT_FALSE(c.submit(line));
-  CommandAck a;
-  EXPECT_TRUE(finish(3));
+  ASSERT_TRUE(arm.submit(line));
+  EXPECT_TRUE(arm.finish(3));
   bool accepted = false;
-  while (c.pop_ack(a)) accepted = accepted || (a.id == 3 && a.accepted());
+  for (const CommandAck& a : arm.acks) accepted = accepted || (a.id == 3 && a.accepted());
   EXPECT_TRUE(accepted);
 }
 
