@@ -194,6 +194,16 @@ TEST(JointctlDds, EachCommandReachesTheControllerAsTyped) {
   EXPECT_EQ(ids.size(), got.size()) << "every command gets a fresh id";
 }
 
+// The usage error a command's arguments give ("no usage error" if none).
+std::string usage(tools::CommandFn fn, std::vector<std::string> words) {
+  try {
+    run_command(fn, std::move(words), "");
+  } catch (const cli::UsageError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no usage error");
+}
+
 // move-linear and move-circular travel over DDS with every field of their target.
 TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
   FakePort port;
@@ -235,14 +245,6 @@ TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
 }
 
 TEST(JointctlDds, CartesianUsageErrorsNameTheOption) {
-  const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
-    try {
-      run_command(fn, std::move(words), "");
-    } catch (const cli::UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no usage error");
-  };
   EXPECT_EQ(usage(tools::run_move_linear, {}), "missing --xyz (required)");
   EXPECT_EQ(usage(tools::run_move_linear, {"--xyz", "0.4,0.1"}),
             "--xyz: expected 3 values X,Y,Z, found 2 in '0.4,0.1'");
@@ -291,14 +293,6 @@ TEST(JointctlDds, ProgramExitsWith2AndSaysWhy) {
 }
 
 TEST(JointctlDds, UsageErrorsNameTheProblem) {
-  const auto usage = [](tools::CommandFn fn, std::vector<std::string> words) {
-    try {
-      run_command(fn, std::move(words), "");
-    } catch (const cli::UsageError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no usage error");
-  };
   EXPECT_EQ(usage(tools::run_move, {"--positions", "0,x,0"}),
             "--positions: value 2 is not a finite number in '0,x,0'");
   EXPECT_EQ(usage(tools::run_move, {"--positions", "0,0,0", "--sync", "fast"}),
