@@ -138,6 +138,9 @@ drives:
 # The servo amplifiers on the CAN bus (config/canopen_loader.hpp; docs/can-drivers.md): one CiA 402
 # drive per joint, node id = joint number, cyclic synchronous position at 250 Hz. jointsim serves
 # them (with the plants of `drives: plants:` above); `jointd --check-config` budgets the bus.
+# Position unit: 2^17 counts per motor revolution (a 17-bit drive's own unit). With 4096 the
+# 250 Hz target staircase (1.5e-5 rad at the waist) kept the lightly damped wrist modes ringing
+# at constant speed, and that ringing hid the book's profile comparison (docs/cartesian.md).
 canopen:
   cycle_rate: 250
   buses:
@@ -149,7 +152,7 @@ canopen:
           node: 1
           mode: csp
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
-          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
+          scaling: {counts_per_rev: 131072, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
             - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
@@ -158,7 +161,7 @@ canopen:
           node: 2
           mode: csp
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
-          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
+          scaling: {counts_per_rev: 131072, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
             - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
@@ -167,7 +170,7 @@ canopen:
           node: 3
           mode: csp
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
-          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
+          scaling: {counts_per_rev: 131072, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
             - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
@@ -176,7 +179,7 @@ canopen:
           node: 4
           mode: csp
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
-          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
+          scaling: {counts_per_rev: 131072, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
             - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:
@@ -185,7 +188,7 @@ canopen:
           node: 5
           mode: csp
           heartbeat: {producer: 0.01, timeout: 0.2, master_timeout: 0.2}
-          scaling: {counts_per_rev: 4096, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
+          scaling: {counts_per_rev: 131072, velocity_units_per_rev_s: 4096, rated_torque: 1.0}
           rpdo:
             - {number: 1, transmission_type: 1, map: [controlword, target_position, torque_offset]}
           tpdo:

@@ -409,8 +409,9 @@ TEST(ControllerCartesian, BookSemicircleVibratesLessJerkLimited) {
               "%.3f mm\n",
               trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, smooth.duration,
               smooth.vibration * 1e3, smooth.max_error * 1e3);
-  // Measured: 0.0149 against 0.0199 mm (−25 %; the book's waist model alone: −69 %).
-  EXPECT_LT(smooth.vibration, trap.vibration);
+  // Measured: 0.0060 against 0.0159 mm (−62 %; the book's waist model alone: −69 %). "Much
+  // less" as the book says: at most half.
+  EXPECT_LT(smooth.vibration, 0.5 * trap.vibration);
 }
 
 }  // namespace
