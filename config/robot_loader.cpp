@@ -36,6 +36,17 @@ Eigen::Vector3d vec3(const YamlNode& n) {
   return Eigen::Vector3d(a[0], a[1], a[2]);
 }
 
+// A pose's keys xyz, rpy (ROS / URDF: R = Rz(yaw)·Ry(pitch)·Rx(roll)) of a map that may hold more.
+Pose read_pose_keys(MapReader& m) {
+  Pose pose;
+  if (auto xyz = m.optional("xyz")) pose.p = vec3(*xyz);
+  if (auto rpy = m.optional("rpy")) {
+    const std::vector<double> a = rpy->angles(3);
+    pose.R = kin::rotation_from_rpy(kin::RollPitchYaw{a[2], a[1], a[0]});
+  }
+  return pose;
+}
+
 kin::LinkInertia read_link(const YamlNode& node) {
   kin::LinkInertia link;
   MapReader m(node);
@@ -156,15 +167,38 @@ kin::Joint read_joint(const YamlNode& node) {
 }  // namespace
 
 Pose read_pose(const YamlNode& node) {
-  Pose pose;
   MapReader m(node);
-  if (auto xyz = m.optional("xyz")) pose.p = vec3(*xyz);
-  if (auto rpy = m.optional("rpy")) {
-    const std::vector<double> a = rpy->angles(3);
-    pose.R = kin::rotation_from_rpy(kin::RollPitchYaw{a[2], a[1], a[0]});
-  }
-  return pose;
+  return read_pose_keys(m);
 }
+
+namespace {
+
+// tool: {xyz, rpy, limits: {speed, acceleration, jerk, angular_speed, angular_acceleration,
+// angular_jerk}} — each limit optional (kin::ToolLimits' default), positive.
+void read_tool(const YamlNode& node, kin::Model& model) {
+  MapReader m(node);
+  if (!m.valid()) return;
+  model.tool = read_pose_keys(m);
+  auto l = m.optional("limits");
+  if (!l) return;
+  MapReader lm(*l);
+  if (!lm.valid()) return;
+  kin::ToolLimits& t = model.tool_limits;
+  const struct {
+    const char* key;
+    double* value;
+    bool angular;
+  } keys[] = {{"speed", &t.speed, false},
+              {"acceleration", &t.acceleration, false},
+              {"jerk", &t.jerk, false},
+              {"angular_speed", &t.angular_speed, true},
+              {"angular_acceleration", &t.angular_acceleration, true},
+              {"angular_jerk", &t.angular_jerk, true}};
+  for (const auto& k : keys)
+    if (auto v = lm.optional(k.key)) *k.value = read_rate_limit(*v, k.angular);
+}
+
+}  // namespace
 
 kin::Model read_robot_model(const YamlNode& root) {
   kin::Model model;
@@ -175,7 +209,7 @@ kin::Model read_robot_model(const YamlNode& root) {
   for (const char* key : kForeignTopLevelKeys) m.allow(key);
   if (auto g = m.optional("gravity")) model.gravity = vec3(*g);
   if (auto b = m.optional("base")) model.base = read_pose(*b);
-  if (auto t = m.optional("tool")) model.tool = read_pose(*t);
+  if (auto t = m.optional("tool")) read_tool(*t, model);
 
   const YamlNode joints = m.required("joints");
   const std::vector<YamlNode> joint_nodes = joints.elements();

@@ -7,8 +7,6 @@ namespace jointd::daemon {
 
 namespace cart = control::cartesian;
 
-cart::CartesianLimits default_cartesian_limits() { return cart::CartesianLimits{}; }
-
 namespace {
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
@@ -62,11 +60,29 @@ cart::Refusal CartesianMotion::start(const Command& c, const VectorJ& q) {
     joints.acceleration[k] = l.acceleration * c.speed_scale;
     joints.jerk[k] = l.jerk * c.speed_scale;
   }
-  cart::CartesianLimits limits = default_cartesian_limits();
+  cart::CartesianLimits limits;
+  static_cast<kin::ToolLimits&>(limits) = model_.tool_limits;
   const CartesianTarget& t = c.cartesian;
-  if (t.max_speed > 0) limits.speed = t.max_speed;
-  if (t.max_acceleration > 0) limits.acceleration = t.max_acceleration;
-  if (t.max_jerk > 0) limits.jerk = t.max_jerk;
+  // A command may ask less than the tool's limits, never more.
+  const struct {
+    double asked;
+    double* limit;
+    cart::ToolLimitKey key;
+  } asks[] = {{t.max_speed, &limits.speed, cart::kToolSpeed},
+              {t.max_acceleration, &limits.acceleration, cart::kToolAcceleration},
+              {t.max_jerk, &limits.jerk, cart::kToolJerk}};
+  for (const auto& a : asks) {
+    if (!(a.asked > 0)) continue;
+    if (a.asked > *a.limit) {
+      refused.result = cart::Result::kToolLimit;
+      refused.joint = a.key;
+      refused.value = a.asked;
+      refused.limit = *a.limit;
+      refused.position = start.p;
+      return refused;
+    }
+    *a.limit = a.asked;
+  }
   limits.speed *= c.speed_scale;
   limits.acceleration *= c.speed_scale;
   limits.jerk *= c.speed_scale;

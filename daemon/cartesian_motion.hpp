@@ -10,9 +10,6 @@
 
 namespace jointd::daemon {
 
-// The tool's limits when a command leaves them at 0.
-control::cartesian::CartesianLimits default_cartesian_limits();
-
 // The command's segment from the tool pose `start` (world frame): kInvalidInput for a
 // degenerate one (an arc through three points on a line, a zero angle, ...).
 control::cartesian::Result cartesian_segment(const kin::Model& model, const Command& c,

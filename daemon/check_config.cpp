@@ -37,6 +37,12 @@ void print_joint_limits(std::ostream& out, const kin::Model& model) {
   for (const kin::CoupledLimit& c : model.coupled_limits)
     out << "  coupled limit " << c.name << ": [" << c.min * kDeg << ", " << c.max * kDeg
         << "] deg\n";
+  const kin::ToolLimits& t = model.tool_limits;
+  out << "tool limits (Cartesian moves; tool: limits:): speed " << std::defaultfloat << t.speed
+      << " m/s, acceleration " << t.acceleration << " m/s^2, jerk " << t.jerk
+      << " m/s^3; turning " << std::fixed << std::setprecision(2) << t.angular_speed * kDeg
+      << " deg/s, " << t.angular_acceleration * kDeg << " deg/s^2, " << t.angular_jerk * kDeg
+      << " deg/s^3\n";
 }
 
 void print_motor_limits(std::ostream& out, const kin::Model& model,

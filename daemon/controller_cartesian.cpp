@@ -24,7 +24,9 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
       names[static_cast<std::size_t>(j)] = info_.joint_names[static_cast<std::size_t>(j)].c_str();
     std::array<char, 224> text{};
     cart::describe(r, names.data(), n, text.data(), text.size());
-    return ack(c, AckCode::kCartesianRefused, r.joint, r.point,
+    // joint / value: the joint and the path point, or for a tool limit none and what was asked.
+    const bool tool = r.result == cart::Result::kToolLimit;
+    return ack(c, AckCode::kCartesianRefused, tool ? -1 : r.joint, tool ? r.value : r.point,
                static_cast<std::uint8_t>(r.result), text.data());
   }
   planner_.reset();

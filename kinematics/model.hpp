@@ -71,12 +71,24 @@ struct SpringBalancer {
   double angle_offset = 0.0;  // rad
 };
 
+// The tool's Cartesian limits (base frame): its point's, and its orientation's for a rotation.
+// Cartesian moves run within them (docs/cartesian.md); a command may ask less, not more.
+struct ToolLimits {
+  double speed = 0.5;          // m/s
+  double acceleration = 2.0;   // m/s²
+  double jerk = 20.0;          // m/s³
+  double angular_speed = 1.5;  // rad/s
+  double angular_acceleration = 6.0;  // rad/s²
+  double angular_jerk = 60.0;         // rad/s³
+};
+
 struct Model {
   std::string name;
   int nq = 0;
   std::vector<Joint> joints;  // nq entries; sized once at load time
   Pose base;                  // frame 0 in the world
   Pose tool;                  // tool frame in frame n
+  ToolLimits tool_limits;     // the tool's Cartesian limits
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // in the world frame
   std::vector<CoupledLimit> coupled_limits;
   std::optional<SpringBalancer> balancer;

@@ -63,7 +63,12 @@ joints:
     # assumed: the flange and torch holder's inertia about the roll axis (the book lumps their
     # mass into link "4,5"); without it the roll joint would have no inertia at all
     link: {mass: 0, inertia: [0, 0, 1.0e-3]}
-tool: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+tool:
+  xyz: [0, 0, 0]
+  rpy: [0, 0, 0]
+  # Cartesian moves (docs/cartesian.md); the book's seam runs at 0.3 m/s. A command may ask less.
+  limits: {speed: 0.5, acceleration: 2, jerk: 20, angular_speed: 1.5, angular_acceleration: 6,
+           angular_jerk: 60}
 
 # Drive train (issue 3; schema in config/transmission_loader.hpp). Waist: DC motor + harmonic
 # drive, i = 100 (ch. 4 §5.7: "i = 100"). The other reducers are not given in the book; the

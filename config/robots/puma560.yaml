@@ -48,7 +48,13 @@ joints:
     limits: {min: -266 deg, max: 266 deg, velocity: 4, acceleration: 10, jerk: 100, effort: 21.3}
     link: {mass: 0.09, com: [0, 0, 0.032], inertia: [0.00015, 0.00015, 0.00004]}
 # Tool frame = frame 6.
-tool: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+tool:
+  xyz: [0, 0, 0]
+  rpy: [0, 0, 0]
+  # Cartesian moves (docs/cartesian.md): the tool point's speed (0.5 m/s, Unimate's rating),
+  # acceleration, jerk, and its turning rate. A command may ask less, not more.
+  limits: {speed: 0.5, acceleration: 2, jerk: 20, angular_speed: 1.5, angular_acceleration: 6,
+           angular_jerk: 60}
 
 # Drive train (issue 3; schema in config/transmission_loader.hpp): the published PUMA 560 gear
 # ratios G = motor angle / joint angle (Armstrong, Khatib & Burdick 1986, as tabulated by Corke &

@@ -20,14 +20,9 @@
 
 namespace jointd::control::cartesian {
 
-// The tool's limits (base frame): the point's, and the orientation's for the slerp part.
-struct CartesianLimits {
-  double speed = 0.5;          // m/s
-  double acceleration = 2.0;   // m/s²
-  double jerk = 20.0;          // m/s³
-  double angular_speed = 1.5;  // rad/s
-  double angular_acceleration = 6.0;
-  double angular_jerk = 60.0;
+// The tool's limits for one move (base frame): the point's, and the orientation's for the slerp
+// part (the robot file's, or less as the command asks).
+struct CartesianLimits : kin::ToolLimits {
   // A trapezoidal speed profile (infinite jerk: the acceleration steps within one cycle), for
   // comparison with the jerk-limited one; the joints' jerk limits do not apply to it.
   bool trapezoid = false;

@@ -15,6 +15,7 @@ const char* to_string(Result r) {
     case Result::kCoupledLimit: return "coupled_limit";
     case Result::kBranchChange: return "branch_change";
     case Result::kPlannerRefused: return "planner_refused";
+    case Result::kToolLimit: return "tool_limit";
   }
   return "unknown";
 }
@@ -75,6 +76,16 @@ const char* describe(const Refusal& r, const char* const* joint_names, int joint
     case Result::kPlannerRefused:
       std::snprintf(buf, size, "the path parameter's profile could not be planned (%s)", where);
       break;
+    case Result::kToolLimit: {
+      static constexpr const char* kKeys[] = {"speed", "acceleration", "jerk"};
+      static constexpr const char* kUnits[] = {"m/s", "m/s^2", "m/s^3"};
+      const int k = r.joint >= 0 && r.joint <= 2 ? r.joint : 0;
+      std::snprintf(buf, size,
+                    "the command's max_%s %.4g %s is above the tool's limit %.4g %s (tool.limits.%s "
+                    "in the robot file)",
+                    kKeys[k], r.value, kUnits[k], r.limit, kUnits[k], kKeys[k]);
+      break;
+    }
   }
   return buf;
 }

@@ -20,7 +20,11 @@ enum class Result : std::uint8_t {
   kCoupledLimit,     // a coupled limit on the path (joint = the limit's index)
   kBranchChange,     // the path needs another IK branch (an elbow / arm / wrist flip) part-way
   kPlannerRefused,   // the path parameter's jerk-limited profile could not be planned
+  kToolLimit,        // the command asks more than the tool's limit (joint = which: ToolLimitKey)
 };
+
+// The tool limit a kToolLimit refusal is about (Refusal::joint).
+enum ToolLimitKey : int { kToolSpeed, kToolAcceleration, kToolJerk };
 
 const char* to_string(Result r);
 
@@ -31,6 +35,7 @@ struct Refusal {
   double s = 0.0;       // path parameter there (m, or rad for a rotation on the spot)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the tool point there (base frame)
   int joint = -1;       // the joint (0-based) or coupled limit the reason is about
+  double value = 0.0, limit = 0.0;  // kToolLimit: what the command asked, the tool's limit
   bool ok() const { return result == Result::kOk; }
 };
 

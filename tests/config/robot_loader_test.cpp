@@ -67,6 +67,27 @@ TEST(RobotLoader, ReadsAGoodDescription) {
   EXPECT_EQ(m.joints[1].sin_alpha, -1.0);
 }
 
+TEST(RobotLoader, ToolLimitsAreReadWithUnitsAndChecked) {
+  const kin::Model d = load_robot_model_from_string(kGood, "r.yaml");
+  EXPECT_DOUBLE_EQ(d.tool_limits.speed, kin::ToolLimits{}.speed);  // none given: the defaults
+  const std::string with = edit(kGood, "rpy: [0, 90 deg, 0]}",
+                                "rpy: [0, 90 deg, 0], limits: {speed: 0.25, jerk: 5, "
+                                "angular_speed: 90 deg}}");
+  const kin::Model m = load_robot_model_from_string(with, "r.yaml");
+  EXPECT_DOUBLE_EQ(m.tool_limits.speed, 0.25);
+  EXPECT_DOUBLE_EQ(m.tool_limits.jerk, 5.0);
+  EXPECT_NEAR(m.tool_limits.angular_speed, M_PI / 2, 1e-15);
+  EXPECT_DOUBLE_EQ(m.tool_limits.acceleration, kin::ToolLimits{}.acceleration);
+  EXPECT_NEAR(m.tool.R(0, 2), 1.0, 1e-15);  // the pose is still read beside the limits
+  const auto negative = problems_of(edit(with, "speed: 0.25", "speed: -1"));
+  EXPECT_TRUE(has(negative, "tool.limits.speed", "a positive limit")) << dump(negative);
+  const auto unknown = problems_of(edit(with, "jerk: 5", "jerks: 5"));
+  EXPECT_FALSE(unknown.empty());
+  EXPECT_NE(dump(unknown).find("tool.limits.jerks"), std::string::npos) << dump(unknown);
+  const auto word = problems_of(edit(with, "speed: 0.25", "speed: fast"));
+  EXPECT_TRUE(has(word, "tool.limits.speed", "number")) << dump(word);
+}
+
 TEST(RobotLoader, ShippedRobotsLoad) {
   for (const char* name : {"puma560", "yg1", "arcwelder5"}) {
     const std::string path = resolve_robot_path(name);

@@ -64,6 +64,10 @@ TEST(CheckConfig, ShippedRobotsAreUsable) {
     EXPECT_NE(o.out.find("can0"), std::string::npos) << robot << ": its bus budget";
   }
   EXPECT_NE(check("yg1").out.find("joint limits the motors guarantee"), std::string::npos);
+  EXPECT_NE(check("puma560").out.find("tool limits (Cartesian moves; tool: limits:): speed 0.5 m/s, "
+                                      "acceleration 2 m/s^2, jerk 20 m/s^3; turning 85.94 deg/s"),
+            std::string::npos)
+      << check("puma560").out;
 }
 
 TEST(CheckConfig, PrintsTheBusBudgetAndRefusesAnOverloadedBus) {

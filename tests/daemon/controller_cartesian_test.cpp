@@ -7,8 +7,11 @@
 // jerk-limited speed). Figures go to docs/benchmarks.md (printed with "[figure]").
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <deque>
+#include <fstream>
 
 #include "daemon/api/command_check.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -47,6 +50,7 @@ struct Motion {
   double acceleration_share = 0;
   double true_velocity_share = 0;  // the rig's joint speeds
   double min_q5 = INFINITY;
+  double tool_speed = 0;        // max speed of the setpoint's tool point, m/s
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // the true tool point at rest after the move
 };
 
@@ -59,7 +63,11 @@ Motion run_move(Arm& arm, const Command& c, const Eigen::Vector3d& a, const Eige
   const CommandAck ack = arm.send(c);
   EXPECT_TRUE(ack.accepted()) << describe(ack, arm.controller.info());
   if (!ack.accepted()) return r;
+  Eigen::Vector3d last = tool(m, arm.setpoint()).p;
   const auto sample = [&] {
+    const Eigen::Vector3d p = tool(m, arm.setpoint()).p;
+    r.tool_speed = std::max(r.tool_speed, (p - last).norm() / arm.controller.period());
+    last = p;
     const Status& s = arm.controller.status();
     const VectorJ qd_true = arm.truth_velocity();
     for (int j = 0; j < m.nq; ++j) {
@@ -144,16 +152,15 @@ TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLim
   VectorJ q1 = q0;
   q1[2] += 0.3;
   const Eigen::Vector3d a = tool(m, arm.truth()).p, b = tool(m, q1).p;
-  Command c = linear(arm, b);
-  c.cartesian.max_speed = 2.0;  // the tool would allow it: the wrist joints do not
-  const Motion r = run_move(arm, c, a, b);
+  const Motion r = run_move(arm, linear(arm, b), a, b);
   ASSERT_TRUE(r.finished);
   std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad): "
-              "%d cycles, max joint velocity %.1f %% / acceleration %.1f %% (setpoint), true %.1f "
-              "%%, AT_P %.4f mm\n",
-              r.min_q5, r.cycles, r.velocity_share * 100, r.acceleration_share * 100,
-              r.true_velocity_share * 100, r.at_p * 1e3);
+              "%d cycles, tool at most %.3f m/s (its limit %.3g), max joint velocity %.1f %% / "
+              "acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
+              r.min_q5, r.cycles, r.tool_speed, m.tool_limits.speed, r.velocity_share * 100,
+              r.acceleration_share * 100, r.true_velocity_share * 100, r.at_p * 1e3);
   EXPECT_LT(r.min_q5, 0.05);
+  EXPECT_LT(r.tool_speed, 0.5 * m.tool_limits.speed) << "the wrist joints, not the tool, bound it";
   EXPECT_LE(r.velocity_share, 1.0);
   EXPECT_LE(r.acceleration_share, 1.0);
   EXPECT_LT(r.true_velocity_share, 1.05) << "no spike in the rig's joints either";
@@ -255,6 +262,58 @@ TEST(ControllerCartesian, ALineLeavingTheWorkspaceMidWayIsRefused) {
                   .finished);
   expect_refused_and_still(arm, linear(arm, {-0.5, -0.35, here.z()}), Result::kJointLimit,
                            "joint 1 (j1) leaves its range at point");
+}
+
+// The robot file's tool limits (tool: limits:) bound a move that asks nothing; a command may
+// ask less, and asking more is refused with the file's key.
+TEST(ControllerCartesian, TheFilesToolLimitsBoundEveryMoveAndACommandMayNotAskMore) {
+  using control::cartesian::Result;
+  const std::string file = "/tmp/cartesian_tool_limits_" + std::to_string(getpid()) + ".yaml";
+  {
+    std::string text = file_text(robot_file("puma560"));
+    const std::string from = "limits: {speed: 0.5, acceleration: 2, jerk: 20, ";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "limits: {speed: 0.1, acceleration: 0.5, ");
+    std::ofstream(file) << text;
+  }
+  Arm arm(file);
+  std::remove(file.c_str());
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  EXPECT_DOUBLE_EQ(m.tool_limits.speed, 0.1);
+  EXPECT_DOUBLE_EQ(m.tool_limits.acceleration, 0.5);
+  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.12, 0.1, -0.05);
+  double fastest = 0;
+  Eigen::Vector3d last = tool(m, arm.setpoint()).p;
+  const CommandAck ack = arm.send(linear(arm, b));
+  ASSERT_TRUE(ack.accepted()) << describe(ack, arm.controller.info());
+  bool finished = false;
+  for (int k = 0; k < 5000 && !finished; ++k) {
+    arm.cycle();
+    const Eigen::Vector3d p = tool(m, arm.setpoint()).p;
+    fastest = std::max(fastest, (p - last).norm() / arm.controller.period());
+    last = p;
+    for (const Event& e : arm.events)
+      finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == ack.id);
+  }
+  ASSERT_TRUE(finished);
+  std::printf("[figure] tool.limits.speed 0.1 m/s: fastest setpoint %.4f m/s\n", fastest);
+  EXPECT_LT(fastest, 0.1 * 1.001);
+  EXPECT_GT(fastest, 0.1 * 0.95);  // the line is long enough to reach it
+  Command slower = linear(arm, a);
+  slower.cartesian.max_speed = 0.05;
+  EXPECT_TRUE(arm.send(slower).accepted());
+  ASSERT_TRUE(arm.run_until(
+      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 10000));
+  for (int k = 0; k < 250; ++k) arm.cycle();  // the true arm settles
+  Command faster = linear(arm, b);
+  faster.cartesian.max_speed = 0.2;
+  expect_refused_and_still(arm, faster, Result::kToolLimit,
+                           "the command's max_speed 0.2 m/s is above the tool's limit 0.1 m/s "
+                           "(tool.limits.speed in the robot file)");
+  faster.cartesian.max_speed = 0;
+  faster.cartesian.max_acceleration = 0.6;
+  expect_refused_and_still(arm, faster, Result::kToolLimit, "max_acceleration 0.6 m/s^2");
 }
 
 TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
