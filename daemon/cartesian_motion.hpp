@@ -1,11 +1,13 @@
-// The controller's Cartesian move (docs/cartesian.md): a move_linear / move_circular command
+// The controller's Cartesian motion (docs/cartesian.md): a move_linear / move_circular command
 // turned into a planned path segment (control/cartesian/path_timing.hpp) from the joints at
 // rest, then followed one cycle at a time (path_follower.hpp) — path point → IK in the move's
 // branch → joint setpoints with q̇, q̈ through the Jacobian — and, on a stop or a fault, braked
-// on the path. Planning and following allocate nothing (all scratch is built here, once).
+// on the path; or a jog_cartesian command's twist (twist_jog.hpp), ramped to zero on a stop.
+// Planning and following allocate nothing (all scratch is built here, once).
 #pragma once
 
 #include "control/cartesian/path_follower.hpp"
+#include "control/cartesian/twist_jog.hpp"
 #include "daemon/api/command.hpp"
 
 namespace jointd::daemon {
@@ -20,17 +22,27 @@ class CartesianMotion {
  public:
   explicit CartesianMotion(const kin::Model& model);
 
-  // Plans c from joints q at rest, within the joints' limits scaled by c.speed_scale; on kOk
-  // the move is active and step() follows it.
-  control::cartesian::Refusal start(const Command& c, const VectorJ& q);
+  // Plans c from joints q at rest, within the tool's and the joints' limits scaled by `scale`
+  // (the command's speed_scale × the operator's override); on kOk the move is active and
+  // step() follows it.
+  control::cartesian::Refusal start(const Command& c, const VectorJ& q, double scale);
+  // A jog_cartesian command: from joints q at rest, or a new twist for the running jog.
+  control::cartesian::Refusal jog(const Command& c, const VectorJ& q, double scale);
   bool active() const { return active_; }
+  bool jogging() const { return active_ && jogging_; }
+  // The running jog's command (same twist, frame and scale: a deadman renewal).
+  bool same_jog(const Command& c, double scale) const;
   void clear() { active_ = false; }
-  // From now on, brake the path parameter to rest on the path.
-  void stop() { state_.stopping = true; }
+  // From now on, brake the path parameter to rest on the path (a jog: its twist to zero).
+  void stop() { state_.stopping = jog_state_.stopping = true; }
+  // One cycle. A jog's kFailed: the IK lost the reference (out.ik), or a joint must brake
+  // before its range ends (out.ik.result kOk): brake the joints where they are.
   control::cartesian::FollowResult step(double dt, control::cartesian::FollowOutput& out);
 
   const control::cartesian::PlannedPath& path() const { return path_; }
-  double time() const { return state_.time; }
+  double time() const { return jogging_ ? jog_time_ : state_.time; }
+  // The jog's share of its twist the joints allowed in the last cycle, and the joint bounding it.
+  const control::cartesian::JogOutput& jog_output() const { return jog_out_; }
 
  private:
   const kin::Model& model_;
@@ -39,7 +51,14 @@ class CartesianMotion {
   control::cartesian::FollowScratch follow_;
   control::cartesian::PlannedPath path_;
   control::cartesian::FollowState state_;
-  bool active_ = false;
+  control::cartesian::JogScratch jog_scratch_;
+  control::cartesian::TwistJogState jog_state_;
+  control::cartesian::JogOutput jog_out_;
+  control::cartesian::CartesianLimits jog_tool_;
+  control::cartesian::JointRateLimits jog_joints_;
+  Command jog_command_;
+  double jog_scale_ = 1.0, jog_time_ = 0.0;
+  bool active_ = false, jogging_ = false;
 };
 
 }  // namespace jointd::daemon

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "control/planner/stop_distance.hpp"
 #include "daemon/api/command_check.hpp"
 #include "daemon/params/param_table.hpp"
 #include "daemon/valve_axis.hpp"
@@ -318,6 +319,10 @@ bool Controller::tracking() const {
   return state_ == ControllerState::kActive || state_ == ControllerState::kStopping;
 }
 
+void Controller::renew_jog(std::int64_t now_ns) {
+  jog_deadline_ns_ = now_ns + seconds_to_ns(config_.jog_timeout);
+}
+
 void Controller::set_limits(planner::InputParameter& in, double s) const {
   const int n = config_.robot.nq;
   for (int j = 0; j < n; ++j) {
@@ -473,6 +478,7 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       return start_step(c, now_ns);
     case CommandKind::kMoveLinear:
     case CommandKind::kMoveCircular:
+    case CommandKind::kJogCartesian:
       return handle_cartesian(c, now_ns);
     case CommandKind::kMoveJoints:
     case CommandKind::kJog: {
@@ -485,7 +491,7 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       if (c.kind == CommandKind::kJog && motion_ == MotionState::kJogging &&
           c.velocities == input_.target_velocity && c.speed_scale == jog_speed_scale_) {
         // The same jog again: the client is still there (deadman renewal), nothing to plan.
-        jog_deadline_ns_ = now_ns + seconds_to_ns(config_.jog_timeout);
+        renew_jog(now_ns);
         motion_command_ = c.id;
         return ack(c, AckCode::kAccepted);
       }
@@ -521,7 +527,7 @@ void Controller::handle(const Command& c, std::int64_t now_ns) {
       input_ = next;
       motion_ = c.kind == CommandKind::kJog ? MotionState::kJogging : MotionState::kMoving;
       jog_speed_scale_ = c.speed_scale;
-      jog_deadline_ns_ = now_ns + seconds_to_ns(config_.jog_timeout);
+      renew_jog(now_ns);
       motion_command_ = c.id;
       disable_after_stop_ = false;
       return ack(c, AckCode::kAccepted);
@@ -583,8 +589,8 @@ void Controller::start_step(const Command& c, std::int64_t now_ns) {
   const double v = c.step_amplitude;
   double end = setpoint_.position[j] + v;
   if (c.step_mode == StepMode::kVelocity) {
-    const double brake = v * v / (2 * l.acceleration) + std::abs(v) * l.acceleration / l.jerk;
-    end = setpoint_.position[j] + v * c.step_duration + (v > 0 ? brake : -brake);
+    end = setpoint_.position[j] + v * c.step_duration +
+          planner::stop_distance(v, 0.0, l.acceleration, l.jerk);
   }
   if (!(end >= l.position_min && end <= l.position_max))
     return ack(c, AckCode::kStepOutsideLimits, j, end);
@@ -1094,16 +1100,16 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
     // Stop in time before a position limit: the braking distance at the current speed.
     for (int j = 0; j < n; ++j) {
       const auto k = static_cast<std::size_t>(j);
-      const double v = input_.current_velocity[k], a = input_.max_acceleration[k];
-      const double brake = v * v / (2 * a) + std::abs(v) * a / input_.max_jerk[k];
+      const double v = input_.current_velocity[k];
       const double q = input_.current_position[k];
-      if ((v > 0 && q + brake >= input_.position_max[k]) ||
-          (v < 0 && q - brake <= input_.position_min[k])) {
+      const double end = q + planner::stop_distance(v, input_.current_acceleration[k],
+                                                    input_.max_acceleration[k], input_.max_jerk[k]);
+      if ((v > 0 && end >= input_.position_max[k]) || (v < 0 && end <= input_.position_min[k])) {
         start_velocity_stop();
         enter(ControllerState::kStopping, now_ns);
         break;
       }
-      jog_stop_point_[k] = q + (v > 0 ? brake : v < 0 ? -brake : 0.0);
+      jog_stop_point_[k] = end;
     }
     const auto& m = config_.supervisor;
     for (int k = 0; k < m.coupled_count && motion_ == MotionState::kJogging; ++k) {

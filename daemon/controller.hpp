@@ -106,6 +106,11 @@ class Controller final : public ControllerPort {
   Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
                     std::int64_t now_ns) const;
   void emit(const Event& e);
+  // The jog's deadman: renewed by each jog command, a stop when it passes.
+  void renew_jog(std::int64_t now_ns);
+  // A Cartesian jog handing over to the joint planner: each joint brakes from o.
+  void brake_joints_from(const control::cartesian::FollowOutput& o, double scale,
+                         std::int64_t now_ns);
   void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
            std::uint8_t detail = 0, const char* text = nullptr);
   bool tracking() const;

@@ -12,11 +12,22 @@ namespace cart = control::cartesian;
 namespace safety = control::safety;
 
 void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
-  (void)now_ns;
-  if (state_ != ControllerState::kActive || motion_ != MotionState::kIdle)
+  const bool jog = c.kind == CommandKind::kJogCartesian;
+  // A Cartesian jog takes a new twist while it runs; everything else starts from rest.
+  const bool retarget = jog && motion_ == MotionState::kJogging && cartesian_->jogging();
+  if (state_ != ControllerState::kActive || (motion_ != MotionState::kIdle && !retarget))
     return ack(c, AckCode::kWrongState);
   if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
-  const cart::Refusal r = cartesian_->start(c, setpoint_.position);
+  // The operator's override scales every motion's own fraction.
+  const double scale = c.speed_scale * config_.speed_override;
+  if (retarget && cartesian_->same_jog(c, scale)) {
+    // The same jog again: the client is still there (deadman renewal), nothing to plan.
+    renew_jog(now_ns);
+    motion_command_ = c.id;
+    return ack(c, AckCode::kAccepted);
+  }
+  const cart::Refusal r =
+      jog ? cartesian_->jog(c, setpoint_.position, scale) : cartesian_->start(c, setpoint_.position, scale);
   if (!r.ok()) {
     const int n = config_.robot.nq;
     std::array<const char*, kMaxJoints> names{};
@@ -30,8 +41,12 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
                static_cast<std::uint8_t>(r.result), text.data());
   }
   planner_.reset();
-  motion_ = MotionState::kMoving;
+  motion_ = jog ? MotionState::kJogging : MotionState::kMoving;
   motion_command_ = c.id;
+  if (jog) {
+    jog_speed_scale_ = scale;
+    renew_jog(now_ns);
+  }
   disable_after_stop_ = false;
   return ack(c, AckCode::kAccepted);
 }
@@ -41,9 +56,20 @@ void Controller::step_cartesian(std::int64_t now_ns) {
     cartesian_->clear();
     return;
   }
+  if (motion_ == MotionState::kJogging && now_ns > jog_deadline_ns_) {
+    // Deadman: the client stopped renewing its jog (gone, or let go): the twist to zero.
+    start_path_stop(false);
+    enter(ControllerState::kStopping, now_ns);
+  }
   if (path_stopping_) cartesian_->stop();
   cart::FollowOutput o;
   const cart::FollowResult r = cartesian_->step(config_.period, o);
+  if (r == cart::FollowResult::kBrakeJoints) {
+    // A jog at a joint's range (or where the IK lost its pose): each joint brakes from where
+    // the jog has it, at its own limits, as a joint jog does.
+    brake_joints_from(o, jog_speed_scale_, now_ns);
+    return;
+  }
   if (r == cart::FollowResult::kFailed) {
     // The path was checked when planned; losing it here leaves no path to stop on.
     cartesian_->clear();
@@ -81,6 +107,28 @@ void Controller::step_cartesian(std::int64_t now_ns) {
   input_.current_acceleration.fill(0.0);
   motion_ = MotionState::kIdle;
   motion_finished(now_ns);
+}
+
+void Controller::brake_joints_from(const cart::FollowOutput& o, double scale,
+                                   std::int64_t now_ns) {
+  cartesian_->clear();
+  const int n = config_.robot.nq;
+  setpoint_.position = o.q;
+  setpoint_.velocity = o.qd;
+  setpoint_.acceleration = o.qdd;
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    input_.current_position[k] = input_.target_position[k] = o.q[j];
+    input_.current_velocity[k] = o.qd[j];
+    input_.current_acceleration[k] = o.qdd[j];
+  }
+  set_limits(input_, scale);
+  input_.synchronization = control::planner::Synchronization::kNone;
+  planner_.reset();
+  path_stopping_ = false;
+  if (motion_ == MotionState::kIdle) motion_ = MotionState::kJogging;
+  start_velocity_stop();
+  if (state_ == ControllerState::kActive) enter(ControllerState::kStopping, now_ns);
 }
 
 }  // namespace jointd::daemon

@@ -122,12 +122,13 @@ constexpr Command kCommands[] = {
      "  exit status: 0 accepted (and finished), 1 refused or fault, 2 usage error / no answer\n"},
     {"move-linear", "move the tool point on a straight line to a pose (docs/cartesian.md)",
      run_move_linear,
-     "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--speed-scale S] [--speed V]\n"
+     "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--frame base|tool] [--speed-scale S] [--speed V]\n"
      "                            [--acceleration A] [--jerk J] [--trapezoid] [--wait]\n"
      "                            [--dds-domain N] [--timeout S]\n"
      "  metres and radians in the base frame; rpy as in ROS / URDF (R = Rz(Y) Ry(P) Rx(R)),\n"
-     "  the orientation at the start kept when --rpy is left out, slerped otherwise. --speed\n"
-     "  (m/s), --acceleration, --jerk: the tool's limits (default 0.5, 2, 20); every joint's own\n"
+     "  the orientation at the start kept when --rpy is left out, slerped otherwise. --frame\n"
+     "  tool: X,Y,Z and R,P,Y in the tool's frame at the start instead. --speed (m/s),\n"
+     "  --acceleration, --jerk: at most the robot file's tool: limits: (their default); every joint's own\n"
      "  limits hold along the whole path too. Refused before motion, with the point and why:\n"
      "  out of reach, a singularity, a joint limit, a branch change. Output and exit as move.\n"},
     {"move-circular", "move the tool point on an arc (through a via point, or about a centre)",
@@ -138,9 +139,14 @@ constexpr Command kCommands[] = {
      "  from the current pose through --via to --xyz, or about --centre by --angle radians\n"
      "  (right-handed about --axis, default 0,0,1); the orientation slerps to --rpy (kept\n"
      "  without it) or, with --follow-path, turns with the arc. Otherwise as move-linear.\n"},
-    {"jog", "jog at joint velocities until Ctrl-C or --duration, then stop", run_jog,
-     "usage: jointctl jog --velocities v1,v2,... [--speed-scale S] [--renew-period S]\n"
+    {"jog", "jog the joints or the tool until Ctrl-C or --duration, then stop", run_jog,
+     "usage: jointctl jog (--velocities v1,v2,... | --cartesian vx,vy,vz[,wx,wy,wz]\n"
+     "                    [--frame base|tool]) [--speed-scale S] [--renew-period S]\n"
      "                    [--duration S] [--dds-domain N] [--timeout S]\n"
+     "  --velocities: joint velocities (rad/s, m/s). --cartesian: the tool point's velocity\n"
+     "  (m/s) and angular velocity about it (rad/s), in the base frame or the tool's (turning\n"
+     "  with it); within tool: limits: of the robot file, slowed where a joint would pass its\n"
+     "  limits (near a singularity), braking joint by joint before a joint's range ends.\n"
      "  Sends the jog, renews it every --renew-period (default 0.05 s; the controller ends a\n"
      "  jog not renewed within 0.2 s), and on Ctrl-C (SIGINT / SIGTERM) or after --duration S\n"
      "  sends stop. Prints the jog's ack, any refused renewal, and the stop's ack.\n"

@@ -338,6 +338,13 @@ std::array<double, 3> parse_triple(std::string_view option, const std::string& t
   return {a[0], a[1], a[2]};
 }
 
+// --frame base|tool (default base): the frame a Cartesian command's numbers are in.
+daemon::CartesianFrame parse_frame(const std::optional<std::string>& f) {
+  if (!f || *f == "base") return daemon::CartesianFrame::kBase;
+  if (*f == "tool") return daemon::CartesianFrame::kTool;
+  throw cli::UsageError("--frame: expected base or tool, found '" + *f + "'");
+}
+
 // The options move-linear and move-circular share: orientation, limits, speed scale.
 void read_cartesian_options(cli::Args& args, daemon::Command& c) {
   daemon::CartesianTarget& t = c.cartesian;
@@ -346,6 +353,7 @@ void read_cartesian_options(cli::Args& args, daemon::Command& c) {
     t.has_rpy = true;
   }
   c.speed_scale = args.number_option("--speed-scale", 1.0);
+  t.frame = parse_frame(args.option("--frame"));
   t.max_speed = args.number_option("--speed", 0.0);
   t.max_acceleration = args.number_option("--acceleration", 0.0);
   t.max_jerk = args.number_option("--jerk", 0.0);
@@ -482,13 +490,30 @@ int run_jog(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err
   daemon::Command c;
   c.kind = CommandKind::kJog;
   const std::optional<std::string> velocities = args.option("--velocities");
+  const std::optional<std::string> twist = args.option("--cartesian");
   if (velocities) c.velocities = parse_list("--velocities", *velocities, c.dofs);
   c.has_velocities = true;
+  if (twist) {
+    // The tool's twist: vx,vy,vz (m/s) and optionally wx,wy,wz (rad/s).
+    int n = 0;
+    const daemon::JointArray w = parse_list("--cartesian", *twist, n);
+    if (n != 3 && n != 6)
+      throw cli::UsageError("--cartesian: expected vx,vy,vz (m/s) or vx,vy,vz,wx,wy,wz (m/s, rad/s), found '" +
+                            *twist + "'");
+    c.kind = CommandKind::kJogCartesian;
+    c.has_velocities = false;
+    c.dofs = 0;
+    for (int k = 0; k < n; ++k) c.cartesian.twist[static_cast<std::size_t>(k)] = w[static_cast<std::size_t>(k)];
+  }
+  const std::optional<std::string> frame = args.option("--frame");
+  c.cartesian.frame = parse_frame(frame);
   c.speed_scale = args.number_option("--speed-scale", 1.0);
   const double renew = args.number_option("--renew-period", 0.05);
   const double duration = args.number_option("--duration", NAN);  // NaN: until Ctrl-C
   args.finish();
-  if (!velocities) throw cli::UsageError("missing --velocities (required)");
+  if (velocities.has_value() == twist.has_value())
+    throw cli::UsageError("give either --velocities v1,v2,... (joints) or --cartesian vx,vy,vz[,wx,wy,wz] (the tool)");
+  if (frame && !twist) throw cli::UsageError("--frame goes with --cartesian");
   if (!(renew > 0 && renew <= 1))
     throw cli::UsageError("--renew-period: expected seconds in (0, 1], found " +
                      json::describe(json::Value(renew)) +

@@ -23,6 +23,8 @@ enum class FollowResult : std::uint8_t {
   kFinished,  // the end of the segment reached, at rest
   kStopped,   // a stop brought it to rest on the path
   kFailed,    // the IK lost the path (ik says why): nothing to follow any more
+  kBrakeJoints,  // (a Cartesian jog) brake the joints where they are: a joint's range (or a
+                 // coupled limit) ahead, or the IK lost the reference pose (ik says which)
 };
 
 struct FollowOutput {

@@ -16,6 +16,7 @@ const char* to_string(Result r) {
     case Result::kBranchChange: return "branch_change";
     case Result::kPlannerRefused: return "planner_refused";
     case Result::kToolLimit: return "tool_limit";
+    case Result::kPositionOnly: return "position_only";
   }
   return "unknown";
 }
@@ -77,15 +78,24 @@ const char* describe(const Refusal& r, const char* const* joint_names, int joint
       std::snprintf(buf, size, "the path parameter's profile could not be planned (%s)", where);
       break;
     case Result::kToolLimit: {
-      static constexpr const char* kKeys[] = {"speed", "acceleration", "jerk"};
-      static constexpr const char* kUnits[] = {"m/s", "m/s^2", "m/s^3"};
-      const int k = r.joint >= 0 && r.joint <= 2 ? r.joint : 0;
+      // Indexed by ToolLimitKey: what the command asked, its unit, the robot file's key.
+      static constexpr const char* kAsked[] = {"max_speed", "max_acceleration", "max_jerk",
+                                               "jog speed", "jog angular speed"};
+      static constexpr const char* kUnits[] = {"m/s", "m/s^2", "m/s^3", "m/s", "rad/s"};
+      static constexpr const char* kKeys[] = {"speed", "acceleration", "jerk", "speed",
+                                              "angular_speed"};
+      const int k = r.joint >= 0 && r.joint <= 4 ? r.joint : 0;
       std::snprintf(buf, size,
-                    "the command's max_%s %.4g %s is above the tool's limit %.4g %s (tool.limits.%s "
+                    "the command's %s %.4g %s is above the tool's limit %.4g %s (tool.limits.%s "
                     "in the robot file)",
-                    kKeys[k], r.value, kUnits[k], r.limit, kUnits[k], kKeys[k]);
+                    kAsked[k], r.value, kUnits[k], r.limit, kUnits[k], kKeys[k]);
       break;
     }
+    case Result::kPositionOnly:
+      std::snprintf(buf, size,
+                    "this arm moves the tool point only (fewer than 6 joints): the jog's angular "
+                    "velocity must be 0");
+      break;
   }
   return buf;
 }

@@ -21,10 +21,11 @@ enum class Result : std::uint8_t {
   kBranchChange,     // the path needs another IK branch (an elbow / arm / wrist flip) part-way
   kPlannerRefused,   // the path parameter's jerk-limited profile could not be planned
   kToolLimit,        // the command asks more than the tool's limit (joint = which: ToolLimitKey)
+  kPositionOnly,     // an angular velocity for an arm that moves the tool point only (< 6 joints)
 };
 
 // The tool limit a kToolLimit refusal is about (Refusal::joint).
-enum ToolLimitKey : int { kToolSpeed, kToolAcceleration, kToolJerk };
+enum ToolLimitKey : int { kToolSpeed, kToolAcceleration, kToolJerk, kJogSpeed, kJogAngularSpeed };
 
 const char* to_string(Result r);
 

@@ -28,6 +28,8 @@ std::string_view to_string(CommandKind k) {
       return "move_linear";
     case CommandKind::kMoveCircular:
       return "move_circular";
+    case CommandKind::kJogCartesian:
+      return "jog_cartesian";
   }
   return "unknown";
 }

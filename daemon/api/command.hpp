@@ -28,6 +28,7 @@ enum class CommandKind : std::uint8_t {
   kStep,        // kActive at rest: one joint's setpoint stepped past the planner (step test)
   kMoveLinear,    // at rest: the tool point on a straight line to a pose (docs/cartesian.md)
   kMoveCircular,  // at rest: the tool point on an arc (through a via point, or centre + angle)
+  kJogCartesian,  // the tool at a twist (cartesian.twist, in cartesian.frame); renewed like kJog
 };
 std::string_view to_string(CommandKind k);
 
@@ -36,8 +37,12 @@ enum class SyncMode : std::uint8_t { kTime, kPhase, kNone };
 // kStep: what steps — the joint's position setpoint (held there), or its velocity setpoint
 // (held for step_duration, the position integrating it; then a jerk-limited stop).
 enum class StepMode : std::uint8_t { kPosition, kVelocity };
-// A Cartesian move's target (base frame, m and rad; rpy as in ROS/URDF: R = Rz(y)·Ry(p)·Rx(r)).
-// Limits left at 0 take the controller's defaults; speed_scale scales them and the joints'.
+// The frame a Cartesian command's numbers are in: the base (the robot file's world frame), or the
+// tool's frame where the command starts (for a jog: the tool's frame as it turns).
+enum class CartesianFrame : std::uint8_t { kBase, kTool };
+
+// A Cartesian move's target (m and rad, in `frame`; rpy as in ROS/URDF: R = Rz(y)·Ry(p)·Rx(r)).
+// Limits left at 0 take the robot file's (tool: limits:); speed_scale scales them and the joints'.
 struct CartesianTarget {
   std::array<double, 3> xyz{};  // the end point (kMoveCircular with has_centre: unused)
   std::array<double, 3> rpy{};
@@ -49,6 +54,9 @@ struct CartesianTarget {
   bool orientation_follows_path = false;  // the orientation turns with the arc
   double max_speed = 0.0, max_acceleration = 0.0, max_jerk = 0.0;  // m/s, m/s², m/s³
   bool trapezoid = false;  // the speed profile's acceleration steps (comparison only)
+  // kJogCartesian: [vx, vy, vz] m/s of the tool point and [wx, wy, wz] rad/s about it.
+  std::array<double, 6> twist{};
+  CartesianFrame frame = CartesianFrame::kBase;
   bool operator==(const CartesianTarget&) const = default;
 };
 
@@ -69,7 +77,7 @@ struct Command {
   double step_amplitude = 0.0;    // rad (m), or rad/s (m/s) for StepMode::kVelocity
   StepMode step_mode = StepMode::kPosition;
   double step_duration = 0.0;     // s: the step's window (velocity: how long it is held)
-  CartesianTarget cartesian;  // kMoveLinear / kMoveCircular
+  CartesianTarget cartesian;  // kMoveLinear / kMoveCircular / kJogCartesian
 };
 
 enum class AckCode : std::uint8_t {

@@ -38,10 +38,11 @@ enum Quantity : std::uint8_t {
   kCartesianNumber,  // joint = the field (kCartesianFields), value = the number
   kCircleForm,       // move_circular without exactly one of via / centre
   kCartesianLimit,   // a negative Cartesian limit (value)
+  kCartesianFrame,   // an unknown frame (value)
 };
 
 // The Cartesian target's fields, in kCartesianNumber's joint.
-constexpr const char* kCartesianFields[] = {"xyz", "rpy", "via", "centre", "axis", "angle"};
+constexpr const char* kCartesianFields[] = {"xyz", "rpy", "via", "centre", "axis", "angle", "twist"};
 
 std::optional<CommandAck> check_cartesian(const Command& c) {
   const CartesianTarget& t = c.cartesian;
@@ -52,6 +53,10 @@ std::optional<CommandAck> check_cartesian(const Command& c) {
       if (!std::isfinite(v))
         return refuse(c, AckCode::kBadShape, static_cast<int>(f), v, kCartesianNumber);
   if (!std::isfinite(t.angle)) return refuse(c, AckCode::kBadShape, 5, t.angle, kCartesianNumber);
+  for (double v : t.twist)
+    if (!std::isfinite(v)) return refuse(c, AckCode::kBadShape, 6, v, kCartesianNumber);
+  if (t.frame > CartesianFrame::kTool)
+    return refuse(c, AckCode::kBadShape, -1, static_cast<double>(t.frame), kCartesianFrame);
   for (double v : {t.max_speed, t.max_acceleration, t.max_jerk})
     if (!(v >= 0.0) || !std::isfinite(v))
       return refuse(c, AckCode::kBadShape, -1, v, kCartesianLimit);
@@ -132,7 +137,8 @@ std::optional<CommandAck> check_step(const Command& c, const ControllerInfo& inf
 
 std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& info) {
   if (c.kind == CommandKind::kStep) return check_step(c, info);
-  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular) {
+  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular ||
+      c.kind == CommandKind::kJogCartesian) {
     if (!(c.speed_scale > 0.0 && c.speed_scale <= 1.0))
       return refuse(c, AckCode::kBadShape, -1, c.speed_scale, kSpeedScale);
     return check_cartesian(c);
@@ -330,13 +336,16 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
       return buf;
     case kCartesianNumber:
       std::snprintf(buf, sizeof buf, "Cartesian target: %s has a value that is not a finite number (%g)",
-                    a.joint >= 0 && a.joint < 6 ? kCartesianFields[a.joint] : "a field", a.value);
+                    a.joint >= 0 && a.joint < 7 ? kCartesianFields[a.joint] : "a field", a.value);
       return buf;
     case kCircleForm:
       return "move_circular needs either a via point or a centre (with an angle), not both";
     case kCartesianLimit:
       std::snprintf(buf, sizeof buf, "a Cartesian limit must be a positive number (or 0 for the default), got %g",
                     a.value);
+      return buf;
+    case kCartesianFrame:
+      std::snprintf(buf, sizeof buf, "Cartesian frame %.0f unknown (known: 0 base, 1 tool)", a.value);
       return buf;
     default:
       break;

@@ -199,7 +199,8 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
     m.velocities(std::vector<double>(c.velocities.begin(), c.velocities.begin() + n));
   m.speed_scale(c.speed_scale);
   m.synchronization(static_cast<std::uint8_t>(c.synchronization));
-  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular) {
+  if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular ||
+      c.kind == CommandKind::kJogCartesian) {
     const daemon::CartesianTarget& t = c.cartesian;
     jointd_msgs::CartesianTarget& x = m.cartesian();
     x.xyz(t.xyz);
@@ -216,6 +217,8 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
     x.max_acceleration(t.max_acceleration);
     x.max_jerk(t.max_jerk);
     x.trapezoid(t.trapezoid);
+    x.twist(t.twist);
+    x.frame(static_cast<std::uint8_t>(t.frame));
   }
   if (c.kind == CommandKind::kMoveJoints) {
     const int w = std::clamp(c.waypoint_count, 0, daemon::kMaxWaypoints);
@@ -255,12 +258,12 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
   // set_param (8) is no Command for the ring: the bridge hands its name and value to
   // ControllerPort::set_parameter before it decodes anything else.
-  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kMoveCircular))
+  if (m.kind() > static_cast<std::uint8_t>(CommandKind::kJogCartesian))
     return refuse(m,
                   "unknown command kind " + std::to_string(m.kind()) +
                       " (known: 0 enable, 1 disable, 2 move_joints, 3 jog, 4 stop, 5 quick_stop, "
                       "6 reset_fault, 7 home, 8 set_param, 9 step, 10 move_linear, "
-                      "11 move_circular)",
+                      "11 move_circular, 12 jog_cartesian)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
   const std::string name(daemon::to_string(kind));
@@ -316,7 +319,8 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
       c.step_amplitude = m.step_amplitude();
       c.step_mode = static_cast<daemon::StepMode>(m.step_mode());
       c.step_duration = m.step_duration();
-    } else if (kind == CommandKind::kMoveLinear || kind == CommandKind::kMoveCircular) {
+    } else if (kind == CommandKind::kMoveLinear || kind == CommandKind::kMoveCircular ||
+               kind == CommandKind::kJogCartesian) {
       const jointd_msgs::CartesianTarget& x = m.cartesian();
       daemon::CartesianTarget& t = c.cartesian;
       t.xyz = x.xyz();
@@ -333,6 +337,12 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
       t.max_acceleration = x.max_acceleration();
       t.max_jerk = x.max_jerk();
       t.trapezoid = x.trapezoid();
+      t.twist = x.twist();
+      if (x.frame() > static_cast<std::uint8_t>(daemon::CartesianFrame::kTool))
+        return refuse(m, "unknown Cartesian frame " + std::to_string(x.frame()) +
+                             " (known: 0 base, 1 tool)",
+                      x.frame());
+      t.frame = static_cast<daemon::CartesianFrame>(x.frame());
       c.dofs = static_cast<int>(n);
     }
     if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())

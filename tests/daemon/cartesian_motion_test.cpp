@@ -42,6 +42,33 @@ TEST(CartesianMotion, RpyIsRollAboutXThenPitchThenYawInTheBaseFrame) {
   EXPECT_EQ(g.rotation_angle, 0.0);
 }
 
+// --frame tool: the numbers are in the tool's frame where the move starts.
+TEST(CartesianMotion, ToolFrameTargetsAreTakenFromTheStartPose) {
+  const kin::Model m = puma();
+  Pose start;
+  start.p = {0.5, 0.1, 0.2};
+  start.R = rot(Eigen::Vector3d(1, 2, 3).normalized(), 0.7);
+  Command c;
+  c.kind = CommandKind::kMoveLinear;
+  c.cartesian.frame = CartesianFrame::kTool;
+  c.cartesian.xyz = {0, 0, 0.05};  // 5 cm along the tool's own z
+  c.cartesian.rpy = {0, 0, 0.4};
+  c.cartesian.has_rpy = true;
+  cart::Segment g;
+  ASSERT_EQ(cartesian_segment(m, c, start, g), cart::Result::kOk);
+  EXPECT_LT((g.end.p - (start.p + 0.05 * start.R.col(2))).norm(), 1e-15);
+  EXPECT_LT((g.end.R - start.R * rot(Eigen::Vector3d::UnitZ(), 0.4)).norm(), 1e-12);
+  c.kind = CommandKind::kMoveCircular;  // about the tool's x through a centre 0.1 m along its y
+  c.cartesian.has_rpy = false;
+  c.cartesian.has_centre = true;
+  c.cartesian.centre = {0, 0.1, 0};
+  c.cartesian.axis = {1, 0, 0};
+  c.cartesian.angle = M_PI / 2;
+  ASSERT_EQ(cartesian_segment(m, c, start, g), cart::Result::kOk);
+  EXPECT_LT((g.centre - (start.p + 0.1 * start.R.col(1))).norm(), 1e-12);
+  EXPECT_LT((g.normal - start.R.col(0)).norm(), 1e-12);
+}
+
 TEST(CartesianMotion, ArcsThroughAViaPointOrAboutACentre) {
   const kin::Model m = puma();
   Pose start;
@@ -77,7 +104,7 @@ TEST(CartesianMotion, PlansFromTheJointsAndFollowsToTheEnd) {
   Command c;
   c.kind = CommandKind::kMoveLinear;
   c.cartesian.xyz = {a.p.x() + 0.1, a.p.y(), a.p.z() - 0.05};
-  ASSERT_TRUE(motion.start(c, q).ok());
+  ASSERT_TRUE(motion.start(c, q, 1.0).ok());
   EXPECT_TRUE(motion.active());
   cart::FollowOutput o;
   cart::FollowResult r = cart::FollowResult::kMoving;

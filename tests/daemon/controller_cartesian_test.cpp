@@ -347,6 +347,190 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
   EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
 }
 
+// What a Cartesian jog did, sampled every cycle in the rig's true joint angles.
+struct JogRun {
+  double off_line = 0;           // the true tool point's distance from the jog's line, m
+  double turned = 0;             // the true tool's orientation change, rad
+  double tool_speed = 0;         // the setpoint tool point's, m/s
+  double velocity_share = 0, acceleration_share = 0;  // the setpoint joints' (of each limit)
+  double true_velocity_share = 0;
+  double margin = INFINITY;      // the true joints' least distance from their range's ends, rad
+  bool back_at_rest = false;     // kActive and idle after it
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
+};
+
+// Jogs c for `cycles` cycles, renewed every 10, then lets go (the deadman stops it) and waits
+// for rest. The line: through the start along `direction` (base frame; zero: not measured).
+JogRun jog(Arm& arm, Command c, int cycles, const Eigen::Vector3d& direction) {
+  const kin::Model& m = arm.controller.config().robot;
+  JogRun r;
+  const Pose start = tool(m, arm.truth());
+  r.start = start.p;
+  Eigen::Vector3d last = tool(m, arm.setpoint()).p;
+  const auto sample = [&] {
+    const Pose now = tool(m, arm.truth());
+    if (direction.norm() > 0) {
+      const Eigen::Vector3d d = now.p - start.p, u = direction.normalized();
+      r.off_line = std::max(r.off_line, (d - d.dot(u) * u).norm());
+    }
+    r.turned = std::max(r.turned, Eigen::AngleAxisd(start.R.transpose() * now.R).angle());
+    const Eigen::Vector3d p = tool(m, arm.setpoint()).p;
+    r.tool_speed = std::max(r.tool_speed, (p - last).norm() / arm.controller.period());
+    last = p;
+    const Status& s = arm.controller.status();
+    const VectorJ q = arm.truth(), qd = arm.truth_velocity();
+    for (int j = 0; j < m.nq; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const kin::JointLimits& l = m.joints[k].limits;
+      r.velocity_share = std::max(r.velocity_share, std::abs(s.joints[k].setpoint_velocity) / l.velocity);
+      r.acceleration_share =
+          std::max(r.acceleration_share, std::abs(s.joints[k].setpoint_acceleration) / l.acceleration);
+      r.true_velocity_share = std::max(r.true_velocity_share, std::abs(qd[j]) / l.velocity);
+      r.margin = std::min({r.margin, q[j] - l.position_min, l.position_max - q[j]});
+    }
+  };
+  for (int k = 0; k < cycles; k += 10) {
+    const CommandAck a = arm.send(c);
+    if (k == 0) {
+      EXPECT_TRUE(a.accepted()) << describe(a, arm.controller.info());
+    }
+    if (!a.accepted()) break;  // braked (a joint's range, the IK): renewals are refused
+    last = tool(m, arm.setpoint()).p;
+    for (int i = 0; i < 9; ++i) {
+      arm.cycle();
+      sample();
+    }
+  }
+  r.back_at_rest = arm.run_until(
+      [&] {
+        sample();
+        return arm.controller.state() == ControllerState::kActive &&
+               arm.controller.status().motion == MotionState::kIdle;
+      },
+      2000);
+  for (int k = 0; k < 100; ++k) {
+    arm.cycle();
+    sample();
+  }
+  r.end = tool(m, arm.truth()).p;
+  return r;
+}
+
+Command twist(const Arm& arm, std::array<double, 6> w,
+              CartesianFrame frame = CartesianFrame::kBase) {
+  Command c = arm.kind(CommandKind::kJogCartesian);
+  c.cartesian.twist = w;
+  c.cartesian.frame = frame;
+  return c;
+}
+
+// jog --cartesian: the tool point runs on its line at the twist, its orientation kept, every
+// joint within its limits; let go, it stops on the line (the deadman).
+TEST(ControllerCartesian, CartesianJogRunsTheToolOnItsLineAndStopsOnItWhenLetGo) {
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const JogRun r = jog(arm, twist(arm, {0.08, -0.05, 0.03, 0, 0, 0}), 500,
+                       {0.08, -0.05, 0.03});
+  const double v = Eigen::Vector3d(0.08, -0.05, 0.03).norm();
+  std::printf("[figure] puma560 Cartesian jog at %.4f m/s for 2 s: %.1f mm travelled, %.4f mm "
+              "off the line, turned %.2e rad (true); tool at most %.4f m/s; joints at most "
+              "%.1f %% of velocity, %.1f %% of acceleration\n",
+              v, (r.end - r.start).norm() * 1e3, r.off_line * 1e3, r.turned, r.tool_speed,
+              r.velocity_share * 100, r.acceleration_share * 100);
+  EXPECT_TRUE(r.back_at_rest);
+  EXPECT_NEAR(r.tool_speed, v, 0.01 * v);
+  EXPECT_GT((r.end - r.start).norm(), 1.5 * v) << "2 s at the twist, less the ramps";
+  EXPECT_LT(r.off_line, 1e-4);
+  EXPECT_LT(r.turned, 5e-4);
+  EXPECT_LE(r.velocity_share, 1.0);
+  EXPECT_LE(r.acceleration_share, 1.0);
+}
+
+// --frame tool: the twist turns with the tool; a pure rotation about the tool's z keeps the
+// tool point where it is.
+TEST(ControllerCartesian, ToolFrameJogFollowsTheToolsAxes) {
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Matrix3d R0 = tool(m, arm.truth()).R;
+  const JogRun along = jog(arm, twist(arm, {0, 0, 0.05, 0, 0, 0}, CartesianFrame::kTool), 250,
+                           R0.col(2));
+  const Eigen::Vector3d moved = along.end - along.start;
+  std::printf("[figure] puma560 tool-frame jog along z_tool: %.1f mm, %.4f mm off z_tool\n",
+              moved.norm() * 1e3, along.off_line * 1e3);
+  EXPECT_GT(moved.dot(R0.col(2)), 0.03);
+  EXPECT_LT(along.off_line, 1e-4);
+  const JogRun spin = jog(arm, twist(arm, {0, 0, 0, 0, 0, 0.5}, CartesianFrame::kTool), 250, {});
+  std::printf("[figure] puma560 tool-frame jog about z_tool: turned %.3f rad, the point moved "
+              "%.4f mm\n",
+              spin.turned, (spin.end - spin.start).norm() * 1e3);
+  EXPECT_GT(spin.turned, 0.3);
+  EXPECT_LT((spin.end - spin.start).norm(), 1e-4);
+}
+
+// Towards the end of joint 1's range (its true angle): the jog brakes joint by joint in time,
+// and the arm is back at rest, active, inside every range.
+TEST(ControllerCartesian, CartesianJogBrakesBeforeAJointsRangeEnds) {
+  Arm arm("puma560");
+  enable_at(arm, joints({2.6, -0.5, 0.6, 0.0, 0.7, 0.0}));  // j1's range ends at 2.79 rad
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Vector3d p = tool(m, arm.truth()).p;
+  // The tool point around joint 1's axis, towards +q1.
+  const Eigen::Vector3d around = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(p.x(), p.y(), 0));
+  const Eigen::Vector3d w = 0.4 * around.normalized();
+  const JogRun r = jog(arm, twist(arm, {w.x(), w.y(), w.z(), 0, 0, 0}), 1000, {});
+  std::printf("[figure] puma560 Cartesian jog into j1's range end at 0.4 m/s: at rest %.2f mrad "
+              "inside it (true), joints at most %.1f %% of velocity\n",
+              r.margin * 1e3, r.true_velocity_share * 100);
+  EXPECT_TRUE(r.back_at_rest);
+  EXPECT_GT(r.margin, 0.0);
+  EXPECT_LT(arm.truth()[0], m.joints[0].limits.position_max);
+  EXPECT_GT(arm.truth()[0], 2.7) << "it did go towards the end";
+  EXPECT_LT(r.true_velocity_share, 1.05);
+}
+
+// Past a wrist singularity's neighbourhood: the joints bound the speed (the twist is scaled
+// down), no joint passes its limits, and the jog either goes on slowly or brakes.
+TEST(ControllerCartesian, CartesianJogNearAWristSingularitySlowsWithinTheJointsLimits) {
+  Arm arm("puma560");
+  const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
+  enable_at(arm, q0);
+  const kin::Model& m = arm.controller.config().robot;
+  VectorJ q1 = q0;
+  q1[2] += 0.3;
+  const Eigen::Vector3d d = (tool(m, q1).p - tool(m, q0).p).normalized() * 0.4;
+  const JogRun r = jog(arm, twist(arm, {d.x(), d.y(), d.z(), 0, 0, 0}), 500, d);
+  std::printf("[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
+              "most %.3f m/s, joints at most %.1f %% of velocity (true %.1f %%), %.1f %% of "
+              "acceleration\n",
+              r.tool_speed, r.velocity_share * 100, r.true_velocity_share * 100,
+              r.acceleration_share * 100);
+  EXPECT_TRUE(r.back_at_rest);
+  EXPECT_LT(r.tool_speed, 0.4) << "the wrist joints bound it";
+  EXPECT_LE(r.velocity_share, 1.0);
+  EXPECT_LE(r.acceleration_share, 1.0 + 1e-9);
+  EXPECT_LT(r.true_velocity_share, 1.05);
+}
+
+TEST(ControllerCartesian, CartesianJogsThatCannotBeDoneAreRefused) {
+  using control::cartesian::Result;
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  expect_refused_and_still(arm, twist(arm, {0.6, 0, 0, 0, 0, 0}), Result::kToolLimit,
+                           "the command's jog speed 0.6 m/s is above the tool's limit 0.5 m/s "
+                           "(tool.limits.speed in the robot file)");
+  Arm welder("arcwelder5");
+  ASSERT_TRUE(welder.boot());
+  ASSERT_TRUE(welder.enable());
+  for (int k = 0; k < 250; ++k) welder.cycle();  // the true arm settles
+  expect_refused_and_still(welder, twist(welder, {0, 0, 0, 0, 0, 0.2}), Result::kPositionOnly,
+                           "this arm moves the tool point only");
+  // A joint move while the tool jogs: wrong_state; the jog goes on.
+  ASSERT_TRUE(arm.send(twist(arm, {0.02, 0, 0, 0, 0, 0})).accepted());
+  EXPECT_EQ(arm.send(arm.move_to(kPumaStart)).code, AckCode::kWrongState);
+  EXPECT_EQ(arm.controller.status().motion, MotionState::kJogging);
+}
+
 // Every cycle of a Cartesian move allocates nothing: the one that plans it (sampling, IK,
 // the profile), the ones following it, and a stop braking it on the path; then an arc.
 TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
@@ -391,6 +575,25 @@ TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
     finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == 903);
   EXPECT_TRUE(accepted);
   EXPECT_TRUE(finished);
+  // A Cartesian jog: its start, renewals, a new twist (tool frame), and the deadman's stop.
+  cycles(100);
+  Command jog = twist(arm, {0.05, 0.02, 0, 0, 0, 0});
+  for (int k = 0; k < 10; ++k) {
+    jog.id = 910 + static_cast<std::uint64_t>(k);
+    if (k == 5) {
+      jog.cartesian.twist = {0, 0, 0.03, 0, 0.2, 0};
+      jog.cartesian.frame = CartesianFrame::kTool;
+    }
+    ASSERT_FALSE(arm.controller.submit(jog).has_value());
+    cycles(20);
+  }
+  cycles(300);
+  EXPECT_EQ(allocations, 0u);
+  bool jogged = true;
+  for (const CommandAck& k : arm.acks)
+    if (k.id >= 910 && k.id < 920) jogged = jogged && k.accepted();
+  EXPECT_TRUE(jogged);
+  EXPECT_EQ(arm.controller.status().motion, MotionState::kIdle);
 }
 
 // The book's semicircle on the arc welder (ch. 4 §5.7): centre (1.05, 0, 0.6), R = 0.3, from

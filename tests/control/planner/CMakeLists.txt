@@ -4,3 +4,4 @@ jointd_test(test_planner_calculator trajectory_calculator_test.cpp LIBS jointd_p
 jointd_test(test_planner_online planner_test.cpp LIBS jointd_planner)
 jointd_test(test_planner_four_ramp four_ramp_family_test.cpp LIBS jointd_planner)
 jointd_test(test_planner_path_stop path_stop_test.cpp LIBS jointd_planner)
+jointd_test(test_planner_stop_distance stop_distance_test.cpp LIBS jointd_planner)
