@@ -39,7 +39,8 @@ endif()
 
 # jointctl jog (tools/motion_commands.cpp) as a program against jointd on its in-process rig.
 jointd_test(test_motion_commands motion_commands_test.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands
+  jointd_robot_config)
 add_dependencies(test_motion_commands jointd jointctl)
 target_compile_definitions(test_motion_commands PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")

@@ -224,9 +224,21 @@ TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
   run(tools::run_move_circular, {"--via", "0.5,0.1,0.2", "--xyz", "0.4,0.2,0.2", "--trapezoid"});
   run(tools::run_move_circular,
       {"--centre", "0.4,0,0.2", "--angle", "1.5", "--axis", "0,0,-1", "--follow-path"});
+  run(tools::run_move_linear, {"--xyz", "0,0,0.05", "--frame", "tool"});
+  run(tools::run_jog, {"--cartesian", "0.1,-0.05,0,0,0,0.3", "--frame", "tool", "--duration",
+                       "0.1", "--speed-scale", "0.5"});
   const std::vector<daemon::Command> got = port.submitted();
-  ASSERT_EQ(got.size(), 3u);
+  ASSERT_GE(got.size(), 6u);  // the jog's renewals, as many as 0.1 s held, then its stop
   using K = daemon::CommandKind;
+  EXPECT_EQ(got[3].kind, K::kMoveLinear);
+  EXPECT_EQ(got[3].cartesian.frame, daemon::CartesianFrame::kTool);
+  EXPECT_EQ(got[0].cartesian.frame, daemon::CartesianFrame::kBase);
+  EXPECT_EQ(got[4].kind, K::kJogCartesian);
+  EXPECT_EQ(got[4].cartesian.twist, (std::array<double, 6>{0.1, -0.05, 0, 0, 0, 0.3}));
+  EXPECT_EQ(got[4].cartesian.frame, daemon::CartesianFrame::kTool);
+  EXPECT_EQ(got[4].speed_scale, 0.5);
+  EXPECT_EQ(got.back().kind, K::kStop);
+  for (std::size_t k = 4; k + 1 < got.size(); ++k) EXPECT_EQ(got[k].cartesian, got[4].cartesian);
   EXPECT_EQ(got[0].kind, K::kMoveLinear);
   EXPECT_EQ(got[0].cartesian.xyz, (std::array<double, 3>{0.4, -0.1, 0.25}));
   EXPECT_TRUE(got[0].cartesian.has_rpy);
@@ -256,6 +268,15 @@ TEST(JointctlDds, CartesianUsageErrorsNameTheOption) {
             "--centre needs --angle A (radians about --axis)");
   EXPECT_EQ(usage(tools::run_move_circular, {"--via", "0.4,0.1,0"}),
             "--via needs the arc's end point --xyz X,Y,Z");
+  EXPECT_EQ(usage(tools::run_move_linear, {"--xyz", "0.4,0.1,0", "--frame", "world"}),
+            "--frame: expected base or tool, found 'world'");
+  EXPECT_EQ(usage(tools::run_jog, {"--cartesian", "0.1,0"}),
+            "--cartesian: expected vx,vy,vz (m/s) or vx,vy,vz,wx,wy,wz (m/s, rad/s), found '0.1,0'");
+  EXPECT_EQ(usage(tools::run_jog, {"--cartesian", "0.1,0,0", "--velocities", "1,2,3"}),
+            "give either --velocities v1,v2,... (joints) or --cartesian vx,vy,vz[,wx,wy,wz] (the "
+            "tool)");
+  EXPECT_EQ(usage(tools::run_jog, {"--velocities", "1,2,3", "--frame", "tool"}),
+            "--frame goes with --cartesian");
 }
 
 // events --follow keeps printing: a move's finish shows up while it runs.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "config/robot_loader.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/support/loop_priority.hpp"
 #include "tests/support/child_process.hpp"
@@ -128,6 +130,41 @@ TEST_F(JogFixture, JogRunsWhileRenewedAndCtrlCStopsTheArm) {
   EXPECT_TRUE(stop["accepted"].get<bool>()) << out[0];
   EXPECT_NE(stop["id"].get<double>(), parse(*first)["id"].get<double>());
   EXPECT_TRUE(status_where(at_rest, 10)) << "the arm did not come to rest";
+}
+
+// jog --cartesian: the tool point moves along the twist (forward kinematics of the joint
+// positions jointd reports before and after), then --duration's stop brings the arm to rest.
+TEST_F(JogFixture, CartesianJogMovesTheToolAlongItsTwist) {
+  enable();
+  Subprocess move = jointctl({"move", "--positions", "0.2,-0.5,0.6,0.1,0.7,0.2", "--wait"});
+  const auto moved = move.finish("", std::chrono::seconds(60));
+  ASSERT_EQ(moved.exit_code, 0) << moved.out << moved.err;
+  const kin::Model m =
+      config::load_robot_model(std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml");
+  kin::Data data(m);
+  const auto tool_point = [&](const jointd_msgs::Status& s) {
+    VectorJ q(m.nq);
+    for (int j = 0; j < m.nq; ++j) q[j] = s.joints()[static_cast<std::size_t>(j)].position();
+    return kin::tool_pose(m, data, q).p;
+  };
+  const std::optional<jointd_msgs::Status> before = status_where(at_rest, 20);
+  ASSERT_TRUE(before);
+  Subprocess jog = jointctl({"jog", "--cartesian", "0.05,0,-0.02", "--duration", "1"});
+  const auto r = jog.finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 2u) << r.out;  // the jog's ack and the stop's
+  EXPECT_TRUE(parse(out[0])["accepted"].get<bool>()) << out[0];
+  const std::optional<jointd_msgs::Status> after = status_where(at_rest, 20);
+  ASSERT_TRUE(after) << "the arm did not come to rest";
+  const Eigen::Vector3d d = tool_point(*after) - tool_point(*before);
+  const Eigen::Vector3d want = Eigen::Vector3d(0.05, 0, -0.02).normalized();
+  std::printf("[figure] jointctl jog --cartesian 0.05,0,-0.02 for 1 s: moved %.1f mm, %.2f deg "
+              "off the twist's direction\n",
+              d.norm() * 1e3, std::acos(std::min(1.0, d.normalized().dot(want))) * 180 / M_PI);
+  EXPECT_GT(d.norm(), 0.03);  // 1 s at 0.054 m/s, less the ramps and the renewal's edges
+  EXPECT_LT(d.norm(), 0.07);
+  EXPECT_GT(d.normalized().dot(want), std::cos(1.0 * M_PI / 180));
 }
 
 TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {

@@ -154,6 +154,30 @@ TEST(DdsConvert, MalformedCommandsAreRefusedWithAReason) {
   expect_refused(many, "17 waypoints: at most 16");
 }
 
+TEST(DdsConvert, CartesianJogRoundTripsAndABadFrameOrTwistIsRefused) {
+  const daemon::ControllerInfo info = three_joint_info();
+  daemon::Command c;
+  c.id = 12;
+  c.kind = CommandKind::kJogCartesian;
+  c.speed_scale = 0.5;
+  c.cartesian.twist = {0.1, -0.2, 0.03, 0.0, 0.4, -0.5};
+  c.cartesian.frame = daemon::CartesianFrame::kTool;
+  const DecodedCommand d = from_msg(to_msg(c), info);
+  ASSERT_TRUE(d.command) << d.reason;
+  EXPECT_EQ(d.command->kind, CommandKind::kJogCartesian);
+  EXPECT_EQ(d.command->cartesian, c.cartesian);
+  EXPECT_EQ(d.command->speed_scale, 0.5);
+  jointd_msgs::Command frame = to_msg(c);
+  frame.cartesian().frame(2);
+  expect_refused(frame, "unknown Cartesian frame 2 (known: 0 base, 1 tool)");
+  jointd_msgs::Command twist = to_msg(c);
+  twist.cartesian().twist()[4] = std::numeric_limits<double>::infinity();
+  expect_refused(twist, "Cartesian target: twist has a value that is not a finite number (inf)");
+  jointd_msgs::Command joints = to_msg(c);
+  joints.velocities({1, 2, 3});
+  expect_refused(joints, "jog_cartesian takes no joint values");
+}
+
 TEST(DdsConvert, PlainCommandsNeedNoJoints) {
   for (CommandKind k : {CommandKind::kEnable, CommandKind::kDisable, CommandKind::kStop,
                         CommandKind::kQuickStop, CommandKind::kResetFault}) {
