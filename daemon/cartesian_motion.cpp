@@ -1,8 +1,10 @@
 #include "daemon/cartesian_motion.hpp"
 
+#include <algorithm>
+
+#include "control/planner/stop_distance.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "control/planner/stop_distance.hpp"
 #include "kinematics/joint_limits.hpp"
 
 namespace jointd::daemon {
@@ -95,8 +97,8 @@ CartesianMotion::CartesianMotion(const kin::Model& model)
       follow_(model),
       jog_scratch_(model) {}
 
-cart::Refusal CartesianMotion::start(const Command& c, const VectorJ& q, double scale) {
-  const Pose start = kin::tool_pose(model_, plan_.data, q);
+cart::Refusal CartesianMotion::plan(const Command& c, const Pose& start, const VectorJ& q,
+                                    double scale, cart::PlannedPath& out) {
   cart::Segment segment;
   cart::Refusal refused;
   refused.result = cartesian_segment(model_, c, start, segment);
@@ -107,12 +109,92 @@ cart::Refusal CartesianMotion::start(const Command& c, const VectorJ& q, double 
     refused.position = start.p;
     return refused;
   }
-  refused = cart::plan_path(model_, ik_, segment, q, joints, limits, plan_, path_);
+  limit_joints_ = joints;
+  return cart::plan_path(model_, ik_, segment, q, joints, limits, plan_, out);
+}
+
+cart::Refusal CartesianMotion::start(const Command& c, const VectorJ& q, double scale) {
+  const Pose start = kin::tool_pose(model_, plan_.data, q);
+  cur_ = 0;
+  const cart::Refusal refused = plan(c, start, q, scale, paths_[0]);
   if (!refused.ok()) return refused;
-  cart::start_follow(path_, state_);
+  cart::start_follow(paths_[0], states_[0]);
   active_ = true;
-  jogging_ = false;
+  jogging_ = has_next_ = next_started_ = false;
+  current_id_ = c.id;
+  blend_radius_ = c.cartesian.blend_radius;
   return refused;
+}
+
+bool CartesianMotion::can_queue() const {
+  return active_ && !jogging_ && !has_next_ && !states_[cur_].stopping;
+}
+
+cart::Refusal CartesianMotion::queue(const Command& c, double scale) {
+  const cart::PlannedPath& a = paths_[cur_];
+  cart::PlannedPath& b = paths_[1 - cur_];
+  const cart::JointRateLimits running = limit_joints_;
+  const cart::Refusal refused = plan(c, a.segment.end, a.q_end, scale, b);
+  if (!refused.ok()) {
+    limit_joints_ = running;
+    return refused;
+  }
+  // The zone: at most half of either segment, halved until the joints keep their limits
+  // through the overlap; none if the running move is already past it.
+  double r = std::min({blend_radius_, 0.5 * a.segment.length, 0.5 * b.segment.length});
+  blend_at_ = a.duration;
+  blend_used_ = 0.0;
+  for (int k = 0; k < 4 && r > 0.0; ++k, r *= 0.5) {
+    const double t = cart::time_to_go(a, r);
+    if (t <= states_[cur_].time) break;
+    if (blend_within_limits(a, b, t)) {
+      blend_at_ = t;
+      blend_used_ = r;
+      break;
+    }
+  }
+  limit_joints_ = running;
+  has_next_ = true;
+  next_started_ = false;
+  next_id_ = c.id;
+  next_blend_radius_ = c.cartesian.blend_radius;
+  return refused;
+}
+
+bool CartesianMotion::blend_within_limits(const cart::PlannedPath& a, const cart::PlannedPath& b,
+                                          double t) {
+  constexpr int kSamples = 24;
+  VectorJ q = a.q_end;
+  cart::PathMotion ma, mb, m;
+  control::planner::JointArray s{}, sd{}, sdd{}, jerk{};
+  const auto at = [&](const cart::PlannedPath& path, double time, cart::PathMotion& pm) {
+    path.trajectory.at_time(std::min(time, path.duration), s, sd, sdd, jerk);
+    if (time >= path.duration) sd[0] = sdd[0] = 0.0;
+    cart::path_motion(path.segment, s[0], sd[0], sdd[0], follow_.point, pm);
+  };
+  const double overlap = a.duration - t;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double dt = overlap * i / kSamples;
+    at(a, t + dt, ma);
+    at(b, dt, mb);
+    cart::compose(ma, mb, b.segment.start, m);
+    if (cart::solve_near(model_, plan_.data, ik_, a.branch, m.pose, q, plan_.ik).result !=
+        cart::Result::kOk)
+      return false;
+    cart::joint_rates(model_, plan_.data, q, m.xd, m.xdd, ik_.position_only, plan_.rates);
+    for (int j = 0; j < model_.nq; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      if (std::abs(plan_.rates.d1[j]) > limit_joints_.velocity[k] ||
+          std::abs(plan_.rates.d2[j]) > limit_joints_.acceleration[k])
+        return false;
+    }
+  }
+  return true;
+}
+
+void CartesianMotion::stop() {
+  states_[0].stopping = states_[1].stopping = jog_state_.stopping = true;
+  if (has_next_ && !next_started_) has_next_ = false;  // the next move never starts
 }
 
 bool CartesianMotion::same_jog(const Command& c, double scale) const {
@@ -149,6 +231,7 @@ cart::Refusal CartesianMotion::jog(const Command& c, const VectorJ& q, double sc
       return refused;
     }
   if (!jogging()) {
+    has_next_ = next_started_ = false;
     cart::start_twist_jog(model_, ik_, q, jog_scratch_, jog_state_);
     jog_time_ = 0.0;
   }
@@ -165,7 +248,10 @@ cart::Refusal CartesianMotion::jog(const Command& c, const VectorJ& q, double sc
 }
 
 cart::FollowResult CartesianMotion::step(double dt, cart::FollowOutput& out) {
-  if (!jogging_) return cart::follow_step(model_, ik_, path_, dt, state_, follow_, out);
+  if (!jogging_) {
+    if (has_next_) return step_blended(dt, out);
+    return cart::follow_step(model_, ik_, paths_[cur_], dt, states_[cur_], follow_, out);
+  }
   jog_time_ += dt;
   const cart::JogStep r =
       cart::twist_jog_step(model_, ik_, jog_tool_, jog_joints_, dt, jog_state_, jog_scratch_,
@@ -189,6 +275,50 @@ cart::FollowResult CartesianMotion::step(double dt, cart::FollowOutput& out) {
     out.ik.result = cart::Result::kJointLimit;
     out.ik.joint = kin::first_joint_outside_limits(model_, ahead);
     return cart::FollowResult::kBrakeJoints;
+  }
+  return cart::FollowResult::kMoving;
+}
+
+cart::FollowResult CartesianMotion::step_blended(double dt, cart::FollowOutput& out) {
+  const cart::PlannedPath& a = paths_[cur_];
+  const cart::PlannedPath& b = paths_[1 - cur_];
+  cart::FollowState& sa = states_[cur_];
+  cart::FollowState& sb = states_[1 - cur_];
+  if (!next_started_ && sa.time + dt >= blend_at_ - 1e-9) {
+    cart::start_follow(b, sb);
+    sb.stopping = sa.stopping;
+    next_started_ = true;
+  }
+  if (!next_started_) return cart::follow_step(model_, ik_, a, dt, sa, follow_, out);
+  cart::FollowOutput ob;
+  const cart::FollowResult ra = cart::advance_path(a, dt, sa, out);
+  const cart::FollowResult rb = cart::advance_path(b, dt, sb, ob);
+  cart::PathMotion ma, mb, m;
+  cart::path_motion(a.segment, out.s, out.sd, out.sdd, follow_.point, ma);
+  cart::path_motion(b.segment, ob.s, ob.sd, ob.sdd, follow_.point, mb);
+  cart::compose(ma, mb, b.segment.start, m);
+  out.pose = m.pose;
+  out.q = sa.q;
+  out.ik = cart::solve_near(model_, follow_.data, ik_, a.branch, m.pose, out.q, follow_.ik);
+  if (out.ik.result != cart::Result::kOk) return cart::FollowResult::kFailed;
+  // With x1 = ẋ and x2 = ẍ the rates are q̇ and q̈ themselves (ṡ = 1).
+  cart::joint_rates(model_, follow_.data, out.q, m.xd, m.xdd, ik_.position_only, follow_.rates);
+  out.qd = follow_.rates.d1;
+  out.qdd = follow_.rates.d2;
+  sa.q = sb.q = out.q;
+  if (ra == cart::FollowResult::kMoving) return cart::FollowResult::kMoving;
+  if (ra == cart::FollowResult::kStopped && rb == cart::FollowResult::kStopped) {
+    has_next_ = false;
+    return cart::FollowResult::kStopped;
+  }
+  if (ra == cart::FollowResult::kFinished) {
+    // A is at its end: the sum is B alone from here, and B becomes the running move.
+    finished_id_ = current_id_;
+    cur_ = 1 - cur_;
+    has_next_ = next_started_ = false;
+    current_id_ = next_id_;
+    blend_radius_ = next_blend_radius_;
+    if (rb != cart::FollowResult::kMoving) return rb;
   }
   return cart::FollowResult::kMoving;
 }

@@ -6,6 +6,7 @@
 // Planning and following allocate nothing (all scratch is built here, once).
 #pragma once
 
+#include "control/cartesian/blend.hpp"
 #include "control/cartesian/path_follower.hpp"
 #include "control/cartesian/twist_jog.hpp"
 #include "daemon/api/command.hpp"
@@ -26,6 +27,19 @@ class CartesianMotion {
   // (the command's speed_scale × the operator's override); on kOk the move is active and
   // step() follows it.
   control::cartesian::Refusal start(const Command& c, const VectorJ& q, double scale);
+  // The next move while one runs (one at a time): planned from the running one's end, and
+  // blended into it through the running move's blend_radius (halved until the joints keep
+  // their limits through the blend, or none) — otherwise started from that end at once.
+  control::cartesian::Refusal queue(const Command& c, double scale);
+  bool can_queue() const;
+  // The id of a move that ended in the last step() while the next one took over (0: none).
+  std::uint64_t take_finished() {
+    const std::uint64_t id = finished_id_;
+    finished_id_ = 0;
+    return id;
+  }
+  std::uint64_t current_id() const { return current_id_; }
+  double blend_used() const { return blend_used_; }  // the queued move's zone, as taken (m)
   // A jog_cartesian command: from joints q at rest, or a new twist for the running jog.
   control::cartesian::Refusal jog(const Command& c, const VectorJ& q, double scale);
   bool active() const { return active_; }
@@ -34,13 +48,13 @@ class CartesianMotion {
   bool same_jog(const Command& c, double scale) const;
   void clear() { active_ = false; }
   // From now on, brake the path parameter to rest on the path (a jog: its twist to zero).
-  void stop() { state_.stopping = jog_state_.stopping = true; }
+  void stop();
   // One cycle. A jog's kFailed: the IK lost the reference (out.ik), or a joint must brake
   // before its range ends (out.ik.result kOk): brake the joints where they are.
   control::cartesian::FollowResult step(double dt, control::cartesian::FollowOutput& out);
 
-  const control::cartesian::PlannedPath& path() const { return path_; }
-  double time() const { return jogging_ ? jog_time_ : state_.time; }
+  const control::cartesian::PlannedPath& path() const { return paths_[cur_]; }
+  double time() const { return jogging_ ? jog_time_ : states_[cur_].time; }
   // The jog's share of its twist the joints allowed in the last cycle, and the joint bounding it.
   const control::cartesian::JogOutput& jog_output() const { return jog_out_; }
 
@@ -49,8 +63,25 @@ class CartesianMotion {
   control::cartesian::ArmIk ik_;
   control::cartesian::PlanScratch plan_;
   control::cartesian::FollowScratch follow_;
-  control::cartesian::PlannedPath path_;
-  control::cartesian::FollowState state_;
+  // Plans c from the tool pose `start` at joints q into `out`.
+  control::cartesian::Refusal plan(const Command& c, const Pose& start, const VectorJ& q,
+                                   double scale, control::cartesian::PlannedPath& out);
+  // Whether the blend starting at A's time t keeps every joint within its limits (sampled).
+  bool blend_within_limits(const control::cartesian::PlannedPath& a,
+                           const control::cartesian::PlannedPath& b, double t);
+  control::cartesian::FollowResult step_blended(double dt, control::cartesian::FollowOutput& out);
+
+  // Two slots: the running move (cur_) and the next one.
+  control::cartesian::PlannedPath paths_[2];
+  control::cartesian::FollowState states_[2];
+  int cur_ = 0;
+  bool has_next_ = false, next_started_ = false;
+  double blend_at_ = 0.0;       // on the running move's clock: when the next one starts
+  double blend_radius_ = 0.0;   // the running move's zone (its command's blend_radius)
+  double next_blend_radius_ = 0.0;
+  double blend_used_ = 0.0;     // the zone the queued move blends through
+  std::uint64_t current_id_ = 0, next_id_ = 0, finished_id_ = 0;
+  control::cartesian::JointRateLimits limit_joints_;  // the running move's, for the blend check
   control::cartesian::JogScratch jog_scratch_;
   control::cartesian::TwistJogState jog_state_;
   control::cartesian::JogOutput jog_out_;

@@ -632,7 +632,7 @@ void Controller::step_setpoint(std::int64_t now_ns) {
     input_.current_acceleration[k] = 0.0;
   }
   if (now_ns < step_end_ns_) return;
-  motion_finished(now_ns);
+  motion_finished(now_ns, motion_command_);
   if (step_velocity_ != 0.0) {
     // The held velocity ends in a jerk-limited stop (the planner again).
     start_path_stop(false);
@@ -720,7 +720,7 @@ void Controller::home_next(std::int64_t now_ns) {
          homed_[static_cast<std::size_t>(config_.homing_order[homing_step_])])
     ++homing_step_;
   if (homing_step_ >= config_.homing_order.size()) {
-    motion_finished(now_ns);  // every joint referenced
+    motion_finished(now_ns, motion_command_);  // every joint referenced
     return;
   }
   motion_ = MotionState::kHoming;
@@ -728,11 +728,11 @@ void Controller::home_next(std::int64_t now_ns) {
   homing_deadline_ns_ = now_ns + seconds_to_ns(config_.homing_timeout);
 }
 
-void Controller::motion_finished(std::int64_t now_ns) {
+void Controller::motion_finished(std::int64_t now_ns, std::uint64_t id) {
   Event e;
   e.stamp_ns = now_ns;
   e.kind = EventKind::kMotionFinished;
-  e.command_id = motion_command_;
+  e.command_id = id;
   emit(e);
 }
 
@@ -1140,7 +1140,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
       stopped_on_path(now_ns);  // the velocity stop at rest: the same hold
     } else if (motion_ == MotionState::kMoving) {
       motion_ = MotionState::kIdle;
-      motion_finished(now_ns);
+      motion_finished(now_ns, motion_command_);
     }
   }
 }

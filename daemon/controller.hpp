@@ -136,7 +136,7 @@ class Controller final : public ControllerPort {
   // Homing (CiA 402 homing mode), one drive after another in config_.homing_order.
   void start_homing(std::int64_t now_ns);
   void home_next(std::int64_t now_ns);  // the next unhomed drive in order, or finished
-  void motion_finished(std::int64_t now_ns);  // the kMotionFinished event of motion_command_
+  void motion_finished(std::int64_t now_ns, std::uint64_t id);  // its kMotionFinished event
   void step_homing(std::int64_t now_ns);
   void set_homed(int motor, bool homed);
   int first_unhomed() const;  // −1: every joint referenced

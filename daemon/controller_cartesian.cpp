@@ -15,7 +15,9 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
   const bool jog = c.kind == CommandKind::kJogCartesian;
   // A Cartesian jog takes a new twist while it runs; everything else starts from rest.
   const bool retarget = jog && motion_ == MotionState::kJogging && cartesian_->jogging();
-  if (state_ != ControllerState::kActive || (motion_ != MotionState::kIdle && !retarget))
+  // A move while a move runs is the next one (one at a time), from the running one's end.
+  const bool next = !jog && motion_ == MotionState::kMoving && cartesian_->can_queue();
+  if (state_ != ControllerState::kActive || (motion_ != MotionState::kIdle && !retarget && !next))
     return ack(c, AckCode::kWrongState);
   if (const int m = first_unhomed(); m >= 0) return ack(c, AckCode::kNotHomed, m);
   // The operator's override scales every motion's own fraction.
@@ -26,8 +28,9 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
     motion_command_ = c.id;
     return ack(c, AckCode::kAccepted);
   }
-  const cart::Refusal r =
-      jog ? cartesian_->jog(c, setpoint_.position, scale) : cartesian_->start(c, setpoint_.position, scale);
+  const cart::Refusal r = jog    ? cartesian_->jog(c, setpoint_.position, scale)
+                          : next ? cartesian_->queue(c, scale)
+                                 : cartesian_->start(c, setpoint_.position, scale);
   if (!r.ok()) {
     const int n = config_.robot.nq;
     std::array<const char*, kMaxJoints> names{};
@@ -40,6 +43,8 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
     return ack(c, AckCode::kCartesianRefused, tool ? -1 : r.joint, tool ? r.value : r.point,
                static_cast<std::uint8_t>(r.result), text.data());
   }
+  // The blend taken (m) in the ack's value: the running move's zone, shrunk to fit or 0.
+  if (next) return ack(c, AckCode::kAccepted, -1, cartesian_->blend_used());
   planner_.reset();
   motion_ = jog ? MotionState::kJogging : MotionState::kMoving;
   motion_command_ = c.id;
@@ -64,6 +69,11 @@ void Controller::step_cartesian(std::int64_t now_ns) {
   if (path_stopping_) cartesian_->stop();
   cart::FollowOutput o;
   const cart::FollowResult r = cartesian_->step(config_.period, o);
+  if (const std::uint64_t ended = cartesian_->take_finished()) {
+    // A move blended into (or followed by) the next one: its end, then the next one's motion.
+    motion_finished(now_ns, ended);
+    motion_command_ = cartesian_->current_id();
+  }
   if (r == cart::FollowResult::kBrakeJoints) {
     // A jog at a joint's range (or where the IK lost its pose): each joint brakes from where
     // the jog has it, at its own limits, as a joint jog does.
@@ -106,7 +116,7 @@ void Controller::step_cartesian(std::int64_t now_ns) {
   input_.current_velocity.fill(0.0);
   input_.current_acceleration.fill(0.0);
   motion_ = MotionState::kIdle;
-  motion_finished(now_ns);
+  motion_finished(now_ns, motion_command_);
 }
 
 void Controller::brake_joints_from(const cart::FollowOutput& o, double scale,

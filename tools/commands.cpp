@@ -123,14 +123,16 @@ constexpr Command kCommands[] = {
     {"move-linear", "move the tool point on a straight line to a pose (docs/cartesian.md)",
      run_move_linear,
      "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--frame base|tool] [--speed-scale S] [--speed V]\n"
-     "                            [--acceleration A] [--jerk J] [--trapezoid] [--wait]\n"
-     "                            [--dds-domain N] [--timeout S]\n"
+     "                            [--acceleration A] [--jerk J] [--trapezoid] [--blend R]\n"
+     "                            [--wait] [--dds-domain N] [--timeout S]\n"
      "  metres and radians in the base frame; rpy as in ROS / URDF (R = Rz(Y) Ry(P) Rx(R)),\n"
      "  the orientation at the start kept when --rpy is left out, slerped otherwise. --frame\n"
      "  tool: X,Y,Z and R,P,Y in the tool's frame at the start instead. --speed (m/s),\n"
      "  --acceleration, --jerk: at most the robot file's tool: limits: (their default); every joint's own\n"
      "  limits hold along the whole path too. Refused before motion, with the point and why:\n"
-     "  out of reach, a singularity, a joint limit, a branch change. Output and exit as move.\n"},
+     "  out of reach, a singularity, a joint limit, a branch change. Sent while a move runs,\n"
+     "  it starts from that one's end; with that one's --blend R (m) it is blended in R before\n"
+     "  its end without stopping (the ack's value: the zone taken). Output and exit as move.\n"},
     {"move-circular", "move the tool point on an arc (through a via point, or about a centre)",
      run_move_circular,
      "usage: jointctl move-circular (--via X,Y,Z --xyz X,Y,Z | --centre X,Y,Z --angle A\n"

@@ -358,6 +358,7 @@ void read_cartesian_options(cli::Args& args, daemon::Command& c) {
   t.max_acceleration = args.number_option("--acceleration", 0.0);
   t.max_jerk = args.number_option("--jerk", 0.0);
   t.trapezoid = args.flag("--trapezoid");
+  t.blend_radius = args.number_option("--blend", 0.0);
 }
 
 }  // namespace

@@ -11,9 +11,8 @@ void start_follow(const PlannedPath& path, FollowState& state) {
   state.stop = {};
 }
 
-FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const PlannedPath& path,
-                         double dt, FollowState& state, FollowScratch& scratch,
-                         FollowOutput& out) {
+FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state,
+                          FollowOutput& out) {
   FollowResult result = FollowResult::kMoving;
   planner::JointArray p{}, v{}, a{}, j{};
   double sdot = 1.0, sddot = 0.0;
@@ -41,6 +40,13 @@ FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const Planned
   out.sd = v[0] * sdot;
   out.sdd = a[0] * sdot * sdot + v[0] * sddot;
   if (result != FollowResult::kMoving) out.sd = out.sdd = 0.0;
+  return result;
+}
+
+FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const PlannedPath& path,
+                         double dt, FollowState& state, FollowScratch& scratch,
+                         FollowOutput& out) {
+  const FollowResult result = advance_path(path, dt, state, out);
   evaluate(path.segment, out.s, scratch.point);
   out.pose = scratch.point.pose;
   out.q = state.q;

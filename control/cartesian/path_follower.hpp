@@ -45,6 +45,11 @@ struct FollowScratch {
 // Starts following `path` from its start joints.
 void start_follow(const PlannedPath& path, FollowState& state);
 
+// One cycle's step of the path parameter alone (out.s, sd, sdd), braking on its profile when
+// stopping: kMoving, kFinished (at the end) or kStopped.
+FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state,
+                          FollowOutput& out);
+
 // One cycle of length dt.
 FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const PlannedPath& path,
                          double dt, FollowState& state, FollowScratch& scratch,

@@ -192,6 +192,7 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
   if (planner::is_error(r))
     return refusal(Result::kPlannerRefused, -1, points, 0, segment.start.p);
   out.duration = out.trajectory.duration;
+  out.q_end = S.q[static_cast<std::size_t>(points - 1)];
   return {};
 }
 

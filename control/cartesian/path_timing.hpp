@@ -47,7 +47,7 @@ inline constexpr double kMinSpeedShare = 0.01;
 struct PlannedPath {
   Segment segment;
   kin::IkFlags branch;
-  VectorJ q_start;
+  VectorJ q_start, q_end;  // the joints at the start and (as planned) at the end
   double max_speed = 0.0, max_acceleration = 0.0, max_jerk = 0.0;  // of s
   int limiting_joint = -1;  // the joint that bounds the speed (−1: the Cartesian limit)
   int limiting_point = -1;  // where

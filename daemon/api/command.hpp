@@ -54,6 +54,9 @@ struct CartesianTarget {
   bool orientation_follows_path = false;  // the orientation turns with the arc
   double max_speed = 0.0, max_acceleration = 0.0, max_jerk = 0.0;  // m/s, m/s², m/s³
   bool trapezoid = false;  // the speed profile's acceleration steps (comparison only)
+  // kMoveLinear / kMoveCircular: a move sent while this one runs starts this far (m) before its
+  // end and is blended into it without stopping (0: it starts from this one's end, at rest).
+  double blend_radius = 0.0;
   // kJogCartesian: [vx, vy, vz] m/s of the tool point and [wx, wy, wz] rad/s about it.
   std::array<double, 6> twist{};
   CartesianFrame frame = CartesianFrame::kBase;

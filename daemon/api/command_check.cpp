@@ -57,7 +57,7 @@ std::optional<CommandAck> check_cartesian(const Command& c) {
     if (!std::isfinite(v)) return refuse(c, AckCode::kBadShape, 6, v, kCartesianNumber);
   if (t.frame > CartesianFrame::kTool)
     return refuse(c, AckCode::kBadShape, -1, static_cast<double>(t.frame), kCartesianFrame);
-  for (double v : {t.max_speed, t.max_acceleration, t.max_jerk})
+  for (double v : {t.max_speed, t.max_acceleration, t.max_jerk, t.blend_radius})
     if (!(v >= 0.0) || !std::isfinite(v))
       return refuse(c, AckCode::kBadShape, -1, v, kCartesianLimit);
   if (c.kind == CommandKind::kMoveCircular && t.has_via == t.has_centre)
@@ -341,7 +341,7 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
     case kCircleForm:
       return "move_circular needs either a via point or a centre (with an angle), not both";
     case kCartesianLimit:
-      std::snprintf(buf, sizeof buf, "a Cartesian limit must be a positive number (or 0 for the default), got %g",
+      std::snprintf(buf, sizeof buf, "a Cartesian limit or blend radius must be a positive number (or 0: the default, no blend), got %g",
                     a.value);
       return buf;
     case kCartesianFrame:

@@ -218,6 +218,7 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
     x.max_jerk(t.max_jerk);
     x.trapezoid(t.trapezoid);
     x.twist(t.twist);
+    x.blend_radius(t.blend_radius);
     x.frame(static_cast<std::uint8_t>(t.frame));
   }
   if (c.kind == CommandKind::kMoveJoints) {
@@ -338,6 +339,7 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
       t.max_jerk = x.max_jerk();
       t.trapezoid = x.trapezoid();
       t.twist = x.twist();
+      t.blend_radius = x.blend_radius();
       if (x.frame() > static_cast<std::uint8_t>(daemon::CartesianFrame::kTool))
         return refuse(m, "unknown Cartesian frame " + std::to_string(x.frame()) +
                              " (known: 0 base, 1 tool)",

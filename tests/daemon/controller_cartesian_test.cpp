@@ -347,6 +347,135 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
   EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
 }
 
+// Two lines A then B (B sent while A runs) with A's blend radius: what the tool did.
+struct CornerRun {
+  bool finished_a = false, finished_b = false, a_before_b = false;
+  double blend = -1;           // the ack's value: the zone taken
+  double min_speed = INFINITY;  // the setpoint tool speed between A's middle and B's middle
+  double off_polyline = 0;     // the true tool point's largest distance from the two lines
+  double corner_gap = INFINITY;  // its least distance from the corner
+  double velocity_share = 0, acceleration_share = 0;
+  int blend_from = -1, blend_to = -1;  // the cycles the true tool point is 1 mm off both lines
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  double end_off = 0;  // where it came to rest: its distance from the two lines
+  std::vector<Eigen::Vector3d> trace;  // the true tool point, every cycle
+};
+
+CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
+  const kin::Model& m = arm.controller.config().robot;
+  CornerRun r;
+  const Eigen::Vector3d p0 = tool(m, arm.truth()).p;
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.15, 0, 0), p2 = p1 + Eigen::Vector3d(0, 0.15, 0);
+  Command a = linear(arm, p1);
+  a.cartesian.blend_radius = radius;
+  const CommandAck aa = arm.send(a);
+  EXPECT_TRUE(aa.accepted()) << describe(aa, arm.controller.info());
+  const CommandAck ab = arm.send(linear(arm, p2));
+  EXPECT_TRUE(ab.accepted()) << describe(ab, arm.controller.info());
+  r.blend = ab.value;
+  Eigen::Vector3d last = tool(m, arm.setpoint()).p;
+  for (int k = 0; k < 5000; ++k) {
+    if (k == stop_after) {
+      EXPECT_TRUE(arm.send(arm.kind(CommandKind::kStop)).accepted());
+    }
+    arm.cycle();
+    const Eigen::Vector3d sp = tool(m, arm.setpoint()).p, p = tool(m, arm.truth()).p;
+    const double speed = (sp - last).norm() / arm.controller.period();
+    last = sp;
+    // Between A's middle and B's middle the tool never comes to rest with a blend.
+    if ((sp - p0).x() > 0.075 && (sp - p1).y() < 0.075 && !r.finished_b)
+      r.min_speed = std::min(r.min_speed, speed);
+    r.trace.push_back(p);
+    const double off = std::min(distance_to_segment(p, p0, p1), distance_to_segment(p, p1, p2));
+    r.off_polyline = std::max(r.off_polyline, off);
+    if (off > 1e-3) {
+      if (r.blend_from < 0) r.blend_from = k;
+      r.blend_to = k;
+    }
+    r.corner_gap = std::min(r.corner_gap, (p - p1).norm());
+    const Status& st = arm.controller.status();
+    for (int j = 0; j < m.nq; ++j) {
+      const auto i = static_cast<std::size_t>(j);
+      const kin::JointLimits& l = m.joints[i].limits;
+      r.velocity_share = std::max(r.velocity_share, std::abs(st.joints[i].setpoint_velocity) / l.velocity);
+      r.acceleration_share =
+          std::max(r.acceleration_share, std::abs(st.joints[i].setpoint_acceleration) / l.acceleration);
+    }
+    for (const Event& e : arm.events) {
+      if (e.kind != EventKind::kMotionFinished) continue;
+      if (e.command_id == aa.id) r.finished_a = true;
+      if (e.command_id == ab.id) {
+        r.a_before_b = r.finished_a;
+        r.finished_b = true;
+      }
+    }
+    arm.events.clear();
+    if (r.finished_b || (stop_after >= 0 && k > stop_after &&
+                         arm.controller.state() == ControllerState::kActive &&
+                         st.motion == MotionState::kIdle))
+      break;
+  }
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  r.end = tool(m, arm.truth()).p;
+  r.end_off = std::min(distance_to_segment(r.end, p0, p1), distance_to_segment(r.end, p1, p2));
+  return r;
+}
+
+// A move sent while one runs starts from its end; with the first one's blend radius it is
+// blended in without stopping, the corner cut by about the radius, every joint in its limits.
+TEST(ControllerCartesian, AMoveSentWhileOneRunsFollowsItAndBlendsThroughItsZone) {
+  Arm sharp("puma560");
+  enable_at(sharp, kPumaStart);
+  const CornerRun exact = corner(sharp, 0.0);
+  Arm round("puma560");
+  enable_at(round, kPumaStart);
+  const CornerRun blended = corner(round, 0.03);
+  std::printf("[figure] puma560 two 0.15 m lines at 90 deg: no zone: min speed %.4f m/s, corner "
+              "passed at %.4f mm; zone 0.03 m (taken %.3f m): min speed %.3f m/s, corner cut by "
+              "%.2f mm, %.4f mm at most off the lines (true), joints at most %.1f %% velocity / "
+              "%.1f %% acceleration\n",
+              exact.min_speed, exact.corner_gap * 1e3, blended.blend, blended.min_speed,
+              blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.velocity_share * 100,
+              blended.acceleration_share * 100);
+  EXPECT_TRUE(exact.finished_a && exact.finished_b && exact.a_before_b);
+  EXPECT_EQ(exact.blend, 0.0);
+  EXPECT_LT(exact.min_speed, 1e-3) << "without a zone it stops at the corner";
+  EXPECT_LT(exact.corner_gap, 1e-4);
+  EXPECT_TRUE(blended.finished_a && blended.finished_b && blended.a_before_b);
+  EXPECT_GT(blended.blend, 0.0);
+  EXPECT_LE(blended.blend, 0.03);
+  EXPECT_GT(blended.min_speed, 0.05) << "blended: it never stops";
+  EXPECT_GT(blended.corner_gap, 0.2 * blended.blend) << "the corner is cut";
+  EXPECT_LT(blended.corner_gap, blended.blend);
+  EXPECT_LE(blended.velocity_share, 1.0);
+  EXPECT_LE(blended.acceleration_share, 1.0);
+  EXPECT_LT((blended.end - exact.end).norm(), 1e-4) << "both end at B's end";
+}
+
+// A stop in the middle of the blend (found by a run through it): both profiles brake on
+// themselves, so the tool comes to rest on the path the run through it took (the blend curve,
+// or B's line if A's part was done), short of B's end.
+TEST(ControllerCartesian, AStopDuringABlendEndsOnIt) {
+  Arm probe("puma560");
+  enable_at(probe, kPumaStart);
+  const CornerRun whole = corner(probe, 0.03);
+  ASSERT_TRUE(whole.finished_b);
+  ASSERT_GT(whole.blend_to, whole.blend_from);
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const CornerRun r = corner(arm, 0.03, (whole.blend_from + whole.blend_to) / 2);
+  double off_path = INFINITY;
+  for (std::size_t k = 0; k + 1 < whole.trace.size(); ++k)
+    off_path = std::min(off_path, distance_to_segment(r.end, whole.trace[k], whole.trace[k + 1]));
+  std::printf("[figure] puma560 stop in the middle of a 0.03 m blend (cycles %d..%d): at rest "
+              "%.4f mm from the blended path, %.1f mm short of the end\n",
+              whole.blend_from, whole.blend_to, off_path * 1e3, (whole.end - r.end).norm() * 1e3);
+  EXPECT_FALSE(r.finished_b);
+  EXPECT_LT(off_path, 1e-4);
+  EXPECT_GT((whole.end - r.end).norm(), 0.05);
+  EXPECT_EQ(arm.controller.state(), ControllerState::kActive);
+}
+
 // What a Cartesian jog did, sampled every cycle in the rig's true joint angles.
 struct JogRun {
   double off_line = 0;           // the true tool point's distance from the jog's line, m
@@ -575,6 +704,20 @@ TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
     finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == 903);
   EXPECT_TRUE(accepted);
   EXPECT_TRUE(finished);
+  // Two lines, the second blended into the first.
+  {
+    const Eigen::Vector3d p = tool(m, arm.truth()).p;
+    Command first = linear(arm, p + Eigen::Vector3d(0.1, 0, 0));
+    first.id = 905;
+    first.cartesian.blend_radius = 0.02;
+    Command second = linear(arm, p + Eigen::Vector3d(0.1, 0.1, 0));
+    second.id = 906;
+    ASSERT_FALSE(arm.controller.submit(first).has_value());
+    cycles(5);
+    ASSERT_FALSE(arm.controller.submit(second).has_value());
+    cycles(600);
+    EXPECT_EQ(arm.controller.status().motion, MotionState::kIdle);
+  }
   // A Cartesian jog: its start, renewals, a new twist (tool frame), and the deadman's stop.
   cycles(100);
   Command jog = twist(arm, {0.05, 0.02, 0, 0, 0, 0});

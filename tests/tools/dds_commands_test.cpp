@@ -224,7 +224,7 @@ TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
   run(tools::run_move_circular, {"--via", "0.5,0.1,0.2", "--xyz", "0.4,0.2,0.2", "--trapezoid"});
   run(tools::run_move_circular,
       {"--centre", "0.4,0,0.2", "--angle", "1.5", "--axis", "0,0,-1", "--follow-path"});
-  run(tools::run_move_linear, {"--xyz", "0,0,0.05", "--frame", "tool"});
+  run(tools::run_move_linear, {"--xyz", "0,0,0.05", "--frame", "tool", "--blend", "0.02"});
   run(tools::run_jog, {"--cartesian", "0.1,-0.05,0,0,0,0.3", "--frame", "tool", "--duration",
                        "0.1", "--speed-scale", "0.5"});
   const std::vector<daemon::Command> got = port.submitted();
@@ -232,6 +232,7 @@ TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
   using K = daemon::CommandKind;
   EXPECT_EQ(got[3].kind, K::kMoveLinear);
   EXPECT_EQ(got[3].cartesian.frame, daemon::CartesianFrame::kTool);
+  EXPECT_EQ(got[3].cartesian.blend_radius, 0.02);
   EXPECT_EQ(got[0].cartesian.frame, daemon::CartesianFrame::kBase);
   EXPECT_EQ(got[4].kind, K::kJogCartesian);
   EXPECT_EQ(got[4].cartesian.twist, (std::array<double, 6>{0.1, -0.05, 0, 0, 0, 0.3}));
