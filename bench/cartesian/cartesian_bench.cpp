@@ -1,12 +1,15 @@
 // Cartesian moves on the PUMA 560 (docs/cartesian.md): planning a line and an arc (sampling
 // the path with IK and the joints' rates, the path parameter's profile), and one cycle's
-// setpoint (path point → IK → Jacobian and its bias → q, q̇, q̈) beside the joint planner's.
+// setpoint (path point → IK → Jacobian and its bias → q, q̇, q̈) beside the joint planner's;
+// a Cartesian jog's cycle and a blended cycle (two paths composed).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "config/robot_loader.hpp"
+#include "control/cartesian/blend.hpp"
 #include "control/cartesian/path_follower.hpp"
+#include "control/cartesian/twist_jog.hpp"
 #include "control/planner/planner.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
@@ -81,6 +84,56 @@ void BM_CartesianSetpoint(benchmark::State& state) {
   }
 }
 
+// One cycle of a Cartesian jog at 0.1 m/s along x with a turn about z (restarting from q0
+// every 2 s of jog time): the ramp, two Jacobians, the IK.
+void BM_CartesianJogStep(benchmark::State& state) {
+  Puma p;
+  JogScratch scratch(p.model);
+  TwistJogState js;
+  JogOutput out;
+  CartesianLimits tool;
+  int k = 0;
+  for (auto _ : state) {
+    if (k++ % 500 == 0) {
+      start_twist_jog(p.model, p.ik, p.q0, scratch, js);
+      js.target << 0.1, 0, 0, 0, 0, 0.2;
+    }
+    twist_jog_step(p.model, p.ik, tool, p.joints, 0.004, js, scratch, out);
+    benchmark::DoNotOptimize(out.q);
+  }
+}
+
+// One cycle in a blend: two path parameters, two path points composed, IK, rates.
+void BM_BlendedSetpoint(benchmark::State& state) {
+  Puma p;
+  PlanScratch scratch(p.model);
+  PlannedPath a, b;
+  plan_path(p.model, p.ik, p.line(), p.q0, p.joints, {}, scratch, a);
+  Segment second;
+  Pose end = a.segment.end;
+  end.p += Eigen::Vector3d(0.0, -0.15, 0.0);
+  make_line(a.segment.end, end, second);
+  plan_path(p.model, p.ik, second, a.q_end, p.joints, {}, scratch, b);
+  FollowScratch fs(p.model);
+  FollowState sa, sb;
+  FollowOutput oa, ob;
+  PathMotion ma, mb, m;
+  VectorJ q = a.q_end;
+  const double t0 = time_to_go(a, 0.03);
+  for (auto _ : state) {
+    sa.time = t0;
+    sb.time = 0.0;
+    advance_path(a, 0.004, sa, oa);
+    advance_path(b, 0.004, sb, ob);
+    path_motion(a.segment, oa.s, oa.sd, oa.sdd, fs.point, ma);
+    path_motion(b.segment, ob.s, ob.sd, ob.sdd, fs.point, mb);
+    compose(ma, mb, b.segment.start, m);
+    solve_near(p.model, fs.data, p.ik, a.branch, m.pose, q, fs.ik);
+    joint_rates(p.model, fs.data, q, m.xd, m.xdd, p.ik.position_only, fs.rates);
+    benchmark::DoNotOptimize(fs.rates.d1);
+  }
+}
+
 // The joint-space setpoint it replaces: the planner's update() over a 6-joint move.
 void BM_JointSetpoint(benchmark::State& state) {
   control::planner::Planner planner(0.004);
@@ -105,6 +158,8 @@ void BM_JointSetpoint(benchmark::State& state) {
 BENCHMARK(BM_PlanLine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanArc)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CartesianSetpoint)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CartesianJogStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BlendedSetpoint)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_JointSetpoint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
