@@ -747,6 +747,7 @@ TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
 struct ArcRun {
   bool finished = false;
   double vibration = 0, max_error = 0, duration = 0;
+  double at_p = 0;  // ISO 9283 AT_P: the true tool point's largest distance from the commanded arc
 };
 
 ArcRun semicircle(bool trapezoid) {
@@ -784,8 +785,11 @@ ArcRun semicircle(bool trapezoid) {
   bool finished = false;
   for (; cycles < 3000; ++cycles) {
     arm.cycle();
-    const Eigen::Vector3d e = tool(m, arm.truth()).p - tool(m, arm.setpoint()).p;
+    const Eigen::Vector3d p = tool(m, arm.truth()).p;
+    const Eigen::Vector3d e = p - tool(m, arm.setpoint()).p;
     out.max_error = std::max(out.max_error, e.norm());
+    const Eigen::Vector3d r = p - Eigen::Vector3d(1.05, 0.0, 0.6);
+    out.at_p = std::max(out.at_p, std::hypot(std::hypot(r.x(), r.y()) - 0.3, r.z()));
     errors.push_back(e);
     sum += e;
     if (static_cast<int>(errors.size()) > window) {
@@ -810,10 +814,11 @@ TEST(ControllerCartesian, BookSemicircleVibratesLessJerkLimited) {
   ASSERT_TRUE(trap.finished);
   ASSERT_TRUE(smooth.finished);
   std::printf("[figure] arcwelder5 semicircle R 0.3 m at 0.3 m/s: trapezoid %.2f s, vibration "
-              "%.4f mm, max error %.3f mm; jerk-limited %.2f s, vibration %.4f mm, max error "
-              "%.3f mm\n",
-              trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, smooth.duration,
-              smooth.vibration * 1e3, smooth.max_error * 1e3);
+              "%.4f mm, max error %.3f mm, AT_P %.4f mm; jerk-limited %.2f s, vibration %.4f mm, "
+              "max error %.3f mm, AT_P %.4f mm\n",
+              trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, trap.at_p * 1e3,
+              smooth.duration, smooth.vibration * 1e3, smooth.max_error * 1e3, smooth.at_p * 1e3);
+  EXPECT_LT(smooth.at_p, 0.1e-3);  // the flexible arm's path accuracy (docs/benchmarks.md)
   // Measured: 0.0060 against 0.0159 mm (−62 %; the book's waist model alone: −69 %). "Much
   // less" as the book says: at most half.
   EXPECT_LT(smooth.vibration, 0.5 * trap.vibration);
