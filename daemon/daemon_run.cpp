@@ -173,9 +173,9 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       dds::BridgeOptions bo;
       bo.ack_observer = &journal;
       bo.wake = bell.get();
-      // The loop rings once per period: the bridge watches for the ring of a snapshot it is
-      // to publish instead of sleeping through it (BridgeOptions::loop_period).
-      bo.loop_period = std::chrono::nanoseconds(static_cast<std::int64_t>(config.period * 1e9));
+      // The loop rings once per period with its next deadline: the bridge watches for the ring
+      // of a snapshot it is to publish instead of sleeping through it (BridgeOptions::watch_loop).
+      bo.watch_loop = true;
       bo.recorder = cycle_recorder.get();
       bo.participant = participant;
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
@@ -223,7 +223,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       controller.cycle(clock_now(), timing);
       cycle_recorder->push(controller.status());
       // The bridge publishes while the rig steps; told when the next cycle starts, it wakes with
-      // it (BridgeOptions::loop_period).
+      // it (BridgeOptions::watch_loop).
       bell->ring(pacer.next_deadline_ns());
       if (rig) rig->step(config.period);
       pacer.done();

@@ -370,7 +370,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   }
 
   // Sleeps until rung or `deadline`. With the loop's next deadline known (`expected`, see
-  // BridgeOptions::loop_period), it sleeps until that instant — the loop's own timer expiry — and
+  // BridgeOptions::watch_loop), it sleeps until that instant — the loop's own timer expiry — and
   // then watches for the loop's ring without sleeping, for at most watch_window.
   void sleep(std::uint32_t ticket, std::chrono::steady_clock::time_point deadline,
              std::optional<std::chrono::steady_clock::time_point> expected) {
@@ -395,7 +395,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   void run() {
     // Watching: the sleep before a window must end when the loop's does, not up to the default
     // 50 µs of timer slack later.
-    if (options.wake != nullptr && options.loop_period.count() > 0)
+    if (options.wake != nullptr && options.watch_loop)
       (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     std::optional<std::chrono::steady_clock::time_point> expected;  // the loop's next ring
     while (!stopping.load(std::memory_order_relaxed)) {
@@ -408,7 +408,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
         budget = sleep_budget();
       }
       // A new snapshot: the loop said when its next cycle starts.
-      if (fresh && options.wake != nullptr && options.loop_period.count() > 0) {
+      if (fresh && options.wake != nullptr && options.watch_loop) {
         const std::int64_t due = bell.next_due_ns();
         if (due > 0) expected = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(due));
       }

@@ -19,8 +19,8 @@
 // a command's ack costs one thread wake-up less; if the bridge thread is in its turn, the
 // listener rings it instead and it takes the command. The bridge thread sleeps on a Doorbell:
 // the loop rings it after every cycle (BridgeOptions::wake); without a loop doorbell it looks
-// every poll_period. Knowing the loop's period (BridgeOptions::loop_period) it watches for the
-// next ring without sleeping in a short window around the time it is due (Doorbell::watch).
+// every poll_period. When the loop says when its next cycle is due (BridgeOptions::
+// watch_loop) it watches for that ring without sleeping in a short window (Doorbell::watch).
 // Every command the bridge takes gets exactly one ack, and an AckObserver (jointd's journal) is
 // told each one.
 #pragma once
@@ -63,15 +63,14 @@ struct BridgeOptions {
   // Longest sleep between two looks at the port when there is no `wake` (commands are taken at
   // once either way).
   std::chrono::microseconds poll_period{1000};
-  // The loop's period, when it rings `wake` once per cycle with its next deadline
-  // (Doorbell::ring(next_due_ns); jointd: the config's period; 0: not known). The bridge then
-  // sleeps until the loop's next deadline — the same timer expiry as the loop's — and watches for
-  // its ring without sleeping (Doorbell::watch) for at most watch_window, only when that
-  // snapshot is due for publication: the snapshot goes out without the kernel waking a sleeping
-  // thread (≈ 30-50 µs on this VM). The cost: the loop's wake-up to ring time (≤ watch_window)
-  // of one CPU per published snapshot, counted in BridgeCounters::watch_ns (docs/dds.md, "The
-  // bridge"). 0: no watching, the thread sleeps until rung.
-  std::chrono::nanoseconds loop_period{0};
+  // The loop rings `wake` once per cycle with its next deadline (Doorbell::ring(next_due_ns);
+  // jointd does). The bridge then sleeps until the loop's next deadline — the same timer expiry
+  // as the loop's — and watches for its ring without sleeping (Doorbell::watch) for at most
+  // watch_window, only when that snapshot is due for publication: the snapshot goes out without
+  // the kernel waking a sleeping thread (≈ 30-50 µs on this VM). The cost: the loop's wake-up to
+  // ring time (≤ watch_window) of one CPU per published snapshot, counted in
+  // BridgeCounters::watch_ns (docs/dds.md, "The bridge"). false: the thread sleeps until rung.
+  bool watch_loop = false;
   std::chrono::nanoseconds watch_window{std::chrono::microseconds(200)};
   // The loop's per-cycle samples, drained onto jointd/record (null: no recorder topic data).
   // Must outlive the bridge.

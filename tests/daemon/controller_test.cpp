@@ -345,11 +345,10 @@ TEST(Controller, ArmParkedOutsideItsRangeIsEnabledAndMovedBack) {
   yaml.replace(yaml.find(from), from.size(), "limits: {min: 0.1, max: 2.0,");
   const std::string path = std::string(JOINTD_BINARY_DIR) + "/parked-outside.yaml";
   std::ofstream(path) << yaml;
-  InProcessRig rig(path);
-  Controller c(load_controller_config(path), rig.controller_buses());
-  c.start_boot(rig.now_ns());
-  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
-  ASSERT_TRUE(c.boot_ok());
+  Arm arm(path);
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  Controller& c = arm.controller;
+  InProcessRig& rig = arm.rig;
   std::vector<CommandAck> acks;
   bool finished = false, faulted = false;
   const auto cycles = [&](int k) {
@@ -899,44 +898,19 @@ std::string unreferenced_puma(const std::string& dir) {
 
 TEST(Controller, IncrementalEncodersAreHomedBeforeAnyMove) {
   const std::string file = unreferenced_puma(::testing::TempDir());
-  InProcessRig rig(file);
-  Controller controller(load_controller_config(file), rig.controller_buses());
-  // The same harness as Arm, on the generated file.
-  std::vector<Event> events;
-  std::vector<CommandAck> acks;
-  std::uint64_t id = 0;
-  const auto cycle = [&] {
-    controller.cycle(rig.now_ns());
-    rig.step(controller.period());
-    Event e;
-    while (controller.pop_event(e)) events.push_back(e);
-    CommandAck a;
-    while (controller.pop_ack(a)) acks.push_back(a);
-  };
-  const auto send = [&](Command c) {
-    c.id = ++id;
-    c.dofs = 6;
-    if (auto refused = controller.submit(c)) return *refused;
-    for (int k = 0; k < 300; ++k) {
-      cycle();
-      for (const CommandAck& a : acks)
-        if (a.id == c.id) return a;
-    }
-    return CommandAck{};
-  };
-  controller.start_boot(rig.now_ns());
-  for (int k = 0; k < 5000 && !controller.boot_step(rig.now_ns()); ++k) rig.step(0.001);
-  ASSERT_TRUE(controller.boot_ok()) << controller.boot_report();
-  Command c;
-  c.kind = CommandKind::kEnable;
-  ASSERT_TRUE(send(c).accepted());
-  for (int k = 0; k < 500 && controller.state() != ControllerState::kActive; ++k) cycle();
-  ASSERT_EQ(controller.state(), ControllerState::kActive);
+  Arm arm(file);
+  ASSERT_TRUE(arm.boot()) << arm.controller.boot_report();
+  Controller& controller = arm.controller;
+  InProcessRig& rig = arm.rig;
+  const std::vector<Event>& events = arm.events;
+  const auto cycle = [&] { arm.cycle(); };
+  const auto send = [&](const Command& c) { return arm.send(c); };
+  ASSERT_TRUE(arm.enable());
+  Command c = arm.kind(CommandKind::kEnable);
   const VectorJ truth0 = rig.rig().arm()->state().q;
   // Unreferenced: the measured joints are far from the truth, and moves are refused.
   EXPECT_GT(std::abs(controller.status().joints[0].position - truth0[0]), 1e-2);
-  Command move;
-  move.kind = CommandKind::kMoveJoints;
+  Command move = arm.kind(CommandKind::kMoveJoints);
   move.positions[0] = 0.2;
   CommandAck a = send(move);
   EXPECT_EQ(a.code, AckCode::kNotHomed);

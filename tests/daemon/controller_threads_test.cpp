@@ -11,17 +11,16 @@
 
 #include "daemon/controller.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
 namespace {
 
 TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
-  const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml";
-  InProcessRig rig(file);
-  Controller c(load_controller_config(file), rig.controller_buses());
-  c.start_boot(rig.now_ns());
-  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
-  ASSERT_TRUE(c.boot_ok());
+  Arm arm("puma560");
+  ASSERT_TRUE(arm.boot());
+  Controller& c = arm.controller;
+  InProcessRig& rig = arm.rig;
 
   std::atomic<bool> done{false};
   std::thread loop([&] {

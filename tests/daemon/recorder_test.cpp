@@ -9,6 +9,7 @@
 
 #include "daemon/controller.hpp"
 #include "daemon/in_process_rig.hpp"
+#include "tests/daemon/support/arm.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
@@ -74,12 +75,11 @@ TEST(Recorder, AFullRingRefusesAndCountsAndTheGapShowsInTheCycleNumbers) {
 TEST(Recorder, ThePushAfterEachCycleAllocatesNothingThroughAMove) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
   const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560_1khz.yaml";
-  InProcessRig rig(file);
-  Controller c(load_controller_config(file), rig.controller_buses());
+  Arm arm(file);
+  Controller& c = arm.controller;
+  InProcessRig& rig = arm.rig;
   auto recorder = std::make_unique<Recorder>();
-  c.start_boot(rig.now_ns());
-  while (!c.boot_step(rig.now_ns())) rig.step(0.001);
-  ASSERT_TRUE(c.boot_ok());
+  ASSERT_TRUE(arm.boot());
   Command enable;
   enable.id = 1;
   enable.kind = CommandKind::kEnable;

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   // Snapshots stamped with this host's CLOCK_MONOTONIC, so a reader can measure the latency.
   port.update_current([](daemon::Status& s) { s.stamp_ns = monotonic_ns(); });
   if (!poll) o.wake = &bell;
-  if (!poll && watch) o.loop_period = std::chrono::nanoseconds(kPeriodNs);
+  o.watch_loop = !poll && watch;
   jointd::dds::DdsBridge bridge(port, o);
   // The reference pair's writer, on the bridge's own participant.
   namespace fdds = eprosima::fastdds::dds;
