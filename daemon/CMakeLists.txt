@@ -13,7 +13,8 @@ jointd_library(jointd_check_config check_config.cpp)
 target_link_libraries(jointd_check_config PUBLIC jointd_startup jointd_dds_core)
 
 jointd_library(jointd_controller controller_config.cpp controller.cpp node_recovery.cpp
-  valve_axis.cpp params/tunables.cpp params/param_table.cpp cartesian_motion.cpp
+  valve_axis.cpp params/tunables.cpp params/param_table.cpp cartesian_planner.cpp
+  cartesian_motion.cpp
   controller_cartesian.cpp)
 target_link_libraries(jointd_controller PUBLIC jointd_daemon_api jointd_servo jointd_safety
   jointd_planner jointd_cartesian jointd_drivers jointd_robot_config jointd_transmission_config jointd_canopen_config

@@ -6,18 +6,12 @@
 // Planning and following allocate nothing (all scratch is built here, once).
 #pragma once
 
-#include "control/cartesian/blend.hpp"
 #include "control/cartesian/path_follower.hpp"
 #include "control/cartesian/twist_jog.hpp"
 #include "daemon/api/command.hpp"
+#include "daemon/cartesian_planner.hpp"
 
 namespace jointd::daemon {
-
-// The command's segment from the tool pose `start` (world frame): kInvalidInput for a
-// degenerate one (an arc through three points on a line, a zero angle, ...).
-control::cartesian::Result cartesian_segment(const kin::Model& model, const Command& c,
-                                             const Pose& start,
-                                             control::cartesian::Segment& out);
 
 class CartesianMotion {
  public:
@@ -31,6 +25,10 @@ class CartesianMotion {
   // blended into it through the running move's blend_radius (halved until the joints keep
   // their limits through the blend, or none) — otherwise started from that end at once.
   control::cartesian::Refusal queue(const Command& c, double scale);
+  // The same, planned before (the command port's CartesianPlanner): the plan is copied.
+  void start_planned(const Command& c, const control::cartesian::PlannedPath& path);
+  void queue_planned(const Command& c, const control::cartesian::PlannedPath& path,
+                     const Blend& blend);
   bool can_queue() const;
   // The id of a move that ended in the last step() while the next one took over (0: none).
   std::uint64_t take_finished() {
@@ -49,8 +47,8 @@ class CartesianMotion {
   void clear() { active_ = false; }
   // From now on, brake the path parameter to rest on the path (a jog: its twist to zero).
   void stop();
-  // One cycle. A jog's kFailed: the IK lost the reference (out.ik), or a joint must brake
-  // before its range ends (out.ik.result kOk): brake the joints where they are.
+  // One cycle. kBrakeJoints (a jog): a joint's range ahead, or the IK lost the reference
+  // (out.ik): brake the joints where they are.
   control::cartesian::FollowResult step(double dt, control::cartesian::FollowOutput& out);
 
   const control::cartesian::PlannedPath& path() const { return paths_[cur_]; }
@@ -60,15 +58,10 @@ class CartesianMotion {
 
  private:
   const kin::Model& model_;
-  control::cartesian::ArmIk ik_;
-  control::cartesian::PlanScratch plan_;
+  CartesianPlanner planner_;  // the loop's own: moves the command port could not plan
   control::cartesian::FollowScratch follow_;
-  // Plans c from the tool pose `start` at joints q into `out`.
-  control::cartesian::Refusal plan(const Command& c, const Pose& start, const VectorJ& q,
-                                   double scale, control::cartesian::PlannedPath& out);
-  // Whether the blend starting at A's time t keeps every joint within its limits (sampled).
-  bool blend_within_limits(const control::cartesian::PlannedPath& a,
-                           const control::cartesian::PlannedPath& b, double t);
+  void begin(const Command& c);
+  void enqueue(const Command& c, const Blend& blend);
   control::cartesian::FollowResult step_blended(double dt, control::cartesian::FollowOutput& out);
 
   // Two slots: the running move (cur_) and the next one.
@@ -81,7 +74,6 @@ class CartesianMotion {
   double next_blend_radius_ = 0.0;
   double blend_used_ = 0.0;     // the zone the queued move blends through
   std::uint64_t current_id_ = 0, next_id_ = 0, finished_id_ = 0;
-  control::cartesian::JointRateLimits limit_joints_;  // the running move's, for the blend check
   control::cartesian::JogScratch jog_scratch_;
   control::cartesian::TwistJogState jog_state_;
   control::cartesian::JogOutput jog_out_;

@@ -44,6 +44,7 @@ Controller::Controller(ControllerConfig config, std::vector<can::Bus*> buses)
   servo_model_.velocity_filter = config_.velocity_filter;
   servo_ = std::make_unique<control::servo::ServoData>(servo_model_);
   cartesian_ = std::make_unique<CartesianMotion>(config_.robot);
+  port_planner_ = std::make_unique<CartesianPlanner>(config_.robot);
   for (VectorJ* v :
        {&feedback_.position, &feedback_.velocity, &feedback_.torque, &setpoint_.position,
         &setpoint_.velocity, &setpoint_.acceleration, &motor_command_.position,
@@ -173,13 +174,65 @@ std::optional<CommandAck> Controller::submit(const Command& command) {
     return a;
   }
   if (auto refused = check_command(command, info_)) return refused;
-  if (!commands_.push(command)) {
+  Command c = command;
+  c.planned = false;
+  const bool cartesian = c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular;
+  if (cartesian && planned_id_ == 0) c.planned = plan_on_port(c);
+  if (!commands_.push(c)) {
     CommandAck a;
     a.id = command.id;
     a.code = AckCode::kBusy;
     return a;
   }
+  if (c.planned) planned_id_ = c.id;
   return std::nullopt;
+}
+
+bool Controller::plan_on_port(const Command& c) {
+  planning_view_.take(port_view_);  // the newest, else the last one taken
+  const PlanningView& v = port_view_;
+  if (v.state != ControllerState::kActive || v.q.size() != config_.robot.nq) return false;
+  PlannedMove& p = planned_;
+  p.id = c.id;
+  p.scale = c.speed_scale * v.speed_override;
+  p.blend_radius = c.cartesian.blend_radius;
+  p.blend = {};
+  p.adopted = false;
+  if (v.motion == MotionState::kIdle) {
+    p.after = 0;
+    p.q_start = v.q;
+    p.refusal = port_planner_->plan_from(c, v.q, p.scale, p.path);
+    return true;
+  }
+  if (v.motion != MotionState::kMoving || !v.can_queue || !port_last_valid_ ||
+      v.cartesian_id != port_last_.id)
+    return false;
+  const control::cartesian::PlannedPath& a = port_last_.path;
+  p.after = port_last_.id;
+  p.q_start = a.q_end;
+  p.refusal = port_planner_->plan(c, a.segment.end, a.q_end, p.scale, p.path);
+  // The running move's clock is not known here: the loop drops a blend it is already past.
+  if (p.refusal.ok()) p.blend = port_planner_->blend(a, p.path, port_last_.blend_radius, 0.0, p.scale);
+  return true;
+}
+
+void Controller::took_plan(const CommandAck& ack) {
+  planned_id_ = 0;
+  if (!planned_.adopted || !ack.accepted()) return;
+  port_last_ = planned_;
+  port_last_valid_ = true;
+}
+
+void Controller::publish_planning_view() {
+  PlanningView& v = planning_view_.write_slot();
+  v.state = state_;
+  v.motion = motion_;
+  v.q = setpoint_.position;
+  v.speed_override = config_.speed_override;
+  const bool path = cartesian_->active() && !cartesian_->jogging();
+  v.cartesian_id = path ? cartesian_->current_id() : 0;
+  v.can_queue = cartesian_->can_queue();
+  planning_view_.publish();
 }
 
 std::optional<CommandAck> Controller::submit_change(std::uint64_t id, const ParamChange& change) {
@@ -1338,6 +1391,7 @@ void Controller::publish(std::int64_t now_ns, const CycleTiming& timing) {
   s.loop = loop_;
   snapshots_.write_slot() = s;
   snapshots_.publish();
+  publish_planning_view();
 }
 
 }  // namespace jointd::daemon

@@ -82,6 +82,7 @@ class Controller final : public ControllerPort {
   bool pop_ack(CommandAck& out) override {
     if (!acks_.pop(out)) return false;
     if (out.id == param_change_id_) param_change_id_ = 0;  // the loop is done with param_change_
+    if (out.id == planned_id_) took_plan(out);             // ... and with planned_
     return true;
   }
   // A checked live-parameter change (daemon/params/live_parameters.hpp) as command `id`, taken
@@ -240,6 +241,43 @@ class Controller final : public ControllerPort {
   // takes that command; untouched by submit_change until that command's ack (one in flight).
   ParamChange param_change_;
   std::uint64_t param_change_id_ = 0;  // the port's thread: the change in flight (0: none)
+
+  // Cartesian moves planned off the loop (docs/cartesian.md, "In the cycle"): submit() plans a
+  // move_linear / move_circular on the port's thread from the loop's last PlanningView, writes
+  // planned_ and queues the command marked `planned`; the loop takes the plan only if what it
+  // was planned from still holds (the same rest pose, or the same running move's end), copying
+  // it, else plans itself. One in flight, like param_change_.
+  struct PlanningView {  // the loop's, each cycle: what a plan starts from
+    ControllerState state = ControllerState::kUnconfigured;
+    MotionState motion = MotionState::kIdle;
+    VectorJ q;                       // the setpoint
+    double speed_override = 1.0;
+    std::uint64_t cartesian_id = 0;  // the running Cartesian move (0: none)
+    bool can_queue = false;          // a next move may be queued behind it
+  };
+  struct PlannedMove {
+    std::uint64_t id = 0;     // the command's
+    std::uint64_t after = 0;  // the running move it follows (0: from rest)
+    double scale = 0.0;       // speed_scale × override planned with
+    double blend_radius = 0.0;  // its command's (for a move queued behind it)
+    VectorJ q_start;
+    control::cartesian::Refusal refusal;
+    control::cartesian::PlannedPath path;
+    Blend blend;
+    bool adopted = false;     // the loop's: it took the plan (read by the port after the ack)
+  };
+  bool plan_on_port(const Command& c);
+  void took_plan(const CommandAck& ack);
+  void publish_planning_view();
+  // The loop's: the plan of c (c.planned) if what it was planned from still holds.
+  const PlannedMove* usable_plan(const Command& c, double scale, bool next) const;
+  util::TripleBuffer<PlanningView> planning_view_;
+  PlannedMove planned_;                // written by the port before its command's push
+  std::uint64_t planned_id_ = 0;       // the port's: the plan in flight (0: none)
+  std::unique_ptr<CartesianPlanner> port_planner_;  // the port's thread's
+  PlanningView port_view_;             // the port's last view
+  PlannedMove port_last_;              // the port's: its last plan the loop took
+  bool port_last_valid_ = false;
   util::SpscRing<CommandAck, 64> acks_;
   util::SpscRing<Event, 256> events_;
 };

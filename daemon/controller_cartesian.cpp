@@ -28,9 +28,21 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
     motion_command_ = c.id;
     return ack(c, AckCode::kAccepted);
   }
-  const cart::Refusal r = jog    ? cartesian_->jog(c, setpoint_.position, scale)
-                          : next ? cartesian_->queue(c, scale)
-                                 : cartesian_->start(c, setpoint_.position, scale);
+  // Planned on the command port's thread, the plan (or its refusal) is copied; otherwise, or if
+  // the arm is no longer where it was planned from, it is planned here.
+  cart::Refusal r;
+  if (const PlannedMove* p = usable_plan(c, scale, next)) {
+    planned_.adopted = true;
+    r = p->refusal;
+    if (r.ok() && next) cartesian_->queue_planned(c, p->path, p->blend);
+    if (r.ok() && !next) cartesian_->start_planned(c, p->path);
+    ++loop_.cartesian_plans_taken;
+  } else {
+    r = jog    ? cartesian_->jog(c, setpoint_.position, scale)
+        : next ? cartesian_->queue(c, scale)
+               : cartesian_->start(c, setpoint_.position, scale);
+    if (!jog) ++loop_.cartesian_plans_in_loop;
+  }
   if (!r.ok()) {
     const int n = config_.robot.nq;
     std::array<const char*, kMaxJoints> names{};
@@ -139,6 +151,18 @@ void Controller::brake_joints_from(const cart::FollowOutput& o, double scale,
   if (motion_ == MotionState::kIdle) motion_ = MotionState::kJogging;
   start_velocity_stop();
   if (state_ == ControllerState::kActive) enter(ControllerState::kStopping, now_ns);
+}
+
+const Controller::PlannedMove* Controller::usable_plan(const Command& c, double scale,
+                                                        bool next) const {
+  if (!c.planned || planned_.id != c.id || planned_.scale != scale) return nullptr;
+  const PlannedMove& p = planned_;
+  if (next) {
+    const bool same_end = cartesian_->current_id() == p.after && p.after != 0 &&
+                          p.q_start == cartesian_->path().q_end;
+    return same_end ? &p : nullptr;
+  }
+  return p.after == 0 && p.q_start == setpoint_.position ? &p : nullptr;
 }
 
 }  // namespace jointd::daemon

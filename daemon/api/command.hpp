@@ -81,6 +81,9 @@ struct Command {
   StepMode step_mode = StepMode::kPosition;
   double step_duration = 0.0;     // s: the step's window (velocity: how long it is held)
   CartesianTarget cartesian;  // kMoveLinear / kMoveCircular / kJogCartesian
+  // Set by Controller::submit only: the command port planned this Cartesian move before it was
+  // queued (Controller::PlannedMove); never from outside.
+  bool planned = false;
 };
 
 enum class AckCode : std::uint8_t {

@@ -34,6 +34,10 @@ struct LoopStats {
   std::int64_t max_latency_ns = 0;
   std::int64_t last_exec_ns = 0;  // compute time of the previous cycle
   std::int64_t max_exec_ns = 0;
+  // Cartesian moves taken with the command port's plan, and planned in the cycle that took them
+  // (the arm was no longer where the port planned from, or the port had one in flight).
+  std::uint64_t cartesian_plans_taken = 0;
+  std::uint64_t cartesian_plans_in_loop = 0;
 };
 
 struct Status {

@@ -476,6 +476,45 @@ TEST(ControllerCartesian, AStopDuringABlendEndsOnIt) {
   EXPECT_EQ(arm.controller.state(), ControllerState::kActive);
 }
 
+// The command port plans a Cartesian move before the loop takes it (Controller::submit): the
+// cycle that takes it copies the plan. A second move submitted while the first's plan is still
+// in flight is planned by the loop itself, and both run as planned.
+TEST(ControllerCartesian, MovesArePlannedOffTheLoopAndTheLoopPlansWhatThePortCouldNot) {
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  const LoopStats before = arm.controller.status().loop;
+  const Eigen::Vector3d p0 = tool(m, arm.truth()).p;
+  ASSERT_TRUE(run_move(arm, linear(arm, p0 + Eigen::Vector3d(0.1, 0, 0)), p0, p0).finished);
+  LoopStats l = arm.controller.status().loop;
+  EXPECT_EQ(l.cartesian_plans_taken - before.cartesian_plans_taken, 1u);
+  EXPECT_EQ(l.cartesian_plans_in_loop - before.cartesian_plans_in_loop, 0u);
+  // Two at once, before any cycle: the first is planned on the port, the second by the loop
+  // (the port's one plan was still in flight), behind the first.
+  Command a = linear(arm, p0 + Eigen::Vector3d(0.1, 0.1, 0)), b = linear(arm, p0);
+  a.id = 701;
+  a.cartesian.blend_radius = 0.02;
+  b.id = 702;
+  ASSERT_FALSE(arm.controller.submit(a).has_value());
+  ASSERT_FALSE(arm.controller.submit(b).has_value());
+  bool finished = false;
+  for (int k = 0; k < 3000 && !finished; ++k) {
+    arm.cycle();
+    for (const Event& e : arm.events)
+      finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == 702);
+  }
+  ASSERT_TRUE(finished);
+  for (const CommandAck& k : arm.acks)
+    if (k.id == 701 || k.id == 702) {
+      EXPECT_TRUE(k.accepted()) << describe(k, arm.controller.info());
+    }
+  const LoopStats after = arm.controller.status().loop;
+  EXPECT_EQ(after.cartesian_plans_taken - l.cartesian_plans_taken, 1u);
+  EXPECT_EQ(after.cartesian_plans_in_loop - l.cartesian_plans_in_loop, 1u);
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  EXPECT_LT((tool(m, arm.truth()).p - p0).norm(), 1e-4) << "back where it started";
+}
+
 // What a Cartesian jog did, sampled every cycle in the rig's true joint angles.
 struct JogRun {
   double off_line = 0;           // the true tool point's distance from the jog's line, m

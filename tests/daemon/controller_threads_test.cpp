@@ -1,8 +1,9 @@
 // The controller's two sides on two threads, as in jointd: the loop thread cycles (with the
 // in-process rig) while a client thread submits commands, takes snapshots, drains events and
 // acks through ControllerPort. Every command is answered exactly once, snapshots are never torn
-// (each is one cycle's: its sequence equals its cycle count) and only move forward. Run it under
-// ThreadSanitizer with -DJOINTD_TSAN=ON (scripts/sanitizers.sh).
+// (each is one cycle's: its sequence equals its cycle count) and only move forward. Cartesian
+// lines among them are planned on the client's thread (Controller::submit) while the loop runs.
+// Run it under ThreadSanitizer with -DJOINTD_TSAN=ON (scripts/sanitizers.sh).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -42,6 +43,10 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
     cmd.dofs = 6;
     cmd.positions.fill(q);
     cmd.speed_scale = 0.8;
+    if (k == CommandKind::kMoveLinear) {  // 5 cm along x or back, from wherever the tool is
+      cmd.cartesian.xyz = {0.45 + q * 0.15, 0.15, 0.1};
+      cmd.cartesian.blend_radius = 0.01;
+    }
     acks[cmd.id];  // expected
     if (auto refused = c.submit(cmd)) ++acks[refused->id];
   };
@@ -63,7 +68,9 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
       // A command now and then, whatever the state: some are refused, all are answered.
       if (snapshots % 200 == 0 && phase < 40) {
         ++phase;
-        submit(phase % 5 == 0 ? CommandKind::kStop : CommandKind::kMoveJoints,
+        submit(phase % 5 == 0   ? CommandKind::kStop
+               : phase % 3 == 0 ? CommandKind::kMoveLinear
+                                : CommandKind::kMoveJoints,
                phase % 2 ? 0.3 : -0.3);
       }
     }
@@ -83,6 +90,8 @@ TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {
   EXPECT_GT(events, 2);
   for (const auto& [id, count] : acks) EXPECT_EQ(count, 1) << "command " << id;
   EXPECT_EQ(acks.size(), next_id);
+  const LoopStats& l = c.status().loop;
+  EXPECT_GT(l.cartesian_plans_taken + l.cartesian_plans_in_loop, 0u) << "no line reached the loop";
 }
 
 }  // namespace
