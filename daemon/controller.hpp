@@ -109,6 +109,8 @@ class Controller final : public ControllerPort {
   void emit(const Event& e);
   // The jog's deadman: renewed by each jog command, a stop when it passes.
   void renew_jog(std::int64_t now_ns);
+  // The Cartesian motion's joints as the setpoint and the joint planner's current state.
+  void take_setpoint(const control::cartesian::FollowOutput& o);
   // A Cartesian jog handing over to the joint planner: each joint brakes from o.
   void brake_joints_from(const control::cartesian::FollowOutput& o, double scale,
                          std::int64_t now_ns);

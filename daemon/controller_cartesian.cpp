@@ -102,17 +102,9 @@ void Controller::step_cartesian(std::int64_t now_ns) {
     return;
   }
   const int n = config_.robot.nq;
-  setpoint_.position = o.q;
-  setpoint_.velocity = o.qd;
-  setpoint_.acceleration = o.qdd;
-  // The planner's state follows the path, so joint motion after it starts from here.
-  for (int j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    input_.current_position[k] = input_.target_position[k] = o.q[j];
-    input_.current_velocity[k] = o.qd[j];
-    input_.current_acceleration[k] = o.qdd[j];
-    input_.target_velocity[k] = input_.target_acceleration[k] = 0.0;
-  }
+  take_setpoint(o);
+  input_.target_velocity.fill(0.0);
+  input_.target_acceleration.fill(0.0);
   input_.control_interface = control::planner::ControlInterface::kPosition;
   input_.waypoint_count = 0;
   output_.time = cartesian_->time();
@@ -134,16 +126,7 @@ void Controller::step_cartesian(std::int64_t now_ns) {
 void Controller::brake_joints_from(const cart::FollowOutput& o, double scale,
                                    std::int64_t now_ns) {
   cartesian_->clear();
-  const int n = config_.robot.nq;
-  setpoint_.position = o.q;
-  setpoint_.velocity = o.qd;
-  setpoint_.acceleration = o.qdd;
-  for (int j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    input_.current_position[k] = input_.target_position[k] = o.q[j];
-    input_.current_velocity[k] = o.qd[j];
-    input_.current_acceleration[k] = o.qdd[j];
-  }
+  take_setpoint(o);
   set_limits(input_, scale);
   input_.synchronization = control::planner::Synchronization::kNone;
   planner_.reset();
@@ -163,6 +146,19 @@ const Controller::PlannedMove* Controller::usable_plan(const Command& c, double 
     return same_end ? &p : nullptr;
   }
   return p.after == 0 && p.q_start == setpoint_.position ? &p : nullptr;
+}
+
+void Controller::take_setpoint(const cart::FollowOutput& o) {
+  setpoint_.position = o.q;
+  setpoint_.velocity = o.qd;
+  setpoint_.acceleration = o.qdd;
+  // The planner's state follows the Cartesian motion, so joint motion after it starts here.
+  for (int j = 0; j < config_.robot.nq; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    input_.current_position[k] = input_.target_position[k] = o.q[j];
+    input_.current_velocity[k] = o.qd[j];
+    input_.current_acceleration[k] = o.qdd[j];
+  }
 }
 
 }  // namespace jointd::daemon

@@ -144,14 +144,21 @@ TEST(ControllerCartesian, LineOnThePumaIsFollowedInTheTrueAnglesAtEverySpeed) {
   }
 }
 
-TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLimits) {
-  Arm arm("puma560");
+// The PUMA enabled near a wrist singularity (q5 = 0.155 rad), and a line from its tool point
+// there to where 0.3 rad more of joint 3 would take it: it passes q5 ≈ 0.04 rad.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> near_wrist_singularity(Arm& arm) {
   const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
   enable_at(arm, q0);
   const kin::Model& m = arm.controller.config().robot;
   VectorJ q1 = q0;
   q1[2] += 0.3;
-  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = tool(m, q1).p;
+  return {tool(m, arm.truth()).p, tool(m, q1).p};
+}
+
+TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLimits) {
+  Arm arm("puma560");
+  const auto [a, b] = near_wrist_singularity(arm);
+  const kin::Model& m = arm.controller.config().robot;
   const Motion r = run_move(arm, linear(arm, b), a, b);
   ASSERT_TRUE(r.finished);
   std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad): "
@@ -661,12 +668,8 @@ TEST(ControllerCartesian, CartesianJogBrakesBeforeAJointsRangeEnds) {
 // down), no joint passes its limits, and the jog either goes on slowly or brakes.
 TEST(ControllerCartesian, CartesianJogNearAWristSingularitySlowsWithinTheJointsLimits) {
   Arm arm("puma560");
-  const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
-  enable_at(arm, q0);
-  const kin::Model& m = arm.controller.config().robot;
-  VectorJ q1 = q0;
-  q1[2] += 0.3;
-  const Eigen::Vector3d d = (tool(m, q1).p - tool(m, q0).p).normalized() * 0.4;
+  const auto [a, b] = near_wrist_singularity(arm);
+  const Eigen::Vector3d d = (b - a).normalized() * 0.4;
   const JogRun r = jog(arm, twist(arm, {d.x(), d.y(), d.z(), 0, 0, 0}), 500, d);
   std::printf("[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
               "most %.3f m/s, joints at most %.1f %% of velocity (true %.1f %%), %.1f %% of "
