@@ -41,14 +41,31 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (p - (a + t * d)).norm();
 }
 
+// The joints' largest speed and acceleration, as shares of their limits, over the cycles sampled:
+// the setpoint's, and the rig's true speed.
+struct JointShares {
+  double velocity = 0, acceleration = 0, true_velocity = 0;
+  void sample(Arm& arm) {
+    const kin::Model& m = arm.controller.config().robot;
+    const Status& s = arm.controller.status();
+    const VectorJ qd = arm.truth_velocity();
+    for (int j = 0; j < m.nq; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const kin::JointLimits& l = m.joints[k].limits;
+      velocity = std::max(velocity, std::abs(s.joints[k].setpoint_velocity) / l.velocity);
+      acceleration =
+          std::max(acceleration, std::abs(s.joints[k].setpoint_acceleration) / l.acceleration);
+      true_velocity = std::max(true_velocity, std::abs(qd[j]) / l.velocity);
+    }
+  }
+};
+
 // What one Cartesian move did, cycle by cycle.
 struct Motion {
   bool finished = false;
   int cycles = 0;
   double at_p = 0;              // max distance of the true tool point from the line, m
-  double velocity_share = 0;    // max |q̇ setpoint| / limit over joints and cycles
-  double acceleration_share = 0;
-  double true_velocity_share = 0;  // the rig's joint speeds
+  JointShares shares;
   double min_q5 = INFINITY;
   double tool_speed = 0;        // max speed of the setpoint's tool point, m/s
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // the true tool point at rest after the move
@@ -69,16 +86,7 @@ Motion run_move(Arm& arm, const Command& c, const Eigen::Vector3d& a, const Eige
     r.tool_speed = std::max(r.tool_speed, (p - last).norm() / arm.controller.period());
     last = p;
     const Status& s = arm.controller.status();
-    const VectorJ qd_true = arm.truth_velocity();
-    for (int j = 0; j < m.nq; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      const kin::JointLimits& l = m.joints[k].limits;
-      r.velocity_share =
-          std::max(r.velocity_share, std::abs(s.joints[k].setpoint_velocity) / l.velocity);
-      r.acceleration_share = std::max(
-          r.acceleration_share, std::abs(s.joints[k].setpoint_acceleration) / l.acceleration);
-      r.true_velocity_share = std::max(r.true_velocity_share, std::abs(qd_true[j]) / l.velocity);
-    }
+    r.shares.sample(arm);
     if (m.nq >= 6) r.min_q5 = std::min(r.min_q5, std::abs(s.joints[4].setpoint_position));
     r.at_p = std::max(r.at_p, distance_to_segment(tool(m, arm.truth()).p, a, b));
   };
@@ -134,9 +142,9 @@ TEST(ControllerCartesian, LineOnThePumaIsFollowedInTheTrueAnglesAtEverySpeed) {
                 "max joint velocity %.1f %% / acceleration %.1f %% of the limit (setpoint), "
                 "true velocity %.1f %%\n",
                 scale * 100, r.at_p * 1e3, (r.end - b).norm() * 1e3, r.cycles,
-                r.velocity_share * 100, r.acceleration_share * 100, r.true_velocity_share * 100);
-    EXPECT_LE(r.velocity_share, scale * 1.0 + 1e-9);
-    EXPECT_LE(r.acceleration_share, scale * 1.0 + 1e-9);
+                r.shares.velocity * 100, r.shares.acceleration * 100, r.shares.true_velocity * 100);
+    EXPECT_LE(r.shares.velocity, scale * 1.0 + 1e-9);
+    EXPECT_LE(r.shares.acceleration, scale * 1.0 + 1e-9);
     EXPECT_LT((r.end - b).norm(), 1e-3);
     if (scale <= 0.5) {
       EXPECT_LT(r.at_p, 1e-4) << "ISO 9283 AT_P below 0.1 mm at " << scale;
@@ -164,13 +172,13 @@ TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLim
   std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad): "
               "%d cycles, tool at most %.3f m/s (its limit %.3g), max joint velocity %.1f %% / "
               "acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
-              r.min_q5, r.cycles, r.tool_speed, m.tool_limits.speed, r.velocity_share * 100,
-              r.acceleration_share * 100, r.true_velocity_share * 100, r.at_p * 1e3);
+              r.min_q5, r.cycles, r.tool_speed, m.tool_limits.speed, r.shares.velocity * 100,
+              r.shares.acceleration * 100, r.shares.true_velocity * 100, r.at_p * 1e3);
   EXPECT_LT(r.min_q5, 0.05);
   EXPECT_LT(r.tool_speed, 0.5 * m.tool_limits.speed) << "the wrist joints, not the tool, bound it";
-  EXPECT_LE(r.velocity_share, 1.0);
-  EXPECT_LE(r.acceleration_share, 1.0);
-  EXPECT_LT(r.true_velocity_share, 1.05) << "no spike in the rig's joints either";
+  EXPECT_LE(r.shares.velocity, 1.0);
+  EXPECT_LE(r.shares.acceleration, 1.0);
+  EXPECT_LT(r.shares.true_velocity, 1.05) << "no spike in the rig's joints either";
 }
 
 // ISO 9283's cube: corners C1 and C7 of a 0.3 m cube in the PUMA's workspace, the move along
@@ -197,8 +205,8 @@ TEST(ControllerCartesian, CubeDiagonalCornersAccuracyAndRepeatability) {
       ASSERT_TRUE(back.finished);
       at_p1.push_back(back.end);
       at_p = std::max({at_p, out.at_p, back.at_p});
-      EXPECT_LE(std::max(out.velocity_share, back.velocity_share), scale + 1e-9);
-      EXPECT_LE(std::max(out.acceleration_share, back.acceleration_share), scale + 1e-9);
+      EXPECT_LE(std::max(out.shares.velocity, back.shares.velocity), scale + 1e-9);
+      EXPECT_LE(std::max(out.shares.acceleration, back.shares.acceleration), scale + 1e-9);
     }
     const auto ap_rp = [](const std::vector<Eigen::Vector3d>& poses, const Eigen::Vector3d& cmd) {
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -361,7 +369,7 @@ struct CornerRun {
   double min_speed = INFINITY;  // the setpoint tool speed between A's middle and B's middle
   double off_polyline = 0;     // the true tool point's largest distance from the two lines
   double corner_gap = INFINITY;  // its least distance from the corner
-  double velocity_share = 0, acceleration_share = 0;
+  JointShares shares;
   int blend_from = -1, blend_to = -1;  // the cycles the true tool point is 1 mm off both lines
   Eigen::Vector3d end = Eigen::Vector3d::Zero();
   double end_off = 0;  // where it came to rest: its distance from the two lines
@@ -401,13 +409,7 @@ CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
     }
     r.corner_gap = std::min(r.corner_gap, (p - p1).norm());
     const Status& st = arm.controller.status();
-    for (int j = 0; j < m.nq; ++j) {
-      const auto i = static_cast<std::size_t>(j);
-      const kin::JointLimits& l = m.joints[i].limits;
-      r.velocity_share = std::max(r.velocity_share, std::abs(st.joints[i].setpoint_velocity) / l.velocity);
-      r.acceleration_share =
-          std::max(r.acceleration_share, std::abs(st.joints[i].setpoint_acceleration) / l.acceleration);
-    }
+    r.shares.sample(arm);
     for (const Event& e : arm.events) {
       if (e.kind != EventKind::kMotionFinished) continue;
       if (e.command_id == aa.id) r.finished_a = true;
@@ -442,8 +444,8 @@ TEST(ControllerCartesian, AMoveSentWhileOneRunsFollowsItAndBlendsThroughItsZone)
               "%.2f mm, %.4f mm at most off the lines (true), joints at most %.1f %% velocity / "
               "%.1f %% acceleration\n",
               exact.min_speed, exact.corner_gap * 1e3, blended.blend, blended.min_speed,
-              blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.velocity_share * 100,
-              blended.acceleration_share * 100);
+              blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.shares.velocity * 100,
+              blended.shares.acceleration * 100);
   EXPECT_TRUE(exact.finished_a && exact.finished_b && exact.a_before_b);
   EXPECT_EQ(exact.blend, 0.0);
   EXPECT_LT(exact.min_speed, 1e-3) << "without a zone it stops at the corner";
@@ -454,8 +456,8 @@ TEST(ControllerCartesian, AMoveSentWhileOneRunsFollowsItAndBlendsThroughItsZone)
   EXPECT_GT(blended.min_speed, 0.05) << "blended: it never stops";
   EXPECT_GT(blended.corner_gap, 0.2 * blended.blend) << "the corner is cut";
   EXPECT_LT(blended.corner_gap, blended.blend);
-  EXPECT_LE(blended.velocity_share, 1.0);
-  EXPECT_LE(blended.acceleration_share, 1.0);
+  EXPECT_LE(blended.shares.velocity, 1.0);
+  EXPECT_LE(blended.shares.acceleration, 1.0);
   EXPECT_LT((blended.end - exact.end).norm(), 1e-4) << "both end at B's end";
 }
 
@@ -527,8 +529,7 @@ struct JogRun {
   double off_line = 0;           // the true tool point's distance from the jog's line, m
   double turned = 0;             // the true tool's orientation change, rad
   double tool_speed = 0;         // the setpoint tool point's, m/s
-  double velocity_share = 0, acceleration_share = 0;  // the setpoint joints' (of each limit)
-  double true_velocity_share = 0;
+  JointShares shares;
   double margin = INFINITY;      // the true joints' least distance from their range's ends, rad
   bool back_at_rest = false;     // kActive and idle after it
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
@@ -552,15 +553,10 @@ JogRun jog(Arm& arm, Command c, int cycles, const Eigen::Vector3d& direction) {
     const Eigen::Vector3d p = tool(m, arm.setpoint()).p;
     r.tool_speed = std::max(r.tool_speed, (p - last).norm() / arm.controller.period());
     last = p;
-    const Status& s = arm.controller.status();
-    const VectorJ q = arm.truth(), qd = arm.truth_velocity();
+    r.shares.sample(arm);
+    const VectorJ q = arm.truth();
     for (int j = 0; j < m.nq; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      const kin::JointLimits& l = m.joints[k].limits;
-      r.velocity_share = std::max(r.velocity_share, std::abs(s.joints[k].setpoint_velocity) / l.velocity);
-      r.acceleration_share =
-          std::max(r.acceleration_share, std::abs(s.joints[k].setpoint_acceleration) / l.acceleration);
-      r.true_velocity_share = std::max(r.true_velocity_share, std::abs(qd[j]) / l.velocity);
+      const kin::JointLimits& l = m.joints[static_cast<std::size_t>(j)].limits;
       r.margin = std::min({r.margin, q[j] - l.position_min, l.position_max - q[j]});
     }
   };
@@ -611,14 +607,14 @@ TEST(ControllerCartesian, CartesianJogRunsTheToolOnItsLineAndStopsOnItWhenLetGo)
               "off the line, turned %.2e rad (true); tool at most %.4f m/s; joints at most "
               "%.1f %% of velocity, %.1f %% of acceleration\n",
               v, (r.end - r.start).norm() * 1e3, r.off_line * 1e3, r.turned, r.tool_speed,
-              r.velocity_share * 100, r.acceleration_share * 100);
+              r.shares.velocity * 100, r.shares.acceleration * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_NEAR(r.tool_speed, v, 0.01 * v);
   EXPECT_GT((r.end - r.start).norm(), 1.5 * v) << "2 s at the twist, less the ramps";
   EXPECT_LT(r.off_line, 1e-4);
   EXPECT_LT(r.turned, 5e-4);
-  EXPECT_LE(r.velocity_share, 1.0);
-  EXPECT_LE(r.acceleration_share, 1.0);
+  EXPECT_LE(r.shares.velocity, 1.0);
+  EXPECT_LE(r.shares.acceleration, 1.0);
 }
 
 // --frame tool: the twist turns with the tool; a pure rotation about the tool's z keeps the
@@ -656,12 +652,12 @@ TEST(ControllerCartesian, CartesianJogBrakesBeforeAJointsRangeEnds) {
   const JogRun r = jog(arm, twist(arm, {w.x(), w.y(), w.z(), 0, 0, 0}), 1000, {});
   std::printf("[figure] puma560 Cartesian jog into j1's range end at 0.4 m/s: at rest %.2f mrad "
               "inside it (true), joints at most %.1f %% of velocity\n",
-              r.margin * 1e3, r.true_velocity_share * 100);
+              r.margin * 1e3, r.shares.true_velocity * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_GT(r.margin, 0.0);
   EXPECT_LT(arm.truth()[0], m.joints[0].limits.position_max);
   EXPECT_GT(arm.truth()[0], 2.7) << "it did go towards the end";
-  EXPECT_LT(r.true_velocity_share, 1.05);
+  EXPECT_LT(r.shares.true_velocity, 1.05);
 }
 
 // Past a wrist singularity's neighbourhood: the joints bound the speed (the twist is scaled
@@ -674,13 +670,13 @@ TEST(ControllerCartesian, CartesianJogNearAWristSingularitySlowsWithinTheJointsL
   std::printf("[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
               "most %.3f m/s, joints at most %.1f %% of velocity (true %.1f %%), %.1f %% of "
               "acceleration\n",
-              r.tool_speed, r.velocity_share * 100, r.true_velocity_share * 100,
-              r.acceleration_share * 100);
+              r.tool_speed, r.shares.velocity * 100, r.shares.true_velocity * 100,
+              r.shares.acceleration * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_LT(r.tool_speed, 0.4) << "the wrist joints bound it";
-  EXPECT_LE(r.velocity_share, 1.0);
-  EXPECT_LE(r.acceleration_share, 1.0 + 1e-9);
-  EXPECT_LT(r.true_velocity_share, 1.05);
+  EXPECT_LE(r.shares.velocity, 1.0);
+  EXPECT_LE(r.shares.acceleration, 1.0 + 1e-9);
+  EXPECT_LT(r.shares.true_velocity, 1.05);
 }
 
 TEST(ControllerCartesian, CartesianJogsThatCannotBeDoneAreRefused) {
