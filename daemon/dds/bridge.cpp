@@ -455,6 +455,12 @@ BridgeCounters DdsBridge::counters() const {
   return impl_->counters;
 }
 
+int DdsBridge::status_readers() const {
+  fdds::PublicationMatchedStatus matched;
+  impl_->status->get_publication_matched_status(matched);
+  return matched.current_count;
+}
+
 eprosima::fastdds::dds::DomainParticipant& DdsBridge::participant() {
   return *impl_->participant;
 }

@@ -112,6 +112,8 @@ class DdsBridge {
   void stop();   // joins the thread; idempotent
 
   BridgeCounters counters() const;
+  // Readers of jointd/status the bridge's writer has matched (a sample written now reaches them).
+  int status_readers() const;
   eprosima::fastdds::dds::DomainParticipant& participant();
 
  private:

@@ -280,23 +280,32 @@ TEST(JointctlDds, CartesianUsageErrorsNameTheOption) {
             "--frame goes with --cartesian");
 }
 
-// events --follow keeps printing: a move's finish shows up while it runs.
+// events --follow keeps printing: once it printed a first move's finish (the topic keeps its
+// history, so that one comes either way), a second move's finish shows up as it happens.
 TEST(JointctlDds, EventsFollowPrintsNewEvents) {
   const Daemon& d = daemon_accepting();
+  const auto move = [&] {
+    CommandOutput m = run_command(tools::run_move, d.with({"--positions", "0.3,0.3,0.3"}), "");
+    EXPECT_EQ(m.code, 0) << m.err;
+    EXPECT_EQ(m.lines.size(), 1u);
+    return m.lines.empty() ? std::string("none")
+                           : "\"command_id\":" + json::dump(m.lines[0]["id"]);
+  };
+  const std::string first = move();
   Subprocess follow(JOINTCTL_PATH, d.with({"events", "--follow"}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  CommandOutput m = run_command(tools::run_move, d.with({"--positions", "0.3,0.3,0.3"}), "");
-  ASSERT_EQ(m.code, 0) << m.err;
-  ASSERT_EQ(m.lines.size(), 1u);
-  const std::string wanted = "\"command_id\":" + json::dump(m.lines[0]["id"]);
-  bool seen = false;
-  for (int i = 0; i < 200 && !seen; ++i) {
-    const std::string line = follow.read_line(std::chrono::seconds(3)).value_or("");
-    if (line.empty()) break;
-    seen = line.find("\"motion_finished\"") != std::string::npos &&
-           line.find(wanted) != std::string::npos;
-  }
-  EXPECT_TRUE(seen) << "no motion_finished with " << wanted;
+  const auto finished = [&](const std::string& wanted) {
+    for (int i = 0; i < 200; ++i) {
+      const std::string line = follow.read_line(std::chrono::seconds(3)).value_or("");
+      if (line.empty()) return false;
+      if (line.find("\"motion_finished\"") != std::string::npos &&
+          line.find(wanted) != std::string::npos)
+        return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(finished(first)) << "no motion_finished with " << first;
+  const std::string second = move();
+  EXPECT_TRUE(finished(second)) << "no motion_finished with " << second;
 }
 
 // The built program: what the shell sees (exit status, stderr) when nobody answers and on a typo.

@@ -326,7 +326,9 @@ TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
   bridge.start();
   DdsClient client(client_of(o));
   ASSERT_TRUE(client.wait_info(in(5)));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the status reader matched too
+  const auto deadline = in(5);  // the status writer matched the client's reader too
+  while (bridge.status_readers() == 0 && Clock::now() < deadline) std::this_thread::yield();
+  ASSERT_GT(bridge.status_readers(), 0);
   // 5 snapshots in 0.1 s: the first goes out at once, the newest (5) when due, none between.
   for (std::uint64_t k = 1; k <= 5; ++k) {
     port.push_status(test::numbered_status(k));
