@@ -173,7 +173,7 @@ cart::FollowResult CartesianMotion::step_blended(double dt, cart::FollowOutput& 
   out.ik = cart::solve_near(model_, follow_.data, planner_.ik(), a.branch, m.pose, out.q, follow_.ik);
   if (out.ik.result != cart::Result::kOk) return cart::FollowResult::kFailed;
   // With x1 = ẋ and x2 = ẍ the rates are q̇ and q̈ themselves (ṡ = 1).
-  cart::joint_rates(model_, follow_.data, out.q, m.xd, m.xdd, planner_.ik().position_only, follow_.rates);
+  cart::joint_rates(model_, follow_.data, out.q, m.xd, m.xdd, planner_.ik().rows, follow_.rates);
   out.qd = follow_.rates.d1;
   out.qdd = follow_.rates.d2;
   sa.q = sb.q = out.q;

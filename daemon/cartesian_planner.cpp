@@ -146,7 +146,7 @@ bool CartesianPlanner::within_limits(const cart::PlannedPath& a, const cart::Pla
     if (cart::solve_near(model_, scratch_.data, ik_, a.branch, m.pose, q, scratch_.ik).result !=
         cart::Result::kOk)
       return false;
-    cart::joint_rates(model_, scratch_.data, q, m.xd, m.xdd, ik_.position_only, scratch_.rates);
+    cart::joint_rates(model_, scratch_.data, q, m.xd, m.xdd, ik_.rows, scratch_.rates);
     for (int j = 0; j < model_.nq; ++j) {
       const kin::JointLimits& l = model_.joints[static_cast<std::size_t>(j)].limits;
       if (std::abs(scratch_.rates.d1[j]) > l.velocity * scale ||

@@ -129,7 +129,7 @@ void BM_BlendedSetpoint(benchmark::State& state) {
     path_motion(b.segment, ob.s, ob.sd, ob.sdd, fs.point, mb);
     compose(ma, mb, b.segment.start, m);
     solve_near(p.model, fs.data, p.ik, a.branch, m.pose, q, fs.ik);
-    joint_rates(p.model, fs.data, q, m.xd, m.xdd, p.ik.position_only, fs.rates);
+    joint_rates(p.model, fs.data, q, m.xd, m.xdd, p.ik.rows, fs.rates);
     benchmark::DoNotOptimize(fs.rates.d1);
   }
 }

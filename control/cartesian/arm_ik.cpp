@@ -1,5 +1,7 @@
 #include "control/cartesian/arm_ik.hpp"
 
+#include <cmath>
+
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_numeric.hpp"
 #include "kinematics/joint_limits.hpp"
@@ -9,7 +11,9 @@ namespace jointd::control::cartesian {
 ArmIk make_arm_ik(const kin::Model& model) {
   ArmIk ik;
   ik.puma = kin::puma560_geometry(model);
+  ik.yg1 = kin::yg1_geometry(model);
   ik.position_only = model.nq < 6;
+  ik.rows = ik.yg1 ? RateRows::kPointWristHeld : ik.position_only ? RateRows::kPoint : RateRows::kPose;
   ik.unlimited = model;
   for (kin::Joint& j : ik.unlimited.joints) {
     j.limits.position_min = -1e3;
@@ -65,6 +69,28 @@ IkStep solve_near(const kin::Model& model, kin::Data& data, const ArmIk& ik,
     }
     step.result = others ? Result::kBranchChange : Result::kUnreachable;
     step.other_branch = others;
+    return step;
+  }
+  if (ik.yg1) {
+    // The wrist held: the orientation the previous joints' pitch and roll give in the arm's
+    // plane through the target point (the waist turned to it, the nearer of its two ways).
+    const Eigen::Vector3d p = model.base.R.transpose() * (target.p - model.base.p);
+    VectorJ held = q;
+    if (std::hypot(p.x(), p.y()) > 1e-12) {
+      const double waist = std::atan2(-p.x(), p.y()) + M_PI / 2 - ik.yg1->waist_offset;
+      const double turn = std::remainder(waist - q[0], M_PI);  // the arm either way round
+      held[0] = q[0] + turn;
+    }
+    Pose wanted = target;
+    wanted.R = kin::tool_pose(model, data, held).R;
+    kin::yg1_ik(model, *ik.yg1, wanted, &q, s, 1e-9);
+    if (s.count > 0) {
+      q = s.q[0];  // nearest the previous joints
+      return step;
+    }
+    step.result = s.result == kin::IkResult::kOutsideJointLimits ? Result::kJointLimit
+                                                                  : Result::kUnreachable;
+    step.joint = s.result == kin::IkResult::kOutsideJointLimits ? s.limiting_joint : -1;
     return step;
   }
   kin::NumericIkOptions o;

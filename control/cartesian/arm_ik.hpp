@@ -6,16 +6,22 @@
 
 #include <optional>
 
+#include "control/cartesian/joint_rates.hpp"
 #include "control/cartesian/result.hpp"
 #include "kinematics/data.hpp"
 #include "kinematics/ik_puma560.hpp"
 #include "kinematics/ik_solution.hpp"
+#include "kinematics/ik_yg1.hpp"
 
 namespace jointd::control::cartesian {
 
 struct ArmIk {
   std::optional<kin::Puma560Geometry> puma;
+  // YG-1: its closed form, the tool point followed with the wrist's pitch q2 + q3 + q4 and roll
+  // q5 held at the previous joints' (a 5-DOF arm cannot take every orientation).
+  std::optional<kin::Yg1Geometry> yg1;
   bool position_only = false;  // fewer than 6 joints: the tool point only
+  RateRows rows = RateRows::kPose;  // the rows the joints' rates follow (joint_rates.hpp)
   int numeric_iterations = 30;
   // The model without position or coupled limits: where the move's branch went when the
   // limited solver has none for it, to name the joint that excluded it.

@@ -1,6 +1,7 @@
 #include "control/cartesian/joint_rates.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "kinematics/jacobian.hpp"
 #include "kinematics/velocity_propagation.hpp"
@@ -23,16 +24,33 @@ void solve(const Jacobian& J, const Vector6& b, VectorJ& x) {
   x.noalias() = Jr.transpose() * y;
 }
 
+// x from the point rows of J and YG-1's two held rows (pitch q2 + q3 + q4, roll q5): 5 × 5.
+void solve_wrist_held(const Jacobian& J, const Vector6& b, VectorJ& x) {
+  Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
+  A.topRows<3>() = J.topLeftCorner<3, 5>();
+  A(3, 1) = A(3, 2) = A(3, 3) = 1.0;
+  A(4, 4) = 1.0;
+  Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
+  rhs.head<3>() = b.head<3>();
+  x.resize(5);
+  x = A.partialPivLu().solve(rhs);
+}
+
+void solve_rows(const Jacobian& J, const Vector6& b, RateRows rows, VectorJ& x) {
+  switch (rows) {
+    case RateRows::kPose: return solve<6>(J, b, x);
+    case RateRows::kPoint: return solve<3>(J, b, x);
+    case RateRows::kPointWristHeld: return solve_wrist_held(J, b, x);
+  }
+}
+
 }  // namespace
 
 void joint_rates(const kin::Model& model, kin::Data& data, const VectorJ& q, const Vector6& x1,
-                 const Vector6& x2, bool position_only, JointRates& out) {
+                 const Vector6& x2, RateRows rows, JointRates& out) {
   Jacobian J(6, model.nq);
   kin::jacobian(model, data, q, J, kin::ReferenceFrame::kBase);
-  if (position_only)
-    solve<3>(J, x1, out.d1);
-  else
-    solve<6>(J, x1, out.d1);
+  solve_rows(J, x1, rows, out.d1);
   // The bias: the tool's acceleration at q̇ = q', q̈ = 0 (world frame).
   kin::LinkMotion m;
   VectorJ zero = VectorJ::Zero(model.nq);
@@ -43,11 +61,7 @@ void joint_rates(const kin::Model& model, kin::Data& data, const VectorJ& q, con
   Vector6 bias;
   bias.head<3>() = Rn * kin::point_acceleration(m, n, r);
   bias.tail<3>() = Rn * m.domega[static_cast<std::size_t>(n)];
-  const Vector6 rhs = x2 - bias;
-  if (position_only)
-    solve<3>(J, rhs, out.d2);
-  else
-    solve<6>(J, rhs, out.d2);
+  solve_rows(J, x2 - bias, rows, out.d2);
 }
 
 }  // namespace jointd::control::cartesian

@@ -52,7 +52,7 @@ FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const Planned
   out.q = state.q;
   out.ik = solve_near(model, scratch.data, ik, path.branch, scratch.point.pose, out.q, scratch.ik);
   if (out.ik.result != Result::kOk) return FollowResult::kFailed;
-  joint_rates(model, scratch.data, out.q, scratch.point.d1, scratch.point.d2, ik.position_only,
+  joint_rates(model, scratch.data, out.q, scratch.point.d1, scratch.point.d2, ik.rows,
               scratch.rates);
   out.qd = scratch.rates.d1 * out.sd;
   out.qdd = scratch.rates.d2 * (out.sd * out.sd) + scratch.rates.d1 * out.sdd;

@@ -99,7 +99,7 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
                        pt.pose.p, jumped);
       }
     }
-    joint_rates(model, data, q, pt.d1, pt.d2, ik.position_only, scratch.rates);
+    joint_rates(model, data, q, pt.d1, pt.d2, ik.rows, scratch.rates);
     S.q[k] = q;
     S.d1[k] = scratch.rates.d1;
     S.d2[k] = scratch.rates.d2;

@@ -87,7 +87,7 @@ JogStep twist_jog_step(const kin::Model& model, const ArmIk& ik, const Cartesian
     return std::clamp(k, 0.0, 1.0);
   };
   const Vector6 zero = Vector6::Zero();
-  joint_rates(model, scratch.data, state.q, twist, zero, ik.position_only, scratch.rates);
+  joint_rates(model, scratch.data, state.q, twist, zero, ik.rows, scratch.rates);
   out.limiting_joint = -1;
   double k = share(scratch.rates.d1, 1.0, 1.0, out.limiting_joint);
   const Pose from = state.reference;
@@ -111,7 +111,7 @@ JogStep twist_jog_step(const kin::Model& model, const ArmIk& ik, const Cartesian
       }
     }
     if (out.ik.result == Result::kOk)
-      joint_rates(model, scratch.data, out.q, t, zero, ik.position_only, scratch.rates);
+      joint_rates(model, scratch.data, out.q, t, zero, ik.rows, scratch.rates);
     return out.ik.result == Result::kOk;
   };
   bool ok = step_by(k);

@@ -163,6 +163,54 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> near_wrist_singularity(Arm& arm) {
   return {tool(m, arm.truth()).p, tool(m, q1).p};
 }
 
+// YG-1 on a line (its closed form, the wrist's pitch and roll held): the true tool point keeps
+// to the line, and the setpoint's pitch q2 + q3 + q4 and roll q5 stay where they started.
+TEST(ControllerCartesian, Yg1LineByItsClosedFormHoldsTheWrist) {
+  Arm arm("yg1");
+  ASSERT_TRUE(arm.boot());
+  ASSERT_TRUE(arm.enable());
+  ASSERT_TRUE(arm.send(arm.move_to(joints({0.4, 0.3, -0.2, 0.3, -0.5}))).accepted());
+  ASSERT_TRUE(arm.run_until(
+      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  const kin::Model& m = arm.controller.config().robot;
+  const VectorJ q0 = arm.setpoint();
+  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.1, -0.15, 0.05);
+  double pitch = 0, roll = 0;
+  Command c = linear(arm, b);
+  const CommandAck ack = arm.send(c);
+  ASSERT_TRUE(ack.accepted()) << describe(ack, arm.controller.info());
+  double at_p = 0;
+  bool finished = false;
+  std::size_t allocations = 0;
+  for (int k = 0; k < 5000 && !finished; ++k) {
+    {
+      test::AllocationCounter counter;
+      arm.controller.cycle(arm.rig.now_ns());
+      allocations += counter.count();
+    }
+    arm.rig.step(arm.controller.period());
+    arm.drain();
+    const VectorJ q = arm.setpoint();
+    pitch = std::max(pitch, std::abs(q[1] + q[2] + q[3] - (q0[1] + q0[2] + q0[3])));
+    roll = std::max(roll, std::abs(q[4] - q0[4]));
+    at_p = std::max(at_p, distance_to_segment(tool(m, arm.truth()).p, a, b));
+    for (const Event& e : arm.events)
+      finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == ack.id);
+  }
+  ASSERT_TRUE(finished);
+  std::printf("[figure] yg1 line 0.187 m (closed form, wrist held): AT_P %.4f mm (true), pitch "
+              "moved %.1e rad, roll %.1e rad (setpoint)\n",
+              at_p * 1e3, pitch, roll);
+  EXPECT_LT(at_p, 0.1e-3);
+  EXPECT_LT(pitch, 1e-9);
+  EXPECT_LT(roll, 1e-9);
+  EXPECT_GT(arm.controller.status().loop.cartesian_plans_taken, 0u);
+  if (test::allocation_counting_available()) {
+    EXPECT_EQ(allocations, 0u);
+  }
+}
+
 TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLimits) {
   Arm arm("puma560");
   const auto [a, b] = near_wrist_singularity(arm);

@@ -33,7 +33,7 @@ void expect_rates_match_ik(const kin::Model& m, const Segment& g, const VectorJ&
     PathPoint p;
     evaluate(g, s, p);
     JointRates r;
-    joint_rates(m, data, qb, p.d1, p.d2, ik.position_only, r);
+    joint_rates(m, data, qb, p.d1, p.d2, ik.rows, r);
     const VectorJ d1 = (qc - qa) / (2 * h), d2 = (qc - 2 * qb + qa) / (h * h);
     EXPECT_LT((r.d1 - d1).cwiseAbs().maxCoeff(), 1e-5 * (1 + d1.cwiseAbs().maxCoeff())) << f;
     EXPECT_LT((r.d2 - d2).cwiseAbs().maxCoeff(), 1e-3 * (1 + d2.cwiseAbs().maxCoeff())) << f;
@@ -61,6 +61,33 @@ TEST(JointRates, Puma560ArcTurningWithThePathMatchesTheIkSolutions) {
   expect_rates_match_ik(m, g, q0);
 }
 
+// YG-1 (5 joints, its closed form): the rates are those of the closed-form solutions along the
+// line, and those solutions hold the wrist's pitch q2 + q3 + q4 and roll q5.
+TEST(JointRates, Yg1LineMatchesItsClosedFormWithTheWristHeld) {
+  const kin::Model m = shipped_robot("yg1");
+  const ArmIk ik = make_arm_ik(m);
+  ASSERT_TRUE(ik.yg1.has_value());
+  ASSERT_EQ(ik.rows, RateRows::kPointWristHeld);
+  const VectorJ q0 = joints({0.4, 0.3, -0.2, 0.3, -0.5});
+  const Pose a = fk(m, q0);
+  Pose b = a;
+  b.p += Eigen::Vector3d(0.1, -0.15, 0.05);
+  Segment g;
+  ASSERT_EQ(make_line(a, b, g), Result::kOk);
+  expect_rates_match_ik(m, g, q0);
+  kin::Data data(m);
+  kin::IkSolutions scratch;
+  VectorJ q = q0;
+  for (double f : {0.25, 0.5, 1.0}) {
+    PathPoint p;
+    evaluate(g, f * g.length, p);
+    ASSERT_EQ(solve_near(m, data, ik, {}, p.pose, q, scratch).result, Result::kOk);
+    EXPECT_LT((fk(m, q).p - p.pose.p).norm(), 1e-9) << f;
+    EXPECT_NEAR(q[1] + q[2] + q[3], q0[1] + q0[2] + q0[3], 1e-9) << "pitch held, " << f;
+    EXPECT_NEAR(q[4], q0[4], 1e-9) << "roll held, " << f;
+  }
+}
+
 TEST(JointRates, FiveJointArmFollowsThePointOnly) {
   // The arc welder (5 joints): position only, by the minimum-norm rates.
   const kin::Model m = shipped_robot("arcwelder5");
@@ -76,7 +103,7 @@ TEST(JointRates, FiveJointArmFollowsThePointOnly) {
   PathPoint p;
   evaluate(g, 0.0, p);
   JointRates r;
-  joint_rates(m, data, q0, p.d1, p.d2, true, r);
+  joint_rates(m, data, q0, p.d1, p.d2, RateRows::kPoint, r);
   Jacobian J(6, m.nq);
   kin::jacobian(m, data, q0, J);
   EXPECT_LT((J.topRows<3>() * r.d1 - p.d1.head<3>()).norm(), 1e-9);
