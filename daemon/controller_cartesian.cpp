@@ -3,6 +3,7 @@
 // CartesianMotion into the same joint setpoint the planner would fill; a stop or a fault's path
 // stop brakes the path parameter, so the tool comes to rest on the path.
 #include <array>
+#include <cstdio>
 
 #include "daemon/controller.hpp"
 
@@ -56,7 +57,18 @@ void Controller::handle_cartesian(const Command& c, std::int64_t now_ns) {
                static_cast<std::uint8_t>(r.result), text.data());
   }
   // The blend taken (m) in the ack's value: the running move's zone, shrunk to fit or 0.
-  if (next) return ack(c, AckCode::kAccepted, -1, cartesian_->blend_used());
+  if (next) {
+    std::array<char, 224> text{};
+    const double zone = cartesian_->blend_used();
+    if (zone > 0)
+      std::snprintf(text.data(), text.size(),
+                    "accepted: next after move %llu, blended in %.3g m before its end",
+                    static_cast<unsigned long long>(cartesian_->current_id()), zone);
+    else
+      std::snprintf(text.data(), text.size(), "accepted: next after move %llu, from its end",
+                    static_cast<unsigned long long>(cartesian_->current_id()));
+    return ack(c, AckCode::kAccepted, -1, zone, 0, text.data());
+  }
   planner_.reset();
   motion_ = jog ? MotionState::kJogging : MotionState::kMoving;
   motion_command_ = c.id;

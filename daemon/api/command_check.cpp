@@ -187,8 +187,11 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
   };
   const bool has_joint = a.joint >= 0 && a.joint < static_cast<int>(info.joint_names.size());
   switch (a.code) {
-    case AckCode::kAccepted:
-      return "accepted";
+    case AckCode::kAccepted: {
+      // A note of the loop's own on how it took the command (a Cartesian move queued).
+      const std::size_t len = strnlen(a.text.data(), a.text.size());
+      return len > 0 ? std::string(a.text.data(), len) : std::string("accepted");
+    }
     case AckCode::kBusy:
       return "command queue full: try again";
     case AckCode::kWrongState:

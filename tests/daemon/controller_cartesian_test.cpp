@@ -414,6 +414,7 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
 struct CornerRun {
   bool finished_a = false, finished_b = false, a_before_b = false;
   double blend = -1;           // the ack's value: the zone taken
+  std::string said;            // and its sentence
   double min_speed = INFINITY;  // the setpoint tool speed between A's middle and B's middle
   double off_polyline = 0;     // the true tool point's largest distance from the two lines
   double corner_gap = INFINITY;  // its least distance from the corner
@@ -436,6 +437,7 @@ CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
   const CommandAck ab = arm.send(linear(arm, p2));
   EXPECT_TRUE(ab.accepted()) << describe(ab, arm.controller.info());
   r.blend = ab.value;
+  r.said = describe(ab, arm.controller.info());
   Eigen::Vector3d last = tool(m, arm.setpoint()).p;
   for (int k = 0; k < 5000; ++k) {
     if (k == stop_after) {
@@ -495,6 +497,10 @@ TEST(ControllerCartesian, AMoveSentWhileOneRunsFollowsItAndBlendsThroughItsZone)
               blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.shares.velocity * 100,
               blended.shares.acceleration * 100);
   EXPECT_TRUE(exact.finished_a && exact.finished_b && exact.a_before_b);
+  EXPECT_NE(exact.said.find("accepted: next after move "), std::string::npos) << exact.said;
+  EXPECT_NE(exact.said.find(", from its end"), std::string::npos) << exact.said;
+  EXPECT_NE(blended.said.find(", blended in 0.03 m before its end"), std::string::npos)
+      << blended.said;
   EXPECT_EQ(exact.blend, 0.0);
   EXPECT_LT(exact.min_speed, 1e-3) << "without a zone it stops at the corner";
   EXPECT_LT(exact.corner_gap, 1e-4);
