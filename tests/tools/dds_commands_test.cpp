@@ -143,20 +143,32 @@ TEST(JointctlDds, NoDaemonIsExit2WithAClearMessage) {
 
 // Each subcommand sends its kind with what the command line gave, intact (a bridge in this
 // process, on a fake controller that records what reached submit()).
-TEST(JointctlDds, EachCommandReachesTheControllerAsTyped) {
+// A bridge in this process over a FakePort that accepts everything: jointctl's commands, run
+// against it, arrive at the port as the controller would take them.
+struct AcceptingBridge : ::testing::Test {
   FakePort port;
-  accept_everything(port);
-  dds::BridgeOptions o;
-  o.participant.domain_id = unique_domain();
-  o.participant.participant_id = 0;  // low, so clients created late in this process find it
-  dds::DdsBridge bridge(port, o);
-  bridge.start();
-  const std::vector<std::string> domain = {"--dds-domain", std::to_string(o.participant.domain_id)};
-  const auto run = [&](tools::CommandFn fn, std::vector<std::string> words) {
-    words.insert(words.end(), domain.begin(), domain.end());
+  dds::BridgeOptions o = [] {
+    dds::BridgeOptions b;
+    b.participant.domain_id = unique_domain();
+    b.participant.participant_id = 0;  // low, so clients created late in this process find it
+    return b;
+  }();
+  std::unique_ptr<dds::DdsBridge> bridge;
+  void SetUp() override {
+    accept_everything(port);
+    bridge = std::make_unique<dds::DdsBridge>(port, o);
+    bridge->start();
+  }
+  // Runs a jointctl command against the bridge; it must exit 0.
+  void run(tools::CommandFn fn, std::vector<std::string> words) {
+    words.push_back("--dds-domain");
+    words.push_back(std::to_string(o.participant.domain_id));
     const CommandOutput r = run_command(fn, words, "");
     EXPECT_EQ(r.code, 0) << r.err << r.raw;
-  };
+  }
+};
+
+TEST_F(AcceptingBridge, EachCommandReachesTheControllerAsTyped) {
   run(tools::run_enable, {});
   run(tools::run_disable, {});
   run(tools::run_stop, {});
@@ -205,20 +217,7 @@ std::string usage(tools::CommandFn fn, std::vector<std::string> words) {
 }
 
 // move-linear and move-circular travel over DDS with every field of their target.
-TEST(JointctlDds, CartesianCommandsReachTheControllerAsTyped) {
-  FakePort port;
-  accept_everything(port);
-  dds::BridgeOptions o;
-  o.participant.domain_id = unique_domain();
-  o.participant.participant_id = 0;
-  dds::DdsBridge bridge(port, o);
-  bridge.start();
-  const std::vector<std::string> domain = {"--dds-domain", std::to_string(o.participant.domain_id)};
-  const auto run = [&](tools::CommandFn fn, std::vector<std::string> words) {
-    words.insert(words.end(), domain.begin(), domain.end());
-    const CommandOutput r = run_command(fn, words, "");
-    EXPECT_EQ(r.code, 0) << r.err << r.raw;
-  };
+TEST_F(AcceptingBridge, CartesianCommandsReachTheControllerAsTyped) {
   run(tools::run_move_linear, {"--xyz", "0.4,-0.1,0.25", "--rpy", "0.1,0.2,0.3", "--speed",
                                "0.2", "--speed-scale", "0.5"});
   run(tools::run_move_circular, {"--via", "0.5,0.1,0.2", "--xyz", "0.4,0.2,0.2", "--trapezoid"});
