@@ -65,7 +65,10 @@ void CartesianMotion::enqueue(const Command& c, const Blend& blend) {
 
 void CartesianMotion::stop() {
   states_[0].stopping = states_[1].stopping = jog_state_.stopping = true;
-  if (has_next_ && !next_started_) has_next_ = false;  // the next move never starts
+  if (has_next_ && !next_started_) {  // the next move never starts
+    has_next_ = false;
+    dropped_id_ = next_id_;
+  }
 }
 
 bool CartesianMotion::same_jog(const Command& c, double scale) const {
@@ -180,6 +183,7 @@ cart::FollowResult CartesianMotion::step_blended(double dt, cart::FollowOutput& 
   if (ra == cart::FollowResult::kMoving) return cart::FollowResult::kMoving;
   if (ra == cart::FollowResult::kStopped && rb == cart::FollowResult::kStopped) {
     has_next_ = false;
+    dropped_id_ = next_id_;  // stopped in the blend: the next move ends there too
     return cart::FollowResult::kStopped;
   }
   if (ra == cart::FollowResult::kFinished) {

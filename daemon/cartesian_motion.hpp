@@ -36,6 +36,12 @@ class CartesianMotion {
     finished_id_ = 0;
     return id;
   }
+  // The id of a queued move a stop ended before it could finish (0: none).
+  std::uint64_t take_dropped() {
+    const std::uint64_t id = dropped_id_;
+    dropped_id_ = 0;
+    return id;
+  }
   std::uint64_t current_id() const { return current_id_; }
   double blend_used() const { return blend_used_; }  // the queued move's zone, as taken (m)
   // A jog_cartesian command: from joints q at rest, or a new twist for the running jog.
@@ -73,7 +79,7 @@ class CartesianMotion {
   double blend_radius_ = 0.0;   // the running move's zone (its command's blend_radius)
   double next_blend_radius_ = 0.0;
   double blend_used_ = 0.0;     // the zone the queued move blends through
-  std::uint64_t current_id_ = 0, next_id_ = 0, finished_id_ = 0;
+  std::uint64_t current_id_ = 0, next_id_ = 0, finished_id_ = 0, dropped_id_ = 0;
   control::cartesian::JogScratch jog_scratch_;
   control::cartesian::TwistJogState jog_state_;
   control::cartesian::JogOutput jog_out_;

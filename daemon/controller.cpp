@@ -782,9 +782,13 @@ void Controller::home_next(std::int64_t now_ns) {
 }
 
 void Controller::motion_finished(std::int64_t now_ns, std::uint64_t id) {
+  motion_ended(now_ns, id, EventKind::kMotionFinished);
+}
+
+void Controller::motion_ended(std::int64_t now_ns, std::uint64_t id, EventKind kind) {
   Event e;
   e.stamp_ns = now_ns;
-  e.kind = EventKind::kMotionFinished;
+  e.kind = kind;
   e.command_id = id;
   emit(e);
 }
@@ -1230,6 +1234,8 @@ void Controller::step_path_stop(std::int64_t now_ns) {
 }
 
 void Controller::stopped_on_path(std::int64_t now_ns) {
+  // At rest short of the target: say so, for whoever waits for that move's end.
+  motion_ended(now_ns, motion_command_, EventKind::kMotionStopped);
   // At rest: hold here, exactly still, with the position interface.
   const int n = config_.robot.nq;
   for (int j = 0; j < n; ++j)

@@ -140,6 +140,7 @@ class Controller final : public ControllerPort {
   void start_homing(std::int64_t now_ns);
   void home_next(std::int64_t now_ns);  // the next unhomed drive in order, or finished
   void motion_finished(std::int64_t now_ns, std::uint64_t id);  // its kMotionFinished event
+  void motion_ended(std::int64_t now_ns, std::uint64_t id, EventKind kind);
   void step_homing(std::int64_t now_ns);
   void set_homed(int motor, bool homed);
   int first_unhomed() const;  // −1: every joint referenced

@@ -93,6 +93,9 @@ void Controller::step_cartesian(std::int64_t now_ns) {
   if (path_stopping_) cartesian_->stop();
   cart::FollowOutput o;
   const cart::FollowResult r = cartesian_->step(config_.period, o);
+  // A queued move a stop ended before its target (dropped, or stopped in the blend).
+  if (const std::uint64_t dropped = cartesian_->take_dropped())
+    motion_ended(now_ns, dropped, EventKind::kMotionStopped);
   if (const std::uint64_t ended = cartesian_->take_finished()) {
     // A move blended into (or followed by) the next one: its end, then the next one's motion.
     motion_finished(now_ns, ended);

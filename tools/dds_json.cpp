@@ -127,6 +127,7 @@ json::Value event_json(const jointd_msgs::Event& e) {
       v["code"] = e.code();
       break;
     case EventKind::kMotionFinished:
+    case EventKind::kMotionStopped:
       v["command_id"] = e.command_id();
       break;
     case EventKind::kEventsLost:

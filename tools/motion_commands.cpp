@@ -93,6 +93,17 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
         out << json::dump(result) << '\n';
         return 0;
       }
+      if (kind == daemon::EventKind::kMotionStopped && e.command_id() == id) {
+        // A stop (from anyone) ended it short of its target: at rest, not finished.
+        snapshot_since(client, e.stamp_ns(), last);
+        result["finished"] = false;
+        result["stopped"] = true;
+        result["reason"] = "stopped before its target";
+        result["error"] = "stopped before its target";  // the one error shape
+        result["positions"] = positions_json(last);
+        out << json::dump(result) << '\n';
+        return 1;
+      }
       if (kind == daemon::EventKind::kFault && e.stamp_ns() >= t0) {
         snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = false;

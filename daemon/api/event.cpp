@@ -28,6 +28,8 @@ std::string_view to_string(EventKind k) {
       return "node_rebooted";
     case EventKind::kParamChanged:
       return "param_changed";
+    case EventKind::kMotionStopped:
+      return "motion_stopped";
   }
   return "unknown";
 }
@@ -127,6 +129,10 @@ std::string describe(const Event& e, const ControllerInfo& info) {
       return "emergency on " + joint_name(e.joint, info) + emcy_code_text(e, info);
     case EventKind::kMotionFinished:
       std::snprintf(buf, sizeof buf, "motion finished (command %llu)",
+                    static_cast<unsigned long long>(e.command_id));
+      break;
+    case EventKind::kMotionStopped:
+      std::snprintf(buf, sizeof buf, "motion stopped before its target (command %llu)",
                     static_cast<unsigned long long>(e.command_id));
       break;
     case EventKind::kEventsLost:

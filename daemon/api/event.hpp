@@ -22,6 +22,8 @@ enum class EventKind : std::uint8_t {
                     // value = s from reset communication to its first TPDO
   kParamChanged,    // a live parameter took its new value between two cycles: joint = its
                     // index (ControllerInfo.param_names), value (new), previous
+  kMotionStopped,   // a move ended before its target: stopped on its path (command_id), or a
+                    // queued Cartesian move dropped by that stop before it began
 };
 std::string_view to_string(EventKind k);
 

@@ -413,6 +413,7 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
 // Two lines A then B (B sent while A runs) with A's blend radius: what the tool did.
 struct CornerRun {
   bool finished_a = false, finished_b = false, a_before_b = false;
+  bool stopped_a = false, stopped_b = false;  // their motion_stopped events
   double blend = -1;           // the ack's value: the zone taken
   std::string said;            // and its sentence
   double min_speed = INFINITY;  // the setpoint tool speed between A's middle and B's middle
@@ -461,6 +462,10 @@ CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
     const Status& st = arm.controller.status();
     r.shares.sample(arm);
     for (const Event& e : arm.events) {
+      if (e.kind == EventKind::kMotionStopped) {
+        r.stopped_a = r.stopped_a || e.command_id == aa.id;
+        r.stopped_b = r.stopped_b || e.command_id == ab.id;
+      }
       if (e.kind != EventKind::kMotionFinished) continue;
       if (e.command_id == aa.id) r.finished_a = true;
       if (e.command_id == ab.id) {
@@ -534,6 +539,8 @@ TEST(ControllerCartesian, AStopDuringABlendEndsOnIt) {
               "%.4f mm from the blended path, %.1f mm short of the end\n",
               whole.blend_from, whole.blend_to, off_path * 1e3, (whole.end - r.end).norm() * 1e3);
   EXPECT_FALSE(r.finished_b);
+  EXPECT_TRUE(r.stopped_a && r.stopped_b) << "each move's end is said: motion_stopped";
+  EXPECT_FALSE(whole.stopped_a || whole.stopped_b);
   EXPECT_LT(off_path, 1e-4);
   EXPECT_GT((whole.end - r.end).norm(), 0.05);
   EXPECT_EQ(arm.controller.state(), ControllerState::kActive);

@@ -167,6 +167,33 @@ TEST_F(JogFixture, CartesianJogMovesTheToolAlongItsTwist) {
   EXPECT_GT(d.normalized().dot(want), std::cos(1.0 * M_PI / 180));
 }
 
+// move --wait while another client stops the arm: the move ends short of its target, and the
+// waiting jointctl says so (motion_stopped) and exits 1 instead of waiting for ever.
+TEST_F(JogFixture, MoveWaitEndsWhenAnotherClientStopsTheArm) {
+  enable();
+  Subprocess move = jointctl({"move", "--positions", "1.0,-0.8,1.2,0.6,0.9,1.0", "--speed-scale",
+                              "0.2", "--wait"});
+  const std::optional<std::string> ack = move.read_line(std::chrono::seconds(30));
+  ASSERT_TRUE(ack);
+  EXPECT_TRUE(parse(*ack)["accepted"].get<bool>()) << *ack;
+  ASSERT_TRUE(status_where(
+      [](const jointd_msgs::Status& s) {
+        return s.motion() == static_cast<std::uint8_t>(daemon::MotionState::kMoving);
+      },
+      10));
+  Subprocess stop = jointctl({"stop"});
+  EXPECT_EQ(stop.finish("", std::chrono::seconds(30)).exit_code, 0);
+  const auto r = move.finish("", std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 1u) << r.out;  // the end (the ack was read above)
+  const json::Value end = parse(out[0]);
+  EXPECT_FALSE(end["finished"].get<bool>()) << out[0];
+  EXPECT_TRUE(end["stopped"].get<bool>()) << out[0];
+  EXPECT_EQ(end["error"].get<std::string>(), "stopped before its target");
+  EXPECT_EQ(end["positions"].size(), 6u);
+}
+
 TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {
   Subprocess refused = jointctl({"jog", "--velocities", "0.1,0,0,0,0,0"});  // inactive
   const auto no = refused.finish("", std::chrono::seconds(30));
