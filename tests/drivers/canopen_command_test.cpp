@@ -54,11 +54,6 @@ class JointctlCanopen : public ::testing::Test {
     ASSERT_GE(child_, 0);
     if (child_ == 0) serve_slaves(slave_port_, master_port_, ready.write_end());
     ASSERT_TRUE(ready.wait(std::chrono::seconds(10))) << "the slave server did not bind";
-    // Still a pause after the bind: an SDO upload sent the moment the test slaves start is
-    // answered with abort 0x05040001 now and then (1 run in ~10 under ctest -j4; the test slave
-    // of tests/drivers/support, to be replaced by the rig's node: issue 15). Until found, the
-    // slaves get their first cycles first.
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));
   }
   void TearDown() override {
     kill(child_, SIGKILL);
@@ -208,7 +203,8 @@ TEST_F(JointctlCanopen, ALoopbackBusCannotBeTappedAndSaysWhy) {
 }
 
 TEST_F(JointctlCanopen, MonitorDecodesLiveFramesAndTraces) {
-  const std::string pcap = std::string(JOINTD_BINARY_DIR) + "/jointctl_monitor_test.pcap";
+  const std::string pcap = std::string(JOINTD_BINARY_DIR) + "/jointctl_monitor_test_" +
+                           std::to_string(getpid()) + ".pcap";  // one per process
   ASSERT_EQ(run({"monitor", "--duration", "0.3", "--json", "--trace", pcap}), 0) << err_.str();
   int heartbeats = 0, lines = 0;
   std::istringstream s(out_.str());
@@ -230,6 +226,7 @@ TEST_F(JointctlCanopen, MonitorDecodesLiveFramesAndTraces) {
   EXPECT_GE(heartbeats, 3 * 10) << "3 nodes at 20 ms for 0.3 s";
   std::ifstream f(pcap, std::ios::binary | std::ios::ate);
   EXPECT_EQ(static_cast<long>(f.tellg()), 24 + 32L * lines);
+  std::remove(pcap.c_str());
 }
 
 }  // namespace

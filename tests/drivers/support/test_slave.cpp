@@ -137,16 +137,19 @@ void TestSlave::reset_communication(std::int64_t now_ns, can::Bus& out) {
   if (power_ == PowerState::kNotReadyToSwitchOn) power_ = PowerState::kSwitchOnDisabled;
 }
 
-void TestSlave::step(std::int64_t now_ns, can::Bus& out) {
-  if (!powered_on_) {
-    powered_on_ = true;
-    if (opt_.send_boot_up_at_power_on) {
-      reset_communication(now_ns, out);
-    } else {
-      nmt_ = NmtState::kPreOperational;
-      power_ = PowerState::kSwitchOnDisabled;
-    }
+void TestSlave::power_on(std::int64_t now_ns, can::Bus& out) {
+  if (powered_on_) return;
+  powered_on_ = true;
+  if (opt_.send_boot_up_at_power_on) {
+    reset_communication(now_ns, out);
+  } else {
+    nmt_ = NmtState::kPreOperational;
+    power_ = PowerState::kSwitchOnDisabled;
   }
+}
+
+void TestSlave::step(std::int64_t now_ns, can::Bus& out) {
+  power_on(now_ns, out);
   const std::uint32_t hb_ms = static_cast<std::uint32_t>(from_le(get(0x1017, 0)));
   if (hb_ms > 0) {
     if (next_heartbeat_ns_ < 0 || now_ns >= next_heartbeat_ns_) {
@@ -572,6 +575,10 @@ TestSlave& TestSlaveSet::add(TestSlaveOptions options) {
 }
 
 void TestSlaveSet::pump(std::int64_t now_ns) {
+  // Powered on before the first frame is heard: a request that arrived before (the master does
+  // not wait for the boot-up) is answered by a booted node, not wiped by its boot (a segmented
+  // SDO upload begun and then reset gave abort 0x05040001 at the next segment).
+  for (auto& s : slaves_) s->power_on(now_ns, bus_);
   can::CanFrame f;
   while (bus_.receive(f, now_ns) == can::BusResult::kOk)
     for (auto& s : slaves_) s->on_frame(f, now_ns, bus_);

@@ -37,6 +37,8 @@ class TestSlave {
   void on_frame(const can::CanFrame& f, std::int64_t now_ns, can::Bus& out);
   // Timers: heartbeat producer, heartbeat consumer, power-on boot-up.
   void step(std::int64_t now_ns, can::Bus& out);
+  // Powers the node on (boot-up, once) — before it hears any frame, as a real node does.
+  void power_on(std::int64_t now_ns, can::Bus& out);
 
   // Fault injection.
   void inject_fault(std::uint16_t emcy_code, std::int64_t now_ns, can::Bus& out);
