@@ -331,6 +331,9 @@ void profiles_acc0(const Uddu& c) {
 }
 
 // ACC1: a0 -> u, u -> -B, hold h2, -B -> af. Quartic in the turning acceleration u.
+// The mirror of ACC0 (the deceleration limit held instead of the acceleration limit; A and B,
+// v0 and vf trade places). Kept as its own function on purpose, as each closed-form case is
+// here: one function per set of limits reached, so a failing case names itself.
 void profiles_acc1(const Uddu& c) {
   const Problem& q = c.q;
   const double v0 = q.v0, a0 = q.a0, vf = q.vf, af = q.af, D = q.D, A = q.A, B = q.B, J = q.J;
