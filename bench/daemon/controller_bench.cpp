@@ -194,8 +194,12 @@ BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_hold, std::string("puma560"), Situ
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_moving, std::string("puma560"), Situation::kMoving)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 // Beside puma560_moving: the same cycle following straight lines of the tool (path point, IK,
-// Jacobian and its bias per cycle; the line planned in the cycle that accepts it).
+// Jacobian and its bias per cycle; each line planned by the command port in submit(), the cycle
+// that takes it copying the plan), at 250 Hz and on the 1 kHz arm.
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_cartesian_lines, std::string("puma560"),
+                  Situation::kCartesianLines)
+    ->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_1khz_cartesian_lines, std::string("puma560_1khz"),
                   Situation::kCartesianLines)
     ->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerCycle, puma560_new_target_every_100, std::string("puma560"),
