@@ -98,10 +98,8 @@ cart::Refusal CartesianMotion::jog(const Command& c, const VectorJ& q, double sc
               {omega, model_.tool_limits.angular_speed, cart::kJogAngularSpeed}};
   for (const auto& a : asks)
     if (a.asked > a.limit) {
-      refused.result = cart::Result::kToolLimit;
-      refused.joint = a.key;
-      refused.value = a.asked;
-      refused.limit = a.limit;
+      refused = cart::tool_limit_refusal(a.key, a.asked, a.limit);
+      refused.position = here.p;
       return refused;
     }
   if (!jogging()) {

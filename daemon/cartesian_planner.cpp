@@ -67,13 +67,7 @@ cart::Refusal cartesian_limits(const kin::Model& model, const Command& c, double
               {t.max_jerk, &tool.jerk, cart::kToolJerk}};
   for (const auto& a : asks) {
     if (!(a.asked > 0)) continue;
-    if (a.asked > *a.limit) {
-      refused.result = cart::Result::kToolLimit;
-      refused.joint = a.key;
-      refused.value = a.asked;
-      refused.limit = *a.limit;
-      return refused;
-    }
+    if (a.asked > *a.limit) return cart::tool_limit_refusal(a.key, a.asked, *a.limit);
     *a.limit = a.asked;
   }
   tool.speed *= scale;

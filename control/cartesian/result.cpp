@@ -21,6 +21,15 @@ const char* to_string(Result r) {
   return "unknown";
 }
 
+Refusal tool_limit_refusal(ToolLimitKey key, double asked, double limit) {
+  Refusal r;
+  r.result = Result::kToolLimit;
+  r.joint = key;
+  r.value = asked;
+  r.limit = limit;
+  return r;
+}
+
 const char* describe(const Refusal& r, const char* const* joint_names, int joint_count, char* buf,
                      std::size_t size) {
   if (size == 0) return buf;

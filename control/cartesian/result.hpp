@@ -40,6 +40,9 @@ struct Refusal {
   bool ok() const { return result == Result::kOk; }
 };
 
+// The refusal of a command asking `asked` where the tool's limit (key) is `limit`.
+Refusal tool_limit_refusal(ToolLimitKey key, double asked, double limit);
+
 // The reason as a sentence ("point 12 of 64 on the path, (0.612, 0.000, 0.300) m: out of
 // reach"); joint names may be null (joints numbered from 1). Returns buf.
 const char* describe(const Refusal& r, const char* const* joint_names, int joint_count, char* buf,
