@@ -38,11 +38,11 @@ bool CartesianMotion::can_queue() const {
 }
 
 cart::Refusal CartesianMotion::queue(const Command& c, double scale) {
-  const cart::PlannedPath& a = paths_[cur_];
-  cart::PlannedPath& b = paths_[1 - cur_];
-  const cart::Refusal refused = planner_.plan(c, a.segment.end, a.q_end, scale, b);
-  if (!refused.ok()) return refused;
-  enqueue(c, planner_.blend(a, b, blend_radius_, states_[cur_].time, scale));
+  Blend blend;
+  const cart::Refusal refused = planner_.plan_after(c, paths_[cur_], blend_radius_,
+                                                    states_[cur_].time, scale, paths_[1 - cur_],
+                                                    blend);
+  if (refused.ok()) enqueue(c, blend);
   return refused;
 }
 

@@ -103,6 +103,14 @@ cart::Refusal CartesianPlanner::plan_from(const Command& c, const VectorJ& q, do
   return plan(c, kin::tool_pose(model_, scratch_.data, q), q, scale, out);
 }
 
+cart::Refusal CartesianPlanner::plan_after(const Command& c, const cart::PlannedPath& a,
+                                           double radius, double now, double scale,
+                                           cart::PlannedPath& out, Blend& blend_out) {
+  const cart::Refusal refused = plan(c, a.segment.end, a.q_end, scale, out);
+  if (refused.ok()) blend_out = blend(a, out, radius, now, scale);
+  return refused;
+}
+
 Blend CartesianPlanner::blend(const cart::PlannedPath& a, const cart::PlannedPath& b,
                               double radius, double now, double scale) {
   Blend out;

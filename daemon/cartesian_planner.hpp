@@ -45,6 +45,11 @@ class CartesianPlanner {
   // limits × scale through the overlap; none if a is past the zone already.
   Blend blend(const control::cartesian::PlannedPath& a, const control::cartesian::PlannedPath& b,
               double radius, double now, double scale);
+  // c behind a running move a (at a's time `now`, a's command's blend radius): planned from a's
+  // end into `out`, and on kOk its blend into a.
+  control::cartesian::Refusal plan_after(const Command& c, const control::cartesian::PlannedPath& a,
+                                         double radius, double now, double scale,
+                                         control::cartesian::PlannedPath& out, Blend& blend);
 
   const control::cartesian::ArmIk& ik() const { return ik_; }
 

@@ -210,9 +210,8 @@ bool Controller::plan_on_port(const Command& c) {
   const control::cartesian::PlannedPath& a = port_last_.path;
   p.after = port_last_.id;
   p.q_start = a.q_end;
-  p.refusal = port_planner_->plan(c, a.segment.end, a.q_end, p.scale, p.path);
-  // The running move's clock is not known here: the loop drops a blend it is already past.
-  if (p.refusal.ok()) p.blend = port_planner_->blend(a, p.path, port_last_.blend_radius, 0.0, p.scale);
+  // The running move's clock is not known here (0): the loop drops a blend it is already past.
+  p.refusal = port_planner_->plan_after(c, a, port_last_.blend_radius, 0.0, p.scale, p.path, p.blend);
   return true;
 }
 
