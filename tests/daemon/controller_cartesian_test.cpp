@@ -759,8 +759,9 @@ TEST(ControllerCartesian, CartesianJogsThatCannotBeDoneAreRefused) {
   EXPECT_EQ(arm.controller.status().motion, MotionState::kJogging);
 }
 
-// Every cycle of a Cartesian move allocates nothing: the one that plans it (sampling, IK,
-// the profile), the ones following it, and a stop braking it on the path; then an arc.
+// Every cycle of a Cartesian move allocates nothing: the one that takes it (copying the command
+// port's plan, or planning it itself: sampling, IK, the profile, the blend check), the ones
+// following it, and a stop braking it on the path; then an arc, a blended pair, a jog.
 TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
   Arm arm("puma560");
@@ -803,8 +804,11 @@ TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
     finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == 903);
   EXPECT_TRUE(accepted);
   EXPECT_TRUE(finished);
-  // Two lines, the second blended into the first.
+  // Two lines at once, the second blended into the first. The command port plans the first
+  // (its one plan then in flight), so the loop plans the second itself, blend check included:
+  // that in-cycle planning is counted too.
   {
+    const std::uint64_t in_loop = arm.controller.status().loop.cartesian_plans_in_loop;
     const Eigen::Vector3d p = tool(m, arm.truth()).p;
     Command first = linear(arm, p + Eigen::Vector3d(0.1, 0, 0));
     first.id = 905;
@@ -812,10 +816,10 @@ TEST(ControllerCartesian, CyclesAllocateNothingPlanningFollowingAndStopping) {
     Command second = linear(arm, p + Eigen::Vector3d(0.1, 0.1, 0));
     second.id = 906;
     ASSERT_FALSE(arm.controller.submit(first).has_value());
-    cycles(5);
     ASSERT_FALSE(arm.controller.submit(second).has_value());
     cycles(600);
     EXPECT_EQ(arm.controller.status().motion, MotionState::kIdle);
+    EXPECT_EQ(arm.controller.status().loop.cartesian_plans_in_loop, in_loop + 1);
   }
   // A Cartesian jog: its start, renewals, a new twist (tool frame), and the deadman's stop.
   cycles(100);

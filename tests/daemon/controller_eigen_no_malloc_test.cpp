@@ -56,8 +56,9 @@ TEST(ControllerEigenNoMalloc, CycleThroughAMoveOnYg1) {
   EXPECT_TRUE(arm.finish(2));
 }
 
-// A Cartesian line on the PUMA 560 under the guard: the cycle that plans it (path samples, IK,
-// the joints' rates, the profile) and every one that follows it (IK, Jacobian, bias).
+// A Cartesian line on the PUMA 560 under the guard: every cycle that follows it (IK, Jacobian,
+// bias). The command port plans it in submit(), outside the guard; the loop's own planning is
+// under the allocation counter in controller_cartesian_test (CyclesAllocateNothing...).
 TEST(ControllerEigenNoMalloc, CycleThroughACartesianLineOnThePuma) {
   GuardedArm arm("puma560");
   ASSERT_TRUE(arm.boot());
