@@ -135,7 +135,7 @@ bool CartesianPlanner::within_limits(const cart::PlannedPath& a, const cart::Pla
   cart::PathMotion ma, mb, m;
   control::planner::JointArray s{}, sd{}, sdd{}, jerk{};
   const auto at = [&](const cart::PlannedPath& path, double time, cart::PathMotion& pm) {
-    path.trajectory.at_time(std::min(time, path.duration), s, sd, sdd, jerk);
+    path.timing.at_time(std::min(time, path.duration), s, sd, sdd, jerk);
     if (time >= path.duration) sd[0] = sdd[0] = 0.0;
     cart::path_motion(path.segment, s[0], sd[0], sdd[0], point_, pm);
   };

@@ -1203,7 +1203,7 @@ void Controller::plan_setpoint(std::int64_t now_ns) {
 
 void Controller::step_path_stop(std::int64_t now_ns) {
   const int n = config_.robot.nq;
-  planner::PathAhead at{&planner_.trajectory(), output_.time};
+  planner::PathAhead<planner::Trajectory> at{&planner_.trajectory(), output_.time};
   // A position move with no waypoint left ends at rest: its own end is a stop on the path.
   bool ends_at_rest = input_.control_interface == planner::ControlInterface::kPosition &&
                       input_.waypoint_count == 0;

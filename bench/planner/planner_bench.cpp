@@ -131,7 +131,7 @@ void BM_PathStopStep(benchmark::State& state) {
       s = {};
       state.ResumeTiming();
     }
-    const PathStopStep st = path_stop_step(lim, {&planner.trajectory(), out.time}, dt, s);
+    const PathStopStep st = path_stop_step(lim, PathAhead<Trajectory>{&planner.trajectory(), out.time}, dt, s);
     benchmark::DoNotOptimize(planner.update(in, out, st.time_step));
   }
 }

@@ -31,7 +31,7 @@ double time_to_go(const PlannedPath& a, double radius) {
   planner::JointArray p{}, v{}, acc{}, j{};
   for (int k = 0; k < 60 && hi - lo > 1e-9; ++k) {
     const double mid = 0.5 * (lo + hi);
-    a.trajectory.at_time(mid, p, v, acc, j);
+    a.timing.at_time(mid, p, v, acc, j);
     (p[0] < target ? lo : hi) = mid;
   }
   return hi;

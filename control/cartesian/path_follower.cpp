@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/planner/stop_distance.hpp"
+
 namespace jointd::control::cartesian {
 
 void start_follow(const PlannedPath& path, FollowState& state) {
@@ -9,6 +11,25 @@ void start_follow(const PlannedPath& path, FollowState& state) {
   state.q = path.q_start;
   state.stopping = false;
   state.stop = {};
+  state.stop_limits = {};
+}
+
+planner::PathStopLimits stop_limits(const PlannedPath& path, double time) {
+  double s = 0, v = 0, a = 0, j = 0;
+  path.timing.state_at(time, s, v, a, j);
+  // The zones the stop can reach: their lowest limits, until the distance they give is covered.
+  planner::ZoneLimits l = planner::limits_between(path.zones, s, s);
+  for (int k = 0; k < planner::kMaxSpeedZones; ++k) {
+    const double reach = s + planner::stop_distance(v, a, l.acceleration, l.jerk);
+    const planner::ZoneLimits wider = planner::limits_between(path.zones, s, reach);
+    if (wider.acceleration >= l.acceleration && wider.jerk >= l.jerk) break;
+    l = wider;
+  }
+  planner::PathStopLimits out;
+  out.dofs = 1;
+  out.max_acceleration[0] = l.acceleration;
+  out.max_jerk[0] = l.jerk;
+  return out;
 }
 
 FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state,
@@ -17,13 +38,11 @@ FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state
   planner::JointArray p{}, v{}, a{}, j{};
   double sdot = 1.0, sddot = 0.0;
   if (state.stopping && !state.stop.done) {
-    planner::PathStopLimits limits;
-    limits.dofs = 1;
-    limits.max_acceleration[0] = path.max_acceleration;
-    limits.max_jerk[0] = path.max_jerk;
-    planner::PathAhead ahead{&path.trajectory, state.time,
-                             std::max(0.0, path.duration - state.time)};
-    const planner::PathStopStep step = planner::path_stop_step(limits, ahead, dt, state.stop);
+    if (state.stop_limits.dofs == 0) state.stop_limits = stop_limits(path, state.time);
+    planner::PathAhead<planner::ZonedProfile> ahead{&path.timing, state.time,
+                                                    std::max(0.0, path.duration - state.time)};
+    const planner::PathStopStep step =
+        planner::path_stop_step(state.stop_limits, ahead, dt, state.stop);
     state.time = std::min(path.duration, state.time + step.time_step);
     sdot = state.stop.sdot;
     sddot = state.stop.sddot;
@@ -31,7 +50,7 @@ FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state
   } else {
     state.time = std::min(path.duration, state.time + dt);
   }
-  path.trajectory.at_time(state.time, p, v, a, j);
+  path.timing.at_time(state.time, p, v, a, j);
   if (state.time >= path.duration) {
     result = state.stopping ? FollowResult::kStopped : FollowResult::kFinished;
     v[0] = a[0] = 0.0;
@@ -44,8 +63,7 @@ FollowResult advance_path(const PlannedPath& path, double dt, FollowState& state
 }
 
 FollowResult follow_step(const kin::Model& model, const ArmIk& ik, const PlannedPath& path,
-                         double dt, FollowState& state, FollowScratch& scratch,
-                         FollowOutput& out) {
+                         double dt, FollowState& state, FollowScratch& scratch, FollowOutput& out) {
   const FollowResult result = advance_path(path, dt, state, out);
   evaluate(path.segment, out.s, scratch.point);
   out.pose = scratch.point.pose;

@@ -25,6 +25,97 @@ Refusal refusal(Result r, int point, int points, double s, const Eigen::Vector3d
   return f;
 }
 
+// Groups the sample intervals into speed zones. An interval's speed is the lower of its two
+// samples'; starting from one zone per interval, the neighbours whose merging costs the least
+// time (the faster one's length run at the slower one's speed: ℓ·(1/v_slow − 1/v_fast)) are
+// merged until at most planner::kMaxSpeedZones are left — equal speeds (the tool's own limit
+// along most of a path) first, at no cost.
+void speed_zones(PathSamples& S, planner::SpeedZones& zones) {
+  auto& first = S.zone_first;  // the sample each zone starts at; first[count]: the last sample
+  auto& speed = S.zone_speed;
+  int count = S.count - 1;
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    first[k] = i;
+    speed[k] = std::min(S.speed[k], S.speed[k + 1]);
+  }
+  first[static_cast<std::size_t>(count)] = count;
+  const auto length = [&](int z) {
+    return S.s[static_cast<std::size_t>(first[static_cast<std::size_t>(z + 1)])] -
+           S.s[static_cast<std::size_t>(first[static_cast<std::size_t>(z)])];
+  };
+  const auto cost = [&](int z) {  // of merging zones z and z + 1
+    const double a = speed[static_cast<std::size_t>(z)], b = speed[static_cast<std::size_t>(z + 1)];
+    const int faster = a > b ? z : z + 1;
+    return length(faster) * (1.0 / std::min(a, b) - 1.0 / std::max(a, b));
+  };
+  while (count > 1) {
+    int best = 0;
+    double least = cost(0);
+    for (int z = 1; z + 1 < count; ++z) {
+      const double c = cost(z);
+      if (c < least) {
+        least = c;
+        best = z;
+      }
+    }
+    if (count <= planner::kMaxSpeedZones && least > 0.0) break;
+    const auto b = static_cast<std::size_t>(best);
+    speed[b] = std::min(speed[b], speed[b + 1]);
+    for (auto z = b + 1; z < static_cast<std::size_t>(count); ++z) {
+      first[z] = first[z + 1];
+      speed[z] = speed[z + 1];
+    }
+    --count;
+  }
+  zones.count = count;
+  for (int z = 0; z < count; ++z) {
+    const auto k = static_cast<std::size_t>(z);
+    zones.zone[k].end = S.s[static_cast<std::size_t>(first[k + 1])];
+    zones.zone[k].speed = speed[k];
+  }
+}
+
+// A zone's acceleration and jerk of s: what each joint has left at the zone's speed, on the
+// zone's samples (both its ends).
+void zone_rates(const PathSamples& S, const JointRateLimits& joints, int n, int z, double A,
+                double J, bool trapezoid, planner::SpeedZones& zones) {
+  planner::SpeedZone& zone = zones.zone[static_cast<std::size_t>(z)];
+  const double V = zone.speed;
+  const int from = S.zone_first[static_cast<std::size_t>(z)];
+  const int to = S.zone_first[static_cast<std::size_t>(z + 1)];
+  for (int i = from; i <= to; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    for (int j = 0; j < n; ++j) {
+      const double d1 = std::abs(S.d1[k][j]), d2 = std::abs(S.d2[k][j]);
+      if (d1 <= 0) continue;
+      const double a = kJointLimitShare * joints.acceleration[static_cast<std::size_t>(j)];
+      A = std::min(A, (a - d2 * V * V) / d1);
+    }
+  }
+  if (trapezoid) {
+    J = 1000.0 * A;  // the acceleration steps within a millisecond
+  } else {
+    for (int i = from; i <= to; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const auto next = static_cast<std::size_t>(std::min(i + 1, S.count - 1));
+      const auto prev = static_cast<std::size_t>(std::max(i - 1, 0));
+      const double ds = S.s[next] - S.s[prev];
+      for (int j = 0; j < n; ++j) {
+        const double d1 = std::abs(S.d1[k][j]), d2 = std::abs(S.d2[k][j]);
+        const double d3 = ds > 0 ? std::abs(S.d2[next][j] - S.d2[prev][j]) / ds : 0.0;
+        if (d1 <= 0) continue;
+        const double jl = kJointLimitShare * joints.jerk[static_cast<std::size_t>(j)];
+        // q⃛ = q'''ṡ³ + 3q''ṡs̈ + q's⃛: what the first two leave (at least a quarter).
+        const double left = std::max(0.25 * jl, jl - d3 * V * V * V - 3 * d2 * V * A);
+        J = std::min(J, left / d1);
+      }
+    }
+  }
+  zone.acceleration = A;
+  zone.jerk = J;
+}
+
 }  // namespace
 
 Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segment,
@@ -36,8 +127,8 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
   out.limiting_joint = out.limiting_point = -1;
   kin::Data& data = scratch.data;
   const double L = segment.length;
-  const int points = std::clamp(static_cast<int>(std::ceil(L / kPathSampleSpacing)), 32,
-                                kMaxPathSamples) + 1;
+  const int points =
+      std::clamp(static_cast<int>(std::ceil(L / kPathSampleSpacing)), 32, kMaxPathSamples) + 1;
   if (!(L > 0) || !std::isfinite(L))
     return refusal(Result::kInvalidInput, -1, points, 0, segment.start.p);
   out.branch = branch_of(model, data, ik, q_start, scratch.ik);
@@ -48,10 +139,10 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
       const kin::IkSolutions& s = scratch.ik;
       const bool limit = s.result == kin::IkResult::kOutsideJointLimits && s.limiting_joint >= 0;
       const bool coupled = limit && s.limiting_joint >= n;
-      return refusal(limit ? (coupled ? Result::kCoupledLimit : Result::kJointLimit)
-                           : Result::kUnreachable,
-                     points - 1, points, L, segment.end.p,
-                     limit ? (coupled ? s.limiting_joint - n : s.limiting_joint) : -1);
+      return refusal(
+          limit ? (coupled ? Result::kCoupledLimit : Result::kJointLimit) : Result::kUnreachable,
+          points - 1, points, L, segment.end.p,
+          limit ? (coupled ? s.limiting_joint - n : s.limiting_joint) : -1);
     }
   }
 
@@ -79,7 +170,8 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
       return refusal(Result::kSingularity, i, points, s, pt.pose.p);
     const VectorJ previous = q;
     const IkStep step = solve_near(model, data, ik, out.branch, pt.pose, q, scratch.ik);
-    if (step.result != Result::kOk) return refusal(step.result, i, points, s, pt.pose.p, step.joint);
+    if (step.result != Result::kOk)
+      return refusal(step.result, i, points, s, pt.pose.p, step.joint);
     if (i > 0) {
       int jumped = -1;
       for (int j = 0; j < n && jumped < 0; ++j)
@@ -90,8 +182,8 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
         VectorJ continued = previous;
         const IkStep free =
             solve_near(ik.unlimited, data, ik, out.branch, pt.pose, continued, scratch.ik);
-        const bool continuous =
-            free.result == Result::kOk && (continued - previous).cwiseAbs().maxCoeff() <= kMaxJointStep;
+        const bool continuous = free.result == Result::kOk &&
+                                (continued - previous).cwiseAbs().maxCoeff() <= kMaxJointStep;
         const int stop = continuous ? kin::first_joint_outside_limits(model, continued) : -1;
         if (stop >= 0) return refusal(Result::kJointLimit, i, points, s, pt.pose.p, stop);
         const bool wrist = n >= 6 && std::abs(q[4]) < 0.1;
@@ -123,9 +215,12 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
     }
   }
   const double requested = V;
-  // Speed: every joint's velocity, and its centripetal part q''ṡ² within half its acceleration.
+  // Speed per sample: every joint's velocity, and its centripetal part q''ṡ² within half its
+  // acceleration.
+  double slowest = V;
   for (int i = 0; i < points; ++i) {
     const auto k = static_cast<std::size_t>(i);
+    S.speed[k] = V;
     for (int j = 0; j < n; ++j) {
       const auto jj = static_cast<std::size_t>(j);
       const double d1 = std::abs(S.d1[k][j]), d2 = std::abs(S.d2[k][j]);
@@ -133,65 +228,27 @@ Refusal plan_path(const kin::Model& model, const ArmIk& ik, const Segment& segme
       const double a = kJointLimitShare * joints.acceleration[jj];
       double bound = d1 > 0 ? v / d1 : std::numeric_limits<double>::infinity();
       if (d2 > 0) bound = std::min(bound, std::sqrt(0.5 * a / d2));
-      if (bound < V) {
-        V = bound;
+      S.speed[k] = std::min(S.speed[k], bound);
+      if (bound < slowest) {
+        slowest = bound;
         out.limiting_joint = j;
         out.limiting_point = i;
       }
     }
   }
-  if (V < kMinSpeedShare * requested) {
+  if (slowest < kMinSpeedShare * requested) {
     const int i = out.limiting_point;
     evaluate(segment, S.s[static_cast<std::size_t>(i)], pt);
     return refusal(Result::kWristSingularity, i, points, S.s[static_cast<std::size_t>(i)],
                    pt.pose.p, out.limiting_joint);
   }
-  // Acceleration and jerk of s: what each joint has left at that speed.
-  for (int i = 0; i < points; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    for (int j = 0; j < n; ++j) {
-      const auto jj = static_cast<std::size_t>(j);
-      const double d1 = std::abs(S.d1[k][j]), d2 = std::abs(S.d2[k][j]);
-      if (d1 <= 0) continue;
-      const double a = kJointLimitShare * joints.acceleration[jj];
-      A = std::min(A, (a - d2 * V * V) / d1);
-    }
-  }
-  if (limits.trapezoid) {
-    J = 1000.0 * A;  // the acceleration steps within a millisecond
-  } else {
-    for (int i = 0; i < points; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const auto next = static_cast<std::size_t>(std::min(i + 1, points - 1));
-      const auto prev = static_cast<std::size_t>(std::max(i - 1, 0));
-      const double ds = S.s[next] - S.s[prev];
-      for (int j = 0; j < n; ++j) {
-        const auto jj = static_cast<std::size_t>(j);
-        const double d1 = std::abs(S.d1[k][j]), d2 = std::abs(S.d2[k][j]);
-        const double d3 = ds > 0 ? std::abs(S.d2[next][j] - S.d2[prev][j]) / ds : 0.0;
-        if (d1 <= 0) continue;
-        const double jl = kJointLimitShare * joints.jerk[jj];
-        // q⃛ = q'''ṡ³ + 3q''ṡs̈ + q's⃛: what the first two leave (at least a quarter).
-        const double left = std::max(0.25 * jl, jl - d3 * V * V * V - 3 * d2 * V * A);
-        J = std::min(J, left / d1);
-      }
-    }
-  }
-  out.max_speed = V;
-  out.max_acceleration = A;
-  out.max_jerk = J;
-
-  planner::InputParameter in;
-  in.dofs = 1;
-  in.current_position[0] = 0.0;
-  in.target_position[0] = L;
-  in.max_velocity[0] = V;
-  in.max_acceleration[0] = A;
-  in.max_jerk[0] = J;
-  const planner::Result r = scratch.planner.calculate(in, out.trajectory);
-  if (planner::is_error(r))
-    return refusal(Result::kPlannerRefused, -1, points, 0, segment.start.p);
-  out.duration = out.trajectory.duration;
+  out.limited_speed = slowest;
+  speed_zones(S, out.zones);
+  for (int z = 0; z < out.zones.count; ++z)
+    zone_rates(S, joints, n, z, A, J, limits.trapezoid, out.zones);
+  const planner::Result r = planner::plan_zoned(out.zones, out.timing);
+  if (planner::is_error(r)) return refusal(Result::kPlannerRefused, -1, points, 0, segment.start.p);
+  out.duration = out.timing.duration;
   out.q_end = S.q[static_cast<std::size_t>(points - 1)];
   return {};
 }

@@ -5,10 +5,13 @@
 // Jacobian); with q̇ = q'ṡ and q̈ = q''ṡ² + q's̈, per sample and joint
 //   ṡ ≤ V_j / |q'|,   ṡ² ≤ A_j / (2|q''|),   s̈ ≤ (A_j − |q''| ṡ²) / |q'|,
 // so near a wrist singularity (|q'| large) the joints bound the speed, not the tool. The
-// bounds hold for the whole segment (one profile: the slowest point sets its speed).
-// Refused before motion, with the point: out of reach, the base axis singularity, a wrist
-// singularity the joints cannot follow, a joint or coupled limit, a branch change.
-// Allocation-free: runs in the control cycle when a move is accepted.
+// bounds vary along the path: the samples are grouped into speed zones (at most
+// planner::kMaxSpeedZones, neighbours merged where it costs the least time), each with the lowest
+// speed of its samples and the acceleration and jerk its joints leave at that speed, and s is
+// planned through the zones (zoned_profile.hpp): the tool slows where the joints demand it, not
+// along the whole path. Refused before motion, with the point: out of reach, the base axis
+// singularity, a wrist singularity the joints cannot follow, a joint or coupled limit, a branch
+// change. Allocation-free: runs in the control cycle when a move is accepted.
 #pragma once
 
 #include <array>
@@ -16,7 +19,8 @@
 #include "control/cartesian/arm_ik.hpp"
 #include "control/cartesian/joint_rates.hpp"
 #include "control/cartesian/segment.hpp"
-#include "control/planner/planner.hpp"
+#include "control/planner/input_parameter.hpp"
+#include "control/planner/zoned_profile.hpp"
 
 namespace jointd::control::cartesian {
 
@@ -47,11 +51,12 @@ inline constexpr double kMinSpeedShare = 0.01;
 struct PlannedPath {
   Segment segment;
   kin::IkFlags branch;
-  VectorJ q_start, q_end;  // the joints at the start and (as planned) at the end
-  double max_speed = 0.0, max_acceleration = 0.0, max_jerk = 0.0;  // of s
-  int limiting_joint = -1;  // the joint that bounds the speed (−1: the Cartesian limit)
-  int limiting_point = -1;  // where
-  planner::Trajectory trajectory;  // s(t): one profile
+  VectorJ q_start, q_end;        // the joints at the start and (as planned) at the end
+  planner::SpeedZones zones;     // the limits of s along the path
+  double limited_speed = 0.0;    // the lowest zone's speed: the Cartesian limit, or at
+  int limiting_joint = -1;       // the joint that bounds it most (−1: the Cartesian limit)
+  int limiting_point = -1;       // where
+  planner::ZonedProfile timing;  // s(t)
   double duration = 0.0;
 };
 
@@ -59,16 +64,18 @@ struct PlannedPath {
 struct PathSamples {
   int count = 0;
   std::array<VectorJ, kMaxPathSamples + 1> q, d1, d2;
-  std::array<double, kMaxPathSamples + 1> s{};
+  std::array<double, kMaxPathSamples + 1> s{}, speed{};  // where, and the speed the joints allow
+  // Grouping the samples into zones: the sample each starts at, and its speed.
+  std::array<int, kMaxPathSamples + 1> zone_first{};
+  std::array<double, kMaxPathSamples> zone_speed{};
 };
 
 struct PlanScratch {
-  explicit PlanScratch(const kin::Model& model) : data(model), planner(1.0) {}
+  explicit PlanScratch(const kin::Model& model) : data(model) {}
   kin::Data data;
   kin::IkSolutions ik;
   JointRates rates;
   PathSamples samples;
-  planner::Planner planner;
 };
 
 // Plans segment from joints q_start (at rest on the segment's start). On kOk, out is ready to

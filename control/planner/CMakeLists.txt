@@ -11,5 +11,6 @@ jointd_library(jointd_planner
   trajectory_calculator.cpp
   planner.cpp
   path_stop.cpp
+  zoned_profile.cpp
   result.cpp)
 target_link_libraries(jointd_planner PUBLIC Eigen3::Eigen)

@@ -74,7 +74,8 @@ struct Choice {
 // The end-of-cycle s̈ under policy λ. The joints' acceleration at the cycle's end,
 // q̈₁ = p''₁·ṡ₁² + p'₁·x, is held inside ±A and its change from q̈₀ inside ±J·dt; ṡ₁ and the
 // path's p'₁, p''₁ depend on x through where the cycle ends, so three rounds make them agree.
-Choice choose(const PathStopLimits& l, const Trajectory& path, const Scaled& s, double dt,
+template <class Path>
+Choice choose(const PathStopLimits& l, const Path& path, const Scaled& s, double dt,
               double lambda) {
   const double k = rest_jerk(l, s.d1);
   Choice c;
@@ -137,8 +138,9 @@ Scaled advance(const Scaled& s, const Choice& c, double dt) {
 }
 
 // Whether policy λ, followed from s for `cycles` cycles (or to rest), keeps every limit.
-bool stays_feasible(const PathStopLimits& l, const Trajectory& path, Scaled s, double dt,
-                    double lambda, int cycles) {
+template <class Path>
+bool stays_feasible(const PathStopLimits& l, const Path& path, Scaled s, double dt, double lambda,
+                    int cycles) {
   for (int n = 0; n < cycles; ++n) {
     if (s.sdot <= 0.0 || !(rest_jerk(l, s.d1) < kInf)) return true;
     const Choice c = choose(l, path, s, dt, lambda);
@@ -150,11 +152,12 @@ bool stays_feasible(const PathStopLimits& l, const Trajectory& path, Scaled s, d
 
 }  // namespace
 
-PathStopStep path_stop_step(const PathStopLimits& l, const PathAhead& path, double dt,
+template <class Path>
+PathStopStep path_stop_step(const PathStopLimits& l, const PathAhead<Path>& path, double dt,
                             PathStopState& state) noexcept {
   PathStopStep step;
   if (state.done) return step;
-  const Trajectory& trajectory = *path.trajectory;
+  const Path& trajectory = *path.trajectory;
   Scaled now;
   now.tau = path.time;
   now.sdot = state.sdot;
@@ -201,6 +204,11 @@ PathStopStep path_stop_step(const PathStopLimits& l, const PathAhead& path, doub
   state.sddot = c.x;
   return step;
 }
+
+template PathStopStep path_stop_step(const PathStopLimits&, const PathAhead<Trajectory>&, double,
+                                     PathStopState&) noexcept;
+template PathStopStep path_stop_step(const PathStopLimits&, const PathAhead<ZonedProfile>&, double,
+                                     PathStopState&) noexcept;
 
 void scaled_motion(const PathStopState& s, int dofs, const JointArray& d1, const JointArray& d2,
                    JointArray& velocity, JointArray& acceleration) noexcept {

@@ -29,6 +29,7 @@
 
 #include "control/planner/input_parameter.hpp"
 #include "control/planner/trajectory.hpp"
+#include "control/planner/zoned_profile.hpp"
 
 namespace jointd::control::planner {
 
@@ -45,9 +46,12 @@ struct PathStopState {
   bool to_the_end = false;  // the trajectory stops by itself sooner: ṡ stays 1
 };
 
-// The path being stopped: the trajectory in its own time and where on it the arm is.
+// The path being stopped: the trajectory in its own time and where on it the arm is. Path is a
+// joint trajectory (Trajectory) or a Cartesian path's arc length (ZonedProfile): anything with
+// at_time(tau, p, p', p'', p''').
+template <class Path>
 struct PathAhead {
-  const Trajectory* trajectory = nullptr;
+  const Path* trajectory = nullptr;
   double time = 0.0;  // τ now
   // The trajectory's own time to rest from here (its end, when it ends at rest); ∞ unknown.
   double time_to_rest = std::numeric_limits<double>::infinity();
@@ -63,8 +67,13 @@ struct PathStopStep {
 inline constexpr double kPathStopHorizon = 0.12;
 
 // One cycle of length dt: updates the state to the end of the cycle and returns Δτ.
-PathStopStep path_stop_step(const PathStopLimits& limits, const PathAhead& path, double dt,
+template <class Path>
+PathStopStep path_stop_step(const PathStopLimits& limits, const PathAhead<Path>& path, double dt,
                             PathStopState& state) noexcept;
+extern template PathStopStep path_stop_step(const PathStopLimits&, const PathAhead<Trajectory>&,
+                                            double, PathStopState&) noexcept;
+extern template PathStopStep path_stop_step(const PathStopLimits&, const PathAhead<ZonedProfile>&,
+                                            double, PathStopState&) noexcept;
 
 // Joint velocity and acceleration on the scaled path: q̇ = p'·ṡ, q̈ = p''·ṡ² + p'·s̈.
 void scaled_motion(const PathStopState& state, int dofs, const JointArray& d1, const JointArray& d2,

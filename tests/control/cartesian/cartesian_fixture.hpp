@@ -47,4 +47,17 @@ inline Pose at(const kin::Model& m, const VectorJ& q, const Eigen::Vector3d& p) 
   return T;
 }
 
+// A line of the PUMA 560 past a wrist singularity, from joints kNearWristStart: the wrist bent
+// mostly in the arm's plane, a little sideways, the line turns the forearm through the tool's
+// axis (the elbow opens 0.6 rad, orientation kept), so q5 passes close to 0 half way and
+// joints 4 and 6 turn fast there.
+inline const VectorJ kNearWristStart = joints({0.0, -0.6, 0.2, 0.1, 0.4, 0.0});
+inline Segment line_past_wrist_singularity(const kin::Model& m) {
+  VectorJ q1 = kNearWristStart;
+  q1[2] += 0.6;
+  Segment g;
+  make_line(fk(m, kNearWristStart), at(m, kNearWristStart, fk(m, q1).p), g);
+  return g;
+}
+
 }  // namespace jointd::control::cartesian

@@ -64,6 +64,49 @@ TEST(PathFollower, AStopPartWayEndsAtRestOnTheLine) {
   EXPECT_LE(worst_acceleration, 1.0);
 }
 
+TEST(PathFollower, AStopBeforeSlowerZonesBrakesWithinTheirLimits) {
+  // At the tool's own speed just before the slow zones of a wrist singularity: the stop brakes
+  // within the lowest limits it reaches, every joint inside its own, the tool on the line.
+  const kin::Model m = shipped_robot("puma560");
+  const ArmIk ik = make_arm_ik(m);
+  const Segment g = line_past_wrist_singularity(m);
+  CartesianLimits fast;
+  fast.speed = 0.25;
+  PlanScratch plan_scratch(m);
+  PlannedPath path;
+  ASSERT_TRUE(plan_path(m, ik, g, kNearWristStart, robot_limits(m), fast, plan_scratch, path).ok());
+  ASSERT_GT(path.zones.count, 2);
+  FollowState state;
+  FollowScratch scratch(m);
+  FollowOutput out;
+  start_follow(path, state);
+  const Eigen::Vector3d a = g.start.p, d = g.end.p - a;
+  FollowResult r = FollowResult::kMoving;
+  double worst_velocity = 0, worst_acceleration = 0, speed_at_stop = 0, last_speed = 0;
+  for (int cycles = 0; cycles < 5000 && r == FollowResult::kMoving; ++cycles) {
+    if (!state.stopping && out.sd < last_speed) {  // the first cycle slowing for the zones
+      state.stopping = true;
+      speed_at_stop = out.sd;
+    }
+    last_speed = out.sd;
+    r = follow_step(m, ik, path, kDt, state, scratch, out);
+    const Pose T = fk(m, out.q);
+    const double t = (T.p - a).dot(d) / d.squaredNorm();
+    EXPECT_LT((T.p - (a + t * d)).norm(), 1e-9) << "on the line";
+    for (int j = 0; j < m.nq; ++j) {
+      const kin::JointLimits& l = m.joints[static_cast<std::size_t>(j)].limits;
+      worst_velocity = std::max(worst_velocity, std::abs(out.qd[j]) / l.velocity);
+      worst_acceleration = std::max(worst_acceleration, std::abs(out.qdd[j]) / l.acceleration);
+    }
+  }
+  EXPECT_GT(speed_at_stop, 0.9 * fast.speed) << "stopped at speed";
+  EXPECT_LT(state.stop_limits.max_acceleration[0], path.zones.zone[0].acceleration)
+      << "braking within the slower zones' limits";
+  EXPECT_EQ(r, FollowResult::kStopped);
+  EXPECT_LE(worst_velocity, 1.0);
+  EXPECT_LE(worst_acceleration, 1.0);
+}
+
 TEST(PathFollower, ACycleAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
   Fixture f;

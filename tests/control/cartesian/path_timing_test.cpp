@@ -31,6 +31,7 @@ Planned plan(const kin::Model& m, const Segment& g, const VectorJ& q0,
 // limit used (sampled per cycle), the smallest |q5| passed, the largest distance from the line.
 struct FollowRun {
   double velocity_share = 0, acceleration_share = 0, min_q5 = INFINITY, off_line = 0;
+  double top_speed = 0, speed_at_min_q5 = 0;  // of the path parameter (ṡ)
   Pose end;
   int cycles = 0;
 };
@@ -53,7 +54,11 @@ FollowRun follow(const kin::Model& m, const PlannedPath& path, double scale = 1.
       run.acceleration_share =
           std::max(run.acceleration_share, std::abs(out.qdd[j]) / (l.acceleration * scale));
     }
-    run.min_q5 = std::min(run.min_q5, std::abs(out.q[4]));
+    if (std::abs(out.q[4]) < run.min_q5) {
+      run.min_q5 = std::abs(out.q[4]);
+      run.speed_at_min_q5 = out.sd;
+    }
+    run.top_speed = std::max(run.top_speed, out.sd);
     const Pose T = fk(m, out.q);
     if (path.segment.kind == SegmentKind::kLine && d.norm() > 0) {
       const double t = std::clamp((T.p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
@@ -95,29 +100,40 @@ TEST(PathTiming, LineKeepsEveryJointWithinItsLimits) {
   }
 }
 
-TEST(PathTiming, NearAWristSingularityTheJointsBoundTheSpeed) {
-  // The wrist bent 0.15 rad mostly in the arm's plane, a little sideways; the line turns the
-  // forearm through the tool's axis (orientation kept), so q5 passes close to 0 and joints 4
-  // and 6 turn fast there: the joint-limited speed, not the tool's, bounds the move.
+TEST(PathTiming, NearAWristSingularityTheJointsSlowTheToolThereOnly) {
+  // Near q5 = 0 joints 4 and 6 turn fast: the joint-limited speed, not the tool's, bounds the
+  // move there — and only there: at both ends the tool runs at its own limit.
   const kin::Model m = shipped_robot("puma560");
-  const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
-  VectorJ q1 = q0;
-  q1[2] += 0.3;  // the elbow opens: the forearm turns 0.3 rad in the arm's plane
-  const Pose a = fk(m, q0);
-  const Pose b = at(m, q0, fk(m, q1).p);
-  Segment g;
-  ASSERT_EQ(make_line(a, b, g), Result::kOk);
+  const VectorJ q0 = kNearWristStart;
+  const Segment g = line_past_wrist_singularity(m);
   CartesianLimits fast;
-  fast.speed = 2.0;
+  fast.speed = 0.25;
   const Planned p = plan(m, g, q0, fast);
   ASSERT_TRUE(p.refusal.ok()) << sentence(p.refusal);
   EXPECT_GE(p.path.limiting_joint, 3) << "a wrist joint bounds the speed";
-  EXPECT_LT(p.path.max_speed, 0.5 * fast.speed);
+  EXPECT_GT(p.path.zones.count, 2);
   const FollowRun r = follow(m, p.path);
   EXPECT_LT(r.min_q5, 0.05) << "the line passes near the wrist singularity";
   EXPECT_LE(r.velocity_share, 1.0);
   EXPECT_LE(r.acceleration_share, 1.0);
   EXPECT_LT(r.off_line, 1e-9);
+  EXPECT_LT(p.path.limited_speed, 0.5 * fast.speed);
+  EXPECT_LE(r.speed_at_min_q5, 1.05 * p.path.limited_speed) << "slowed at the singularity";
+  EXPECT_GT(r.top_speed, 0.95 * fast.speed) << "at the tool's own speed away from it";
+  // One profile at the slowest point's limits (the whole line slowed) takes far longer.
+  planner::SpeedZones one;
+  one.count = 1;
+  one.zone[0] = {g.length, p.path.limited_speed, INFINITY, INFINITY};
+  for (int z = 0; z < p.path.zones.count; ++z) {
+    one.zone[0].acceleration = std::min(
+        one.zone[0].acceleration, p.path.zones.zone[static_cast<std::size_t>(z)].acceleration);
+    one.zone[0].jerk =
+        std::min(one.zone[0].jerk, p.path.zones.zone[static_cast<std::size_t>(z)].jerk);
+  }
+  planner::ZonedProfile uniform;
+  ASSERT_EQ(planner::plan_zoned(one, uniform), planner::Result::kWorking);
+  EXPECT_LT(p.path.duration, 0.6 * uniform.duration)
+      << "zoned " << p.path.duration << " s, uniform " << uniform.duration << " s";
 }
 
 TEST(PathTiming, AnUnreachableEndPoseIsRefusedAtTheEnd) {

@@ -51,8 +51,9 @@ StopRun run_stop(Planner& planner, InputParameter in, int before) {
   JointArray v{}, a{}, a_prev = out.new_acceleration;
   StopRun run;
   for (; run.cycles < 20000 && !s.done; ++run.cycles) {
-    const PathStopStep st =
-        path_stop_step(lim, {&planner.trajectory(), out.time, out.duration - out.time}, kDt, s);
+    const PathStopStep st = path_stop_step(
+        lim, PathAhead<Trajectory>{&planner.trajectory(), out.time, out.duration - out.time}, kDt,
+        s);
     if (!st.within_limits) ++run.over_limits;
     if (st.policy < 1.0) ++run.held_back;
     planner.update(in, out, st.time_step);
@@ -144,7 +145,7 @@ TEST(PathStop, AtRestIsDoneAtOnce) {
   Trajectory t;
   ASSERT_FALSE(is_error(planner.calculate(in, t)));
   PathStopState s;
-  const PathStopStep st = path_stop_step(limits_of(in), {&t, 0.0}, kDt, s);
+  const PathStopStep st = path_stop_step(limits_of(in), PathAhead<Trajectory>{&t, 0.0}, kDt, s);
   EXPECT_TRUE(s.done);
   EXPECT_EQ(st.time_step, 0.0);
 }
@@ -162,7 +163,8 @@ TEST(PathStop, StepAllocatesNothing) {
   PathStopState s;
   jointd::test::AllocationCounter counter;
   while (!s.done) {
-    const PathStopStep st = path_stop_step(lim, {&planner.trajectory(), out.time}, kDt, s);
+    const PathStopStep st =
+        path_stop_step(lim, PathAhead<Trajectory>{&planner.trajectory(), out.time}, kDt, s);
     planner.update(in, out, st.time_step);
   }
   EXPECT_EQ(counter.count(), 0u);
@@ -190,11 +192,15 @@ TEST(PathStop, ATrajectoryAboutToRestRunsToItsEndUnscaled) {
   // 20 ms before its end the joint creeps at J·t²/2 = 0.01 rad/s: k = J/(2|p'|) = 2500, and the
   // shortest scaled stop, √(2/k) = 28 ms, is longer than the trajectory's own.
   PathStopState s;
-  EXPECT_DOUBLE_EQ(path_stop_step(l, {&t, t.duration - 0.02, 0.02}, 0.004, s).time_step, 0.004);
+  EXPECT_DOUBLE_EQ(
+      path_stop_step(l, PathAhead<Trajectory>{&t, t.duration - 0.02, 0.02}, 0.004, s).time_step,
+      0.004);
   EXPECT_TRUE(s.to_the_end);
   EXPECT_EQ(s.sdot, 1.0);
   PathStopState far;  // far from its end, accelerating (not at its jerk limit): scaled at once
-  EXPECT_LT(path_stop_step(l, {&t, 0.12, t.duration - 0.12}, 0.004, far).time_step, 0.004);
+  EXPECT_LT(
+      path_stop_step(l, PathAhead<Trajectory>{&t, 0.12, t.duration - 0.12}, 0.004, far).time_step,
+      0.004);
   EXPECT_FALSE(far.to_the_end);
 }
 
