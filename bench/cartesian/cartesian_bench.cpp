@@ -51,21 +51,43 @@ struct Puma {
   }
 };
 
-void plan(benchmark::State& state, bool arc) {
-  Puma p;
-  const Segment g = arc ? p.arc() : p.line();
+void plan(benchmark::State& state, const Puma& p, const Segment& g, const VectorJ& q0,
+          const CartesianLimits& limits = {}) {
   PlanScratch scratch(p.model);
   PlannedPath path;
   for (auto _ : state) {
-    const Refusal r = plan_path(p.model, p.ik, g, p.q0, p.joints, {}, scratch, path);
+    const Refusal r = plan_path(p.model, p.ik, g, q0, p.joints, limits, scratch, path);
     benchmark::DoNotOptimize(r);
   }
   state.counters["samples"] = scratch.samples.count;
   state.counters["length_m"] = g.length;
+  state.counters["zones"] = path.zones.count;
 }
 
-void BM_PlanLine(benchmark::State& state) { plan(state, false); }
-void BM_PlanArc(benchmark::State& state) { plan(state, true); }
+void BM_PlanLine(benchmark::State& state) {
+  Puma p;
+  plan(state, p, p.line(), p.q0);
+}
+void BM_PlanArc(benchmark::State& state) {
+  Puma p;
+  plan(state, p, p.arc(), p.q0);
+}
+// A line past a wrist singularity (q5 down to 0.04): the joints' speed varies along it, so the
+// samples are grouped into speed zones (the most there are) and s planned through them.
+void BM_PlanLinePastWristSingularity(benchmark::State& state) {
+  Puma p;
+  const VectorJ q0 = (VectorJ(6) << 0.0, -0.6, 0.2, 0.1, 0.4, 0.0).finished();
+  VectorJ q1 = q0;
+  q1[2] += 0.6;
+  kin::Data d(p.model);
+  Segment g;
+  Pose end = kin::tool_pose(p.model, d, q0);
+  end.p = kin::tool_pose(p.model, d, q1).p;
+  make_line(kin::tool_pose(p.model, d, q0), end, g);
+  CartesianLimits limits;
+  limits.speed = 0.25;
+  plan(state, p, g, q0, limits);
+}
 
 // One cycle's Cartesian setpoint, cycling over the whole line (restarting at its end).
 void BM_CartesianSetpoint(benchmark::State& state) {
@@ -157,6 +179,7 @@ void BM_JointSetpoint(benchmark::State& state) {
 
 BENCHMARK(BM_PlanLine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanArc)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanLinePastWristSingularity)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CartesianSetpoint)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CartesianJogStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BlendedSetpoint)->Unit(benchmark::kMicrosecond);

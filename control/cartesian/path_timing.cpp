@@ -33,13 +33,15 @@ Refusal refusal(Result r, int point, int points, double s, const Eigen::Vector3d
 void speed_zones(PathSamples& S, planner::SpeedZones& zones) {
   auto& first = S.zone_first;  // the sample each zone starts at; first[count]: the last sample
   auto& speed = S.zone_speed;
-  int count = S.count - 1;
-  for (int i = 0; i < count; ++i) {
+  int count = 0;
+  for (int i = 0; i + 1 < S.count; ++i) {  // equal neighbours in one zone from the start
     const auto k = static_cast<std::size_t>(i);
-    first[k] = i;
-    speed[k] = std::min(S.speed[k], S.speed[k + 1]);
+    const double v = std::min(S.speed[k], S.speed[k + 1]);
+    if (count > 0 && speed[static_cast<std::size_t>(count - 1)] == v) continue;
+    first[static_cast<std::size_t>(count)] = i;
+    speed[static_cast<std::size_t>(count++)] = v;
   }
-  first[static_cast<std::size_t>(count)] = count;
+  first[static_cast<std::size_t>(count)] = S.count - 1;
   const auto length = [&](int z) {
     return S.s[static_cast<std::size_t>(first[static_cast<std::size_t>(z + 1)])] -
            S.s[static_cast<std::size_t>(first[static_cast<std::size_t>(z)])];

@@ -68,6 +68,7 @@ struct Motion {
   JointShares shares;
   double min_q5 = INFINITY;
   double tool_speed = 0;        // max speed of the setpoint's tool point, m/s
+  double speed_at_min_q5 = 0;   // its speed where |q5| was smallest
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // the true tool point at rest after the move
 };
 
@@ -83,11 +84,15 @@ Motion run_move(Arm& arm, const Command& c, const Eigen::Vector3d& a, const Eige
   Eigen::Vector3d last = tool(m, arm.setpoint()).p;
   const auto sample = [&] {
     const Eigen::Vector3d p = tool(m, arm.setpoint()).p;
-    r.tool_speed = std::max(r.tool_speed, (p - last).norm() / arm.controller.period());
+    const double speed = (p - last).norm() / arm.controller.period();
+    r.tool_speed = std::max(r.tool_speed, speed);
     last = p;
     const Status& s = arm.controller.status();
     r.shares.sample(arm);
-    if (m.nq >= 6) r.min_q5 = std::min(r.min_q5, std::abs(s.joints[4].setpoint_position));
+    if (m.nq >= 6 && std::abs(s.joints[4].setpoint_position) < r.min_q5) {
+      r.min_q5 = std::abs(s.joints[4].setpoint_position);
+      r.speed_at_min_q5 = speed;
+    }
     r.at_p = std::max(r.at_p, distance_to_segment(tool(m, arm.truth()).p, a, b));
   };
   for (; r.cycles < 20000; ++r.cycles) {
@@ -152,14 +157,20 @@ TEST(ControllerCartesian, LineOnThePumaIsFollowedInTheTrueAnglesAtEverySpeed) {
   }
 }
 
-// The PUMA enabled near a wrist singularity (q5 = 0.155 rad), and a line from its tool point
-// there to where 0.3 rad more of joint 3 would take it: it passes q5 ≈ 0.04 rad.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> near_wrist_singularity(Arm& arm) {
-  const VectorJ q0 = joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0});
-  enable_at(arm, q0);
+// The PUMA enabled with its wrist bent, and a line from its tool point there to where `opens`
+// more of joint 3 would take it (orientation kept). kPastWrist: q5 = 0.4 rad, 0.6 rad: half way
+// the line passes q5 ≈ 0.04 rad; kIntoWrist: q5 = 0.155 rad, 0.3 rad: q5 ≈ 0.04 rad near its end.
+struct WristLine {
+  VectorJ q0;
+  double opens;
+};
+const WristLine kPastWrist{joints({0.0, -0.6, 0.2, 0.1, 0.4, 0.0}), 0.6};
+const WristLine kIntoWrist{joints({0.0, -0.6, 0.5, 0.26, 0.155, 0.0}), 0.3};
+std::pair<Eigen::Vector3d, Eigen::Vector3d> near_wrist_singularity(Arm& arm, const WristLine& w) {
+  enable_at(arm, w.q0);
   const kin::Model& m = arm.controller.config().robot;
-  VectorJ q1 = q0;
-  q1[2] += 0.3;
+  VectorJ q1 = w.q0;
+  q1[2] += w.opens;
   return {tool(m, arm.truth()).p, tool(m, q1).p};
 }
 
@@ -212,21 +223,28 @@ TEST(ControllerCartesian, Yg1LineByItsClosedFormHoldsTheWrist) {
 }
 
 TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLimits) {
+  // The tool asks 0.25 m/s: it runs at that at both ends, and slows where the wrist joints
+  // demand it — only there (speed zones along the one segment).
   Arm arm("puma560");
-  const auto [a, b] = near_wrist_singularity(arm);
-  const kin::Model& m = arm.controller.config().robot;
-  const Motion r = run_move(arm, linear(arm, b), a, b);
+  const auto [a, b] = near_wrist_singularity(arm, kPastWrist);
+  constexpr double kAsked = 0.25;
+  Command c = linear(arm, b);
+  c.cartesian.max_speed = kAsked;
+  const Motion r = run_move(arm, c, a, b);
   ASSERT_TRUE(r.finished);
-  std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad): "
-              "%d cycles, tool at most %.3f m/s (its limit %.3g), max joint velocity %.1f %% / "
-              "acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
-              r.min_q5, r.cycles, r.tool_speed, m.tool_limits.speed, r.shares.velocity * 100,
-              r.shares.acceleration * 100, r.shares.true_velocity * 100, r.at_p * 1e3);
+  std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad), tool asked "
+              "%.2f m/s: %d cycles, tool at most %.3f m/s, %.3f m/s at min |q5|, max joint "
+              "velocity %.1f %% / acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
+              r.min_q5, kAsked, r.cycles, r.tool_speed, r.speed_at_min_q5,
+              r.shares.velocity * 100, r.shares.acceleration * 100,
+              r.shares.true_velocity * 100, r.at_p * 1e3);
   EXPECT_LT(r.min_q5, 0.05);
-  EXPECT_LT(r.tool_speed, 0.5 * m.tool_limits.speed) << "the wrist joints, not the tool, bound it";
+  EXPECT_GT(r.tool_speed, 0.95 * kAsked) << "at the asked speed away from the singularity";
+  EXPECT_LT(r.speed_at_min_q5, 0.3 * kAsked) << "the wrist joints, not the tool, bound it there";
   EXPECT_LE(r.shares.velocity, 1.0);
   EXPECT_LE(r.shares.acceleration, 1.0);
   EXPECT_LT(r.shares.true_velocity, 1.05) << "no spike in the rig's joints either";
+  EXPECT_LT(r.at_p, 0.1e-3);
 }
 
 // ISO 9283's cube: corners C1 and C7 of a 0.3 m cube in the PUMA's workspace, the move along
@@ -725,7 +743,7 @@ TEST(ControllerCartesian, CartesianJogBrakesBeforeAJointsRangeEnds) {
 // down), no joint passes its limits, and the jog either goes on slowly or brakes.
 TEST(ControllerCartesian, CartesianJogNearAWristSingularitySlowsWithinTheJointsLimits) {
   Arm arm("puma560");
-  const auto [a, b] = near_wrist_singularity(arm);
+  const auto [a, b] = near_wrist_singularity(arm, kIntoWrist);
   const Eigen::Vector3d d = (b - a).normalized() * 0.4;
   const JogRun r = jog(arm, twist(arm, {d.x(), d.y(), d.z(), 0, 0, 0}), 500, d);
   std::printf("[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
