@@ -19,8 +19,8 @@ using namespace jointd;
 using namespace jointd::control::cartesian;
 
 struct Puma {
-  kin::Model model = config::load_robot_model(std::string(JOINTD_SOURCE_DIR) +
-                                              "/config/robots/puma560.yaml");
+  kin::Model model =
+      config::load_robot_model(std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml");
   ArmIk ik = make_arm_ik(model);
   VectorJ q0 = (VectorJ(6) << 0.2, -0.5, 0.6, 0.1, 0.7, 0.2).finished();
   Pose start;
@@ -171,8 +171,10 @@ void BM_JointSetpoint(benchmark::State& state) {
   control::planner::OutputParameter out;
   const control::planner::InputParameter start = in;
   for (auto _ : state) {
-    if (planner.update(in, out) == control::planner::Result::kFinished) in = start;
-    else out.pass_to_input(in);
+    if (planner.update(in, out) == control::planner::Result::kFinished)
+      in = start;
+    else
+      out.pass_to_input(in);
     benchmark::DoNotOptimize(out.new_position);
   }
 }

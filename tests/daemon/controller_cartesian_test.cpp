@@ -14,6 +14,7 @@
 #include <fstream>
 
 #include "daemon/api/command_check.hpp"
+#include "drivers/cia402/power_state.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_numeric.hpp"
 #include "tests/daemon/support/arm.hpp"
@@ -64,11 +65,11 @@ struct JointShares {
 struct Motion {
   bool finished = false;
   int cycles = 0;
-  double at_p = 0;              // max distance of the true tool point from the line, m
+  double at_p = 0;  // max distance of the true tool point from the line, m
   JointShares shares;
   double min_q5 = INFINITY;
-  double tool_speed = 0;        // max speed of the setpoint's tool point, m/s
-  double speed_at_min_q5 = 0;   // its speed where |q5| was smallest
+  double tool_speed = 0;                          // max speed of the setpoint's tool point, m/s
+  double speed_at_min_q5 = 0;                     // its speed where |q5| was smallest
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // the true tool point at rest after the move
 };
 
@@ -120,8 +121,8 @@ void enable_at(Arm& arm, const VectorJ& q) {
   ASSERT_TRUE(arm.boot());
   ASSERT_TRUE(arm.enable());
   ASSERT_TRUE(arm.send(arm.move_to(q)).accepted());
-  ASSERT_TRUE(arm.run_until(
-      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
   for (int k = 0; k < 100; ++k) arm.cycle();
 }
 
@@ -143,11 +144,12 @@ TEST(ControllerCartesian, LineOnThePumaIsFollowedInTheTrueAnglesAtEverySpeed) {
     const Eigen::Vector3d b = a + Eigen::Vector3d(0.15, 0.2, -0.1);
     const Motion r = run_move(arm, linear(arm, b, scale), a, b);
     ASSERT_TRUE(r.finished) << scale;
-    std::printf("[figure] puma560 line 0.269 m at %3.0f %%: AT_P %.4f mm, end %.4f mm, %d cycles, "
-                "max joint velocity %.1f %% / acceleration %.1f %% of the limit (setpoint), "
-                "true velocity %.1f %%\n",
-                scale * 100, r.at_p * 1e3, (r.end - b).norm() * 1e3, r.cycles,
-                r.shares.velocity * 100, r.shares.acceleration * 100, r.shares.true_velocity * 100);
+    std::printf(
+        "[figure] puma560 line 0.269 m at %3.0f %%: AT_P %.4f mm, end %.4f mm, %d cycles, "
+        "max joint velocity %.1f %% / acceleration %.1f %% of the limit (setpoint), "
+        "true velocity %.1f %%\n",
+        scale * 100, r.at_p * 1e3, (r.end - b).norm() * 1e3, r.cycles, r.shares.velocity * 100,
+        r.shares.acceleration * 100, r.shares.true_velocity * 100);
     EXPECT_LE(r.shares.velocity, scale * 1.0 + 1e-9);
     EXPECT_LE(r.shares.acceleration, scale * 1.0 + 1e-9);
     EXPECT_LT((r.end - b).norm(), 1e-3);
@@ -181,8 +183,8 @@ TEST(ControllerCartesian, Yg1LineByItsClosedFormHoldsTheWrist) {
   ASSERT_TRUE(arm.boot());
   ASSERT_TRUE(arm.enable());
   ASSERT_TRUE(arm.send(arm.move_to(joints({0.4, 0.3, -0.2, 0.3, -0.5}))).accepted());
-  ASSERT_TRUE(arm.run_until(
-      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
   for (int k = 0; k < 100; ++k) arm.cycle();
   const kin::Model& m = arm.controller.config().robot;
   const VectorJ q0 = arm.setpoint();
@@ -210,9 +212,10 @@ TEST(ControllerCartesian, Yg1LineByItsClosedFormHoldsTheWrist) {
       finished = finished || (e.kind == EventKind::kMotionFinished && e.command_id == ack.id);
   }
   ASSERT_TRUE(finished);
-  std::printf("[figure] yg1 line 0.187 m (closed form, wrist held): AT_P %.4f mm (true), pitch "
-              "moved %.1e rad, roll %.1e rad (setpoint)\n",
-              at_p * 1e3, pitch, roll);
+  std::printf(
+      "[figure] yg1 line 0.187 m (closed form, wrist held): AT_P %.4f mm (true), pitch "
+      "moved %.1e rad, roll %.1e rad (setpoint)\n",
+      at_p * 1e3, pitch, roll);
   EXPECT_LT(at_p, 0.1e-3);
   EXPECT_LT(pitch, 1e-9);
   EXPECT_LT(roll, 1e-9);
@@ -232,12 +235,12 @@ TEST(ControllerCartesian, LineNearAWristSingularitySlowsTheJointsNotPastTheirLim
   c.cartesian.max_speed = kAsked;
   const Motion r = run_move(arm, c, a, b);
   ASSERT_TRUE(r.finished);
-  std::printf("[figure] puma560 line near the wrist singularity (min |q5| %.4f rad), tool asked "
-              "%.2f m/s: %d cycles, tool at most %.3f m/s, %.3f m/s at min |q5|, max joint "
-              "velocity %.1f %% / acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
-              r.min_q5, kAsked, r.cycles, r.tool_speed, r.speed_at_min_q5,
-              r.shares.velocity * 100, r.shares.acceleration * 100,
-              r.shares.true_velocity * 100, r.at_p * 1e3);
+  std::printf(
+      "[figure] puma560 line near the wrist singularity (min |q5| %.4f rad), tool asked "
+      "%.2f m/s: %d cycles, tool at most %.3f m/s, %.3f m/s at min |q5|, max joint "
+      "velocity %.1f %% / acceleration %.1f %% (setpoint), true %.1f %%, AT_P %.4f mm\n",
+      r.min_q5, kAsked, r.cycles, r.tool_speed, r.speed_at_min_q5, r.shares.velocity * 100,
+      r.shares.acceleration * 100, r.shares.true_velocity * 100, r.at_p * 1e3);
   EXPECT_LT(r.min_q5, 0.05);
   EXPECT_GT(r.tool_speed, 0.95 * kAsked) << "at the asked speed away from the singularity";
   EXPECT_LT(r.speed_at_min_q5, 0.3 * kAsked) << "the wrist joints, not the tool, bound it there";
@@ -287,10 +290,10 @@ TEST(ControllerCartesian, CubeDiagonalCornersAccuracyAndRepeatability) {
     };
     const auto [ap5, rp5] = ap_rp(at_p5, p5);
     const auto [ap1, rp1] = ap_rp(at_p1, p1);
-    std::printf("[figure] puma560 cube diagonal %.3f m at %3.0f %%: AT_P %.4f mm; AP %.4f / %.4f "
-                "mm, RP %.5f / %.5f mm (P5 / P1)\n",
-                (p5 - p1).norm(), scale * 100, at_p * 1e3, ap5 * 1e3, ap1 * 1e3, rp5 * 1e3,
-                rp1 * 1e3);
+    std::printf(
+        "[figure] puma560 cube diagonal %.3f m at %3.0f %%: AT_P %.4f mm; AP %.4f / %.4f "
+        "mm, RP %.5f / %.5f mm (P5 / P1)\n",
+        (p5 - p1).norm(), scale * 100, at_p * 1e3, ap5 * 1e3, ap1 * 1e3, rp5 * 1e3, rp1 * 1e3);
     EXPECT_LT(std::max(ap5, ap1), 1e-3);
     EXPECT_LT(std::max(rp5, rp1), 1e-4);
   }
@@ -318,7 +321,6 @@ TEST(ControllerCartesian, MovesThatCannotBeDoneAreRefusedBeforeMotion) {
   enable_at(arm, kPumaStart);
   expect_refused_and_still(arm, linear(arm, {1.2, 0.3, 0.2}), Result::kUnreachable,
                            "the end pose (1.2, 0.3, 0.2) m is out of reach");
-
 }
 
 TEST(ControllerCartesian, ALineThroughTheBaseAxisIsRefused) {
@@ -384,8 +386,8 @@ TEST(ControllerCartesian, TheFilesToolLimitsBoundEveryMoveAndACommandMayNotAskMo
   Command slower = linear(arm, a);
   slower.cartesian.max_speed = 0.05;
   EXPECT_TRUE(arm.send(slower).accepted());
-  ASSERT_TRUE(arm.run_until(
-      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 10000));
+  ASSERT_TRUE(
+      arm.run_until([&] { return arm.controller.status().motion == MotionState::kIdle; }, 10000));
   for (int k = 0; k < 250; ++k) arm.cycle();  // the true arm settles
   Command faster = linear(arm, b);
   faster.cartesian.max_speed = 0.2;
@@ -420,9 +422,63 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
       2000));
   for (int k = 0; k < 100; ++k) arm.cycle();
   const Eigen::Vector3d end = tool(m, arm.truth()).p;
-  std::printf("[figure] puma560 stop part-way: at rest %.1f mm before the end, %.4f mm off the "
-              "line (true)\n",
-              (b - end).norm() * 1e3, off_line * 1e3);
+  std::printf(
+      "[figure] puma560 stop part-way: at rest %.1f mm before the end, %.4f mm off the "
+      "line (true)\n",
+      (b - end).norm() * 1e3, off_line * 1e3);
+  EXPECT_GT((b - end).norm(), 0.01) << "stopped short of the end";
+  EXPECT_LT(off_line, 1e-4);
+  EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
+}
+
+// A fault part-way (the operator's quick stop: category 1 on the path, as the defaults react to
+// a following error, a limit, a drive fault or communication): the tool brakes on its line in
+// the rig's true pose, then the drives are switched off with the arm at rest there.
+TEST(ControllerCartesian, AFaultPartWayStopsOnTheLineThenPowersOff) {
+  Arm arm("puma560");
+  enable_at(arm, kPumaStart);
+  const kin::Model& m = arm.controller.config().robot;
+  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.2, 0.2, 0.05);
+  ASSERT_TRUE(arm.send(linear(arm, b)).accepted());
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        const Status& s = arm.controller.status();
+        return s.trajectory_time > 0.3 * s.trajectory_duration;
+      },
+      2000));
+  Command qs = arm.kind(CommandKind::kQuickStop);
+  qs.id = ++arm.next_id;
+  arm.controller.submit(qs);
+  const auto powered_off = [&] {
+    const Status& st = arm.controller.status();
+    for (int k = 0; k < st.dofs; ++k)
+      if (st.motors[static_cast<std::size_t>(k)].drive_state ==
+          static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled))
+        return false;
+    return true;
+  };
+  double off_line = 0;
+  bool fault = false, on_path = false;
+  ASSERT_TRUE(arm.run_until(
+      [&] {
+        off_line = std::max(off_line, distance_to_segment(tool(m, arm.truth()).p, a, b));
+        for (const Event& e : arm.events) {
+          if (e.kind != EventKind::kFault) continue;
+          fault = true;
+          on_path = e.path && e.category == 1;
+        }
+        return arm.controller.state() == ControllerState::kFault &&
+               arm.controller.status().motion == MotionState::kIdle && powered_off();
+      },
+      3000));
+  for (int k = 0; k < 100; ++k) arm.cycle();
+  const Eigen::Vector3d end = tool(m, arm.truth()).p;
+  std::printf(
+      "[figure] puma560 quick stop at 30 %% of a 0.29 m line: at rest %.1f mm before the "
+      "end, %.4f mm off the line (true), drives off\n",
+      (b - end).norm() * 1e3, off_line * 1e3);
+  EXPECT_TRUE(fault);
+  EXPECT_TRUE(on_path) << "category 1 on the path";
   EXPECT_GT((b - end).norm(), 0.01) << "stopped short of the end";
   EXPECT_LT(off_line, 1e-4);
   EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
@@ -432,15 +488,15 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
 struct CornerRun {
   bool finished_a = false, finished_b = false, a_before_b = false;
   bool stopped_a = false, stopped_b = false;  // their motion_stopped events
-  double blend = -1;           // the ack's value: the zone taken
-  std::string said;            // and its sentence
-  double min_speed = INFINITY;  // the setpoint tool speed between A's middle and B's middle
-  double off_polyline = 0;     // the true tool point's largest distance from the two lines
+  double blend = -1;                          // the ack's value: the zone taken
+  std::string said;                           // and its sentence
+  double min_speed = INFINITY;   // the setpoint tool speed between A's middle and B's middle
+  double off_polyline = 0;       // the true tool point's largest distance from the two lines
   double corner_gap = INFINITY;  // its least distance from the corner
   JointShares shares;
   int blend_from = -1, blend_to = -1;  // the cycles the true tool point is 1 mm off both lines
   Eigen::Vector3d end = Eigen::Vector3d::Zero();
-  double end_off = 0;  // where it came to rest: its distance from the two lines
+  double end_off = 0;                  // where it came to rest: its distance from the two lines
   std::vector<Eigen::Vector3d> trace;  // the true tool point, every cycle
 };
 
@@ -448,7 +504,8 @@ CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
   const kin::Model& m = arm.controller.config().robot;
   CornerRun r;
   const Eigen::Vector3d p0 = tool(m, arm.truth()).p;
-  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.15, 0, 0), p2 = p1 + Eigen::Vector3d(0, 0.15, 0);
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.15, 0, 0),
+                        p2 = p1 + Eigen::Vector3d(0, 0.15, 0);
   Command a = linear(arm, p1);
   a.cartesian.blend_radius = radius;
   const CommandAck aa = arm.send(a);
@@ -492,9 +549,9 @@ CornerRun corner(Arm& arm, double radius, int stop_after = -1) {
       }
     }
     arm.events.clear();
-    if (r.finished_b || (stop_after >= 0 && k > stop_after &&
-                         arm.controller.state() == ControllerState::kActive &&
-                         st.motion == MotionState::kIdle))
+    if (r.finished_b ||
+        (stop_after >= 0 && k > stop_after && arm.controller.state() == ControllerState::kActive &&
+         st.motion == MotionState::kIdle))
       break;
   }
   for (int k = 0; k < 100; ++k) arm.cycle();
@@ -512,13 +569,14 @@ TEST(ControllerCartesian, AMoveSentWhileOneRunsFollowsItAndBlendsThroughItsZone)
   Arm round("puma560");
   enable_at(round, kPumaStart);
   const CornerRun blended = corner(round, 0.03);
-  std::printf("[figure] puma560 two 0.15 m lines at 90 deg: no zone: min speed %.4f m/s, corner "
-              "passed at %.4f mm; zone 0.03 m (taken %.3f m): min speed %.3f m/s, corner cut by "
-              "%.2f mm, %.4f mm at most off the lines (true), joints at most %.1f %% velocity / "
-              "%.1f %% acceleration\n",
-              exact.min_speed, exact.corner_gap * 1e3, blended.blend, blended.min_speed,
-              blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.shares.velocity * 100,
-              blended.shares.acceleration * 100);
+  std::printf(
+      "[figure] puma560 two 0.15 m lines at 90 deg: no zone: min speed %.4f m/s, corner "
+      "passed at %.4f mm; zone 0.03 m (taken %.3f m): min speed %.3f m/s, corner cut by "
+      "%.2f mm, %.4f mm at most off the lines (true), joints at most %.1f %% velocity / "
+      "%.1f %% acceleration\n",
+      exact.min_speed, exact.corner_gap * 1e3, blended.blend, blended.min_speed,
+      blended.corner_gap * 1e3, blended.off_polyline * 1e3, blended.shares.velocity * 100,
+      blended.shares.acceleration * 100);
   EXPECT_TRUE(exact.finished_a && exact.finished_b && exact.a_before_b);
   EXPECT_NE(exact.said.find("accepted: next after move "), std::string::npos) << exact.said;
   EXPECT_NE(exact.said.find(", from its end"), std::string::npos) << exact.said;
@@ -553,9 +611,10 @@ TEST(ControllerCartesian, AStopDuringABlendEndsOnIt) {
   double off_path = INFINITY;
   for (std::size_t k = 0; k + 1 < whole.trace.size(); ++k)
     off_path = std::min(off_path, distance_to_segment(r.end, whole.trace[k], whole.trace[k + 1]));
-  std::printf("[figure] puma560 stop in the middle of a 0.03 m blend (cycles %d..%d): at rest "
-              "%.4f mm from the blended path, %.1f mm short of the end\n",
-              whole.blend_from, whole.blend_to, off_path * 1e3, (whole.end - r.end).norm() * 1e3);
+  std::printf(
+      "[figure] puma560 stop in the middle of a 0.03 m blend (cycles %d..%d): at rest "
+      "%.4f mm from the blended path, %.1f mm short of the end\n",
+      whole.blend_from, whole.blend_to, off_path * 1e3, (whole.end - r.end).norm() * 1e3);
   EXPECT_FALSE(r.finished_b);
   EXPECT_TRUE(r.stopped_a && r.stopped_b) << "each move's end is said: motion_stopped";
   EXPECT_FALSE(whole.stopped_a || whole.stopped_b);
@@ -605,12 +664,12 @@ TEST(ControllerCartesian, MovesArePlannedOffTheLoopAndTheLoopPlansWhatThePortCou
 
 // What a Cartesian jog did, sampled every cycle in the rig's true joint angles.
 struct JogRun {
-  double off_line = 0;           // the true tool point's distance from the jog's line, m
-  double turned = 0;             // the true tool's orientation change, rad
-  double tool_speed = 0;         // the setpoint tool point's, m/s
+  double off_line = 0;    // the true tool point's distance from the jog's line, m
+  double turned = 0;      // the true tool's orientation change, rad
+  double tool_speed = 0;  // the setpoint tool point's, m/s
   JointShares shares;
-  double margin = INFINITY;      // the true joints' least distance from their range's ends, rad
-  bool back_at_rest = false;     // kActive and idle after it
+  double margin = INFINITY;   // the true joints' least distance from their range's ends, rad
+  bool back_at_rest = false;  // kActive and idle after it
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
 };
 
@@ -679,14 +738,14 @@ Command twist(const Arm& arm, std::array<double, 6> w,
 TEST(ControllerCartesian, CartesianJogRunsTheToolOnItsLineAndStopsOnItWhenLetGo) {
   Arm arm("puma560");
   enable_at(arm, kPumaStart);
-  const JogRun r = jog(arm, twist(arm, {0.08, -0.05, 0.03, 0, 0, 0}), 500,
-                       {0.08, -0.05, 0.03});
+  const JogRun r = jog(arm, twist(arm, {0.08, -0.05, 0.03, 0, 0, 0}), 500, {0.08, -0.05, 0.03});
   const double v = Eigen::Vector3d(0.08, -0.05, 0.03).norm();
-  std::printf("[figure] puma560 Cartesian jog at %.4f m/s for 2 s: %.1f mm travelled, %.4f mm "
-              "off the line, turned %.2e rad (true); tool at most %.4f m/s; joints at most "
-              "%.1f %% of velocity, %.1f %% of acceleration\n",
-              v, (r.end - r.start).norm() * 1e3, r.off_line * 1e3, r.turned, r.tool_speed,
-              r.shares.velocity * 100, r.shares.acceleration * 100);
+  std::printf(
+      "[figure] puma560 Cartesian jog at %.4f m/s for 2 s: %.1f mm travelled, %.4f mm "
+      "off the line, turned %.2e rad (true); tool at most %.4f m/s; joints at most "
+      "%.1f %% of velocity, %.1f %% of acceleration\n",
+      v, (r.end - r.start).norm() * 1e3, r.off_line * 1e3, r.turned, r.tool_speed,
+      r.shares.velocity * 100, r.shares.acceleration * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_NEAR(r.tool_speed, v, 0.01 * v);
   EXPECT_GT((r.end - r.start).norm(), 1.5 * v) << "2 s at the twist, less the ramps";
@@ -703,17 +762,18 @@ TEST(ControllerCartesian, ToolFrameJogFollowsTheToolsAxes) {
   enable_at(arm, kPumaStart);
   const kin::Model& m = arm.controller.config().robot;
   const Eigen::Matrix3d R0 = tool(m, arm.truth()).R;
-  const JogRun along = jog(arm, twist(arm, {0, 0, 0.05, 0, 0, 0}, CartesianFrame::kTool), 250,
-                           R0.col(2));
+  const JogRun along =
+      jog(arm, twist(arm, {0, 0, 0.05, 0, 0, 0}, CartesianFrame::kTool), 250, R0.col(2));
   const Eigen::Vector3d moved = along.end - along.start;
   std::printf("[figure] puma560 tool-frame jog along z_tool: %.1f mm, %.4f mm off z_tool\n",
               moved.norm() * 1e3, along.off_line * 1e3);
   EXPECT_GT(moved.dot(R0.col(2)), 0.03);
   EXPECT_LT(along.off_line, 1e-4);
   const JogRun spin = jog(arm, twist(arm, {0, 0, 0, 0, 0, 0.5}, CartesianFrame::kTool), 250, {});
-  std::printf("[figure] puma560 tool-frame jog about z_tool: turned %.3f rad, the point moved "
-              "%.4f mm\n",
-              spin.turned, (spin.end - spin.start).norm() * 1e3);
+  std::printf(
+      "[figure] puma560 tool-frame jog about z_tool: turned %.3f rad, the point moved "
+      "%.4f mm\n",
+      spin.turned, (spin.end - spin.start).norm() * 1e3);
   EXPECT_GT(spin.turned, 0.3);
   EXPECT_LT((spin.end - spin.start).norm(), 1e-4);
 }
@@ -729,9 +789,10 @@ TEST(ControllerCartesian, CartesianJogBrakesBeforeAJointsRangeEnds) {
   const Eigen::Vector3d around = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(p.x(), p.y(), 0));
   const Eigen::Vector3d w = 0.4 * around.normalized();
   const JogRun r = jog(arm, twist(arm, {w.x(), w.y(), w.z(), 0, 0, 0}), 1000, {});
-  std::printf("[figure] puma560 Cartesian jog into j1's range end at 0.4 m/s: at rest %.2f mrad "
-              "inside it (true), joints at most %.1f %% of velocity\n",
-              r.margin * 1e3, r.shares.true_velocity * 100);
+  std::printf(
+      "[figure] puma560 Cartesian jog into j1's range end at 0.4 m/s: at rest %.2f mrad "
+      "inside it (true), joints at most %.1f %% of velocity\n",
+      r.margin * 1e3, r.shares.true_velocity * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_GT(r.margin, 0.0);
   EXPECT_LT(arm.truth()[0], m.joints[0].limits.position_max);
@@ -746,11 +807,12 @@ TEST(ControllerCartesian, CartesianJogNearAWristSingularitySlowsWithinTheJointsL
   const auto [a, b] = near_wrist_singularity(arm, kIntoWrist);
   const Eigen::Vector3d d = (b - a).normalized() * 0.4;
   const JogRun r = jog(arm, twist(arm, {d.x(), d.y(), d.z(), 0, 0, 0}), 500, d);
-  std::printf("[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
-              "most %.3f m/s, joints at most %.1f %% of velocity (true %.1f %%), %.1f %% of "
-              "acceleration\n",
-              r.tool_speed, r.shares.velocity * 100, r.shares.true_velocity * 100,
-              r.shares.acceleration * 100);
+  std::printf(
+      "[figure] puma560 Cartesian jog at 0.4 m/s past the wrist singularity: tool at "
+      "most %.3f m/s, joints at most %.1f %% of velocity (true %.1f %%), %.1f %% of "
+      "acceleration\n",
+      r.tool_speed, r.shares.velocity * 100, r.shares.true_velocity * 100,
+      r.shares.acceleration * 100);
   EXPECT_TRUE(r.back_at_rest);
   EXPECT_LT(r.tool_speed, 0.4) << "the wrist joints bound it";
   EXPECT_LE(r.shares.velocity, 1.0);
@@ -885,8 +947,8 @@ ArcRun semicircle(bool trapezoid) {
   o.position_only = true;
   EXPECT_EQ(kin::numeric_ik(m, data, start, q, o).status, kin::NumericIkStatus::kConverged);
   EXPECT_TRUE(arm.send(arm.move_to(q, 0.3)).accepted());
-  EXPECT_TRUE(arm.run_until(
-      [&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
+  EXPECT_TRUE(
+      arm.run_until([&] { return arm.controller.status().motion == MotionState::kIdle; }, 5000));
   for (int k = 0; k < 250; ++k) arm.cycle();
   Command c = arm.kind(CommandKind::kMoveCircular);
   c.cartesian.has_via = true;
@@ -924,7 +986,8 @@ ArcRun semicircle(bool trapezoid) {
     for (const Event& ev : arm.events)
       finished = finished || (ev.kind == EventKind::kMotionFinished && ev.command_id == a.id);
     if (finished && out.duration == 0) out.duration = cycles * arm.controller.period();
-    if (finished && cycles * arm.controller.period() > out.duration + 1.0) break;  // the ringing after
+    if (finished && cycles * arm.controller.period() > out.duration + 1.0)
+      break;  // the ringing after
   }
   out.finished = finished;
   return out;
@@ -934,11 +997,12 @@ TEST(ControllerCartesian, BookSemicircleVibratesLessJerkLimited) {
   const ArcRun trap = semicircle(true), smooth = semicircle(false);
   ASSERT_TRUE(trap.finished);
   ASSERT_TRUE(smooth.finished);
-  std::printf("[figure] arcwelder5 semicircle R 0.3 m at 0.3 m/s: trapezoid %.2f s, vibration "
-              "%.4f mm, max error %.3f mm, AT_P %.4f mm; jerk-limited %.2f s, vibration %.4f mm, "
-              "max error %.3f mm, AT_P %.4f mm\n",
-              trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, trap.at_p * 1e3,
-              smooth.duration, smooth.vibration * 1e3, smooth.max_error * 1e3, smooth.at_p * 1e3);
+  std::printf(
+      "[figure] arcwelder5 semicircle R 0.3 m at 0.3 m/s: trapezoid %.2f s, vibration "
+      "%.4f mm, max error %.3f mm, AT_P %.4f mm; jerk-limited %.2f s, vibration %.4f mm, "
+      "max error %.3f mm, AT_P %.4f mm\n",
+      trap.duration, trap.vibration * 1e3, trap.max_error * 1e3, trap.at_p * 1e3, smooth.duration,
+      smooth.vibration * 1e3, smooth.max_error * 1e3, smooth.at_p * 1e3);
   EXPECT_LT(smooth.at_p, 0.1e-3);  // the flexible arm's path accuracy (docs/benchmarks.md)
   // Measured: 0.0060 against 0.0159 mm (−62 %; the book's waist model alone: −69 %). "Much
   // less" as the book says: at most half.

@@ -94,7 +94,8 @@ TEST(JointRates, FiveJointArmFollowsThePointOnly) {
   const VectorJ q0 = joints({0.1, 0.2, -0.1, 0.3, 0.0});
   const Pose a = fk(m, q0);
   Segment g;
-  ASSERT_EQ(make_arc_via(a, a.p + Eigen::Vector3d(0.1, 0.1, 0), a * Pose{Eigen::Matrix3d::Identity(), {0.2, 0, 0}},
+  ASSERT_EQ(make_arc_via(a, a.p + Eigen::Vector3d(0.1, 0.1, 0),
+                         a * Pose{Eigen::Matrix3d::Identity(), {0.2, 0, 0}},
                          Orientation::kInterpolated, g),
             Result::kOk);
   const ArmIk ik = make_arm_ik(m);

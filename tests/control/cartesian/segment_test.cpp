@@ -91,9 +91,9 @@ TEST(Segment, ArcThroughAViaPoint) {
 TEST(Segment, ArcAboutACentreByAnAngleTurningWithThePath) {
   Segment g;
   const Pose a = pose(0.6, 0.0, 0.2, rot(0.3, {0, 1, 0}));
-  ASSERT_EQ(make_arc_centre(a, {0.4, 0.0, 0.5}, {0, 0, 1}, -M_PI / 2, a.R,
-                            Orientation::kFollowPath, g),
-            Result::kOk);
+  ASSERT_EQ(
+      make_arc_centre(a, {0.4, 0.0, 0.5}, {0, 0, 1}, -M_PI / 2, a.R, Orientation::kFollowPath, g),
+      Result::kOk);
   EXPECT_NEAR(g.radius, 0.2, 1e-12);  // the centre moved along the axis into the start's plane
   PathPoint p;
   evaluate(g, g.length, p);
@@ -107,9 +107,9 @@ TEST(Segment, DegenerateArcsAreRefused) {
   EXPECT_EQ(make_arc_via(pose(0, 0, 0), {0.1, 0.1, 0.1}, pose(0.2, 0.2, 0.2),
                          Orientation::kInterpolated, g),
             Result::kInvalidInput);  // three points on a line
-  EXPECT_EQ(make_arc_via(pose(0, 0, 0), {0, 0, 0}, pose(0.2, 0.1, 0), Orientation::kInterpolated,
-                         g),
-            Result::kInvalidInput);
+  EXPECT_EQ(
+      make_arc_via(pose(0, 0, 0), {0, 0, 0}, pose(0.2, 0.1, 0), Orientation::kInterpolated, g),
+      Result::kInvalidInput);
   EXPECT_EQ(make_arc_centre(pose(0, 0, 0.3), {0, 0, 0}, {0, 0, 1}, 1.0, Eigen::Matrix3d::Identity(),
                             Orientation::kInterpolated, g),
             Result::kInvalidInput);  // the start on the axis
