@@ -31,17 +31,14 @@
 #include "drivers/canopen/master.hpp"
 #include "drivers/cia402/drive.hpp"
 #include "drivers/cia408/valve.hpp"
+#include "drivers/util/pacer.hpp"
 #include "drivers/util/spsc_ring.hpp"
 #include "drivers/util/triple_buffer.hpp"
 
 namespace jointd::daemon {
 
-// What the loop runner measured about this cycle's timing.
-struct CycleTiming {
-  std::int64_t latency_ns = 0;  // wake-up lateness
-  std::int64_t exec_ns = 0;     // compute time of the previous cycle
-  bool overrun = false;         // the deadline had passed before the cycle started
-};
+// What the loop runner measured about this cycle's timing (its pacer's).
+using util::CycleTiming;
 
 class Controller final : public ControllerPort {
  public:

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "daemon/api/command_check.hpp"
-#include "drivers/util/realtime_thread.hpp"
+#include "drivers/util/clock.hpp"
 
 namespace jointd::daemon {
 

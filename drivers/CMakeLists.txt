@@ -13,6 +13,7 @@ jointd_library(jointd_drivers
   trace/candump_writer.cpp
   trace/trace_recorder.cpp
   util/realtime_thread.cpp
+  util/pacer.cpp
   canopen/cob_id.cpp
   canopen/nmt.cpp
   canopen/heartbeat.cpp

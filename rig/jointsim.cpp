@@ -29,6 +29,8 @@
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/cia402/power_state.hpp"
+#include "drivers/util/clock.hpp"
+#include "drivers/util/pacer.hpp"
 #include "drivers/util/realtime_thread.hpp"
 #include "rig/sim/configured_rig.hpp"
 
@@ -39,12 +41,6 @@ using namespace jointd;
 std::atomic<bool> g_stop{false};
 void on_signal(int) {
   g_stop.store(true);
-}
-
-std::int64_t monotonic_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
 }
 
 // Holds the frames read from the real bus so the main loop can see SYNCs before the rig
@@ -328,15 +324,15 @@ int main(int argc, char** argv) {
   std::fflush(stderr);
 
   const std::int64_t period_ns = 1'000'000;  // realtime cycle; wall-clock fallback granularity
-  const std::int64_t start_ns = monotonic_ns();
+  const std::int64_t start_ns = util::monotonic_now_ns();
   std::int64_t last_step_wall = start_ns, last_sync_wall = start_ns - 1'000'000'000;
   // While SYNCs come (at most this far apart) time is theirs alone: a late master pauses the
   // plant instead of letting the drives hold a stale setpoint. Longer silence (boot, a dead
   // master): the wall clock drives the rig, so heartbeats and timeouts run.
   constexpr std::int64_t kSyncLockNs = 250'000'000;
-  std::uint64_t cycles = 0, overruns = 0;
-  timespec next{};
-  clock_gettime(CLOCK_MONOTONIC, &next);
+  std::uint64_t cycles = 0;
+  // --realtime: the rig's time keeps to the wall's (a late cycle runs at once).
+  util::Pacer pacer(period_ns, util::WhenBehind::kCatchUp);
   auto rig_time = [&] { return served[0].rig->now(); };
   // Virtual time, several buses: a cycle is stepped once every bus has brought its SYNC (the
   // master sends them together), all buses' rigs together, substeps interleaved
@@ -358,20 +354,7 @@ int main(int argc, char** argv) {
       configured->step(static_cast<double>(period_ns) * 1e-9);
       after_step();
       ++cycles;
-      next.tv_nsec += period_ns;
-      if (next.tv_nsec >= 1'000'000'000) {
-        next.tv_nsec -= 1'000'000'000;
-        ++next.tv_sec;
-      }
-      timespec now{};
-      clock_gettime(CLOCK_MONOTONIC, &now);
-      if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) {
-        ++overruns;
-        continue;
-      }
-      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR &&
-             !g_stop.load()) {
-      }
+      (void)pacer.wait();
       continue;
     }
     // Virtual time: wait for frames (1 ms at most), one cycle per SYNC.
@@ -384,7 +367,7 @@ int main(int argc, char** argv) {
       timespec d{0, 1'000'000};
       nanosleep(&d, nullptr);
     }
-    const std::int64_t wall = monotonic_ns();
+    const std::int64_t wall = util::monotonic_now_ns();
     bool any = false, all = true;
     for (std::size_t b = 0; b < served.size(); ++b) {
       pending[b] += served[b].queue->pull(served[b].rig->now_ns());
@@ -443,6 +426,6 @@ int main(int argc, char** argv) {
                "jointsim: stopped at t=%.3f s after %llu cycles (%llu overruns, %llu late: "
                "stepped without every bus' SYNC)\n",
                rig_time(), static_cast<unsigned long long>(cycles),
-               static_cast<unsigned long long>(overruns), static_cast<unsigned long long>(late));
+               static_cast<unsigned long long>(pacer.overruns()), static_cast<unsigned long long>(late));
   return 0;
 }

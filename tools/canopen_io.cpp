@@ -6,15 +6,12 @@
 #include <thread>
 
 #include "cli/args.hpp"
+#include "drivers/util/clock.hpp"
 #include "tools/interrupt.hpp"
 
 namespace jointd::tools {
 
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+std::int64_t steady_ns() { return util::monotonic_now_ns(); }
 
 std::uint8_t parse_node(const std::string& s) {
   std::size_t used = 0;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "daemon/dds/record_convert.hpp"
+#include "drivers/util/clock.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
 #include "tools/interrupt.hpp"
@@ -20,11 +21,7 @@ namespace jointd::tools {
 
 namespace {
 
-std::int64_t clock_ns(clockid_t c) {
-  timespec ts{};
-  clock_gettime(c, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using util::clock_ns;
 
 // --trigger 'SIGNAL>VALUE' (or <; abs(SIGNAL) compares the magnitude). A kind alone watches
 // every joint's (motor's) signal of that kind.

@@ -46,6 +46,7 @@
 
 #include "daemon/dds/convert.hpp"
 #include "daemon/dds/topics.hpp"
+#include "drivers/util/clock.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"
@@ -103,11 +104,7 @@ Remote& remote() {
   return r;
 }
 
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+std::int64_t monotonic_ns() { return jointd::util::monotonic_now_ns(); }
 
 void BM_CommandRoundTrip(benchmark::State& state) {
   Remote& r = remote();

@@ -15,16 +15,13 @@
 #include <vector>
 
 #include "drivers/can/udp_bus.hpp"
+#include "drivers/util/clock.hpp"
 
 namespace {
 
 using namespace jointd::can;
 
-std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+std::int64_t mono_ns() { return jointd::util::monotonic_now_ns(); }
 
 void wait_readable(int fd, int timeout_ms) {
   pollfd p{fd, POLLIN, 0};

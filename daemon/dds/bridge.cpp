@@ -25,6 +25,7 @@
 #include "daemon/dds/safe_type.hpp"
 #include "daemon/dds/security.hpp"
 #include "daemon/dds/topics.hpp"
+#include "drivers/util/clock.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "idl/jointd_recordPubSubTypes.h"
 #include "idl/ros2_joint_statePubSubTypes.h"
@@ -39,12 +40,6 @@ constexpr std::int32_t kCommandBacklog = 256;  // commands received, not yet tak
 // With the loop's doorbell the bridge needs no timer; it still looks this often, so a loop that
 // stopped ringing (shut down) cannot leave a command's ack or the last events unpublished.
 constexpr std::chrono::milliseconds kIdleLook{100};
-
-std::int64_t now_ns(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
                         fdds::TopicDataType* type) {
@@ -156,7 +151,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
       beacon_writer = publisher->create_datawriter(t, writer_qos(TopicKind::kStreaming));
       beacon_reader = subscriber->create_datareader(t, reader_qos(TopicKind::kStreaming));
     }
-    stamp_offset_ns = now_ns(CLOCK_REALTIME) - now_ns(CLOCK_MONOTONIC);
+    stamp_offset_ns = util::clock_ns(CLOCK_REALTIME) - util::clock_ns(CLOCK_MONOTONIC);
   }
 
   // Secured, a refused endpoint is the permissions' doing (the one likely cause).

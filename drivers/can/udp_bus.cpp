@@ -10,15 +10,11 @@
 #include <cerrno>
 #include <cstring>
 
+#include "drivers/util/clock.hpp"
+
 namespace jointd::can {
 
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec t{};
-  ::clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
 
 constexpr std::size_t kTapMessageSize = 6;
 
@@ -106,9 +102,9 @@ std::unique_ptr<UdpBus> UdpBus::open(const UdpBusOptions& options, std::string* 
       0)
     return fail("udp bus: tap: connect " + holder + ": " + std::strerror(errno));
   bus->send_tap_command(tap::kTapJoin);
-  const std::int64_t deadline = monotonic_ns() + options.tap_answer_ns;
+  const std::int64_t deadline = util::monotonic_now_ns() + options.tap_answer_ns;
   why = UdpOpenError::kNoTapServer;
-  for (std::int64_t now = monotonic_ns(); now < deadline; now = monotonic_ns()) {
+  for (std::int64_t now = util::monotonic_now_ns(); now < deadline; now = util::monotonic_now_ns()) {
     pollfd p{bus->fd_, POLLIN, 0};
     ::poll(&p, 1, static_cast<int>((deadline - now) / 1'000'000) + 1);
     const ssize_t n = ::recv(bus->fd_, bus->rx_buf_.data(), bus->rx_buf_.size(), MSG_DONTWAIT);
@@ -118,7 +114,7 @@ std::unique_ptr<UdpBus> UdpBus::open(const UdpBusOptions& options, std::string* 
     const std::uint8_t what =
         n > 0 ? tap_what(bus->rx_buf_.data(), static_cast<std::size_t>(n)) : 0;
     if (what == tap::kTapJoined) {
-      bus->tap_renewed_ns_ = monotonic_ns();
+      bus->tap_renewed_ns_ = util::monotonic_now_ns();
       if (code) *code = UdpOpenError::kOk;
       return bus;
     }
@@ -140,7 +136,7 @@ void UdpBus::send_tap_command(std::uint8_t command) {
 }
 
 void UdpBus::on_tap_request(const sockaddr_in& from, std::uint8_t command) {
-  const std::int64_t now = monotonic_ns();
+  const std::int64_t now = util::monotonic_now_ns();
   std::size_t i = 0;
   while (i < tap_count_ && (taps_[i].addr.sin_port != from.sin_port ||
                             taps_[i].addr.sin_addr.s_addr != from.sin_addr.s_addr))
@@ -164,7 +160,7 @@ void UdpBus::on_tap_request(const sockaddr_in& from, std::uint8_t command) {
 }
 
 void UdpBus::forward_to_taps(const std::uint8_t* data, std::size_t n) {
-  const std::int64_t now = monotonic_ns();
+  const std::int64_t now = util::monotonic_now_ns();
   for (std::size_t i = 0; i < tap_count_;) {
     if (now > taps_[i].expires_ns) {  // the tap stopped renewing: it is gone
       taps_[i] = taps_[--tap_count_];
@@ -256,8 +252,8 @@ BusResult UdpBus::receive(CanFrame& out, std::int64_t now_ns) {
       ++counters_.rx_frames;
       return BusResult::kOk;
     }
-    if (options_.tap && monotonic_ns() - tap_renewed_ns_ > tap::kTapRenewNs) {
-      tap_renewed_ns_ = monotonic_ns();
+    if (options_.tap && util::monotonic_now_ns() - tap_renewed_ns_ > tap::kTapRenewNs) {
+      tap_renewed_ns_ = util::monotonic_now_ns();
       send_tap_command(tap::kTapJoin);
     }
     sockaddr_in from{};

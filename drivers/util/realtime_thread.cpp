@@ -10,12 +10,6 @@
 
 namespace jointd::util {
 
-std::int64_t monotonic_now_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
-
 RealtimeSetup make_thread_realtime(const RealtimeOptions& o) {
   RealtimeSetup s;
   const auto note = [&](const std::string& what, int err) {

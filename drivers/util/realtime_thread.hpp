@@ -21,6 +21,5 @@ struct RealtimeSetup {
 
 RealtimeSetup make_thread_realtime(const RealtimeOptions& options);
 
-std::int64_t monotonic_now_ns();
 
 }  // namespace jointd::util

@@ -1,13 +1,12 @@
 #include "rig/sim/rig.hpp"
 
-#include <time.h>
-
-#include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "drivers/canopen/emcy.hpp"
+#include "drivers/util/pacer.hpp"
 
 namespace jointd::rig {
 
@@ -229,29 +228,16 @@ void Rig::step(double dt) {
 
 RealtimeStats Rig::run_realtime(double period, const std::atomic<bool>& stop, double duration) {
   RealtimeStats st;
-  const std::int64_t period_ns = seconds_to_ns(period);
-  timespec next{};
-  clock_gettime(CLOCK_MONOTONIC, &next);
+  // The rig's time keeps to the wall's: a late cycle runs at once (catching up).
+  util::Pacer pacer(seconds_to_ns(period), util::WhenBehind::kCatchUp);
   const std::int64_t end_ns = duration < 0 ? -1 : now_ns_ + seconds_to_ns(duration);
   while (!stop.load(std::memory_order_relaxed) && (end_ns < 0 || now_ns_ < end_ns)) {
     step(period);
     ++st.cycles;
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1'000'000'000) {
-      next.tv_nsec -= 1'000'000'000;
-      ++next.tv_sec;
-    }
-    timespec now{};
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    const std::int64_t late =
-        (now.tv_sec - next.tv_sec) * 1'000'000'000 + (now.tv_nsec - next.tv_nsec);
-    if (late > 0) {
+    const util::CycleTiming t = pacer.wait();
+    if (t.overrun) {
       ++st.overruns;
-      if (late > st.max_late_ns) st.max_late_ns = late;
-      continue;  // behind: run the next cycle at once
-    }
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
-      if (stop.load(std::memory_order_relaxed)) break;
+      st.max_late_ns = std::max(st.max_late_ns, t.latency_ns);
     }
   }
   return st;

@@ -1,6 +1,5 @@
-// The pacer against the real clock: cycles start on their deadlines (never early), a cycle that
-// works past the next deadline makes that one an overrun, and the latency quantiles come from
-// the cycles seen. Assertions are one-sided (a loaded machine only makes wake-ups later).
+// The loop thread's setup: what it could not get is said, and the pacer's schedule starts when
+// the thread is ready (the pacer itself: tests/drivers/util/pacer_test.cpp).
 #include "daemon/realtime_loop.hpp"
 
 #include <gtest/gtest.h>
@@ -9,28 +8,6 @@
 
 namespace jointd::daemon {
 namespace {
-
-TEST(Pacer, WakesOnItsDeadlinesAndCountsOverruns) {
-  constexpr std::int64_t kPeriod = 1'000'000;
-  Pacer pacer(kPeriod);
-  EXPECT_EQ(pacer.latency_quantile_us(0.5), 0.0);
-  const std::int64_t t0 = monotonic_now_ns();
-  int overruns = 0;
-  for (int k = 0; k < 50; ++k) {
-    const CycleTiming t = pacer.wait();
-    EXPECT_GE(t.latency_ns, 0);  // never before the deadline
-    overruns += t.overrun;
-    if (k == 20) std::this_thread::sleep_for(std::chrono::milliseconds(3));  // work too long
-    pacer.done();
-  }
-  // 50 deadlines 1 ms apart, the first one period after construction: never sooner.
-  EXPECT_GE(monotonic_now_ns() - t0, 50 * kPeriod);
-  EXPECT_GE(overruns, 1);  // the cycle after the 3 ms one started late
-  EXPECT_EQ(pacer.cycles(), 50u);
-  EXPECT_GT(pacer.latency_quantile_us(0.5), 0.0);
-  EXPECT_LE(pacer.latency_quantile_us(0.5), pacer.latency_quantile_us(0.99));
-  EXPECT_LE(pacer.latency_quantile_us(0.99), pacer.latency_quantile_us(1.0));
-}
 
 TEST(RealtimeSetup, SaysWhatItCouldNotGet) {
   RealtimeOptions o;

@@ -71,4 +71,4 @@ if(TARGET jointsim AND TARGET jointd_canopen_config)
   add_dependencies(test_drivers_jointsim_interop jointsim)
 endif()
 
-jointd_test(test_drivers_util util/doorbell_test.cpp LIBS jointd_drivers)
+jointd_test(test_drivers_util util/doorbell_test.cpp util/pacer_test.cpp LIBS jointd_drivers)

@@ -32,23 +32,14 @@
 #include "daemon/dds/bridge.hpp"
 #include "daemon/dds/convert.hpp"
 #include "daemon/dds/topics.hpp"
+#include "drivers/util/clock.hpp"
+#include "drivers/util/pacer.hpp"
 #include "idl/jointd_msgsPubSubTypes.h"
 #include "tests/daemon/dds/fake_port.hpp"
 
 namespace {
-std::int64_t clock_ns(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-std::int64_t monotonic_ns() { return clock_ns(CLOCK_MONOTONIC); }
-
-// Sleeps to an absolute CLOCK_MONOTONIC instant, as jointd's Pacer does.
-void sleep_until_ns(std::int64_t t) {
-  const timespec ts{static_cast<time_t>(t / 1'000'000'000), static_cast<long>(t % 1'000'000'000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
+using jointd::util::clock_ns;
+std::int64_t monotonic_ns() { return jointd::util::monotonic_now_ns(); }
 
 constexpr std::int64_t kPeriodNs = 2'000'000;  // the fake loop's cycle
 }  // namespace
@@ -174,16 +165,17 @@ int main(int argc, char** argv) {
     // real-time, only as punctual.
     (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     jointd_msgs::Status bare_msg;
-    std::int64_t next = monotonic_ns() + kPeriodNs;
-    for (;; next += kPeriodNs) {
-      sleep_until_ns(next);
+    util::Pacer pacer(kPeriodNs);  // as jointd's loop
+    for (;;) {
+      (void)pacer.wait();
+      const std::int64_t next = pacer.next_deadline_ns();
       port.update_current([](daemon::Status& s) {
         ++s.sequence;
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
-      bell.ring(next + kPeriodNs);  // as jointd: its next deadline
-      sleep_until_ns(next + kPeriodNs / 2);
+      bell.ring(next);  // as jointd: its next deadline
+      util::sleep_until_ns(next - kPeriodNs / 2);
       daemon::Status s;
       port.update_current([&](daemon::Status& c) {
         s = c;
@@ -191,7 +183,6 @@ int main(int argc, char** argv) {
       });
       jointd::dds::to_msg(s, port.info(), bare_msg);
       if (bare != nullptr) bare->write(&bare_msg);
-      if (monotonic_ns() > next + 10 * kPeriodNs) next = monotonic_ns();  // far behind: restart
     }
   });
   std::cout << "ready" << std::endl;
