@@ -88,7 +88,8 @@ function(jointd_library name)
 endfunction()
 
 # Folders join the build as they are filled (architecture.md's layout).
-foreach(dir cli kinematics control drivers config rig idl daemon daemon/dds tools systemd)
+foreach(dir cli kinematics control drivers config rig protocol controller_config daemon daemon/dds tools
+    systemd)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

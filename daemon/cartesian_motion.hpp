@@ -8,7 +8,7 @@
 
 #include "control/cartesian/path_follower.hpp"
 #include "control/cartesian/twist_jog.hpp"
-#include "daemon/api/command.hpp"
+#include "protocol/command.hpp"
 #include "daemon/cartesian_planner.hpp"
 
 namespace jointd::daemon {

@@ -8,7 +8,7 @@
 
 #include "control/cartesian/blend.hpp"
 #include "control/cartesian/path_timing.hpp"
-#include "daemon/api/command.hpp"
+#include "protocol/command.hpp"
 
 namespace jointd::daemon {
 

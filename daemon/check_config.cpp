@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "daemon/controller_config.hpp"
-#include "daemon/dds/security.hpp"
+#include "controller_config/controller_config.hpp"
+#include "protocol/dds/security.hpp"
 #include "daemon/startup.hpp"
-#include "daemon/units_table.hpp"
+#include "controller_config/units_table.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 

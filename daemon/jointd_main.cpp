@@ -12,7 +12,7 @@
 #include "daemon/daemon_run.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "cli/args.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 
 namespace {
 constexpr const char* kUsage =
@@ -160,8 +160,8 @@ int main(int argc, char** argv) {
       c.name = o.name;
       return daemon::check_config(c, std::cout, std::cerr);
     }
-    const tools::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly
-    return daemon::run_daemon(o, tools::InterruptScope::flag());
+    const cli::InterruptScope interrupt;  // SIGINT / SIGTERM: stop cleanly
+    return daemon::run_daemon(o, cli::InterruptScope::flag());
   } catch (const cli::UsageError& e) {
     std::cerr << "jointd: " << e.what() << "\n" << kUsage;
     return 2;

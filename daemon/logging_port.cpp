@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "drivers/util/realtime_thread.hpp"
 
 namespace jointd::daemon {

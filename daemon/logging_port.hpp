@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "daemon/api/controller_port.hpp"
+#include "protocol/controller_port.hpp"
 #include "daemon/dds/bridge.hpp"
 
 namespace jointd::daemon {

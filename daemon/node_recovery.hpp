@@ -13,8 +13,8 @@
 #include <memory>
 #include <vector>
 
-#include "daemon/api/event.hpp"
-#include "daemon/controller_config.hpp"
+#include "protocol/event.hpp"
+#include "controller_config/controller_config.hpp"
 #include "drivers/canopen/master.hpp"
 
 namespace jointd::daemon {

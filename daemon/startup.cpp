@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "drivers/canopen/bus_budget.hpp"
-#include "daemon/units_table.hpp"
+#include "controller_config/units_table.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 
 namespace jointd::daemon {

@@ -1,11 +1,13 @@
 # The folder graph (issue 15): which top-level folders include which, from the #include lines.
 # Fails on an include a rule forbids (config/ reads YAML for the rig, the rig does not reach
-# back into config/) and on a cycle among the library folders. daemon/ and tools/ are not in
-# the cycle check yet (jointctl and the daemon share their protocol types; issue 15 item 4).
+# back into config/; jointctl and the daemon share protocol/ and controller_config/, never each
+# other's code; the protocol needs no planner) and on a cycle among the folders.
 # cmake -DSOURCE_DIR=<tree> -P folder_includes.cmake
 cmake_minimum_required(VERSION 3.16)
-set(folders kinematics control drivers config rig)
-set(forbidden "config>rig")
+set(folders kinematics control drivers config rig protocol controller_config daemon tools)
+set(forbidden "config>rig" "tools>daemon" "daemon>tools" "protocol>daemon" "protocol>tools"
+  "protocol>controller_config" "protocol>control/planner" "protocol>control/cartesian"
+  "controller_config>daemon" "controller_config>tools")
 
 foreach(from ${folders})
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${from}/*.hpp" "${SOURCE_DIR}/${from}/*.cpp")
@@ -14,10 +16,11 @@ foreach(from ${folders})
     file(STRINGS "${source}" includes REGEX "^#include \"[a-z_]+/")
     foreach(line ${includes})
       string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" to "${line}")
+      string(REGEX REPLACE "^#include \"([a-z_]+/[a-z_]+)/.*" "\\1" to_sub "${line}")
       if(to STREQUAL from)
         continue()
       endif()
-      if("${from}>${to}" IN_LIST forbidden)
+      if("${from}>${to}" IN_LIST forbidden OR "${from}>${to_sub}" IN_LIST forbidden)
         file(RELATIVE_PATH where "${SOURCE_DIR}" "${source}")
         message(SEND_ERROR "${where}: ${line}: ${from}/ must not include ${to}/")
       endif()
@@ -28,7 +31,7 @@ foreach(from ${folders})
   endforeach()
 endforeach()
 
-# A cycle: some folder reaches itself. Reachability by repeated expansion (five folders).
+# A cycle: some folder reaches itself. Reachability by repeated expansion.
 foreach(start ${folders})
   set(reached ${edges_${start}})
   set(frontier ${reached})

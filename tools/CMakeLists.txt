@@ -1,5 +1,5 @@
 # jointctl: the operator CLI (interfaces.md) and its framework library.
-jointd_library(jointd_tools_core json.cpp jsonl.cpp interrupt.cpp)
+jointd_library(jointd_tools_core json.cpp jsonl.cpp)
 target_link_libraries(jointd_tools_core PUBLIC jointd_cli nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 # The robot calculators (fk, ik, jacobian, dynamics), a library so tests run them in process.
@@ -12,8 +12,8 @@ target_link_libraries(jointd_robot_calculators PUBLIC jointd_tools_core jointd_r
 jointd_library(jointd_dds_commands dds_client.cpp dds_json.cpp status_command.cpp
   events_command.cpp list_command.cpp motion_commands.cpp record_command.cpp record_file.cpp
   mcap_writer.cpp param_command.cpp)
-target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_dds_core jointd_drivers
-  jointd_controller)
+target_link_libraries(jointd_dds_commands PUBLIC jointd_tools_core jointd_protocol_dds jointd_drivers
+  jointd_controller_config)
 
 # jointctl plot's drawing script, embedded (tools/plot_record.py; python3-matplotlib runs it).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_record.py JOINTD_PLOT_SCRIPT)
@@ -21,7 +21,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_record.py)
 configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/plot_script.hpp @ONLY)
 
 add_executable(jointctl jointctl.cpp commands.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp)  # Fast DDS under JOINTD_ASAN
+  ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp)  # Fast DDS under JOINTD_ASAN
 jointd_target_warnings(jointctl)
 # To add a subcommand: its source file to this list and its library to the next (one line each);
 # the declaration and table row go in commands.hpp / commands.cpp.

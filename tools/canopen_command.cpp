@@ -25,7 +25,7 @@
 #include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::tools {
@@ -255,7 +255,7 @@ int run_passive_scan(Session& s, const std::vector<std::uint8_t>& asked, double 
   for (std::uint8_t n : asked) wanted[n] = true;
   can::Bus& bus = s.bus();
   const std::int64_t end = steady_ns() + static_cast<std::int64_t>(listen * 1e9);
-  while (steady_ns() < end && !InterruptScope::requested()) {
+  while (steady_ns() < end && !cli::InterruptScope::requested()) {
     can::CanFrame f;
     bool any = false;
     while (bus.receive(f, steady_ns()) == can::BusResult::kOk) {
@@ -341,7 +341,7 @@ int run_scan(cli::Args& args, std::ostream& out, std::ostream& err) {
   }
   canopen::Scanner scan(o);
   can::Bus& bus = s.bus();
-  while (!scan.finished() && !InterruptScope::requested()) {
+  while (!scan.finished() && !cli::InterruptScope::requested()) {
     const std::int64_t now = steady_ns();
     can::CanFrame f;
     while (bus.receive(f, now) == can::BusResult::kOk) scan.on_frame(f, now);
@@ -456,7 +456,7 @@ int run_sdo(cli::Args& args, std::ostream& out, std::ostream& err) {
       "node " + std::to_string(node) + " " + hex(index, 4) + ":" + std::to_string(sub);
   if (c.state() != canopen::SdoState::kDone) {
     const std::string why =
-        InterruptScope::requested() ? std::string("interrupted") : transfer_error(c);
+        cli::InterruptScope::requested() ? std::string("interrupted") : transfer_error(c);
     if (as_json) {
       json::Value r = json::Value::object();
       r["error"] = where + ": " + why;
@@ -505,7 +505,7 @@ int run_monitor(cli::Args& args, std::ostream& out, std::ostream& err) {
   const std::int64_t start = steady_ns();
   const std::int64_t end = duration > 0 ? start + static_cast<std::int64_t>(duration * 1e9) : -1;
   std::uint64_t n = 0;
-  while (!InterruptScope::requested() && (end < 0 || steady_ns() < end) &&
+  while (!cli::InterruptScope::requested() && (end < 0 || steady_ns() < end) &&
          (count == 0 || n < count)) {
     can::CanFrame f;
     const std::int64_t now = steady_ns();
@@ -546,7 +546,7 @@ int run_monitor(cli::Args& args, std::ostream& out, std::ostream& err) {
 
 int run_canopen(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   (void)in;
-  const InterruptScope interrupt;  // Ctrl-C ends a scan or a monitor cleanly
+  const cli::InterruptScope interrupt;  // Ctrl-C ends a scan or a monitor cleanly
   const auto sub = args.positional(0);
   if (!sub)
     throw cli::UsageError(

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "cli/args.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 
 namespace jointd::tools {
 
@@ -61,7 +61,7 @@ void wait_for_traffic(can::Bus& bus) {
 }
 
 void run_transfer(can::Bus& bus, canopen::SdoClient& c, const std::function<void()>& wait) {
-  while (!c.finished() && !InterruptScope::requested()) {
+  while (!c.finished() && !cli::InterruptScope::requested()) {
     const std::int64_t now = steady_ns();
     can::CanFrame f;
     while (bus.receive(f, now) == can::BusResult::kOk) c.on_frame(f, now);

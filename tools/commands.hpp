@@ -38,7 +38,7 @@ int run_ik(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& e
 int run_jacobian(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_dynamics(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_plan(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
-// Gains from the book's models (tune_command.cpp, daemon/servo_gains.hpp).
+// Gains from the book's models (tune_command.cpp, controller_config/servo_gains.hpp).
 int run_tune(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 int run_canopen(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err);
 // `canopen eds` (eds_command.cpp), dispatched by run_canopen.

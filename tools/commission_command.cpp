@@ -22,7 +22,7 @@
 #include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 #include "tools/robot_input.hpp"
 
@@ -307,7 +307,7 @@ void suggest_new(const NodeFacts& f, Report& r) {
 
 int run_commission(cli::Args& args, std::istream& in, std::ostream& out, std::ostream& err) {
   (void)in;
-  const InterruptScope interrupt;
+  const cli::InterruptScope interrupt;
   const std::string robot = robot_path_option(args);
   const auto bus_override = args.option("--bus");
   const bool as_json = args.flag("--json");
@@ -333,14 +333,14 @@ int run_commission(cli::Args& args, std::istream& in, std::ostream& out, std::os
     so.timing = timing;
     so.timing.retries = 0;
     canopen::Scanner scan(so);
-    while (!scan.finished() && !InterruptScope::requested()) {
+    while (!scan.finished() && !cli::InterruptScope::requested()) {
       const std::int64_t now = steady_ns();
       can::CanFrame f;
       while (bus->receive(f, now) == can::BusResult::kOk) scan.on_frame(f, now);
       scan.step(now, *bus);
       if (!scan.finished()) wait_for_traffic(*bus);
     }
-    if (InterruptScope::requested()) {
+    if (cli::InterruptScope::requested()) {
       err << "commission: interrupted\n";
       return 1;
     }

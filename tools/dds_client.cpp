@@ -19,14 +19,14 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "daemon/dds/convert.hpp"
-#include "daemon/dds/safe_type.hpp"
-#include "daemon/dds/security.hpp"
-#include "daemon/dds/topics.hpp"
+#include "protocol/dds/convert.hpp"
+#include "protocol/dds/safe_type.hpp"
+#include "protocol/dds/security.hpp"
+#include "protocol/dds/topics.hpp"
 #include "drivers/util/doorbell.hpp"
 #include "tools/json.hpp"
-#include "idl/jointd_msgsPubSubTypes.h"
-#include "idl/jointd_recordPubSubTypes.h"
+#include "protocol/idl/jointd_msgsPubSubTypes.h"
+#include "protocol/idl/jointd_recordPubSubTypes.h"
 
 namespace jointd::tools {
 

@@ -14,10 +14,10 @@
 #include <string_view>
 #include <vector>
 
-#include "daemon/api/controller_port.hpp"
-#include "daemon/dds/participant.hpp"
-#include "idl/jointd_msgs.h"
-#include "idl/jointd_record.h"
+#include "protocol/controller_port.hpp"
+#include "protocol/dds/participant.hpp"
+#include "protocol/idl/jointd_msgs.h"
+#include "protocol/idl/jointd_record.h"
 
 namespace eprosima::fastdds::dds {
 class DataReader;

@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "daemon/api/command.hpp"
-#include "daemon/api/controller_state.hpp"
-#include "daemon/api/event.hpp"
+#include "protocol/command.hpp"
+#include "protocol/controller_state.hpp"
+#include "protocol/event.hpp"
 #include "drivers/cia402/power_state.hpp"
 
 namespace jointd::tools {

@@ -2,8 +2,8 @@
 // per line; state names as strings, joints with their names).
 #pragma once
 
-#include "daemon/api/controller_port.hpp"
-#include "idl/jointd_msgs.h"
+#include "protocol/controller_port.hpp"
+#include "protocol/idl/jointd_msgs.h"
 #include "cli/args.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"

@@ -1,5 +1,5 @@
 // jointctl list: the controllers answering on the DDS domain (their participants' presence,
-// daemon/dds/presence.hpp), one JSON object each.
+// protocol/dds/presence.hpp), one JSON object each.
 #include <iostream>
 
 #include "tools/commands.hpp"

@@ -12,12 +12,12 @@
 #include <thread>
 #include <vector>
 
-#include "daemon/api/command.hpp"
-#include "daemon/api/event.hpp"
-#include "daemon/dds/convert.hpp"
+#include "protocol/command.hpp"
+#include "protocol/event.hpp"
+#include "protocol/dds/convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 
 namespace jointd::tools {
 
@@ -432,7 +432,7 @@ namespace {
 // client that dies stops the arm); a jog with the same velocities while jogging is a renewal.
 int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double renew_period_s,
                       double duration_s, std::ostream& out, std::ostream& err) {
-  const InterruptScope interrupt;
+  const cli::InterruptScope interrupt;
   int connect_status = 0;
   const std::unique_ptr<DdsClient> connected = connect(o, true, "jog", out, err, connect_status);
   if (!connected) return connect_status;
@@ -456,7 +456,7 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
   auto last_answer = started;
   std::vector<std::uint64_t> unanswered;  // renewals sent, ack not yet seen
   int status = 0;
-  while (!InterruptScope::requested() && Clock::now() < end) {
+  while (!cli::InterruptScope::requested() && Clock::now() < end) {
     jointd_msgs::CommandAck ack;
     if (client.next_ack(ack, std::min(next_renewal, end))) {
       const auto it = std::find(unanswered.begin(), unanswered.end(), ack.id());

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <thread>
 
-#include "daemon/dds/record_convert.hpp"
+#include "protocol/dds/record_convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "tools/interrupt.hpp"
+#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 #include "tools/record_file.hpp"
 
@@ -125,7 +125,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
   }
 
   err << "jointctl record: recording jointd/record into " << output << '\n' << std::flush;
-  InterruptScope interrupt;
+  cli::InterruptScope interrupt;
   const std::int64_t wall_offset = clock_ns(CLOCK_REALTIME) - clock_ns(CLOCK_MONOTONIC);
   const auto duration_ns = static_cast<std::int64_t>(std::llround(duration * 1e9));
   const auto pre_ns = static_cast<std::int64_t>(std::llround(pre * 1e9));

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "daemon/api/controller_state.hpp"
+#include "protocol/controller_state.hpp"
 #include "cli/args.hpp"
 #include "tools/json.hpp"
 #include "tools/mcap_writer.hpp"

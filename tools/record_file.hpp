@@ -1,4 +1,4 @@
-// What `jointctl record` keeps of the recorder's samples (daemon/recorder.hpp) and the files it
+// What `jointctl record` keeps of the recorder's samples (protocol/record_sample.hpp) and the files it
 // writes: CSV (one row per cycle, one column per signal) and MCAP (one JSON message per cycle on
 // /jointd/record, with a JSON schema). Signals are named per joint / motor: "j2.following_error",
 // "j2.motor_torque_command"; the kinds are the table below.
@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "daemon/api/controller_port.hpp"
-#include "daemon/recorder.hpp"
+#include "protocol/controller_port.hpp"
+#include "protocol/record_sample.hpp"
 
 namespace jointd::tools {
 

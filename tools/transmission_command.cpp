@@ -6,7 +6,7 @@
 //     → {"motor": φ, "motor_velocity"?, "motor_acceleration"?, "joint_effort"?: τ_q, "jacobian"}
 // Efforts go the other way round (τ_φ = (∂q/∂φ)ᵀ τ_q), so each side takes the other's effort.
 // "jacobian" is ∂q/∂φ at that state (rows joints, columns motors).
-// With --units it reads nothing and prints the units-and-signs table (daemon/units_table.hpp).
+// With --units it reads nothing and prints the units-and-signs table (controller_config/units_table.hpp).
 // With --limits it reads nothing and prints one object: per motor the angle range the joint
 // ranges need and the speed/acceleration/torque they demand (worst case over the range), per
 // joint the velocity/acceleration/effort the motors' limits guarantee (null: no motor limit).
@@ -18,7 +18,7 @@
 
 #include "config/robot_loader.hpp"
 #include "config/transmission_loader.hpp"
-#include "daemon/units_table.hpp"
+#include "controller_config/units_table.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 #include "tools/commands.hpp"

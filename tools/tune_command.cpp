@@ -1,5 +1,5 @@
 // jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N] (docs/jointctl.md): per axis
-// one JSON object with what the book's models say of its loop now (daemon/servo_gains.hpp, the
+// one JSON object with what the book's models say of its loop now (controller_config/servo_gains.hpp, the
 // table `jointd --check-config` prints) and the gains that give the wanted loop, kept within
 // the limits:
 //   DC axes: ω0 = √(K/J), ξ = C/(2√(JK)); ω0 ≤ ½ the lowest mechanical mode, ξ ≥ what the motor's
@@ -16,8 +16,8 @@
 #include <ostream>
 #include <string>
 
-#include "daemon/controller_config.hpp"
-#include "daemon/servo_gains.hpp"
+#include "controller_config/controller_config.hpp"
+#include "controller_config/servo_gains.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"
 #include "tools/robot_input.hpp"

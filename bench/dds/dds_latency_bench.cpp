@@ -44,9 +44,9 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "daemon/dds/convert.hpp"
-#include "daemon/dds/topics.hpp"
-#include "idl/jointd_msgsPubSubTypes.h"
+#include "protocol/dds/convert.hpp"
+#include "protocol/dds/topics.hpp"
+#include "protocol/idl/jointd_msgsPubSubTypes.h"
 #include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"
 

@@ -19,15 +19,16 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "daemon/api/command_check.hpp"
-#include "daemon/dds/convert.hpp"
-#include "daemon/dds/record_convert.hpp"
-#include "daemon/dds/safe_type.hpp"
-#include "daemon/dds/security.hpp"
-#include "daemon/dds/topics.hpp"
-#include "idl/jointd_msgsPubSubTypes.h"
-#include "idl/jointd_recordPubSubTypes.h"
-#include "idl/ros2_joint_statePubSubTypes.h"
+#include "daemon/command_check.hpp"
+#include "protocol/dds/convert.hpp"
+#include "daemon/dds/command_decode.hpp"
+#include "protocol/dds/record_convert.hpp"
+#include "protocol/dds/safe_type.hpp"
+#include "protocol/dds/security.hpp"
+#include "protocol/dds/topics.hpp"
+#include "protocol/idl/jointd_msgsPubSubTypes.h"
+#include "protocol/idl/jointd_recordPubSubTypes.h"
+#include "protocol/idl/ros2_joint_statePubSubTypes.h"
 
 namespace jointd::dds {
 

@@ -33,8 +33,8 @@
 #include <string>
 #include <thread>
 
-#include "daemon/api/controller_port.hpp"
-#include "daemon/dds/participant.hpp"
+#include "protocol/controller_port.hpp"
+#include "protocol/dds/participant.hpp"
 #include "daemon/recorder.hpp"
 #include "drivers/util/doorbell.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "config/diagnostics.hpp"
-#include "daemon/servo_gains.hpp"
+#include "controller_config/servo_gains.hpp"
 #include "cli/suggest.hpp"
 
 namespace jointd::daemon {

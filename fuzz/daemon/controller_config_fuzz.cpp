@@ -14,7 +14,7 @@
 #include <string>
 
 #include "config/diagnostics.hpp"
-#include "daemon/controller_config.hpp"
+#include "controller_config/controller_config.hpp"
 
 namespace {
 std::string base_text() {

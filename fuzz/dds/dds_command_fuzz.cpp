@@ -9,9 +9,10 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
-#include "daemon/dds/convert.hpp"
-#include "daemon/dds/safe_type.hpp"
-#include "idl/jointd_msgsPubSubTypes.h"
+#include "daemon/dds/command_decode.hpp"
+#include "protocol/dds/convert.hpp"
+#include "protocol/dds/safe_type.hpp"
+#include "protocol/idl/jointd_msgsPubSubTypes.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <deque>
 #include <fstream>
 
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "drivers/cia402/power_state.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_numeric.hpp"

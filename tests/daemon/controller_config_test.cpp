@@ -1,4 +1,4 @@
-#include "daemon/controller_config.hpp"
+#include "controller_config/controller_config.hpp"
 
 #include <gtest/gtest.h>
 

@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "control/safety/supervisor.hpp"
-#include "daemon/api/command_check.hpp"
-#include "daemon/api/event.hpp"
+#include "daemon/command_check.hpp"
+#include "protocol/event.hpp"
 #include "kinematics/transmission/transmission.hpp"
 #include "tests/daemon/support/arm.hpp"
 

@@ -11,7 +11,7 @@
 #include <memory>
 #include <sstream>
 
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "daemon/in_process_rig.hpp"
 #include "drivers/can/loopback_bus.hpp"
 #include "tests/daemon/support/arm.hpp"

@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "daemon/dds/convert.hpp"
+#include "protocol/dds/convert.hpp"
 #include "tests/daemon/support/generated_arm.hpp"
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/child_process.hpp"

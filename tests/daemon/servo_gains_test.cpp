@@ -1,4 +1,4 @@
-#include "daemon/servo_gains.hpp"
+#include "controller_config/servo_gains.hpp"
 
 #include <gtest/gtest.h>
 

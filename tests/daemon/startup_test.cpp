@@ -12,7 +12,7 @@
 #include <regex>
 #include <sstream>
 
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "daemon/check_config.hpp"
 #include "tests/daemon/support/arm.hpp"
 #include "tests/daemon/support/generated_arm.hpp"

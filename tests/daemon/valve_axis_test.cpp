@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {

@@ -30,7 +30,7 @@ jointd_test(test_plan_command plan_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/
 # jointctl's DDS subcommands, in process, against a stand-in jointd in another process.
 if(TARGET dds_bridge_helper)
   jointd_test(test_dds_commands dds_commands_test.cpp
-    ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands jointd_dds_bridge)
+    ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_commands jointd_dds_bridge)
   add_dependencies(test_dds_commands dds_bridge_helper jointctl)
   jointd_test(test_dds_json dds_json_test.cpp LIBS jointd_dds_commands)
   target_compile_definitions(test_dds_commands PRIVATE
@@ -39,7 +39,7 @@ endif()
 
 # jointctl jog (tools/motion_commands.cpp) as a program against jointd on its in-process rig.
 jointd_test(test_motion_commands motion_commands_test.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands
+  ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_commands
   jointd_robot_config)
 add_dependencies(test_motion_commands jointd jointctl)
 target_compile_definitions(test_motion_commands PRIVATE
@@ -64,21 +64,21 @@ jointd_test(test_tune_command tune_command_test.cpp ${PROJECT_SOURCE_DIR}/tools/
 
 # jointctl record / plot against jointd on its in-process rig (250 Hz and the 1 kHz PUMA).
 jointd_test(test_record_command record_command_test.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+  ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
 add_dependencies(test_record_command jointd jointctl)
 target_compile_definitions(test_record_command PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 
 # jointctl param (list, get, set, save) against jointd running hydraulic2 on its in-process rig.
 jointd_test(test_param_command param_command_test.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+  ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
 add_dependencies(test_param_command jointd jointctl)
 target_compile_definitions(test_param_command PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")
 
 # jointctl step against jointd on its in-process rig (the DC axis against (4-24)/(4-25)).
 jointd_test(test_step_command step_command_test.cpp
-  ${PROJECT_SOURCE_DIR}/daemon/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
+  ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_commands)
 add_dependencies(test_step_command jointd jointctl)
 target_compile_definitions(test_step_command PRIVATE
   JOINTD_PATH="$<TARGET_FILE:jointd>" JOINTCTL_PATH="$<TARGET_FILE:jointctl>")

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "daemon/controller_config.hpp"
+#include "controller_config/controller_config.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/loop_priority.hpp"

@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "daemon/dds/convert.hpp"
+#include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/loop_priority.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "config/diagnostics.hpp"
-#include "daemon/units_table.hpp"
+#include "controller_config/units_table.hpp"
 #include "tests/tools/command_runner.hpp"
 #include "tools/commands.hpp"
 #include "tools/json.hpp"

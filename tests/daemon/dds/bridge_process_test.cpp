@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "daemon/dds/convert.hpp"
+#include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"

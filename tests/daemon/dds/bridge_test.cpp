@@ -23,9 +23,9 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "daemon/dds/convert.hpp"
-#include "daemon/dds/topics.hpp"
-#include "idl/ros2_joint_statePubSubTypes.h"
+#include "protocol/dds/convert.hpp"
+#include "protocol/dds/topics.hpp"
+#include "protocol/idl/ros2_joint_statePubSubTypes.h"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tools/dds_client.hpp"
 

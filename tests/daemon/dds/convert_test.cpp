@@ -1,12 +1,13 @@
-// daemon/dds/convert: status and joint states out, commands in (and every malformed command
+// protocol/dds/convert: status and joint states out, commands in (and every malformed command
 // refused with a reason, never handed to the controller).
-#include "daemon/dds/convert.hpp"
+#include "protocol/dds/convert.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "daemon/dds/command_decode.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 
 namespace jointd::dds {

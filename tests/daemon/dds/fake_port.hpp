@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "daemon/api/command_check.hpp"
-#include "daemon/api/controller_port.hpp"
+#include "daemon/command_check.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::test {
 

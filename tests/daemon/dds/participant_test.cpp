@@ -1,6 +1,6 @@
-// daemon/dds/participant: the loopback-only configuration, checked in the QoS and in what a
+// protocol/dds/participant: the loopback-only configuration, checked in the QoS and in what a
 // participant actually announces to its peers (its locators, learnt through discovery).
-#include "daemon/dds/participant.hpp"
+#include "protocol/dds/participant.hpp"
 
 #include <gtest/gtest.h>
 
@@ -99,7 +99,7 @@ TEST(DdsParticipant, AnnouncesOnlyLoopbackUnicastLocators) {
 TEST(DdsParticipant, ShippedLoopbackProfileIsUsedAndStaysOnLoopback) {
   ParticipantOptions o;
   o.domain_id = test::unique_domain();
-  o.profile_file = JOINTD_SOURCE_DIR "/daemon/dds/profiles/loopback.xml";
+  o.profile_file = JOINTD_SOURCE_DIR "/protocol/dds/profiles/loopback.xml";
   {
     ParticipantPtr p = create_participant(o);
     EXPECT_EQ(p->get_qos().name().to_string(), "jointd_profile") << "profile not applied";
@@ -117,7 +117,7 @@ TEST(DdsParticipant, BadProfileFileOrNameIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/jointd.xml"), std::string::npos) << e.what();
   }
-  o.profile_file = JOINTD_SOURCE_DIR "/daemon/dds/profiles/loopback.xml";
+  o.profile_file = JOINTD_SOURCE_DIR "/protocol/dds/profiles/loopback.xml";
   o.profile_name = "nosuch";
   try {
     create_participant(o);

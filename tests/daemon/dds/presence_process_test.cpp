@@ -1,4 +1,4 @@
-// Named controllers (daemon/dds/presence.hpp, docs/dds.md "Named controllers"): two jointd, the
+// Named controllers (protocol/dds/presence.hpp, docs/dds.md "Named controllers"): two jointd, the
 // PUMA 560 and the YG-1 on their in-process rigs, on one DDS domain, jointctl in other
 // processes. Unnamed, status and enable refuse naming both; with --controller each gets only its
 // own status and commands; `list` shows both; a third jointd taking a name already on the domain

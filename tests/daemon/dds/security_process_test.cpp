@@ -1,4 +1,4 @@
-// DDS Security end to end (daemon/dds/security.hpp, docs/dds.md "Secured"): jointd secured with
+// DDS Security end to end (protocol/dds/security.hpp, docs/dds.md "Secured"): jointd secured with
 // the test bench of scripts/security-init.sh, jointctl in other processes with each identity,
 // over loopback. An operator enables and moves; an observer reads status but its command is
 // refused and never executed; a participant without a certificate, or with one of another CA,
@@ -21,8 +21,8 @@
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 
-#include "daemon/dds/participant.hpp"
-#include "daemon/dds/security.hpp"
+#include "protocol/dds/participant.hpp"
+#include "protocol/dds/security.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/daemon/dds/test_pki.hpp"
 #include "tests/support/child_process.hpp"

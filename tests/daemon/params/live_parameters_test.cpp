@@ -11,7 +11,7 @@
 #include <regex>
 
 #include "config/diagnostics.hpp"
-#include "daemon/api/command_check.hpp"
+#include "daemon/command_check.hpp"
 #include "daemon/params/parameter_port.hpp"
 #include "tests/daemon/support/arm.hpp"
 
