@@ -8,8 +8,8 @@
 
 #include "control/cartesian/path_follower.hpp"
 #include "control/cartesian/twist_jog.hpp"
-#include "protocol/command.hpp"
 #include "daemon/cartesian_planner.hpp"
+#include "protocol/command.hpp"
 
 namespace jointd::daemon {
 

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "controller_config/controller_config.hpp"
-#include "protocol/dds/security.hpp"
-#include "daemon/startup.hpp"
 #include "controller_config/units_table.hpp"
+#include "daemon/startup.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
+#include "protocol/dds/security.hpp"
 
 namespace jointd::daemon {
 

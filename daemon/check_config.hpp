@@ -1,8 +1,8 @@
 // `jointd --check-config`: read the whole configuration the daemon would run (robot, drive train,
 // CANopen buses), validate it, and print what follows from it: the joint limits, the joint limits
 // the motors can guarantee through the transmission, the worst-case load of every CAN bus, and
-// each position loop as the book's models see it (controller_config/servo_gains.hpp), and the DDS mode
-// (unsecured or secured, with the security directory's files checked as starting checks them).
+// each position loop as the book's models see it (controller_config/servo_gains.hpp), and the DDS
+// mode (unsecured or secured, with the security directory's files checked as starting checks them).
 #pragma once
 
 #include <iosfwd>

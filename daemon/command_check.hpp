@@ -6,9 +6,9 @@
 #include <string>
 #include <type_traits>
 
+#include "control/planner/input_parameter.hpp"
 #include "protocol/command.hpp"
 #include "protocol/controller_port.hpp"
-#include "control/planner/input_parameter.hpp"
 
 namespace jointd::daemon {
 

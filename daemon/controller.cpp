@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "control/planner/stop_distance.hpp"
-#include "daemon/command_check.hpp"
 #include "controller_config/param_table.hpp"
+#include "daemon/command_check.hpp"
 #include "daemon/valve_axis.hpp"
 
 namespace jointd::daemon {

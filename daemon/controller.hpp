@@ -21,11 +21,10 @@
 #include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_cycle.hpp"
-#include "protocol/controller_port.hpp"
-#include "daemon/cartesian_motion.hpp"
 #include "controller_config/controller_config.hpp"
-#include "daemon/node_recovery.hpp"
 #include "controller_config/tunables.hpp"
+#include "daemon/cartesian_motion.hpp"
+#include "daemon/node_recovery.hpp"
 #include "drivers/can/bus.hpp"
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
@@ -33,6 +32,7 @@
 #include "drivers/cia408/valve.hpp"
 #include "drivers/util/spsc_ring.hpp"
 #include "drivers/util/triple_buffer.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::daemon {
 

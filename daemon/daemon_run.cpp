@@ -12,16 +12,16 @@
 #include "config/diagnostics.hpp"
 #include "daemon/controller.hpp"
 #include "daemon/dds/bridge.hpp"
-#include "protocol/dds/presence.hpp"
-#include "protocol/dds/security.hpp"
 #include "daemon/in_process_rig.hpp"
-#include "daemon/startup.hpp"
 #include "daemon/logging_port.hpp"
 #include "daemon/params/parameter_port.hpp"
 #include "daemon/recorder.hpp"
-#include "drivers/util/doorbell.hpp"
+#include "daemon/startup.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/trace/trace_recorder.hpp"
+#include "drivers/util/doorbell.hpp"
+#include "protocol/dds/presence.hpp"
+#include "protocol/dds/security.hpp"
 
 namespace jointd::daemon {
 namespace {

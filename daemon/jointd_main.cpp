@@ -8,11 +8,11 @@
 #include <cstring>
 #include <iostream>
 
+#include "cli/args.hpp"
+#include "cli/interrupt.hpp"
 #include "daemon/check_config.hpp"
 #include "daemon/daemon_run.hpp"
 #include "drivers/can/bus_uri.hpp"
-#include "cli/args.hpp"
-#include "cli/interrupt.hpp"
 
 namespace {
 constexpr const char* kUsage =

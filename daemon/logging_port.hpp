@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "protocol/controller_port.hpp"
 #include "daemon/dds/bridge.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::daemon {
 

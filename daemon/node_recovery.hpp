@@ -13,9 +13,9 @@
 #include <memory>
 #include <vector>
 
-#include "protocol/event.hpp"
 #include "controller_config/controller_config.hpp"
 #include "drivers/canopen/master.hpp"
+#include "protocol/event.hpp"
 
 namespace jointd::daemon {
 

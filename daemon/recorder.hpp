@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "protocol/record_sample.hpp"
 #include "drivers/util/spsc_ring.hpp"
+#include "protocol/record_sample.hpp"
 
 namespace jointd::daemon {
 

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "drivers/canopen/bus_budget.hpp"
 #include "controller_config/units_table.hpp"
+#include "drivers/canopen/bus_budget.hpp"
 #include "kinematics/transmission/transmission_limits.hpp"
 
 namespace jointd::daemon {

@@ -2,9 +2,9 @@
 // (daemon_run.cpp) and `jointd --check-config` (check_config.cpp), so that --check-config accepts
 // exactly the files that start: the robot, its transmission, the controller / safety sections,
 // the drive binding, modes and PDOs, the joint limits against what the motors deliver, the
-// stability of every position loop by the book's models (controller_config/servo_gains.hpp), every bus' load
-// budget, and — when the drives are served by the in-process rig — the rig itself
-// (its plants, from the file's `drives: plants:` or derived from the file, rig/sim/default_plant).
+// stability of every position loop by the book's models (controller_config/servo_gains.hpp), every
+// bus' load budget, and — when the drives are served by the in-process rig — the rig itself (its
+// plants, from the file's `drives: plants:` or derived from the file, rig/sim/default_plant).
 #pragma once
 
 #include <memory>
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "controller_config/controller_config.hpp"
-#include "daemon/in_process_rig.hpp"
 #include "controller_config/servo_gains.hpp"
+#include "daemon/in_process_rig.hpp"
 
 namespace jointd::daemon {
 

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "protocol/controller_port.hpp"
 #include "drivers/canopen/emcy.hpp"
 #include "drivers/cia408/objects.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::daemon {
 

@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 
-#include "protocol/controller_state.hpp"
 #include "kinematics/types.hpp"
+#include "protocol/controller_state.hpp"
 
 namespace jointd::daemon {
 

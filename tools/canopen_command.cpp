@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
+#include "cli/interrupt.hpp"
 #include "drivers/can/bus_uri.hpp"
 #include "drivers/canopen/cob_id.hpp"
 #include "drivers/canopen/frame_text.hpp"
@@ -22,10 +24,8 @@
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/cia408/device_state.hpp"
 #include "drivers/trace/trace_recorder.hpp"
-#include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
-#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::tools {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
+#include "cli/interrupt.hpp"
 #include "config/canopen_loader.hpp"
 #include "config/canopen_writer.hpp"
 #include "config/eds_drive_entry.hpp"
@@ -19,10 +21,8 @@
 #include "drivers/canopen/sdo_abort.hpp"
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/cia402/objects.hpp"
-#include "cli/args.hpp"
 #include "tools/canopen_io.hpp"
 #include "tools/commands.hpp"
-#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 #include "tools/robot_input.hpp"
 

@@ -19,14 +19,14 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "drivers/util/doorbell.hpp"
 #include "protocol/dds/convert.hpp"
 #include "protocol/dds/safe_type.hpp"
 #include "protocol/dds/security.hpp"
 #include "protocol/dds/topics.hpp"
-#include "drivers/util/doorbell.hpp"
-#include "tools/json.hpp"
 #include "protocol/idl/jointd_msgsPubSubTypes.h"
 #include "protocol/idl/jointd_recordPubSubTypes.h"
+#include "tools/json.hpp"
 
 namespace jointd::tools {
 

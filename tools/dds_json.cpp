@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "drivers/cia402/power_state.hpp"
 #include "protocol/command.hpp"
 #include "protocol/controller_state.hpp"
 #include "protocol/event.hpp"
-#include "drivers/cia402/power_state.hpp"
 
 namespace jointd::tools {
 

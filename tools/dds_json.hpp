@@ -2,9 +2,9 @@
 // per line; state names as strings, joints with their names).
 #pragma once
 
+#include "cli/args.hpp"
 #include "protocol/controller_port.hpp"
 #include "protocol/idl/jointd_msgs.h"
-#include "cli/args.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 

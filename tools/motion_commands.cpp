@@ -12,12 +12,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli/interrupt.hpp"
 #include "protocol/command.hpp"
-#include "protocol/event.hpp"
 #include "protocol/dds/convert.hpp"
+#include "protocol/event.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "cli/interrupt.hpp"
 
 namespace jointd::tools {
 

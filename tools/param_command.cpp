@@ -11,15 +11,15 @@
 #include <map>
 #include <sstream>
 
+#include "cli/suggest.hpp"
 #include "config/diagnostics.hpp"
 #include "config/yaml_edit.hpp"
-#include "protocol/command.hpp"
 #include "controller_config/controller_config.hpp"
-#include "protocol/dds/convert.hpp"
 #include "controller_config/param_table.hpp"
+#include "protocol/command.hpp"
+#include "protocol/dds/convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "cli/suggest.hpp"
 
 namespace jointd::tools {
 

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <thread>
 
+#include "cli/interrupt.hpp"
 #include "protocol/dds/record_convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
-#include "cli/interrupt.hpp"
 #include "tools/json.hpp"
 #include "tools/record_file.hpp"
 

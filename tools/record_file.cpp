@@ -6,8 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "protocol/controller_state.hpp"
 #include "cli/args.hpp"
+#include "protocol/controller_state.hpp"
 #include "tools/json.hpp"
 #include "tools/mcap_writer.hpp"
 

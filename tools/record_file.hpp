@@ -1,5 +1,5 @@
-// What `jointctl record` keeps of the recorder's samples (protocol/record_sample.hpp) and the files it
-// writes: CSV (one row per cycle, one column per signal) and MCAP (one JSON message per cycle on
+// What `jointctl record` keeps of the recorder's samples (protocol/record_sample.hpp) and the files
+// it writes: CSV (one row per cycle, one column per signal) and MCAP (one JSON message per cycle on
 // /jointd/record, with a JSON schema). Signals are named per joint / motor: "j2.following_error",
 // "j2.motor_torque_command"; the kinds are the table below.
 #pragma once

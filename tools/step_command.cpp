@@ -4,10 +4,10 @@
 // setpoint past the planner (CommandKind::kStep; every supervision stays on), the per-cycle
 // recorder (jointd/record) gives the response, control/tuning/step_response measures it — rise
 // time, overshoot, settling time, steady-state error, period, the ω0 / ξ they imply — and the
-// same figures of what the book's model of that axis predicts (controller_config/servo_gains.hpp, at the
-// pose of the step): (4-22)'s ω0 (4-24) / ξ (4-25) for a DC axis, (4-37) from ω_h / ζ_h and K_v
-// for a hydraulic one.
-// Exit status: 0 measured, 1 refused, faulted or not measurable, 2 usage error / no answer.
+// same figures of what the book's model of that axis predicts (controller_config/servo_gains.hpp,
+// at the pose of the step): (4-22)'s ω0 (4-24) / ξ (4-25) for a DC axis, (4-37) from ω_h / ζ_h and
+// K_v for a hydraulic one. Exit status: 0 measured, 1 refused, faulted or not measurable, 2 usage
+// error / no answer.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,13 +21,13 @@
 
 #include "config/robot_loader.hpp"
 #include "control/tuning/step_response.hpp"
-#include "protocol/command.hpp"
 #include "controller_config/controller_config.hpp"
+#include "controller_config/param_table.hpp"
+#include "controller_config/servo_gains.hpp"
+#include "controller_config/tunables.hpp"
+#include "protocol/command.hpp"
 #include "protocol/dds/convert.hpp"
 #include "protocol/dds/record_convert.hpp"
-#include "controller_config/param_table.hpp"
-#include "controller_config/tunables.hpp"
-#include "controller_config/servo_gains.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
 #include "tools/json.hpp"

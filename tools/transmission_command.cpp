@@ -6,10 +6,11 @@
 //     → {"motor": φ, "motor_velocity"?, "motor_acceleration"?, "joint_effort"?: τ_q, "jacobian"}
 // Efforts go the other way round (τ_φ = (∂q/∂φ)ᵀ τ_q), so each side takes the other's effort.
 // "jacobian" is ∂q/∂φ at that state (rows joints, columns motors).
-// With --units it reads nothing and prints the units-and-signs table (controller_config/units_table.hpp).
-// With --limits it reads nothing and prints one object: per motor the angle range the joint
-// ranges need and the speed/acceleration/torque they demand (worst case over the range), per
-// joint the velocity/acceleration/effort the motors' limits guarantee (null: no motor limit).
+// With --units it reads nothing and prints the units-and-signs table
+// (controller_config/units_table.hpp). With --limits it reads nothing and prints one object: per
+// motor the angle range the joint ranges need and the speed/acceleration/torque they demand (worst
+// case over the range), per joint the velocity/acceleration/effort the motors' limits guarantee
+// (null: no motor limit).
 #include <cmath>
 #include <optional>
 #include <ostream>

@@ -1,7 +1,7 @@
 // jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N] (docs/jointctl.md): per axis
-// one JSON object with what the book's models say of its loop now (controller_config/servo_gains.hpp, the
-// table `jointd --check-config` prints) and the gains that give the wanted loop, kept within
-// the limits:
+// one JSON object with what the book's models say of its loop now
+// (controller_config/servo_gains.hpp, the table `jointd --check-config` prints) and the gains that
+// give the wanted loop, kept within the limits:
 //   DC axes: ω0 = √(K/J), ξ = C/(2√(JK)); ω0 ≤ ½ the lowest mechanical mode, ξ ≥ what the motor's
 //     own damping gives. Defaults: ω0 at that bound, ξ = 0.7.
 //   hydraulic axes: --omega is the velocity gain K_v (1/s, the loop's bandwidth); K_v below

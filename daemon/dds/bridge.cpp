@@ -20,8 +20,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "daemon/command_check.hpp"
-#include "protocol/dds/convert.hpp"
 #include "daemon/dds/command_decode.hpp"
+#include "protocol/dds/convert.hpp"
 #include "protocol/dds/record_convert.hpp"
 #include "protocol/dds/safe_type.hpp"
 #include "protocol/dds/security.hpp"

@@ -33,10 +33,10 @@
 #include <string>
 #include <thread>
 
-#include "protocol/controller_port.hpp"
-#include "protocol/dds/participant.hpp"
 #include "daemon/recorder.hpp"
 #include "drivers/util/doorbell.hpp"
+#include "protocol/controller_port.hpp"
+#include "protocol/dds/participant.hpp"
 
 namespace jointd::dds {
 

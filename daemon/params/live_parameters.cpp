@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "cli/suggest.hpp"
 #include "config/diagnostics.hpp"
 #include "controller_config/servo_gains.hpp"
-#include "cli/suggest.hpp"
 
 namespace jointd::daemon {
 

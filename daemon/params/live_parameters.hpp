@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
+#include "controller_config/param_table.hpp"
 #include "protocol/command.hpp"
 #include "protocol/parameters.hpp"
-#include "controller_config/param_table.hpp"
 
 namespace jointd::daemon {
 

@@ -10,9 +10,9 @@
 #include "protocol/command.hpp"
 #include "protocol/controller_port.hpp"
 #include "protocol/event.hpp"
-#include "protocol/status.hpp"
 #include "protocol/idl/jointd_msgs.h"
 #include "protocol/idl/ros2_joint_state.h"
+#include "protocol/status.hpp"
 
 namespace jointd::dds {
 

@@ -2,8 +2,8 @@
 // (protocol/record_sample.hpp). Pure functions.
 #pragma once
 
-#include "protocol/record_sample.hpp"
 #include "protocol/idl/jointd_record.h"
+#include "protocol/record_sample.hpp"
 
 namespace jointd::dds {
 

@@ -25,8 +25,8 @@
 
 #include "control/safety/supervisor.hpp"
 #include "daemon/command_check.hpp"
-#include "protocol/event.hpp"
 #include "kinematics/transmission/transmission.hpp"
+#include "protocol/event.hpp"
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {

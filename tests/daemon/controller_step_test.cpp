@@ -12,8 +12,8 @@
 
 #include "control/tuning/dc_position_loop.hpp"
 #include "control/tuning/step_response.hpp"
-#include "daemon/command_check.hpp"
 #include "controller_config/servo_gains.hpp"
+#include "daemon/command_check.hpp"
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {

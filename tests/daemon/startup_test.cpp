@@ -12,8 +12,8 @@
 #include <regex>
 #include <sstream>
 
-#include "daemon/command_check.hpp"
 #include "daemon/check_config.hpp"
+#include "daemon/command_check.hpp"
 #include "tests/daemon/support/arm.hpp"
 #include "tests/daemon/support/generated_arm.hpp"
 #include "tests/support/sweep_size.hpp"

@@ -1,6 +1,6 @@
-// The units-and-signs table (controller_config/units_table.cpp): the numbers a commissioning engineer ticks
-// off before power, checked against the files' own figures — the PUMA's signed reducers, YG-1's
-// coupled wrist — and printed by --check-config.
+// The units-and-signs table (controller_config/units_table.cpp): the numbers a commissioning
+// engineer ticks off before power, checked against the files' own figures — the PUMA's signed
+// reducers, YG-1's coupled wrist — and printed by --check-config.
 #include "controller_config/units_table.hpp"
 
 #include <gtest/gtest.h>
