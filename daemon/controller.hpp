@@ -21,11 +21,10 @@
 #include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_cycle.hpp"
-#include "daemon/api/controller_port.hpp"
+#include "controller_config/controller_config.hpp"
+#include "controller_config/tunables.hpp"
 #include "daemon/cartesian_motion.hpp"
-#include "daemon/controller_config.hpp"
 #include "daemon/node_recovery.hpp"
-#include "daemon/params/tunables.hpp"
 #include "drivers/can/bus.hpp"
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
@@ -34,6 +33,7 @@
 #include "drivers/util/pacer.hpp"
 #include "drivers/util/spsc_ring.hpp"
 #include "drivers/util/triple_buffer.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::daemon {
 

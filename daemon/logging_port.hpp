@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "daemon/api/controller_port.hpp"
 #include "daemon/dds/bridge.hpp"
+#include "protocol/controller_port.hpp"
 
 namespace jointd::daemon {
 

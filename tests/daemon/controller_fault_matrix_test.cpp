@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "control/safety/supervisor.hpp"
-#include "daemon/api/command_check.hpp"
-#include "daemon/api/event.hpp"
+#include "daemon/command_check.hpp"
 #include "kinematics/transmission/transmission.hpp"
+#include "protocol/event.hpp"
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
