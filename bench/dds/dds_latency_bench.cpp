@@ -48,7 +48,7 @@
 #include "protocol/dds/convert.hpp"
 #include "protocol/dds/topics.hpp"
 #include "protocol/idl/jointd_msgsPubSubTypes.h"
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 
 namespace {

@@ -17,8 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/child_process.hpp"
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace {
 
@@ -112,12 +111,12 @@ int main(int argc, char** argv) {
   }
   // 100..149: the tests use 10..99, bench_dds 1..9, bench_loop_startup 150..229.
   const int domain = 100 + static_cast<int>(getpid() % 50);
-  jointd::test::Child daemon;
+  jointd::test::Subprocess daemon;
   if (!daemon.start({s.jointd, "--in-process-rig", "--dds-domain", std::to_string(domain),
-                     "--rt-priority", "0"}) ||
-      !daemon.wait_for("real-time thread", 60)) {
+                     "--rt-priority", "0"}, jointd::test::Stdout::kInherit) ||
+      !daemon.wait_for_stderr("real-time thread", 60)) {
     std::fprintf(stderr, "bench_stop: %s did not start: %s\n", s.jointd.c_str(),
-                 daemon.err.c_str());
+                 daemon.err().c_str());
     return 1;
   }
   // An enabled arm, so that each stop is accepted (an inactive one refuses it: wrong_state).
@@ -132,7 +131,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 2 * s.runs; ++i) {
     const bool named = i % 2 == 0;
     const Run r = one_stop(s, domain, named);
-    daemon.read_err();  // its journal lines: the pipe must never fill
+    daemon.drain_stderr();  // its journal lines: the pipe must never fill
     ack[named].push_back(r.ack_ms);
     exit[named].push_back(r.exit_ms);
     if (r.exit_code != 0) ++refused;
@@ -140,7 +139,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%-8s ack %8.1f ms  exit %8.1f ms  status %d\n",
                    named ? "named" : "unnamed", r.ack_ms, r.exit_ms, r.exit_code);
   }
-  kill(daemon.pid, SIGTERM);
+  kill(daemon.pid(), SIGTERM);
   daemon.wait_exit(30);
 
   std::printf("jointctl stop against jointd --in-process-rig (PUMA 560), DDS domain %d, %d runs "

@@ -15,7 +15,7 @@
 #include "protocol/dds/convert.hpp"
 #include "tests/daemon/support/generated_arm.hpp"
 #include "tests/drivers/support/free_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tests/support/loop_priority.hpp"
 #include "tools/dds_client.hpp"
@@ -43,11 +43,11 @@ RunResult jointctl(const std::vector<std::string>& words, int domain) {
 
 void move_and_check(int domain) {
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   r = jointctl({"move", "--positions", "0.3,-0.2,0.25,0.1,-0.1,0.2", "--speed-scale", "0.5",
                 "--wait", "--timeout", "20"},
                domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const json::Value done = last_json_line(r.out);
   const json::Value* q = json::find(done, "positions");
   ASSERT_TRUE(q && q->is_array()) << r.out;
@@ -57,10 +57,10 @@ void move_and_check(int domain) {
     EXPECT_NEAR((*q)[j].get<double>(), target[j], 2e-3) << "joint " << j + 1;
   // Refused with the reason, exit 1; nothing moved.
   r = jointctl({"move", "--positions", "0.3,-0.2,9,0.1,-0.1,0.2"}, domain);
-  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("joint 3 (j3): target position 9 outside"), std::string::npos) << r.out;
   r = jointctl({"status", "--count", "1"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const json::Value s = last_json_line(r.out);
   ASSERT_TRUE(s.contains("state"));
   EXPECT_EQ(s.at("state").get<std::string>(), "active");
@@ -68,16 +68,16 @@ void move_and_check(int domain) {
 
 TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
   const int domain = domain_for(0);
-  Child jd;
+  Subprocess jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
-                        "120", "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+                        "120", "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
   move_and_check(domain);
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_NE(jd.err.find("state active -> shutdown"), std::string::npos) << jd.err;
-  EXPECT_NE(jd.err.find("motion finished"), std::string::npos) << jd.err;
-  EXPECT_NE(jd.err.find("stopped after"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_NE(jd.err().find("state active -> shutdown"), std::string::npos) << jd.err();
+  EXPECT_NE(jd.err().find("motion finished"), std::string::npos) << jd.err();
+  EXPECT_NE(jd.err().find("stopped after"), std::string::npos) << jd.err();
 }
 
 TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
@@ -85,28 +85,28 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
   const int sim_port = free_udp_port(), jd_port = free_udp_port();
   const std::string trace =
       std::string(JOINTD_BINARY_DIR) + "/jointd-test-" + std::to_string(getpid()) + ".pcap";
-  Child sim, jd;
+  Subprocess sim, jd;
   ASSERT_TRUE(sim.start(
       {kBin + "jointsim", "--config",
        std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
-       "--realtime"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+       "--realtime"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
                 "--dds-domain", std::to_string(domain), "--can-trace", trace, "--rt-priority",
-                test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   move_and_check(domain);
-  kill(jd.pid, SIGINT);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_NE(jd.err.find("frames written to " + trace), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGINT);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_NE(jd.err().find("frames written to " + trace), std::string::npos) << jd.err();
   std::ifstream f(trace, std::ios::binary | std::ios::ate);
   ASSERT_TRUE(f.good());
   EXPECT_GT(static_cast<long>(f.tellg()), 24 + 1000 * 16);  // pcap header + many frames
   std::remove(trace.c_str());
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(10), 0);
 }
 
@@ -123,48 +123,48 @@ TEST(JointdProcess, JointsimRestartedIsRecoveredByResetFaultAndEnable) {
       "--bus",
       "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
       "--realtime"};
-  auto sim = std::make_unique<Child>();
-  ASSERT_TRUE(sim->start(sim_args));
-  ASSERT_TRUE(sim->wait_for("jointsim: ready", 20)) << sim->err;
-  Child jd;
+  auto sim = std::make_unique<Subprocess>();
+  ASSERT_TRUE(sim->start(sim_args, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim->wait_for_stderr("jointsim: ready", 20)) << sim->err();
+  Subprocess jd;
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
 
-  kill(sim->pid, SIGKILL);  // no goodbye on the bus
+  kill(sim->pid(), SIGKILL);  // no goodbye on the bus
   sim->wait_exit(10);
-  ASSERT_TRUE(jd.wait_for("fault communication", 10)) << jd.err;
-  sim = std::make_unique<Child>();
-  ASSERT_TRUE(sim->start(sim_args));
-  ASSERT_TRUE(sim->wait_for("jointsim: ready", 20)) << sim->err;
+  ASSERT_TRUE(jd.wait_for_stderr("fault communication", 10)) << jd.err();
+  sim = std::make_unique<Subprocess>();
+  ASSERT_TRUE(sim->start(sim_args, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim->wait_for_stderr("jointsim: ready", 20)) << sim->err();
 
   r = jointctl({"reset-fault", "--timeout", "20"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << jd.err();
   r = jointctl({"enable", "--timeout", "10"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << jd.err();
   r = jointctl({"status", "--count", "1"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const json::Value st = last_json_line(r.out);
   ASSERT_TRUE(st.contains("state"));
   EXPECT_EQ(st.at("state").get<std::string>(), "active");
-  jd.read_err();
-  EXPECT_NE(jd.err.find("fault communication cleared"), std::string::npos) << jd.err;
+  jd.drain_stderr();
+  EXPECT_NE(jd.err().find("fault communication cleared"), std::string::npos) << jd.err();
   for (int node = 1; node <= 6; ++node)
-    EXPECT_NE(jd.err.find("node " + std::to_string(node) + " booted again, operational after"),
+    EXPECT_NE(jd.err().find("node " + std::to_string(node) + " booted again, operational after"),
               std::string::npos)
-        << node << jd.err;
-  std::istringstream journal(jd.err);
+        << node << jd.err();
+  std::istringstream journal(jd.err());
   for (std::string line; std::getline(journal, line);)
     if (line.find("booted again") != std::string::npos || line.find("cleared") != std::string::npos)
       std::printf("%s\n", line.c_str());
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_EQ(jd.err.find("boot failed"), std::string::npos) << "booted once, at start";
-  kill(sim->pid, SIGTERM);
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_EQ(jd.err().find("boot failed"), std::string::npos) << "booted once, at start";
+  kill(sim->pid(), SIGTERM);
   EXPECT_EQ(sim->wait_exit(10), 0);
 }
 
@@ -179,15 +179,15 @@ TEST(JointdProcess, BadConfigurationOrFlagsExit2AndSayWhere) {
     out << text.str() << "safety:\n  following_eror: 0.1\n";
   }
   RunResult r = run_program({kBin + "jointd", "--config", bad, "--no-dds"}, 30);
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("safety.following_eror"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("following_error"), std::string::npos) << r.err;  // the hint
   std::remove(bad.c_str());
   r = run_program({kBin + "jointd", "--dds-domain", "x"}, 10);
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--dds-domain"), std::string::npos) << r.err;
   r = run_program({kBin + "jointd", "--frobnicate"}, 10);
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
 }
 
@@ -222,7 +222,7 @@ TEST(JointdProcess, EveryBadOptionValueExits2NamingTheOptionAndTheValue) {
     std::vector<std::string> args{kBin + "jointd"};
     args.insert(args.end(), c.words.begin(), c.words.end());
     const RunResult r = run_program(args, 10);
-    EXPECT_EQ(r.exit_status, 2) << c.words[0] << "\n" << r.err;
+    EXPECT_EQ(r.exit_code, 2) << c.words[0] << "\n" << r.err;
     EXPECT_NE(r.err.find("jointd: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.said), std::string::npos) << "wanted: " << c.said << "\n" << r.err;
     EXPECT_EQ(r.err.find("booted"), std::string::npos) << "started anyway: " << r.err;
@@ -231,7 +231,7 @@ TEST(JointdProcess, EveryBadOptionValueExits2NamingTheOptionAndTheValue) {
 
 TEST(JointdProcess, VersionIsTheProjectVersion) {
   const RunResult r = run_program({kBin + "jointd", "--version"}, 10);
-  EXPECT_EQ(r.exit_status, 0);
+  EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, "jointd " JOINTD_VERSION "\n");
 }
 
@@ -239,7 +239,7 @@ TEST(JointdProcess, VersionIsTheProjectVersion) {
 TEST(JointdProcess, RtPriorityZeroSaysNormalScheduling) {
   const RunResult r =
       run_program({kBin + "jointd", "--no-dds", "--rt-priority", "0", "--duration", "0.2"}, 60);
-  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("real-time thread: normal scheduling (--rt-priority 0"), std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("SCHED_FIFO"), std::string::npos) << r.err;
@@ -263,7 +263,7 @@ TEST(JointdProcess, AFileOverItsBusBudgetIsRefusedAtStartWithCheckConfigsSentenc
   std::ofstream(file) << text;
 
   const RunResult check = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
-  ASSERT_EQ(check.exit_status, 2) << check.out << check.err;
+  ASSERT_EQ(check.exit_code, 2) << check.out << check.err;
   const std::size_t at = check.err.find("bus can0: worst-case load");
   ASSERT_NE(at, std::string::npos) << check.err;
   const std::string sentence = check.err.substr(at, check.err.find('\n', at) - at);
@@ -273,7 +273,7 @@ TEST(JointdProcess, AFileOverItsBusBudgetIsRefusedAtStartWithCheckConfigsSentenc
     std::vector<std::string> args{kBin + "jointd", "--config", file, "--no-dds", "--duration", "5"};
     args.insert(args.end(), extra.begin(), extra.end());
     const RunResult r = run_program(args, 30);
-    EXPECT_EQ(r.exit_status, 2) << r.err;
+    EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find(sentence), std::string::npos) << "wanted: " << sentence << "\n" << r.err;
     EXPECT_EQ(r.err.find("booted"), std::string::npos) << r.err;
   }
@@ -290,11 +290,11 @@ TEST(JointdProcess, ALoopbackBusInTheFileStartsTheInProcessRig) {
       std::string(JOINTD_BINARY_DIR) + "/jointd-loopback-" + std::to_string(getpid()) + ".yaml";
   std::ofstream(file) << arm;
   const RunResult check = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
-  EXPECT_EQ(check.exit_status, 0) << check.err;
+  EXPECT_EQ(check.exit_code, 0) << check.err;
   EXPECT_NE(check.out.find("drives: served by the in-process rig"), std::string::npos) << check.out;
   const RunResult r =
       run_program({kBin + "jointd", "--config", file, "--no-dds", "--duration", "0.3"}, 30);
-  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("in-process rig: no drives: plants: in the file; the rig derives"),
             std::string::npos)
       << r.err;
@@ -306,7 +306,7 @@ TEST(JointdProcess, ALoopbackBusInTheFileStartsTheInProcessRig) {
   const RunResult no_bus = run_program({kBin + "jointd", "--check-config", "--config", file}, 30);
   const RunResult no_start = run_program({kBin + "jointd", "--config", file, "--no-dds"}, 30);
   for (const RunResult* x : {&no_bus, &no_start}) {
-    EXPECT_EQ(x->exit_status, 2) << x->err;
+    EXPECT_EQ(x->exit_code, 2) << x->err;
     EXPECT_NE(x->err.find("canopen: expected a canopen: section"), std::string::npos) << x->err;
   }
   EXPECT_EQ(no_bus.out.find("configuration ok"), std::string::npos) << no_bus.out;
@@ -339,10 +339,10 @@ std::uint64_t journal_outcomes(const std::string& err, std::uint64_t* lines) {
 // reached the journal.
 TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   const int domain = domain_for(2);
-  Child jd;
+  Subprocess jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--rt-priority",
-                        test::kLoopPriority, "--duration", "120"}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+                        test::kLoopPriority, "--duration", "120"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
   constexpr int kClients = 3, kOutstanding = 8, kCommands = 2000;
   std::vector<std::unique_ptr<tools::DdsClient>> clients;
   for (int k = 0; k < kClients; ++k) {
@@ -389,23 +389,23 @@ TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   }
   EXPECT_EQ(answered.size(), static_cast<std::size_t>(kCommands))
       << unanswered.size() << " commands without an ack";
-  kill(jd.pid, SIGTERM);
-  ASSERT_EQ(jd.wait_exit(20), 0) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  ASSERT_EQ(jd.wait_exit(20), 0) << jd.err();
 
   const std::regex summary(
       R"(DDS: (\d+) commands received, (\d+) answered \((\d+) refused\), (\d+) still queued when the loop stopped; (\d+) outcomes in the journal)");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(jd.err, m, summary)) << jd.err.substr(jd.err.size() - 2000);
+  ASSERT_TRUE(std::regex_search(jd.err(), m, summary)) << jd.err().substr(jd.err().size() - 2000);
   EXPECT_EQ(std::stoull(m[1]), static_cast<std::uint64_t>(kCommands));  // received
   EXPECT_EQ(std::stoull(m[2]), static_cast<std::uint64_t>(kCommands));  // answered
   EXPECT_EQ(std::stoull(m[3]), static_cast<std::uint64_t>(kCommands));  // all refused
   EXPECT_EQ(std::stoull(m[4]), 0u);
   EXPECT_EQ(std::stoull(m[5]), static_cast<std::uint64_t>(kCommands));
   std::uint64_t lines = 0;
-  EXPECT_EQ(journal_outcomes(jd.err, &lines), static_cast<std::uint64_t>(kCommands)) << jd.err;
+  EXPECT_EQ(journal_outcomes(jd.err(), &lines), static_cast<std::uint64_t>(kCommands)) << jd.err();
   EXPECT_LT(lines, static_cast<std::uint64_t>(kCommands) / 4) << "the flood was not folded";
-  EXPECT_NE(jd.err.find("more refusals of kind bad_shape"), std::string::npos) << jd.err;
-  EXPECT_NE(jd.err.find("more refusals of kind wrong_state"), std::string::npos) << jd.err;
+  EXPECT_NE(jd.err().find("more refusals of kind bad_shape"), std::string::npos) << jd.err();
+  EXPECT_NE(jd.err().find("more refusals of kind wrong_state"), std::string::npos) << jd.err();
 }
 
 // The rig time (s) of jointsim's first --drive-states line matching `pattern` (its first
@@ -426,37 +426,37 @@ double sim_line(const std::string& err, const std::string& pattern, std::smatch*
 TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
   const int domain = domain_for(3);
   const int sim_port = free_udp_port(), jd_port = free_udp_port();
-  Child sim, jd;
+  Subprocess sim, jd;
   ASSERT_TRUE(sim.start(
       {kBin + "jointsim", "--config",
        std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
-       "--realtime", "--drive-states"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+       "--realtime", "--drive-states"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
-                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                "--dds-domain", std::to_string(domain), "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   r = jointctl({"move", "--positions", "1.5,-1.2,1.5,2.0,-1.2,3.0", "--speed-scale", "0.5"},
                domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   for (int node = 1; node <= 6; ++node)
-    ASSERT_TRUE(sim.wait_for("node " + std::to_string(node) + " moving", 10))
+    ASSERT_TRUE(sim.wait_for_stderr("node " + std::to_string(node) + " moving", 10))
         << "node " << node << " never moved\n"
-        << sim.err;
-  const std::size_t before = sim.err.size();
-  ASSERT_EQ(sim.err.find("master lost"), std::string::npos) << sim.err;
-  kill(jd.pid, SIGKILL);
+        << sim.err();
+  const std::size_t before = sim.err().size();
+  ASSERT_EQ(sim.err().find("master lost"), std::string::npos) << sim.err();
+  kill(jd.pid(), SIGKILL);
   EXPECT_EQ(jd.wait_exit(5), -1);  // killed, not exited
   for (int node = 1; node <= 6; ++node) {
     const std::string id = "node " + std::to_string(node) + " ";
     // The drive's fault reaction has ended once it reports fault.
-    ASSERT_TRUE(sim.wait_for_after(id + "fault reaction active -> fault", before, 5))
-        << sim.err.substr(before);
-    const std::string after = sim.err.substr(before);
+    ASSERT_TRUE(sim.wait_for_stderr(id + "fault reaction active -> fault", 5, before))
+        << sim.err().substr(before);
+    const std::string after = sim.err().substr(before);
     std::smatch m;
     const double lost =
         sim_line(after, id + R"(master lost, last heard t=([0-9.]+) \(timeout ([0-9.]+) s\))", &m);
@@ -490,7 +490,7 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
     std::printf("%sheartbeat lost %.4f s and at rest %.4f s after the last heartbeat\n", id.c_str(),
                 lost - heard, rest - heard);
   }
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(10), 0);
 }
 
@@ -500,20 +500,20 @@ TEST(JointdProcess, EveryDriveStopsByItselfWhenJointdIsKilledMidMove) {
 // plus DDS's delivery — and it was jogging before. Waited for on the status topic, no sleeps.
 TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   const int domain = domain_for(4);
-  Child jd;
+  Subprocess jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
-                        "120", "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 20)) << jd.err;
+                        "120", "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   dds::ParticipantOptions po;
   po.domain_id = domain;
   po.controller = "puma560";  // jointd's topics are in the partition of its name
   tools::DdsClient client(po);
   ASSERT_TRUE(client.wait_info(tools::Clock::now() + std::chrono::seconds(20)));
-  Child jog;
+  Subprocess jog;
   ASSERT_TRUE(jog.start({kBin + "jointctl", "jog", "--velocities", "0.5,0,0,0,0,0", "--dds-domain",
-                         std::to_string(domain), "--timeout", "10"}));
+                         std::to_string(domain), "--timeout", "10"}, jointd::test::Stdout::kInherit));
   const auto state_of = [](const jointd_msgs::Status& st) {
     return static_cast<daemon::ControllerState>(st.state());
   };
@@ -532,11 +532,11 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
     jogging = fast;
     if (jogging && tools::Clock::now() - at_speed > std::chrono::seconds(1)) break;
   }
-  ASSERT_TRUE(jogging) << "never jogging at 0.5 rad/s; jointctl: " << jog.err;
+  ASSERT_TRUE(jogging) << "never jogging at 0.5 rad/s; jointctl: " << jog.err();
   EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
   EXPECT_GT(st.joints()[0].velocity(), 0.4) << "the arm itself moving";
   const double moving_at = st.joints()[0].position();
-  kill(jog.pid, SIGKILL);
+  kill(jog.pid(), SIGKILL);
   const auto killed = tools::Clock::now();
   EXPECT_EQ(jog.wait_exit(5), -1);  // killed: no stop sent
   bool rest = false;
@@ -556,10 +556,10 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   // Still active and at rest a moment later (nothing else happened).
   ASSERT_TRUE(client.next_status(st, tools::Clock::now() + std::chrono::seconds(2)));
   EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_NE(jd.err.find("state stopping -> active"), std::string::npos) << jd.err;
-  EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_NE(jd.err().find("state stopping -> active"), std::string::npos) << jd.err();
+  EXPECT_EQ(jd.err().find("fault"), std::string::npos) << jd.err();
 }
 
 // jointctl canopen on the bus jointd holds (jointsim over UDP). Before jointd starts, the
@@ -574,34 +574,34 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   const std::string log =
       std::string(JOINTD_BINARY_DIR) + "/jointd-tap-" + std::to_string(getpid()) + ".log";
   const std::string canopen = kBin + "jointctl";
-  Child sim, jd, monitor;
+  Subprocess sim, jd, monitor;
   ASSERT_TRUE(sim.start(
       {kBin + "jointsim", "--config",
        std::string(JOINTD_SOURCE_DIR) + "/config/robots/puma560.yaml", "--bus",
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
-       "--realtime"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+       "--realtime"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
   RunResult r =
       run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--json", "--bus", jd_uri});
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const json::Value serial = last_json_line(r.out);
   EXPECT_EQ(serial.at("index").get<std::string>(), "0x1018") << r.out;
   EXPECT_EQ(serial.at("sub").get<double>(), 4) << r.out;
   EXPECT_EQ(serial.at("value").get<double>(), 3) << "jointsim's serial number is the node id";
   r = run_program({canopen, "canopen", "sdo", "read", "3", "4120", "--bus", jd_uri});
-  EXPECT_EQ(r.exit_status, 1) << "0x4120, not decimal 4120 = 0x1018: no such object";
+  EXPECT_EQ(r.exit_code, 1) << "0x4120, not decimal 4120 = 0x1018: no such object";
   EXPECT_NE(r.err.find("0x4120:0: SDO abort 0x06020000"), std::string::npos) << r.err;
 
   ASSERT_TRUE(jd.start({kBin + "jointd", "--config", "puma560", "--bus", jd_uri, "--dds-domain",
-                        std::to_string(domain), "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                        std::to_string(domain), "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   ASSERT_TRUE(monitor.start({"/bin/sh", "-c",
                              "exec " + canopen + " canopen monitor --bus '" + jd_uri +
-                                 "' --duration 60 --trace " + log + " >/dev/null"}));
-  ASSERT_TRUE(monitor.wait_for("listening as a read-only tap", 10)) << monitor.err;
+                                 "' --duration 60 --trace " + log + " >/dev/null"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(monitor.wait_for_stderr("listening as a read-only tap", 10)) << monitor.err();
   move_and_check(domain);  // enable, a move that ends on target, a refusal: all undisturbed
   r = run_program({canopen, "canopen", "scan", "--json", "--listen", "0.5", "--bus", jd_uri});
-  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const json::Value scan = last_json_line(r.out);
   ASSERT_TRUE(scan.contains("nodes")) << r.out;
   // The six drives, by heartbeat and TPDO, and jointd itself: the master's heartbeat (node 127).
@@ -613,10 +613,10 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
     EXPECT_EQ(nodes[i].contains("heard"), i < 6) << r.out;
   }
   r = run_program({canopen, "canopen", "sdo", "read", "3", "1018:4", "--bus", jd_uri});
-  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("has to send"), std::string::npos) << r.err;
-  kill(monitor.pid, SIGINT);
-  EXPECT_EQ(monitor.wait_exit(10), 0) << monitor.err;
+  kill(monitor.pid(), SIGINT);
+  EXPECT_EQ(monitor.wait_exit(10), 0) << monitor.err();
   // Both directions through the tap: jointd's SYNC and RPDOs, the drives' TPDOs and heartbeats.
   std::ifstream in(log);
   std::map<std::string, int> by_id;
@@ -630,9 +630,9 @@ TEST(JointdProcess, JointctlTapsTheBusJointdHoldsWithoutDisturbingIt) {
   EXPECT_GT(by_id["183"], 100) << "TPDO1 of node 3, from jointsim";
   EXPECT_GT(by_id["703"], 5) << "heartbeats of node 3";
   std::remove(log.c_str());
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_EQ(jd.err().find("fault"), std::string::npos) << jd.err();
 }
 
 }  // namespace
@@ -695,26 +695,26 @@ TEST_P(ServedOverUdp, AMoveEndsOnTheTargetInTheRigsTrueAngles) {
   const UdpArm p = GetParam();
   const int domain = domain_for(1);
   const std::string file = on_free_ports(p.robot);
-  Child sim, jd;
+  Subprocess sim, jd;
   std::vector<std::string> sim_args{kBin + "jointsim", "--config", file};
   if (p.realtime) sim_args.push_back("--realtime");
-  ASSERT_TRUE(sim.start(sim_args));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
+  ASSERT_TRUE(sim.start(sim_args, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
   // A name of its own: the other tests of this domain range may run a PUMA at the same time.
   const std::string name = std::string(p.robot) + "-udp-" + std::to_string(getpid());
   ASSERT_TRUE(jd.start({kBin + "jointd", "--config", file, "--dds-domain", std::to_string(domain),
-                        "--name", name, "--rt-priority", test::kLoopPriority}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                        "--name", name, "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   RunResult r = jointctl({"enable", "--timeout", "10", "--controller", name}, domain);
-  jd.read_err();
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  jd.drain_stderr();
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << jd.err();
   const std::vector<double> target{0.3, -0.2, 0.25, 0.1, -0.1, 0.2};
   r = jointctl({"move", "--positions", "0.3,-0.2,0.25,0.1,-0.1,0.2", "--speed-scale", "0.5",
                 "--wait", "--timeout", "20", "--controller", name},
                domain);
-  jd.read_err();
-  sim.read_err();
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err << sim.err;
+  jd.drain_stderr();
+  sim.drain_stderr();
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << jd.err() << sim.err();
   // At rest on the target: every joint's following error below 0.1 mrad in one snapshot.
   {
     dds::ParticipantOptions o;
@@ -731,23 +731,23 @@ TEST_P(ServedOverUdp, AMoveEndsOnTheTargetInTheRigsTrueAngles) {
     }
     ASSERT_TRUE(rest) << "the arm did not come to rest";
   }
-  kill(sim.pid, SIGTERM);
-  ASSERT_EQ(sim.wait_exit(10), 0) << sim.err;
-  const std::vector<double> truth = numbers_after(sim.err, "jointsim: true joint positions ");
-  ASSERT_EQ(truth.size(), 6u) << sim.err;
+  kill(sim.pid(), SIGTERM);
+  ASSERT_EQ(sim.wait_exit(10), 0) << sim.err();
+  const std::vector<double> truth = numbers_after(sim.err(), "jointsim: true joint positions ");
+  ASSERT_EQ(truth.size(), 6u) << sim.err();
   double worst = 0;
   for (std::size_t j = 0; j < 6; ++j) worst = std::max(worst, std::abs(truth[j] - target[j]));
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
   // What the cycles were: jointsim's late (a bus' SYNC missing), jointd's overruns and latency.
-  const std::size_t at = jd.err.find("stopped after");
-  const std::size_t sim_at = sim.err.find("jointsim: stopped");
+  const std::size_t at = jd.err().find("stopped after");
+  const std::size_t sim_at = sim.err().find("jointsim: stopped");
   std::printf("%s %s: true end error %.3g rad; %s; %s\n", p.robot,
               p.realtime ? "realtime" : "virtual time", worst,
-              at == std::string::npos ? "?" : jd.err.substr(at, jd.err.find('\n', at) - at).c_str(),
+              at == std::string::npos ? "?" : jd.err().substr(at, jd.err().find('\n', at) - at).c_str(),
               sim_at == std::string::npos
                   ? "?"
-                  : sim.err.substr(sim_at, sim.err.find('\n', sim_at) - sim_at).c_str());
+                  : sim.err().substr(sim_at, sim.err().find('\n', sim_at) - sim_at).c_str());
   EXPECT_LT(worst, 1e-3) << "the rig's true angles off the target";
   std::remove(file.c_str());
 }

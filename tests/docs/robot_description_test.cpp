@@ -15,7 +15,7 @@
 
 #include "tests/daemon/support/arm.hpp"
 #include "tests/support/loop_priority.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tools/json.hpp"
 
@@ -87,7 +87,7 @@ TEST(RobotDescriptionExample, PassesCheckConfig) {
   const std::string file = example_file("check");
   ASSERT_FALSE(file.empty());
   const RunResult r = run_program({kBin + "jointd", "--check-config", "--config", file}, 60);
-  EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("configuration ok"), std::string::npos) << r.out << r.err;
   EXPECT_NE(r.out.find("robot arm3: 3 joints"), std::string::npos) << r.out;
   std::remove(file.c_str());
@@ -99,23 +99,23 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
   // 230..232: the DDS domains no other test uses (jointd_process_test 100..229, the DDS
   // tests 10..99).
   const std::string domain = std::to_string(230 + getpid() % 3);
-  Child jd;
+  Subprocess jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--config", file, "--in-process-rig", "--dds-domain",
-                        domain, "--rt-priority", test::kLoopPriority, "--duration", "120"}));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+                        domain, "--rt-priority", test::kLoopPriority, "--duration", "120"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
   const auto jointctl = [&](std::vector<std::string> words) {
     words.insert(words.begin(), kBin + "jointctl");
     words.insert(words.end(), {"--dds-domain", domain});
     return run_program(words, 60);
   };
   RunResult r = jointctl({"enable", "--timeout", "10"});
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err << jd.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << jd.err();
   for (const auto& target : kTargets) {
     const std::string positions = std::to_string(target[0]) + "," + std::to_string(target[1]) +
                                   "," + std::to_string(target[2]);
     r = jointctl({"move", "--positions", positions, "--speed-scale", "0.5", "--wait", "--timeout",
                   "20"});
-    ASSERT_EQ(r.exit_status, 0) << positions << "\n" << r.out << r.err << jd.err;
+    ASSERT_EQ(r.exit_code, 0) << positions << "\n" << r.out << r.err << jd.err();
     const json::Value done = last_json_line(r.out);
     const json::Value* q = json::find(done, "positions");
     ASSERT_TRUE(q && q->is_array() && (*q).size() == 3) << r.out;
@@ -124,13 +124,13 @@ TEST(RobotDescriptionExample, StartsOnTheInProcessRigAndEachJointReachesItsTarge
           << "joint " << j + 1 << " after the move to " << positions;
   }
   r = jointctl({"status", "--count", "1"});
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const json::Value s = last_json_line(r.out);
   ASSERT_TRUE(s.contains("state")) << r.out;
   EXPECT_EQ(s.at("state").get<std::string>(), "active");
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err;
-  EXPECT_EQ(jd.err.find("fault"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
+  EXPECT_EQ(jd.err().find("fault"), std::string::npos) << jd.err();
   std::remove(file.c_str());
 }
 

@@ -10,7 +10,7 @@
 
 #include "config/canopen_loader.hpp"
 #include "tests/drivers/support/free_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/tools/imported_arm.hpp"
 
 namespace jointd {
@@ -28,10 +28,10 @@ class Commission : public ::testing::Test {
     arm_ = test::imported_arm(kJointctl, uri_);
     file_ = write("match", arm_.text);
     ASSERT_TRUE(sim_.start({std::string(JOINTD_BINARY_DIR) + "/bin/jointsim", "--config", file_,
-                            "--bus", sim_uri, "--drive-states"}));
-    ASSERT_TRUE(sim_.wait_for("jointsim: ready", 20)) << sim_.err;
-    ASSERT_TRUE(sim_.wait_for("node 6 not ready to switch on -> switch on disabled", 20))
-        << sim_.err;
+                            "--bus", sim_uri, "--drive-states"}, jointd::test::Stdout::kInherit));
+    ASSERT_TRUE(sim_.wait_for_stderr("jointsim: ready", 20)) << sim_.err();
+    ASSERT_TRUE(sim_.wait_for_stderr("node 6 not ready to switch on -> switch on disabled", 20))
+        << sim_.err();
   }
   void TearDown() override {
     for (const std::string& f : files_) std::remove(f.c_str());
@@ -51,13 +51,13 @@ class Commission : public ::testing::Test {
   std::string uri_, file_;
   std::vector<std::string> files_;
   test::ImportedArm arm_;
-  test::Child sim_;
+  test::Subprocess sim_;
 };
 
 TEST_F(Commission, AFileThatMatchesHasNoDifference) {
-  const std::size_t journal = sim_.err.size();
+  const std::size_t journal = sim_.err().size();
   const test::RunResult r = commission(file_);
-  EXPECT_EQ(r.exit_status, 0) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("7 of 127 nodes answered"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no differences: the drives match"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("counts_per_rev                  1048576 (0x6092/0x6091)"),
@@ -65,8 +65,8 @@ TEST_F(Commission, AFileThatMatchesHasNoDifference) {
       << r.out;
   EXPECT_EQ(r.out.find("DIFFERS"), std::string::npos) << r.out;
   // Reads only: no drive changed state on the rig meanwhile.
-  sim_.read_err();
-  EXPECT_EQ(sim_.err.find(" -> ", journal), std::string::npos) << sim_.err.substr(journal);
+  sim_.drain_stderr();
+  EXPECT_EQ(sim_.err().find(" -> ", journal), std::string::npos) << sim_.err().substr(journal);
 }
 
 TEST_F(Commission, AWrongRatioAMissingNodeAndAnUnlistedOneAreListed) {
@@ -83,7 +83,7 @@ TEST_F(Commission, AWrongRatioAMissingNodeAndAnUnlistedOneAreListed) {
                "        - name: j7\n          node: 11\n          scaling: {counts_per_rev: 4096, "
                "rated_torque: 1}\n");
   const test::RunResult r = commission(write("wrong", text), "--json");
-  EXPECT_EQ(r.exit_status, 1) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("node 2 (j2): scaling.counts_per_rev: the drive says 131072 (0x608F), the "
                        "file 4096"),
             std::string::npos)
@@ -124,10 +124,10 @@ TEST_F(Commission, AWrongRatioAMissingNodeAndAnUnlistedOneAreListed) {
 
 TEST_F(Commission, UsageAndConfigErrorsExit2) {
   test::RunResult r = commission(file_, "--timeout=0");
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--timeout"), std::string::npos) << r.err;
   r = commission(write("broken", "canopen:\n  cycle_rate: -1\n"));
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cycle_rate"), std::string::npos) << r.err;
 }
 

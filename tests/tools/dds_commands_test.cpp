@@ -10,7 +10,7 @@
 #include "daemon/dds/bridge.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/tools/command_runner.hpp"
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 #include "cli/args.hpp"
 #include "tools/commands.hpp"
 

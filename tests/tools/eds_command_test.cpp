@@ -9,7 +9,7 @@
 
 #include "config/canopen_loader.hpp"
 #include "tests/drivers/support/free_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/tools/imported_arm.hpp"
 
 namespace jointd {
@@ -21,7 +21,7 @@ TEST(CanopenEdsProgram, EachCorpusFileImportsIntoAnEntryTheLoaderReads) {
   for (const char* eds : {"acme-ax402.eds", "nordhaven-nds2.eds", "pv408-valve.eds"}) {
     const test::RunResult r = test::run_program(
         {kJointctl, "canopen", "eds", test::corpus(eds), "--name", "j1", "--node", "7"});
-    ASSERT_EQ(r.exit_status, 0) << eds << r.err;
+    ASSERT_EQ(r.exit_code, 0) << eds << r.err;
     EXPECT_NE(r.out.find("- name: j1\n  node: 7\n"), std::string::npos) << r.out;
     std::string section =
         "canopen:\n  cycle_rate: 250\n  buses:\n    - name: can0\n"
@@ -41,19 +41,19 @@ TEST(CanopenEdsProgram, BadFilesAndArgumentsExit2WithWhere) {
                         "AccessType=ro\nDefaultValue=0x1g\n";
   test::RunResult r = test::run_program({kJointctl, "canopen", "eds", bad});
   std::remove(bad.c_str());
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(bad + ":10:14: [1000] DefaultValue: expected an integer"), std::string::npos)
       << r.err;
   r = test::run_program({kJointctl, "canopen", "eds", "/nonexistent.eds"});
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent.eds"), std::string::npos) << r.err;
   r = test::run_program(
       {kJointctl, "canopen", "eds", test::corpus("acme-ax402.eds"), "--node", "0"});
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--node '0' must be a node id 1..127"), std::string::npos) << r.err;
   r = test::run_program(
       {kJointctl, "canopen", "eds", test::corpus("pv408-valve.eds"), "--mdoe", "csp"});
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--mode"), std::string::npos) << "did you mean: " << r.err;
 }
 
@@ -68,17 +68,17 @@ TEST(CanopenEdsProgram, JointsimServesTheImportedArmAndJointdBootsIt) {
   const std::string file =
       std::string(JOINTD_BINARY_DIR) + "/eds-arm-" + std::to_string(getpid()) + ".yaml";
   std::ofstream(file) << arm.text;
-  test::Child sim;
+  test::Subprocess sim;
   ASSERT_TRUE(sim.start(
-      {std::string(JOINTD_BINARY_DIR) + "/bin/jointsim", "--config", file, "--bus", sim_uri}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 20)) << sim.err;
-  EXPECT_NE(sim.err.find("serving nodes 1,2,3,4,5,6,10"), std::string::npos) << sim.err;
+      {std::string(JOINTD_BINARY_DIR) + "/bin/jointsim", "--config", file, "--bus", sim_uri}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
+  EXPECT_NE(sim.err().find("serving nodes 1,2,3,4,5,6,10"), std::string::npos) << sim.err();
   const test::RunResult jd =
       test::run_program({std::string(JOINTD_BINARY_DIR) + "/bin/jointd", "--config", file,
                          "--no-dds", "--duration", "1", "--rt-priority", "0"},
                         60);
   std::remove(file.c_str());
-  EXPECT_EQ(jd.exit_status, 0) << jd.err;
+  EXPECT_EQ(jd.exit_code, 0) << jd.err;
   for (int n = 1; n <= 6; ++n)
     EXPECT_NE(jd.err.find("node " + std::to_string(n) + " (j" + std::to_string(n) +
                           "): operational after"),

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace jointd::test {
 
@@ -20,7 +20,7 @@ inline std::string imported_entry(const std::string& jointctl, const std::string
                                   const std::string& name, int node) {
   const RunResult r = run_program(
       {jointctl, "canopen", "eds", corpus(eds), "--name", name, "--node", std::to_string(node)});
-  return r.exit_status == 0 ? r.out : std::string();
+  return r.exit_code == 0 ? r.out : std::string();
 }
 
 struct ImportedArm {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/json.hpp"
 
 namespace jointd {

@@ -12,8 +12,7 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/support/loop_priority.hpp"
-#include "tests/support/child_process.hpp"
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -44,13 +43,13 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 struct JogFixture : ::testing::Test {
   int domain = unique_domain();
-  Child jointd;
+  Subprocess jointd;
   std::unique_ptr<tools::DdsClient> client;
 
   void SetUp() override {
     ASSERT_TRUE(jointd.start({std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
-                              "--rt-priority", test::kLoopPriority, "--duration", "300"}));
-    ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+                              "--rt-priority", test::kLoopPriority, "--duration", "300"}, jointd::test::Stdout::kInherit));
+    ASSERT_TRUE(jointd.wait_for_stderr("real-time thread", 30)) << jointd.err();
     dds::ParticipantOptions o;
     o.domain_id = domain;
     o.controller = "puma560";  // jointd's name: the partition of its topics
@@ -58,8 +57,8 @@ struct JogFixture : ::testing::Test {
   }
   void TearDown() override {
     client.reset();
-    kill(jointd.pid, SIGTERM);
-    EXPECT_EQ(jointd.wait_exit(20), 0) << jointd.err;
+    kill(jointd.pid(), SIGTERM);
+    EXPECT_EQ(jointd.wait_exit(20), 0) << jointd.err();
   }
   Subprocess jointctl(std::vector<std::string> words) const {
     words.push_back("--dds-domain");

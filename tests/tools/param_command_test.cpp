@@ -12,7 +12,7 @@
 
 #include "controller_config/controller_config.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/loop_priority.hpp"
 
 namespace jointd::test {
@@ -22,17 +22,17 @@ const std::string kRobot = std::string(JOINTD_SOURCE_DIR) + "/config/robots/hydr
 
 struct ParamFixture : ::testing::Test {
   int domain = unique_domain();
-  Child jointd;
+  Subprocess jointd;
 
   void SetUp() override {
     ASSERT_TRUE(jointd.start({std::string(JOINTD_PATH), "--config", kRobot, "--in-process-rig",
                               "--dds-domain", std::to_string(domain), "--rt-priority",
-                              test::kLoopPriority, "--duration", "300"}));
-    ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+                              test::kLoopPriority, "--duration", "300"}, jointd::test::Stdout::kInherit));
+    ASSERT_TRUE(jointd.wait_for_stderr("real-time thread", 30)) << jointd.err();
   }
   void TearDown() override {
-    kill(jointd.pid, SIGTERM);
-    EXPECT_EQ(jointd.wait_exit(20), 0) << jointd.err;
+    kill(jointd.pid(), SIGTERM);
+    EXPECT_EQ(jointd.wait_exit(20), 0) << jointd.err();
   }
   RunResult jointctl(std::vector<std::string> words) {
     std::vector<std::string> args{JOINTCTL_PATH};
@@ -53,16 +53,16 @@ std::string text_of(const std::string& path) {
 
 TEST_F(ParamFixture, SetsChecksRefusesAndSaves) {
   RunResult r = jointctl({"param", "get", "controller.pid.lift.Pgain"});
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out,
             "{\"name\":\"controller.pid.lift.Pgain\",\"value\":15,\"unit\":\"\",\"at_rest_only\":false}\n");
   r = jointctl({"param", "set", "controller.pid.lift.Pgain", "20"});
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("\"accepted\":true"), std::string::npos) << r.out;
-  EXPECT_TRUE(jointd.wait_for("parameter controller.pid.lift.Pgain 15 -> 20", 10)) << jointd.err;
+  EXPECT_TRUE(jointd.wait_for_stderr("parameter controller.pid.lift.Pgain 15 -> 20", 10)) << jointd.err();
 
   const RunResult before = jointctl({"param", "list"});
-  ASSERT_EQ(before.exit_status, 0) << before.err;
+  ASSERT_EQ(before.exit_code, 0) << before.err;
   EXPECT_NE(before.out.find("{\"name\":\"controller.pid.lift.Pgain\",\"value\":20,"),
             std::string::npos);
   struct Bad {
@@ -82,30 +82,30 @@ TEST_F(ParamFixture, SetsChecksRefusesAndSaves) {
     std::vector<std::string> w{"param", "set"};
     w.insert(w.end(), b.words.begin(), b.words.end());
     r = jointctl(w);
-    EXPECT_EQ(r.exit_status, 1) << b.words[0] << r.out << r.err;
+    EXPECT_EQ(r.exit_code, 1) << b.words[0] << r.out << r.err;
     EXPECT_NE(r.out.find(b.sentence), std::string::npos) << r.out;
     EXPECT_NE(r.err.find(b.sentence), std::string::npos) << r.err;
   }
   r = jointctl({"param", "set", "controller.pid.lift.Pgain"});
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(jointctl({"param", "list"}).out, before.out);  // nothing changed
 
   // While moving, a limit is refused; at rest it is taken.
-  ASSERT_EQ(jointctl({"enable"}).exit_status, 0);
+  ASSERT_EQ(jointctl({"enable"}).exit_code, 0);
   // Slow (0.02 m/s, about 4 s): still moving when the next jointctl has found jointd (up to
   // its 1 s discovery mode).
-  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--speed-scale", "0.05"}).exit_status, 0);
+  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--speed-scale", "0.05"}).exit_code, 0);
   r = jointctl({"param", "set", "safety.following_error.reach", "0.03"});
-  EXPECT_EQ(r.exit_status, 1) << r.out;
+  EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("\"code\":\"moving\""), std::string::npos) << r.out;
-  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--wait"}).exit_status, 0);
+  ASSERT_EQ(jointctl({"move", "--positions", "0.08,0.05", "--wait"}).exit_code, 0);
   r = jointctl({"param", "set", "safety.following_error.reach", "0.03"});
-  EXPECT_EQ(r.exit_status, 0) << r.out;
+  EXPECT_EQ(r.exit_code, 0) << r.out;
 
   const std::string saved = std::string(JOINTD_BINARY_DIR) + "/param_save_" +
                             std::to_string(domain) + ".yaml";
   r = jointctl({"param", "save", saved, "--from", kRobot});
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("{\"name\":\"controller.pid.lift.Pgain\",\"from\":15,\"to\":20}"),
             std::string::npos) << r.out;
   // Only the changed values differ: every other line of the file is kept as it was.

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace jointd::test {
 namespace {

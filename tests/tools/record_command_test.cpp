@@ -17,9 +17,8 @@
 
 #include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/loop_priority.hpp"
-#include "tests/tools/subprocess.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -55,19 +54,19 @@ std::string mcap_node_modules() {
 
 struct Arm {
   int domain = unique_domain();
-  Child jointd;
+  Subprocess jointd;
   void start(const std::string& config) {
     std::vector<std::string> args{std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
                                   "--rt-priority", kLoopPriority, "--duration", "300"};
     if (!config.empty()) {
       args.insert(args.end(), {"--config", config, "--in-process-rig"});
     }
-    ASSERT_TRUE(jointd.start(args));
-    ASSERT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+    ASSERT_TRUE(jointd.start(args, jointd::test::Stdout::kInherit));
+    ASSERT_TRUE(jointd.wait_for_stderr("real-time thread", 30)) << jointd.err();
   }
   ~Arm() {
-    if (jointd.pid > 0) {
-      kill(jointd.pid, SIGTERM);
+    if (jointd.pid() > 0) {
+      kill(jointd.pid(), SIGTERM);
       jointd.wait_exit(20);
     }
   }

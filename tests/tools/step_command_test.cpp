@@ -15,9 +15,8 @@
 #include <vector>
 
 #include "tests/daemon/dds/fake_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/loop_priority.hpp"
-#include "tests/tools/subprocess.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::test {
@@ -55,16 +54,16 @@ std::string dc_axis_file() {
 struct Daemon {
   int domain = unique_domain();
   std::string file = dc_axis_file();
-  Child jointd;
+  Subprocess jointd;
   Daemon() {
     EXPECT_TRUE(jointd.start({std::string(JOINTD_PATH), "--config", file, "--in-process-rig",
                               "--dds-domain", std::to_string(domain), "--rt-priority",
-                              kLoopPriority, "--duration", "300"}));
-    EXPECT_TRUE(jointd.wait_for("real-time thread", 30)) << jointd.err;
+                              kLoopPriority, "--duration", "300"}, jointd::test::Stdout::kInherit));
+    EXPECT_TRUE(jointd.wait_for_stderr("real-time thread", 30)) << jointd.err();
   }
   ~Daemon() {
-    if (jointd.pid > 0) {
-      kill(jointd.pid, SIGTERM);
+    if (jointd.pid() > 0) {
+      kill(jointd.pid(), SIGTERM);
       jointd.wait_exit(20);
     }
     fs::remove(file);

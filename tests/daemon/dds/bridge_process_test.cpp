@@ -9,7 +9,7 @@
 
 #include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
-#include "tests/tools/subprocess.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 
 namespace jointd::dds {

@@ -25,10 +25,9 @@
 #include "protocol/dds/security.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
 #include "tests/daemon/dds/test_pki.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tests/support/loop_priority.hpp"
-#include "tests/tools/subprocess.hpp"
 #include "tools/json.hpp"
 
 namespace jointd::test {
@@ -46,17 +45,17 @@ RunResult jointctl(std::vector<std::string> words, int domain, const std::string
 }
 
 // jointd on the in-process PUMA, secured with `identity` (none: unsecured), up to its loop.
-void start_jointd(Child& jd, int domain, const std::string& identity) {
+void start_jointd(Subprocess& jd, int domain, const std::string& identity) {
   std::vector<std::string> args{kBin + "jointd", "--dds-domain", std::to_string(domain),
                                 "--duration", "120", "--rt-priority", kLoopPriority};
   if (!identity.empty()) args.insert(args.end(), {"--security", identity});
-  ASSERT_TRUE(jd.start(args));
-  ASSERT_TRUE(jd.wait_for("real-time thread", 30)) << jd.err;
+  ASSERT_TRUE(jd.start(args, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 30)) << jd.err();
 }
 
 std::string state_of(int domain, const std::string& identity) {
   const RunResult r = jointctl({"status", "--timeout", "10"}, domain, identity);
-  if (r.exit_status != 0) return "status failed: " + r.err;
+  if (r.exit_code != 0) return "status failed: " + r.err;
   const json::Value s = last_json_line(r.out);
   return s.contains("state") ? s.at("state").get<std::string>() : "no state in " + r.out;
 }
@@ -66,11 +65,11 @@ const char* kTargetText = "0.3141,-0.2718,0.1414,0.1732,-0.2236,0.2449";
 
 void move_to_target(int domain, const std::string& identity) {
   RunResult r = jointctl({"enable", "--timeout", "10"}, domain, identity);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   r = jointctl({"move", "--positions", kTargetText, "--speed-scale", "0.5", "--wait", "--timeout",
                 "20"},
                domain, identity);
-  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const json::Value done = last_json_line(r.out);
   const json::Value* q = json::find(done, "positions");
   ASSERT_TRUE(q && q->is_array() && (*q).size() == 6) << r.out;
@@ -82,13 +81,13 @@ TEST(DdsSecurityProcess, OperatorEnablesAndMovesASecuredJointd) {
   const TestPki& pki = TestPki::get();
   ASSERT_EQ(pki.error, "");
   const int domain = unique_domain();
-  Child jd;
+  Subprocess jd;
   start_jointd(jd, domain, pki.a + "/jointd");
-  EXPECT_NE(jd.err.find("secured with " + pki.a + "/jointd"), std::string::npos) << jd.err;
+  EXPECT_NE(jd.err().find("secured with " + pki.a + "/jointd"), std::string::npos) << jd.err();
   move_to_target(domain, pki.a + "/operator");
   EXPECT_EQ(state_of(domain, pki.a + "/operator"), "active");
   const RunResult l = jointctl({"list"}, domain, pki.a + "/observer");
-  ASSERT_EQ(l.exit_status, 0) << l.err;
+  ASSERT_EQ(l.exit_code, 0) << l.err;
   EXPECT_NE(l.out.find("\"security\":\"secured\""), std::string::npos) << l.out;
 }
 
@@ -96,20 +95,20 @@ TEST(DdsSecurityProcess, ObserverReadsStatusButItsCommandIsRefusedAndNeverExecut
   const TestPki& pki = TestPki::get();
   ASSERT_EQ(pki.error, "");
   const int domain = unique_domain();
-  Child jd;
+  Subprocess jd;
   start_jointd(jd, domain, pki.a + "/jointd");
   EXPECT_EQ(state_of(domain, pki.a + "/observer"), "inactive");
   const RunResult r = jointctl({"enable", "--timeout", "10"}, domain, pki.a + "/observer");
-  EXPECT_EQ(r.exit_status, 1) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   const json::Value v = last_json_line(r.out);
   ASSERT_TRUE(v.contains("error")) << r.out;
   EXPECT_EQ(v.at("error").get<std::string>(), "not permitted to write jointd/command as CN=observer");
   EXPECT_EQ(v.at("code").get<std::string>(), "not_permitted");
   // Never executed: still inactive, and the journal never heard of a command.
   EXPECT_EQ(state_of(domain, pki.a + "/operator"), "inactive");
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(15), 0) << jd.err;
-  EXPECT_NE(jd.err.find("DDS: 0 commands received"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(15), 0) << jd.err();
+  EXPECT_NE(jd.err().find("DDS: 0 commands received"), std::string::npos) << jd.err();
 }
 
 // The participants (GUID prefixes) whose endpoints on jointd's topics a participant discovers.
@@ -145,7 +144,7 @@ TEST(DdsSecurityProcess, NoCertificateOrAnotherCaSeesNoJointdTopicAndCannotComma
   const TestPki& pki = TestPki::get();
   ASSERT_EQ(pki.error, "");
   const int domain = unique_domain();
-  Child jd;
+  Subprocess jd;
   start_jointd(jd, domain, pki.a + "/jointd");
   // A plain participant, listening the whole time.
   EndpointCounter plain;
@@ -155,13 +154,13 @@ TEST(DdsSecurityProcess, NoCertificateOrAnotherCaSeesNoJointdTopicAndCannotComma
   dds::ParticipantPtr p = dds::create_participant(po, &plain);
   // Without a certificate: nothing answers, and the client says why.
   RunResult r = jointctl({"enable", "--timeout", "3"}, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("runs secured"), std::string::npos) << r.err;
   r = jointctl({"status", "--controller", "puma560", "--timeout", "3"}, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   // A certificate of another CA: rejected, nothing answers either.
   r = jointctl({"enable", "--controller", "puma560", "--timeout", "3"}, domain, pki.b + "/operator");
-  EXPECT_EQ(r.exit_status, 2) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("no jointd named puma560"), std::string::npos) << r.err;
   // Meanwhile an operator of the right CA went through discovery and matching with jointd
   // (the fact that discovery ran while the others listened): the state is unchanged by them.
@@ -172,9 +171,9 @@ TEST(DdsSecurityProcess, NoCertificateOrAnotherCaSeesNoJointdTopicAndCannotComma
   EXPECT_EQ(plain.of_controllers(), 0);
   // And it could have: the unsecured jointctl runs' endpoints it did discover.
   EXPECT_FALSE(plain.owners.empty());
-  kill(jd.pid, SIGTERM);
-  EXPECT_EQ(jd.wait_exit(15), 0) << jd.err;
-  EXPECT_NE(jd.err.find("DDS: 0 commands received"), std::string::npos) << jd.err;
+  kill(jd.pid(), SIGTERM);
+  EXPECT_EQ(jd.wait_exit(15), 0) << jd.err();
+  EXPECT_NE(jd.err().find("DDS: 0 commands received"), std::string::npos) << jd.err();
 }
 
 // A copy of a/jointd to spoil.
@@ -214,7 +213,7 @@ TEST(DdsSecurityProcess, SpoiledFilesRefuseTheStartNamingTheFile) {
   text.replace(at, 29, "<topic>jointd/*</topic>      ");
   write_file(d + "/permissions.p7s", text);
   RunResult r = start_refused(d, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(d + "/permissions.p7s"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("real-time thread"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("booted"), std::string::npos) << "the drives were touched:\n" << r.err;
@@ -222,21 +221,21 @@ TEST(DdsSecurityProcess, SpoiledFilesRefuseTheStartNamingTheFile) {
   d = copy_identity(pki.a + "/jointd", "unsigned");
   fs::copy_file(d + "/governance.xml", d + "/governance.p7s", fs::copy_options::overwrite_existing);
   r = start_refused(d, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(d + "/governance.p7s: the governance is not signed"), std::string::npos)
       << r.err;
   // Missing.
   d = copy_identity(pki.a + "/jointd", "missing");
   fs::remove(d + "/cert.pem");
   r = start_refused(d, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(d + "/cert.pem: No such file or directory"), std::string::npos) << r.err;
   // A key others may read.
   d = copy_identity(pki.a + "/jointd", "open-key");
   fs::permissions(d + "/key.pem", fs::perms::owner_read | fs::perms::owner_write |
                                       fs::perms::group_read | fs::perms::others_read);
   r = start_refused(d, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(d + "/key.pem: the private key is readable or writable by others than its "
                            "owner (mode 0644)"),
             std::string::npos)
@@ -246,7 +245,7 @@ TEST(DdsSecurityProcess, SpoiledFilesRefuseTheStartNamingTheFile) {
   fs::copy_file(pki.b + "/jointd/cert.pem", d + "/cert.pem", fs::copy_options::overwrite_existing);
   fs::copy_file(pki.b + "/jointd/key.pem", d + "/key.pem", fs::copy_options::overwrite_existing);
   r = start_refused(d, domain);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(d + "/cert.pem"), std::string::npos) << r.err;
 }
 
@@ -254,10 +253,10 @@ TEST(DdsSecurityProcess, CheckConfigSaysWhichModeItWillRunIn) {
   const TestPki& pki = TestPki::get();
   ASSERT_EQ(pki.error, "");
   RunResult r = run_program({kBin + "jointd", "--check-config"}, 60);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("security: unsecured (the default)"), std::string::npos) << r.out;
   r = run_program({kBin + "jointd", "--check-config", "--security", pki.a + "/jointd"}, 60);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("security: secured with " + pki.a + "/jointd as CN=jointd"),
             std::string::npos)
       << r.out;
@@ -265,14 +264,14 @@ TEST(DdsSecurityProcess, CheckConfigSaysWhichModeItWillRunIn) {
   fs::copy_file(d + "/permissions.xml", d + "/permissions.p7s",
                 fs::copy_options::overwrite_existing);
   r = run_program({kBin + "jointd", "--check-config", "--security", d}, 60);
-  EXPECT_EQ(r.exit_status, 2) << r.out;
+  EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.err.find(d + "/permissions.p7s: the permissions document is not signed"),
             std::string::npos)
       << r.err;
   // --security-if-present: a directory that is not there is the unsecured mode, said so.
   r = run_program(
       {kBin + "jointd", "--check-config", "--security-if-present", pki.root + "/nothing-here"}, 60);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("security: unsecured"), std::string::npos) << r.out;
 }
 
@@ -300,11 +299,11 @@ std::string capture_move(const std::string& jointd_identity, const std::string& 
     return "";
   }
   {
-    Child jd;
+    Subprocess jd;
     start_jointd(jd, domain, jointd_identity);
     move_to_target(domain, client_identity);
-    kill(jd.pid, SIGTERM);
-    EXPECT_EQ(jd.wait_exit(15), 0) << jd.err;
+    kill(jd.pid(), SIGTERM);
+    EXPECT_EQ(jd.wait_exit(15), 0) << jd.err();
   }
   capture.send_signal(SIGINT);
   const auto r = capture.finish("", std::chrono::seconds(10));

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace jointd::test {
 
@@ -35,7 +35,7 @@ struct TestPki {
     for (const std::string& d : {p.a, p.b}) {
       const RunResult r = run_program(
           {"/bin/bash", std::string(JOINTD_SOURCE_DIR) + "/scripts/security-init.sh", d}, 60);
-      if (r.exit_status != 0) p.error += "security-init.sh " + d + ": " + r.err;
+      if (r.exit_code != 0) p.error += "security-init.sh " + d + ": " + r.err;
     }
     static const std::string root = p.root;
     std::atexit([] { std::filesystem::remove_all(root); });

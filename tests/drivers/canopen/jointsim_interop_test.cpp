@@ -17,7 +17,7 @@
 #include "drivers/canopen/master.hpp"
 #include "drivers/canopen/scanner.hpp"
 #include "tests/drivers/support/free_port.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/cycle_clock.hpp"
 
 namespace jointd::canopen {
@@ -49,9 +49,9 @@ class Jointsim : public ::testing::Test {
            "          tpdo: [{number: 1, map: [statusword, position_actual, torque_actual]}]\n";
     y.close();
     const std::string exe = std::string(JOINTD_BINARY_DIR) + "/bin/jointsim";
-    ASSERT_TRUE(sim_.start({exe, "--config", config_path_, "--bus", uri_sim_, "--quiet"}));
+    ASSERT_TRUE(sim_.start({exe, "--config", config_path_, "--bus", uri_sim_, "--quiet"}, jointd::test::Stdout::kInherit));
     // Its bus is bound and its nodes boot once it says so.
-    ASSERT_TRUE(sim_.wait_for("jointsim: ready", 20)) << sim_.err;
+    ASSERT_TRUE(sim_.wait_for_stderr("jointsim: ready", 20)) << sim_.err();
     std::string e;
     can::UdpBusOptions o;
     o.local_port = master_port_;
@@ -60,7 +60,7 @@ class Jointsim : public ::testing::Test {
     ASSERT_TRUE(bus_) << e;
   }
   void TearDown() override {
-    kill(sim_.pid, SIGKILL);
+    kill(sim_.pid(), SIGKILL);
     (void)sim_.wait_exit(5);
   }
   template <typename Step, typename Done>
@@ -73,7 +73,7 @@ class Jointsim : public ::testing::Test {
   }
   std::uint16_t master_port_ = 0, sim_port_ = 0;
   std::string uri_sim_, config_path_;
-  test::Child sim_;
+  test::Subprocess sim_;
   std::unique_ptr<can::UdpBus> bus_;
 };
 

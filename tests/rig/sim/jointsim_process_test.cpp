@@ -29,14 +29,14 @@
 #include "drivers/cia408/valve.hpp"
 #include "drivers/trace/trace_recorder.hpp"
 #include "tests/rig/support/rig_harness.hpp"
-#include "tests/support/child_process.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/cycle_clock.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace jointd::rig {
 namespace {
 
-using test::Child;
+using test::Subprocess;
 using test::mono_ns;
 
 const std::string kJointsim = std::string(JOINTD_BINARY_DIR) + "/bin/jointsim";
@@ -104,13 +104,13 @@ std::vector<canopen::ScanEntry> scan(can::Bus& bus, std::vector<std::uint8_t> no
 
 TEST(JointsimProcess, ScannerFindsTheCia402Drives) {
   const int sim_port = 26101, client_port = 26102;
-  Child sim;
-  ASSERT_TRUE(sim.start({kJointsim, "--config", kConfig, "--bus", uri(client_port, sim_port)}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
+  Subprocess sim;
+  ASSERT_TRUE(sim.start({kJointsim, "--config", kConfig, "--bus", uri(client_port, sim_port)}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 10)) << sim.err();
   auto bus = client_bus(sim_port, client_port);
   ASSERT_TRUE(bus);
   const auto found = scan(*bus, {1, 2, 3});
-  ASSERT_EQ(found.size(), 2u) << sim.err;
+  ASSERT_EQ(found.size(), 2u) << sim.err();
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(found[i].node, i + 1);
     EXPECT_EQ(found[i].device_type & 0xFFFF, 0x0192u);
@@ -118,17 +118,17 @@ TEST(JointsimProcess, ScannerFindsTheCia402Drives) {
     EXPECT_TRUE(found[i].has_identity);
     EXPECT_EQ(found[i].serial, i + 1);
   }
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(5), 0);
-  EXPECT_NE(sim.err.find("jointsim: stopped"), std::string::npos) << sim.err;
+  EXPECT_NE(sim.err().find("jointsim: stopped"), std::string::npos) << sim.err();
 }
 
 TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
   const int sim_port = 26111, client_port = 26112;
-  Child sim;
+  Subprocess sim;
   ASSERT_TRUE(sim.start({kJointsim, "--config", kConfig, "--bus", uri(client_port, sim_port),
-                         "--fault", "drive_fault:node=2:t=1.5:code=0x4310"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
+                         "--fault", "drive_fault:node=2:t=1.5:code=0x4310"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 10)) << sim.err();
   auto bus = client_bus(sim_port, client_port);
   ASSERT_TRUE(bus);
   cia402::DriveConfig dc;
@@ -139,7 +139,7 @@ TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
   boot_timeouts(cfg);
   {
     const std::string report = boot_all(cfg, *bus);
-    ASSERT_TRUE(report.empty()) << report << sim.err;
+    ASSERT_TRUE(report.empty()) << report << sim.err();
   }
   canopen::Master master(cfg, *bus, 0.002);
   std::vector<cia402::Drive> drives(2, cia402::Drive(dc));
@@ -172,16 +172,16 @@ TEST(JointsimProcess, MasterBootsAndRunsTheDrivesInCspAndSeesAnInjectedFault) {
       emcy_seen = true;
   }
   (void)t_start;
-  EXPECT_TRUE(enabled) << sim.err;
+  EXPECT_TRUE(enabled) << sim.err();
   // The feedback lags the setpoint by the SYNC round trip (a few cycles of ≤ 1.6 rad/s).
   EXPECT_LT(worst, 0.05);
-  EXPECT_TRUE(emcy_seen) << sim.err;
+  EXPECT_TRUE(emcy_seen) << sim.err();
   EXPECT_TRUE(drives[1].read(master.feedback(1)).state == cia402::PowerState::kFault ||
               drives[1].read(master.feedback(1)).state == cia402::PowerState::kFaultReactionActive);
-  kill(sim.pid, SIGINT);
+  kill(sim.pid(), SIGINT);
   EXPECT_EQ(sim.wait_exit(5), 0);
-  EXPECT_NE(sim.err.find("start drive_fault:node=2:t=1.5:code=0x4310"), std::string::npos)
-      << sim.err;
+  EXPECT_NE(sim.err().find("start drive_fault:node=2:t=1.5:code=0x4310"), std::string::npos)
+      << sim.err();
 }
 
 // A shipped robot file as it is (robot, transmission, drives: plants:, canopen:):
@@ -235,12 +235,12 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
     std::fclose(f);
   }
   const int sim_port = arm.sim_port, client_port = arm.sim_port + 1;
-  Child sim;
-  ASSERT_TRUE(sim.start({kJointsim, "--config", file, "--bus", uri(client_port, sim_port)}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
+  Subprocess sim;
+  ASSERT_TRUE(sim.start({kJointsim, "--config", file, "--bus", uri(client_port, sim_port)}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 10)) << sim.err();
   std::string nodes = "serving nodes 1";
   for (int i = 2; i <= axes; ++i) nodes += "," + std::to_string(i);
-  EXPECT_NE(sim.err.find(nodes), std::string::npos) << sim.err;
+  EXPECT_NE(sim.err().find(nodes), std::string::npos) << sim.err();
   auto bus = client_bus(sim_port, client_port);
   ASSERT_TRUE(bus);
   cia402::DriveConfig dc;
@@ -249,7 +249,7 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
   boot_timeouts(cfg);
   {
     const std::string report = boot_all(cfg, *bus);
-    ASSERT_TRUE(report.empty()) << report << sim.err;
+    ASSERT_TRUE(report.empty()) << report << sim.err();
   }
   canopen::Master master(cfg, *bus, 0.002);
   std::vector<cia402::Drive> drives(un, cia402::Drive(dc));
@@ -279,13 +279,13 @@ TEST_P(JointsimServesShippedArm, MasterBootsAndHoldsItInCsp) {
     if (all_enabled) ++enabled_cycles;
     master.send_cycle(now);
   }
-  EXPECT_GT(enabled_cycles, 400) << sim.err;
+  EXPECT_GT(enabled_cycles, 400) << sim.err();
   // Held: every motor within 0.05 rad of where it started (the arm hangs in gravity, its motors
   // behind reducers and flexsplines).
   for (std::size_t i = 0; i < un; ++i) EXPECT_NEAR(last[i], hold[i], 0.05) << "axis " << i;
   // The gravity-loaded axes start with their flexsplines wound up (θ_m = i·G/K_H ≠ 0).
   EXPECT_GT(std::abs(hold[1]) + std::abs(hold[2]), 1e-4);
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(5), 0);
   std::remove(file.c_str());
 }
@@ -320,19 +320,19 @@ TEST(JointsimProcess, BadArgumentsExitWith2AndSayWhy) {
   for (const Case& c : cases) {
     std::vector<std::string> args = {kJointsim};
     args.insert(args.end(), c.args.begin(), c.args.end());
-    Child p;
-    ASSERT_TRUE(p.start(args));
+    Subprocess p;
+    ASSERT_TRUE(p.start(args, jointd::test::Stdout::kInherit));
     EXPECT_EQ(p.wait_exit(10), 2) << c.says;
-    EXPECT_NE(p.err.find(c.says), std::string::npos) << p.err;
+    EXPECT_NE(p.err().find(c.says), std::string::npos) << p.err();
   }
 }
 
 TEST(JointsimProcess, RealtimeModeServesAndStopsOnSigterm) {
   const int sim_port = 26131, client_port = 26132;
-  Child sim;
+  Subprocess sim;
   ASSERT_TRUE(sim.start(
-      {kJointsim, "--config", kConfig, "--bus", uri(client_port, sim_port), "--realtime"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
+      {kJointsim, "--config", kConfig, "--bus", uri(client_port, sim_port), "--realtime"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 10)) << sim.err();
   auto bus = client_bus(sim_port, client_port);
   // The boot-up went out before we listened; ask for a heartbeat instead: set 0x1017 = 20 ms.
   canopen::SdoClient sdo(1, canopen::SdoTiming{200'000'000, 2});
@@ -356,11 +356,11 @@ TEST(JointsimProcess, RealtimeModeServesAndStopsOnSigterm) {
     usleep(1000);
   }
   EXPECT_EQ(sdo.state(), canopen::SdoState::kDone);
-  ASSERT_GT(heartbeats, 10) << sim.err;
+  ASSERT_GT(heartbeats, 10) << sim.err();
   // Paced by the wall clock: heartbeats every 20 ms of wall time (receive stamps, ±25 %).
   const double period = static_cast<double>(last - first) * 1e-9 / (heartbeats - 1);
   EXPECT_NEAR(period, 0.020, 0.005);
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(5), 0);
 }
 
@@ -392,11 +392,11 @@ std::optional<std::uint32_t> upload(can::Bus& bus, std::uint8_t node, std::uint1
 TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
   const std::string file = std::string(JOINTD_SOURCE_DIR) + "/config/robots/hydraulic2.yaml";
   const int sim_port = 26171, client_port = 26172;
-  Child sim;
+  Subprocess sim;
   ASSERT_TRUE(sim.start({kJointsim, "--config", file, "--bus", uri(client_port, sim_port),
-                         "--fault", "supply_loss:node=2:t=2.5"}));
-  ASSERT_TRUE(sim.wait_for("jointsim: ready", 10)) << sim.err;
-  EXPECT_NE(sim.err.find("serving nodes 1,2"), std::string::npos) << sim.err;
+                         "--fault", "supply_loss:node=2:t=2.5"}, jointd::test::Stdout::kInherit));
+  ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 10)) << sim.err();
+  EXPECT_NE(sim.err().find("serving nodes 1,2"), std::string::npos) << sim.err();
   auto raw = client_bus(sim_port, client_port);
   ASSERT_TRUE(raw);
   const std::string pcap = std::string(JOINTD_BINARY_DIR) + "/jointsim_hydraulic2.pcap";
@@ -412,7 +412,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
   // The scan names both by profile 408 and device state (INIT: nobody has enabled them).
   {
     const auto found = scan(bus, {1, 2, 3});
-    ASSERT_EQ(found.size(), 2u) << sim.err;
+    ASSERT_EQ(found.size(), 2u) << sim.err();
     for (const auto& e : found) {
       EXPECT_EQ(e.device_type, 0x00010198u);
       ASSERT_TRUE(e.has_status_word) << int(e.node);
@@ -426,7 +426,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
   boot_timeouts(cfg);
   {
     const std::string report = boot_all(cfg, bus);
-    ASSERT_TRUE(report.empty()) << report << sim.err;
+    ASSERT_TRUE(report.empty()) << report << sim.err();
   }
   canopen::Master master(cfg, bus, 0.002);
   std::vector<cia408::Valve> valves;
@@ -461,7 +461,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
     if (supply_emcy && emcy_cycle < 0) emcy_cycle = cycle;
     master.send_cycle(now);
   }
-  EXPECT_GT(active_cycles, 300) << sim.err;
+  EXPECT_GT(active_cycles, 300) << sim.err();
   EXPECT_GT(last_lift - start_lift, 0.005) << "the lift rose on 5 % spool";
   EXPECT_TRUE(supply_emcy) << "EMCY 0xFF01 from the reach's valve";
   EXPECT_EQ(reach_state, cia408::DeviceState::kFaultDisabled);
@@ -485,7 +485,7 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
   const auto spool = upload(bus, 1, 0x6301, 1);
   ASSERT_TRUE(spool);
   EXPECT_LT(std::abs(static_cast<std::int16_t>(*spool)), 16) << "spool centred (of 16384)";
-  kill(sim.pid, SIGTERM);
+  kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(5), 0);
   rec.stop();
   EXPECT_EQ(rec.dropped(), 0u);
