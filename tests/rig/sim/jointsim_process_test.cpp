@@ -481,8 +481,12 @@ TEST(JointsimProcess, ServesHydraulic2AsCia408Valves) {
   EXPECT_EQ(cia408::decode_status_word(static_cast<std::uint16_t>(*status)),
             cia408::DeviceState::kFaultDisabled);
   EXPECT_GE(mono_ns() - silent, 150'000'000) << "not before the heartbeat timeout";
-  usleep(50'000);
-  const auto spool = upload(bus, 1, 0x6301, 1);
+  // The spool then settles at its centre (its own dynamics, tens of ms).
+  std::optional<std::uint32_t> spool;
+  for (const std::int64_t end = mono_ns() + 2'000'000'000; mono_ns() < end;) {
+    spool = upload(bus, 1, 0x6301, 1);
+    if (spool && std::abs(static_cast<std::int16_t>(*spool)) < 16) break;
+  }
   ASSERT_TRUE(spool);
   EXPECT_LT(std::abs(static_cast<std::int16_t>(*spool)), 16) << "spool centred (of 16384)";
   kill(sim.pid(), SIGTERM);
