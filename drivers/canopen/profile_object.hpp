@@ -2,8 +2,8 @@
 // the CiA 408 valve's (drivers/cia408/objects.hpp): the robot file's name for the object in a
 // PDO map, where it is, its type, whether the master writes it (read-write on the device),
 // whether it is process data (PDO-mappable; the others are parameters written by SDO at boot).
-// Every side of the wire reads these tables: the drivers, the robot file's loader, the rig's
-// nodes and the drivers' test slave.
+// Every side of the wire reads these tables: the drivers, the robot file's loader and the rig's
+// nodes (the drivers' tests' slave is one).
 #pragma once
 
 #include <cstdint>

@@ -1,8 +1,8 @@
 // CiA 402 objects and homing methods named once for every side of the wire: the drivers' boot
 // writes (drive.hpp) and process-data slots (drivers/canopen/process_data.hpp), the robot file's
-// PDO map names (config/canopen_loader.cpp), the rig's drive nodes (rig/node/drive_node.cpp) and
-// the drivers' test slave. Units as CiA 402 gives them: position units (counts), velocity units,
-// velocity units per second for accelerations.
+// PDO map names (config/canopen_loader.cpp) and the rig's drive nodes (rig/node/drive_node.cpp,
+// also the drivers' tests' slave). Units as CiA 402 gives them: position units (counts), velocity
+// units, velocity units per second for accelerations.
 #pragma once
 
 #include <cstdint>

@@ -126,8 +126,8 @@ TEST_F(MasterRig, EmcyIsLoggedAndDecoded) {
   EXPECT_EQ(m.error_code, 0x2310);
   EXPECT_TRUE(master_->status(1).emcy_active);
   EXPECT_EQ(describe(m),
-            "node 2 EMCY 0x2310 continuous over-current; register 0x01 (generic); "
-            "manufacturer DE AD 00 00 01");
+            "node 2 EMCY 0x2310 continuous over-current; register 0x03 (generic, current); "
+            "manufacturer 00 00 00 00 00");
   const auto fb = cia402::Drive().read(master_->feedback(1));
   EXPECT_EQ(fb.state, cia402::PowerState::kFault);
 }

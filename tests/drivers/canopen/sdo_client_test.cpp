@@ -81,7 +81,8 @@ TEST_F(SdoAgainstSlave, SegmentedUploadOfDeviceName) {
 }
 
 TEST_F(SdoAgainstSlave, SegmentedDownloadThenReadBack) {
-  const std::string text = "a longer value that needs several segments: 0123456789";
+  // Five segments; the node holds strings of up to 32 bytes (longer ones it refuses).
+  const std::string text = "several segments: 0123456789ABCD";
   ASSERT_EQ(client_.download(
                 0x2000, 0, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, now_),
             SdoStart::kOk);

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "drivers/canopen/boot_sequence.hpp"
 #include "drivers/canopen/master.hpp"
 #include "tests/drivers/support/fixtures.hpp"
@@ -15,7 +18,8 @@ constexpr std::int64_t kMs = 1'000'000;
 class DriveRig : public ::testing::Test {
  protected:
   void SetUp() override { boot(Mode::kCyclicPosition); }
-  void boot(Mode mode, std::optional<std::int16_t> quick_stop = 2) {
+  void boot(Mode mode, std::optional<std::int16_t> quick_stop = 2,
+            std::optional<HomingConfig> homing = std::nullopt) {
     const std::string hub =
         std::string("drive-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
         std::to_string(static_cast<int>(mode)) + std::to_string(quick_stop.value_or(-1));
@@ -29,6 +33,7 @@ class DriveRig : public ::testing::Test {
     dc.scaling.counts_per_rad = 1000;
     dc.scaling.velocity_units_per_rad_s = 1000;
     dc.scaling.rated_torque_nm = 2.0;
+    dc.homing = homing;
     cfg_.nodes[0].extra_writes = drive_boot_writes(dc);
     canopen::BootSequence seq(cfg_);
     rig_->run(
@@ -43,18 +48,30 @@ class DriveRig : public ::testing::Test {
     master_ = std::make_unique<canopen::Master>(cfg_, rig_->master_bus, 0.001);
     drive_ = Drive(dc);
   }
+  // One 1 kHz cycle: master rx, the request, master tx, the slave reacts.
+  void cycle(DriveRequest r, double target) {
+    master_->process_rx(rig_->now);
+    DriveCommand c;
+    c.request = r;
+    c.position = c.velocity = c.torque = target;
+    drive_.write(c, master_->feedback(0), master_->command(0));
+    master_->send_cycle(rig_->now);
+    rig_->slaves.pump(rig_->now);
+    rig_->now += kMs;
+  }
+  // Cycles with the request until `done` holds (max n cycles); true if it did.
+  bool cycle_until(DriveRequest r, double target, const std::function<bool()>& done, int n) {
+    for (int k = 0; k < n; ++k) {
+      cycle(r, target);
+      if (done()) return true;
+    }
+    return false;
+  }
   // Cycles with `command` until the slave reaches `state` (max 20); returns the states passed.
   std::vector<PowerState> drive_to(DriveRequest r, PowerState state, double target = 0) {
     std::vector<PowerState> seen;
     for (int k = 0; k < 20; ++k) {
-      master_->process_rx(rig_->now);
-      DriveCommand c;
-      c.request = r;
-      c.position = c.velocity = c.torque = target;
-      drive_.write(c, master_->feedback(0), master_->command(0));
-      master_->send_cycle(rig_->now);
-      rig_->slaves.pump(rig_->now);
-      rig_->now += kMs;
+      cycle(r, target);
       const PowerState s = rig_->slaves.at(0).power();
       if (seen.empty() || seen.back() != s) seen.push_back(s);
       if (s == state) {
@@ -77,6 +94,9 @@ TEST_F(DriveRig, EnableWalksTransitions2_3_4) {
   const auto seen = drive_to(DriveRequest::kOperationEnabled, PS::kOperationEnabled);
   EXPECT_EQ(seen, (std::vector<PS>{PS::kSwitchOnDisabled, PS::kReadyToSwitchOn, PS::kSwitchedOn,
                                    PS::kOperationEnabled}));
+  // The drive samples its TPDOs at SYNC: the next one shows the master the state it reached.
+  cycle(DriveRequest::kOperationEnabled, 0);
+  master_->process_rx(rig_->now);
   EXPECT_EQ(drive_.read(master_->feedback(0)).state, PS::kOperationEnabled);
 }
 
@@ -139,11 +159,15 @@ TEST_F(DriveRig, FaultReactionFaultAndResetByBit7Edge_13_14_15) {
   EXPECT_EQ(drive_.machine().faults_seen(), 1u);
 }
 
+// The slave's drive moves its axis there through its own loops: within one count (1 mrad).
 TEST_F(DriveRig, CspFollowsPositionInSiUnits) {
   drive_to(DriveRequest::kOperationEnabled, PS::kOperationEnabled);
-  drive_to(DriveRequest::kOperationEnabled, PS::kSwitchOnDisabled, 1.5);  // 20 cycles at 1.5 rad
-  EXPECT_EQ(rig_->slaves.at(0).position(), 1500);
-  EXPECT_NEAR(drive_.read(master_->feedback(0)).position, 1.5, 1e-9);
+  const auto there = [&] {
+    return std::abs(rig_->slaves.at(0).position() - 1500) <= 1 &&
+           std::abs(drive_.read(master_->feedback(0)).position - 1.5) <= 1e-3 + 1e-9;
+  };
+  EXPECT_TRUE(cycle_until(DriveRequest::kOperationEnabled, 1.5, there, 1000))
+      << rig_->slaves.at(0).position();
 }
 
 TEST_F(DriveRig, CstCommandsTorqueInPerMille) {
@@ -158,11 +182,14 @@ TEST_F(DriveRig, CstCommandsTorqueInPerMille) {
 TEST_F(DriveRig, CsvCommandsVelocity) {
   boot(Mode::kCyclicVelocity);
   drive_to(DriveRequest::kOperationEnabled, PS::kOperationEnabled);
-  drive_to(DriveRequest::kOperationEnabled, PS::kSwitchOnDisabled, -3.0);
-  EXPECT_EQ(rig_->slaves.at(0).velocity(), -3000);
+  const auto there = [&] { return std::abs(rig_->slaves.at(0).velocity() + 3000) <= 1; };
+  EXPECT_TRUE(cycle_until(DriveRequest::kOperationEnabled, -3.0, there, 1000))
+      << rig_->slaves.at(0).velocity();
 }
 
+// Method 37: the current position is home (without a method the drive reports a homing error).
 TEST_F(DriveRig, HomingOnRequest) {
+  boot(Mode::kCyclicPosition, 2, HomingConfig{homing_method::kCurrentPosition, 1.0, 0.5, 10.0, 0});
   drive_to(DriveRequest::kOperationEnabled, PS::kOperationEnabled);
   DriveFeedback fb;
   for (int k = 0; k < 30 && !fb.homing_attained; ++k) {

@@ -18,30 +18,9 @@
 #include "drivers/cia402/drive.hpp"
 #include "rig/node/axis_plant.hpp"
 #include "rig/sim/rig.hpp"
+#include "tests/rig/support/inertia.hpp"
 
 namespace jointd::test {
-
-// A rigid inertia with viscous friction, τ = J ω̇ + b ω, integrated semi-implicitly.
-class Inertia final : public rig::AxisPlant {
- public:
-  explicit Inertia(double inertia = 1e-4, double damping = 1e-4) : j_(inertia), b_(damping) {}
-  void step(const rig::AxisCommand& c, double h) override {
-    torque_ = c.enabled ? c.torque : 0.0;
-    if (locked_) {
-      velocity_ = 0;
-      return;
-    }
-    velocity_ = (velocity_ * j_ + h * torque_) / (j_ + h * b_);
-    position_ += h * velocity_;
-  }
-  rig::AxisMeasurement measure() const override { return {position_, velocity_, torque_}; }
-  void set_locked(bool l) override { locked_ = l; }
-  double position_ = 0, velocity_ = 0, torque_ = 0;
-
- private:
-  double j_, b_;
-  bool locked_ = false;
-};
 
 inline std::string unique_hub(const std::string& prefix) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
