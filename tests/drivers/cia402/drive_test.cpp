@@ -20,9 +20,10 @@ class DriveRig : public ::testing::Test {
   void SetUp() override { boot(Mode::kCyclicPosition); }
   void boot(Mode mode, std::optional<std::int16_t> quick_stop = 2,
             std::optional<HomingConfig> homing = std::nullopt) {
-    const std::string hub =
-        std::string("drive-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
-        std::to_string(static_cast<int>(mode)) + std::to_string(quick_stop.value_or(-1));
+    const std::string hub = std::string("drive-") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                            std::to_string(static_cast<int>(mode)) +
+                            std::to_string(quick_stop.value_or(-1)) + (homing ? "-homing" : "");
     rig_ = std::make_unique<test::VirtualRig>(hub);
     rig_->add_slaves(1);
     cfg_ = test::cia402_bus("can0", 1, mode);

@@ -55,7 +55,7 @@ void TestSlaveSet::step_all(std::int64_t now_ns, double h) {
 
 void TestSlaveSet::pump(std::int64_t now_ns) {
   // The time since the last pump, in plant steps; the last step is taken after the frames, so
-  // what they ask for (a controlword at SYNC) takes effect at once, as on the old test slave.
+  // what they ask for (a controlword latched at SYNC) takes effect within this pump.
   std::int64_t t = last_ns_ < 0 ? now_ns : last_ns_;
   while (now_ns - t > kStepNs) {
     t += kStepNs;
