@@ -1,6 +1,7 @@
 // The daemon's side and the rig's side in two processes over the cannelloni UDP transport, in
 // real time: boot by SDO, then 300 cycles at 1 kHz with PDOs both ways.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -79,8 +80,18 @@ TEST(MasterOverUdp, BootsAndCyclesAgainstSlavesInAnotherProcess) {
     }
     master.send_cycle(now);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  master.process_rx(mono_ns());
+  // The last SYNC's answers: in once every drive reports the last target (1 s at most).
+  const auto all_in = [&] {
+    for (std::size_t i = 0; i < 3; ++i)
+      if (std::abs(drives[i].read(master.feedback(i)).position - 0.299) > 0.02) return false;
+    return true;
+  };
+  for (const std::int64_t end = mono_ns() + 1'000'000'000; mono_ns() < end;) {
+    master.process_rx(mono_ns());
+    if (all_in()) break;
+    pollfd p{bus->wait_fd(), POLLIN, 0};
+    poll(&p, 1, 1);
+  }
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
   for (std::size_t i = 0; i < 3; ++i) {
