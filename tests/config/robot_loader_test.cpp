@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace jointd::config {
 namespace {
@@ -88,17 +90,69 @@ TEST(RobotLoader, ToolLimitsAreReadWithUnitsAndChecked) {
   EXPECT_TRUE(has(word, "tool.limits.speed", "number")) << dump(word);
 }
 
-TEST(RobotLoader, ShippedRobotsLoad) {
-  for (const char* name : {"puma560", "yg1", "arcwelder5"}) {
-    const std::string path = resolve_robot_path(name);
+// What each shipped file says, as read (values copied from the files: a loader that drops or
+// mis-converts a key fails here, not only one that throws).
+struct Shipped {
+  const char* file;
+  int nq;
+  std::vector<std::string> joints;
+  kin::JointType first_type;
+  double first_max, first_velocity;  // rad or m, rad/s or m/s
+  double tool_z;
+  std::size_t coupled;
+  double link2_mass;  // joint 2's link (index 1)
+};
+
+TEST(RobotLoader, ShippedRobotsSayWhatTheirFilesSay) {
+  constexpr double kDeg = M_PI / 180.0;
+  const std::vector<std::string> puma = {"j1", "j2", "j3", "j4", "j5", "j6"};
+  const std::vector<std::string> welder = {"waist", "lower_arm", "upper_arm", "wrist_bend",
+                                           "tool_roll"};
+  const Shipped shipped[] = {
+      {"puma560", 6, puma, kin::JointType::kRevolute, 160 * kDeg, 2.5, 0.0, 0, 17.4},
+      {"puma560_1khz", 6, puma, kin::JointType::kRevolute, 160 * kDeg, 2.5, 0.0, 0, 17.4},
+      {"yg1", 5, welder, kin::JointType::kRevolute, 135 * kDeg, 90 * kDeg, 0.15, 2, -1},
+      {"arcwelder5", 5, welder, kin::JointType::kRevolute, 135 * kDeg, 90 * kDeg, 0.0, 0, -1},
+      {"hydraulic2", 2, {"lift", "reach"}, kin::JointType::kPrismatic, 0.25, 0.4, 0.2, 0, -1},
+      {"mixed3", 3, {"lift", "reach", "wrist"}, kin::JointType::kPrismatic, 0.25, 0.4, 0.15, 0, -1},
+  };
+  for (const Shipped& e : shipped) {
+    SCOPED_TRACE(e.file);
+    const std::string path = resolve_robot_path(e.file);
     EXPECT_NE(path.find("config/robots"), std::string::npos) << path;
-    EXPECT_NO_THROW(load_robot_model(path)) << name;
+    const kin::Model m = load_robot_model(path);
+    EXPECT_EQ(m.name, e.file);
+    ASSERT_EQ(m.nq, e.nq);
+    for (int j = 0; j < m.nq; ++j)
+      EXPECT_EQ(m.joints[static_cast<std::size_t>(j)].name, e.joints[static_cast<std::size_t>(j)]);
+    EXPECT_EQ(m.joints[0].type, e.first_type);
+    EXPECT_NEAR(m.joints[0].limits.position_max, e.first_max, 1e-12);
+    EXPECT_NEAR(m.joints[0].limits.position_min, -e.first_max, 1e-12);
+    EXPECT_NEAR(m.joints[0].limits.velocity, e.first_velocity, 1e-12);
+    EXPECT_NEAR(m.tool.p.z(), e.tool_z, 1e-12);
+    EXPECT_EQ(m.coupled_limits.size(), e.coupled);
+    if (e.link2_mass >= 0) {
+      EXPECT_NEAR(m.joints[1].link.mass, e.link2_mass, 1e-12);
+    }
   }
+  // The PUMA's published DH lengths (Craig's convention, as the file writes them).
+  const kin::Model p = load_robot_model(resolve_robot_path("puma560"));
+  EXPECT_NEAR(p.joints[2].dh.a, 0.4318, 1e-12);
+  EXPECT_NEAR(p.joints[2].dh.d, 0.15005, 1e-12);
+  EXPECT_NEAR(p.joints[1].dh.alpha, -M_PI / 2, 1e-12);
+  EXPECT_NEAR(p.tool_limits.speed, 0.5, 1e-12);
+  // YG-1's coupled limit θ2 + θ3 in [−20°, 40°], and its tool pitched 30°.
+  const kin::Model y = load_robot_model(resolve_robot_path("yg1"));
+  EXPECT_EQ(y.coupled_limits[0].name, "upper_arm_to_horizontal");
+  EXPECT_NEAR(y.coupled_limits[0].min, -20 * kDeg, 1e-12);
+  EXPECT_NEAR(y.coupled_limits[0].max, 40 * kDeg, 1e-12);
+  EXPECT_NEAR(std::atan2(y.tool.R(0, 2), y.tool.R(2, 2)), 30 * kDeg, 1e-12);
 }
 
 TEST(RobotLoader, ReportsEveryProblemWithLineAndPath) {
   std::string bad = kGood;
-  bad = edit(bad, "velocity: 1, acceleration: 2, jerk: 3, effort: 4", "velocity: -1, acceleration: 2, jerk: .nan, effort: 4");
+  bad = edit(bad, "velocity: 1, acceleration: 2, jerk: 3, effort: 4",
+             "velocity: -1, acceleration: 2, jerk: .nan, effort: 4");
   bad = edit(bad, "min: 0, max: 0.5", "min: 0.6, max: 0.5");
   bad = edit(bad, "ixy: 0.001", "ixy: 0.02");  // not positive definite
   bad = edit(bad, "    alpha: -90 deg", "    alpah: -90 deg");
@@ -123,7 +177,8 @@ TEST(RobotLoader, MassRulesAndTheTriangleInequality) {
   negative = edit(negative, "mass: 2,", "mass: -2,");
   EXPECT_TRUE(has(problems_of(negative), "joints[0].link.mass", ">= 0"));
   std::string triangle = kGood;
-  triangle = edit(triangle, "{ixx: 0.01, iyy: 0.01, izz: 0.01, ixy: 0.001}", "{ixx: 0.01, iyy: 0.01, izz: 0.05}");
+  triangle = edit(triangle, "{ixx: 0.01, iyy: 0.01, izz: 0.01, ixy: 0.001}",
+                  "{ixx: 0.01, iyy: 0.01, izz: 0.05}");
   EXPECT_TRUE(has(problems_of(triangle), "joints[1].link", "triangle inequality"));
   // A stated reason accepts published data that violates only the triangle inequality.
   std::string excused = triangle;
@@ -143,7 +198,8 @@ TEST(RobotLoader, SyntaxErrorsAndWrongShapes) {
   std::string nine = "name: x\njoints:\n";
   for (int i = 0; i < 9; ++i)
     nine += "  - {name: j" + std::to_string(i) +
-            ", alpha: 0, a: 0, limits: {min: -1, max: 1, velocity: 1, acceleration: 1, jerk: 1, effort: 1}}\n";
+            ", alpha: 0, a: 0, limits: {min: -1, max: 1, velocity: 1, acceleration: 1, jerk: 1, "
+            "effort: 1}}\n";
   EXPECT_TRUE(has(problems_of(nine), "joints", "between 1 and 8 joints"));
 }
 
