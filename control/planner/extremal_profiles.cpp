@@ -17,12 +17,32 @@ void set_main_phases(Profile& profile, const double* main_t, double jerk_sign, d
   }
 }
 
+Profile brake_only_profile(const JointState& start, const JointLimits& lim) {
+  Profile base;
+  const Brake brake = brake_profile(start.velocity, start.acceleration, lim);
+  for (int k = 0; k < 2; ++k) {
+    base.t[k] = brake.t[k];
+    base.j[k] = brake.j[k];
+  }
+  base.finalize(start.position, start.velocity, start.acceleration);
+  return base;
+}
+
 namespace {
 
 // Everything one UDDU solve needs; the "down" solve uses the mirrored problem.
 struct Problem {
   double v0, a0, vf, af, D;  // D = pf - p0 (after the brake)
   double V, Vmin, A, B, J;   // B = -min_acceleration > 0
+};
+
+// The main phases of one candidate integrated from the brake's end state: the end-position
+// residual, the states at each phase's end (exactly what Profile::finalize computes for them:
+// the same operations on the same numbers), and what the slope and the tolerances need.
+struct Integrated {
+  double residual = 0.0;
+  double path = 0.0;  // the main phases' sum of |v| t
+  double t[7], p_end[7], v_end[7], a_end[7];
 };
 
 class CandidateSink {
@@ -34,45 +54,45 @@ class CandidateSink {
   // The one profile that exists has been found: the remaining cases need not run.
   bool done() const { return first_only_ && out_.candidate_count > 0; }
 
-  // main_t: 7 phase times of the UDDU pattern (mirrored by sign). End-position residual,
-  // integrated from the brake's end state without building a profile (polishing only).
-  //
-  // With times_h (the phase times at the parameter x + h), also its slope d/dx in the same pass:
-  // lengthening phase k by dt (its jerk j_k) moves the end position by
-  // (v_k + a_k R_k + j_k R_k^2 / 2) dt, with (v_k, a_k) the state at the phase's end and R_k
-  // the time after it; the phase times' own slopes come from the cheap difference quotient.
-  double residual(const double* main_t, double sign, const double* times_h = nullptr,
-                  double h = 0.0, double* slope = nullptr, double* path = nullptr) const {
-    static constexpr double kPattern[7] = {1, 0, -1, 0, -1, 0, 1};
+  // main_t: 7 phase times of the UDDU pattern (mirrored by sign), integrated without building
+  // a profile; offer() builds the profile from these states if it accepts the candidate.
+  void integrate(const double* main_t, double sign, Integrated& out) const {
     const int b = Profile::kBrakePhases;
     double p = base_.p[b], v = base_.v[b], a = base_.a[b];
     const double J = sign * lim_.max_jerk;
-    double v_end[7], a_end[7], t_used[7];
     double sp = 0.0;
     for (int k = 0; k < 7; ++k) {
       const double t = std::max(main_t[k], 0.0), j = kPattern[k] * J, a_start = a;
-      t_used[k] = t;
+      out.t[k] = t;
       sp += std::fabs(v) * t;
       if (t != 0.0) {  // an empty phase leaves the state as it is
         integrate_phase(t, j, p, v, a);
         // The same snap of a ramp's rounding residue as Profile::finalize.
         if (std::fabs(a) <= 1e-13 * (std::fabs(a_start) + std::fabs(j) * t)) a = 0.0;
       }
-      v_end[k] = v;
-      a_end[k] = a;
+      out.p_end[k] = p;
+      out.v_end[k] = v;
+      out.a_end[k] = a;
     }
-    if (times_h != nullptr) {
-      double d = 0.0, rest = 0.0;
-      for (int k = 6; k >= 0; --k) {
-        const double dt = std::max(times_h[k], 0.0) - t_used[k];
-        if (dt != 0.0)
-          d += (v_end[k] + rest * (a_end[k] + 0.5 * kPattern[k] * J * rest)) * (dt / h);
-        rest += t_used[k];
-      }
-      *slope = d;
+    out.path = sp;
+    out.residual = p - target_.position;
+  }
+
+  // The end position's slope d/dx at the integrated point, with times_h the phase times at
+  // x + h: lengthening phase k by dt (its jerk j_k) moves the end position by
+  // (v_k + a_k R_k + j_k R_k^2 / 2) dt, with (v_k, a_k) the state at the phase's end and R_k
+  // the time after it; the phase times' own slopes come from the cheap difference quotient.
+  // Asked only when a Newton step will use it.
+  double slope(const Integrated& at, const double* times_h, double h, double sign) const {
+    const double J = sign * lim_.max_jerk;
+    double d = 0.0, rest = 0.0;
+    for (int k = 6; k >= 0; --k) {
+      const double dt = std::max(times_h[k], 0.0) - at.t[k];
+      if (dt != 0.0)
+        d += (at.v_end[k] + rest * (at.a_end[k] + 0.5 * kPattern[k] * J * rest)) * (dt / h);
+      rest += at.t[k];
     }
-    if (path != nullptr) *path = sp;
-    return p - target_.position;
+    return d;
   }
 
   // Cheap screen before polishing: a root whose phase times are clearly negative (or not
@@ -95,27 +115,46 @@ class CandidateSink {
     return 1e-14 * (1.0 + std::fabs(target_.position) + std::fabs(base_.p[Profile::kBrakePhases]));
   }
 
-  // residual / path: the end-position residual of main_t and the main phases' sum of |v| t
-  // (from residual()). A residual clearly beyond profile_reaches' position tolerance (twice
-  // it, far above any rounding difference between the two integrations) cannot be accepted,
-  // so the profile is not built.
-  void offer(const double* main_t, double sign, ReachedLimits limits, double residual = 0.0,
-             double path = 0.0) {
-    {
-      const int b = Profile::kBrakePhases;
-      double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + path;
-      for (int k = 0; k < b; ++k) sp += std::fabs(base_.v[k]) * base_.t[k];
-      if (std::fabs(residual) > 2.0 * (1e-9 + 1e-12 * sp)) return;
-    }
+  // False if the residual is clearly beyond profile_reaches' position tolerance (twice it, far
+  // above any rounding difference between the two integrations): such a candidate cannot be
+  // accepted, so its profile is not built.
+  bool could_reach(const Integrated& at) const {
+    const int b = Profile::kBrakePhases;
+    double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + at.path;
+    for (int k = 0; k < b; ++k) sp += std::fabs(base_.v[k]) * base_.t[k];
+    return !(std::fabs(at.residual) > 2.0 * (1e-9 + 1e-12 * sp));
+  }
+
+  // at: main_t integrated (integrate()). The profile is built in the next free slot from the
+  // brake's template and at's states, so it is the one finalize() would give, bit for bit,
+  // without integrating it again.
+  void offer(const double* main_t, double sign, ReachedLimits limits, const Integrated& at) {
+    if (!could_reach(at)) return;
     const double scale = 1e-12 * (1.0 + base_.duration);
     for (int k = 0; k < 7; ++k)
       if (!(main_t[k] >= -scale) || !std::isfinite(main_t[k])) return;
     if (out_.candidate_count >= ExtremalProfiles::kMaxCandidates) return;
     // Built in the next free slot (kept only by counting it).
     Profile& p = out_.candidates[out_.candidate_count];
-    p = base_;
+    const int b = Profile::kBrakePhases;
+    for (int k = 0; k < b; ++k) {
+      p.t[k] = base_.t[k];
+      p.j[k] = base_.j[k];
+    }
+    for (int k = 0; k <= b; ++k) {
+      p.p[k] = base_.p[k];
+      p.v[k] = base_.v[k];
+      p.a[k] = base_.a[k];
+    }
     set_main_phases(p, main_t, sign, lim_.max_jerk);
-    p.finalize(base_.p[0], base_.v[0], base_.a[0]);
+    double duration = 0.0;  // summed in finalize()'s order
+    for (int k = 0; k < Profile::kPhases; ++k) duration += p.t[k];
+    for (int k = 0; k < 7; ++k) {
+      p.p[b + k + 1] = at.p_end[k];
+      p.v[b + k + 1] = at.v_end[k];
+      p.a[b + k + 1] = at.a_end[k];
+    }
+    p.duration = duration;
     p.limits = limits;
     p.direction = sign > 0 ? Direction::kUp : Direction::kDown;
     if (!profile_within_limits(p, lim_)) return;
@@ -127,6 +166,7 @@ class CandidateSink {
   }
 
  private:
+  static constexpr double kPattern[7] = {1, 0, -1, 0, -1, 0, 1};
   const Profile& base_;
   const JointState& target_;
   const JointLimits& lim_;
@@ -134,38 +174,40 @@ class CandidateSink {
   bool first_only_;
 };
 
-// Refines x with secant-Newton steps on the exact (integrated) end-position residual. Roots
-// whose times are clearly negative are not polished (returns false).
+// Refines x with secant-Newton steps on the exact (integrated) end-position residual; at is
+// left with the integration of the final x. Roots whose times are clearly negative are not
+// polished (returns false).
 template <class Times>
 bool polish(double& x, double step_scale, const Times& times, const CandidateSink& sink,
-            double sign, double& r_out, double& path_out) {
+            double sign, Integrated& at) {
   double t[7], th[7];
   times(x, t);
   if (!sink.plausible(t)) return false;
   const double settled = sink.settle_tolerance();
-  // The residual and its slope in one integration (the slope is unused if already settled).
-  auto step = [&](double at) { return 1e-7 * (std::fabs(at) + step_scale); };
+  auto step = [&](double y) { return 1e-7 * (std::fabs(y) + step_scale); };
+  sink.integrate(t, sign, at);
+  double r = at.residual;
+  if (!(std::fabs(r) > settled)) return true;
   double h = step(x);
   times(x + h, th);
-  double d = 0.0, path = 0.0;
-  double r = sink.residual(t, sign, th, h, &d, &path);
-  r_out = r;
-  path_out = path;
-  if (!(std::fabs(r) > settled)) return true;
+  double d = sink.slope(at, th, h, sign);
+  Integrated next;
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
     if (d == 0.0 || !std::isfinite(d)) break;
     const double xn = x - r / d;
     times(xn, t);
-    h = step(xn);
-    times(xn + h, th);
-    double dn = 0.0, pn = 0.0;
-    const double rn = sink.residual(t, sign, th, h, &dn, &pn);
+    sink.integrate(t, sign, next);
+    const double rn = next.residual;
     if (!(std::fabs(rn) < std::fabs(r))) break;
     x = xn;
     r = rn;
-    d = dn;
-    r_out = rn;
-    path_out = pn;
+    at = next;
+    // The slope only where the loop goes on to use it.
+    if (it + 1 < 4 && std::fabs(r) > settled) {
+      h = step(xn);
+      times(xn + h, th);
+      d = sink.slope(at, th, h, sign);
+    }
   }
   return true;
 }
@@ -231,8 +273,8 @@ void profiles_vel(const Uddu& c) {
   };
   // Polishing the cruise absorbs the rounding of the ramps' velocity over a long cruise.
   double tc = (q.D - f.displacement - l.displacement) / V;
-  double res, path;
-  if (!polish(tc, 1.0 / J, times, c.sink, c.sign, res, path)) return;
+  Integrated at;
+  if (!polish(tc, 1.0 / J, times, c.sink, c.sign, at)) return;
   double t[7];
   times(tc, t);
   const bool acc0 = f.t[1] > 0.0, acc1 = l.t[1] > 0.0;
@@ -241,7 +283,7 @@ void profiles_vel(const Uddu& c) {
                : acc1       ? ReachedLimits::kAcc1Vel
                : acc0       ? ReachedLimits::kAcc0Vel
                             : ReachedLimits::kVel,
-               res, path);
+               at);
 }
 
 // ACC0_ACC1: a0 -> A, hold h1, A -> -B, hold h2, -B -> af. Quadratic in h1.
@@ -278,11 +320,11 @@ void profiles_acc0_acc1(const Uddu& c) {
   for (double h1 : roots) {
     if (!std::isfinite(h1) || h1 < -1e-9 * (A + B) / J) continue;
     h1 = std::max(h1, 0.0);
-    double res, path;
-    if (!polish(h1, A / J, times, c.sink, c.sign, res, path)) continue;
+    Integrated at;
+    if (!polish(h1, A / J, times, c.sink, c.sign, at)) continue;
     double t[7];
     times(h1, t);
-    c.sink.offer(t, c.sign, ReachedLimits::kAcc0Acc1, res, path);
+    c.sink.offer(t, c.sign, ReachedLimits::kAcc0Acc1, at);
     if (c.sink.done()) return;
   }
 }
@@ -294,11 +336,11 @@ void offer_roots(const Uddu& c, const double* roots, int n, const Times& times,
   const double step_scale = c.q.A + c.q.B;
   for (int i = 0; i < n; ++i) {
     double x = roots[i];
-    double res, path;
-    if (!polish(x, step_scale, times, c.sink, c.sign, res, path)) continue;
+    Integrated at;
+    if (!polish(x, step_scale, times, c.sink, c.sign, at)) continue;
     double t[7];
     times(x, t);
-    c.sink.offer(t, c.sign, limits, res, path);
+    c.sink.offer(t, c.sign, limits, at);
     if (c.sink.done()) return;
   }
 }
@@ -418,11 +460,11 @@ void profiles_none(const Uddu& c) {
         t[6] = (af - w) * iJ;
       };
       double x = by_u ? u0 : ws;
-      double res, path;
-      if (!polish(x, q.A + q.B, times, c.sink, c.sign, res, path)) continue;
+      Integrated at;
+      if (!polish(x, q.A + q.B, times, c.sink, c.sign, at)) continue;
       double t[7];
       times(x, t);
-      c.sink.offer(t, c.sign, ReachedLimits::kNone, res, path);
+      c.sink.offer(t, c.sign, ReachedLimits::kNone, at);
       if (c.sink.done()) return;
     }
   }
@@ -446,13 +488,8 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
                        ExtremalProfiles& out, Enumeration enumeration) {
   out.candidate_count = 0;
   out.blocked_count = 0;
-  Profile base;
-  const Brake brake = brake_profile(start.velocity, start.acceleration, lim);
-  for (int k = 0; k < 2; ++k) {
-    base.t[k] = brake.t[k];
-    base.j[k] = brake.j[k];
-  }
-  base.finalize(start.position, start.velocity, start.acceleration);
+  out.brake = brake_only_profile(start, lim);
+  const Profile& base = out.brake;
   const int bend = Profile::kBrakePhases;
   const double p0 = base.p[bend], v0 = base.v[bend], a0 = base.a[bend];
 
@@ -462,7 +499,9 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
   // Already there (after the brake): the empty profile.
   {
     const double t[7] = {0, 0, 0, 0, 0, 0, 0};
-    sink.offer(t, 1.0, ReachedLimits::kNone, p0 - target.position, 0.0);
+    Integrated at;
+    sink.integrate(t, 1.0, at);
+    sink.offer(t, 1.0, ReachedLimits::kNone, at);
   }
   const Problem up{v0,
                    a0,

@@ -18,6 +18,9 @@ struct BlockedInterval {
 
 struct ExtremalProfiles {
   Profile optimal;
+  // The brake alone (phases 0-1, finalized from the start): the template of every profile of
+  // this joint, step 2's included.
+  Profile brake;
   int blocked_count = 0;
   std::array<BlockedInterval, 2> blocked{};
   // The extremal profile whose duration is blocked[i].upper (usable as is at that duration).
@@ -46,6 +49,9 @@ enum class Enumeration { kAuto, kAll };
 // limits. Returns false only if no valid profile was found (a bug or invalid input).
 bool extremal_profiles(const JointState& start, const JointState& target, const JointLimits& limits,
                        ExtremalProfiles& out, Enumeration enumeration = Enumeration::kAuto);
+
+// The profile of the start's brake alone (finalized from start; its main phases empty).
+Profile brake_only_profile(const JointState& start, const JointLimits& limits);
 
 // Sets brake phases (0-1) and main phases (2-8) from times with the UDDU jerk pattern scaled
 // by sign (+1 up, -1 down), then finalizes from start.

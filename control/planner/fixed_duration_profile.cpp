@@ -303,15 +303,14 @@ bool reduced_limit(const JointState& start, const JointState& target, const Join
 
 bool fixed_duration_profile(const JointState& start, const JointState& target,
                             const JointLimits& lim, double duration, Profile& out,
-                            const PositionRange* range) {
-  Profile base;
-  const Brake brake = brake_profile(start.velocity, start.acceleration, lim);
-  for (int k = 0; k < 2; ++k) {
-    base.t[k] = brake.t[k];
-    base.j[k] = brake.j[k];
+                            const PositionRange* range, const Profile* brake) {
+  Profile own;
+  if (brake == nullptr) {
+    own = brake_only_profile(start, lim);
+    brake = &own;
   }
-  base.finalize(start.position, start.velocity, start.acceleration);
-  const double T = duration - brake.duration();
+  const Profile& base = *brake;
+  const double T = duration - base.brake_duration();
   if (!(T >= 0.0)) return false;
   if (cruise_family(base, target, lim, T, range, out)) return true;
   {

@@ -20,8 +20,10 @@ struct PositionRange {
 
 // With `range`, a profile leaving it is not returned: the next solution of the family is
 // tried, and false means none of them stays inside. On false, out is unspecified.
+// brake: the start's brake, finalized from start (ExtremalProfiles::brake, which step 1 has
+// already computed for this joint); without it, it is computed here.
 bool fixed_duration_profile(const JointState& start, const JointState& target,
                             const JointLimits& limits, double duration, Profile& out,
-                            const PositionRange* range = nullptr);
+                            const PositionRange* range = nullptr, const Profile* brake = nullptr);
 
 }  // namespace jointd::control::planner

@@ -159,7 +159,7 @@ Result TrajectoryCalculator::time_synchronize(const InputParameter& in,
         }
       if (done) continue;
       if (!fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
-                                  traj.profiles[i])) {
+                                  traj.profiles[i], nullptr, &ep.brake)) {
         failed = i;
       } else if (!within_position_limits(in, traj, i)) {
         // Another solution of this duration may stay inside (left as it is otherwise: the
@@ -167,7 +167,7 @@ Result TrajectoryCalculator::time_synchronize(const InputParameter& in,
         const PositionRange range{in.position_min[i], in.position_max[i]};
         Profile inside;
         if (fixed_duration_profile(start_of(in, i), target_of(in, i), joint_limits(in, i), best,
-                                   inside, &range))
+                                   inside, &range, &ep.brake))
           traj.profiles[i] = inside;
       }
     }
