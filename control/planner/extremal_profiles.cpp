@@ -177,9 +177,16 @@ class CandidateSink {
 // Refines x with secant-Newton steps on the exact (integrated) end-position residual; at is
 // left with the integration of the final x. Roots whose times are clearly negative are not
 // polished (returns false).
+//
+// seed_reach > 0 (the NONE case's degenerate seeds only): a seed is there for a root at the
+// degenerate point itself, which the quartic does not isolate. If its first Newton step is
+// longer than seed_reach while its residual is still beyond acceptance, the root it heads
+// for lies elsewhere: an isolated root that the quartic finds and polishes to convergence,
+// where the seed's four steps got only ~1e-10 (such a copy was accepted beside the precise
+// one: an even count to merge, or a spurious blocked interval 1e-10 wide). It returns false.
 template <class Times>
 bool polish(double& x, double step_scale, const Times& times, const CandidateSink& sink,
-            double sign, Integrated& at) {
+            double sign, Integrated& at, double seed_reach = 0.0) {
   double t[7], th[7];
   times(x, t);
   if (!sink.plausible(t)) return false;
@@ -191,6 +198,9 @@ bool polish(double& x, double step_scale, const Times& times, const CandidateSin
   double h = step(x);
   times(x + h, th);
   double d = sink.slope(at, th, h, sign);
+  if (seed_reach > 0.0 && !(std::fabs(r) <= seed_reach * std::fabs(d)) &&
+      !sink.could_reach(at))
+    return false;
   Integrated next;
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
     if (d == 0.0 || !std::isfinite(d)) break;
@@ -424,6 +434,8 @@ void profiles_none(const Uddu& c) {
                          ? real_roots_in(coef, 4, lo, hi, roots)
                          : 0;
   int n = n_poly;
+  // How far a degenerate seed's first Newton step may go (polish()).
+  const double seed_reach = 1e-6 * (q.A + q.B);
   // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
   roots[n++] = a0;
   if (af > a0) roots[n++] = af;  // af == a0 would be the same seed again
@@ -461,7 +473,8 @@ void profiles_none(const Uddu& c) {
       };
       double x = by_u ? u0 : ws;
       Integrated at;
-      if (!polish(x, q.A + q.B, times, c.sink, c.sign, at)) continue;
+      if (!polish(x, q.A + q.B, times, c.sink, c.sign, at, i < n_poly ? 0.0 : seed_reach))
+        continue;
       double t[7];
       times(x, t);
       c.sink.offer(t, c.sign, ReachedLimits::kNone, at);
