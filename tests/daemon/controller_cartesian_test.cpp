@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <deque>
 #include <fstream>
+#include <functional>
 
 #include "daemon/command_check.hpp"
 #include "drivers/cia402/power_state.hpp"
@@ -399,36 +400,57 @@ TEST(ControllerCartesian, TheFilesToolLimitsBoundEveryMoveAndACommandMayNotAskMo
   expect_refused_and_still(arm, faster, Result::kToolLimit, "max_acceleration 0.6 m/s^2");
 }
 
-TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
-  Arm arm("puma560");
+// A 0.29 m line on the PUMA stopped at 30 % by `stop` (a command, or a fault brought about):
+// the true tool point's largest distance from the line until `at_rest`, and where it rests.
+struct StoppedLine {
+  bool stopped = false;
+  double off_line = 0;       // m, while braking (true)
+  double short_of_end = 0;   // m, at rest
+  double rest_off_line = 0;  // m, at rest
+};
+template <class AtRest>
+StoppedLine stop_line_part_way(Arm& arm, const std::function<void()>& stop, AtRest at_rest) {
+  StoppedLine r;
   enable_at(arm, kPumaStart);
   const kin::Model& m = arm.controller.config().robot;
   const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.2, 0.2, 0.05);
-  ASSERT_TRUE(arm.send(linear(arm, b)).accepted());
-  ASSERT_TRUE(arm.run_until(
+  EXPECT_TRUE(arm.send(linear(arm, b)).accepted());
+  EXPECT_TRUE(arm.run_until(
       [&] {
         const Status& s = arm.controller.status();
         return s.trajectory_time > 0.3 * s.trajectory_duration;
       },
       2000));
-  ASSERT_TRUE(arm.send(arm.kind(CommandKind::kStop)).accepted());
-  double off_line = 0;
-  ASSERT_TRUE(arm.run_until(
+  stop();
+  r.stopped = arm.run_until(
       [&] {
-        off_line = std::max(off_line, distance_to_segment(tool(m, arm.truth()).p, a, b));
-        return arm.controller.state() == ControllerState::kActive &&
-               arm.controller.status().motion == MotionState::kIdle;
+        r.off_line = std::max(r.off_line, distance_to_segment(tool(m, arm.truth()).p, a, b));
+        return at_rest();
       },
-      2000));
+      3000);
   for (int k = 0; k < 100; ++k) arm.cycle();
   const Eigen::Vector3d end = tool(m, arm.truth()).p;
+  r.short_of_end = (b - end).norm();
+  r.rest_off_line = distance_to_segment(end, a, b);
+  return r;
+}
+
+TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
+  Arm arm("puma560");
+  const StoppedLine r = stop_line_part_way(
+      arm, [&] { EXPECT_TRUE(arm.send(arm.kind(CommandKind::kStop)).accepted()); },
+      [&] {
+        return arm.controller.state() == ControllerState::kActive &&
+               arm.controller.status().motion == MotionState::kIdle;
+      });
   std::printf(
       "[figure] puma560 stop part-way: at rest %.1f mm before the end, %.4f mm off the "
       "line (true)\n",
-      (b - end).norm() * 1e3, off_line * 1e3);
-  EXPECT_GT((b - end).norm(), 0.01) << "stopped short of the end";
-  EXPECT_LT(off_line, 1e-4);
-  EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
+      r.short_of_end * 1e3, r.off_line * 1e3);
+  ASSERT_TRUE(r.stopped);
+  EXPECT_GT(r.short_of_end, 0.01) << "stopped short of the end";
+  EXPECT_LT(r.off_line, 1e-4);
+  EXPECT_LT(r.rest_off_line, 1e-4);
 }
 
 // A fault part-way (the operator's quick stop: category 1 on the path, as the defaults react to
@@ -436,19 +458,6 @@ TEST(ControllerCartesian, AStopPartWayEndsOnTheLine) {
 // the rig's true pose, then the drives are switched off with the arm at rest there.
 TEST(ControllerCartesian, AFaultPartWayStopsOnTheLineThenPowersOff) {
   Arm arm("puma560");
-  enable_at(arm, kPumaStart);
-  const kin::Model& m = arm.controller.config().robot;
-  const Eigen::Vector3d a = tool(m, arm.truth()).p, b = a + Eigen::Vector3d(0.2, 0.2, 0.05);
-  ASSERT_TRUE(arm.send(linear(arm, b)).accepted());
-  ASSERT_TRUE(arm.run_until(
-      [&] {
-        const Status& s = arm.controller.status();
-        return s.trajectory_time > 0.3 * s.trajectory_duration;
-      },
-      2000));
-  Command qs = arm.kind(CommandKind::kQuickStop);
-  qs.id = ++arm.next_id;
-  arm.controller.submit(qs);
   const auto powered_off = [&] {
     const Status& st = arm.controller.status();
     for (int k = 0; k < st.dofs; ++k)
@@ -457,31 +466,33 @@ TEST(ControllerCartesian, AFaultPartWayStopsOnTheLineThenPowersOff) {
         return false;
     return true;
   };
-  double off_line = 0;
-  bool fault = false, on_path = false;
-  ASSERT_TRUE(arm.run_until(
+  const StoppedLine r = stop_line_part_way(
+      arm,
       [&] {
-        off_line = std::max(off_line, distance_to_segment(tool(m, arm.truth()).p, a, b));
-        for (const Event& e : arm.events) {
-          if (e.kind != EventKind::kFault) continue;
-          fault = true;
-          on_path = e.path && e.category == 1;
-        }
+        Command qs = arm.kind(CommandKind::kQuickStop);
+        qs.id = ++arm.next_id;
+        arm.controller.submit(qs);
+      },
+      [&] {
         return arm.controller.state() == ControllerState::kFault &&
                arm.controller.status().motion == MotionState::kIdle && powered_off();
-      },
-      3000));
-  for (int k = 0; k < 100; ++k) arm.cycle();
-  const Eigen::Vector3d end = tool(m, arm.truth()).p;
+      });
+  bool fault = false, on_path = false;
+  for (const Event& e : arm.events) {
+    if (e.kind != EventKind::kFault) continue;
+    fault = true;
+    on_path = e.path && e.category == 1;
+  }
   std::printf(
       "[figure] puma560 quick stop at 30 %% of a 0.29 m line: at rest %.1f mm before the "
       "end, %.4f mm off the line (true), drives off\n",
-      (b - end).norm() * 1e3, off_line * 1e3);
+      r.short_of_end * 1e3, r.off_line * 1e3);
+  ASSERT_TRUE(r.stopped);
   EXPECT_TRUE(fault);
   EXPECT_TRUE(on_path) << "category 1 on the path";
-  EXPECT_GT((b - end).norm(), 0.01) << "stopped short of the end";
-  EXPECT_LT(off_line, 1e-4);
-  EXPECT_LT(distance_to_segment(end, a, b), 1e-4);
+  EXPECT_GT(r.short_of_end, 0.01) << "stopped short of the end";
+  EXPECT_LT(r.off_line, 1e-4);
+  EXPECT_LT(r.rest_off_line, 1e-4);
 }
 
 // Two lines A then B (B sent while A runs) with A's blend radius: what the tool did.
