@@ -24,7 +24,8 @@ jointd_test(test_support support/alloc_counter_test.cpp support/sweep_size_test.
 add_test(NAME folder_includes COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/folder_includes.cmake)
 
-foreach(dir cli kinematics control drivers config rig daemon daemon/dds tools systemd scripts docs)
+foreach(dir cli kinematics control drivers config rig protocol/dds controller_config daemon daemon/dds tools
+    systemd scripts docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -41,8 +41,6 @@ target_compile_definitions(test_controller_eigen_no_malloc PRIVATE EIGEN_RUNTIME
 target_compile_options(test_controller_eigen_no_malloc PRIVATE -UNDEBUG)
 jointd_test(test_startup startup_test.cpp LIBS jointd_check_config jointd_controller
   jointd_in_process_rig)
-jointd_test(test_units_table units_table_test.cpp LIBS jointd_units_table jointd_check_config)
-jointd_test(test_servo_gains servo_gains_test.cpp LIBS jointd_servo_gains jointd_check_config)
 jointd_test(test_recorder recorder_test.cpp LIBS jointd_recorder jointd_controller
   jointd_in_process_rig)
 # Live parameters (jointctl param): checked as the file is, applied between two cycles.
