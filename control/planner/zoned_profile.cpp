@@ -122,13 +122,12 @@ Result plan_zoned(const SpeedZones& zones, ZonedProfile& out) noexcept {
     const double peak = highest_within(std::max(u[i], u[i + 1]), z.speed, length[i], both);
     b.ramp(u[i], peak, A, J);
     // The rest of the zone at the peak: the cruise, or the bisection's remainder.
-    const double start_of_zone = k > 0 ? zones.zone[i - 1].end : 0.0;
     const double cruise = std::max(0.0, length[i] - both(peak));
     if (peak > 0.0) b.phase(cruise / peak, 0.0);
     b.ramp(peak, u[i + 1], A, J);
     // The zone ends where it ends: rounding is not carried into the next.
     const auto e = static_cast<std::size_t>(out.phases);
-    if (out.phases > 0 && std::abs(out.p[e] - z.end) < 1e-9 * (z.end - start_of_zone) + 1e-12)
+    if (out.phases > 0 && std::abs(out.p[e] - z.end) < 1e-9 * length[i] + 1e-12)
       out.p[e] = z.end;
     out.top_speed = std::max(out.top_speed, peak);
   }

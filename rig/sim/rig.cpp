@@ -235,11 +235,9 @@ RealtimeStats Rig::run_realtime(double period, const std::atomic<bool>& stop, do
     step(period);
     ++st.cycles;
     const util::CycleTiming t = pacer.wait();
-    if (t.overrun) {
-      ++st.overruns;
-      st.max_late_ns = std::max(st.max_late_ns, t.latency_ns);
-    }
+    if (t.overrun) st.max_late_ns = std::max(st.max_late_ns, t.latency_ns);
   }
+  st.overruns = pacer.overruns();
   return st;
 }
 
