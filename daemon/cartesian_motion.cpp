@@ -8,6 +8,8 @@
 
 namespace jointd::daemon {
 
+using namespace protocol;
+
 namespace cart = control::cartesian;
 
 CartesianMotion::CartesianMotion(const kin::Model& model)

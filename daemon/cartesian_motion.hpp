@@ -20,14 +20,14 @@ class CartesianMotion {
   // Plans c from joints q at rest, within the tool's and the joints' limits scaled by `scale`
   // (the command's speed_scale × the operator's override); on kOk the move is active and
   // step() follows it.
-  control::cartesian::Refusal start(const Command& c, const VectorJ& q, double scale);
+  control::cartesian::Refusal start(const protocol::Command& c, const VectorJ& q, double scale);
   // The next move while one runs (one at a time): planned from the running one's end, and
   // blended into it through the running move's blend_radius (halved until the joints keep
   // their limits through the blend, or none) — otherwise started from that end at once.
-  control::cartesian::Refusal queue(const Command& c, double scale);
+  control::cartesian::Refusal queue(const protocol::Command& c, double scale);
   // The same, planned before (the command port's CartesianPlanner): the plan is copied.
-  void start_planned(const Command& c, const control::cartesian::PlannedPath& path);
-  void queue_planned(const Command& c, const control::cartesian::PlannedPath& path,
+  void start_planned(const protocol::Command& c, const control::cartesian::PlannedPath& path);
+  void queue_planned(const protocol::Command& c, const control::cartesian::PlannedPath& path,
                      const Blend& blend);
   bool can_queue() const;
   // The id of a move that ended in the last step() while the next one took over (0: none).
@@ -45,11 +45,11 @@ class CartesianMotion {
   std::uint64_t current_id() const { return current_id_; }
   double blend_used() const { return blend_used_; }  // the queued move's zone, as taken (m)
   // A jog_cartesian command: from joints q at rest, or a new twist for the running jog.
-  control::cartesian::Refusal jog(const Command& c, const VectorJ& q, double scale);
+  control::cartesian::Refusal jog(const protocol::Command& c, const VectorJ& q, double scale);
   bool active() const { return active_; }
   bool jogging() const { return active_ && jogging_; }
   // The running jog's command (same twist, frame and scale: a deadman renewal).
-  bool same_jog(const Command& c, double scale) const;
+  bool same_jog(const protocol::Command& c, double scale) const;
   void clear() { active_ = false; }
   // From now on, brake the path parameter to rest on the path (a jog: its twist to zero).
   void stop();
@@ -66,8 +66,8 @@ class CartesianMotion {
   const kin::Model& model_;
   CartesianPlanner planner_;  // the loop's own: moves the command port could not plan
   control::cartesian::FollowScratch follow_;
-  void begin(const Command& c);
-  void enqueue(const Command& c, const Blend& blend);
+  void begin(const protocol::Command& c);
+  void enqueue(const protocol::Command& c, const Blend& blend);
   control::cartesian::FollowResult step_blended(double dt, control::cartesian::FollowOutput& out);
 
   // Two slots: the running move (cur_) and the next one.
@@ -85,7 +85,7 @@ class CartesianMotion {
   control::cartesian::JogOutput jog_out_;
   control::cartesian::CartesianLimits jog_tool_;
   control::cartesian::JointRateLimits jog_joints_;
-  Command jog_command_;
+  protocol::Command jog_command_;
   double jog_scale_ = 1.0, jog_time_ = 0.0;
   bool active_ = false, jogging_ = false;
 };

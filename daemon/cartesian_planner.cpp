@@ -7,6 +7,8 @@
 
 namespace jointd::daemon {
 
+using namespace protocol;
+
 namespace cart = control::cartesian;
 
 namespace {

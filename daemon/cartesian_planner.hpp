@@ -14,14 +14,14 @@ namespace jointd::daemon {
 
 // The command's segment from the tool pose `start` (world frame): kInvalidInput for a
 // degenerate one (an arc through three points on a line, a zero angle, ...).
-control::cartesian::Result cartesian_segment(const kin::Model& model, const Command& c,
-                                             const Pose& start,
-                                             control::cartesian::Segment& out);
+control::cartesian::Result cartesian_segment(const kin::Model& model, const protocol::Command& c,
+                                             const Pose& start, control::cartesian::Segment& out);
 
 // The tool's limits for c (the robot file's, or less where the command asks less) and the
 // joints', all × scale. Asking more than the file's is refused (kToolLimit).
-control::cartesian::Refusal cartesian_limits(const kin::Model& model, const Command& c,
-                                             double scale, control::cartesian::CartesianLimits& tool,
+control::cartesian::Refusal cartesian_limits(const kin::Model& model, const protocol::Command& c,
+                                             double scale,
+                                             control::cartesian::CartesianLimits& tool,
                                              control::cartesian::JointRateLimits& joints);
 
 // Where the next move starts on the running one's clock, and the zone it blends through.
@@ -35,10 +35,10 @@ class CartesianPlanner {
   explicit CartesianPlanner(const kin::Model& model);
 
   // c from the tool pose `start` at joints q, within the limits × scale.
-  control::cartesian::Refusal plan(const Command& c, const Pose& start, const VectorJ& q,
+  control::cartesian::Refusal plan(const protocol::Command& c, const Pose& start, const VectorJ& q,
                                    double scale, control::cartesian::PlannedPath& out);
   // c from rest at joints q.
-  control::cartesian::Refusal plan_from(const Command& c, const VectorJ& q, double scale,
+  control::cartesian::Refusal plan_from(const protocol::Command& c, const VectorJ& q, double scale,
                                         control::cartesian::PlannedPath& out);
   // The blend of b (planned from a's end) into a, at a's time `now`, through at most `radius`:
   // at most half of either segment, halved up to three times until every joint keeps its
@@ -47,8 +47,9 @@ class CartesianPlanner {
               double radius, double now, double scale);
   // c behind a running move a (at a's time `now`, a's command's blend radius): planned from a's
   // end into `out`, and on kOk its blend into a.
-  control::cartesian::Refusal plan_after(const Command& c, const control::cartesian::PlannedPath& a,
-                                         double radius, double now, double scale,
+  control::cartesian::Refusal plan_after(const protocol::Command& c,
+                                         const control::cartesian::PlannedPath& a, double radius,
+                                         double now, double scale,
                                          control::cartesian::PlannedPath& out, Blend& blend);
 
   const control::cartesian::ArmIk& ik() const { return ik_; }

@@ -8,6 +8,8 @@
 #include "control/planner/result.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 CommandAck refuse(const Command& c, AckCode code, int joint = -1, double value = 0,

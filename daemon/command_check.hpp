@@ -13,16 +13,17 @@
 namespace jointd::daemon {
 
 // The protocol's arrays are the planner's, so a command's go to the planner as they are.
-static_assert(std::is_same_v<JointArray, control::planner::JointArray>);
-static_assert(kMaxWaypoints == control::planner::kMaxWaypoints);
+static_assert(std::is_same_v<protocol::JointArray, control::planner::JointArray>);
+static_assert(protocol::kMaxWaypoints == control::planner::kMaxWaypoints);
 
 // A step's bound (kStep): kStepFraction of the joint's limit (protocol/command.hpp).
-double step_bound(const ControllerInfo& info, int joint, StepMode mode);
+double step_bound(const protocol::ControllerInfo& info, int joint, protocol::StepMode mode);
 
 // nullopt when the command may go to the loop; else the refusal (code, joint, value).
-std::optional<CommandAck> check_command(const Command& command, const ControllerInfo& info);
+std::optional<protocol::CommandAck> check_command(const protocol::Command& command,
+                                                  const protocol::ControllerInfo& info);
 
 // "accepted", or why not: "joint 2 (j2): target position 3.5 outside [-2.7, 2.7]".
-std::string describe(const CommandAck& ack, const ControllerInfo& info);
+std::string describe(const protocol::CommandAck& ack, const protocol::ControllerInfo& info);
 
 }  // namespace jointd::daemon

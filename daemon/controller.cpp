@@ -12,6 +12,8 @@
 
 namespace jointd::daemon {
 
+using namespace protocol;
+
 namespace planner = control::planner;
 namespace safety = control::safety;
 using cia402::DriveRequest;

@@ -40,7 +40,7 @@ namespace jointd::daemon {
 // What the loop runner measured about this cycle's timing (its pacer's).
 using util::CycleTiming;
 
-class Controller final : public ControllerPort {
+class Controller final : public protocol::ControllerPort {
  public:
   // The buses in the order of config.canopen.buses; not owned, must outlive the controller.
   Controller(ControllerConfig config, std::vector<can::Bus*> buses);
@@ -66,17 +66,17 @@ class Controller final : public ControllerPort {
   // state() is kShutdown, then a few periods more so the drives see it).
   void shutdown() { shutdown_requested_ = true; }
 
-  ControllerState state() const { return state_; }
-  const Status& status() const { return status_; }  // the loop thread's copy
+  protocol::ControllerState state() const { return state_; }
+  const protocol::Status& status() const { return status_; }  // the loop thread's copy
   const ControllerConfig& config() const { return config_; }
   double period() const { return config_.period; }
 
   // --- ControllerPort (the non-real-time side) ---
-  const ControllerInfo& info() const override { return info_; }
-  bool latest_status(Status& out) override { return snapshots_.take(out); }
-  bool pop_event(Event& out) override { return events_.pop(out); }
-  std::optional<CommandAck> submit(const Command& command) override;
-  bool pop_ack(CommandAck& out) override {
+  const protocol::ControllerInfo& info() const override { return info_; }
+  bool latest_status(protocol::Status& out) override { return snapshots_.take(out); }
+  bool pop_event(protocol::Event& out) override { return events_.pop(out); }
+  std::optional<protocol::CommandAck> submit(const protocol::Command& command) override;
+  bool pop_ack(protocol::CommandAck& out) override {
     if (!acks_.pop(out)) return false;
     if (out.id == param_change_id_) param_change_id_ = 0;  // the loop is done with param_change_
     if (out.id == planned_id_) took_plan(out);             // ... and with planned_
@@ -84,26 +84,26 @@ class Controller final : public ControllerPort {
   }
   // A checked live-parameter change (daemon/params/live_parameters.hpp) as command `id`, taken
   // between two cycles; at most one in flight (the caller waits for its ack), else busy.
-  std::optional<CommandAck> submit_change(std::uint64_t id, const ParamChange& change);
+  std::optional<protocol::CommandAck> submit_change(std::uint64_t id, const ParamChange& change);
 
  private:
   void read_drives();
-  void handle(const Command& c, std::int64_t now_ns);
+  void handle(const protocol::Command& c, std::int64_t now_ns);
   void step_lifecycle(std::int64_t now_ns);
   void supervise(const CycleTiming& timing, std::int64_t now_ns);
   void plan_setpoint(std::int64_t now_ns);
   void write_drives(std::int64_t now_ns);
   void publish(std::int64_t now_ns, const CycleTiming& timing);
 
-  void enter(ControllerState s, std::int64_t now_ns);
+  void enter(protocol::ControllerState s, std::int64_t now_ns);
   void fault(control::safety::Verdict v, std::int64_t now_ns);
   // Every drive stays on its last target when no new one comes (all CSP): after a loop gap
   // the arm already stands where the last setpoint put it.
   bool drives_hold_their_last_target() const;
   // The event that tells clients of verdict v and the stop it gets.
-  Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
-                    std::int64_t now_ns) const;
-  void emit(const Event& e);
+  protocol::Event fault_event(const control::safety::Verdict& v, std::uint8_t category, bool path,
+                              std::int64_t now_ns) const;
+  void emit(const protocol::Event& e);
   // The jog's deadman: renewed by each jog command, a stop when it passes.
   void renew_jog(std::int64_t now_ns);
   // The Cartesian motion's joints as the setpoint and the joint planner's current state.
@@ -111,21 +111,21 @@ class Controller final : public ControllerPort {
   // A Cartesian jog handing over to the joint planner: each joint brakes from o.
   void brake_joints_from(const control::cartesian::FollowOutput& o, double scale,
                          std::int64_t now_ns);
-  void ack(const Command& c, AckCode code, int joint = -1, double value = 0,
+  void ack(const protocol::Command& c, protocol::AckCode code, int joint = -1, double value = 0,
            std::uint8_t detail = 0, const char* text = nullptr);
   bool tracking() const;
   void hold_here();       // setpoint := measured joint state, at rest
   void restore_limits();  // a joint back inside its range gets its own limits again
   // The planner limits of `in`: the file's velocity, acceleration and jerk, times speed_scale.
   void set_limits(control::planner::InputParameter& in, double speed_scale) const;
-  void set_params(const Command& c, std::int64_t now_ns);  // kSetParams
+  void set_params(const protocol::Command& c, std::int64_t now_ns);  // kSetParams
   void set_path_stop_limits();  // from the joints' acceleration and jerk limits (no allocation)
   // A stop that keeps to the planned path (path_stop.hpp); then_disable: inactive once at rest.
   void start_path_stop(bool then_disable);
   // Each joint braked on its own (velocity interface): a jog reaching a limit.
   void start_velocity_stop();
   // The step test (CommandKind::kStep): checks and starts it; each cycle of it.
-  void start_step(const Command& c, std::int64_t now_ns);
+  void start_step(const protocol::Command& c, std::int64_t now_ns);
   void step_setpoint(std::int64_t now_ns);
   void step_path_stop(std::int64_t now_ns);
   void stopped_on_path(std::int64_t now_ns);
@@ -137,7 +137,7 @@ class Controller final : public ControllerPort {
   void start_homing(std::int64_t now_ns);
   void home_next(std::int64_t now_ns);  // the next unhomed drive in order, or finished
   void motion_finished(std::int64_t now_ns, std::uint64_t id);  // its kMotionFinished event
-  void motion_ended(std::int64_t now_ns, std::uint64_t id, EventKind kind);
+  void motion_ended(std::int64_t now_ns, std::uint64_t id, protocol::EventKind kind);
   void step_homing(std::int64_t now_ns);
   void set_homed(int motor, bool homed);
   int first_unhomed() const;  // −1: every joint referenced
@@ -152,11 +152,11 @@ class Controller final : public ControllerPort {
   int first_coupled_violation(const control::planner::Trajectory& t) const;
   // Cartesian moves (controller_cartesian.cpp): plan the command's path or refuse it; follow it
   // one cycle (braking on the path while path_stopping_).
-  void handle_cartesian(const Command& c, std::int64_t now_ns);
+  void handle_cartesian(const protocol::Command& c, std::int64_t now_ns);
   void step_cartesian(std::int64_t now_ns);
 
   ControllerConfig config_;
-  ControllerInfo info_;
+  protocol::ControllerInfo info_;
   std::vector<can::Bus*> buses_;
   std::vector<std::unique_ptr<canopen::BootSequence>> boots_;
   std::vector<std::unique_ptr<canopen::Master>> masters_;
@@ -204,15 +204,15 @@ class Controller final : public ControllerPort {
   control::planner::JointArray jog_stop_point_{};  // where each joint would stop if braking now
   std::unique_ptr<CartesianMotion> cartesian_;  // the Cartesian move in progress, if active()
 
-  ControllerState state_ = ControllerState::kUnconfigured;
-  MotionState motion_ = MotionState::kIdle;
+  protocol::ControllerState state_ = protocol::ControllerState::kUnconfigured;
+  protocol::MotionState motion_ = protocol::MotionState::kIdle;
   control::safety::Verdict fault_;
   // What the latched fault does to the drives: the stop it runs, then power off or hold.
   enum class FaultStop : std::uint8_t { kPath, kDrives, kHold, kPowerOff };
   control::safety::Reaction reaction_;
   FaultStop fault_stop_ = FaultStop::kPowerOff;
   int drives_at_rest_cycles_ = 0;  // kDrives, category 1: at rest this long → power off
-  Command pending_reset_;          // answered once the reset took or the window closed
+  protocol::Command pending_reset_;  // answered once the reset took or the window closed
   std::array<bool, kMaxJoints> reset_sent_{};
   std::array<bool, kMaxJoints> own_stop_{};  // this fault: the drive stops on its own ramp
   NodeRecovery recovery_;  // re-boots of nodes during a reset (node_recovery.hpp)
@@ -233,10 +233,10 @@ class Controller final : public ControllerPort {
   std::uint64_t events_lost_ = 0;
   std::int64_t last_late_event_ns_ = -2'000'000'000;
 
-  Status status_;
-  LoopStats loop_;
-  util::TripleBuffer<Status> snapshots_;
-  util::SpscRing<Command, 32> commands_;
+  protocol::Status status_;
+  protocol::LoopStats loop_;
+  util::TripleBuffer<protocol::Status> snapshots_;
+  util::SpscRing<protocol::Command, 32> commands_;
   // Written by submit_change before its kSetParams command is queued, read by the loop when it
   // takes that command; untouched by submit_change until that command's ack (one in flight).
   ParamChange param_change_;
@@ -248,8 +248,8 @@ class Controller final : public ControllerPort {
   // was planned from still holds (the same rest pose, or the same running move's end), copying
   // it, else plans itself. One in flight, like param_change_.
   struct PlanningView {  // the loop's, each cycle: what a plan starts from
-    ControllerState state = ControllerState::kUnconfigured;
-    MotionState motion = MotionState::kIdle;
+    protocol::ControllerState state = protocol::ControllerState::kUnconfigured;
+    protocol::MotionState motion = protocol::MotionState::kIdle;
     VectorJ q;                       // the setpoint
     double speed_override = 1.0;
     std::uint64_t cartesian_id = 0;  // the running Cartesian move (0: none)
@@ -266,11 +266,11 @@ class Controller final : public ControllerPort {
     Blend blend;
     bool adopted = false;     // the loop's: it took the plan (read by the port after the ack)
   };
-  bool plan_on_port(const Command& c);
-  void took_plan(const CommandAck& ack);
+  bool plan_on_port(const protocol::Command& c);
+  void took_plan(const protocol::CommandAck& ack);
   void publish_planning_view();
   // The loop's: the plan of c (c.planned) if what it was planned from still holds.
-  const PlannedMove* usable_plan(const Command& c, double scale, bool next) const;
+  const PlannedMove* usable_plan(const protocol::Command& c, double scale, bool next) const;
   util::TripleBuffer<PlanningView> planning_view_;
   PlannedMove planned_;                // written by the port before its command's push
   std::uint64_t planned_id_ = 0;       // the port's: the plan in flight (0: none)
@@ -278,8 +278,8 @@ class Controller final : public ControllerPort {
   PlanningView port_view_;             // the port's last view
   PlannedMove port_last_;              // the port's: its last plan the loop took
   bool port_last_valid_ = false;
-  util::SpscRing<CommandAck, 64> acks_;
-  util::SpscRing<Event, 256> events_;
+  util::SpscRing<protocol::CommandAck, 64> acks_;
+  util::SpscRing<protocol::Event, 256> events_;
 };
 
 }  // namespace jointd::daemon

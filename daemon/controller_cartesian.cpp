@@ -9,6 +9,8 @@
 
 namespace jointd::daemon {
 
+using namespace protocol;
+
 namespace cart = control::cartesian;
 namespace safety = control::safety;
 

@@ -218,7 +218,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
         leave_by = now + 10'000'000'000;
       }
       if (leave_by >= 0 && shutdown_cycles < 0 &&
-          (controller.state() == ControllerState::kShutdown || now > leave_by))
+          (controller.state() == protocol::ControllerState::kShutdown || now > leave_by))
         shutdown_cycles = 10;  // let the drives see "disable" before the bus goes quiet
       controller.cycle(clock_now(), timing);
       cycle_recorder->push(controller.status());
@@ -251,7 +251,8 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     const std::uint8_t state = shared.state.load();
     if (state != last_state) {
       last_state = state;
-      const std::string s = "STATUS=" + std::string(to_string(static_cast<ControllerState>(state)));
+      const std::string s =
+          "STATUS=" + std::string(to_string(static_cast<protocol::ControllerState>(state)));
       sd_notify(0, s.c_str());
     }
   }
@@ -270,7 +271,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
         std::to_string(c.record_batches_failed) + " batches refused by DDS");
   }
   // Events of the last cycles (the bridge has stopped: drain them here).
-  Event e;
+  protocol::Event e;
   while (port.pop_event(e)) {
   }
   if (!o.can_trace.empty()) {
@@ -278,7 +279,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
     say("CAN trace: " + std::to_string(recorder.written()) + " frames written to " + o.can_trace +
         (recorder.dropped() ? " (" + std::to_string(recorder.dropped()) + " dropped)" : ""));
   }
-  const Status& s = controller.status();
+  const protocol::Status& s = controller.status();
   char line[256];
   std::snprintf(
       line, sizeof line,

@@ -7,7 +7,7 @@
 
 namespace jointd::daemon {
 
-bool LoggingPort::pop_event(Event& out) {
+bool LoggingPort::pop_event(protocol::Event& out) {
   if (!inner_.pop_event(out)) return false;
   std::fprintf(log_, "jointd: t=%.3f %s\n", static_cast<double>(out.stamp_ns - origin_ns_) * 1e-9,
                describe(out, inner_.info()).c_str());
@@ -17,7 +17,7 @@ bool LoggingPort::pop_event(Event& out) {
 
 CommandJournal::CommandJournal(std::FILE* log, Limits limits) : log_(log), limits_(limits) {}
 
-void CommandJournal::on_ack(const CommandAck& ack, const std::string& reason) {
+void CommandJournal::on_ack(const protocol::CommandAck& ack, const std::string& reason) {
   record(ack, reason, util::monotonic_now_ns());
 }
 
@@ -25,7 +25,8 @@ void CommandJournal::on_turn() {
   flush(util::monotonic_now_ns());
 }
 
-void CommandJournal::record(const CommandAck& ack, const std::string& reason, std::int64_t now_ns) {
+void CommandJournal::record(const protocol::CommandAck& ack, const std::string& reason,
+                            std::int64_t now_ns) {
   ++outcomes_;
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(ack.code), kKinds - 1);
   Kind& kind = kinds_[k];
@@ -50,8 +51,8 @@ void CommandJournal::record(const CommandAck& ack, const std::string& reason, st
 void CommandJournal::summarize(std::size_t k) {
   Kind& kind = kinds_[k];
   if (kind.folded > 0) {
-    const auto code = static_cast<AckCode>(k);
-    if (code == AckCode::kAccepted)
+    const auto code = static_cast<protocol::AckCode>(k);
+    if (code == protocol::AckCode::kAccepted)
       std::fprintf(log_, "jointd: ... and %llu more commands accepted\n",
                    static_cast<unsigned long long>(kind.folded));
     else

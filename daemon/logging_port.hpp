@@ -13,24 +13,27 @@
 
 namespace jointd::daemon {
 
-class LoggingPort final : public ControllerPort {
+class LoggingPort final : public protocol::ControllerPort {
  public:
   // Event times are printed in seconds since origin_ns (the daemon's start).
-  LoggingPort(ControllerPort& inner, std::FILE* log, std::int64_t origin_ns = 0)
+  LoggingPort(protocol::ControllerPort& inner, std::FILE* log, std::int64_t origin_ns = 0)
       : inner_(inner), log_(log), origin_ns_(origin_ns) {}
-  const ControllerInfo& info() const override { return inner_.info(); }
-  bool latest_status(Status& out) override { return inner_.latest_status(out); }
-  bool pop_event(Event& out) override;
-  std::optional<CommandAck> submit(const Command& c) override { return inner_.submit(c); }
-  bool pop_ack(CommandAck& out) override { return inner_.pop_ack(out); }
-  std::optional<CommandAck> set_parameter(std::uint64_t id, std::string_view name,
-                                          std::string_view text, std::string& why) override {
+  const protocol::ControllerInfo& info() const override { return inner_.info(); }
+  bool latest_status(protocol::Status& out) override { return inner_.latest_status(out); }
+  bool pop_event(protocol::Event& out) override;
+  std::optional<protocol::CommandAck> submit(const protocol::Command& c) override {
+    return inner_.submit(c);
+  }
+  bool pop_ack(protocol::CommandAck& out) override { return inner_.pop_ack(out); }
+  std::optional<protocol::CommandAck> set_parameter(std::uint64_t id, std::string_view name,
+                                                    std::string_view text,
+                                                    std::string& why) override {
     return inner_.set_parameter(id, name, text, why);
   }
-  bool parameters(ParamList& out) override { return inner_.parameters(out); }
+  bool parameters(protocol::ParamList& out) override { return inner_.parameters(out); }
 
  private:
-  ControllerPort& inner_;
+  protocol::ControllerPort& inner_;
   std::FILE* log_;
   std::int64_t origin_ns_;
 };
@@ -51,11 +54,11 @@ class CommandJournal final : public dds::AckObserver {
   explicit CommandJournal(std::FILE* log) : CommandJournal(log, Limits{}) {}
 
   // AckObserver (the bridge thread), on CLOCK_MONOTONIC.
-  void on_ack(const CommandAck& ack, const std::string& reason) override;
+  void on_ack(const protocol::CommandAck& ack, const std::string& reason) override;
   void on_turn() override;
 
   // The same with the time given (tests).
-  void record(const CommandAck& ack, const std::string& reason, std::int64_t now_ns);
+  void record(const protocol::CommandAck& ack, const std::string& reason, std::int64_t now_ns);
   // Writes the summary of every window that is over at now_ns.
   void flush(std::int64_t now_ns);
   // Writes every summary still held (at exit).

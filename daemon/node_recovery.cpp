@@ -16,10 +16,10 @@ void NodeRecovery::attach(const std::vector<std::unique_ptr<canopen::Master>>& m
   begin();
 }
 
-Event NodeRecovery::finished_event(std::size_t k, std::int64_t now_ns) const {
-  Event e;
+protocol::Event NodeRecovery::finished_event(std::size_t k, std::int64_t now_ns) const {
+  protocol::Event e;
   e.stamp_ns = now_ns;
-  e.kind = EventKind::kNodeRebooted;
+  e.kind = protocol::EventKind::kNodeRebooted;
   e.joint = finished_[k].joint;
   e.code = finished_[k].node_id;
   e.value = finished_[k].seconds;

@@ -39,7 +39,7 @@ class NodeRecovery {
   // and each is an event (kNodeRebooted: the motor's joint, the node id, the seconds it took).
   bool finished_one() const { return finished_count_ > 0; }
   std::size_t finished_count() const { return finished_count_; }
-  Event finished_event(std::size_t k, std::int64_t now_ns) const;
+  protocol::Event finished_event(std::size_t k, std::int64_t now_ns) const;
   // After kFailed, the failed re-boot's report line (BootSequence's words); "" otherwise.
   const char* failure() const { return failure_.data(); }
 

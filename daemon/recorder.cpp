@@ -2,7 +2,7 @@
 
 namespace jointd::daemon {
 
-void Recorder::push(const Status& s) noexcept {
+void Recorder::push(const protocol::Status& s) noexcept {
   if (ring_.push(record_sample(s)))
     pushed_.fetch_add(1, std::memory_order_relaxed);
   else

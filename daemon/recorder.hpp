@@ -21,15 +21,15 @@ class Recorder {
   static constexpr std::size_t kCapacity = 2048;
 
   // The loop thread, once per cycle.
-  void push(const Status& s) noexcept;
+  void push(const protocol::Status& s) noexcept;
   // The consumer thread.
-  bool pop(RecordSample& out) noexcept { return ring_.pop(out); }
+  bool pop(protocol::RecordSample& out) noexcept { return ring_.pop(out); }
   // Samples refused because the ring was full, since start (any thread).
   std::uint64_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
   std::uint64_t pushed() const noexcept { return pushed_.load(std::memory_order_relaxed); }
 
  private:
-  util::SpscRing<RecordSample, kCapacity> ring_;
+  util::SpscRing<protocol::RecordSample, kCapacity> ring_;
   std::atomic<std::uint64_t> dropped_{0};
   std::atomic<std::uint64_t> pushed_{0};
 };

@@ -1,6 +1,6 @@
 #include "protocol/command.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 std::string_view to_string(CommandKind k) {
   switch (k) {
@@ -72,4 +72,4 @@ std::string_view to_string(AckCode c) {
   return "unknown";
 }
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

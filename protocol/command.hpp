@@ -9,7 +9,7 @@
 
 #include "kinematics/types.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 // The protocol's own joint arrays and waypoint count (the planner's JointArray and kMaxWaypoints
 // are the same type and number: daemon/command_check.hpp checks it), so a client needs no
@@ -129,4 +129,4 @@ struct CommandAck {
   bool accepted() const { return code == AckCode::kAccepted; }
 };
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

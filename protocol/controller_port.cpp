@@ -1,6 +1,6 @@
 #include "protocol/controller_port.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 std::optional<CommandAck> ControllerPort::set_parameter(std::uint64_t id, std::string_view,
                                                         std::string_view, std::string& why) {
@@ -18,4 +18,4 @@ double coupled_value(const CoupledLimitInfo& c, const JointArray& q) {
   return v;
 }
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -14,7 +14,7 @@
 #include "protocol/parameters.hpp"
 #include "protocol/status.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 // A linear limit on several joints: min <= coefficients · q <= max (e.g. a parallelogram's angle).
 struct CoupledLimitInfo {
@@ -67,4 +67,4 @@ class ControllerPort {
   virtual bool parameters(ParamList& /*out*/) { return false; }
 };
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

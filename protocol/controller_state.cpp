@@ -1,6 +1,6 @@
 #include "protocol/controller_state.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 std::string_view to_string(ControllerState s) {
   switch (s) {
@@ -42,4 +42,4 @@ std::string_view to_string(MotionState s) {
   return "unknown";
 }
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -12,7 +12,7 @@
 
 #include "control/safety/fault_kind.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 enum class ControllerState : std::uint8_t {
   kUnconfigured,
@@ -41,4 +41,4 @@ std::string_view to_string(MotionState s);
 using control::safety::FaultKind;
 using control::safety::to_string;
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -6,7 +6,7 @@
 #include "drivers/cia408/objects.hpp"
 #include "protocol/controller_port.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 std::string_view to_string(EventKind k) {
   switch (k) {
@@ -157,4 +157,4 @@ std::string describe(const Event& e, const ControllerInfo& info) {
   return buf;
 }
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -8,7 +8,7 @@
 
 #include "protocol/controller_state.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 enum class EventKind : std::uint8_t {
   kStateChanged,  // from → to
@@ -53,4 +53,4 @@ struct ControllerInfo;
 // "state inactive -> active".
 std::string describe(const Event& e, const ControllerInfo& info);
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 struct ParamEntry {
   std::string name;   // the robot file's key path: "controller.pid.j1.Pgain"
@@ -21,4 +21,4 @@ struct ParamList {
   std::vector<ParamEntry> entries;
 };
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -1,6 +1,6 @@
 #include "protocol/record_sample.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 RecordSample record_sample(const Status& s) noexcept {
   RecordSample r;
@@ -23,4 +23,4 @@ RecordSample record_sample(const Status& s) noexcept {
   return r;
 }
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

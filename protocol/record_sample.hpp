@@ -7,7 +7,7 @@
 
 #include "protocol/status.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 struct RecordedJoint {
   double position = 0, velocity = 0;  // measured q, q̇
@@ -35,4 +35,4 @@ struct RecordSample {
 // The snapshot's recorded part.
 RecordSample record_sample(const Status& s) noexcept;
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

@@ -9,7 +9,7 @@
 #include "kinematics/types.hpp"
 #include "protocol/controller_state.hpp"
 
-namespace jointd::daemon {
+namespace jointd::protocol {
 
 struct JointStatus {
   double position = 0, velocity = 0, effort = 0;  // measured, through the transmission
@@ -56,4 +56,4 @@ struct Status {
   LoopStats loop;
 };
 
-}  // namespace jointd::daemon
+}  // namespace jointd::protocol

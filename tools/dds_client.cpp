@@ -90,7 +90,7 @@ struct DdsClient::Impl {
   fdds::Subscriber* subscriber = nullptr;
   fdds::DataReader* record = nullptr;
   fdds::DataReader* params = nullptr;
-  std::optional<daemon::ControllerInfo> controller;
+  std::optional<protocol::ControllerInfo> controller;
 
   fdds::DataReader* record_reader() {
     if (record != nullptr) return record;
@@ -264,7 +264,7 @@ DdsClient::~DdsClient() {
   impl_.reset();
 }
 
-std::optional<daemon::ControllerInfo> DdsClient::wait_info(Clock::time_point deadline) {
+std::optional<protocol::ControllerInfo> DdsClient::wait_info(Clock::time_point deadline) {
   if (impl_->controller) return impl_->controller;
   jointd_msgs::ControllerInfo m;
   if (!take(impl_->info, m, deadline)) return std::nullopt;
@@ -272,7 +272,7 @@ std::optional<daemon::ControllerInfo> DdsClient::wait_info(Clock::time_point dea
   return impl_->controller;
 }
 
-const daemon::ControllerInfo* DdsClient::info() const {
+const protocol::ControllerInfo* DdsClient::info() const {
   return impl_->controller ? &*impl_->controller : nullptr;
 }
 

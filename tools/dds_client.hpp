@@ -65,7 +65,7 @@ class DdsClient {
   std::unique_ptr<CommandChannel> open_commands(const std::string& controller);
 
   // jointd/info (transient local): arrives once the daemon is discovered.
-  std::optional<daemon::ControllerInfo> wait_info(Clock::time_point deadline);
+  std::optional<protocol::ControllerInfo> wait_info(Clock::time_point deadline);
   // Info, plus the command writer and the ack reader matched with the daemon's endpoints, so
   // a command sent now reaches it and its ack comes back. False at the deadline.
   bool wait_ready_for_commands(Clock::time_point deadline);
@@ -85,7 +85,7 @@ class DdsClient {
   // holds the CPU that Fast DDS's receive threads need.
   std::optional<jointd_msgs::CommandAck> wait_ack(std::uint64_t id, Clock::time_point deadline);
 
-  const daemon::ControllerInfo* info() const;  // once wait_info succeeded
+  const protocol::ControllerInfo* info() const;  // once wait_info succeeded
   // Said after "no jointd answered" when an unsecured client heard a secured controller.
   std::string silence_hint() const;
 

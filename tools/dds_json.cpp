@@ -41,13 +41,13 @@ std::string name_or_index(const std::vector<std::string>& names, std::size_t i) 
 }
 }  // namespace
 
-json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerInfo& info) {
+json::Value status_json(const jointd_msgs::Status& s, const protocol::ControllerInfo& info) {
   json::Value v = json::Value::object();
   v["stamp_ns"] = s.stamp_ns();
   v["sequence"] = s.sequence_number();
-  v["state"] = daemon::to_string(static_cast<daemon::ControllerState>(s.state()));
-  v["motion"] = daemon::to_string(static_cast<daemon::MotionState>(s.motion()));
-  v["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(s.fault()));
+  v["state"] = protocol::to_string(static_cast<protocol::ControllerState>(s.state()));
+  v["motion"] = protocol::to_string(static_cast<protocol::MotionState>(s.motion()));
+  v["fault"] = protocol::to_string(static_cast<protocol::FaultKind>(s.fault()));
   if (s.fault_joint() >= 0) {
     v["fault_joint"] = name_or_index(info.joint_names, static_cast<std::size_t>(s.fault_joint()));
     v["fault_value"] = s.fault_value();
@@ -103,20 +103,20 @@ json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerIn
 }
 
 json::Value event_json(const jointd_msgs::Event& e) {
-  using daemon::EventKind;
+  using protocol::EventKind;
   const auto kind = static_cast<EventKind>(e.kind());
   json::Value v = json::Value::object();
   v["stamp_ns"] = e.stamp_ns();
-  v["kind"] = daemon::to_string(kind);
+  v["kind"] = protocol::to_string(kind);
   v["text"] = e.text();
   switch (kind) {
     case EventKind::kStateChanged:
-      v["from"] = daemon::to_string(static_cast<daemon::ControllerState>(e.from_state()));
-      v["to"] = daemon::to_string(static_cast<daemon::ControllerState>(e.to_state()));
+      v["from"] = protocol::to_string(static_cast<protocol::ControllerState>(e.from_state()));
+      v["to"] = protocol::to_string(static_cast<protocol::ControllerState>(e.to_state()));
       break;
     case EventKind::kFault:
     case EventKind::kFaultCleared:
-      v["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(e.fault()));
+      v["fault"] = protocol::to_string(static_cast<protocol::FaultKind>(e.fault()));
       if (e.joint() >= 0) {
         v["joint"] = e.joint() + 1;
         v["value"] = e.value();
@@ -154,7 +154,7 @@ json::Value ack_json(const jointd_msgs::CommandAck& a) {
   json::Value v = json::Value::object();
   v["id"] = a.id();
   v["accepted"] = a.accepted();
-  v["code"] = daemon::to_string(static_cast<daemon::AckCode>(a.code()));
+  v["code"] = protocol::to_string(static_cast<protocol::AckCode>(a.code()));
   v["reason"] = a.reason();
   // The one error shape (docs/jointctl.md): a refusal also carries its sentence as "error".
   if (!a.accepted()) v["error"] = a.reason();

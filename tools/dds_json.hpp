@@ -13,7 +13,7 @@ namespace jointd::tools {
 // --dds-domain N (0..232, default 0), --dds-profile FILE, --timeout S (> 0, default 3).
 DdsCommandOptions read_dds_options(cli::Args& args);
 
-json::Value status_json(const jointd_msgs::Status& s, const daemon::ControllerInfo& info);
+json::Value status_json(const jointd_msgs::Status& s, const protocol::ControllerInfo& info);
 json::Value event_json(const jointd_msgs::Event& e);
 // {"id", "accepted", "code", "reason"} (+ "error" = the reason when refused, + "joint", numbered
 // from 1, when the reason names one).

@@ -23,11 +23,11 @@ namespace jointd::tools {
 
 namespace {
 
-using daemon::CommandKind;
+using protocol::CommandKind;
 
 // "0.1,-0.2,1e-3" -> numbers; at most kMaxJoints.
-daemon::JointArray parse_list(std::string_view option, const std::string& text, int& count) {
-  daemon::JointArray a{};
+protocol::JointArray parse_list(std::string_view option, const std::string& text, int& count) {
+  protocol::JointArray a{};
   count = 0;
   std::size_t start = 0;
   for (;;) {
@@ -52,10 +52,10 @@ daemon::JointArray parse_list(std::string_view option, const std::string& text, 
   return a;
 }
 
-daemon::SyncMode parse_sync(const std::string& s) {
-  if (s == "time") return daemon::SyncMode::kTime;
-  if (s == "phase") return daemon::SyncMode::kPhase;
-  if (s == "none") return daemon::SyncMode::kNone;
+protocol::SyncMode parse_sync(const std::string& s) {
+  if (s == "time") return protocol::SyncMode::kTime;
+  if (s == "phase") return protocol::SyncMode::kPhase;
+  if (s == "none") return protocol::SyncMode::kNone;
   throw cli::UsageError("--sync: expected time, phase or none, found '" + s + "'");
 }
 
@@ -85,15 +85,15 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
   for (;;) {
     jointd_msgs::Event e;
     while (client.next_event(e, Clock::now())) {
-      const auto kind = static_cast<daemon::EventKind>(e.kind());
-      if (kind == daemon::EventKind::kMotionFinished && e.command_id() == id) {
+      const auto kind = static_cast<protocol::EventKind>(e.kind());
+      if (kind == protocol::EventKind::kMotionFinished && e.command_id() == id) {
         snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = true;
         result["positions"] = positions_json(last);
         out << json::dump(result) << '\n';
         return 0;
       }
-      if (kind == daemon::EventKind::kMotionStopped && e.command_id() == id) {
+      if (kind == protocol::EventKind::kMotionStopped && e.command_id() == id) {
         // A stop (from anyone) ended it short of its target: at rest, not finished.
         snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = false;
@@ -104,10 +104,10 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
         out << json::dump(result) << '\n';
         return 1;
       }
-      if (kind == daemon::EventKind::kFault && e.stamp_ns() >= t0) {
+      if (kind == protocol::EventKind::kFault && e.stamp_ns() >= t0) {
         snapshot_since(client, e.stamp_ns(), last);
         result["finished"] = false;
-        result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(e.fault()));
+        result["fault"] = protocol::to_string(static_cast<protocol::FaultKind>(e.fault()));
         result["reason"] = e.text();
         result["error"] = e.text();  // the one error shape (docs/jointctl.md)
         result["positions"] = positions_json(last);
@@ -117,17 +117,18 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
     }
     if (client.next_status(last, Clock::now() + std::chrono::milliseconds(50))) {
       last_heard = Clock::now();
-      if (static_cast<daemon::ControllerState>(last.state()) == daemon::ControllerState::kFault) {
+      if (static_cast<protocol::ControllerState>(last.state()) ==
+          protocol::ControllerState::kFault) {
         result["finished"] = false;
-        result["fault"] = daemon::to_string(static_cast<daemon::FaultKind>(last.fault()));
-        daemon::Event as_event;  // the same sentence the fault event carries
-        as_event.kind = daemon::EventKind::kFault;
-        as_event.fault = static_cast<daemon::FaultKind>(last.fault());
+        result["fault"] = protocol::to_string(static_cast<protocol::FaultKind>(last.fault()));
+        protocol::Event as_event;  // the same sentence the fault event carries
+        as_event.kind = protocol::EventKind::kFault;
+        as_event.fault = static_cast<protocol::FaultKind>(last.fault());
         as_event.joint = last.fault_joint();
         as_event.value = last.fault_value();
-        static const daemon::ControllerInfo kNoNames;
+        static const protocol::ControllerInfo kNoNames;
         const std::string why =
-            daemon::describe(as_event, client.info() ? *client.info() : kNoNames);
+            protocol::describe(as_event, client.info() ? *client.info() : kNoNames);
         result["reason"] = why;
         result["error"] = why;  // the one error shape (docs/jointctl.md)
         result["positions"] = positions_json(last);
@@ -145,7 +146,7 @@ int wait_for_motion(DdsClient& client, const DdsCommandOptions& o, std::uint64_t
 
 // Sends `c` with a fresh id (written into it), waits for its ack and prints it as JSON; nullopt
 // (said on err) when jointd does not answer within the timeout.
-std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, daemon::Command& c,
+std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, protocol::Command& c,
                                                           const DdsCommandOptions& o,
                                                           std::string_view name, std::ostream& out,
                                                           std::ostream& err) {
@@ -154,7 +155,7 @@ std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, dae
   std::optional<jointd_msgs::CommandAck> ack = client.wait_ack(c.id, o.deadline());
   if (!ack) {
     err << "jointctl " << name << ": jointd on DDS domain " << o.participant.domain_id
-        << " did not answer " << daemon::to_string(c.kind) << " (command " << c.id << ") within "
+        << " did not answer " << protocol::to_string(c.kind) << " (command " << c.id << ") within "
         << o.timeout_s << " s\n";
     return std::nullopt;
   }
@@ -162,7 +163,7 @@ std::optional<jointd_msgs::CommandAck> send_and_print_ack(DdsClient& client, dae
   return ack;
 }
 
-int send_command(daemon::Command c, DdsCommandOptions o, bool wait, std::string_view name,
+int send_command(protocol::Command c, DdsCommandOptions o, bool wait, std::string_view name,
                  std::ostream& out, std::ostream& err) {
   int status = 0;
   const std::unique_ptr<DdsClient> connected = connect(o, true, name, out, err, status);
@@ -234,7 +235,7 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
         all_answered = false;
         if (t.id == 0) {
           if (!t.channel->matched()) continue;
-          daemon::Command c;
+          protocol::Command c;
           c.kind = kind;
           c.id = t.id = fresh_command_id();
           t.sent = Clock::now();
@@ -261,7 +262,7 @@ int halt(CommandKind kind, std::string_view name, const DdsCommandOptions& o, st
     if (t.answered) continue;
     silent_one = true;
     err << "jointctl " << name << ": jointd " << t.channel->controller() << " on DDS domain "
-        << o.participant.domain_id << " did not answer " << daemon::to_string(kind);
+        << o.participant.domain_id << " did not answer " << protocol::to_string(kind);
     if (t.id != 0) err << " (command " << t.id << ")";
     err << " within " << o.timeout_s << " s\n";
   }
@@ -273,7 +274,7 @@ int simple(CommandKind kind, std::string_view name, cli::Args& args, std::ostrea
            std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
   args.finish();
-  daemon::Command c;
+  protocol::Command c;
   c.kind = kind;
   return send_command(c, o, false, name, out, err);
 }
@@ -304,14 +305,14 @@ int run_home(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   DdsCommandOptions o = read_dds_options(args);
   const bool wait = args.flag("--wait");
   args.finish();
-  daemon::Command c;
+  protocol::Command c;
   c.kind = CommandKind::kHome;
   return send_command(c, o, wait, "home", out, err);
 }
 
 int run_move(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
-  daemon::Command c;
+  protocol::Command c;
   c.kind = CommandKind::kMoveJoints;
   // Read before finish() but complained about after it, so a typo ("--position") is reported
   // as such, with its "did you mean", rather than as a missing --positions.
@@ -320,9 +321,9 @@ int run_move(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   c.speed_scale = args.number_option("--speed-scale", 1.0);
   if (auto s = args.option("--sync")) c.synchronization = parse_sync(*s);
   const std::vector<std::string> waypoints = args.repeated_option("--waypoint");
-  if (waypoints.size() > static_cast<std::size_t>(daemon::kMaxWaypoints))
+  if (waypoints.size() > static_cast<std::size_t>(protocol::kMaxWaypoints))
     throw cli::UsageError(std::to_string(waypoints.size()) + " --waypoint: at most " +
-                     std::to_string(daemon::kMaxWaypoints));
+                          std::to_string(protocol::kMaxWaypoints));
   for (const std::string& w : waypoints) {
     int n = 0;
     c.waypoints[static_cast<std::size_t>(c.waypoint_count)] = parse_list("--waypoint", w, n);
@@ -342,7 +343,7 @@ namespace {
 // "X,Y,Z" of a Cartesian option: exactly three finite numbers.
 std::array<double, 3> parse_triple(std::string_view option, const std::string& text) {
   int n = 0;
-  const daemon::JointArray a = parse_list(option, text, n);
+  const protocol::JointArray a = parse_list(option, text, n);
   if (n != 3)
     throw cli::UsageError(std::string(option) + ": expected 3 values X,Y,Z, found " +
                      std::to_string(n) + " in '" + text + "'");
@@ -350,15 +351,15 @@ std::array<double, 3> parse_triple(std::string_view option, const std::string& t
 }
 
 // --frame base|tool (default base): the frame a Cartesian command's numbers are in.
-daemon::CartesianFrame parse_frame(const std::optional<std::string>& f) {
-  if (!f || *f == "base") return daemon::CartesianFrame::kBase;
-  if (*f == "tool") return daemon::CartesianFrame::kTool;
+protocol::CartesianFrame parse_frame(const std::optional<std::string>& f) {
+  if (!f || *f == "base") return protocol::CartesianFrame::kBase;
+  if (*f == "tool") return protocol::CartesianFrame::kTool;
   throw cli::UsageError("--frame: expected base or tool, found '" + *f + "'");
 }
 
 // The options move-linear and move-circular share: orientation, limits, speed scale.
-void read_cartesian_options(cli::Args& args, daemon::Command& c) {
-  daemon::CartesianTarget& t = c.cartesian;
+void read_cartesian_options(cli::Args& args, protocol::Command& c) {
+  protocol::CartesianTarget& t = c.cartesian;
   if (auto rpy = args.option("--rpy")) {
     t.rpy = parse_triple("--rpy", *rpy);
     t.has_rpy = true;
@@ -376,7 +377,7 @@ void read_cartesian_options(cli::Args& args, daemon::Command& c) {
 
 int run_move_linear(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
-  daemon::Command c;
+  protocol::Command c;
   c.kind = CommandKind::kMoveLinear;
   const std::optional<std::string> xyz = args.option("--xyz");
   if (xyz) c.cartesian.xyz = parse_triple("--xyz", *xyz);
@@ -389,9 +390,9 @@ int run_move_linear(cli::Args& args, std::istream&, std::ostream& out, std::ostr
 
 int run_move_circular(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
-  daemon::Command c;
+  protocol::Command c;
   c.kind = CommandKind::kMoveCircular;
-  daemon::CartesianTarget& t = c.cartesian;
+  protocol::CartesianTarget& t = c.cartesian;
   const std::optional<std::string> xyz = args.option("--xyz");
   const std::optional<std::string> via = args.option("--via");
   const std::optional<std::string> centre = args.option("--centre");
@@ -430,7 +431,7 @@ namespace {
 // jog: the jog command, renewed every renew_period until Ctrl-C (SIGINT / SIGTERM) or
 // `duration` seconds, then stop. The controller ends a jog that is not renewed in time (a
 // client that dies stops the arm); a jog with the same velocities while jogging is a renewal.
-int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double renew_period_s,
+int jog_until_stopped(protocol::Command c, const DdsCommandOptions& o, double renew_period_s,
                       double duration_s, std::ostream& out, std::ostream& err) {
   const cli::InterruptScope interrupt;
   int connect_status = 0;
@@ -486,7 +487,7 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
     if (next_renewal < now) next_renewal = now + seconds(renew_period_s);  // late: no burst
   }
 
-  daemon::Command stop;
+  protocol::Command stop;
   stop.kind = CommandKind::kStop;
   const std::optional<jointd_msgs::CommandAck> stopped =
       send_and_print_ack(client, stop, o, "jog", out, err);
@@ -499,7 +500,7 @@ int jog_until_stopped(daemon::Command c, const DdsCommandOptions& o, double rene
 
 int run_jog(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err) {
   DdsCommandOptions o = read_dds_options(args);
-  daemon::Command c;
+  protocol::Command c;
   c.kind = CommandKind::kJog;
   const std::optional<std::string> velocities = args.option("--velocities");
   const std::optional<std::string> twist = args.option("--cartesian");
@@ -508,7 +509,7 @@ int run_jog(cli::Args& args, std::istream&, std::ostream& out, std::ostream& err
   if (twist) {
     // The tool's twist: vx,vy,vz (m/s) and optionally wx,wy,wz (rad/s).
     int n = 0;
-    const daemon::JointArray w = parse_list("--cartesian", *twist, n);
+    const protocol::JointArray w = parse_list("--cartesian", *twist, n);
     if (n != 3 && n != 6)
       throw cli::UsageError("--cartesian: expected vx,vy,vz (m/s) or vx,vy,vz,wx,wy,wz (m/s, rad/s), found '" +
                             *twist + "'");

@@ -25,7 +25,7 @@ namespace jointd::tools {
 
 namespace {
 
-json::Value entry_json(const daemon::ParamEntry& e) {
+json::Value entry_json(const protocol::ParamEntry& e) {
   json::Value v = json::Value::object();
   v["name"] = e.name;
   v["value"] = e.value;
@@ -34,8 +34,8 @@ json::Value entry_json(const daemon::ParamEntry& e) {
   return v;
 }
 
-std::optional<daemon::ParamList> fetch(DdsClient& client, const DdsCommandOptions& o,
-                                       std::string_view verb, std::ostream& err) {
+std::optional<protocol::ParamList> fetch(DdsClient& client, const DdsCommandOptions& o,
+                                         std::string_view verb, std::ostream& err) {
   jointd_msgs::ParamList m;
   if (!client.next_params(m, o.deadline())) {
     err << "jointctl param " << verb << ": " << o.no_answer() << " (no jointd/params)"
@@ -56,7 +56,7 @@ int save(const DdsCommandOptions& o, const std::string& output, std::optional<st
   int status = 0;
   const std::unique_ptr<DdsClient> client = connect(o, false, "param save", out, err, status);
   if (!client) return status;
-  const std::optional<daemon::ParamList> live = fetch(*client, o, "save", err);
+  const std::optional<protocol::ParamList> live = fetch(*client, o, "save", err);
   if (!live) return 2;
   const std::string original = from ? *from : live->file;
   std::ifstream in(original, std::ios::binary);
@@ -69,7 +69,7 @@ int save(const DdsCommandOptions& o, const std::string& output, std::optional<st
   whole << in.rdbuf();
   std::string text = whole.str();
   std::map<std::string, double> now;
-  for (const daemon::ParamEntry& e : live->entries) now[e.name] = e.value;
+  for (const protocol::ParamEntry& e : live->entries) now[e.name] = e.value;
 
   // Each round writes FILE, reads it back with jointd's loader and edits what still reads
   // otherwise than the running values — a key the file lacked may be derived from one just
@@ -172,10 +172,10 @@ int run_param(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err)
     int status = 0;
     const std::unique_ptr<DdsClient> client = connect(o, false, "param " + *verb, out, err, status);
     if (!client) return status;
-    const std::optional<daemon::ParamList> list = fetch(*client, o, *verb, err);
+    const std::optional<protocol::ParamList> list = fetch(*client, o, *verb, err);
     if (!list) return 2;
     std::vector<std::string> names;
-    for (const daemon::ParamEntry& e : list->entries) {
+    for (const protocol::ParamEntry& e : list->entries) {
       if (*verb == "list") out << json::dump(entry_json(e)) << '\n';
       if (*verb == "get" && e.name == *first) {
         out << json::dump(entry_json(e)) << '\n';
@@ -204,7 +204,7 @@ int run_param(cli::Args& a, std::istream&, std::ostream& out, std::ostream& err)
     }
     jointd_msgs::Command m;
     m.id(fresh_command_id());
-    m.kind(static_cast<std::uint8_t>(daemon::CommandKind::kSetParams));
+    m.kind(static_cast<std::uint8_t>(protocol::CommandKind::kSetParams));
     m.speed_scale(1.0);
     m.param_name(*first);
     m.param_value(*second);

@@ -29,7 +29,7 @@ struct Trigger {
   std::vector<Signal> signals;
   bool above = true, magnitude = false;
   double value = 0;
-  bool fires(const daemon::RecordSample& s) const {
+  bool fires(const protocol::RecordSample& s) const {
     for (const Signal& sig : signals) {
       double v = signal_value(sig, s);
       if (magnitude) v = std::fabs(v);
@@ -39,7 +39,7 @@ struct Trigger {
   }
 };
 
-Trigger parse_trigger(const daemon::ControllerInfo& info, const std::string& text) {
+Trigger parse_trigger(const protocol::ControllerInfo& info, const std::string& text) {
   const std::size_t op = text.find_first_of("<>");
   if (op == std::string::npos || op == 0 || op + 1 == text.size())
     throw cli::UsageError("--trigger '" + text + "': expected SIGNAL>VALUE or SIGNAL<VALUE, e.g. "
@@ -97,7 +97,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
   const std::unique_ptr<DdsClient> connected = connect(o, false, "record", err, err, status);
   if (!connected) return status;
   DdsClient& client = *connected;
-  const std::optional<daemon::ControllerInfo> info = client.wait_info(o.deadline());
+  const std::optional<protocol::ControllerInfo> info = client.wait_info(o.deadline());
   if (!info) {
     err << "jointctl record: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
@@ -126,7 +126,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
   const std::int64_t wall_offset = clock_ns(CLOCK_REALTIME) - clock_ns(CLOCK_MONOTONIC);
   const auto duration_ns = static_cast<std::int64_t>(std::llround(duration * 1e9));
   const auto pre_ns = static_cast<std::int64_t>(std::llround(pre * 1e9));
-  std::deque<daemon::RecordSample> before;  // --pre: the samples before the trigger
+  std::deque<protocol::RecordSample> before;  // --pre: the samples before the trigger
   bool started = false, saw_motion = false;
   std::int64_t t0 = 0;
   std::uint64_t samples = 0, first_cycle = 0, last_cycle = 0, missing = 0, gaps = 0,
@@ -134,7 +134,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
   std::optional<std::uint64_t> dropped_first;
   std::uint64_t dropped_last = 0;
   std::string stopped_by;
-  const auto put = [&](const daemon::RecordSample& s) {
+  const auto put = [&](const protocol::RecordSample& s) {
     if (samples > 0 && s.cycle != last_cycle + 1) {
       ++gaps;
       missing += s.cycle > last_cycle ? s.cycle - last_cycle - 1 : 0;
@@ -146,7 +146,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
                   static_cast<std::uint64_t>(s.stamp_ns + wall_offset));
   };
   // One sample: false once the recording is complete.
-  const auto take = [&](const daemon::RecordSample& s) {
+  const auto take = [&](const protocol::RecordSample& s) {
     if (!started) {
       if (trigger && !trigger->fires(s)) {
         before.push_back(s);
@@ -157,7 +157,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
       t0 = s.stamp_ns;
       while (!before.empty() && t0 - before.front().stamp_ns > pre_ns) before.pop_front();
       trigger_cycle = s.cycle;
-      for (const daemon::RecordSample& b : before) put(b);
+      for (const protocol::RecordSample& b : before) put(b);
       before.clear();
     }
     if (duration_ns > 0 && s.stamp_ns - t0 >= duration_ns) {
@@ -165,13 +165,14 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
       return false;
     }
     put(s);
-    saw_motion = saw_motion || s.motion != static_cast<std::uint8_t>(daemon::MotionState::kIdle);
+    saw_motion = saw_motion || s.motion != static_cast<std::uint8_t>(protocol::MotionState::kIdle);
     if (until == "finished" && saw_motion &&
-        s.motion == static_cast<std::uint8_t>(daemon::MotionState::kIdle)) {
+        s.motion == static_cast<std::uint8_t>(protocol::MotionState::kIdle)) {
       stopped_by = "finished";
       return false;
     }
-    if (until == "fault" && s.state == static_cast<std::uint8_t>(daemon::ControllerState::kFault)) {
+    if (until == "fault" &&
+        s.state == static_cast<std::uint8_t>(protocol::ControllerState::kFault)) {
       stopped_by = "fault";
       return false;
     }

@@ -35,13 +35,13 @@ class CsvWriter final : public RecordWriter {
     for (const Signal& s : signals_) out_ << ',' << s.name;
     out_ << '\n';
   }
-  void write(const daemon::RecordSample& s, double time_s, std::uint64_t) override {
+  void write(const protocol::RecordSample& s, double time_s, std::uint64_t) override {
     line_.clear();
     put_number(line_, time_s);
     line_ += ',' + std::to_string(s.cycle) + ',';
-    line_ += daemon::to_string(static_cast<daemon::ControllerState>(s.state));
+    line_ += protocol::to_string(static_cast<protocol::ControllerState>(s.state));
     line_ += ',';
-    line_ += daemon::to_string(static_cast<daemon::MotionState>(s.motion));
+    line_ += protocol::to_string(static_cast<protocol::MotionState>(s.motion));
     for (const Signal& sig : signals_) {
       line_ += ',';
       put_number(line_, signal_value(sig, s));
@@ -65,19 +65,19 @@ class CsvWriter final : public RecordWriter {
 // "motors": {"j1": {...}}, "loop": {...}} holding the selected signals.
 class McapRecordWriter final : public RecordWriter {
  public:
-  McapRecordWriter(const std::string& path, const daemon::ControllerInfo& info,
+  McapRecordWriter(const std::string& path, const protocol::ControllerInfo& info,
                    std::vector<Signal> signals)
       : mcap_(path, ""), info_(info), signals_(std::move(signals)) {
     const std::uint16_t schema =
         mcap_.add_schema("jointd.RecordSample", "jsonschema", json::dump(schema_json()));
     channel_ = mcap_.add_channel(schema, "/jointd/record", "json");
   }
-  void write(const daemon::RecordSample& s, double time_s, std::uint64_t wall_ns) override {
+  void write(const protocol::RecordSample& s, double time_s, std::uint64_t wall_ns) override {
     json::Value m = json::Value::object();
     m["time"] = time_s;
     m["cycle"] = s.cycle;
-    m["state"] = std::string(daemon::to_string(static_cast<daemon::ControllerState>(s.state)));
-    m["motion"] = std::string(daemon::to_string(static_cast<daemon::MotionState>(s.motion)));
+    m["state"] = std::string(protocol::to_string(static_cast<protocol::ControllerState>(s.state)));
+    m["motion"] = std::string(protocol::to_string(static_cast<protocol::MotionState>(s.motion)));
     for (const Signal& sig : signals_) group(m, sig)[std::string(sig.kind->name)] = signal_value(sig, s);
     mcap_.write(channel_, wall_ns, json::dump(m));
   }
@@ -140,7 +140,7 @@ class McapRecordWriter final : public RecordWriter {
   }
 
   McapWriter mcap_;
-  daemon::ControllerInfo info_;
+  protocol::ControllerInfo info_;
   std::vector<Signal> signals_;
   std::uint16_t channel_ = 0;
 };
@@ -173,10 +173,10 @@ const SignalKind* find_signal_kind(std::string_view name) {
   return nullptr;
 }
 
-double signal_value(const Signal& s, const daemon::RecordSample& r) {
+double signal_value(const Signal& s, const protocol::RecordSample& r) {
   const auto i = static_cast<std::size_t>(s.index < 0 ? 0 : s.index);
-  const daemon::RecordedJoint& j = r.joints[i];
-  const daemon::RecordedMotor& m = r.motors[i];
+  const protocol::RecordedJoint& j = r.joints[i];
+  const protocol::RecordedMotor& m = r.motors[i];
   const std::string_view k = s.kind->name;
   if (k == "position") return j.position;
   if (k == "velocity") return j.velocity;
@@ -194,7 +194,7 @@ double signal_value(const Signal& s, const daemon::RecordSample& r) {
   return static_cast<double>(r.exec_ns) * 1e-3;  // exec
 }
 
-std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::string_view name) {
+std::vector<Signal> signals_named(const protocol::ControllerInfo& info, std::string_view name) {
   std::vector<Signal> out;
   const std::size_t dot = name.rfind('.');
   const std::string_view kind_name = dot == std::string_view::npos ? name : name.substr(dot + 1);
@@ -229,7 +229,7 @@ std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::strin
   return out;
 }
 
-std::vector<Signal> select_signals(const daemon::ControllerInfo& info, std::string_view list) {
+std::vector<Signal> select_signals(const protocol::ControllerInfo& info, std::string_view list) {
   std::vector<Signal> out;
   if (list.empty()) {
     for (const SignalKind& k : signal_kinds()) {
@@ -258,7 +258,7 @@ bool is_record_extension(std::string_view path) {
 }
 
 std::unique_ptr<RecordWriter> open_record_writer(const std::string& path,
-                                                 const daemon::ControllerInfo& info,
+                                                 const protocol::ControllerInfo& info,
                                                  std::vector<Signal> signals) {
   if (ends_with(path, ".csv")) return std::make_unique<CsvWriter>(path, std::move(signals));
   if (ends_with(path, ".mcap"))

@@ -36,26 +36,26 @@ struct Signal {
 };
 
 // The value of one signal in a sample.
-double signal_value(const Signal& s, const daemon::RecordSample& sample);
+double signal_value(const Signal& s, const protocol::RecordSample& sample);
 
 // `list`: comma-separated kinds ("position,setpoint_position") or full names
 // ("j2.following_error"); empty: every signal. Throws cli::UsageError naming a wrong entry.
-std::vector<Signal> select_signals(const daemon::ControllerInfo& info, std::string_view list);
+std::vector<Signal> select_signals(const protocol::ControllerInfo& info, std::string_view list);
 // One signal by its name or kind; a kind alone means every joint's (or motor's).
-std::vector<Signal> signals_named(const daemon::ControllerInfo& info, std::string_view name);
+std::vector<Signal> signals_named(const protocol::ControllerInfo& info, std::string_view name);
 
 class RecordWriter {
  public:
   virtual ~RecordWriter() = default;
   // time_s: the row's time axis (0 at the start or trigger); wall_ns: for MCAP's log time.
-  virtual void write(const daemon::RecordSample& s, double time_s, std::uint64_t wall_ns) = 0;
+  virtual void write(const protocol::RecordSample& s, double time_s, std::uint64_t wall_ns) = 0;
   virtual void finish() = 0;  // throws std::runtime_error on a write error
 };
 
 // By the file's extension (.csv or .mcap; nullopt otherwise). Throws std::runtime_error when the
 // file cannot be created.
 std::unique_ptr<RecordWriter> open_record_writer(const std::string& path,
-                                                 const daemon::ControllerInfo& info,
+                                                 const protocol::ControllerInfo& info,
                                                  std::vector<Signal> signals);
 bool is_record_extension(std::string_view path);
 

@@ -19,7 +19,7 @@ int run_status(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
   const std::unique_ptr<DdsClient> c = connect(o, false, "status", out, err, status);
   if (!c) return status;
   DdsClient& client = *c;
-  const std::optional<daemon::ControllerInfo> info = client.wait_info(o.deadline());
+  const std::optional<protocol::ControllerInfo> info = client.wait_info(o.deadline());
   if (!info) {
     err << "jointctl status: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;

@@ -94,7 +94,7 @@ std::string_view loop_name(Loop l) {
 }
 
 Model axis_model(const daemon::ControllerConfig& c, int joint, const VectorJ& pose,
-                 daemon::StepMode mode, double duration) {
+                 protocol::StepMode mode, double duration) {
   Model m;
   const std::vector<daemon::AxisGains> rows = daemon::servo_gains(c, &pose);
   const daemon::AxisGains& r = rows.at(static_cast<std::size_t>(joint));
@@ -110,10 +110,10 @@ Model axis_model(const daemon::ControllerConfig& c, int joint, const VectorJ& po
     m.params["xi"] = r.dc->xi;
     // A velocity step reaches the torque loop's D term too (D on φ̇_d − φ̇): a zero at
     // −K/K_D. The book's voltage loop is P only.
-    const double tau_z = mode == daemon::StepMode::kVelocity && r.loop == Loop::kDcTorque &&
-                                 r.dc->K > 0
-                             ? r.dc_gains.K_D / r.dc->K
-                             : 0.0;
+    const double tau_z =
+        mode == protocol::StepMode::kVelocity && r.loop == Loop::kDcTorque && r.dc->K > 0
+            ? r.dc_gains.K_D / r.dc->K
+            : 0.0;
     m.params["tau_z"] = tau_z;
     m.predicted =
         tuning::analyse_step(tuning::dc_loop_step(r.dc->omega0, r.dc->xi, tau_z, duration, dt),
@@ -124,7 +124,7 @@ Model axis_model(const daemon::ControllerConfig& c, int joint, const VectorJ& po
     m.params["zeta_h"] = h.plant.zeta_h;
     m.params["K_v"] = h.K_v;
     m.params["K_v_limit"] = h.K_v_limit;
-    if (mode == daemon::StepMode::kPosition)
+    if (mode == protocol::StepMode::kPosition)
       m.predicted = tuning::analyse_step(
           tuning::hydraulic_loop_step(h.plant.omega_h, h.plant.zeta_h, h.K_v, duration, dt), 0.0,
           1.0);
@@ -190,11 +190,11 @@ std::string with_live_values(DdsClient& client, const DdsCommandOptions& o,
   jointd_msgs::ParamList msg;
   if (!client.next_params(msg, std::min(o.deadline(), Clock::now() + std::chrono::seconds(2))))
     return "no jointd/params within 2 s: the file's gains";
-  const daemon::ParamList live = dds::from_msg(msg);
+  const protocol::ParamList live = dds::from_msg(msg);
   daemon::Tunables t = daemon::tunables_of(c);
   for (const daemon::ParamSpec& p : daemon::param_table(c)) {
     const auto e = std::find_if(live.entries.begin(), live.entries.end(),
-                                [&](const daemon::ParamEntry& x) { return x.name == p.name; });
+                                [&](const protocol::ParamEntry& x) { return x.name == p.name; });
     if (e == live.entries.end())
       return p.name + " is not among jointd's parameters (not the file it runs?): the file's gains";
     daemon::slot(t, p) = e->value;
@@ -220,18 +220,18 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   const std::string mode_text = args.option("--mode").value_or("position");
   const std::optional<std::string> output = args.option("--output");
   const bool as_json = args.flag("--json");
-  daemon::StepMode mode = daemon::StepMode::kPosition;
+  protocol::StepMode mode = protocol::StepMode::kPosition;
   if (mode_text == "velocity")
-    mode = daemon::StepMode::kVelocity;
+    mode = protocol::StepMode::kVelocity;
   else if (mode_text != "position")
     throw cli::UsageError("--mode: expected position or velocity, found '" + mode_text + "'");
   const double duration =
-      args.number_option("--duration", mode == daemon::StepMode::kVelocity ? 0.5 : 2.0);
+      args.number_option("--duration", mode == protocol::StepMode::kVelocity ? 0.5 : 2.0);
   args.finish();
   if (!std::isfinite(amplitude) || amplitude == 0.0)
     throw cli::UsageError("--amplitude: expected a finite number other than 0 (required)");
-  if (!(duration > 0.0 && duration <= daemon::kMaxStepDuration))
-    throw cli::UsageError("--duration: expected seconds in (0, " + fmt(daemon::kMaxStepDuration) +
+  if (!(duration > 0.0 && duration <= protocol::kMaxStepDuration))
+    throw cli::UsageError("--duration: expected seconds in (0, " + fmt(protocol::kMaxStepDuration) +
                      "], found " + fmt(duration));
   if (output && !is_record_extension(*output))
     throw cli::UsageError("--output " + *output + ": the format comes from the extension, .csv or .mcap");
@@ -243,7 +243,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
     err << "jointctl step: " << o.no_answer() << client.silence_hint() << '\n';
     return 2;
   }
-  const daemon::ControllerInfo info = *client.info();
+  const protocol::ControllerInfo info = *client.info();
   const int n = static_cast<int>(info.joint_names.size());
   char* end = nullptr;
   const long jl = std::strtol(joint_text.c_str(), &end, 10);
@@ -287,8 +287,8 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   }
   // A sample from after the reader matched: what the loop does now, before the step goes out.
   jointd_msgs::RecordBatch batch;
-  std::deque<daemon::RecordSample> before;  // the last samples before the step
-  std::vector<daemon::RecordSample> during;
+  std::deque<protocol::RecordSample> before;  // the last samples before the step
+  std::vector<protocol::RecordSample> during;
   while (before.empty()) {
     if (!client.next_record_batch(batch, o.deadline())) {
       err << "jointctl step: no samples from jointd within " << o.timeout_s << " s\n";
@@ -297,8 +297,8 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
     for (const auto& m : batch.samples()) before.push_back(dds::from_msg(m));
   }
 
-  daemon::Command c;
-  c.kind = daemon::CommandKind::kStep;
+  protocol::Command c;
+  c.kind = protocol::CommandKind::kStep;
   c.id = fresh_command_id();
   c.step_joint = j;
   c.step_amplitude = amplitude;
@@ -317,11 +317,11 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   }
   // The samples: from the cycle that took the step until the step's window closed (the motion
   // leaves `stepping`) or a fault.
-  const auto stepping = static_cast<std::uint8_t>(daemon::MotionState::kStepping);
-  const auto fault = static_cast<std::uint8_t>(daemon::ControllerState::kFault);
+  const auto stepping = static_cast<std::uint8_t>(protocol::MotionState::kStepping);
+  const auto fault = static_cast<std::uint8_t>(protocol::ControllerState::kFault);
   bool done = false, faulted = false;
   std::uint64_t missing = 0;
-  std::optional<daemon::RecordSample> fault_sample;
+  std::optional<protocol::RecordSample> fault_sample;
   while (!done) {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(o.timeout_s));
@@ -330,7 +330,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
       return 2;
     }
     for (const auto& m : batch.samples()) {
-      const daemon::RecordSample s = dds::from_msg(m);
+      const protocol::RecordSample s = dds::from_msg(m);
       const std::uint64_t last =
           during.empty() ? before.back().cycle : during.back().cycle;
       if (s.cycle > last + 1) missing += s.cycle - last - 1;
@@ -359,9 +359,9 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   if (writer) {
     // Time 0 is the step; the samples before it come first.
     const std::int64_t t0 = during.empty() ? before.back().stamp_ns : during.front().stamp_ns;
-    for (const daemon::RecordSample& s : before)
+    for (const protocol::RecordSample& s : before)
       writer->write(s, static_cast<double>(s.stamp_ns - t0) * 1e-9, 0);
-    for (const daemon::RecordSample& s : during)
+    for (const protocol::RecordSample& s : during)
       writer->write(s, static_cast<double>(s.stamp_ns - t0) * 1e-9, 0);
     try {
       writer->finish();
@@ -370,8 +370,8 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
       return 1;
     }
   }
-  const bool velocity = mode == daemon::StepMode::kVelocity;
-  const auto value = [&](const daemon::RecordSample& s) {
+  const bool velocity = mode == protocol::StepMode::kVelocity;
+  const auto value = [&](const protocol::RecordSample& s) {
     return velocity ? s.joints[k].velocity : s.joints[k].position;
   };
   // Before the step: the joint at rest (the mean of the last samples: one encoder count does
@@ -382,7 +382,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   initial /= static_cast<double>(pre);
   std::vector<tuning::StepSample> samples;
   const std::int64_t t0 = during.empty() ? 0 : during.front().stamp_ns;
-  for (const daemon::RecordSample& s : during)
+  for (const protocol::RecordSample& s : during)
     samples.push_back({static_cast<double>(s.stamp_ns - t0) * 1e-9, value(s)});
   const double target =
       during.empty() ? initial
@@ -401,8 +401,8 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   if (output) head["output"] = *output;
   if (faulted) {
     head["error"] = "the arm faulted during the step (state fault, " +
-                    std::string(daemon::to_string(static_cast<daemon::FaultKind>(
-                        fault_sample ? fault_sample->fault : 0))) +
+                    std::string(protocol::to_string(
+                        static_cast<protocol::FaultKind>(fault_sample ? fault_sample->fault : 0))) +
                     "): see jointctl events";
     out << json::dump(head) << '\n';
     return 1;

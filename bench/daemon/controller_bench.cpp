@@ -26,6 +26,7 @@ namespace {
 
 using namespace jointd;
 using namespace jointd::daemon;
+using namespace jointd::protocol;
 
 enum class Situation { kHold, kMoving, kNewTargetEvery100, kQuickStopCycle, kCartesianLines };
 

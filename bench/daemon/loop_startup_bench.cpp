@@ -33,6 +33,7 @@ namespace {
 
 using namespace jointd;
 using namespace jointd::daemon;
+using namespace jointd::protocol;
 
 struct Settings {
   int runs = 5;

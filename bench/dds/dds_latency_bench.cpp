@@ -53,7 +53,7 @@
 
 namespace {
 
-namespace daemon = jointd::daemon;
+namespace protocol = jointd::protocol;
 namespace tools = jointd::tools;
 namespace test = jointd::test;
 namespace dds = jointd::dds;
@@ -108,8 +108,8 @@ std::int64_t monotonic_ns() { return jointd::util::monotonic_now_ns(); }
 
 void BM_CommandRoundTrip(benchmark::State& state) {
   Remote& r = remote();
-  daemon::Command c;
-  c.kind = daemon::CommandKind::kEnable;
+  protocol::Command c;
+  c.kind = protocol::CommandKind::kEnable;
   std::uint64_t lost = 0;
   const auto before = r.counters();
   for (auto _ : state) {

@@ -55,7 +55,7 @@ fdds::Topic* make_topic(fdds::DomainParticipant& p, std::string_view name,
 }  // namespace
 
 struct DdsBridge::Impl : fdds::DataReaderListener {
-  daemon::ControllerPort& port;
+  protocol::ControllerPort& port;
   BridgeOptions options;
   Reannouncer reannouncer;  // the participant's listener: outlives it
   ParticipantPtr participant;
@@ -78,7 +78,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
 
   // Turn data (under turn_mutex).
   std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − CLOCK_MONOTONIC, for ROS 2 stamps
-  daemon::Status snapshot;
+  protocol::Status snapshot;
   bool snapshot_pending = false;
   std::chrono::steady_clock::time_point next_status_due{};
   std::uint8_t last_state = 0;
@@ -92,7 +92,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   mutable std::mutex counters_mutex;
   BridgeCounters counters;
 
-  Impl(daemon::ControllerPort& p, BridgeOptions o)
+  Impl(protocol::ControllerPort& p, BridgeOptions o)
       : port(p), options(std::move(o)), bell(options.wake ? *options.wake : own_bell) {
     // Every bridge is a controller clients can find (presence.hpp); jointd names its own.
     if (!options.participant.presence)
@@ -190,7 +190,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   // Turn data: commands submitted whose loop ack has not come back yet.
   int in_flight = 0;
 
-  void publish_ack(const daemon::CommandAck& a, const std::string& reason, bool from_loop) {
+  void publish_ack(const protocol::CommandAck& a, const std::string& reason, bool from_loop) {
     // The journal and the counters hear of it before the client does (a client may act on its
     // ack at once).
     if (options.ack_observer != nullptr) options.ack_observer->on_ack(a, reason);
@@ -205,15 +205,15 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   }
 
   void publish_loop_acks() {
-    daemon::CommandAck ack;
+    protocol::CommandAck ack;
     while (port.pop_ack(ack)) publish_ack(ack, daemon::describe(ack, port.info()), true);
   }
 
   void handle(const jointd_msgs::Command& m) {
     count([](BridgeCounters& c) { ++c.commands_received; });
-    if (m.kind() == static_cast<std::uint8_t>(daemon::CommandKind::kSetParams)) {
+    if (m.kind() == static_cast<std::uint8_t>(protocol::CommandKind::kSetParams)) {
       std::string why;
-      if (std::optional<daemon::CommandAck> r =
+      if (std::optional<protocol::CommandAck> r =
               port.set_parameter(m.id(), m.param_name(), m.param_value(), why)) {
         r->state = last_state;
         publish_ack(*r, why.empty() ? daemon::describe(*r, port.info()) : why, false);
@@ -231,18 +231,18 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     if (in_flight >= options.max_commands_in_flight) {
       // The loop's rings are not to overflow: an ack the loop could not queue would be lost.
       // A command that is wrong anyway is refused for what is wrong with it, not as busy.
-      if (std::optional<daemon::CommandAck> r = daemon::check_command(*d.command, port.info())) {
+      if (std::optional<protocol::CommandAck> r = daemon::check_command(*d.command, port.info())) {
         publish_ack(*r, daemon::describe(*r, port.info()), false);
         return;
       }
-      daemon::CommandAck busy;
+      protocol::CommandAck busy;
       busy.id = d.command->id;
-      busy.code = daemon::AckCode::kBusy;
+      busy.code = protocol::AckCode::kBusy;
       busy.state = last_state;
       publish_ack(busy, daemon::describe(busy, port.info()), false);
       return;
     }
-    if (std::optional<daemon::CommandAck> r = port.submit(*d.command)) {
+    if (std::optional<protocol::CommandAck> r = port.submit(*d.command)) {
       publish_ack(*r, daemon::describe(*r, port.info()), false);
       return;
     }
@@ -251,14 +251,14 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
 
   // jointd/params: at start and after every change the loop took.
   void publish_params() {
-    daemon::ParamList list;
+    protocol::ParamList list;
     if (!port.parameters(list)) return;
     jointd_msgs::ParamList m = to_msg(list);
     params->write(&m);
   }
 
   void publish_status() {
-    const daemon::ControllerInfo& ci = port.info();
+    const protocol::ControllerInfo& ci = port.info();
     to_msg(snapshot, ci, status_msg);
     status->write(&status_msg);
     if (joint_states != nullptr) {
@@ -304,9 +304,9 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
                       std::chrono::duration<double>(1.0 / options.max_status_rate_hz));
     }
     take_commands();
-    daemon::Event event;
+    protocol::Event event;
     while (port.pop_event(event)) {
-      jointd_msgs::Event m = to_msg(event, daemon::describe(event, port.info()));
+      jointd_msgs::Event m = to_msg(event, protocol::describe(event, port.info()));
       events->write(&m);
       count([](BridgeCounters& c) { ++c.events_published; });
     }
@@ -321,7 +321,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   // no client listening the samples are drained and let go (nobody is recording: no gap).
   void drain_recorder(std::chrono::steady_clock::time_point now, bool flush) {
     if (options.recorder == nullptr) return;
-    daemon::RecordSample sample;
+    protocol::RecordSample sample;
     while (options.recorder->pop(sample)) {
       if (record_batch.samples().empty()) record_flush_due = now + options.record_flush;
       append(sample, record_batch);
@@ -416,7 +416,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   }
 };
 
-DdsBridge::DdsBridge(daemon::ControllerPort& port, BridgeOptions options)
+DdsBridge::DdsBridge(protocol::ControllerPort& port, BridgeOptions options)
     : impl_(std::make_unique<Impl>(port, std::move(options))) {}
 
 DdsBridge::~DdsBridge() {

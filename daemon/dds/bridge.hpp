@@ -47,7 +47,7 @@ namespace jointd::dds {
 class AckObserver {
  public:
   virtual ~AckObserver() = default;
-  virtual void on_ack(const daemon::CommandAck& ack, const std::string& reason) = 0;
+  virtual void on_ack(const protocol::CommandAck& ack, const std::string& reason) = 0;
   virtual void on_turn() {}
 };
 
@@ -103,7 +103,7 @@ class DdsBridge {
  public:
   // Creates the participant and every topic, reader and writer; throws std::runtime_error when
   // Fast DDS refuses (see create_participant). The port must outlive the bridge.
-  DdsBridge(daemon::ControllerPort& port, BridgeOptions options);
+  DdsBridge(protocol::ControllerPort& port, BridgeOptions options);
   ~DdsBridge();  // stop()
   DdsBridge(const DdsBridge&) = delete;
   DdsBridge& operator=(const DdsBridge&) = delete;

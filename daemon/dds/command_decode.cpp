@@ -7,8 +7,8 @@
 
 namespace jointd::dds {
 
-using daemon::AckCode;
-using daemon::CommandKind;
+using protocol::AckCode;
+using protocol::CommandKind;
 
 namespace {
 
@@ -28,7 +28,7 @@ std::string count_mismatch(std::string_view what, std::size_t expected, std::siz
 
 }  // namespace
 
-DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerInfo& info) {
+DecodedCommand from_msg(const jointd_msgs::Command& m, const protocol::ControllerInfo& info) {
   // set_param (8) is no Command for the ring: the bridge hands its name and value to
   // ControllerPort::set_parameter before it decodes anything else.
   if (m.kind() > static_cast<std::uint8_t>(CommandKind::kJogCartesian))
@@ -39,30 +39,30 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
                       "11 move_circular, 12 jog_cartesian)",
                   m.kind());
   const auto kind = static_cast<CommandKind>(m.kind());
-  const std::string name(daemon::to_string(kind));
+  const std::string name(protocol::to_string(kind));
   const std::size_t n = info.joint_names.size();
-  daemon::Command c;
+  protocol::Command c;
   c.id = m.id();
   c.kind = kind;
   c.speed_scale = m.speed_scale();
 
   if (kind == CommandKind::kMoveJoints) {
-    if (m.synchronization() > static_cast<std::uint8_t>(daemon::SyncMode::kNone))
+    if (m.synchronization() > static_cast<std::uint8_t>(protocol::SyncMode::kNone))
       return refuse(m,
                     "unknown synchronization " + std::to_string(m.synchronization()) +
                         " (known: 0 time, 1 phase, 2 none)",
                     m.synchronization());
-    c.synchronization = static_cast<daemon::SyncMode>(m.synchronization());
+    c.synchronization = static_cast<protocol::SyncMode>(m.synchronization());
     if (m.positions().size() != n)
       return refuse(m, count_mismatch(name + " positions", n, m.positions().size()),
                     static_cast<double>(m.positions().size()));
     if (!m.velocities().empty() && m.velocities().size() != n)
       return refuse(m, count_mismatch(name + " velocities (or none)", n, m.velocities().size()),
                     static_cast<double>(m.velocities().size()));
-    if (m.waypoints().size() > static_cast<std::size_t>(daemon::kMaxWaypoints))
+    if (m.waypoints().size() > static_cast<std::size_t>(protocol::kMaxWaypoints))
       return refuse(m,
                     std::to_string(m.waypoints().size()) + " waypoints: at most " +
-                        std::to_string(daemon::kMaxWaypoints),
+                        std::to_string(protocol::kMaxWaypoints),
                     static_cast<double>(m.waypoints().size()));
     for (std::size_t w = 0; w < m.waypoints().size(); ++w) {
       const auto& p = m.waypoints()[w].positions();
@@ -90,12 +90,12 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
     if (kind == CommandKind::kStep) {
       c.step_joint = m.step_joint();
       c.step_amplitude = m.step_amplitude();
-      c.step_mode = static_cast<daemon::StepMode>(m.step_mode());
+      c.step_mode = static_cast<protocol::StepMode>(m.step_mode());
       c.step_duration = m.step_duration();
     } else if (kind == CommandKind::kMoveLinear || kind == CommandKind::kMoveCircular ||
                kind == CommandKind::kJogCartesian) {
       const jointd_msgs::CartesianTarget& x = m.cartesian();
-      daemon::CartesianTarget& t = c.cartesian;
+      protocol::CartesianTarget& t = c.cartesian;
       t.xyz = x.xyz();
       t.rpy = x.rpy();
       t.has_rpy = x.has_rpy();
@@ -112,11 +112,11 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
       t.trapezoid = x.trapezoid();
       t.twist = x.twist();
       t.blend_radius = x.blend_radius();
-      if (x.frame() > static_cast<std::uint8_t>(daemon::CartesianFrame::kTool))
+      if (x.frame() > static_cast<std::uint8_t>(protocol::CartesianFrame::kTool))
         return refuse(m, "unknown Cartesian frame " + std::to_string(x.frame()) +
                              " (known: 0 base, 1 tool)",
                       x.frame());
-      t.frame = static_cast<daemon::CartesianFrame>(x.frame());
+      t.frame = static_cast<protocol::CartesianFrame>(x.frame());
       c.dofs = static_cast<int>(n);
     }
     if (!m.positions().empty() || !m.velocities().empty() || !m.waypoints().empty())
@@ -127,7 +127,7 @@ DecodedCommand from_msg(const jointd_msgs::Command& m, const daemon::ControllerI
   }
   // What the port checks too (finite numbers, speed scale, limits): refused here with the same
   // sentence, so a malformed sample never reaches the controller at all.
-  if (std::optional<daemon::CommandAck> r = daemon::check_command(c, info)) {
+  if (std::optional<protocol::CommandAck> r = daemon::check_command(c, info)) {
     DecodedCommand d;
     d.refusal = *r;
     d.reason = daemon::describe(*r, info);

@@ -14,10 +14,10 @@ namespace jointd::dds {
 
 // Bridge side: the command for ControllerPort::submit, or the refusal and its reason.
 struct DecodedCommand {
-  std::optional<daemon::Command> command;
-  daemon::CommandAck refusal;  // when !command
+  std::optional<protocol::Command> command;
+  protocol::CommandAck refusal;  // when !command
   std::string reason;          // when !command
 };
-DecodedCommand from_msg(const jointd_msgs::Command& msg, const daemon::ControllerInfo& info);
+DecodedCommand from_msg(const jointd_msgs::Command& msg, const protocol::ControllerInfo& info);
 
 }  // namespace jointd::dds

@@ -126,7 +126,7 @@ void LiveParameters::begin(std::uint64_t id, const ParamChange& change) {
   pending_ = change;
 }
 
-void LiveParameters::on_ack(const CommandAck& ack) {
+void LiveParameters::on_ack(const protocol::CommandAck& ack) {
   if (pending_id_ == 0 || ack.id != pending_id_) return;
   pending_id_ = 0;
   if (!ack.accepted()) return;
@@ -136,15 +136,15 @@ void LiveParameters::on_ack(const CommandAck& ack) {
   list_changed_ = true;
 }
 
-ParamList LiveParameters::list() const {
-  ParamList l;
+protocol::ParamList LiveParameters::list() const {
+  protocol::ParamList l;
   l.file = config_.file;
   l.version = version_;
   for (const ParamSpec& p : table_) l.entries.push_back({p.name, value(current_, p), p.unit, p.at_rest_only});
   return l;
 }
 
-bool LiveParameters::take_list(ParamList& out) {
+bool LiveParameters::take_list(protocol::ParamList& out) {
   if (!list_changed_) return false;
   list_changed_ = false;
   out = list();

@@ -32,11 +32,11 @@ class LiveParameters {
   void begin(std::uint64_t id, const ParamChange& change);
   bool in_flight() const { return pending_id_ != 0; }
   // Every ack the loop gives passes here: the pending change's accepted ack makes it current.
-  void on_ack(const CommandAck& ack);
+  void on_ack(const protocol::CommandAck& ack);
 
   // The list clients see; true once after each change (and at first).
-  bool take_list(ParamList& out);
-  ParamList list() const;
+  bool take_list(protocol::ParamList& out);
+  protocol::ParamList list() const;
 
  private:
   ControllerConfig config_;  // as jointd started, with the changes taken so far

@@ -13,21 +13,12 @@
 #include "protocol/dds/convert.hpp"
 #include "protocol/dds/safe_type.hpp"
 #include "protocol/idl/jointd_msgsPubSubTypes.h"
+#include "tests/protocol/test_values.hpp"
 
 namespace {
 
-const jointd::daemon::ControllerInfo& info() {
-  static const jointd::daemon::ControllerInfo i = [] {
-    jointd::daemon::ControllerInfo c;
-    c.joint_names = {"a", "b", "c"};
-    c.motor_names = {"ma", "mb", "mc"};
-    c.position_min = {-2, -1.5, -2.5};
-    c.position_max = {2, 1.5, 2.5};
-    c.max_velocity = {1, 1, 2};
-    c.max_acceleration = {5, 5, 5};
-    c.max_jerk = {50, 50, 50};
-    return c;
-  }();
+const jointd::protocol::ControllerInfo& info() {
+  static const jointd::protocol::ControllerInfo i = jointd::test::three_joint_info();
   return i;
 }
 
@@ -58,21 +49,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(!d.refusal.accepted());
     return 0;
   }
-  const daemon::Command& c = *d.command;
+  const protocol::Command& c = *d.command;
   check(c.id == m.id());
   check(static_cast<std::uint8_t>(c.kind) <=
-        static_cast<std::uint8_t>(daemon::CommandKind::kResetFault));
-  if (c.kind == daemon::CommandKind::kMoveJoints || c.kind == daemon::CommandKind::kJog) {
+        static_cast<std::uint8_t>(protocol::CommandKind::kResetFault));
+  if (c.kind == protocol::CommandKind::kMoveJoints || c.kind == protocol::CommandKind::kJog) {
     check(c.dofs == 3);
     check(c.speed_scale > 0 && c.speed_scale <= 1);
     for (int j = 0; j < 3; ++j) {
-      if (c.kind == daemon::CommandKind::kMoveJoints) {
+      if (c.kind == protocol::CommandKind::kMoveJoints) {
         check(c.positions[j] >= info().position_min[j] && c.positions[j] <= info().position_max[j]);
         for (int w = 0; w < c.waypoint_count; ++w) check(std::isfinite(c.waypoints[w][j]));
       }
       if (c.has_velocities) check(std::abs(c.velocities[j]) <= info().max_velocity[j]);
     }
-    check(c.waypoint_count >= 0 && c.waypoint_count <= daemon::kMaxWaypoints);
+    check(c.waypoint_count >= 0 && c.waypoint_count <= protocol::kMaxWaypoints);
   }
   return 0;
 }

@@ -5,9 +5,9 @@
 
 namespace jointd::dds {
 
-using daemon::CommandKind;
+using protocol::CommandKind;
 
-jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info) {
+jointd_msgs::ControllerInfo to_msg(const protocol::ControllerInfo& info) {
   jointd_msgs::ControllerInfo m;
   m.robot(info.robot);
   m.joint_names(info.joint_names);
@@ -22,8 +22,8 @@ jointd_msgs::ControllerInfo to_msg(const daemon::ControllerInfo& info) {
   return m;
 }
 
-daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
-  daemon::ControllerInfo info;
+protocol::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
+  protocol::ControllerInfo info;
   info.robot = m.robot();
   info.joint_names = m.joint_names();
   info.motor_names = m.motor_names();
@@ -37,11 +37,11 @@ daemon::ControllerInfo from_msg(const jointd_msgs::ControllerInfo& m) {
   return info;
 }
 
-jointd_msgs::ParamList to_msg(const daemon::ParamList& l) {
+jointd_msgs::ParamList to_msg(const protocol::ParamList& l) {
   jointd_msgs::ParamList m;
   m.file(l.file);
   m.version(l.version);
-  for (const daemon::ParamEntry& e : l.entries) {
+  for (const protocol::ParamEntry& e : l.entries) {
     jointd_msgs::Param p;
     p.name(e.name);
     p.value(e.value);
@@ -52,8 +52,8 @@ jointd_msgs::ParamList to_msg(const daemon::ParamList& l) {
   return m;
 }
 
-daemon::ParamList from_msg(const jointd_msgs::ParamList& m) {
-  daemon::ParamList l;
+protocol::ParamList from_msg(const jointd_msgs::ParamList& m) {
+  protocol::ParamList l;
   l.file = m.file();
   l.version = m.version();
   for (const jointd_msgs::Param& p : m.params())
@@ -62,12 +62,13 @@ daemon::ParamList from_msg(const jointd_msgs::ParamList& m) {
 }
 
 namespace {
-int joint_count(const daemon::Status& s) {
+int joint_count(const protocol::Status& s) {
   return std::clamp(s.dofs, 0, kMaxJoints);
 }
 }  // namespace
 
-void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_msgs::Status& m) {
+void to_msg(const protocol::Status& s, const protocol::ControllerInfo& info,
+            jointd_msgs::Status& m) {
   m.stamp_ns(s.stamp_ns);
   m.sequence_number(s.sequence);
   m.state(static_cast<std::uint8_t>(s.state));
@@ -82,7 +83,7 @@ void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_
   const int n = joint_count(s);
   m.joints().resize(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
-    const daemon::JointStatus& a = s.joints[j];
+    const protocol::JointStatus& a = s.joints[j];
     jointd_msgs::JointStatus& b = m.joints()[static_cast<std::size_t>(j)];
     b.position(a.position);
     b.velocity(a.velocity);
@@ -95,7 +96,7 @@ void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_
   const int motors = static_cast<int>(std::min<std::size_t>(info.motor_names.size(), kMaxJoints));
   m.motors().resize(static_cast<std::size_t>(motors));
   for (int k = 0; k < motors; ++k) {
-    const daemon::MotorStatus& a = s.motors[k];
+    const protocol::MotorStatus& a = s.motors[k];
     jointd_msgs::MotorStatus& b = m.motors()[static_cast<std::size_t>(k)];
     b.position(a.position);
     b.velocity(a.velocity);
@@ -118,7 +119,7 @@ void to_msg(const daemon::Status& s, const daemon::ControllerInfo& info, jointd_
   l.max_exec_ns(s.loop.max_exec_ns);
 }
 
-void to_joint_state(const daemon::Status& s, const daemon::ControllerInfo& info,
+void to_joint_state(const protocol::Status& s, const protocol::ControllerInfo& info,
                     std::int64_t stamp_offset_ns, sensor_msgs::msg::dds_::JointState_& m) {
   const std::int64_t t = s.stamp_ns + stamp_offset_ns;
   std::int64_t sec = t / 1'000'000'000;
@@ -143,7 +144,7 @@ void to_joint_state(const daemon::Status& s, const daemon::ControllerInfo& info,
   }
 }
 
-jointd_msgs::Event to_msg(const daemon::Event& e, const std::string& text) {
+jointd_msgs::Event to_msg(const protocol::Event& e, const std::string& text) {
   jointd_msgs::Event m;
   m.stamp_ns(e.stamp_ns);
   m.kind(static_cast<std::uint8_t>(e.kind));
@@ -158,13 +159,13 @@ jointd_msgs::Event to_msg(const daemon::Event& e, const std::string& text) {
   return m;
 }
 
-daemon::Event from_msg(const jointd_msgs::Event& m) {
-  daemon::Event e;
+protocol::Event from_msg(const jointd_msgs::Event& m) {
+  protocol::Event e;
   e.stamp_ns = m.stamp_ns();
-  e.kind = static_cast<daemon::EventKind>(m.kind());
-  e.from = static_cast<daemon::ControllerState>(m.from_state());
-  e.to = static_cast<daemon::ControllerState>(m.to_state());
-  e.fault = static_cast<daemon::FaultKind>(m.fault());
+  e.kind = static_cast<protocol::EventKind>(m.kind());
+  e.from = static_cast<protocol::ControllerState>(m.from_state());
+  e.to = static_cast<protocol::ControllerState>(m.to_state());
+  e.fault = static_cast<protocol::FaultKind>(m.fault());
   e.joint = m.joint();
   e.value = m.value();
   e.code = m.code();
@@ -172,7 +173,7 @@ daemon::Event from_msg(const jointd_msgs::Event& m) {
   return e;
 }
 
-jointd_msgs::CommandAck to_msg(const daemon::CommandAck& a, const std::string& reason) {
+jointd_msgs::CommandAck to_msg(const protocol::CommandAck& a, const std::string& reason) {
   jointd_msgs::CommandAck m;
   m.id(a.id);
   m.accepted(a.accepted());
@@ -185,7 +186,7 @@ jointd_msgs::CommandAck to_msg(const daemon::CommandAck& a, const std::string& r
   return m;
 }
 
-jointd_msgs::Command to_msg(const daemon::Command& c) {
+jointd_msgs::Command to_msg(const protocol::Command& c) {
   jointd_msgs::Command m;
   const auto n = static_cast<std::size_t>(std::clamp(c.dofs, 0, kMaxJoints));
   m.id(c.id);
@@ -198,7 +199,7 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
   m.synchronization(static_cast<std::uint8_t>(c.synchronization));
   if (c.kind == CommandKind::kMoveLinear || c.kind == CommandKind::kMoveCircular ||
       c.kind == CommandKind::kJogCartesian) {
-    const daemon::CartesianTarget& t = c.cartesian;
+    const protocol::CartesianTarget& t = c.cartesian;
     jointd_msgs::CartesianTarget& x = m.cartesian();
     x.xyz(t.xyz);
     x.rpy(t.rpy);
@@ -219,7 +220,7 @@ jointd_msgs::Command to_msg(const daemon::Command& c) {
     x.frame(static_cast<std::uint8_t>(t.frame));
   }
   if (c.kind == CommandKind::kMoveJoints) {
-    const int w = std::clamp(c.waypoint_count, 0, daemon::kMaxWaypoints);
+    const int w = std::clamp(c.waypoint_count, 0, protocol::kMaxWaypoints);
     for (int i = 0; i < w; ++i) {
       jointd_msgs::Waypoint wp;
       wp.positions(std::vector<double>(c.waypoints[i].begin(), c.waypoints[i].begin() + n));

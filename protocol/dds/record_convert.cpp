@@ -4,7 +4,7 @@
 
 namespace jointd::dds {
 
-void append(const daemon::RecordSample& s, jointd_msgs::RecordBatch& batch) {
+void append(const protocol::RecordSample& s, jointd_msgs::RecordBatch& batch) {
   jointd_msgs::RecordSample m;
   m.stamp_ns(s.stamp_ns);
   m.cycle(s.cycle);
@@ -16,7 +16,7 @@ void append(const daemon::RecordSample& s, jointd_msgs::RecordBatch& batch) {
   m.joints().resize(s.dofs);
   m.motors().resize(s.dofs);
   for (std::size_t j = 0; j < s.dofs; ++j) {
-    const daemon::RecordedJoint& a = s.joints[j];
+    const protocol::RecordedJoint& a = s.joints[j];
     jointd_msgs::RecordJoint& b = m.joints()[j];
     b.position(a.position);
     b.velocity(a.velocity);
@@ -25,7 +25,7 @@ void append(const daemon::RecordSample& s, jointd_msgs::RecordBatch& batch) {
     b.setpoint_acceleration(a.setpoint_acceleration);
     b.following_error(a.following_error);
     b.effort(a.effort);
-    const daemon::RecordedMotor& c = s.motors[j];
+    const protocol::RecordedMotor& c = s.motors[j];
     jointd_msgs::RecordMotor& d = m.motors()[j];
     d.position(c.position);
     d.position_command(c.position_command);
@@ -36,8 +36,8 @@ void append(const daemon::RecordSample& s, jointd_msgs::RecordBatch& batch) {
   batch.samples().push_back(std::move(m));
 }
 
-daemon::RecordSample from_msg(const jointd_msgs::RecordSample& m) {
-  daemon::RecordSample s;
+protocol::RecordSample from_msg(const jointd_msgs::RecordSample& m) {
+  protocol::RecordSample s;
   s.stamp_ns = m.stamp_ns();
   s.cycle = m.cycle();
   s.latency_ns = m.latency_ns();

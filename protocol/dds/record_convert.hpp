@@ -8,9 +8,9 @@
 namespace jointd::dds {
 
 // Appends s to the batch (the caller keeps it within the IDL's bound of 32).
-void append(const daemon::RecordSample& s, jointd_msgs::RecordBatch& batch);
+void append(const protocol::RecordSample& s, jointd_msgs::RecordBatch& batch);
 // A received sample; joints and motors beyond kMaxJoints are ignored.
-daemon::RecordSample from_msg(const jointd_msgs::RecordSample& m);
+protocol::RecordSample from_msg(const jointd_msgs::RecordSample& m);
 
 inline constexpr std::size_t kRecordBatchMax = 32;  // the IDL's bound
 

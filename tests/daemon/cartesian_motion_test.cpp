@@ -8,6 +8,8 @@
 #include "kinematics/forward_kinematics.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 namespace cart = control::cartesian;

@@ -6,6 +6,8 @@
 #include <cmath>
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 ControllerInfo two_joints() {

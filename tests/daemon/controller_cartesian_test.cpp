@@ -22,6 +22,8 @@
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 Pose tool(const kin::Model& m, const VectorJ& q) {

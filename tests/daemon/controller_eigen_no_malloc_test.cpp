@@ -6,6 +6,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 TEST(ControllerEigenNoMalloc, CheckIsLive) {

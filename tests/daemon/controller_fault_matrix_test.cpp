@@ -30,6 +30,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 namespace safety = control::safety;

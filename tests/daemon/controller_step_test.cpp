@@ -17,6 +17,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 namespace tuning = control::tuning;

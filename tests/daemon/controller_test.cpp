@@ -18,6 +18,8 @@
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 TEST(Controller, BootsEveryDriveAndWaitsInactive) {

@@ -15,6 +15,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {

@@ -361,16 +361,16 @@ TEST(JointdProcess, EveryCommandOfAFloodHasItsOutcomeInTheJournal) {
   while ((sent < kCommands || !unanswered.empty()) && tools::Clock::now() < deadline) {
     for (int k = 0; k < kClients; ++k) {
       while (sent < kCommands && outstanding[k] < kOutstanding) {
-        daemon::Command c;
+        protocol::Command c;
         c.id = 1'000'000 + static_cast<std::uint64_t>(sent);
         const int i = sent++;
-        c.kind = i % 3 == 0   ? daemon::CommandKind::kMoveJoints  // inactive: the loop refuses
-                 : i % 3 == 1 ? daemon::CommandKind::kJog         // 2 values: the bridge refuses
-                              : daemon::CommandKind::kStop;       // inactive: the loop refuses
-        c.dofs = c.kind == daemon::CommandKind::kJog    ? 2
-                 : c.kind == daemon::CommandKind::kStop ? 0
-                                                        : 6;
-        c.has_velocities = c.kind == daemon::CommandKind::kJog;
+        c.kind = i % 3 == 0   ? protocol::CommandKind::kMoveJoints  // inactive: the loop refuses
+                 : i % 3 == 1 ? protocol::CommandKind::kJog         // 2 values: the bridge refuses
+                              : protocol::CommandKind::kStop;       // inactive: the loop refuses
+        c.dofs = c.kind == protocol::CommandKind::kJog    ? 2
+                 : c.kind == protocol::CommandKind::kStop ? 0
+                                                          : 6;
+        c.has_velocities = c.kind == protocol::CommandKind::kJog;
         clients[static_cast<std::size_t>(k)]->send(dds::to_msg(c));
         unanswered.insert(c.id);
         sender[c.id] = k;
@@ -515,10 +515,10 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   ASSERT_TRUE(jog.start({kBin + "jointctl", "jog", "--velocities", "0.5,0,0,0,0,0", "--dds-domain",
                          std::to_string(domain), "--timeout", "10"}, jointd::test::Stdout::kInherit));
   const auto state_of = [](const jointd_msgs::Status& st) {
-    return static_cast<daemon::ControllerState>(st.state());
+    return static_cast<protocol::ControllerState>(st.state());
   };
   const auto motion_of = [](const jointd_msgs::Status& st) {
-    return static_cast<daemon::MotionState>(st.motion());
+    return static_cast<protocol::MotionState>(st.motion());
   };
   jointd_msgs::Status st;
   // Jogging at speed (the setpoint has reached 0.5 rad/s), for a while (1 s of renewals).
@@ -526,14 +526,14 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   tools::Clock::time_point at_speed{};
   const auto deadline = tools::Clock::now() + std::chrono::seconds(30);
   while (tools::Clock::now() < deadline && client.next_status(st, deadline)) {
-    const bool fast = motion_of(st) == daemon::MotionState::kJogging && !st.joints().empty() &&
+    const bool fast = motion_of(st) == protocol::MotionState::kJogging && !st.joints().empty() &&
                       std::abs(st.joints()[0].setpoint_velocity() - 0.5) < 1e-9;
     if (fast && !jogging) at_speed = tools::Clock::now();
     jogging = fast;
     if (jogging && tools::Clock::now() - at_speed > std::chrono::seconds(1)) break;
   }
   ASSERT_TRUE(jogging) << "never jogging at 0.5 rad/s; jointctl: " << jog.err();
-  EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
+  EXPECT_EQ(state_of(st), protocol::ControllerState::kActive);
   EXPECT_GT(st.joints()[0].velocity(), 0.4) << "the arm itself moving";
   const double moving_at = st.joints()[0].position();
   kill(jog.pid(), SIGKILL);
@@ -542,8 +542,8 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   bool rest = false;
   const auto stop_deadline = killed + std::chrono::seconds(5);
   while (!rest && client.next_status(st, stop_deadline))
-    rest = state_of(st) == daemon::ControllerState::kActive &&
-           motion_of(st) == daemon::MotionState::kIdle &&
+    rest = state_of(st) == protocol::ControllerState::kActive &&
+           motion_of(st) == protocol::MotionState::kIdle &&
            std::abs(st.joints()[0].velocity()) < 0.01;
   const double elapsed = std::chrono::duration<double>(tools::Clock::now() - killed).count();
   ASSERT_TRUE(rest) << "not at rest 5 s after the jog client was killed: state " << int(st.state())
@@ -555,7 +555,7 @@ TEST(JointdProcess, AJogWhoseClientIsKilledStopsWithinTheDeadman) {
   std::printf("at rest, active, %.3f s after the jog client was killed\n", elapsed);
   // Still active and at rest a moment later (nothing else happened).
   ASSERT_TRUE(client.next_status(st, tools::Clock::now() + std::chrono::seconds(2)));
-  EXPECT_EQ(state_of(st), daemon::ControllerState::kActive);
+  EXPECT_EQ(state_of(st), protocol::ControllerState::kActive);
   kill(jd.pid(), SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
   EXPECT_NE(jd.err().find("state stopping -> active"), std::string::npos) << jd.err();

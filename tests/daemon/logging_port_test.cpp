@@ -11,6 +11,8 @@
 #include <string>
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 // A FILE* into memory, read back as a string.

@@ -13,6 +13,8 @@
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 Status numbered(std::uint64_t k) {

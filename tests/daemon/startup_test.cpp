@@ -19,6 +19,8 @@
 #include "tests/support/sweep_size.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {

@@ -12,6 +12,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 using cia402::DriveRequest;

@@ -143,8 +143,8 @@ TEST(RobotDescriptionExample, MovesEndOnTheTargetInTheRigsTrueJointAngles) {
   for (const auto& target : kTargets) {
     const VectorJ q = Eigen::Vector3d(target[0], target[1], target[2]);
     ASSERT_TRUE(arm.send(arm.move_to(q, 0.5)).accepted());
-    ASSERT_TRUE(arm.run_until([&] { return arm.saw(daemon::EventKind::kMotionFinished); }, 5000));
-    EXPECT_FALSE(arm.saw(daemon::EventKind::kFault));
+    ASSERT_TRUE(arm.run_until([&] { return arm.saw(protocol::EventKind::kMotionFinished); }, 5000));
+    EXPECT_FALSE(arm.saw(protocol::EventKind::kFault));
     arm.events.clear();
     ASSERT_TRUE(arm.run_until(
         [&] { return (arm.truth_velocity().cwiseAbs().maxCoeff() < 1e-3); }, 1000));
@@ -155,7 +155,7 @@ TEST(RobotDescriptionExample, MovesEndOnTheTargetInTheRigsTrueJointAngles) {
                 q[0], q[1], q[2], truth[0] - q[0], truth[1] - q[1], truth[2] - q[2],
                 static_cast<double>(arm.rig.now_ns()) * 1e-9);
   }
-  EXPECT_EQ(arm.controller.state(), daemon::ControllerState::kActive);
+  EXPECT_EQ(arm.controller.state(), protocol::ControllerState::kActive);
   std::remove(file.c_str());
 }
 

@@ -179,9 +179,9 @@ TEST_F(AcceptingBridge, EachCommandReachesTheControllerAsTyped) {
       {"--velocities", "0.1,-0.2,0.3", "--speed-scale", "0.5", "--duration", "0.15"});
   run(tools::run_move, {"--positions", "0.5,0.25,-0.5", "--waypoint", "0.1,0.2,0.3", "--sync",
                         "none", "--speed-scale", "0.25"});
-  std::vector<daemon::Command> got = port.submitted();
+  std::vector<protocol::Command> got = port.submitted();
   ASSERT_GE(got.size(), 9u);
-  using K = daemon::CommandKind;
+  using K = protocol::CommandKind;
   const K kinds[] = {K::kEnable, K::kDisable, K::kStop, K::kQuickStop, K::kResetFault, K::kJog};
   for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(got[i].kind, kinds[i]) << i;
   std::size_t jogs = 0;
@@ -194,15 +194,15 @@ TEST_F(AcceptingBridge, EachCommandReachesTheControllerAsTyped) {
   EXPECT_GE(jogs, 2u) << "0.15 s of jogging renews the jog every 0.05 s";
   ASSERT_EQ(got.size(), 5 + jogs + 2);
   EXPECT_EQ(got[5 + jogs].kind, K::kStop);
-  const daemon::Command& move = got.back();
+  const protocol::Command& move = got.back();
   EXPECT_EQ(move.kind, K::kMoveJoints);
   EXPECT_EQ(move.positions[2], -0.5);
   EXPECT_EQ(move.speed_scale, 0.25);
-  EXPECT_EQ(move.synchronization, daemon::SyncMode::kNone);
+  EXPECT_EQ(move.synchronization, protocol::SyncMode::kNone);
   ASSERT_EQ(move.waypoint_count, 1);
   EXPECT_EQ(move.waypoints[0][1], 0.2);
   std::set<std::uint64_t> ids;
-  for (const daemon::Command& c : got) ids.insert(c.id);
+  for (const protocol::Command& c : got) ids.insert(c.id);
   EXPECT_EQ(ids.size(), got.size()) << "every command gets a fresh id";
 }
 
@@ -226,16 +226,16 @@ TEST_F(AcceptingBridge, CartesianCommandsReachTheControllerAsTyped) {
   run(tools::run_move_linear, {"--xyz", "0,0,0.05", "--frame", "tool", "--blend", "0.02"});
   run(tools::run_jog, {"--cartesian", "0.1,-0.05,0,0,0,0.3", "--frame", "tool", "--duration",
                        "0.1", "--speed-scale", "0.5"});
-  const std::vector<daemon::Command> got = port.submitted();
+  const std::vector<protocol::Command> got = port.submitted();
   ASSERT_GE(got.size(), 6u);  // the jog's renewals, as many as 0.1 s held, then its stop
-  using K = daemon::CommandKind;
+  using K = protocol::CommandKind;
   EXPECT_EQ(got[3].kind, K::kMoveLinear);
-  EXPECT_EQ(got[3].cartesian.frame, daemon::CartesianFrame::kTool);
+  EXPECT_EQ(got[3].cartesian.frame, protocol::CartesianFrame::kTool);
   EXPECT_EQ(got[3].cartesian.blend_radius, 0.02);
-  EXPECT_EQ(got[0].cartesian.frame, daemon::CartesianFrame::kBase);
+  EXPECT_EQ(got[0].cartesian.frame, protocol::CartesianFrame::kBase);
   EXPECT_EQ(got[4].kind, K::kJogCartesian);
   EXPECT_EQ(got[4].cartesian.twist, (std::array<double, 6>{0.1, -0.05, 0, 0, 0, 0.3}));
-  EXPECT_EQ(got[4].cartesian.frame, daemon::CartesianFrame::kTool);
+  EXPECT_EQ(got[4].cartesian.frame, protocol::CartesianFrame::kTool);
   EXPECT_EQ(got[4].speed_scale, 0.5);
   EXPECT_EQ(got.back().kind, K::kStop);
   for (std::size_t k = 4; k + 1 < got.size(); ++k) EXPECT_EQ(got[k].cartesian, got[4].cartesian);

@@ -14,7 +14,7 @@ TEST(DdsJson, ADriveThatStoppedTalkingIsNotShownAsEnabled) {
   for (auto& m : s.motors())
     m.drive_state(static_cast<std::uint8_t>(cia402::PowerState::kOperationEnabled));
   s.motors()[1].comm_fault(true);
-  daemon::ControllerInfo info;
+  protocol::ControllerInfo info;
   info.motor_names = {"m1", "m2"};
   const json::Value v = status_json(s, info);
   const json::Value& motors = v.at("motors");
@@ -30,7 +30,7 @@ TEST(DdsJson, StampsAndCountersPrintAsIntegers) {
   s.stamp_ns(3'664'000'000);
   s.sequence_number(4'000'000'123ull);
   s.last_command_id(12);
-  const std::string text = json::dump(status_json(s, daemon::ControllerInfo{}));
+  const std::string text = json::dump(status_json(s, protocol::ControllerInfo{}));
   EXPECT_NE(text.find(R"("stamp_ns":3664000000,)"), std::string::npos) << text;
   EXPECT_NE(text.find(R"("sequence":4000000123,)"), std::string::npos) << text;
   EXPECT_NE(text.find(R"("last_command_id":12,)"), std::string::npos) << text;

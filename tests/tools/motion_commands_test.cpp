@@ -77,7 +77,7 @@ struct JogFixture : ::testing::Test {
     return std::nullopt;
   }
   static bool at_rest(const jointd_msgs::Status& s) {
-    if (s.motion() != static_cast<std::uint8_t>(daemon::MotionState::kIdle)) return false;
+    if (s.motion() != static_cast<std::uint8_t>(protocol::MotionState::kIdle)) return false;
     for (const auto& j : s.joints())
       if (std::abs(j.velocity()) > 1e-3) return false;
     return true;
@@ -88,7 +88,7 @@ struct JogFixture : ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     ASSERT_TRUE(status_where(
         [](const jointd_msgs::Status& s) {
-          return s.state() == static_cast<std::uint8_t>(daemon::ControllerState::kActive);
+          return s.state() == static_cast<std::uint8_t>(protocol::ControllerState::kActive);
         },
         20));
   }
@@ -105,7 +105,7 @@ TEST_F(JogFixture, JogRunsWhileRenewedAndCtrlCStopsTheArm) {
   // of the loop's clock: many times the controller's renewal timeout (0.2 s), so the renewals
   // are what keeps it going.
   const auto jogging = [](const jointd_msgs::Status& s) {
-    return s.motion() == static_cast<std::uint8_t>(daemon::MotionState::kJogging) &&
+    return s.motion() == static_cast<std::uint8_t>(protocol::MotionState::kJogging) &&
            std::abs(s.joints()[0].velocity() - 0.3) < 0.1;
   };
   const std::optional<jointd_msgs::Status> reached = status_where(jogging, 10);
@@ -177,7 +177,7 @@ TEST_F(JogFixture, MoveWaitEndsWhenAnotherClientStopsTheArm) {
   EXPECT_TRUE(parse(*ack)["accepted"].get<bool>()) << *ack;
   ASSERT_TRUE(status_where(
       [](const jointd_msgs::Status& s) {
-        return s.motion() == static_cast<std::uint8_t>(daemon::MotionState::kMoving);
+        return s.motion() == static_cast<std::uint8_t>(protocol::MotionState::kMoving);
       },
       10));
   Subprocess stop = jointctl({"stop"});

@@ -98,16 +98,16 @@ class Mover {
     o.controller = controller;
     tools::DdsClient c(o);
     if (!c.wait_ready_for_commands(in(20))) return;
-    daemon::Command cmd;
-    cmd.kind = daemon::CommandKind::kEnable;
+    protocol::Command cmd;
+    cmd.kind = protocol::CommandKind::kEnable;
     cmd.id = tools::fresh_command_id();
     c.send(dds::to_msg(cmd));
     if (!c.wait_ack(cmd.id, in(10))) return;
     enabled_ = true;
     while (!go_ && !stop_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     for (double sign = 1; !stop_; sign = -sign) {
-      daemon::Command m;
-      m.kind = daemon::CommandKind::kMoveJoints;
+      protocol::Command m;
+      m.kind = protocol::CommandKind::kMoveJoints;
       m.id = tools::fresh_command_id();
       m.dofs = 6;
       m.positions = {0.3 * sign, -0.2 * sign, 0.2 * sign, 0, 0, 0};
@@ -120,7 +120,7 @@ class Mover {
       jointd_msgs::Event e;
       while (!stop_) {
         if (!c.next_event(e, in(0.2))) continue;  // a slice: stop_ is looked at
-        if (e.kind() == static_cast<std::uint8_t>(daemon::EventKind::kMotionFinished) &&
+        if (e.kind() == static_cast<std::uint8_t>(protocol::EventKind::kMotionFinished) &&
             e.command_id() == m.id)
           break;
       }

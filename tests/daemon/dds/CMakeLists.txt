@@ -1,6 +1,7 @@
-# The DDS edge: conversions (no sockets), participants (QoS and announced locators), the bridge
+# The DDS edge: command decoding (no sockets), participants (QoS and announced locators), the bridge
 # with in-process clients, and one bridge in a separate process.
-jointd_test(test_dds_convert convert_test.cpp LIBS jointd_protocol_dds jointd_dds_bridge)
+# Commands off the wire: decoded for the controller, or refused with a reason.
+jointd_test(test_dds_command_decode command_decode_test.cpp LIBS jointd_protocol_dds jointd_dds_bridge)
 jointd_test(test_dds_bridge bridge_test.cpp ${PROJECT_SOURCE_DIR}/protocol/dds/sanitizer_options.cpp LIBS jointd_dds_bridge jointd_dds_commands)
 
 # A stand-in jointd (bridge on a fake controller) in its own process, for the cross-process

@@ -80,29 +80,29 @@ int main(int argc, char** argv) {
   test::FakePort port;
   test::accept_everything(port);
   if (fault_on_move) {
-    port.on_submit([&port](const daemon::Command& c) {
-      daemon::CommandAck a;
+    port.on_submit([&port](const protocol::Command& c) {
+      protocol::CommandAck a;
       a.id = c.id;
       port.push_ack(a);
-      if (c.kind != daemon::CommandKind::kMoveJoints) return;
-      daemon::Event e;
-      port.update_current([&](daemon::Status& s) {
-        s.state = daemon::ControllerState::kFault;
-        s.fault = daemon::FaultKind::kFollowingError;
+      if (c.kind != protocol::CommandKind::kMoveJoints) return;
+      protocol::Event e;
+      port.update_current([&](protocol::Status& s) {
+        s.state = protocol::ControllerState::kFault;
+        s.fault = protocol::FaultKind::kFollowingError;
         s.fault_joint = 1;
         s.fault_value = 0.05;
         s.stamp_ns += 1;
         e.stamp_ns = s.stamp_ns;
       });
-      e.kind = daemon::EventKind::kFault;
-      e.fault = daemon::FaultKind::kFollowingError;
+      e.kind = protocol::EventKind::kFault;
+      e.fault = protocol::FaultKind::kFollowingError;
       e.joint = 1;
       e.value = 0.05;
       port.push_event(e);
     });
   }
   // Snapshots stamped with this host's CLOCK_MONOTONIC, so a reader can measure the latency.
-  port.update_current([](daemon::Status& s) { s.stamp_ns = monotonic_ns(); });
+  port.update_current([](protocol::Status& s) { s.stamp_ns = monotonic_ns(); });
   if (!poll) o.wake = &bell;
   o.watch_loop = !poll && watch;
   jointd::dds::DdsBridge bridge(port, o);
@@ -169,15 +169,15 @@ int main(int argc, char** argv) {
     for (;;) {
       (void)pacer.wait();
       const std::int64_t next = pacer.next_deadline_ns();
-      port.update_current([](daemon::Status& s) {
+      port.update_current([](protocol::Status& s) {
         ++s.sequence;
         s.stamp_ns = monotonic_ns();
       });
       if (!port.publish_current()) break;
       bell.ring(next);  // as jointd: its next deadline
       util::sleep_until_ns(next - kPeriodNs / 2);
-      daemon::Status s;
-      port.update_current([&](daemon::Status& c) {
+      protocol::Status s;
+      port.update_current([&](protocol::Status& c) {
         s = c;
         s.stamp_ns = monotonic_ns();
       });

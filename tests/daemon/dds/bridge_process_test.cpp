@@ -49,9 +49,9 @@ TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
     EXPECT_DOUBLE_EQ(b.joints()[2].position(), test::numbered_status(0).joints[2].position);
 
     ASSERT_TRUE(client.wait_ready_for_commands(deadline));
-    daemon::Command c;
+    protocol::Command c;
     c.id = tools::fresh_command_id();
-    c.kind = daemon::CommandKind::kMoveJoints;
+    c.kind = protocol::CommandKind::kMoveJoints;
     c.dofs = 3;
     c.positions = {0.5, 0.25, -0.5};
     client.send(to_msg(c));
@@ -62,7 +62,7 @@ TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
     jointd_msgs::Event e;
     bool finished = false;
     while (!finished && client.next_event(e, deadline))
-      finished = e.kind() == static_cast<std::uint8_t>(daemon::EventKind::kMotionFinished) &&
+      finished = e.kind() == static_cast<std::uint8_t>(protocol::EventKind::kMotionFinished) &&
                  e.command_id() == c.id;
     EXPECT_TRUE(finished);
     EXPECT_EQ(e.text(), "motion finished (command " + std::to_string(c.id) + ")");
@@ -77,7 +77,7 @@ TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
     // A malformed command across the process boundary: refused, with the reason.
     jointd_msgs::Command bad;
     bad.id(tools::fresh_command_id());
-    bad.kind(static_cast<std::uint8_t>(daemon::CommandKind::kJog));
+    bad.kind(static_cast<std::uint8_t>(protocol::CommandKind::kJog));
     bad.velocities({0.1, 0.2});
     client.send(bad);
     const auto refused = client.wait_ack(bad.id(), deadline);

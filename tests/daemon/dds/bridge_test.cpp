@@ -83,13 +83,13 @@ TEST_F(DdsBridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
   ASSERT_EQ(s.joints().size(), 3u);
   ASSERT_EQ(s.motors().size(), 3u);
   // numbered_status(0) advanced by the ticker: positions unchanged, sequence counting.
-  const daemon::Status ref = test::numbered_status(0);
+  const protocol::Status ref = test::numbered_status(0);
   for (int j = 0; j < 3; ++j) {
     EXPECT_DOUBLE_EQ(s.joints()[j].position(), ref.joints[j].position);
     EXPECT_DOUBLE_EQ(s.joints()[j].velocity(), ref.joints[j].velocity);
     EXPECT_DOUBLE_EQ(s.motors()[j].position(), ref.motors[j].position);
   }
-  EXPECT_EQ(s.state(), static_cast<std::uint8_t>(daemon::ControllerState::kActive));
+  EXPECT_EQ(s.state(), static_cast<std::uint8_t>(protocol::ControllerState::kActive));
   EXPECT_GT(s.sequence_number(), 0u);
   jointd_msgs::Status later;
   ASSERT_TRUE(client.next_status(later, in(5)));
@@ -127,50 +127,50 @@ TEST_F(DdsBridgeFixture, CommandsReachSubmitIntactAndLoopAcksComeBack) {
   test::accept_everything(port);
   DdsClient client(client_options());
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
-  daemon::Command c;
+  protocol::Command c;
   c.id = tools::fresh_command_id();
-  c.kind = daemon::CommandKind::kMoveJoints;
+  c.kind = protocol::CommandKind::kMoveJoints;
   c.dofs = 3;
   c.positions = {0.5, -0.25, 1.0};
   c.speed_scale = 0.75;
-  c.synchronization = daemon::SyncMode::kNone;
+  c.synchronization = protocol::SyncMode::kNone;
   c.waypoint_count = 1;
   c.waypoints[0] = {0.1, 0.2, 0.3};
   const jointd_msgs::CommandAck a = round_trip(client, to_msg(c));
   EXPECT_TRUE(a.accepted()) << a.reason();
   EXPECT_EQ(a.reason(), "accepted");
-  const std::vector<daemon::Command> got = port.submitted();
+  const std::vector<protocol::Command> got = port.submitted();
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].id, c.id);
   EXPECT_EQ(got[0].kind, c.kind);
   EXPECT_EQ(got[0].dofs, 3);
   EXPECT_EQ(got[0].positions, c.positions);
   EXPECT_EQ(got[0].speed_scale, 0.75);
-  EXPECT_EQ(got[0].synchronization, daemon::SyncMode::kNone);
+  EXPECT_EQ(got[0].synchronization, protocol::SyncMode::kNone);
   ASSERT_EQ(got[0].waypoint_count, 1);
   EXPECT_EQ(got[0].waypoints[0], c.waypoints[0]);
 }
 
 TEST_F(DdsBridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
-  port.on_submit([this](const daemon::Command& c) {
-    daemon::CommandAck a;
+  port.on_submit([this](const protocol::Command& c) {
+    protocol::CommandAck a;
     a.id = c.id;
-    a.code = daemon::AckCode::kWrongState;
-    a.state = static_cast<std::uint8_t>(daemon::ControllerState::kInactive);
+    a.code = protocol::AckCode::kWrongState;
+    a.state = static_cast<std::uint8_t>(protocol::ControllerState::kInactive);
     a.detail = static_cast<std::uint8_t>(c.kind);
     port.push_ack(a);
   });
   DdsClient client(client_options());
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
-  daemon::Command c;
+  protocol::Command c;
   c.id = 77;
-  c.kind = daemon::CommandKind::kJog;
+  c.kind = protocol::CommandKind::kJog;
   c.dofs = 3;
   c.velocities = {0.1, 0, -0.1};
   c.has_velocities = true;
   const jointd_msgs::CommandAck a = round_trip(client, to_msg(c));
   EXPECT_FALSE(a.accepted());
-  EXPECT_EQ(a.code(), static_cast<std::uint8_t>(daemon::AckCode::kWrongState));
+  EXPECT_EQ(a.code(), static_cast<std::uint8_t>(protocol::AckCode::kWrongState));
   EXPECT_EQ(a.reason(), "jog is not possible in state inactive");
 }
 
@@ -183,7 +183,7 @@ TEST_F(DdsBridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted
   bad_kind.kind(200);
   jointd_msgs::Command short_move;
   short_move.id(1002);
-  short_move.kind(static_cast<std::uint8_t>(daemon::CommandKind::kMoveJoints));
+  short_move.kind(static_cast<std::uint8_t>(protocol::CommandKind::kMoveJoints));
   short_move.positions({0.1});
   short_move.speed_scale(1);
   jointd_msgs::Command nan_move = short_move;
@@ -201,14 +201,14 @@ TEST_F(DdsBridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted
   for (const auto& [m, reason] : cases) {
     const jointd_msgs::CommandAck a = round_trip(client, m);
     EXPECT_FALSE(a.accepted()) << reason;
-    EXPECT_EQ(a.code(), static_cast<std::uint8_t>(daemon::AckCode::kBadShape));
+    EXPECT_EQ(a.code(), static_cast<std::uint8_t>(protocol::AckCode::kBadShape));
     EXPECT_NE(a.reason().find(reason), std::string::npos) << a.reason();
   }
   EXPECT_TRUE(port.submitted().empty());
   // And the bridge still works.
   jointd_msgs::Command ok;
   ok.id(1005);
-  ok.kind(static_cast<std::uint8_t>(daemon::CommandKind::kEnable));
+  ok.kind(static_cast<std::uint8_t>(protocol::CommandKind::kEnable));
   EXPECT_TRUE(round_trip(client, ok).accepted());
   EXPECT_EQ(bridge->counters().commands_refused, 4u);
 }
@@ -270,7 +270,7 @@ TEST_F(DdsBridgeFixture, UndecodableSamplesAreDroppedAndTheBridgeGoesOn) {
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
   jointd_msgs::Command ok;
   ok.id(4242);
-  ok.kind(static_cast<std::uint8_t>(daemon::CommandKind::kStop));
+  ok.kind(static_cast<std::uint8_t>(protocol::CommandKind::kStop));
   const jointd_msgs::CommandAck a = round_trip(client, ok);
   EXPECT_TRUE(a.accepted()) << a.reason();
   EXPECT_EQ(bridge->counters().commands_received, 1u);
@@ -280,10 +280,10 @@ TEST_F(DdsBridgeFixture, UndecodableSamplesAreDroppedAndTheBridgeGoesOn) {
 
 TEST_F(DdsBridgeFixture, EventsAreTransientLocalForALateJoiner) {
   for (int i = 0; i < 3; ++i) {
-    daemon::Event e;
+    protocol::Event e;
     e.stamp_ns = 100 + i;
-    e.kind = daemon::EventKind::kFault;
-    e.fault = daemon::FaultKind::kFollowingError;
+    e.kind = protocol::EventKind::kFault;
+    e.fault = protocol::FaultKind::kFollowingError;
     e.joint = i;
     e.value = 0.01 * (i + 1);
     port.push_event(e);
@@ -346,8 +346,8 @@ TEST(DdsBridge, CapsTheStatusRateButPublishesTheNewest) {
 // Records every outcome the bridge reports (bridge thread) for the test thread to look at.
 struct RecordingObserver : AckObserver {
   std::mutex m;
-  std::vector<std::pair<daemon::CommandAck, std::string>> acks;
-  void on_ack(const daemon::CommandAck& a, const std::string& reason) override {
+  std::vector<std::pair<protocol::CommandAck, std::string>> acks;
+  void on_ack(const protocol::CommandAck& a, const std::string& reason) override {
     std::lock_guard<std::mutex> l(m);
     acks.emplace_back(a, reason);
   }
@@ -370,15 +370,15 @@ TEST(DdsBridgeOutcomes, EveryCommandsOutcomeReachesTheObserverAndInFlightIsBound
   DdsClient client(client_of(o));
   ASSERT_TRUE(client.wait_ready_for_commands(in(5)));
 
-  daemon::Command c;
-  c.kind = daemon::CommandKind::kStop;
+  protocol::Command c;
+  c.kind = protocol::CommandKind::kStop;
   for (std::uint64_t id = 1; id <= 5; ++id) {
     c.id = id;
     client.send(to_msg(c));
   }
-  daemon::Command bad;
+  protocol::Command bad;
   bad.id = 6;
-  bad.kind = daemon::CommandKind::kJog;
+  bad.kind = protocol::CommandKind::kJog;
   bad.dofs = 1;  // three joints
   bad.has_velocities = true;
   client.send(to_msg(bad));
@@ -395,7 +395,7 @@ TEST(DdsBridgeOutcomes, EveryCommandsOutcomeReachesTheObserverAndInFlightIsBound
   EXPECT_EQ(observer.count(), 4u);
   EXPECT_EQ(bridge.counters().in_flight, 2u);
   for (std::uint64_t id = 1; id <= 2; ++id) {
-    daemon::CommandAck a;
+    protocol::CommandAck a;
     a.id = id;
     port.push_ack(a);
   }
@@ -406,7 +406,7 @@ TEST(DdsBridgeOutcomes, EveryCommandsOutcomeReachesTheObserverAndInFlightIsBound
   for (const auto& [a, reason] : observer.acks) {
     ids.insert(a.id);
     if (a.id >= 3 && a.id <= 5) {
-      EXPECT_EQ(a.code, daemon::AckCode::kBusy);
+      EXPECT_EQ(a.code, protocol::AckCode::kBusy);
       EXPECT_EQ(reason, "command queue full: try again");
     }
     if (a.id == 6) {

@@ -16,48 +16,13 @@
 
 #include "daemon/command_check.hpp"
 #include "protocol/controller_port.hpp"
+#include "tests/protocol/test_values.hpp"
 
 namespace jointd::test {
 
-inline daemon::ControllerInfo three_joint_info() {
-  daemon::ControllerInfo i;
-  i.robot = "test3";
-  i.joint_names = {"waist", "shoulder", "elbow"};
-  i.motor_names = {"m_waist", "m_shoulder", "m_elbow"};
-  i.position_min = {-2.0, -1.5, -2.5};
-  i.position_max = {2.0, 1.5, 2.5};
-  i.max_velocity = {1.0, 1.0, 2.0};
-  i.max_acceleration = {5, 5, 5};
-  i.max_jerk = {50, 50, 50};
-  i.cycle_period_s = 0.004;
-  return i;
-}
-
-// A snapshot whose every number says where it came from (joint j: position 1 + j/10 + k/1000).
-inline daemon::Status numbered_status(std::uint64_t k, int dofs = 3) {
-  daemon::Status s;
-  s.stamp_ns = 1'000'000'000 + static_cast<std::int64_t>(k) * 4'000'000;
-  s.sequence = k;
-  s.state = daemon::ControllerState::kActive;
-  s.motion = daemon::MotionState::kMoving;
-  s.dofs = dofs;
-  for (int j = 0; j < dofs; ++j) {
-    s.joints[j].position = 1 + j / 10.0 + static_cast<double>(k) / 1000;
-    s.joints[j].velocity = -j - 0.5;
-    s.joints[j].effort = 10.0 * j;
-    s.joints[j].following_error = 1e-4 * j;
-    s.motors[j].position = 100.0 * j;
-    s.motors[j].statusword = 0x0237;
-    s.motors[j].drive_state = 4;  // operation enabled
-  }
-  s.loop.cycles = k;
-  s.loop.max_latency_ns = 12345;
-  return s;
-}
-
-class FakePort : public daemon::ControllerPort {
+class FakePort : public protocol::ControllerPort {
  public:
-  explicit FakePort(daemon::ControllerInfo info = three_joint_info()) : info_(std::move(info)) {}
+  explicit FakePort(protocol::ControllerInfo info = three_joint_info()) : info_(std::move(info)) {}
   ~FakePort() override { stop_ticking(); }
 
   // A "loop" writing `current()` as a new snapshot every `period` (sequence and stamp advance).
@@ -97,21 +62,21 @@ class FakePort : public daemon::ControllerPort {
     f(current_);
   }
 
-  const daemon::ControllerInfo& info() const override { return info_; }
+  const protocol::ControllerInfo& info() const override { return info_; }
 
-  bool latest_status(daemon::Status& out) override {
+  bool latest_status(protocol::Status& out) override {
     std::lock_guard<std::mutex> l(m_);
     if (!status_) return false;
     out = *status_;
     status_.reset();
     return true;
   }
-  bool pop_event(daemon::Event& out) override { return pop(events_, out); }
-  bool pop_ack(daemon::CommandAck& out) override { return pop(acks_, out); }
+  bool pop_event(protocol::Event& out) override { return pop(events_, out); }
+  bool pop_ack(protocol::CommandAck& out) override { return pop(acks_, out); }
 
   // As the real port: shape check, then queued (the test decides what the "loop" answers).
-  std::optional<daemon::CommandAck> submit(const daemon::Command& c) override {
-    std::function<void(const daemon::Command&)> hook;
+  std::optional<protocol::CommandAck> submit(const protocol::Command& c) override {
+    std::function<void(const protocol::Command&)> hook;
     {
       std::lock_guard<std::mutex> l(m_);
       submitted_.push_back(c);
@@ -122,18 +87,18 @@ class FakePort : public daemon::ControllerPort {
     return std::nullopt;
   }
 
-  void push_status(const daemon::Status& s) {
+  void push_status(const protocol::Status& s) {
     std::lock_guard<std::mutex> l(m_);
     status_ = s;
   }
-  void push_event(const daemon::Event& e) { push(events_, e); }
-  void push_ack(const daemon::CommandAck& a) { push(acks_, a); }
+  void push_event(const protocol::Event& e) { push(events_, e); }
+  void push_ack(const protocol::CommandAck& a) { push(acks_, a); }
   // Called (on the bridge thread) for every command that passed the shape check.
-  void on_submit(std::function<void(const daemon::Command&)> f) {
+  void on_submit(std::function<void(const protocol::Command&)> f) {
     std::lock_guard<std::mutex> l(m_);
     on_submit_ = std::move(f);
   }
-  std::vector<daemon::Command> submitted() const {
+  std::vector<protocol::Command> submitted() const {
     std::lock_guard<std::mutex> l(m_);
     return submitted_;
   }
@@ -153,40 +118,40 @@ class FakePort : public daemon::ControllerPort {
     q.push_back(v);
   }
 
-  daemon::ControllerInfo info_;
+  protocol::ControllerInfo info_;
   mutable std::mutex m_;
-  daemon::Status current_ = numbered_status(0);
+  protocol::Status current_ = numbered_status(0);
   bool closed_ = false;
   std::atomic<bool> ticking_{false};
   std::thread ticker_;
-  std::optional<daemon::Status> status_;
-  std::deque<daemon::Event> events_;
-  std::deque<daemon::CommandAck> acks_;
-  std::vector<daemon::Command> submitted_;
-  std::function<void(const daemon::Command&)> on_submit_;
+  std::optional<protocol::Status> status_;
+  std::deque<protocol::Event> events_;
+  std::deque<protocol::CommandAck> acks_;
+  std::vector<protocol::Command> submitted_;
+  std::function<void(const protocol::Command&)> on_submit_;
 };
 
 // A loop that accepts every command and finishes every move at once: the ack, the arm at the
 // target in the next snapshots, then the motion-finished event (as a real controller reports it).
 inline void accept_everything(FakePort& port) {
-  port.on_submit([&port](const daemon::Command& c) {
-    daemon::CommandAck a;
+  port.on_submit([&port](const protocol::Command& c) {
+    protocol::CommandAck a;
     a.id = c.id;
-    a.code = daemon::AckCode::kAccepted;
-    a.state = static_cast<std::uint8_t>(daemon::ControllerState::kActive);
+    a.code = protocol::AckCode::kAccepted;
+    a.state = static_cast<std::uint8_t>(protocol::ControllerState::kActive);
     port.push_ack(a);
-    if (c.kind != daemon::CommandKind::kMoveJoints) return;
+    if (c.kind != protocol::CommandKind::kMoveJoints) return;
     std::int64_t stamp = 0;
-    port.update_current([&](daemon::Status& s) {
+    port.update_current([&](protocol::Status& s) {
       s.last_command_id = c.id;
-      s.motion = daemon::MotionState::kIdle;
+      s.motion = protocol::MotionState::kIdle;
       for (int j = 0; j < c.dofs; ++j) s.joints[j].position = c.positions[j];
       s.stamp_ns += 1;  // a new loop time: the snapshot of that time shows the arm at the target
       stamp = s.stamp_ns;
     });
-    daemon::Event e;
+    protocol::Event e;
     e.stamp_ns = stamp;
-    e.kind = daemon::EventKind::kMotionFinished;
+    e.kind = protocol::EventKind::kMotionFinished;
     e.command_id = c.id;
     port.push_event(e);
   });

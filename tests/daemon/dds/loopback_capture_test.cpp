@@ -47,9 +47,9 @@ TEST(DdsLoopbackCapture, NoPacketLeavesLoopback) {
     ASSERT_TRUE(client.wait_ready_for_commands(deadline));
     jointd_msgs::Status s;
     ASSERT_TRUE(client.next_status(s, deadline));
-    daemon::Command c;
+    protocol::Command c;
     c.id = tools::fresh_command_id();
-    c.kind = daemon::CommandKind::kEnable;
+    c.kind = protocol::CommandKind::kEnable;
     client.send(to_msg(c));
     ASSERT_TRUE(client.wait_ack(c.id, deadline));
     // The capture may start seeing packets a little after it says it runs: the helper goes on

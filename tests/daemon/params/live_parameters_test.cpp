@@ -16,6 +16,8 @@
 #include "tests/daemon/support/arm.hpp"
 
 namespace jointd::daemon {
+
+using namespace protocol;
 namespace {
 
 const std::string kHydraulic = robot_file("hydraulic2");

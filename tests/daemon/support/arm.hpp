@@ -64,47 +64,47 @@ struct Arm {
     return pred();
   }
   void drain() {
-    Event e;
+    protocol::Event e;
     while (controller.pop_event(e)) events.push_back(e);
-    CommandAck a;
+    protocol::CommandAck a;
     while (controller.pop_ack(a)) acks.push_back(a);
   }
   // Submits and cycles until its ack (a reset_fault is answered once it took or failed).
-  CommandAck send(Command c, int max_cycles = 300) {
+  protocol::CommandAck send(protocol::Command c, int max_cycles = 300) {
     c.id = ++next_id;
     if (auto refused = controller.submit(c)) return *refused;
     for (int k = 0; k < max_cycles; ++k) {
       cycle();
-      for (const CommandAck& a : acks)
+      for (const protocol::CommandAck& a : acks)
         if (a.id == c.id) return a;
     }
     ADD_FAILURE() << "no ack for command " << c.id;
     return {};
   }
-  Command kind(CommandKind k) const {
-    Command c;
+  protocol::Command kind(protocol::CommandKind k) const {
+    protocol::Command c;
     c.kind = k;
     c.dofs = controller.config().robot.nq;
     return c;
   }
-  Command move_to(const VectorJ& q, double scale = 1.0) const {
-    Command c = kind(CommandKind::kMoveJoints);
+  protocol::Command move_to(const VectorJ& q, double scale = 1.0) const {
+    protocol::Command c = kind(protocol::CommandKind::kMoveJoints);
     for (int j = 0; j < q.size(); ++j) c.positions[static_cast<std::size_t>(j)] = q[j];
     c.speed_scale = scale;
     return c;
   }
   bool enable() {
-    if (!send(kind(CommandKind::kEnable)).accepted()) return false;
-    return run_until([&] { return controller.state() == ControllerState::kActive; }, 500);
+    if (!send(kind(protocol::CommandKind::kEnable)).accepted()) return false;
+    return run_until([&] { return controller.state() == protocol::ControllerState::kActive; }, 500);
   }
   VectorJ measured() const {
-    const Status& s = controller.status();
+    const protocol::Status& s = controller.status();
     VectorJ q(s.dofs);
     for (int j = 0; j < s.dofs; ++j) q[j] = s.joints[static_cast<std::size_t>(j)].position;
     return q;
   }
   VectorJ setpoint() const {
-    const Status& s = controller.status();
+    const protocol::Status& s = controller.status();
     VectorJ q(s.dofs);
     for (int j = 0; j < s.dofs; ++j)
       q[j] = s.joints[static_cast<std::size_t>(j)].setpoint_position;
@@ -113,16 +113,17 @@ struct Arm {
   // The rig's true joint angles and speeds (the coupled arm plant).
   VectorJ truth() { return rig.rig().arm()->state().q; }
   VectorJ truth_velocity() { return rig.rig().arm()->state().qd; }
-  bool saw(EventKind k, ControllerState to = ControllerState::kUnconfigured) const {
-    for (const Event& e : events)
-      if (e.kind == k && (k != EventKind::kStateChanged || e.to == to)) return true;
+  bool saw(protocol::EventKind k,
+           protocol::ControllerState to = protocol::ControllerState::kUnconfigured) const {
+    for (const protocol::Event& e : events)
+      if (e.kind == k && (k != protocol::EventKind::kStateChanged || e.to == to)) return true;
     return false;
   }
 
   InProcessRig rig;
   Controller controller;
-  std::vector<Event> events;
-  std::vector<CommandAck> acks;
+  std::vector<protocol::Event> events;
+  std::vector<protocol::CommandAck> acks;
   std::uint64_t next_id = 0;
 };
 
