@@ -58,6 +58,13 @@ namespace tools = jointd::tools;
 namespace test = jointd::test;
 namespace dds = jointd::dds;
 
+// JOINTD_BENCH_DDS_PROFILE=FILE: every participant (helper, client, bare pair) from that Fast
+// DDS profile instead of the built-in loopback UDP one, e.g. a shared-memory transport.
+std::string profile() {
+  const char* p = std::getenv("JOINTD_BENCH_DDS_PROFILE");
+  return p != nullptr ? p : "";
+}
+
 struct Remote {
   int domain = 1 + static_cast<int>(getpid() % 9);  // 1..9: the tests use 10..99
   std::unique_ptr<test::Subprocess> helper;
@@ -74,12 +81,17 @@ struct Remote {
       args.push_back("--security");
       args.push_back(std::string(security) + "/jointd");
     }
+    if (!profile().empty()) {
+      args.push_back("--dds-profile");
+      args.push_back(profile());
+    }
     helper = std::make_unique<test::Subprocess>(DDS_BRIDGE_HELPER_PATH, args);
     if (helper->read_line(std::chrono::seconds(10)) != std::optional<std::string>("ready"))
       throw std::runtime_error("dds_bridge_helper did not start");
     dds::ParticipantOptions o;
     o.domain_id = domain;
     if (security != nullptr) o.security_dir = std::string(security) + "/operator";
+    o.profile_file = profile();
     client = std::make_unique<tools::DdsClient>(o);
     if (!client->wait_ready_for_commands(tools::Clock::now() + std::chrono::seconds(10)))
       throw std::runtime_error("no answer from dds_bridge_helper");
@@ -137,6 +149,7 @@ struct BareReader {
     dds::ParticipantOptions o;
     o.domain_id = remote().domain;
     o.name = "bench_bare_reader";
+    o.profile_file = profile();
     participant = dds::create_participant(o);
     fdds::TypeSupport ts(new jointd_msgs::StatusPubSubType());
     ts.register_type(participant.get());

@@ -7,7 +7,7 @@
 // "counters" on stdin prints "counters K=V ..." (the bridge's watch counters and this process's
 // CPU time); exits when stdin closes.
 //   dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] [--no-watch]
-//                     [--security DIR]
+//                     [--security DIR] [--dds-profile FILE]
 //   --fault-on-move  a move is accepted, then faults (following error on joint 2)
 //   --poll-us N      no doorbell: the bridge polls every N µs (the old way, for comparison)
 //   --no-watch       the bridge is not told the loop's period: it sleeps until rung
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr
         << "usage: dds_bridge_helper DOMAIN [--fault-on-move] [--no-rate-cap] [--poll-us N] "
-           "[--no-watch] [--security DIR]\n";
+           "[--no-watch] [--security DIR] [--dds-profile FILE]\n";
     return 2;
   }
   bool fault_on_move = false;
@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
       watch = false;
     } else if (a == "--security" && i + 1 < argc) {
       o.participant.security_dir = argv[++i];
+    } else if (a == "--dds-profile" && i + 1 < argc) {
+      o.participant.profile_file = argv[++i];
     } else {
       std::cerr << "dds_bridge_helper: unknown option " << a << '\n';
       return 2;
