@@ -1,5 +1,6 @@
 #include "tools/json.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <iterator>
@@ -68,14 +69,16 @@ class StrictReader final : public nlohmann::json_sax<Value> {
   bool parse_error(std::size_t position, const std::string&,
                    const nlohmann::detail::exception& ex) override {
     // position counts the bytes read, the offending one (or the end of input) last.
-    // Without nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 5: "
-    // (the column counted in bytes; ours counts characters).
-    std::string_view what = ex.what();
-    if (const std::size_t at = what.find("] "); what.starts_with("[json.exception."))
-      what.remove_prefix(at + 2);
-    if (const std::size_t at = what.find(": "); what.starts_with("parse error"))
-      what.remove_prefix(at + 2);
-    return refuse(position > 0 ? position - 1 : 0, std::string(what));
+    const std::size_t at = position > 0 ? position - 1 : 0;
+    const std::string_view what = ex.what();
+    if (what.find("invalid literal") != std::string_view::npos) {
+      const std::size_t start = word_start(at);
+      const std::size_t expected = what.rfind("; expected ");  // e.g. "end of input" after a value
+      const std::string wanted =
+          expected == std::string_view::npos ? "a JSON value" : std::string(what.substr(expected + 11));
+      return refuse(start, "expected " + wanted + ", found '" + word_at(start) + "'");
+    }
+    return refuse(at, syntax_reason(what));
   }
 
   Value& result() { return root_; }
@@ -96,6 +99,41 @@ class StrictReader final : public nlohmann::json_sax<Value> {
       if (backslashes % 2 == 0) break;
     }
     return i;
+  }
+
+  // The word (a bare literal: not, NaN, 1.5e) the offending byte belongs to: nlohmann's "last
+  // read" holds whatever its lexer buffered since the last token, e.g. "5,N" for "5,NaN".
+  static bool word_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '+' ||
+           c == '-';
+  }
+  std::size_t word_start(std::size_t at) const {
+    if (at >= text_.size()) return at;
+    while (at > 0 && word_char(text_[at - 1])) --at;
+    return at;
+  }
+  std::string word_at(std::size_t start) const {
+    std::size_t end = start;
+    while (end < text_.size() && word_char(text_[end]) && end - start < 20) ++end;
+    return end > start ? std::string(text_.substr(start, end - start))
+                       : std::string(text_.substr(start, start < text_.size() ? 1 : 0));
+  }
+
+  // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error
+  // while parsing object key - unexpected end of input; expected string literal" as
+  // "unexpected end of input; expected string literal (in an object key)": the place is ours
+  // (its column counts bytes, ours characters).
+  static std::string syntax_reason(std::string_view what) {
+    if (const std::size_t at = what.find("] "); what.starts_with("[json.exception."))
+      what.remove_prefix(at + 2);
+    if (const std::size_t at = what.find(": "); what.starts_with("parse error"))
+      what.remove_prefix(at + 2);
+    constexpr std::string_view kSyntax = "syntax error while parsing ";
+    const std::size_t dash = what.find(" - ");
+    if (!what.starts_with(kSyntax) || dash == std::string_view::npos) return std::string(what);
+    const std::string_view context = what.substr(kSyntax.size(), dash - kSyntax.size());
+    const std::string article = context.starts_with("object") || context.starts_with("array") ? "an " : "a ";
+    return std::string(what.substr(dash + 3)) + " (in " + article + std::string(context) + ")";
   }
 
   bool refuse(std::size_t at, std::string why) {

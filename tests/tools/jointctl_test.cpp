@@ -131,8 +131,7 @@ TEST(JsonlPipe, BatchWritesOneLinePerInputLineAndExitStatus) {
   EXPECT_EQ(out[1],
             R"({"error":"line 3: key 'q' element [1]: expected a number, found a string \"2\""})");
   EXPECT_EQ(out[2],
-            R"({"error":"line 4: invalid JSON at column 2: syntax error while parsing value - invalid )"
-            R"(literal; last read: 'no'"})");
+            R"({"error":"line 4: invalid JSON at column 1: expected a JSON value, found 'not'"})");
   EXPECT_EQ(out[3], R"({"sum":0.30000000000000004,"n":2})");
   for (const std::string& l : out) EXPECT_TRUE(json::parse(l).has_value()) << l;
   EXPECT_EQ(r.err, "");

@@ -192,14 +192,16 @@ TEST(JsonParse, ErrorSaysWhereAndWhat) {
   EXPECT_EQ(err.offset, 4u);
   EXPECT_EQ(err.line, 1u);
   EXPECT_EQ(err.column, 5u);
-  EXPECT_NE(err.reason.find("invalid literal"), std::string::npos) << err.reason;
-  EXPECT_EQ(err.message().rfind("line 1, column 5: syntax error while parsing value", 0), 0u)
-      << err.message();
+  EXPECT_EQ(err.message(), "line 1, column 5: expected a JSON value, found 'NaN'");
+  // The word's start, not the byte the parser stopped at; nlohmann's context after the reason.
+  ASSERT_FALSE(parse("{\"a\": tru}", &err));
+  EXPECT_EQ(err.column, 7u);
+  EXPECT_EQ(err.reason, "expected a JSON value, found 'tru'");
 
   ASSERT_FALSE(parse("{\n  \"q\": [1,\n    2,]\n}", &err));
   EXPECT_EQ(err.line, 3u);
   EXPECT_EQ(err.column, 7u);
-  EXPECT_NE(err.reason.find("unexpected ']'"), std::string::npos) << err.reason;
+  EXPECT_EQ(err.reason, "unexpected ']'; expected '[', '{', or a literal (in a value)");
 
   ASSERT_FALSE(parse("[1] x", &err));
   EXPECT_EQ(err.offset, 4u);

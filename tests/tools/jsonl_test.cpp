@@ -65,8 +65,7 @@ TEST(RunJsonl, BadJsonAndNonObjectLinesAreErrorsForThatLine) {
   EXPECT_EQ(r.out[0],
             R"({"error":"line 1: expected a JSON object, found an array of 2 elements"})");
   EXPECT_EQ(r.out[1],
-            R"({"error":"line 2: invalid JSON at column 18: syntax error while parsing value - )"
-            R"(invalid literal; last read: '5,N'"})");
+            R"({"error":"line 2: invalid JSON at column 18: expected a JSON value, found 'NaN'"})");
   EXPECT_EQ(r.out[2], R"({"error":"line 3: expected a JSON object, found a string \"text\""})");
   EXPECT_EQ(r.out[3], R"({"sum":6})");
 }
