@@ -10,6 +10,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 CommandAck refuse(const Command& c, AckCode code, int joint = -1, double value = 0,

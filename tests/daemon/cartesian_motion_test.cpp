@@ -10,6 +10,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 namespace cart = control::cartesian;

@@ -8,6 +8,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 ControllerInfo two_joints() {

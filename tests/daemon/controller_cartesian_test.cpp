@@ -24,6 +24,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 Pose tool(const kin::Model& m, const VectorJ& q) {

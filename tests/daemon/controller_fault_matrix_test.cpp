@@ -32,6 +32,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 namespace safety = control::safety;

@@ -19,6 +19,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 namespace tuning = control::tuning;

@@ -20,6 +20,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 TEST(Controller, BootsEveryDriveAndWaitsInactive) {

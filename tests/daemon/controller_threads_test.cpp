@@ -17,6 +17,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 TEST(ControllerThreads, PortIsSafeAcrossTheLoopAndAClient) {

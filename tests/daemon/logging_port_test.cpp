@@ -13,6 +13,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 // A FILE* into memory, read back as a string.

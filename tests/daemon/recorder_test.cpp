@@ -15,6 +15,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 Status numbered(std::uint64_t k) {

@@ -21,6 +21,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {

@@ -14,6 +14,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 using cia402::DriveRequest;

@@ -18,6 +18,7 @@
 namespace jointd::daemon {
 
 using namespace protocol;
+
 namespace {
 
 const std::string kHydraulic = robot_file("hydraulic2");
