@@ -109,6 +109,15 @@ class CandidateSink {
     return true;
   }
 
+  // True if v (a velocity in the solve's own direction, V its limit there) is beyond the limit
+  // by far more than polishing moves a closed-form root (~1e-8 of a near-double root, where
+  // the 1e-6 here is a hundredfold margin) and more than profile_within_limits' tolerance: the
+  // profile would be rejected there, so it need not be polished and built.
+  bool clearly_beyond_velocity_limit(double v, double V) const {
+    const double brake_v = std::fabs(base_.v[0]) + std::fabs(base_.v[1]);
+    return v > V + 1e-6 * (1.0 + lim_.max_velocity - lim_.min_velocity) + 1e-13 * brake_v;
+  }
+
   // Residual small enough that polishing cannot improve the acceptance (profile_reaches
   // allows 1e-9 + 1e-12 of the path).
   double settle_tolerance() const {
@@ -119,10 +128,21 @@ class CandidateSink {
   // above any rounding difference between the two integrations): such a candidate cannot be
   // accepted, so its profile is not built.
   bool could_reach(const Integrated& at) const {
+    return !(std::fabs(at.residual) > reach_tolerance(at.path));
+  }
+
+  // Twice profile_reaches' position tolerance, for main phases travelling main_path (the sum
+  // of |v| t; an upper bound of it gives an upper bound of the tolerance).
+  double reach_tolerance(double main_path) const {
     const int b = Profile::kBrakePhases;
-    double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + at.path;
+    double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + main_path;
     for (int k = 0; k < b; ++k) sp += std::fabs(base_.v[k]) * base_.t[k];
-    return !(std::fabs(at.residual) > 2.0 * (1e-9 + 1e-12 * sp));
+    return 2.0 * (1e-9 + 1e-12 * sp);
+  }
+
+  // The scale of the positions the integration rounds (start and target).
+  double position_scale() const {
+    return std::fabs(target_.position) + std::fabs(base_.p[Profile::kBrakePhases]);
   }
 
   // at: main_t integrated (integrate()). The profile is built in the next free slot from the
@@ -198,8 +218,7 @@ bool polish(double& x, double step_scale, const Times& times, const CandidateSin
   double h = step(x);
   times(x + h, th);
   double d = sink.slope(at, th, h, sign);
-  if (seed_reach > 0.0 && !(std::fabs(r) <= seed_reach * std::fabs(d)) &&
-      !sink.could_reach(at))
+  if (seed_reach > 0.0 && !(std::fabs(r) <= seed_reach * std::fabs(d)) && !sink.could_reach(at))
     return false;
   Integrated next;
   for (int it = 0; it < 4 && std::fabs(r) > settled; ++it) {
@@ -296,6 +315,13 @@ void profiles_vel(const Uddu& c) {
                at);
 }
 
+// ACC0_ACC1's velocity peak, where the ramp A -> -B crosses zero acceleration: the ramp a0 -> A
+// gains (A^2 - a0^2) / 2J, the hold A h1, the ramp's first part A -> 0 another A^2 / 2J.
+double acc0_acc1_velocity_peak(const Uddu& c, double h1) {
+  const Problem& q = c.q;
+  return q.v0 + q.A * h1 + (2.0 * c.A2 - c.a02) * (0.5 * c.iJ);
+}
+
 // ACC0_ACC1: a0 -> A, hold h1, A -> -B, hold h2, -B -> af. Quadratic in h1.
 void profiles_acc0_acc1(const Uddu& c) {
   const Problem& q = c.q;
@@ -315,13 +341,13 @@ void profiles_acc0_acc1(const Uddu& c) {
   const double c2 = 0.5 * A * J * J * (A + B);
   const double c1 = 0.5 * J * (A + B) * (2 * A * A + A * B + 2 * J * v0 - a0 * a0);
   const double A2 = c.A2, B2 = c.B2, a02 = c.a02, af2 = c.af2;
-  const double c0 = (12 * A2 * A2 + 24 * A2 * A * B + 12 * A2 * B2 + 24 * A2 * J * v0 -
-                     12 * A2 * a02 + 48 * A * B * J * v0 - 24 * A * B * a02 + 12 * B2 * J * v0 +
-                     12 * B2 * J * vf - 6 * B2 * a02 - 6 * B2 * af2 - 24 * B * D * J * J -
-                     24 * B * J * a0 * v0 + 24 * B * J * af * vf + 8 * B * a02 * a0 -
-                     8 * B * af2 * af + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf -
-                     12 * J * a02 * v0 + 12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2) /
-                    24.0;
+  const double c0 =
+      (12 * A2 * A2 + 24 * A2 * A * B + 12 * A2 * B2 + 24 * A2 * J * v0 - 12 * A2 * a02 +
+       48 * A * B * J * v0 - 24 * A * B * a02 + 12 * B2 * J * v0 + 12 * B2 * J * vf - 6 * B2 * a02 -
+       6 * B2 * af2 - 24 * B * D * J * J - 24 * B * J * a0 * v0 + 24 * B * J * af * vf +
+       8 * B * a02 * a0 - 8 * B * af2 * af + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf -
+       12 * J * a02 * v0 + 12 * J * af2 * vf + 3 * a02 * a02 - 3 * af2 * af2) /
+      24.0;
   const double disc = c1 * c1 - 4 * c2 * c0;
   if (!(disc >= 0.0)) return;
   const double sq = std::sqrt(disc);
@@ -330,6 +356,9 @@ void profiles_acc0_acc1(const Uddu& c) {
   for (double h1 : roots) {
     if (!std::isfinite(h1) || h1 < -1e-9 * (A + B) / J) continue;
     h1 = std::max(h1, 0.0);
+    // 40 % of the roots pass the velocity limit (the *_VEL profiles hold it instead): a
+    // closed-form test spares their polishing and limit check.
+    if (c.sink.clearly_beyond_velocity_limit(acc0_acc1_velocity_peak(c, h1), q.V)) continue;
     Integrated at;
     if (!polish(h1, A / J, times, c.sink, c.sign, at)) continue;
     double t[7];
@@ -413,6 +442,82 @@ void profiles_acc1(const Uddu& c) {
   offer_roots(c, roots, n, times, ReachedLimits::kAcc1);
 }
 
+// NONE's end-position residual as a polynomial on the curve u^2 - w^2 = K (README):
+// J^2 (p_end - pf) = P(u) + w Q(u), P = u^3 + p1 u + p0, Q = -(u^2 + q0).
+struct NoneResidual {
+  double K, p1, q0, p0;
+  double times_j2(double u, double w) const { return u * u * u + p1 * u + p0 - w * (u * u + q0); }
+};
+
+// NONE's curve parametrized by the larger of |u|, |w| at the root or seed, so the other
+// follows smoothly from u^2 - w^2 = K (with the sign it has there).
+struct NoneCurve {
+  double K;
+  bool by_u;
+  double su, sw;  // signs of u and w
+  void point(double x, double& u, double& w) const {
+    if (by_u) {
+      u = x;
+      w = sw * std::sqrt(std::max(u * u - K, 0.0));
+    } else {
+      w = x;
+      u = su * std::sqrt(std::max(w * w + K, 0.0));
+    }
+  }
+};
+
+// NONE's velocity peak where the ramp u -> w crosses zero acceleration (u > 0 > w): the ramp
+// a0 -> u gains (u^2 - a0^2) / 2J, the ramp's first part u -> 0 another u^2 / 2J. Without that
+// crossing the velocity is monotone inside each phase (no interior peak): -infinity.
+double none_velocity_peak(const Uddu& c, double u, double w) {
+  if (!(u > 0.0 && w < 0.0)) return -INFINITY;
+  return c.q.v0 + (2.0 * u * u - c.a02) * (0.5 * c.iJ);
+}
+
+// True if a degenerate NONE seed at x (phase times t) is clearly not at a root, decided in
+// closed form where polish() would integrate twice: its residual beyond acceptance and its
+// first Newton step longer than seed_reach, each with a margin over the rounding of both
+// evaluations. polish() would then return false for it; almost every seed ends here (their
+// residuals are ~1, 1e-9 is accepted).
+//
+// The bound of polish()'s slope d = sum_k c_k (t_k(x + h) - t_k(x)) / h (CandidateSink::slope):
+// |c_k| = |v_k + R_k (a_k + j R_k / 2)| <= C = |v0| + 2 a_max T + J T^2 / 2 over the main
+// duration T, a_max bounding |a| (a0, u, w, af); the times t0 = (u - a0)/J, t2 = (u - w)/J,
+// t6 = (af - w)/J move by (|du| + |du - dw| + |dw|)/J <= 2 h (1 + M)/J, where the
+// parameter moves by h and the other coordinate by at most M h: the square root's
+// |sqrt(a) - sqrt(b)| <= sqrt(|a - b|) and <= |a - b| / sqrt(b) give M = sqrt(|2x + h| / h)
+// or |2x + h| / |other|, whichever is smaller.
+bool none_seed_clearly_off(const Uddu& c, const NoneResidual& n, const NoneCurve& curve, double x,
+                           const double* t, double step_scale, double seed_reach) {
+  const Problem& q = c.q;
+  double u, w;
+  curve.point(x, u, w);
+  double T = 0.0, negative = 0.0;  // main duration (as integrated) and clamped negative times
+  for (int k = 0; k < 7; ++k) {
+    T += std::max(t[k], 0.0);
+    negative += std::max(-t[k], 0.0);
+  }
+  const double a_max =
+      std::max(std::max(std::fabs(q.a0), std::fabs(q.af)), std::max(std::fabs(u), std::fabs(w))) +
+      q.J * negative;
+  const double C = std::fabs(q.v0) + 2.0 * a_max * T + 0.5 * q.J * T * T;
+  const double h = 1e-7 * (std::fabs(x) + step_scale);  // polish()'s step
+  const double spread = std::fabs(2.0 * x + h), other = curve.by_u ? w : u;
+  const double M =
+      (other * other < spread * h ? std::sqrt(spread / h) : spread / std::fabs(other)) +
+      1e-3;  // + rounding of the times at x + h
+  const double slope_max = 2.02 * C * (1.0 + M) * c.iJ;
+  const double path_max = (std::fabs(q.v0) + a_max * T) * T;
+  // Rounding of either residual (the closed form's terms are bounded by these magnitudes) and
+  // the times polish() clamps at zero.
+  const double err = 1e-10 * (1.0 + c.sink.position_scale() + std::fabs(q.D) + path_max +
+                              (std::fabs(q.v0) + std::fabs(q.vf)) * a_max * c.iJ +
+                              a_max * a_max * a_max * c.iJ * c.iJ) +
+                     2.0 * negative * C;
+  const double r = std::fabs(n.times_j2(u, w)) * c.iJ * c.iJ - err;
+  return r > seed_reach * slope_max && r > c.sink.reach_tolerance(path_max);
+}
+
 // NONE: a0 -> u (+J), u -> w (-J), w -> af (+J), no limit held, with u^2 - w^2 = K.
 void profiles_none(const Uddu& c) {
   const Problem& q = c.q;
@@ -424,6 +529,7 @@ void profiles_none(const Uddu& c) {
   const double p0 = -(6 * D * J * J + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af -
                       2 * a02 * a0 + 3 * a02 * af - af2 * af) /
                     6.0;
+  const NoneResidual residual{K, p1, q0, p0};
   // End position residual zero: P(u) + w Q(u) = 0 with P = u^3 + p1 u + p0, Q = -(u^2 + q0);
   // eliminating w with w^2 = u^2 - K gives a quartic in u.
   const double coef[5] = {p0 * p0 + K * q0 * q0, 2 * p1 * p0, K * K, 2 * p0, -K};
@@ -436,6 +542,7 @@ void profiles_none(const Uddu& c) {
   int n = n_poly;
   // How far a degenerate seed's first Newton step may go (polish()).
   const double seed_reach = 1e-6 * (q.A + q.B);
+  const double step_scale = q.A + q.B;
   // Degenerate single-ramp profiles (u = a0 or w = u) are not isolated roots; add them.
   roots[n++] = a0;
   if (af > a0) roots[n++] = af;  // af == a0 would be the same seed again
@@ -451,30 +558,33 @@ void profiles_none(const Uddu& c) {
       w_candidates[nw++] = std::sqrt(std::max(w2, 0.0));
       if (w2 > 0.0) w_candidates[nw++] = -w_candidates[0];  // w = 0 only once
     }
+    const bool seed = i >= n_poly;
     for (int k = 0; k < nw; ++k) {
       const double ws = w_candidates[k];
-      // Parametrize by the larger of |u|, |w| so the other follows smoothly from u^2-w^2=K.
-      const bool by_u = std::fabs(u0) >= std::fabs(ws);
-      const double su = u0 >= 0 ? 1.0 : -1.0, sw = ws >= 0 ? 1.0 : -1.0;
+      // A root past the velocity limit is rejected by the limit check in any case.
+      if (!seed && c.sink.clearly_beyond_velocity_limit(none_velocity_peak(c, u0, ws), q.V))
+        continue;
+      const NoneCurve curve{K, std::fabs(u0) >= std::fabs(ws), u0 >= 0 ? 1.0 : -1.0,
+                            ws >= 0 ? 1.0 : -1.0};
       auto times = [&](double x, double* t) {
         double u, w;
-        if (by_u) {
-          u = x;
-          w = sw * std::sqrt(std::max(u * u - K, 0.0));
-        } else {
-          w = x;
-          u = su * std::sqrt(std::max(w * w + K, 0.0));
-        }
+        curve.point(x, u, w);
         t[0] = (u - a0) * iJ;
         t[1] = 0.0;
         t[2] = (u - w) * iJ;
         t[3] = t[4] = t[5] = 0.0;
         t[6] = (af - w) * iJ;
       };
-      double x = by_u ? u0 : ws;
+      double x = curve.by_u ? u0 : ws;
+      if (seed) {
+        double t[7];
+        times(x, t);
+        if (!c.sink.plausible(t) ||
+            none_seed_clearly_off(c, residual, curve, x, t, step_scale, seed_reach))
+          continue;
+      }
       Integrated at;
-      if (!polish(x, q.A + q.B, times, c.sink, c.sign, at, i < n_poly ? 0.0 : seed_reach))
-        continue;
+      if (!polish(x, step_scale, times, c.sink, c.sign, at, seed ? seed_reach : 0.0)) continue;
       double t[7];
       times(x, t);
       c.sink.offer(t, c.sign, ReachedLimits::kNone, at);
