@@ -49,7 +49,12 @@ class CandidateSink {
  public:
   CandidateSink(const Profile& brake_template, const JointState& target, const JointLimits& lim,
                 ExtremalProfiles& out, bool first_only)
-      : base_(brake_template), target_(target), lim_(lim), out_(out), first_only_(first_only) {}
+      : base_(brake_template),
+        target_(target),
+        lim_(lim),
+        inv_jerk_(1.0 / lim.max_jerk),
+        out_(out),
+        first_only_(first_only) {}
 
   // The one profile that exists has been found: the remaining cases need not run.
   bool done() const { return first_only_ && out_.candidate_count > 0; }
@@ -103,7 +108,7 @@ class CandidateSink {
       if (!std::isfinite(main_t[k])) return false;
       sum += std::fabs(main_t[k]);
     }
-    const double tol = 1e-8 * (sum + 1.0 / lim_.max_jerk);
+    const double tol = 1e-8 * (sum + inv_jerk_);
     for (int k = 0; k < 7; ++k)
       if (main_t[k] < -tol) return false;
     return true;
@@ -190,6 +195,7 @@ class CandidateSink {
   const Profile& base_;
   const JointState& target_;
   const JointLimits& lim_;
+  double inv_jerk_;  // every root's screen needs it: one division per solve
   ExtremalProfiles& out_;
   bool first_only_;
 };
@@ -293,8 +299,8 @@ void profiles_vel(const Uddu& c) {
   const double V = q.V, J = q.J;
   if (!(V > 0.0)) return;
   const JointLimits lim{V, q.Vmin, q.A, -q.B, J};
-  const VelocityChange f = time_optimal_velocity_change(q.v0, q.a0, V, 0.0, lim);
-  const VelocityChange l = time_optimal_velocity_change(V, 0.0, q.vf, q.af, lim);
+  const VelocityChange f = time_optimal_velocity_change(q.v0, q.a0, V, 0.0, lim, c.iJ);
+  const VelocityChange l = time_optimal_velocity_change(V, 0.0, q.vf, q.af, lim, c.iJ);
   if (!((f.j[0] >= 0.0 || f.duration == 0.0) && (l.j[0] <= 0.0 || l.duration == 0.0))) return;
   auto times = [&](double tc, double* t) {
     const double tt[7] = {f.t[0], f.t[1], f.t[2], tc, l.t[0], l.t[1], l.t[2]};

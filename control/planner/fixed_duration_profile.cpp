@@ -24,11 +24,12 @@ struct CruiseEval {
 struct CruiseFamily {
   double v0, a0, vf, af, D, T;
   const JointLimits& lim;
+  double inv_jerk;  // 1 / lim.max_jerk, once per search
 
   CruiseEval eval(double vc) const {
     CruiseEval e;
-    e.f = time_optimal_velocity_change(v0, a0, vc, 0.0, lim);
-    e.l = time_optimal_velocity_change(vc, 0.0, vf, af, lim);
+    e.f = time_optimal_velocity_change(v0, a0, vc, 0.0, lim, inv_jerk);
+    e.l = time_optimal_velocity_change(vc, 0.0, vf, af, lim, inv_jerk);
     e.slack = T - e.f.duration - e.l.duration;
     e.feasible = e.slack >= 0.0;
     const double tc = std::max(e.slack, 0.0);
@@ -37,8 +38,8 @@ struct CruiseFamily {
   }
   // eval(vc).slack without the displacements (the feasibility searches need only times).
   double slack(double vc) const {
-    return T - time_optimal_velocity_change_duration(v0, a0, vc, 0.0, lim) -
-           time_optimal_velocity_change_duration(vc, 0.0, vf, af, lim);
+    return T - time_optimal_velocity_change_duration(v0, a0, vc, 0.0, lim, inv_jerk) -
+           time_optimal_velocity_change_duration(vc, 0.0, vf, af, lim, inv_jerk);
   }
 };
 
@@ -123,8 +124,8 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
                    const PositionRange* range, Profile& out) {
   const int b = Profile::kBrakePhases;
   const CruiseFamily fam{
-      base.v[b], base.a[b], target.velocity, target.acceleration, target.position - base.p[b],
-      T,         lim};
+      base.v[b], base.a[b], target.velocity,   target.acceleration, target.position - base.p[b],
+      T,         lim,       1.0 / lim.max_jerk};
   const double J = lim.max_jerk;
   const double lo = lim.min_velocity, hi = lim.max_velocity;
   // Ramp directions switch at these cruise velocities.
@@ -304,10 +305,9 @@ bool reduced_limit(const JointState& start, const JointState& target, const Join
 bool fixed_duration_profile(const JointState& start, const JointState& target,
                             const JointLimits& lim, double duration, Profile& out,
                             const PositionRange* range, const Profile* brake) {
-  Profile own;
-  if (brake == nullptr) {
-    own = brake_only_profile(start, lim);
-    brake = &own;
+  if (brake == nullptr) {  // built here only when the caller has none (no zeroed copy per call)
+    const Profile own = brake_only_profile(start, lim);
+    return fixed_duration_profile(start, target, lim, duration, out, range, &own);
   }
   const Profile& base = *brake;
   const double T = duration - base.brake_duration();

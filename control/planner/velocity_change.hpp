@@ -28,6 +28,13 @@ inline VelocityChange time_optimal_velocity_change(double v, double a, double vf
 inline double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
                                                     const JointLimits& lim);
 
+// Both with the jerk limit's reciprocal given (1.0 / max_jerk, the same number): the searches
+// that evaluate them in a loop divide once instead of at every evaluation.
+inline VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
+                                                   const JointLimits& limits, double inv_jerk);
+inline double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
+                                                    const JointLimits& lim, double inv_jerk);
+
 // From (v, a) to (vf, af) in exactly duration T (ramp, hold at a peak below the limit, ramp).
 // Returns false if no such two-ramp profile exists.
 bool velocity_change_in_duration(double v, double a, double vf, double af, double T,
@@ -60,8 +67,8 @@ inline void finish(VelocityChange& c, double v, double a) {
 
 // Phase times and jerks of the time-optimal change (duration and displacement left to finish).
 inline void optimal_change_phases(double v, double a, double vf, double af, const JointLimits& lim,
-                                  VelocityChange& c) {
-  const double J = lim.max_jerk, inv_j = 1.0 / J;
+                                  double inv_j, VelocityChange& c) {
+  const double J = lim.max_jerk;
   // Velocity reached by ramping straight from a to af: above it we must go up first.
   const double v_direct = v + std::fabs(af - a) * (a + af) * (0.5 * inv_j);
   if (vf >= v_direct) {
@@ -101,21 +108,31 @@ inline void optimal_change_phases(double v, double a, double vf, double af, cons
 }  // namespace detail
 
 inline VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
-                                                   const JointLimits& lim) {
+                                                   const JointLimits& lim, double inv_jerk) {
   VelocityChange c;
-  detail::optimal_change_phases(v, a, vf, af, lim, c);
+  detail::optimal_change_phases(v, a, vf, af, lim, inv_jerk, c);
   detail::finish(c, v, a);
   return c;
 }
 
+inline VelocityChange time_optimal_velocity_change(double v, double a, double vf, double af,
+                                                   const JointLimits& lim) {
+  return time_optimal_velocity_change(v, a, vf, af, lim, 1.0 / lim.max_jerk);
+}
+
 inline double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
-                                                    const JointLimits& lim) {
+                                                    const JointLimits& lim, double inv_jerk) {
   VelocityChange c;
-  detail::optimal_change_phases(v, a, vf, af, lim, c);
+  detail::optimal_change_phases(v, a, vf, af, lim, inv_jerk, c);
   // Summed in the same order as finish(), so it equals time_optimal_velocity_change().duration.
   double d = 0.0;
   for (int k = 0; k < 3; ++k) d += c.t[k];
   return d;
+}
+
+inline double time_optimal_velocity_change_duration(double v, double a, double vf, double af,
+                                                    const JointLimits& lim) {
+  return time_optimal_velocity_change_duration(v, a, vf, af, lim, 1.0 / lim.max_jerk);
 }
 
 }  // namespace jointd::control::planner
