@@ -73,9 +73,11 @@ class StrictReader final : public nlohmann::json_sax<Value> {
     const std::string_view what = ex.what();
     if (what.find("invalid literal") != std::string_view::npos) {
       const std::size_t start = word_start(at);
-      const std::size_t expected = what.rfind("; expected ");  // e.g. "end of input" after a value
-      const std::string wanted =
-          expected == std::string_view::npos ? "a JSON value" : std::string(what.substr(expected + 11));
+      constexpr std::string_view kExpected = "; expected ";  // e.g. "end of input" after a value
+      const std::size_t expected = what.rfind(kExpected);
+      const std::string wanted = expected == std::string_view::npos
+                                     ? "a JSON value"
+                                     : std::string(what.substr(expected + kExpected.size()));
       return refuse(start, "expected " + wanted + ", found '" + word_at(start) + "'");
     }
     return refuse(at, syntax_reason(what));
@@ -129,11 +131,14 @@ class StrictReader final : public nlohmann::json_sax<Value> {
     if (const std::size_t at = what.find(": "); what.starts_with("parse error"))
       what.remove_prefix(at + 2);
     constexpr std::string_view kSyntax = "syntax error while parsing ";
-    const std::size_t dash = what.find(" - ");
+    constexpr std::string_view kDash = " - ";  // between the place and the reason
+    const std::size_t dash = what.find(kDash);
     if (!what.starts_with(kSyntax) || dash == std::string_view::npos) return std::string(what);
     const std::string_view context = what.substr(kSyntax.size(), dash - kSyntax.size());
-    const std::string article = context.starts_with("object") || context.starts_with("array") ? "an " : "a ";
-    return std::string(what.substr(dash + 3)) + " (in " + article + std::string(context) + ")";
+    const std::string article =
+        context.starts_with("object") || context.starts_with("array") ? "an " : "a ";
+    return std::string(what.substr(dash + kDash.size())) + " (in " + article +
+           std::string(context) + ")";
   }
 
   bool refuse(std::size_t at, std::string why) {
