@@ -17,15 +17,17 @@ void set_main_phases(Profile& profile, const double* main_t, double jerk_sign, d
   }
 }
 
-Profile brake_only_profile(const JointState& start, const JointLimits& lim) {
-  Profile base;
+void brake_only_profile(const JointState& start, const JointLimits& lim, Profile& out) {
   const Brake brake = brake_profile(start.velocity, start.acceleration, lim);
+  out.t.fill(0.0);
+  out.j.fill(0.0);
   for (int k = 0; k < 2; ++k) {
-    base.t[k] = brake.t[k];
-    base.j[k] = brake.j[k];
+    out.t[k] = brake.t[k];
+    out.j[k] = brake.j[k];
   }
-  base.finalize(start.position, start.velocity, start.acceleration);
-  return base;
+  out.limits = ReachedLimits::kNone;
+  out.direction = Direction::kUp;
+  out.finalize(start.position, start.velocity, start.acceleration);  // p, v, a and duration
 }
 
 namespace {
@@ -103,15 +105,18 @@ class CandidateSink {
   // Cheap screen before polishing: a root whose phase times are clearly negative (or not
   // finite) cannot become a valid profile by a few Newton steps; most roots end here.
   bool plausible(const double* main_t) const {
-    double sum = 0.0;
+    // One pass: the sum of magnitudes is finite exactly when every time is, short of an
+    // overflow of the sum (asked again one by one then).
+    double sum = 0.0, least = INFINITY;
     for (int k = 0; k < 7; ++k) {
-      if (!std::isfinite(main_t[k])) return false;
       sum += std::fabs(main_t[k]);
+      least = std::min(least, main_t[k]);
     }
-    const double tol = 1e-8 * (sum + inv_jerk_);
-    for (int k = 0; k < 7; ++k)
-      if (main_t[k] < -tol) return false;
-    return true;
+    if (!std::isfinite(sum)) {
+      for (int k = 0; k < 7; ++k)
+        if (!std::isfinite(main_t[k])) return false;
+    }
+    return !(least < -1e-8 * (sum + inv_jerk_));
   }
 
   // True if v (a velocity in the solve's own direction, V its limit there) is beyond the limit
@@ -617,7 +622,7 @@ bool extremal_profiles(const JointState& start, const JointState& target, const 
                        ExtremalProfiles& out, Enumeration enumeration) {
   out.candidate_count = 0;
   out.blocked_count = 0;
-  out.brake = brake_only_profile(start, lim);
+  brake_only_profile(start, lim, out.brake);
   const Profile& base = out.brake;
   const int bend = Profile::kBrakePhases;
   const double p0 = base.p[bend], v0 = base.v[bend], a0 = base.a[bend];

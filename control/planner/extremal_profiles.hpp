@@ -50,8 +50,9 @@ enum class Enumeration { kAuto, kAll };
 bool extremal_profiles(const JointState& start, const JointState& target, const JointLimits& limits,
                        ExtremalProfiles& out, Enumeration enumeration = Enumeration::kAuto);
 
-// The profile of the start's brake alone (finalized from start; its main phases empty).
-Profile brake_only_profile(const JointState& start, const JointLimits& limits);
+// The profile of the start's brake alone (finalized from start; its main phases empty), written
+// into out (every field set: no zeroed temporary and copy per call).
+void brake_only_profile(const JointState& start, const JointLimits& limits, Profile& out);
 
 // Sets brake phases (0-1) and main phases (2-8) from times with the UDDU jerk pattern scaled
 // by sign (+1 up, -1 down), then finalizes from start.

@@ -36,6 +36,36 @@ struct CruiseFamily {
     e.residual = e.f.displacement + vc * tc + e.l.displacement - D;
     return e;
   }
+  // The end position's second derivative at e, for the Halley step below. Each change's
+  // duration and the ramp the first derivative uses move with v_c in closed form: a change
+  // without a hold has its peak |a_p| = sqrt(J |v_c - v| + a^2 / 2) (the other end's a^2),
+  // so both ramps next to v_c and the duration move by 1/(2 |a_p|) and 1/|a_p| per unit of v_c;
+  // with a hold only the hold moves, by 1/|a_lim|. The signs are those of the change's
+  // direction (the first change's jerk sign; the last change's, mirrored). With the cruise
+  // time clamped at zero it does not move. Not finite where a peak is zero (the caller then
+  // takes the Newton step).
+  double curvature(const CruiseEval& e) const {
+    const double up_limit = lim.max_acceleration, down_limit = -lim.min_acceleration;
+    // d duration / d v_c and d (ramp next to v_c) / d v_c of the first and the last change.
+    double f_duration, f_ramp, l_duration, l_ramp;
+    const double f_sign = e.f.j[0] > 0.0 ? 1.0 : -1.0;
+    if (e.f.t[1] > 0.0) {
+      f_duration = f_sign / (f_sign > 0.0 ? up_limit : down_limit);
+      f_ramp = 0.0;
+    } else {
+      f_duration = f_sign * inv_jerk / e.f.t[2];  // |a_p| = J t_2
+      f_ramp = 0.5 * f_duration;
+    }
+    const double l_sign = e.l.j[0] > 0.0 ? -1.0 : 1.0;
+    if (e.l.t[1] > 0.0) {
+      l_duration = l_sign / (l_sign < 0.0 ? up_limit : down_limit);
+      l_ramp = 0.0;
+    } else {
+      l_duration = l_sign * inv_jerk / e.l.t[0];  // |a_p| = J t_0
+      l_ramp = 0.5 * l_duration;
+    }
+    return (e.slack > 0.0 ? -(f_duration + l_duration) : 0.0) + 0.5 * (f_ramp + l_ramp);
+  }
   // eval(vc).slack without the displacements (the feasibility searches need only times).
   double slack(double vc) const {
     return T - time_optimal_velocity_change_duration(v0, a0, vc, 0.0, lim, inv_jerk) -
@@ -134,10 +164,13 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
   // End-position error small enough to stop: a hundredth of what build() accepts.
   const double ftol =
       1e-14 * (1.0 + std::fabs(target.position) + std::fabs(base.p[b]) + (hi - lo) * T);
-  // Usually Newton from the mean velocity converges straight to a cruise velocity that is
-  // feasible (the two changes fit in T): any such root is a solution, and the feasible
+  // Usually Halley's iteration from the mean velocity converges straight to a cruise velocity
+  // that is feasible (the two changes fit in T): any such root is a solution, and the feasible
   // intervals below are not needed. Infeasible iterates (cruise time clamped at zero) keep a
-  // positive slope, so the iteration goes on through them.
+  // positive slope, so the iteration goes on through them. Halley's step (Newton's divided by
+  // 1 - L/2, L = r r'' / r'^2) converges cubically: 3.5 evaluations per search instead of
+  // Newton's 4.5 on the bench's requests. Where |L| >= 1 (far from a root, or next to a zero
+  // peak, where r'' is unbounded) it is Newton's step.
   {
     double x = std::clamp(fam.D / T, lo, hi);
     for (int it = 0; it < 8; ++it) {
@@ -148,7 +181,10 @@ bool cruise_family(const Profile& base, const JointState& target, const JointLim
       }
       const double d = std::max(e.slack, 0.0) + 0.5 * (e.f.t[2] + e.l.t[0]);
       if (!(d > 0.0)) break;
-      const double next = std::clamp(x - e.residual / d, lo, hi);
+      double step = e.residual / d;
+      const double L = e.residual * fam.curvature(e) / (d * d);
+      if (std::fabs(L) < 1.0) step /= 1.0 - 0.5 * L;
+      const double next = std::clamp(x - step, lo, hi);
       if (next == x) break;
       x = next;
     }
@@ -306,7 +342,8 @@ bool fixed_duration_profile(const JointState& start, const JointState& target,
                             const JointLimits& lim, double duration, Profile& out,
                             const PositionRange* range, const Profile* brake) {
   if (brake == nullptr) {  // built here only when the caller has none (no zeroed copy per call)
-    const Profile own = brake_only_profile(start, lim);
+    Profile own;
+    brake_only_profile(start, lim, own);
     return fixed_duration_profile(start, target, lim, duration, out, range, &own);
   }
   const Profile& base = *brake;

@@ -102,21 +102,23 @@ bool profile_within_limits(const Profile& profile, const JointLimits& lim) {
       kLimitTolerance * (1.0 + lim.max_velocity - lim.min_velocity) + 1e-13 * brake_v;
   const double atol =
       kLimitTolerance * (1.0 + lim.max_acceleration - lim.min_acceleration) + 1e-13 * brake_a;
-  for (int k = 0; k < Profile::kPhases; ++k) {
-    if (!(profile.t[k] >= 0.0)) return false;
-  }
-  // The brake phases may start outside the limits; check from the main part on, and the
-  // brake's own end. An empty phase leaves the state exactly as it is (finalize), so only the
-  // ends of non-empty phases need checking.
+  const double v_max = lim.max_velocity + vtol, v_min = lim.min_velocity - vtol;
+  const double a_max = lim.max_acceleration + atol, a_min = lim.min_acceleration - atol;
   auto state_inside = [&](int k) {
     const double a = profile.a[k], v = profile.v[k];
-    return !(a > lim.max_acceleration + atol || a < lim.min_acceleration - atol ||
-             v > lim.max_velocity + vtol || v < lim.min_velocity - vtol);
+    return !(a > a_max || a < a_min || v > v_max || v < v_min);
   };
+  // The brake phases may start outside the limits: only their times are checked, and the
+  // brake's own end.
+  for (int k = 0; k < Profile::kBrakePhases; ++k)
+    if (!(profile.t[k] >= 0.0)) return false;
   if (!state_inside(Profile::kBrakePhases)) return false;
+  // An empty phase leaves the state exactly as it is (finalize), so only the ends of non-empty
+  // phases need checking.
   for (int k = Profile::kBrakePhases; k < Profile::kPhases; ++k) {
     const double t = profile.t[k], j = profile.j[k], a = profile.a[k];
-    if (t <= 0.0) continue;
+    if (!(t >= 0.0)) return false;
+    if (t == 0.0) continue;
     if (!state_inside(k + 1)) return false;
     // Velocity extremum where the acceleration crosses zero inside the phase: a and j of
     // opposite signs and |a| < |j| t (tested before dividing).
@@ -125,7 +127,7 @@ bool profile_within_limits(const Profile& profile, const JointLimits& lim) {
     const double tz = -a / j;
     if (tz > 0.0 && tz < t) {
       const double vz = profile.v[k] + a * tz + 0.5 * j * tz * tz;
-      if (vz > lim.max_velocity + vtol || vz < lim.min_velocity - vtol) return false;
+      if (vz > v_max || vz < v_min) return false;
     }
   }
   return true;
@@ -134,15 +136,22 @@ bool profile_within_limits(const Profile& profile, const JointLimits& lim) {
 bool profile_reaches(const Profile& profile, double pf, double vf, double af) {
   // Rounding grows with the magnitudes integrated along the way.
   double sp = std::fabs(pf) + std::fabs(profile.p[0]), sv = std::fabs(vf), sa = std::fabs(af);
+  const int e = Profile::kPhases;
+  auto within = [&] {
+    return std::fabs(profile.p[e] - pf) <= 1e-9 + 1e-12 * sp &&
+           std::fabs(profile.v[e] - vf) <= 1e-10 + 1e-13 * sv &&
+           std::fabs(profile.a[e] - af) <= 1e-10 + 1e-13 * sa;
+  };
+  // The sums below only grow (non-negative terms, rounded sums never fall), and so do the
+  // tolerances: an end state within them before the sums is within them after. Almost every
+  // profile ends here, its error at the rounding level.
+  if (within()) return true;
   for (int k = 0; k < Profile::kPhases; ++k) {
     sp += std::fabs(profile.v[k]) * profile.t[k];
     sv += std::fabs(profile.a[k]) * profile.t[k];
     sa += std::fabs(profile.j[k]) * profile.t[k];
   }
-  const int e = Profile::kPhases;
-  return std::fabs(profile.p[e] - pf) <= 1e-9 + 1e-12 * sp &&
-         std::fabs(profile.v[e] - vf) <= 1e-10 + 1e-13 * sv &&
-         std::fabs(profile.a[e] - af) <= 1e-10 + 1e-13 * sa;
+  return within();
 }
 
 }  // namespace jointd::control::planner

@@ -50,10 +50,12 @@ struct Profile {
   double brake_duration() const { return t[0] + t[1]; }
 };
 
-// True if every phase is non-negative, the velocity and acceleration stay within the limits
-// (including the velocity extrema inside phases) and the end state is the target within
-// tolerance. Expects finalize() to have run.
+// True if every phase is non-negative and the velocity and acceleration stay within the limits
+// (including the velocity extrema inside phases). Expects finalize() to have run.
 bool profile_within_limits(const Profile& profile, const JointLimits& limits);
+// True if the end state is the target within tolerance (growing with the magnitudes integrated
+// along the way). Expects finalize() to have run and non-negative phase times (asked first by
+// profile_within_limits).
 bool profile_reaches(const Profile& profile, double pf, double vf, double af);
 
 // Integrate one constant-jerk phase.
