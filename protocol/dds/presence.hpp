@@ -79,9 +79,11 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
 // thread of the owner's, often — then announces the participant again kReannounceAfterMs later
 // (its user data changed: one DATA(p) to every peer), when the newcomer listens, and the given
 // writer and reader too (the beacon, kBeaconTopic): the newcomer also dropped the first
-// heartbeats of the endpoint discovery, and without a new DATA(w) / DATA(r) (each with a
-// heartbeat) it would ask for the controller's endpoints only when its first ACKNACK is due,
-// 70 ms later, or at the next heartbeat, 1 s later.
+// heartbeats of the endpoint discovery. The beacon's new DATA(w) / DATA(r) reach it, but a
+// capture shows them without a heartbeat (Fast DDS 2.9 piggybacks one only on a full history
+// or a send buffer's worth of data), so a newcomer that missed the first heartbeats still asks
+// for the controller's endpoints only when its first ACKNACK is due, 70 ms after it learned of
+// the controller, not at the next heartbeat, 1 s later (docs/dds.md, "An operator's stop").
 class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
