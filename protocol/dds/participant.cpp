@@ -26,6 +26,8 @@ fdds::DomainParticipantQos loopback_participant_qos(const std::string& name) {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back("127.0.0.1");
   udp->maxInitialPeersRange = kDiscoveryPeers;  // the daemon, a few jointctl, ROS 2 nodes
+  udp->sendBufferSize = kSendBufferBytes;  // the beacon's heartbeat (presence.hpp)
+  udp->maxMessageSize = kSendBufferBytes;
   tr.user_transports.clear();
   tr.user_transports.push_back(udp);
 

@@ -180,6 +180,9 @@ bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter* w
   ++step_;
   const std::string text = "jointd.announcement " + std::to_string(++announcements_);
   const std::vector<eprosima::fastrtps::rtps::octet> data(text.begin(), text.end());
+  // The beacon's, padded past a send buffer's worth: the heartbeat goes with it (presence.hpp).
+  std::vector<eprosima::fastrtps::rtps::octet> beacon = data;
+  beacon.resize(kBeaconUserDataBytes, ' ');
   // Each a changed user data: the participant's DATA(p) first (the newcomer must know it
   // before it takes the endpoints' announcements), then the beacon's DATA(w) and DATA(r), each
   // with the heartbeat that has the newcomer ask for every endpoint announcement it missed.
@@ -189,12 +192,12 @@ bool Reannouncer::poll(fdds::DomainParticipant& participant, fdds::DataWriter* w
   bool ok = participant.set_qos(pq) == ReturnCode_t::RETCODE_OK;
   if (writer != nullptr) {
     fdds::DataWriterQos wq = writer->get_qos();
-    wq.user_data().data_vec(data);
+    wq.user_data().data_vec(beacon);
     ok = writer->set_qos(wq) == ReturnCode_t::RETCODE_OK && ok;
   }
   if (reader != nullptr) {
     fdds::DataReaderQos rq = reader->get_qos();
-    rq.user_data().data_vec(data);
+    rq.user_data().data_vec(beacon);
     ok = reader->set_qos(rq) == ReturnCode_t::RETCODE_OK && ok;
   }
   return ok;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -79,11 +80,13 @@ class PresenceListener : public eprosima::fastdds::dds::DomainParticipantListene
 // thread of the owner's, often — then announces the participant again kReannounceAfterMs later
 // (its user data changed: one DATA(p) to every peer), when the newcomer listens, and the given
 // writer and reader too (the beacon, kBeaconTopic): the newcomer also dropped the first
-// heartbeats of the endpoint discovery. The beacon's new DATA(w) / DATA(r) reach it, but a
-// capture shows them without a heartbeat (Fast DDS 2.9 piggybacks one only on a full history
-// or a send buffer's worth of data), so a newcomer that missed the first heartbeats still asks
-// for the controller's endpoints only when its first ACKNACK is due, 70 ms after it learned of
-// the controller, not at the next heartbeat, 1 s later (docs/dds.md, "An operator's stop").
+// heartbeats of the endpoint discovery, and without a heartbeat it asks for the controller's
+// endpoints only when its first ACKNACK is due, 70 ms after it learned of the controller (the
+// built-in readers' fixed initialAcknackDelay), or at the next periodic heartbeat, 1 s later.
+// Fast DDS 2.9 piggybacks a heartbeat on a built-in writer's data only when its history is full
+// or a send buffer's worth of bytes has gone since its last one, so the beacon's re-announced
+// DATA(w) and DATA(r) carry kBeaconUserDataBytes of user data, more than the send buffer
+// (kSendBufferBytes): each then goes with the heartbeat (docs/dds.md, "An operator's stop").
 class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
@@ -110,6 +113,16 @@ class Reannouncer : public eprosima::fastdds::dds::DomainParticipantListener {
 // -j2: 3 of 17 failed). Changing the command reader's and ack writer's QoS instead of the
 // beacon's did that to clients of other processes too.
 inline constexpr std::array<int, 9> kReannounceAfterMs{5, 15, 30, 45, 60, 80, 100, 150, 250};
+
+// The send buffer of every participant's UDP transport, and its largest message (Fast DDS refuses
+// a send buffer below the largest message; larger samples go in fragments): one padded beacon
+// announcement is then more than a buffer's worth.
+inline constexpr std::uint32_t kSendBufferBytes = 40000;
+// The beacon's user data in a re-announcement: past a send buffer's worth by 8 000 bytes, and
+// the announcement well below 64 KiB (an announcement of ≈ 66 000 bytes was never sent, silently:
+// bench_stop's slow mode came back). Two such announcements per step, nine steps per newcomer:
+// ≈ 0.9 MB to each peer over loopback.
+inline constexpr std::size_t kBeaconUserDataBytes = 48000;
 
 // How long jointd listens for a namesake before it takes its name: one participant announcement
 // period (1 s, participant.cpp) and a margin, so an existing jointd has announced itself at least

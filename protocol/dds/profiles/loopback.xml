@@ -12,6 +12,11 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+        <!-- a send buffer (and largest message) below a controller's re-announced beacon, which
+             then carries a heartbeat (protocol/dds/presence.hpp, kSendBufferBytes) -->
+        <sendBufferSize>40000</sendBufferSize>
+        <maxMessageSize>40000</maxMessageSize>
+        <maxInitialPeersRange>16</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="jointd">

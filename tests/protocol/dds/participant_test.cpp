@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -86,6 +87,32 @@ void expect_announces_loopback_only(const ParticipantOptions& announcer) {
       << rec.multicast.size() << " multicast locators, first " << rec.multicast.front();
   ASSERT_FALSE(rec.unicast.empty());
   for (const rtps::Locator_t& loc : rec.unicast) EXPECT_TRUE(is_loopback_unicast(loc)) << loc;
+}
+
+// A controller's re-announced beacon must be more than a send buffer's worth, or Fast DDS sends
+// it without the heartbeat that has a newcomer ask for the endpoints it missed (presence.hpp);
+// the shipped XML twin says the same.
+void expect_beacon_sized_buffers(const fdds::DomainParticipantQos& q, const char* what) {
+  ASSERT_EQ(q.transport().user_transports.size(), 1u) << what;
+  auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      q.transport().user_transports[0]);
+  ASSERT_NE(udp, nullptr) << what;
+  EXPECT_EQ(udp->sendBufferSize, kSendBufferBytes) << what;
+  EXPECT_EQ(udp->maxMessageSize, kSendBufferBytes) << what;
+  EXPECT_EQ(udp->maxInitialPeersRange, static_cast<std::uint32_t>(kDiscoveryPeers)) << what;
+}
+
+TEST(DdsParticipant, TheBeaconIsMoreThanASendBufferInTheQosAndTheShippedProfile) {
+  static_assert(kBeaconUserDataBytes > kSendBufferBytes);
+  static_assert(kBeaconUserDataBytes + 4096 < 65535);  // one announcement, below 64 KiB
+  expect_beacon_sized_buffers(loopback_participant_qos("t"), "built-in");
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(JOINTD_SOURCE_DIR "/protocol/dds/profiles/loopback.xml"),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  fdds::DomainParticipantQos xml;
+  ASSERT_EQ(factory->get_participant_qos_from_profile("jointd", xml),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  expect_beacon_sized_buffers(xml, "loopback.xml");
 }
 
 TEST(DdsParticipant, AnnouncesOnlyLoopbackUnicastLocators) {
