@@ -147,7 +147,7 @@ class CandidateSink {
     const int b = Profile::kBrakePhases;
     double sp = std::fabs(target_.position) + std::fabs(base_.p[0]) + main_path;
     for (int k = 0; k < b; ++k) sp += std::fabs(base_.v[k]) * base_.t[k];
-    return 2.0 * (1e-9 + 1e-12 * sp);
+    return 2.0 * reach_position_tolerance(sp);
   }
 
   // The scale of the positions the integration rounds (start and target).

@@ -45,26 +45,25 @@ struct CruiseFamily {
   // time clamped at zero it does not move. Not finite where a peak is zero (the caller then
   // takes the Newton step).
   double curvature(const CruiseEval& e) const {
-    const double up_limit = lim.max_acceleration, down_limit = -lim.min_acceleration;
-    // d duration / d v_c and d (ramp next to v_c) / d v_c of the first and the last change.
     double f_duration, f_ramp, l_duration, l_ramp;
-    const double f_sign = e.f.j[0] > 0.0 ? 1.0 : -1.0;
-    if (e.f.t[1] > 0.0) {
-      f_duration = f_sign / (f_sign > 0.0 ? up_limit : down_limit);
-      f_ramp = 0.0;
-    } else {
-      f_duration = f_sign * inv_jerk / e.f.t[2];  // |a_p| = J t_2
-      f_ramp = 0.5 * f_duration;
-    }
-    const double l_sign = e.l.j[0] > 0.0 ? -1.0 : 1.0;
-    if (e.l.t[1] > 0.0) {
-      l_duration = l_sign / (l_sign < 0.0 ? up_limit : down_limit);
-      l_ramp = 0.0;
-    } else {
-      l_duration = l_sign * inv_jerk / e.l.t[0];  // |a_p| = J t_0
-      l_ramp = 0.5 * l_duration;
-    }
+    change_slopes(e.f, 1.0, e.f.t[2], f_duration, f_ramp);
+    change_slopes(e.l, -1.0, e.l.t[0], l_duration, l_ramp);
     return (e.slack > 0.0 ? -(f_duration + l_duration) : 0.0) + 0.5 * (f_ramp + l_ramp);
+  }
+  // d duration / d v_c and d (ramp next to v_c) / d v_c of one change: `side` +1 for the first
+  // change (v_c its end), -1 for the last (v_c its start); ramp_t is that ramp's time,
+  // |a_p| / J.
+  void change_slopes(const VelocityChange& c, double side, double ramp_t, double& duration,
+                     double& ramp) const {
+    const bool up = c.j[0] > 0.0;
+    const double sign = (up ? 1.0 : -1.0) * side;
+    if (c.t[1] > 0.0) {
+      duration = sign / (up ? lim.max_acceleration : -lim.min_acceleration);
+      ramp = 0.0;
+    } else {
+      duration = sign * inv_jerk / ramp_t;
+      ramp = 0.5 * duration;
+    }
   }
   // eval(vc).slack without the displacements (the feasibility searches need only times).
   double slack(double vc) const {

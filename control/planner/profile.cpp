@@ -138,7 +138,7 @@ bool profile_reaches(const Profile& profile, double pf, double vf, double af) {
   double sp = std::fabs(pf) + std::fabs(profile.p[0]), sv = std::fabs(vf), sa = std::fabs(af);
   const int e = Profile::kPhases;
   auto within = [&] {
-    return std::fabs(profile.p[e] - pf) <= 1e-9 + 1e-12 * sp &&
+    return std::fabs(profile.p[e] - pf) <= reach_position_tolerance(sp) &&
            std::fabs(profile.v[e] - vf) <= 1e-10 + 1e-13 * sv &&
            std::fabs(profile.a[e] - af) <= 1e-10 + 1e-13 * sa;
   };

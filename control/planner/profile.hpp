@@ -57,6 +57,8 @@ bool profile_within_limits(const Profile& profile, const JointLimits& limits);
 // along the way). Expects finalize() to have run and non-negative phase times (asked first by
 // profile_within_limits).
 bool profile_reaches(const Profile& profile, double pf, double vf, double af);
+// profile_reaches' end-position tolerance for a path scale sp (|pf| + |p0| + the sum of |v| t).
+inline double reach_position_tolerance(double sp) { return 1e-9 + 1e-12 * sp; }
 
 // Integrate one constant-jerk phase.
 inline void integrate_phase(double t, double j, double& p, double& v, double& a) {
