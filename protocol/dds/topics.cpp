@@ -8,6 +8,11 @@ namespace {
 
 template <class Qos>
 void apply(Qos& q, TopicKind kind) {
+  // Fast DDS would deliver a bounded type (jointd/record's batches) through shared memory
+  // (data-sharing, its default AUTO) between processes of one host. Under its unit jointd has a
+  // private /dev, so a reader outside cannot open the writer's segment and gets nothing; and a
+  // kill -9 leaves the segment behind in /dev/shm. UDP loopback only, every topic.
+  q.data_sharing().off();
   switch (kind) {
     case TopicKind::kStreaming:
       q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;

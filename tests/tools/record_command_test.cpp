@@ -9,16 +9,19 @@
 
 #include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
+#include <set>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
 #include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
-#include "tests/support/subprocess.hpp"
+#include "tests/support/dev_shm.hpp"
 #include "tests/support/loop_priority.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -55,9 +58,11 @@ std::string mcap_node_modules() {
 struct Arm {
   int domain = unique_domain();
   Subprocess jointd;
-  void start(const std::string& config) {
-    std::vector<std::string> args{std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
-                                  "--rt-priority", kLoopPriority, "--duration", "300"};
+  // `wrapper`: words run before jointd's own (jointd is exec'ed by them, keeping the pid).
+  void start(const std::string& config, std::vector<std::string> wrapper = {}) {
+    std::vector<std::string> args = std::move(wrapper);
+    args.insert(args.end(), {std::string(JOINTD_PATH), "--dds-domain", std::to_string(domain),
+                             "--rt-priority", kLoopPriority, "--duration", "300"});
     if (!config.empty()) {
       args.insert(args.end(), {"--config", config, "--in-process-rig"});
     }
@@ -279,6 +284,45 @@ TEST(Record, TriggerKeepsWhatCameBeforeAndThePlotIsDrawn) {
     fs::remove(out);
   }
   fs::remove(csv);
+}
+
+// One second recorded from outside: every cycle (250 Hz), no gaps.
+void expect_one_second_recorded(const Arm& arm) {
+  Subprocess rec =
+      arm.jointctl({"record", "--output", temp_path("outside.csv"), "--duration", "1"});
+  const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
+  const auto r = rec.finish("", std::chrono::seconds(10));
+  ASSERT_TRUE(line) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  json::Value summary = parse(*line);
+  EXPECT_EQ(summary["samples"].get<double>(), 250) << *line;
+  EXPECT_EQ(summary["gaps"].get<double>(), 0) << *line;
+  fs::remove(temp_path("outside.csv"));
+}
+
+// jointd as its systemd unit runs it, with a /dev of its own (PrivateDevices=yes): jointctl
+// outside shares no /dev/shm with it, and records it all the same. (Fast DDS's default would
+// have delivered jointd/record's bounded batches through a segment there: matched, and empty.)
+TEST(Record, AJointdWithAPrivateDevShmIsRecordedFromOutside) {
+  if (run_program("/usr/bin/unshare", {"-m", "true"}).exit_code != 0)
+    GTEST_SKIP()
+        << "no mount namespace here (unshare -m needs root): the systemd unit's case untested";
+  Arm arm;
+  arm.start("", {"/usr/bin/unshare", "-m", "/bin/sh", "-c",
+                 "mount -t tmpfs jointd-private-shm /dev/shm && exec \"$0\" \"$@\""});
+  expect_one_second_recorded(arm);
+}
+
+// A kill -9 (or a crash) leaves nothing in /dev/shm: jointd shares no memory (docs/dds.md).
+TEST(Record, AKilledJointdLeavesNothingInDevShm) {
+  const std::set<std::string> before = fast_dds_shm_entries();
+  Arm arm;
+  arm.start("");
+  expect_one_second_recorded(arm);
+  ASSERT_EQ(kill(arm.jointd.pid(), SIGKILL), 0);
+  arm.jointd.wait_exit(20);
+  const std::set<std::string> added = added_since(before);
+  EXPECT_TRUE(added.empty()) << "left in /dev/shm: " << *added.begin();
 }
 
 TEST(Record, UsageErrorsNameTheArgument) {

@@ -2,13 +2,12 @@
 // by a client in this one: the way jointd and jointctl meet. One test, a domain of its own.
 #include <gtest/gtest.h>
 
-#include <dirent.h>
-
 #include <set>
 #include <string>
 
 #include "protocol/dds/convert.hpp"
 #include "tests/daemon/dds/fake_port.hpp"
+#include "tests/support/dev_shm.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 
@@ -17,17 +16,8 @@ namespace {
 
 using tools::Clock;
 
-std::set<std::string> shm_entries() {
-  std::set<std::string> names;
-  if (DIR* d = opendir("/dev/shm")) {
-    while (dirent* e = readdir(d)) names.insert(e->d_name);
-    closedir(d);
-  }
-  return names;
-}
-
 TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
-  const std::set<std::string> shm_before = shm_entries();
+  const std::set<std::string> shm_before = test::fast_dds_shm_entries();
   const int domain = test::unique_domain();
   {
     test::Subprocess helper(DDS_BRIDGE_HELPER_PATH, {std::to_string(domain)});
@@ -89,9 +79,7 @@ TEST(DdsBridgeProcess, StatusCommandsAndEventsAcrossProcesses) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
   // UDP only: nothing left in /dev/shm by either side (kill -9 would leave SHM files behind).
-  std::set<std::string> added;
-  for (const std::string& n : shm_entries())
-    if (!shm_before.count(n) && n.starts_with("fastrtps")) added.insert(n);
+  const std::set<std::string> added = test::added_since(shm_before);
   EXPECT_TRUE(added.empty()) << *added.begin();
 }
 
