@@ -9,6 +9,8 @@
 //                        listener answers in Fast DDS's receive thread -> a bare ack reader here
 //                        (bench/bare_command, bench/bare_ack; jointd/command's and
 //                        jointd/command_ack's QoS), waited for the client's way
+//   BM_BareRoundTripBestEffort: the same best effort both ways (bench/bare_command_be,
+//                        bench/bare_ack_be): what Fast DDS's reliability costs a round trip
 //   BM_StatusLatency:    snapshot written into the port (CLOCK_MONOTONIC stamp) and the bridge's
 //                        doorbell rung -> jointd/status sample taken here; watched_pct: the
 //                        rings the bridge saw while watching, watch_cpu_pct: the CPU that
@@ -140,6 +142,13 @@ BENCHMARK(BM_CommandRoundTrip)->Unit(benchmark::kMicrosecond)->Iterations(300);
 
 namespace fdds = eprosima::fastdds::dds;
 
+// The bare pairs are not in the secured permissions (bench/* topics): skipped when secured.
+bool secured(benchmark::State& state) {
+  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") == nullptr) return false;
+  state.SkipWithError("secured: the reference pair runs unsecured only");
+  return true;
+}
+
 // The reference pair's reader: its own participant in this process, the client's way of waiting
 // (wait_for_unread_message, then take).
 struct BareReader {
@@ -175,24 +184,31 @@ BareReader& bare() {
   return b;
 }
 
-// The reference round trip's endpoints, on the bare reader's participant.
+// The reference round trip's endpoints, on the bare reader's participant; `best_effort`: the
+// helper's best-effort pair instead (jointd's QoS, reliability aside).
 struct BareEcho {
   fdds::DataWriter* commands = nullptr;
   fdds::DataReader* acks = nullptr;
-  BareEcho() {
+  explicit BareEcho(bool best_effort = false) {
+    const std::string suffix = best_effort ? "_be" : "";
     fdds::DomainParticipant& p = *bare().participant;
     fdds::TypeSupport command_type(new jointd_msgs::CommandPubSubType());
     command_type.register_type(&p);
     fdds::TypeSupport ack_type(new jointd_msgs::CommandAckPubSubType());
     ack_type.register_type(&p);
-    fdds::Topic* ct = p.create_topic("bench/bare_command", command_type.get_type_name(),
+    fdds::Topic* ct = p.create_topic("bench/bare_command" + suffix, command_type.get_type_name(),
                                      fdds::TOPIC_QOS_DEFAULT);
-    fdds::Topic* at =
-        p.create_topic("bench/bare_ack", ack_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    acks = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
-               ->create_datareader(at, dds::reader_qos(dds::TopicKind::kAcks));
-    commands = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT)
-                   ->create_datawriter(ct, dds::writer_qos(dds::TopicKind::kCommands));
+    fdds::Topic* at = p.create_topic("bench/bare_ack" + suffix, ack_type.get_type_name(),
+                                     fdds::TOPIC_QOS_DEFAULT);
+    fdds::DataReaderQos rq = dds::reader_qos(dds::TopicKind::kAcks);
+    fdds::DataWriterQos wq = dds::writer_qos(dds::TopicKind::kCommands);
+    if (best_effort) {
+      rq.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      rq.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      wq.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+    }
+    acks = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(at, rq);
+    commands = p.create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(ct, wq);
     if (commands == nullptr || acks == nullptr) throw std::runtime_error("bare echo");
     // Matched both ways before timing starts.
     const auto deadline = tools::Clock::now() + std::chrono::seconds(10);
@@ -219,13 +235,7 @@ struct BareEcho {
   }
 };
 
-void BM_BareRoundTrip(benchmark::State& state) {
-  remote();
-  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
-    state.SkipWithError("secured: the reference pair runs unsecured only");
-    return;
-  }
-  static BareEcho e;
+void bare_round_trips(benchmark::State& state, BareEcho& e) {
   jointd_msgs::Command c;
   std::uint64_t lost = 0;
   for (auto _ : state) {
@@ -235,7 +245,24 @@ void BM_BareRoundTrip(benchmark::State& state) {
   }
   state.counters["lost"] = static_cast<double>(lost);
 }
+
+void BM_BareRoundTrip(benchmark::State& state) {
+  remote();
+  if (secured(state)) return;
+  static BareEcho e;
+  bare_round_trips(state, e);
+}
 BENCHMARK(BM_BareRoundTrip)->Unit(benchmark::kMicrosecond)->Iterations(300);
+
+// What Fast DDS's reliability costs the bare round trip: the same, best effort both ways (a
+// lost command would go unanswered; jointd's topics stay reliable).
+void BM_BareRoundTripBestEffort(benchmark::State& state) {
+  remote();
+  if (secured(state)) return;
+  static BareEcho e(true);
+  bare_round_trips(state, e);
+}
+BENCHMARK(BM_BareRoundTripBestEffort)->Unit(benchmark::kMicrosecond)->Iterations(300);
 
 template <class Next>
 void measure_latency(benchmark::State& state, Next next) {
@@ -280,10 +307,7 @@ BENCHMARK(BM_StatusLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Ite
 
 void BM_BareLatency(benchmark::State& state) {
   remote();
-  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
-    state.SkipWithError("secured: the reference pair runs unsecured only");
-    return;
-  }
+  if (secured(state)) return;
   BareReader& b = bare();
   measure_latency(state, [&](jointd_msgs::Status& s, tools::Clock::time_point d) {
     return b.next(s, d);
@@ -297,10 +321,7 @@ BENCHMARK(BM_BareLatency)->Unit(benchmark::kMicrosecond)->UseManualTime()->Itera
 // figure the issue asks about (within 10 %: ratio_p50 <= 1.10).
 void BM_StatusVsBare(benchmark::State& state) {
   Remote& r = remote();
-  if (std::getenv("JOINTD_BENCH_DDS_SECURITY") != nullptr) {
-    state.SkipWithError("secured: the reference pair runs unsecured only");
-    return;
-  }
+  if (secured(state)) return;
   BareReader& b = bare();
   jointd_msgs::Status s;
   // In phase: each reader's queue emptied just after the other's sample was taken (its own next

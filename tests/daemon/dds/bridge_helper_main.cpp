@@ -126,8 +126,11 @@ int main(int argc, char** argv) {
   // The reference round trip: a bare command reader whose listener answers each command with a
   // bare ack of its id in Fast DDS's receive thread (bench/bare_command -> bench/bare_ack, the
   // QoS of jointd/command and jointd/command_ack): what DDS alone costs a command's round trip.
+  // The same once more best effort (bench/bare_command_be -> bench/bare_ack_be): what Fast DDS's
+  // reliability costs it (docs/dds.md).
   struct Echo : fdds::DataReaderListener {
     fdds::DataWriter* acks = nullptr;
+    fdds::DataReader* commands = nullptr;
     jointd_msgs::Command command;
     jointd_msgs::CommandAck ack;
     void on_data_available(fdds::DataReader* r) override {
@@ -139,26 +142,35 @@ int main(int argc, char** argv) {
           acks->write(&ack);
         }
     }
-  } echo;
-  fdds::DataReader* bare_commands = nullptr;
+  };
+  Echo echoes[2];
   if (bare != nullptr) {
     fdds::TypeSupport command_type(new jointd_msgs::CommandPubSubType());
     command_type.register_type(&dp);
     fdds::TypeSupport ack_type(new jointd_msgs::CommandAckPubSubType());
     ack_type.register_type(&dp);
-    fdds::Topic* command_topic = dp.create_topic("bench/bare_command",
-                                                 command_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    fdds::Topic* ack_topic =
-        dp.create_topic("bench/bare_ack", ack_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    echo.acks = bare_pub->create_datawriter(ack_topic,
-                                            jointd::dds::writer_qos(jointd::dds::TopicKind::kAcks));
     fdds::Subscriber* bare_sub = dp.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    bare_commands = bare_sub->create_datareader(
-        command_topic, jointd::dds::reader_qos(jointd::dds::TopicKind::kCommands), &echo,
-        fdds::StatusMask::data_available());
-    if (echo.acks == nullptr || bare_commands == nullptr) {
-      std::cerr << "dds_bridge_helper: cannot create the bare echo\n";
-      return 1;
+    for (int i = 0; i < 2; ++i) {
+      const bool best_effort = i == 1;
+      const std::string suffix = best_effort ? "_be" : "";
+      fdds::Topic* command_topic = dp.create_topic(
+          "bench/bare_command" + suffix, command_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      fdds::Topic* ack_topic = dp.create_topic("bench/bare_ack" + suffix, ack_type.get_type_name(),
+                                               fdds::TOPIC_QOS_DEFAULT);
+      fdds::DataWriterQos wq = jointd::dds::writer_qos(jointd::dds::TopicKind::kAcks);
+      fdds::DataReaderQos rq = jointd::dds::reader_qos(jointd::dds::TopicKind::kCommands);
+      if (best_effort) {
+        wq.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+        wq.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+        rq.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      }
+      echoes[i].acks = bare_pub->create_datawriter(ack_topic, wq);
+      echoes[i].commands = bare_sub->create_datareader(command_topic, rq, &echoes[i],
+                                                       fdds::StatusMask::data_available());
+      if (echoes[i].acks == nullptr || echoes[i].commands == nullptr) {
+        std::cerr << "dds_bridge_helper: cannot create the bare echo\n";
+        return 1;
+      }
     }
   }
   bridge.start();
@@ -199,7 +211,8 @@ int main(int argc, char** argv) {
   }
   port.close();
   loop.join();
-  if (bare_commands != nullptr) bare_commands->set_listener(nullptr);
+  for (Echo& e : echoes)
+    if (e.commands != nullptr) e.commands->set_listener(nullptr);
   bridge.stop();
   return 0;
 }
