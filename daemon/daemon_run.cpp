@@ -178,6 +178,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       bo.watch_loop = true;
       bo.recorder = cycle_recorder.get();
       bo.participant = participant;
+      if (rig) bo.realtime_minus_loop_clock_ns = util::clock_ns(CLOCK_REALTIME) - clock_now();
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
       claim.reset();
       bridge->start();

@@ -77,7 +77,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   std::atomic<bool> listener_turns{false};
 
   // Turn data (under turn_mutex).
-  std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − CLOCK_MONOTONIC, for ROS 2 stamps
+  std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − the loop's clock, for ROS 2 stamps
   protocol::Status snapshot;
   bool snapshot_pending = false;
   std::chrono::steady_clock::time_point next_status_due{};
@@ -152,7 +152,8 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
       beacon_writer = publisher->create_datawriter(t, writer_qos(TopicKind::kStreaming));
       beacon_reader = subscriber->create_datareader(t, reader_qos(TopicKind::kStreaming));
     }
-    stamp_offset_ns = util::clock_ns(CLOCK_REALTIME) - util::clock_ns(CLOCK_MONOTONIC);
+    stamp_offset_ns = options.realtime_minus_loop_clock_ns.value_or(
+        util::clock_ns(CLOCK_REALTIME) - util::clock_ns(CLOCK_MONOTONIC));
   }
 
   // Secured, a refused endpoint is the permissions' doing (the one likely cause).

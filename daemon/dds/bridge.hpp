@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -82,6 +83,10 @@ struct BridgeOptions {
   // loop never has to drop an ack, and within its command ring (32).
   int max_commands_in_flight = 32;
   AckObserver* ack_observer = nullptr;  // must outlive the bridge
+  // CLOCK_REALTIME minus the clock the snapshots are stamped with, for rt/joint_states' wall-clock
+  // stamps (ROS 2 tools expect them). Unset: the loop's clock is CLOCK_MONOTONIC (a real bus);
+  // jointd on its in-process rig stamps with the rig's time, and says so here.
+  std::optional<std::int64_t> realtime_minus_loop_clock_ns;
 };
 
 struct BridgeCounters {

@@ -12,12 +12,21 @@
 #include <set>
 #include <sstream>
 
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include "protocol/dds/convert.hpp"
+#include "protocol/dds/participant.hpp"
+#include "protocol/dds/topics.hpp"
+#include "protocol/idl/ros2_joint_statePubSubTypes.h"
 #include "tests/daemon/support/generated_arm.hpp"
 #include "tests/drivers/support/free_port.hpp"
-#include "tests/support/subprocess.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tests/support/loop_priority.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -66,12 +75,53 @@ void move_and_check(int domain) {
   EXPECT_EQ(s.at("state").get<std::string>(), "active");
 }
 
+// The wall-clock time (s) of the first rt/joint_states sample read as a ROS 2 node would, or
+// NaN if none came within 10 s.
+double joint_states_stamp_s(int domain) {
+  namespace fdds = eprosima::fastdds::dds;
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "ros2_node";
+  dds::ParticipantPtr p = dds::create_participant(o);
+  fdds::TypeSupport type(new sensor_msgs::msg::dds_::JointState_PubSubType());
+  type.register_type(p.get());
+  fdds::Topic* t = p->create_topic(std::string(dds::kJointStatesTopic), type.get_type_name(),
+                                   fdds::TOPIC_QOS_DEFAULT);
+  fdds::DataReader* r = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)
+                            ->create_datareader(t, dds::reader_qos(dds::TopicKind::kStreaming));
+  sensor_msgs::msg::dds_::JointState_ js;
+  fdds::SampleInfo si;
+  for (const auto deadline = tools::Clock::now() + std::chrono::seconds(10);
+       tools::Clock::now() < deadline;) {
+    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    if (r->take_next_sample(&js, &si) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
+        si.valid_data) {
+      const double stamp = js.header().stamp().sec() + 1e-9 * js.header().stamp().nanosec();
+      p->delete_contained_entities();
+      return stamp;
+    }
+  }
+  p->delete_contained_entities();
+  return std::nan("");
+}
+
 TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
   const int domain = domain_for(0);
   Subprocess jd;
   ASSERT_TRUE(jd.start({kBin + "jointd", "--dds-domain", std::to_string(domain), "--duration",
                         "120", "--rt-priority", test::kLoopPriority}, jointd::test::Stdout::kInherit));
   ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
+  // The rig keeps its own time (from 0); rt/joint_states still carries the wall clock, as ROS 2
+  // tools expect (it was the host's boot time plus the rig's seconds).
+  const auto wall = [] {
+    timespec t;
+    clock_gettime(CLOCK_REALTIME, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
+  const double before = wall();
+  const double stamp = joint_states_stamp_s(domain);
+  EXPECT_GT(stamp, before - 1.0);
+  EXPECT_LT(stamp, wall() + 1.0);
   move_and_check(domain);
   kill(jd.pid(), SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();

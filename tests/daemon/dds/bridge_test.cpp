@@ -118,8 +118,14 @@ TEST_F(DdsBridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
   ASSERT_EQ(js.position().size(), 3u);
   EXPECT_DOUBLE_EQ(js.position()[1], ref.joints[1].position);
   EXPECT_DOUBLE_EQ(js.effort()[2], ref.joints[2].effort);
-  // Wall-clock stamp (ROS 2 tools expect it): within a day of now.
-  EXPECT_NEAR(js.header().stamp().sec(), static_cast<double>(std::time(nullptr)), 86400.0);
+  // Wall-clock stamp (ROS 2 tools expect it): the snapshot's CLOCK_MONOTONIC stamp moved to
+  // CLOCK_REALTIME (the fake loop's stamps are not of now, so not "within a second of now").
+  timespec real, mono;
+  clock_gettime(CLOCK_REALTIME, &real);
+  clock_gettime(CLOCK_MONOTONIC, &mono);
+  const double offset_s = (real.tv_sec - mono.tv_sec) + 1e-9 * (real.tv_nsec - mono.tv_nsec);
+  const double stamp_s = js.header().stamp().sec() + 1e-9 * js.header().stamp().nanosec();
+  EXPECT_NEAR(stamp_s - offset_s, 1e-9 * static_cast<double>(later.stamp_ns()), 5.0);
   (void)p;
 }
 
