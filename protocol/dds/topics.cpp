@@ -73,6 +73,12 @@ fdds::DataWriterQos writer_qos(TopicKind kind) {
     t.initialHeartbeatDelay = kFirstRepair;
     t.heartbeatPeriod = kRepairHeartbeat;
     t.nackResponseDelay = kAtOnce;
+    // Not a heartbeat with every sample once the keep-last history is full (Fast DDS's
+    // piggyback): each one had the reader answer at once with an ACKNACK that the other side's
+    // receive thread handled before the next sample — in a command's round trip, twice. The
+    // heartbeat above still follows every unacknowledged sample within 10 ms (bench_dds:
+    // command -> ack 0.7-0.8x, docs/dds.md).
+    q.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
   // Writers never block the bridge thread for long when a reliable reader is slow.
   q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100'000'000);
