@@ -26,7 +26,7 @@ control::PidParameters read_pid(const config::YamlNode& node) {
   control::PidParameters p;
   config::MapReader r(node);
   for (const control::PidKey& k : control::kPidKeys)
-    if (auto v = r.optional(k.name)) p.*k.member = k.non_negative ? v->non_negative() : v->number();
+    if (auto v = r.optional(k.name)) p.*k.member = read_pid_value(k, *v);
   r.finish();
   return p;
 }
@@ -274,6 +274,25 @@ void derive_drive_stops(ControllerConfig& c, config::Diagnostics& diag) {
 }
 
 }  // namespace
+
+double read_pid_value(const control::PidKey& key, const config::YamlNode& node) {
+  switch (key.range) {
+    case control::PidRange::kAny:
+      return node.number();
+    case control::PidRange::kLimit:
+      return node.non_negative();
+    case control::PidRange::kFeedback:
+      break;
+  }
+  const double v = node.number();
+  if (v < 0.0)
+    node.problem(std::string("a number >= 0 (a negative ") + key.name +
+                     " feeds the error back with the wrong sign and the axis runs away; a joint "
+                     "that moves the wrong way gets its transmission's sign flipped: "
+                     "docs/bring-up.md, Direction checks)",
+                 node.describe());
+  return v;
+}
 
 const char* pgain_required(AxisMode mode) {
   return mode == AxisMode::kTorque

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "config/canopen_loader.hpp"
+#include "config/yaml_node.hpp"
+#include "control/pid/pid_keys.hpp"
 #include "control/safety/reaction.hpp"
 #include "control/safety/supervisor.hpp"
 #include "control/servo/servo_model.hpp"
@@ -90,6 +92,8 @@ struct PidProblem {
   std::string expected, found;
 };
 std::vector<PidProblem> pid_problems(ControllerConfig& c, int motor);
+// One controller.pid.<drive> key's value, as the file's loader and jointctl param set read it.
+double read_pid_value(const control::PidKey& key, const config::YamlNode& node);
 // What a cst drive's or a valve's loop needs at least (Pgain): the sentence's "expected".
 const char* pgain_required(control::servo::AxisMode mode);
 

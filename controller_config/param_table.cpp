@@ -71,7 +71,7 @@ double value(const Tunables& t, const ParamSpec& p) {
 double read_value(const ParamSpec& p, const config::YamlNode& node) {
   switch (p.kind) {
     case ParamSpec::Kind::kPid:
-      return p.pid->non_negative ? node.non_negative() : node.number();
+      return read_pid_value(*p.pid, node);
     case ParamSpec::Kind::kFeedforward:
       return node.number_in(0.0, 1.0);
     case ParamSpec::Kind::kSpeedOverride:

@@ -7,20 +7,35 @@
 
 namespace jointd::control {
 
+// What a key's value may be.
+enum class PidRange {
+  kAny,       // an offset or a gain whose sign the loop's model decides (bias, Dgain, FF0-FF2)
+  kLimit,     // a limit or a band: >= 0
+  kFeedback,  // Pgain, Igain: >= 0 — negative is positive feedback whatever the axis; a joint's
+              // direction is its transmission's sign, set once (docs/bring-up.md)
+};
+
 struct PidKey {
   const char* name;                  // as in the file: "Pgain", "maxerrorI"
   double PidParameters::*member;
-  bool non_negative;                 // a limit or a band (>= 0); gains may be negative
+  PidRange range;
 };
 
 inline constexpr PidKey kPidKeys[] = {
-    {"Pgain", &PidParameters::pgain, false},         {"Igain", &PidParameters::igain, false},
-    {"Dgain", &PidParameters::dgain, false},         {"bias", &PidParameters::bias, false},
-    {"FF0", &PidParameters::ff0, false},             {"FF1", &PidParameters::ff1, false},
-    {"FF2", &PidParameters::ff2, false},             {"deadband", &PidParameters::deadband, true},
-    {"maxerror", &PidParameters::maxerror, true},    {"maxerrorI", &PidParameters::maxerror_i, true},
-    {"maxerrorD", &PidParameters::maxerror_d, true}, {"maxcmdD", &PidParameters::maxcmd_d, true},
-    {"maxcmdDD", &PidParameters::maxcmd_dd, true},   {"maxoutput", &PidParameters::maxoutput, true},
+    {"Pgain", &PidParameters::pgain, PidRange::kFeedback},
+    {"Igain", &PidParameters::igain, PidRange::kFeedback},
+    {"Dgain", &PidParameters::dgain, PidRange::kAny},
+    {"bias", &PidParameters::bias, PidRange::kAny},
+    {"FF0", &PidParameters::ff0, PidRange::kAny},
+    {"FF1", &PidParameters::ff1, PidRange::kAny},
+    {"FF2", &PidParameters::ff2, PidRange::kAny},
+    {"deadband", &PidParameters::deadband, PidRange::kLimit},
+    {"maxerror", &PidParameters::maxerror, PidRange::kLimit},
+    {"maxerrorI", &PidParameters::maxerror_i, PidRange::kLimit},
+    {"maxerrorD", &PidParameters::maxerror_d, PidRange::kLimit},
+    {"maxcmdD", &PidParameters::maxcmd_d, PidRange::kLimit},
+    {"maxcmdDD", &PidParameters::maxcmd_dd, PidRange::kLimit},
+    {"maxoutput", &PidParameters::maxoutput, PidRange::kLimit},
 };
 
 }  // namespace jointd::control

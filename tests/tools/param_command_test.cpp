@@ -70,13 +70,19 @@ TEST_F(ParamFixture, SetsChecksRefusesAndSaves) {
     std::string sentence;
   };
   const Bad bad[] = {
-      {{"controller.pid.lift.Pgian", "1"}, "unknown parameter 'controller.pid.lift.Pgian' (did "
-                                           "you mean 'controller.pid.lift.Pgain'?)"},
+      {{"controller.pid.lift.Pgian", "1"},
+       "unknown parameter 'controller.pid.lift.Pgian' (did "
+       "you mean 'controller.pid.lift.Pgain'?)"},
       {{"controller.pid.lift.Pgain", "fast"},
        "controller.pid.lift.Pgain: expected a number, found 'fast'"},
-      {{"controller.feedforward", "2"}, "controller.feedforward: expected a number in [0, 1], found '2'"},
+      {{"controller.feedforward", "2"},
+       "controller.feedforward: expected a number in [0, 1], found '2'"},
       {{"controller.pid.lift.maxerrorI", "-1"},
        "controller.pid.lift.maxerrorI: expected a number >= 0"},
+      {{"controller.pid.lift.Pgain", "-5"},
+       "controller.pid.lift.Pgain: expected a number >= 0 (a negative Pgain feeds the error back "
+       "with the wrong sign and the axis runs away; a joint that moves the wrong way gets its "
+       "transmission's sign flipped: docs/bring-up.md, Direction checks), found '-5'"},
   };
   for (const Bad& b : bad) {
     std::vector<std::string> w{"param", "set"};

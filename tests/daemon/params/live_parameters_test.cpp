@@ -78,6 +78,13 @@ TEST(LiveParameters, RefusesWithTheFilesOwnSentence) {
   EXPECT_EQ(refusal(live, "controller.pid.lift.maxerrorI", "-1"),
             file_sentence("lift: {Pgain: 15,", "lift: {maxerrorI: -1, Pgain: 15,",
                           "controller.pid.lift.maxerrorI"));
+  // Negative feedback only: a negative Pgain or Igain drives the axis away whatever its model
+  // (the hydraulic lift has none to catch it).
+  EXPECT_EQ(refusal(live, "controller.pid.lift.Pgain", "-5"),
+            file_sentence("lift: {Pgain: 15,", "lift: {Pgain: -5,", "controller.pid.lift.Pgain"));
+  EXPECT_NE(refusal(live, "controller.pid.lift.Igain", "-0.1")
+                .find("(a negative Igain feeds the error back with the wrong sign"),
+            std::string::npos);
   EXPECT_EQ(refusal(live, "controller.feedforward", "2"),
             file_sentence("controller:\n", "controller:\n  feedforward: 2\n",
                           "controller.feedforward"));
