@@ -11,7 +11,8 @@ constexpr Command kCommands[] = {
      "  {\"q\": [...]} -> {\"pose\": 4x4 tool frame in base, \"frames\"?: 4x4 of frames 1..n}\n"},
     {"ik", "inverse kinematics: tool pose -> every joint solution", run_ik,
      "usage: jointctl ik --robot FILE|NAME\n"
-     "  {\"pose\": 4x4, \"q_seed\"?: [...], \"flags\"?: {\"arm\": 1|-1, \"elbow\": 1|-1, \"wrist\": 1|-1}}\n"
+     "  {\"pose\": 4x4, \"q_seed\"?: [...], \"flags\"?: {\"arm\": 1|-1, \"elbow\": 1|-1, "
+     "\"wrist\": 1|-1}}\n"
      "  -> {\"solutions\": [{\"q\", \"flags\"}], \"method\", \"reason\"? (when there is none)}\n"
      "  closed form for PUMA-560-type and YG-1-type chains (nearest to q_seed first), otherwise\n"
      "  damped least squares from q_seed\n"},
@@ -21,21 +22,26 @@ constexpr Command kCommands[] = {
     {"dynamics", "inverse dynamics: q, qd, qdd (, wrench) -> joint torques", run_dynamics,
      "usage: jointctl dynamics --robot FILE|NAME [--terms]\n"
      "  {\"q\", \"qd\"?, \"qdd\"?, \"wrench\"?: [fx, fy, fz, mx, my, mz]} -> {\"tau\"}\n"
-     "  qd and qdd default to zero: {\"q\": [...]} alone gives the torques that hold the arm still\n"
+     "  qd and qdd default to zero: {\"q\": [...]} alone gives the torques that hold the arm "
+     "still\n"
      "  with --terms also \"mass_matrix\", \"gravity\", \"coriolis\" (and \"balancer\")\n"
-     "  wrench: exerted by the tool on its surroundings, world frame, moment about the tool point\n"},
+     "  wrench: exerted by the tool on its surroundings, world frame, moment about the tool "
+     "point\n"},
     {"plan", "jerk-limited time-optimal trajectory between joint states", run_plan,
      "usage: jointctl plan [--sample DT]\n"
-     "  {\"current_position\", \"current_velocity\", \"current_acceleration\", \"target_position\",\n"
+     "  {\"current_position\", \"current_velocity\", \"current_acceleration\", "
+     "\"target_position\",\n"
      "   \"target_velocity\", \"target_acceleration\", \"max_velocity\", \"max_acceleration\",\n"
-     "   \"max_jerk\", \"min_velocity\"?, \"min_acceleration\"?, \"synchronization\"?: time|phase|none}\n"
+     "   \"max_jerk\", \"min_velocity\"?, \"min_acceleration\"?, \"synchronization\"?: "
+     "time|phase|none}\n"
      "  -> {\"result\": \"ok\", \"duration\", \"samples\"? (with --sample:\n"
      "      [{\"t\", \"position\", \"velocity\", \"acceleration\", \"jerk\"}])}\n"
      "  a line the planner refuses: {\"error\": \"line N: the planner refused: joint J: why\",\n"
      "      \"result\": error name, \"joint\": J (from 1)}; exit status 1 if any line failed\n"},
     {"canopen", "CAN bus commissioning: scan nodes, SDO read/write, live frame monitor, EDS import",
      run_canopen,
-     "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S] [--passive]\n"
+     "usage: jointctl canopen scan --bus URI [--nodes 1-5,9] [--timeout S] [--listen S] "
+     "[--passive]\n"
      "       jointctl canopen sdo read NODE INDEX[:SUB] --bus URI [--type T]\n"
      "       jointctl canopen sdo write NODE INDEX[:SUB] VALUE --type T --bus URI\n"
      "       jointctl canopen monitor --bus URI [--duration S] [--count N]\n"
@@ -86,14 +92,14 @@ constexpr Command kCommands[] = {
      "  bias|deadband|maxerror|maxerrorI|maxerrorD|maxcmdD|maxcmdDD|maxoutput>,\n"
      "  controller.feedforward, controller.speed_override, safety.following_error.<joint>,\n"
      "  safety.min_following_error.<joint>, joints.<joint>.limits.<velocity|acceleration|jerk>\n"
-     "  list / get: one JSON object per parameter {\"name\", \"value\", \"unit\", \"at_rest_only\"}\n"
+     "  list / get: one JSON object per parameter {\"name\", \"value\", \"unit\", "
+     "\"at_rest_only\"}\n"
      "  set: VALUE as written in the file; checked as the file is (same sentences), applied\n"
      "  between two cycles, an event; limits and following errors only at rest; prints the ack\n"
      "  save: the robot file jointd started with (or --from ORIGINAL) with the values now,\n"
      "  comments and layout kept; one JSON line per change, then {\"saved\", \"changed\"}\n"
      "  exit status: 0 ok, 1 refused / unknown / not written, 2 usage error or no answer\n"},
-    {"events", "a running jointd's events (the last 100, then new ones with --follow)",
-     run_events,
+    {"events", "a running jointd's events (the last 100, then new ones with --follow)", run_events,
      "usage: jointctl events [--follow] [--dds-domain N] [--dds-profile FILE] [--timeout S]\n"
      "  one JSON object per event: {\"stamp_ns\", \"kind\", \"text\", ...}\n"},
     {"enable", "enable the drives (inactive -> active, holding where the arm is)", run_enable,
@@ -122,13 +128,15 @@ constexpr Command kCommands[] = {
      "  exit status: 0 accepted (and finished), 1 refused or fault, 2 usage error / no answer\n"},
     {"move-linear", "move the tool point on a straight line to a pose (docs/cartesian.md)",
      run_move_linear,
-     "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--frame base|tool] [--speed-scale S] [--speed V]\n"
+     "usage: jointctl move-linear --xyz X,Y,Z [--rpy R,P,Y] [--frame base|tool] [--speed-scale S] "
+     "[--speed V]\n"
      "                            [--acceleration A] [--jerk J] [--trapezoid] [--blend R]\n"
      "                            [--wait] [--dds-domain N] [--timeout S]\n"
      "  metres and radians in the base frame; rpy as in ROS / URDF (R = Rz(Y) Ry(P) Rx(R)),\n"
      "  the orientation at the start kept when --rpy is left out, slerped otherwise. --frame\n"
      "  tool: X,Y,Z and R,P,Y in the tool's frame at the start instead. --speed (m/s),\n"
-     "  --acceleration, --jerk: at most the robot file's tool: limits: (their default); every joint's own\n"
+     "  --acceleration, --jerk: at most the robot file's tool: limits: (their default); every "
+     "joint's own\n"
      "  limits hold along the whole path too. Refused before motion, with the point and why:\n"
      "  out of reach, a singularity, a joint limit, a branch change. Sent while a move runs,\n"
      "  it starts from that one's end; with that one's --blend R (m) it is blended in R before\n"
@@ -179,30 +187,33 @@ constexpr Command kCommands[] = {
      "usage: jointctl step --joint J --amplitude A [--mode position|velocity] [--duration S]\n"
      "                     [--output FILE.csv|FILE.mcap] [--robot FILE|NAME] [--json]\n"
      "                     [--controller NAME] [--dds-domain N] [--timeout S]\n"
-     "  On an enabled arm at rest: the controller steps joint J's setpoint by A (rad or m; with\n"
-     "  --mode velocity its velocity setpoint by A per s, held --duration, then a jerk-limited\n"
-     "  stop) past the planner, every supervision on. A is at most half the joint's\n"
-     "  following-error limit at rest (velocity: half its velocity limit); where the step ends\n"
-     "  must be inside the limits. The recorder's samples over --duration S (default 2, velocity\n"
-     "  0.5) give rise time (10-90 %), overshoot, settling time (2 %), steady-state error, the\n"
-     "  period and the omega0/xi they imply, printed beside what the axis' model predicts at\n"
-     "  this pose (DC: omega0 (4-24), xi (4-25); hydraulic: (4-37) from omega_h, zeta_h, K_v)\n"
-     "  from --robot (default: the shipped robot of the controller's name). --output keeps the\n"
-     "  record; --json prints one object instead of the table.\n"
+     "  On an enabled arm at rest: the controller steps joint J's setpoint (J: its number from\n"
+     "  1, or its name) by A (rad or m; with --mode velocity its velocity setpoint by A per s,\n"
+     "  held --duration, then a jerk-limited stop) past the planner, every supervision on. A\n"
+     "  is at most half the joint's following-error limit at rest (velocity: half its velocity\n"
+     "  limit); where the step ends must be inside the limits. The recorder's samples over\n"
+     "  --duration S (default 2, velocity 0.5) give rise time (10-90 %), overshoot, settling\n"
+     "  time (2 %), steady-state error, the period and the omega0/xi they imply, printed beside\n"
+     "  what the axis' model predicts at this pose (DC: omega0 (4-24), xi (4-25); hydraulic:\n"
+     "  (4-37) from omega_h, zeta_h, K_v) from --robot (default: the shipped robot of the\n"
+     "  controller's name). --output keeps the record; --json prints one object instead of\n"
+     "  the table.\n"
      "  exit status: 0 measured, 1 refused (the reason printed), faulted or too short,\n"
      "  2 usage error or no jointd answered\n"},
     {"tune", "gains from the book's models: each axis' loop now and for a wanted omega0/xi",
      run_tune,
-     "usage: jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint N]\n"
-     "  Prints one JSON object per axis (or joint N, from 1): what the models say of its loop\n"
-     "  now (the table jointd --check-config prints) and the gains for the wanted loop.\n"
+     "usage: jointctl tune --robot FILE|NAME [--omega W] [--zeta Z] [--joint J]\n"
+     "  Prints one JSON object per axis (or joint J: its number from 1, or its name): what the\n"
+     "  models say of its loop now (the table jointd --check-config prints) and the gains for\n"
+     "  the wanted loop.\n"
      "  DC axes: omega0 = sqrt(K/J), xi = C/(2 sqrt(JK)) (4-24, 4-25), kept at most half the\n"
      "  lowest mechanical mode (default: that) and xi at least the motor's own (default 0.7);\n"
      "  proposes Pgain/Dgain (N.m/rad, N.m.s/rad at the motor: cst) or kp/kd (V/rad: the\n"
      "  book's voltage loop, drives.plants position_loop).\n"
      "  Hydraulic axes: --omega is the velocity gain K_v (1/s), kept at most half the limit\n"
      "  2 zeta_h w_h of (4-37) (default: that); proposes Pgain (valve command per metre).\n"
-     "  A wanted loop outside the limits: an \"error\" beside the proposal at the limit, exit 1.\n"},
+     "  A wanted loop outside the limits: an \"error\" beside the proposal at the limit, exit "
+     "1.\n"},
     {"transmission", "motor angles <-> joint angles through the robot's drive train",
      run_transmission,
      "usage: jointctl transmission --robot FILE|NAME [--limits | --units]\n"

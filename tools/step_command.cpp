@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/joint_option.hpp"
 #include "config/robot_loader.hpp"
 #include "control/tuning/step_response.hpp"
 #include "controller_config/controller_config.hpp"
@@ -245,12 +246,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   }
   const protocol::ControllerInfo info = *client.info();
   const int n = static_cast<int>(info.joint_names.size());
-  char* end = nullptr;
-  const long jl = std::strtol(joint_text.c_str(), &end, 10);
-  if (end == joint_text.c_str() || *end != '\0' || jl < 1 || jl > n)
-    throw cli::UsageError("--joint: expected a joint number 1.." + std::to_string(n) + ", got '" +
-                     joint_text + "'");
-  const int j = static_cast<int>(jl) - 1;
+  const int j = cli::joint_index("--joint", joint_text, info.joint_names);
   const auto k = static_cast<std::size_t>(j);
   // The model: the file given, else the shipped robot of the controller's name, if any.
   if (!robot_path) {

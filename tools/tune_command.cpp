@@ -15,7 +15,9 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "cli/joint_option.hpp"
 #include "controller_config/controller_config.hpp"
 #include "controller_config/servo_gains.hpp"
 #include "tools/commands.hpp"
@@ -147,12 +149,9 @@ int run_tune(cli::Args& args, std::istream& /*in*/, std::ostream& out, std::ostr
   const daemon::ControllerConfig c = daemon::load_controller_config(path);
   int only = -1;
   if (joint_text) {
-    char* end = nullptr;
-    const long j = std::strtol(joint_text->c_str(), &end, 10);
-    if (end == joint_text->c_str() || *end != '\0' || j < 1 || j > c.robot.nq)
-      throw cli::UsageError("--joint: expected a joint number 1.." + std::to_string(c.robot.nq) +
-                       ", got '" + *joint_text + "'");
-    only = static_cast<int>(j) - 1;
+    std::vector<std::string> names;
+    for (const kin::Joint& joint : c.robot.joints) names.push_back(joint.name);
+    only = cli::joint_index("--joint", *joint_text, names);
   }
   bool refused = false;
   for (const daemon::AxisGains& r : daemon::servo_gains(c)) {
