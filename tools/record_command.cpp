@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "cli/interrupt.hpp"
-#include "drivers/util/clock.hpp"
 #include "protocol/dds/record_convert.hpp"
 #include "tools/commands.hpp"
 #include "tools/dds_json.hpp"
@@ -20,8 +19,6 @@
 namespace jointd::tools {
 
 namespace {
-
-using util::clock_ns;
 
 // --trigger 'SIGNAL>VALUE' (or <; abs(SIGNAL) compares the magnitude). A kind alone watches
 // every joint's (motor's) signal of that kind.
@@ -123,7 +120,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
 
   err << "jointctl record: recording jointd/record into " << output << '\n' << std::flush;
   cli::InterruptScope interrupt;
-  const std::int64_t wall_offset = clock_ns(CLOCK_REALTIME) - clock_ns(CLOCK_MONOTONIC);
+  std::int64_t wall_offset = 0;  // CLOCK_REALTIME − the stamps' clock: each batch says it
   const auto duration_ns = static_cast<std::int64_t>(std::llround(duration * 1e9));
   const auto pre_ns = static_cast<std::int64_t>(std::llround(pre * 1e9));
   std::deque<protocol::RecordSample> before;  // --pre: the samples before the trigger
@@ -197,6 +194,7 @@ int run_record(cli::Args& args, std::istream&, std::ostream& out, std::ostream& 
       }
       continue;
     }
+    wall_offset = batch.realtime_minus_stamp_ns();
     if (!dropped_first) dropped_first = batch.dropped_in_loop();
     dropped_last = batch.dropped_in_loop();
     for (const jointd_msgs::RecordSample& m : batch.samples()) {

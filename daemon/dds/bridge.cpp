@@ -337,6 +337,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     if (matched.current_count > 0) {
       record_batch.batch(record_batches++);
       record_batch.dropped_in_loop(options.recorder->dropped());
+      record_batch.realtime_minus_stamp_ns(stamp_offset_ns);
       const bool ok = record->write(&record_batch);
       const auto n = record_batch.samples().size();
       count([&](BridgeCounters& c) {

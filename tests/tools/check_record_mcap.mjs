@@ -15,10 +15,13 @@ const readable = {
 };
 const indexed = await McapIndexedReader.Initialize({ readable });
 const cycles = [];
-let first = null;
+let first = null, firstLogTime = null;
 for await (const m of indexed.readMessages()) {
   const v = JSON.parse(new TextDecoder().decode(m.data));
-  if (first === null) first = v;
+  if (first === null) {
+    first = v;
+    firstLogTime = Number(m.logTime) / 1e9;  // s since the epoch
+  }
   cycles.push(v.cycle);
 }
 const channels = [...indexed.channelsById.values()];
@@ -45,4 +48,5 @@ console.log(JSON.stringify({
   last_cycle: cycles[cycles.length - 1] ?? null,
   consecutive: cycles.every((c, i) => i === 0 || c === cycles[i - 1] + 1),
   first_message: first,
+  first_log_time_s: firstLogTime,
 }));

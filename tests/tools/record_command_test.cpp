@@ -194,6 +194,12 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   arm.start("");
   Mover mover(arm.domain);
   const std::string file = temp_path("two.mcap");
+  const auto wall_s = [] {
+    timespec t;
+    clock_gettime(CLOCK_REALTIME, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double started = wall_s();
   Subprocess rec = arm.jointctl({"record", "--output", file, "--duration", "2", "--signals",
                                  "position,setpoint_position,following_error,j2.motor_torque_command,latency"});
   const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
@@ -211,6 +217,9 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   EXPECT_EQ(c["statistics_messages"].get<double>(), 500);
   EXPECT_TRUE(c["footer"].get<bool>());
   EXPECT_TRUE(c["consecutive"].get<bool>());
+  // Log times are wall-clock times (Foxglove shows them as dates), on the rig's clock too.
+  EXPECT_GT(c["first_log_time_s"].get<double>(), started - 1.0);
+  EXPECT_LT(c["first_log_time_s"].get<double>(), wall_s());
   EXPECT_EQ(c["first_cycle"].get<double>(), summary["first_cycle"].get<double>());
   EXPECT_EQ(json::dump(c["topics"]), "[\"/jointd/record\"]");
   EXPECT_EQ(json::dump(c["message_encodings"]), "[\"json\"]");
