@@ -119,11 +119,16 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       opened.push_back(std::move(bus));
     }
   }
+  // The loop's clock: the rig's time on the in-process rig, else CLOCK_MONOTONIC. Frames, the
+  // snapshots and the events are stamped with it.
+  const auto clock_now = [&]() { return rig ? rig->now_ns() : monotonic_now_ns(); };
   trace::TraceRecorder recorder;
   std::vector<std::unique_ptr<trace::TracingBus>> traced;
   if (!o.can_trace.empty()) {
     trace::TraceOptions to;
     to.pcap_path = o.can_trace;
+    to.time_offset_ns =
+        util::clock_ns(CLOCK_REALTIME) - clock_now();  // wall-clock times in the file
     std::string error;
     if (!recorder.start(to, &error)) {
       say("--can-trace " + o.can_trace + ": " + error);
@@ -136,7 +141,6 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   }
 
   Controller controller(config, buses);
-  const auto clock_now = [&]() { return rig ? rig->now_ns() : monotonic_now_ns(); };
 
   // Boot (not real-time): NMT, SDO configuration, operational.
   const std::int64_t origin_ns = clock_now();

@@ -26,6 +26,7 @@
 #include "tests/drivers/support/free_port.hpp"
 #include "tests/support/last_json_line.hpp"
 #include "tests/support/loop_priority.hpp"
+#include "tests/support/run_command.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
@@ -75,6 +76,13 @@ void move_and_check(int domain) {
   EXPECT_EQ(s.at("state").get<std::string>(), "active");
 }
 
+// CLOCK_REALTIME, s since the epoch.
+double wall_s() {
+  timespec t;
+  clock_gettime(CLOCK_REALTIME, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // The wall-clock time (s) of the first rt/joint_states sample read as a ROS 2 node would, or
 // NaN if none came within 10 s.
 double joint_states_stamp_s(int domain) {
@@ -113,15 +121,10 @@ TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
   ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
   // The rig keeps its own time (from 0); rt/joint_states still carries the wall clock, as ROS 2
   // tools expect (it was the host's boot time plus the rig's seconds).
-  const auto wall = [] {
-    timespec t;
-    clock_gettime(CLOCK_REALTIME, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-  };
-  const double before = wall();
+  const double before = wall_s();
   const double stamp = joint_states_stamp_s(domain);
   EXPECT_GT(stamp, before - 1.0);
-  EXPECT_LT(stamp, wall() + 1.0);
+  EXPECT_LT(stamp, wall_s() + 1.0);
   move_and_check(domain);
   kill(jd.pid(), SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
@@ -142,6 +145,7 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
        "--realtime"}, jointd::test::Stdout::kInherit));
   ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
+  const double started = wall_s();
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
@@ -155,6 +159,16 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
   std::ifstream f(trace, std::ios::binary | std::ios::ate);
   ASSERT_TRUE(f.good());
   EXPECT_GT(static_cast<long>(f.tellg()), 24 + 1000 * 16);  // pcap header + many frames
+  // Wall-clock frame times (the loop's clock is CLOCK_MONOTONIC: they were 1970's), by tshark.
+  int st = 0;
+  run_command("command -v tshark >/dev/null 2>&1", &st);
+  if (st == 0) {
+    const std::string first = run_command(
+        "tshark -r '" + trace + "' -c 1 -T fields -e frame.time_epoch 2>/dev/null", &st);
+    ASSERT_EQ(st, 0) << first;
+    EXPECT_GT(std::atof(first.c_str()), started - 1.0) << first;
+    EXPECT_LT(std::atof(first.c_str()), wall_s()) << first;
+  }
   std::remove(trace.c_str());
   kill(sim.pid(), SIGTERM);
   EXPECT_EQ(sim.wait_exit(10), 0);
