@@ -84,8 +84,8 @@ struct BridgeOptions {
   int max_commands_in_flight = 32;
   AckObserver* ack_observer = nullptr;  // must outlive the bridge
   // CLOCK_REALTIME minus the clock the snapshots are stamped with, for rt/joint_states' wall-clock
-  // stamps (ROS 2 tools expect them). Unset: the loop's clock is CLOCK_MONOTONIC (a real bus);
-  // jointd on its in-process rig stamps with the rig's time, and says so here.
+  // stamps and jointd/record's batches. jointd sets it (on the in-process rig the loop's clock is
+  // the rig's time); unset, the bridge takes the loop's clock for CLOCK_MONOTONIC.
   std::optional<std::int64_t> realtime_minus_loop_clock_ns;
 };
 
