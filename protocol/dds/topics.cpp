@@ -80,8 +80,13 @@ fdds::DataWriterQos writer_qos(TopicKind kind) {
     // command -> ack 0.7-0.8x, docs/dds.md).
     q.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
-  // Writers never block the bridge thread for long when a reliable reader is slow.
-  q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  // Writers never block the bridge thread for long when a reliable reader is slow; the
+  // recorder's never at all: its keep-all history fills when a recording client stops reading
+  // (a suspended jointctl record), and a blocked write held the status, the acks and the
+  // commands of every other client — a batch refused is counted and the client sees the gap.
+  q.reliability().max_blocking_time = kind == TopicKind::kRecord
+                                          ? eprosima::fastrtps::Duration_t(0, 0)
+                                          : eprosima::fastrtps::Duration_t(0, 100'000'000);
   return q;
 }
 

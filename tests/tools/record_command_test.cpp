@@ -334,6 +334,50 @@ TEST(Record, AKilledJointdLeavesNothingInDevShm) {
   EXPECT_TRUE(added.empty()) << "left in /dev/shm: " << *added.begin();
 }
 
+// A recording client that stops reading (suspended: Ctrl-Z) fills jointd/record's keep-all
+// history within seconds; from then on jointd refuses batches, counts them, and the client,
+// resumed, reports the gap. Nobody else waits for it: the status keeps coming and commands are
+// answered (a blocked write had held both for everyone).
+TEST(Record, AStoppedRecorderHoldsUpNeitherTheStatusNorTheAcks) {
+  Arm arm;
+  arm.start("puma560_1khz");  // 1 kHz: where a blocked write held up everything (250 Hz: part)
+  // 20 s of the loop's time: the client, resumed, reads on past the gap to its end.
+  Subprocess rec =
+      arm.jointctl({"record", "--output", temp_path("stopped.csv"), "--duration", "20"});
+  ASSERT_TRUE(rec.wait_for_stderr("recording", 30)) << rec.err();
+  dds::ParticipantOptions o;
+  o.domain_id = arm.domain;
+  o.controller = "puma560_1khz";
+  tools::DdsClient client(o);
+  jointd_msgs::Status s;
+  ASSERT_TRUE(client.next_status(s, in(20)));
+  ASSERT_EQ(kill(rec.pid(), SIGSTOP), 0);
+  // 256 batches of one flush period (20 ms) each: full after ~5 s of the loop's time.
+  const std::int64_t stopped_at = s.stamp_ns();
+  while (s.stamp_ns() < stopped_at + 11'000'000'000LL)
+    ASSERT_TRUE(client.next_status(s, in(5)))
+        << "no status " << (s.stamp_ns() - stopped_at) * 1e-9 << " s after the recorder stopped";
+  // Now: 50 snapshots (0.2 s at the 250 Hz status rate) within 3 s, and a command answered.
+  const auto until = in(3);
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(client.next_status(s, until)) << k << " of 50";
+  ASSERT_TRUE(client.wait_ready_for_commands(in(10)));
+  protocol::Command enable;
+  enable.kind = protocol::CommandKind::kEnable;
+  enable.id = tools::fresh_command_id();
+  client.send(dds::to_msg(enable));
+  EXPECT_TRUE(client.wait_ack(enable.id, in(3))) << "no ack while the recorder is stopped";
+  // Resumed: the gap is in its summary, not silent.
+  ASSERT_EQ(kill(rec.pid(), SIGCONT), 0);
+  const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
+  ASSERT_TRUE(line) << rec.err();
+  json::Value summary = parse(*line);
+  EXPECT_GE(summary["gaps"].get<double>(), 1) << *line;
+  EXPECT_GT(summary["missing_cycles"].get<double>(), 0) << *line;
+  EXPECT_EQ(summary["stopped_by"].get<std::string>(), "duration") << *line;
+  rec.finish("", std::chrono::seconds(10));
+  fs::remove(temp_path("stopped.csv"));
+}
+
 TEST(Record, UsageErrorsNameTheArgument) {
   const auto run = [](std::vector<std::string> w) {
     return run_program(JOINTCTL_PATH, w, "", std::chrono::seconds(30));
