@@ -36,16 +36,21 @@ def main():
                 title = first[1:].strip()
             else:
                 f.seek(0)
-            rows = list(csv.DictReader(f))
-    except (OSError, UnicodeDecodeError) as e:
+            reader = csv.DictReader(f)
+            rows, lines = [], []  # each row and the file line it ends on
+            for r in reader:
+                rows.append(r)
+                lines.append(reader.line_num)
+            columns = reader.fieldnames or []
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
         fail(f"{path}: {getattr(e, 'strerror', None) or e}")
     if not rows:
         fail(f"{path}: no samples (a header line and no rows, or an empty file)")
-    columns = rows[0].keys()
     if "time" not in columns:
         fail(f"{path}: no 'time' column: not a jointctl record CSV")
+    numbers = lambda c: column(path, rows, lines, c)
     if any("|" in c for c in columns):
-        return plot_panels(path, out, rows, columns, title, wanted)
+        return plot_panels(path, out, rows, columns, title, wanted, numbers)
     joints = []
     for c in columns:
         name, _, kind = c.rpartition(".")
@@ -59,11 +64,8 @@ def main():
     if not joints:
         fail(f"{path}: no joint columns to plot (record with position, setpoint_position, "
              "following_error or effort)")
-    try:
-        t = [float(r["time"]) for r in rows]
-        series = lambda c: [float(r[c]) for r in rows] if c in columns else None
-    except ValueError as e:
-        fail(f"{path}: {e}")
+    t = numbers("time")
+    series = lambda c: numbers(c) if c in columns else None
 
     panels = [("position", "position (rad | m)"), ("following_error", "following error (mrad | mm)"),
               ("effort", "effort (N m | N)")]
@@ -111,7 +113,24 @@ def save(fig, out):
         fail(f"{out}: {e}")
 
 
-def plot_panels(path, out, rows, columns, title, wanted):
+def column(path, rows, lines, c):
+    """Column c as numbers; a row that is short, long or not a number is refused by its line."""
+    values = []
+    for r, line in zip(rows, lines):
+        if None in r:
+            fail(f"{path}:{line}: more values than the header has columns")
+        v = r[c]
+        if v is None:
+            fail(f"{path}:{line}: no value for column '{c}' (fewer values than the header has "
+                 "columns: a truncated file?)")
+        try:
+            values.append(float(v))
+        except ValueError:
+            fail(f"{path}:{line}: column '{c}': expected a number, found '{v}'")
+    return values
+
+
+def plot_panels(path, out, rows, columns, title, wanted, numbers):
     if wanted:
         fail(f"--joints: {path} is a panels CSV (columns PANEL|UNIT|LABEL), it has no joints")
     panels = {}  # PANEL -> (UNIT, [(LABEL, column)]), in order of first appearance
@@ -125,11 +144,8 @@ def plot_panels(path, out, rows, columns, title, wanted):
         if panel in panels and panels[panel][0] != unit:
             fail(f"{path}: column '{c}': panel '{panel}' is in {panels[panel][0]}, not {unit}")
         panels.setdefault(panel, (unit, []))[1].append((label, c))
-    try:
-        t = [float(r["time"]) for r in rows]
-        data = {c: [float(r[c]) for r in rows] for _, (_, cs) in panels.items() for _, c in cs}
-    except (TypeError, ValueError) as e:
-        fail(f"{path}: {e}")
+    t = numbers("time")
+    data = {c: numbers(c) for _, (_, cs) in panels.items() for _, c in cs}
     fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
                              figsize=(10, 2.6 * len(panels) + 1.0))
     for ax, (panel, (unit, cs)) in zip((a[0] for a in axes), panels.items()):

@@ -81,5 +81,33 @@ TEST(PlotPanels, AMalformedHeaderIsRefusedNamingTheColumn) {
   fs::remove(csv);
 }
 
+// A record CSV cut short (a recording killed mid-write), or a cell that is not a number: refused
+// with the file's line and the column, exit 2 — not a Python traceback.
+TEST(PlotRecord, ABadRowIsRefusedNamingItsLineAndColumn) {
+  const std::string csv = temp_path("rows.csv");
+  const std::string header = "time,cycle,j1.position,j1.setpoint_position\n";
+  struct Case {
+    std::string body, sentence;
+  };
+  const Case cases[] = {
+      {"0,1,0.1,0.1\n0.004,2,0.1",
+       ":3: no value for column 'j1.setpoint_position' (fewer values "
+       "than the header has columns: a truncated file?)"},
+      {"0,1,0.1,0.1\n0.004,2,abc,0.1\n",
+       ":3: column 'j1.position': expected a number, found 'abc'"},
+      {"0,1,0.1,0.1,7\n", ":2: more values than the header has columns"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(csv) << header << c.body;
+    const auto p = run_program(JOINTCTL_PATH, {"plot", csv}, "", std::chrono::seconds(120));
+    if (p.exit_code == 2 && p.err.find("matplotlib") != std::string::npos)
+      GTEST_SKIP() << "python3-matplotlib not installed (scripts/test.sh installs it)";
+    EXPECT_EQ(p.exit_code, 2) << p.err;
+    EXPECT_NE(p.err.find(csv + c.sentence), std::string::npos) << p.err;
+    EXPECT_EQ(p.err.find("Traceback"), std::string::npos) << p.err;
+  }
+  fs::remove(csv);
+}
+
 }  // namespace
 }  // namespace jointd::test
