@@ -164,6 +164,24 @@ std::optional<CommandAck> check_command(const Command& c, const ControllerInfo& 
   return std::nullopt;
 }
 
+namespace {
+
+// What the operator does first, where it is one thing: a motion asked of an arm not enabled,
+// anything but a reset asked of one in fault.
+const char* next_step(CommandKind kind, ControllerState state) {
+  const bool motion = kind == CommandKind::kMoveJoints || kind == CommandKind::kJog ||
+                      kind == CommandKind::kHome || kind == CommandKind::kStep ||
+                      kind == CommandKind::kMoveLinear || kind == CommandKind::kMoveCircular ||
+                      kind == CommandKind::kJogCartesian;
+  if (state == ControllerState::kInactive && motion) return " (enable it first: jointctl enable)";
+  if (state == ControllerState::kFault && kind != CommandKind::kResetFault &&
+      kind != CommandKind::kDisable)
+    return " (jointctl reset-fault first, then enable)";
+  return "";
+}
+
+}  // namespace
+
 std::string describe(const CommandAck& a, const ControllerInfo& info) {
   char buf[256];
   const auto joint = [&](int j) {
@@ -181,11 +199,13 @@ std::string describe(const CommandAck& a, const ControllerInfo& info) {
     }
     case AckCode::kBusy:
       return "command queue full: try again";
-    case AckCode::kWrongState:
+    case AckCode::kWrongState: {
+      const auto kind = static_cast<CommandKind>(a.detail);
+      const auto state = static_cast<ControllerState>(a.state);
       std::snprintf(buf, sizeof buf, "%s is not possible in state %s",
-                    std::string(to_string(static_cast<CommandKind>(a.detail))).c_str(),
-                    std::string(to_string(static_cast<ControllerState>(a.state))).c_str());
-      return buf;
+                    std::string(to_string(kind)).c_str(), std::string(to_string(state)).c_str());
+      return buf + std::string(next_step(kind, state));
+    }
     case AckCode::kFaultActive:
       std::snprintf(buf, sizeof buf, "the fault is still present (%s)",
                     std::string(to_string(static_cast<FaultKind>(a.detail))).c_str());

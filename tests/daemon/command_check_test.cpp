@@ -93,6 +93,26 @@ TEST(CommandCheck, FaultStillPresentWithTheRebootThatFailed) {
                 a.text.size());
 }
 
+// A command the state refuses says what to do first, where that is one thing.
+TEST(CommandCheck, AWrongStateSaysWhatComesFirst) {
+  const ControllerInfo info = two_joints();
+  CommandAck a;
+  a.code = AckCode::kWrongState;
+  const auto said = [&](CommandKind k, ControllerState s) {
+    a.detail = static_cast<std::uint8_t>(k);
+    a.state = static_cast<std::uint8_t>(s);
+    return describe(a, info);
+  };
+  EXPECT_EQ(said(CommandKind::kMoveLinear, ControllerState::kInactive),
+            "move_linear is not possible in state inactive (enable it first: jointctl enable)");
+  EXPECT_EQ(said(CommandKind::kEnable, ControllerState::kFault),
+            "enable is not possible in state fault (jointctl reset-fault first, then enable)");
+  EXPECT_EQ(said(CommandKind::kResetFault, ControllerState::kActive),
+            "reset_fault is not possible in state active");
+  EXPECT_EQ(said(CommandKind::kMoveJoints, ControllerState::kBooting),
+            "move_joints is not possible in state booting");
+}
+
 TEST(CommandCheck, CoupledLimitsOnTargetsAndWaypoints) {
   EXPECT_EQ(why(move(0.9, 0.8)), "target violates the coupled limit sum: 1.7 outside [-1.5, 1.5]");
   Command c = move(0, 0);

@@ -204,7 +204,8 @@ TEST(ControllerStep, RefusedWithTheReasonAndNothingChanged) {
   // Not enabled.
   CommandAck a = arm.send(step(arm, 0, 0.01, 1.0));
   EXPECT_EQ(a.code, AckCode::kWrongState);
-  EXPECT_EQ(describe(a, info), "step is not possible in state inactive");
+  EXPECT_EQ(describe(a, info),
+            "step is not possible in state inactive (enable it first: jointctl enable)");
   ASSERT_TRUE(arm.enable());
   for (int k = 0; k < 300; ++k) arm.cycle();
   const VectorJ sp = arm.setpoint();

@@ -88,7 +88,8 @@ TEST(Controller, RefusesWhatItCannotDoAndSaysWhy) {
   // Not enabled yet.
   CommandAck a = arm.send(arm.move_to(VectorJ::Zero(6)));
   EXPECT_EQ(a.code, AckCode::kWrongState);
-  EXPECT_EQ(describe(a, arm.controller.info()), "move_joints is not possible in state inactive");
+  EXPECT_EQ(describe(a, arm.controller.info()),
+            "move_joints is not possible in state inactive (enable it first: jointctl enable)");
   // Outside the joint's range: refused before it reaches the loop.
   VectorJ far = VectorJ::Zero(6);
   far[2] = 4.0;

@@ -199,7 +199,7 @@ TEST_F(JogFixture, DurationStopsByItselfAndARefusedJogExits1) {
   EXPECT_EQ(no.exit_code, 1) << no.out << no.err;
   ASSERT_EQ(lines_of(no.out).size(), 1u) << no.out;
   EXPECT_EQ(parse(lines_of(no.out)[0])["reason"].get<std::string>(),
-            "jog is not possible in state inactive");
+            "jog is not possible in state inactive (enable it first: jointctl enable)");
 
   enable();
   Subprocess jog = jointctl({"jog", "--velocities", "0,-0.2,0,0,0,0", "--duration", "0.5"});

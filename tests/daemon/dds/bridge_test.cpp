@@ -177,7 +177,7 @@ TEST_F(DdsBridgeFixture, LoopRefusalsComeBackWithTheirSentence) {
   const jointd_msgs::CommandAck a = round_trip(client, to_msg(c));
   EXPECT_FALSE(a.accepted());
   EXPECT_EQ(a.code(), static_cast<std::uint8_t>(protocol::AckCode::kWrongState));
-  EXPECT_EQ(a.reason(), "jog is not possible in state inactive");
+  EXPECT_EQ(a.reason(), "jog is not possible in state inactive (enable it first: jointctl enable)");
 }
 
 TEST_F(DdsBridgeFixture, MalformedCommandsAreRefusedWithAReasonAndNeverSubmitted) {
