@@ -122,17 +122,16 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
   // The loop's clock: the rig's time on the in-process rig, else CLOCK_MONOTONIC. Frames, the
   // snapshots and the events are stamped with it.
   const auto clock_now = [&]() { return rig ? rig->now_ns() : monotonic_now_ns(); };
-  // What turns its stamps into wall-clock times, now. (The rig's boot runs ahead of real time,
-  // so the trace takes it at its start and the bridge after the boot.)
-  const auto realtime_minus_loop_clock = [&]() {
-    return util::clock_ns(CLOCK_REALTIME) - clock_now();
-  };
+  // What turns its stamps into CLOCK_MONOTONIC (0 on a real bus), now. (The rig's boot runs
+  // ahead of real time: the trace takes it at its start, the bridge after the boot.)
+  const auto monotonic_minus_loop_clock = [&]() { return monotonic_now_ns() - clock_now(); };
   trace::TraceRecorder recorder;
   std::vector<std::unique_ptr<trace::TracingBus>> traced;
   if (!o.can_trace.empty()) {
     trace::TraceOptions to;
     to.pcap_path = o.can_trace;
-    to.time_offset_ns = realtime_minus_loop_clock();
+    to.time_offset_ns = monotonic_minus_loop_clock();
+    to.wall_clock = true;
     std::string error;
     if (!recorder.start(to, &error)) {
       say("--can-trace " + o.can_trace + ": " + error);
@@ -186,7 +185,7 @@ int run_daemon(const DaemonOptions& o, const std::atomic<bool>& stop) {
       bo.watch_loop = true;
       bo.recorder = cycle_recorder.get();
       bo.participant = participant;
-      bo.realtime_minus_loop_clock_ns = realtime_minus_loop_clock();
+      bo.monotonic_minus_loop_clock_ns = monotonic_minus_loop_clock();
       bridge = std::make_unique<dds::DdsBridge>(port, bo);
       claim.reset();
       bridge->start();

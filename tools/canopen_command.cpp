@@ -34,13 +34,6 @@ namespace {
 
 using canopen::NmtState;
 
-std::int64_t wall_minus_steady_ns() {
-  const std::int64_t wall = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                std::chrono::system_clock::now().time_since_epoch())
-                                .count();
-  return wall - steady_ns();
-}
-
 // The bus is there but cannot be used the way asked (held by another process, a tap that cannot
 // be had): not a usage error, jointctl canopen exits 1 with the sentence.
 struct BusUnavailable : std::runtime_error {
@@ -102,7 +95,7 @@ class Session {
           trace_path_.size() > 4 && trace_path_.substr(trace_path_.size() - 4) == ".log";
       (log ? o.candump_path : o.pcap_path) = trace_path_;
       o.interface = std::string(raw_->name());
-      o.time_offset_ns = wall_minus_steady_ns();
+      o.wall_clock = true;  // frames stamped by steady_ns(): CLOCK_MONOTONIC
       if (!recorder_.start(o, &e)) throw cli::UsageError(e);
       traced_ = std::make_unique<trace::TracingBus>(*raw_, recorder_);
     }

@@ -77,7 +77,10 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
   std::atomic<bool> listener_turns{false};
 
   // Turn data (under turn_mutex).
-  std::int64_t stamp_offset_ns = 0;  // CLOCK_REALTIME − the loop's clock, for ROS 2 stamps
+  // CLOCK_REALTIME − the loop's clock, now (ROS 2 stamps, record batches).
+  std::int64_t realtime_minus_loop_clock_ns() const {
+    return util::realtime_minus_monotonic_ns() + options.monotonic_minus_loop_clock_ns;
+  }
   protocol::Status snapshot;
   bool snapshot_pending = false;
   std::chrono::steady_clock::time_point next_status_due{};
@@ -152,8 +155,6 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
       beacon_writer = publisher->create_datawriter(t, writer_qos(TopicKind::kStreaming));
       beacon_reader = subscriber->create_datareader(t, reader_qos(TopicKind::kStreaming));
     }
-    stamp_offset_ns = options.realtime_minus_loop_clock_ns.value_or(
-        util::clock_ns(CLOCK_REALTIME) - util::clock_ns(CLOCK_MONOTONIC));
   }
 
   // Secured, a refused endpoint is the permissions' doing (the one likely cause).
@@ -263,7 +264,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     to_msg(snapshot, ci, status_msg);
     status->write(&status_msg);
     if (joint_states != nullptr) {
-      to_joint_state(snapshot, ci, stamp_offset_ns, joint_state_msg);
+      to_joint_state(snapshot, ci, realtime_minus_loop_clock_ns(), joint_state_msg);
       joint_states->write(&joint_state_msg);
     }
     count([](BridgeCounters& c) { ++c.status_published; });
@@ -337,7 +338,7 @@ struct DdsBridge::Impl : fdds::DataReaderListener {
     if (matched.current_count > 0) {
       record_batch.batch(record_batches++);
       record_batch.dropped_in_loop(options.recorder->dropped());
-      record_batch.realtime_minus_stamp_ns(stamp_offset_ns);
+      record_batch.realtime_minus_stamp_ns(realtime_minus_loop_clock_ns());
       const bool ok = record->write(&record_batch);
       const auto n = record_batch.samples().size();
       count([&](BridgeCounters& c) {

@@ -30,7 +30,6 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <thread>
 
@@ -83,10 +82,10 @@ struct BridgeOptions {
   // loop never has to drop an ack, and within its command ring (32).
   int max_commands_in_flight = 32;
   AckObserver* ack_observer = nullptr;  // must outlive the bridge
-  // CLOCK_REALTIME minus the clock the snapshots are stamped with, for rt/joint_states' wall-clock
-  // stamps and jointd/record's batches. jointd sets it (on the in-process rig the loop's clock is
-  // the rig's time); unset, the bridge takes the loop's clock for CLOCK_MONOTONIC.
-  std::optional<std::int64_t> realtime_minus_loop_clock_ns;
+  // CLOCK_MONOTONIC minus the clock the snapshots are stamped with: 0 on a real bus; on the
+  // in-process rig the loop's clock is the rig's time. rt/joint_states' stamps and jointd/record's
+  // batches get wall-clock time from it and CLOCK_REALTIME as of each publication.
+  std::int64_t monotonic_minus_loop_clock_ns = 0;
 };
 
 struct BridgeCounters {

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "drivers/util/clock.hpp"
+
 namespace jointd::trace {
 
 TraceRecorder::TraceRecorder()
@@ -41,8 +43,10 @@ bool TraceRecorder::record(const can::CanFrame& frame) {
 void TraceRecorder::drain() {
   can::CanFrame f;
   std::uint64_t n = 0;
+  const std::int64_t offset =
+      options_.time_offset_ns + (options_.wall_clock ? util::realtime_minus_monotonic_ns() : 0);
   while (ring_->pop(f)) {
-    const std::int64_t t = f.timestamp_ns + options_.time_offset_ns;
+    const std::int64_t t = f.timestamp_ns + offset;
     if (pcap_.is_open()) pcap_.write(f, t);
     if (candump_.is_open()) candump_.write(f, t);
     ++n;

@@ -20,8 +20,11 @@ struct TraceOptions {
   std::string pcap_path;           // empty: no pcap
   std::string candump_path;        // empty: no candump log
   std::string interface = "can0";  // the interface name written in candump lines
-  // Added to frame timestamps (the loop's monotonic clock) to give wall-clock times in the file.
+  // Added to frame timestamps to give the file's times; with wall_clock, also CLOCK_REALTIME −
+  // CLOCK_MONOTONIC as of each write (frames stamped by the monotonic clock, or by one that
+  // time_offset_ns turns into it: wall-clock times that follow the wall clock's steps).
   std::int64_t time_offset_ns = 0;
+  bool wall_clock = false;
 };
 
 class TraceRecorder {

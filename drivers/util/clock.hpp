@@ -17,4 +17,11 @@ inline std::int64_t clock_ns(clockid_t clock) {
 
 inline std::int64_t monotonic_now_ns() { return clock_ns(CLOCK_MONOTONIC); }
 
+// What turns a CLOCK_MONOTONIC stamp into wall-clock time, now. Asked at each use, not once:
+// the wall clock is stepped (an arm's controller that boots before NTP has synchronised it),
+// the monotonic one never is.
+inline std::int64_t realtime_minus_monotonic_ns() {
+  return clock_ns(CLOCK_REALTIME) - clock_ns(CLOCK_MONOTONIC);
+}
+
 }  // namespace jointd::util

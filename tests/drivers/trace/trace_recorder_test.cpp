@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "drivers/can/loopback_bus.hpp"
+#include "drivers/util/clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace jointd::trace {
@@ -46,6 +47,30 @@ TEST(TraceRecorder, RecordsEveryFrameThroughTracingBus) {
   EXPECT_EQ(count_lines(o.candump_path), 100);
   std::ifstream pcap(o.pcap_path, std::ios::binary | std::ios::ate);
   EXPECT_EQ(static_cast<long>(pcap.tellg()), 24 + 100 * 32);
+}
+
+// wall_clock: a frame stamped by CLOCK_MONOTONIC (or by a clock time_offset_ns turns into it)
+// is written at CLOCK_REALTIME's time as of the write — candump's "(seconds.micros)".
+TEST(TraceRecorder, WallClockTimesFromTheLoopsClock) {
+  const std::string log = std::string(JOINTD_BINARY_DIR) + "/trace_recorder_wall.log";
+  TraceRecorder rec;
+  std::string e;
+  TraceOptions o;
+  o.candump_path = log;
+  o.wall_clock = true;
+  o.time_offset_ns = 5'000'000'000;  // a loop clock 5 s behind CLOCK_MONOTONIC (the rig's)
+  ASSERT_TRUE(rec.start(o, &e)) << e;
+  can::CanFrame f = can::make_frame(0x181, {});
+  f.timestamp_ns = util::monotonic_now_ns() - 5'000'000'000;  // "now" in that clock
+  ASSERT_TRUE(rec.record(f));
+  rec.stop();
+  std::ifstream in(log);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  ASSERT_EQ(line.front(), '(') << line;
+  const double written = std::stod(line.substr(1));
+  const double wall = 1e-9 * static_cast<double>(util::clock_ns(CLOCK_REALTIME));
+  EXPECT_NEAR(written, wall, 2.0) << line;
 }
 
 TEST(TraceRecorder, FullRingDropsAndCountsNeverBlocks) {
