@@ -28,6 +28,7 @@
 #include "tests/support/loop_priority.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/wall_clock.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -76,13 +77,6 @@ void move_and_check(int domain) {
   EXPECT_EQ(s.at("state").get<std::string>(), "active");
 }
 
-// CLOCK_REALTIME, s since the epoch.
-double wall_s() {
-  timespec t;
-  clock_gettime(CLOCK_REALTIME, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // The wall-clock time (s) of the first rt/joint_states sample read as a ROS 2 node would, or
 // NaN if none came within 10 s.
 double joint_states_stamp_s(int domain) {
@@ -121,10 +115,10 @@ TEST(JointdProcess, DefaultArmMovesOnTheInProcessRigAndStopsOnSigterm) {
   ASSERT_TRUE(jd.wait_for_stderr("real-time thread", 20)) << jd.err();
   // The rig keeps its own time (from 0); rt/joint_states still carries the wall clock, as ROS 2
   // tools expect (it was the host's boot time plus the rig's seconds).
-  const double before = wall_s();
+  const double before = wall_clock_s();
   const double stamp = joint_states_stamp_s(domain);
   EXPECT_GT(stamp, before - 1.0);
-  EXPECT_LT(stamp, wall_s() + 1.0);
+  EXPECT_LT(stamp, wall_clock_s() + 1.0);
   move_and_check(domain);
   kill(jd.pid(), SIGTERM);
   EXPECT_EQ(jd.wait_exit(10), 0) << jd.err();
@@ -145,7 +139,7 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
        "udp://127.0.0.1:" + std::to_string(jd_port) + "?local=" + std::to_string(sim_port),
        "--realtime"}, jointd::test::Stdout::kInherit));
   ASSERT_TRUE(sim.wait_for_stderr("jointsim: ready", 20)) << sim.err();
-  const double started = wall_s();
+  const double started = wall_clock_s();
   ASSERT_TRUE(
       jd.start({kBin + "jointd", "--config", "puma560", "--bus",
                 "udp://127.0.0.1:" + std::to_string(sim_port) + "?local=" + std::to_string(jd_port),
@@ -167,7 +161,7 @@ TEST(JointdProcess, MovesThePumaServedByJointsimOverUdpAndTracesTheBus) {
         "tshark -r '" + trace + "' -c 1 -T fields -e frame.time_epoch 2>/dev/null", &st);
     ASSERT_EQ(st, 0) << first;
     EXPECT_GT(std::atof(first.c_str()), started - 1.0) << first;
-    EXPECT_LT(std::atof(first.c_str()), wall_s()) << first;
+    EXPECT_LT(std::atof(first.c_str()), wall_clock_s()) << first;
   }
   std::remove(trace.c_str());
   kill(sim.pid(), SIGTERM);

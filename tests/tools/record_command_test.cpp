@@ -22,6 +22,7 @@
 #include "tests/support/dev_shm.hpp"
 #include "tests/support/loop_priority.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/wall_clock.hpp"
 #include "tools/dds_client.hpp"
 #include "tools/json.hpp"
 
@@ -194,12 +195,7 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   arm.start("");
   Mover mover(arm.domain);
   const std::string file = temp_path("two.mcap");
-  const auto wall_s = [] {
-    timespec t;
-    clock_gettime(CLOCK_REALTIME, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-  };
-  const double started = wall_s();
+  const double started = wall_clock_s();
   Subprocess rec = arm.jointctl({"record", "--output", file, "--duration", "2", "--signals",
                                  "position,setpoint_position,following_error,j2.motor_torque_command,latency"});
   const std::optional<std::string> line = rec.read_line(std::chrono::seconds(60));
@@ -219,7 +215,7 @@ TEST(Record, McapIsReadByAnIndependentReader) {
   EXPECT_TRUE(c["consecutive"].get<bool>());
   // Log times are wall-clock times (Foxglove shows them as dates), on the rig's clock too.
   EXPECT_GT(c["first_log_time_s"].get<double>(), started - 1.0);
-  EXPECT_LT(c["first_log_time_s"].get<double>(), wall_s());
+  EXPECT_LT(c["first_log_time_s"].get<double>(), wall_clock_s());
   EXPECT_EQ(c["first_cycle"].get<double>(), summary["first_cycle"].get<double>());
   EXPECT_EQ(json::dump(c["topics"]), "[\"/jointd/record\"]");
   EXPECT_EQ(json::dump(c["message_encodings"]), "[\"json\"]");
