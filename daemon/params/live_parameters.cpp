@@ -1,6 +1,7 @@
 #include "daemon/params/live_parameters.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "cli/suggest.hpp"
 #include "config/diagnostics.hpp"
@@ -30,7 +31,11 @@ LiveParameters::LiveParameters(const ControllerConfig& config)
     : config_(config),
       started_(tunables_of(config)),
       current_(started_),
-      table_(param_table(config)) {}
+      table_(param_table(config)),
+      // Absolute, as of jointd's start: jointctl param save reads it from another directory.
+      file_(config.file.empty()
+                ? std::string()
+                : std::filesystem::absolute(config.file).lexically_normal().string()) {}
 
 std::optional<ParamChange> LiveParameters::prepare(std::string_view name, std::string_view text,
                                                    std::string& why) const {
@@ -138,7 +143,7 @@ void LiveParameters::on_ack(const protocol::CommandAck& ack) {
 
 protocol::ParamList LiveParameters::list() const {
   protocol::ParamList l;
-  l.file = config_.file;
+  l.file = file_;
   l.version = version_;
   for (const ParamSpec& p : table_) l.entries.push_back({p.name, value(current_, p), p.unit, p.at_rest_only});
   return l;

@@ -43,6 +43,7 @@ class LiveParameters {
   Tunables started_;         // the file's values at start: the limits' ceilings
   Tunables current_;
   std::vector<ParamSpec> table_;
+  std::string file_;  // the robot file, absolute (ParamList::file)
   std::uint64_t version_ = 0;
   bool list_changed_ = true;
   std::uint64_t pending_id_ = 0;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -69,6 +71,21 @@ TEST(LiveParameters, NamesTheFileKeysOfEveryLoopJointdCloses) {
   EXPECT_TRUE(fresh.take_list(l));
   EXPECT_EQ(l.entries.size(), fresh.table().size());
   EXPECT_FALSE(fresh.take_list(l));
+}
+
+// jointctl param save reads the file jointd started with, from its own directory: the list
+// names it absolutely, whatever path jointd was given.
+TEST(LiveParameters, TheListNamesTheRobotFileAbsolutely) {
+  const std::filesystem::path here = std::filesystem::current_path();
+  const std::filesystem::path dir = std::filesystem::path(kHydraulic).parent_path();
+  std::filesystem::current_path(dir);
+  LiveParameters live(
+      load_controller_config("./" + std::filesystem::path(kHydraulic).filename().string()));
+  std::filesystem::current_path(here);
+  ParamList l;
+  ASSERT_TRUE(live.take_list(l));
+  EXPECT_TRUE(std::filesystem::path(l.file).is_absolute()) << l.file;
+  EXPECT_TRUE(std::filesystem::equivalent(l.file, kHydraulic)) << l.file;
 }
 
 TEST(LiveParameters, RefusesWithTheFilesOwnSentence) {
