@@ -195,9 +195,9 @@ constexpr Command kCommands[] = {
      "  --duration S (default 2, velocity 0.5) give rise time (10-90 %), overshoot, settling\n"
      "  time (2 %), steady-state error, the period and the omega0/xi they imply, printed beside\n"
      "  what the axis' model predicts at this pose (DC: omega0 (4-24), xi (4-25); hydraulic:\n"
-     "  (4-37) from omega_h, zeta_h, K_v) from --robot (default: the shipped robot of the\n"
-     "  controller's name). --output keeps the record; --json prints one object instead of\n"
-     "  the table.\n"
+     "  (4-37) from omega_h, zeta_h, K_v) from --robot (default: the file jointd runs, else the\n"
+     "  shipped robot of the controller's name). --output keeps the record; --json prints one\n"
+     "  object instead of the table.\n"
      "  exit status: 0 measured, 1 refused (the reason printed), faulted or too short,\n"
      "  2 usage error or no jointd answered\n"},
     {"tune", "gains from the book's models: each axis' loop now and for a wanted omega0/xi",

@@ -182,21 +182,26 @@ void print_text(std::ostream& out, const std::string& label, const json::Value& 
   if (!m.gains_note.empty()) out << "  model: " << m.gains_note << '\n';
 }
 
-// The values jointd runs with (jointd/params: a `param set` since start-up shows there) written
-// into the file's configuration, so the model is of the loop being stepped. Empty when they
-// were applied, else why the file's values stay.
-std::string with_live_values(DdsClient& client, const DdsCommandOptions& o,
-                             daemon::ControllerConfig& c) {
+// jointd/params, once: the values jointd runs with (a `param set` since start-up shows there)
+// and the robot file it runs.
+std::optional<protocol::ParamList> running_params(DdsClient& client, const DdsCommandOptions& o) {
   client.open_params();
   jointd_msgs::ParamList msg;
   if (!client.next_params(msg, std::min(o.deadline(), Clock::now() + std::chrono::seconds(2))))
-    return "no jointd/params within 2 s: the file's gains";
-  const protocol::ParamList live = dds::from_msg(msg);
+    return std::nullopt;
+  return dds::from_msg(msg);
+}
+
+// The running values written into the file's configuration, so the model is of the loop being
+// stepped. Empty when they were applied, else why the file's values stay.
+std::string with_live_values(const std::optional<protocol::ParamList>& live,
+                             daemon::ControllerConfig& c) {
+  if (!live) return "no jointd/params within 2 s: the file's gains";
   daemon::Tunables t = daemon::tunables_of(c);
   for (const daemon::ParamSpec& p : daemon::param_table(c)) {
-    const auto e = std::find_if(live.entries.begin(), live.entries.end(),
+    const auto e = std::find_if(live->entries.begin(), live->entries.end(),
                                 [&](const protocol::ParamEntry& x) { return x.name == p.name; });
-    if (e == live.entries.end())
+    if (e == live->entries.end())
       return p.name + " is not among jointd's parameters (not the file it runs?): the file's gains";
     daemon::slot(t, p) = e->value;
   }
@@ -248,7 +253,11 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   const int n = static_cast<int>(info.joint_names.size());
   const int j = cli::joint_index("--joint", joint_text, info.joint_names);
   const auto k = static_cast<std::size_t>(j);
-  // The model: the file given, else the shipped robot of the controller's name, if any.
+  // The model: the file given, else the file jointd runs (jointd/params names it), else the
+  // shipped robot of the controller's name, if any.
+  const std::optional<protocol::ParamList> live = running_params(client, o);
+  if (!robot_path && live && !live->file.empty() && std::filesystem::exists(live->file))
+    robot_path = live->file;
   if (!robot_path) {
     const std::string p = config::resolve_robot_path(info.robot);
     if (std::filesystem::exists(p)) robot_path = p;
@@ -260,7 +269,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
     if (config->robot.nq != n)
       throw cli::UsageError("--robot " + *robot_path + ": " + std::to_string(config->robot.nq) +
                        " joints, the controller has " + std::to_string(n));
-    live_model_note = with_live_values(client, o, *config);
+    live_model_note = with_live_values(live, *config);
   } else {
     model_note = "no robot file for '" + info.robot + "': give --robot for the model's figures";
   }

@@ -150,9 +150,10 @@ TEST(StepCommand, TheDcAxisMatchesTheModelWithinFivePercent) {
   EXPECT_NEAR(j["model"]["omega0"].get<double>(), omega0_before * std::sqrt(2.0),
               0.05 * omega0_before * std::sqrt(2.0));
 
-  // The table for people: the same figures, measured beside the model.
-  r = d.jointctl({"step", "--joint", "1", "--amplitude", "0.02", "--duration", "4", "--robot",
-                  d.file});
+  // The table for people: the same figures, measured beside the model — here without --robot:
+  // the model is the file jointd runs (jointd/params names it), not the shipped robot of its
+  // name (puma560_1khz, whose j1 the drive closes).
+  r = d.jointctl({"step", "--joint", "j1", "--amplitude", "0.02", "--duration", "4"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   for (const char* row : {"step joint 1 (j1), position 0.02 rad", "measured",
                           "model (PD torque, controller.pid.j1 from jointd/params)",
