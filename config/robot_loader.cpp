@@ -286,22 +286,41 @@ kin::Model load_robot_model(const std::string& file) {
   return read_or_throw(RobotFile::open(file));
 }
 
+namespace {
+// Where a robot's name is looked for, in order.
+std::vector<std::string> robot_dirs() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("JOINTD_ROBOTS")) dirs.emplace_back(env);
+  dirs.emplace_back(JOINTD_INSTALL_ROBOTS_DIR);
+  dirs.emplace_back(JOINTD_SOURCE_ROBOTS_DIR);
+  return dirs;
+}
+}  // namespace
+
 std::string resolve_robot_path(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".yaml") ||
       name_or_path.ends_with(".yml"))
     return name_or_path;
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("JOINTD_ROBOTS")) dirs.emplace_back(env);
-  dirs.emplace_back(JOINTD_INSTALL_ROBOTS_DIR);
-  dirs.emplace_back(JOINTD_SOURCE_ROBOTS_DIR);
-  for (const std::string& d : dirs) {
+  for (const std::string& d : robot_dirs()) {
     if (d.empty()) continue;
     const fs::path p = fs::path(d) / (name_or_path + ".yaml");
     std::error_code ec;
     if (fs::exists(p, ec)) return p.string();
   }
   return name_or_path;
+}
+
+std::vector<std::string> shipped_robot_names() {
+  namespace fs = std::filesystem;
+  std::set<std::string> names;
+  for (const std::string& d : robot_dirs()) {
+    std::error_code ec;
+    if (d.empty() || !fs::is_directory(d, ec)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(d, ec))
+      if (e.path().extension() == ".yaml") names.insert(e.path().stem().string());
+  }
+  return {names.begin(), names.end()};
 }
 
 }  // namespace jointd::config

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "config/yaml_node.hpp"
 #include "kinematics/model.hpp"
@@ -20,9 +21,11 @@ double read_rate_limit(const YamlNode& n, bool revolute);
 kin::Model load_robot_model(const std::string& file);
 kin::Model load_robot_model_from_string(const std::string& text, const std::string& name);
 
-// A shipped robot's name (puma560, yg1, arcwelder5) → its file; anything else is returned as is.
+// A shipped robot's name (shipped_robot_names: puma560, ...) → its file; anything else as is.
 // Looks in $JOINTD_ROBOTS, then the installed share/jointd/robots, then the source tree.
 std::string resolve_robot_path(const std::string& name_or_path);
+// The names resolve_robot_path takes (NAME.yaml in its directories), sorted, each once.
+std::vector<std::string> shipped_robot_names();
 
 // Reads a pose {xyz: [x, y, z], rpy: [roll_x, pitch_y, yaw_z]}: R = Rz(yaw) Ry(pitch) Rx(roll),
 // the book's (2-14) with ψ = roll, θ = pitch, φ = yaw. Both keys optional.

@@ -27,11 +27,29 @@ tuning::DcMotor dc_motor(const rig::DcMotorParams& m) {
           .f = m.viscous_friction};
 }
 
-void electric_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, double J_L,
-                  AxisGains& r) {
+// What an electric axis' row needs of its plant: an arm axis' (drives: plants: axes:) or a
+// drive's own (drives: plants: drives:, a motor turning its joint without a modelled spring).
+struct ElectricPlant {
+  const rig::DcMotorParams* motor = nullptr;
+  rig::FlexsplineParams flexspline{};   // stiffness 0: none
+  std::optional<double> position_gain;  // V/rad, the book's voltage P loop (arm axes only)
+};
+
+ElectricPlant electric_plant(const rig::AxisPlantConfig& a) {
+  return {&a.electric.motor, a.electric.flexspline, a.position_gain};
+}
+
+ElectricPlant electric_plant(const rig::DrivePlantConfig& d) {
+  ElectricPlant e;
+  e.motor = &d.motor;
+  e.flexspline.stiffness = 0.0;
+  return e;
+}
+
+void electric_row(const ControllerConfig& c, const ElectricPlant& plant, double J_L, AxisGains& r) {
   const auto k = static_cast<std::size_t>(r.joint);
   tuning::DcAxis axis;
-  axis.motor = dc_motor(plant.electric.motor);
+  axis.motor = dc_motor(*plant.motor);
   axis.i = r.per_joint;
   axis.J_L = J_L;
   const double i2 = r.per_joint * r.per_joint;
@@ -39,9 +57,8 @@ void electric_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, 
   r.spring = c.has_transmission && r.joint < static_cast<int>(c.drive_train.motors.size())
                  ? transmission::motor_side_stiffness(c.drive_train, r.joint)
                  : 0.0;
-  if (r.spring <= 0.0 && plant.electric.flexspline.stiffness > 0.0)
-    r.spring = plant.electric.flexspline.stiffness /
-               (plant.electric.flexspline.ratio * plant.electric.flexspline.ratio);
+  if (r.spring <= 0.0 && plant.flexspline.stiffness > 0.0)
+    r.spring = plant.flexspline.stiffness / (plant.flexspline.ratio * plant.flexspline.ratio);
   r.omega_mech = tuning::lowest_mechanical_mode(r.spring, J_L / i2);
   const control::PidParameters& pid = c.pid[k];
   if (plant.position_gain) {
@@ -65,9 +82,10 @@ void electric_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, 
   }
 }
 
-void hydraulic_row(const ControllerConfig& c, const rig::AxisPlantConfig& plant, AxisGains& r) {
+void hydraulic_row(const ControllerConfig& c, const rig::HydraulicServoParams& plant,
+                   AxisGains& r) {
   const auto k = static_cast<std::size_t>(r.joint);
-  r.cylinder = rig::hydraulic_cylinder(plant.hydraulic);
+  r.cylinder = rig::hydraulic_cylinder(plant);
   r.loop = AxisGains::Loop::kHydraulic;
   // A cst drive's "torque" on a valve is the valve command (1 = full spool, its rated torque
   // 1.0: rig/node/axis_plant.hpp), so Pgain per motor unit × motor units per metre is K_1.
@@ -105,12 +123,20 @@ std::vector<AxisGains> servo_gains(const ControllerConfig& c, const VectorJ* pos
     r.drive = c.canopen.buses[d.bus].nodes[d.node].name;
     if (k < units.size()) r.per_joint = units[k].per_joint;
     r.omega_mech = std::numeric_limits<double>::infinity();
+    // The axis' plant: the arm's axes: entry, else its drive's own entry (a mixed arm).
     const rig::AxisPlantConfig* plant =
         c.plants && k < c.plants->axes.size() ? &c.plants->axes[k] : nullptr;
-    if (plant && plant->kind == rig::PlantKind::kHydraulic) {
-      hydraulic_row(c, *plant, r);
+    const rig::DrivePlantConfig* own = nullptr;
+    if (!plant && c.plants)
+      for (const rig::DrivePlantConfig& entry : c.plants->drives)
+        if (entry.name == r.drive && entry.kind) own = &entry;
+    const bool hydraulic = plant ? plant->kind == rig::PlantKind::kHydraulic
+                                 : own && *own->kind == rig::PlantKind::kHydraulic;
+    if (hydraulic) {
+      hydraulic_row(c, plant ? plant->hydraulic : own->hydraulic, r);
     } else {
-      if (plant) electric_row(c, *plant, M(j, j), r);
+      if (plant) electric_row(c, electric_plant(*plant), M(j, j), r);
+      if (own) electric_row(c, electric_plant(*own), M(j, j), r);
       if (c.mode[k] == AxisMode::kVelocity && r.loop != AxisGains::Loop::kDcVoltage) {
         r.loop = AxisGains::Loop::kVelocity;
         r.source = "controller.pid." + r.drive + ".Pgain";

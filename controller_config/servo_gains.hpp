@@ -21,9 +21,14 @@
 
 namespace jointd::daemon {
 
+// What an axis without a model (AxisGains::Loop::kNone) lacks, and where it goes.
+inline constexpr const char* kNoAxisModel =
+    "no model of its motor or cylinder (its plant goes in drives: plants: — axes: for an arm's "
+    "joints, drives: for a drive's own; docs/robot-description.md)";
+
 struct AxisGains {
   enum class Loop {
-    kNone,       // no model of the axis (no drives.plants entry) and no jointd loop
+    kNone,       // no model of the axis (no drives.plants axes: or drives: entry), no jointd loop
     kDrive,      // csp: the drive closes the loop with gains jointd does not know
     kVelocity,   // csv: jointd's P on position into the drive's velocity loop (first order)
     kDcVoltage,  // the book's voltage P loop (drives.plants position_loop)

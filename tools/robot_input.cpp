@@ -4,19 +4,25 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/suggest.hpp"
 #include "config/robot_loader.hpp"
 #include "tools/jsonl.hpp"
 
 namespace jointd::tools {
 
-std::string robot_path_option(cli::Args& args) {
-  const std::string robot = args.required_option("--robot");
+std::string robot_path(const std::string& robot) {
   const std::string path = config::resolve_robot_path(robot);
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw cli::UsageError("--robot: '" + robot +
-                     "' is neither a shipped robot (puma560, yg1, arcwelder5) nor a readable file");
-  return path;
+  if (std::filesystem::exists(path, ec)) return path;
+  const std::vector<std::string> names = config::shipped_robot_names();
+  std::string listed;
+  for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
+  throw cli::UsageError("--robot: '" + robot + "' is neither a shipped robot (" + listed +
+                        ") nor a readable file" + cli::did_you_mean(robot, names));
+}
+
+std::string robot_path_option(cli::Args& args) {
+  return robot_path(args.required_option("--robot"));
 }
 
 kin::Model load_robot_option(cli::Args& args) { return config::load_robot_model(robot_path_option(args)); }

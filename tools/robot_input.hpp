@@ -16,6 +16,8 @@ namespace jointd::tools {
 // --robot FILE|NAME (a shipped name resolves to config/robots/NAME.yaml): the file's path;
 // cli::UsageError if the option is absent or names nothing readable.
 std::string robot_path_option(cli::Args& args);
+// The same of a --robot value already read.
+std::string robot_path(const std::string& robot);
 // The same, loaded; config::ConfigError if the file is bad.
 kin::Model load_robot_option(cli::Args& args);
 

@@ -33,6 +33,7 @@
 #include "tools/dds_json.hpp"
 #include "tools/json.hpp"
 #include "tools/record_file.hpp"
+#include "tools/robot_input.hpp"
 
 namespace jointd::tools {
 
@@ -137,7 +138,7 @@ Model axis_model(const daemon::ControllerConfig& c, int joint, const VectorJ& po
     m.note = "P -> csv: first order, bandwidth " + fmt(r.velocity_bandwidth) + " rad/s";
     m.params["bandwidth"] = r.velocity_bandwidth;
   } else {
-    m.note = "no model of its motor or cylinder (drives: plants:)";
+    m.note = daemon::kNoAxisModel;
   }
   return m;
 }
@@ -216,11 +217,7 @@ int run_step(cli::Args& args, std::istream&, std::ostream& out, std::ostream& er
   // The robot file first: an unreadable one is the error to report, whatever else is missing.
   const std::optional<std::string> robot = args.option("--robot");
   std::optional<std::string> robot_path;
-  if (robot) {
-    robot_path = config::resolve_robot_path(*robot);
-    if (!std::filesystem::exists(*robot_path))
-      throw cli::UsageError("--robot: '" + *robot + "' is neither a shipped robot nor a readable file");
-  }
+  if (robot) robot_path = tools::robot_path(*robot);
   const std::string joint_text = args.required_option("--joint");
   const double amplitude = args.number_option("--amplitude", NAN);
   const std::string mode_text = args.option("--mode").value_or("position");

@@ -171,7 +171,7 @@ int run_tune(cli::Args& args, std::istream& /*in*/, std::ostream& out, std::ostr
     } else {
       o["kind"] = "none";
       body = json::Value::object();
-      body["error"] = label(r) + ": no model of its motor or cylinder (drives: plants:)";
+      body["error"] = label(r) + ": " + daemon::kNoAxisModel;
       refused = true;
     }
     for (const auto& [k, v] : body.items()) o[k] = v;

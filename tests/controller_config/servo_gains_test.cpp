@@ -141,6 +141,36 @@ TEST(ServoGains, HydraulicStabilityLimitIsRealAndRefused) {
   EXPECT_GT(grows.envelope[3], 1e-4);  // a tenth of a millimetre and growing: not round-off
 }
 
+// A mixed arm's axes have their plants in their drives' own entries (drives: plants: drives:),
+// not in an arm's axes: — the cylinders are modelled as hydraulic2's, the wrist's motor as a DC
+// motor, and a lift gain above the cylinder's limit is refused as on hydraulic2.
+TEST(ServoGains, AMixedArmsDrivesCarryTheirAxesModels) {
+  const ControllerConfig c = load_controller_config(shipped("mixed3"));
+  const std::vector<AxisGains> rows = servo_gains(c);
+  ASSERT_EQ(rows.size(), 3u);
+  for (int k : {0, 1}) {
+    ASSERT_EQ(rows[k].loop, AxisGains::Loop::kHydraulic) << rows[k].name;
+    EXPECT_GT(rows[k].hydraulic->K_v_limit, 1.0) << rows[k].name;
+    EXPECT_GT(rows[k].hydraulic->K_v, 0.0) << rows[k].name;
+    EXPECT_TRUE(rows[k].hydraulic->stable) << rows[k].name;
+    EXPECT_EQ(rows[k].source, "controller.pid." + rows[k].name + ".Pgain");
+  }
+  EXPECT_EQ(rows[2].loop, AxisGains::Loop::kDrive);
+  ASSERT_TRUE(rows[2].dc_axis) << "the wrist's DC motor";
+  EXPECT_GT(rows[2].dc_axis->motor.K_a, 0.0);
+  EXPECT_TRUE(unstable_loops(rows).empty());
+
+  std::string text = read(shipped("mixed3"));
+  const std::string lift = "lift: {Pgain: 15,";
+  ASSERT_NE(text.find(lift), std::string::npos);
+  text.replace(text.find(lift), lift.size(), "lift: {Pgain: 1500,");
+  const std::string file = write("mixed3_lift_above.yaml", text);
+  std::ostringstream out, err;
+  EXPECT_EQ(check_config({file, std::nullopt}, out, err), 2) << out.str();
+  EXPECT_NE(err.str().find("joint lift: controller.pid.lift.Pgain"), std::string::npos)
+      << err.str();
+}
+
 TEST(ServoGains, ShippedArcwelderWaistIsTheBooksLoop) {
   const ControllerConfig c = load_controller_config(shipped("arcwelder5"));
   const std::vector<AxisGains> rows = servo_gains(c);

@@ -127,6 +127,15 @@ TEST(JacobianAndDynamicsCommands, DynamicsVelocityAndAccelerationDefaultToRest) 
 
 TEST(RobotOption, UnknownRobotIsAUsageErrorAndABadFileAConfigError) {
   EXPECT_THROW(run(run_fk, {"fk", "--robot", "nosuch"}, ""), cli::UsageError);
+  // The sentence lists the shipped robots (all of config/robots) and the nearest name.
+  try {
+    run(run_fk, {"fk", "--robot", "pumma560"}, "");
+    ADD_FAILURE() << "pumma560 was taken";
+  } catch (const cli::UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--robot: 'pumma560' is neither a shipped robot (arcwelder5, hydraulic2, mixed3, "
+                 "puma560, puma560_1khz, yg1) nor a readable file (did you mean 'puma560'?)");
+  }
   EXPECT_THROW(run(run_fk, {"fk"}, ""), cli::UsageError);
   const std::string bad = std::string(JOINTD_BINARY_DIR) + "/bad_robot.yaml";
   { std::ofstream(bad) << "name: x\njoints: [{name: a}]\n"; }
