@@ -77,7 +77,7 @@ fdds::DataWriterQos writer_qos(TopicKind kind) {
     // piggyback): each one had the reader answer at once with an ACKNACK that the other side's
     // receive thread handled before the next sample — in a command's round trip, twice. The
     // heartbeat above still follows every unacknowledged sample within 10 ms (bench_dds:
-    // command -> ack 0.7-0.8x, docs/dds.md).
+    // command -> ack 0.82-0.85x, docs/dds.md).
     q.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
   // Writers never block the bridge thread for long when a reliable reader is slow; the
