@@ -309,9 +309,12 @@ void expect_one_second_recorded(const Arm& arm) {
 // outside shares no /dev/shm with it, and records it all the same. (Fast DDS's default would
 // have delivered jointd/record's bounded batches through a segment there: matched, and empty.)
 TEST(Record, AJointdWithAPrivateDevShmIsRecordedFromOutside) {
-  if (run_program("/usr/bin/unshare", {"-m", "true"}).exit_code != 0)
+  if (run_program("/usr/bin/unshare",
+                  {"-m", "/bin/sh", "-c", "mount -t tmpfs jointd-private-shm /dev/shm"})
+          .exit_code != 0)
     GTEST_SKIP()
-        << "no mount namespace here (unshare -m needs root): the systemd unit's case untested";
+        << "no mount namespace with a tmpfs of its own here (unshare -m and mount need root): the "
+           "systemd unit's case untested";
   Arm arm;
   arm.start("", {"/usr/bin/unshare", "-m", "/bin/sh", "-c",
                  "mount -t tmpfs jointd-private-shm /dev/shm && exec \"$0\" \"$@\""});
