@@ -16,10 +16,8 @@ int joint_index(std::string_view option, std::string_view text,
     return number - 1;
   for (int j = 0; j < n; ++j)
     if (names[static_cast<std::size_t>(j)] == text) return j;
-  std::string listed;
-  for (const std::string& name : names) listed += (listed.empty() ? "" : ", ") + name;
   throw UsageError(std::string(option) + ": expected a joint number 1.." + std::to_string(n) +
-                   " or a joint's name (" + listed + "), got '" + std::string(text) + "'" +
+                   " or a joint's name (" + listed(names) + "), got '" + std::string(text) + "'" +
                    did_you_mean(text, names));
 }
 

@@ -48,4 +48,10 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   return m.empty() ? std::string() : " (did you mean '" + m + "'?)";
 }
 
+std::string listed(const std::vector<std::string>& candidates) {
+  std::string s;
+  for (const std::string& c : candidates) s += (s.empty() ? "" : ", ") + c;
+  return s;
+}
+
 }  // namespace jointd::cli

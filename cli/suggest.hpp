@@ -14,4 +14,7 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
 // " (did you mean 'x'?)" or "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
+// The candidates as a sentence lists them: "a, b, c" ("" for none).
+std::string listed(const std::vector<std::string>& candidates);
+
 }  // namespace jointd::cli

@@ -40,10 +40,7 @@ ElectricPlant electric_plant(const rig::AxisPlantConfig& a) {
 }
 
 ElectricPlant electric_plant(const rig::DrivePlantConfig& d) {
-  ElectricPlant e;
-  e.motor = &d.motor;
-  e.flexspline.stiffness = 0.0;
-  return e;
+  return {&d.motor, {}, std::nullopt};
 }
 
 void electric_row(const ControllerConfig& c, const ElectricPlant& plant, double J_L, AxisGains& r) {

@@ -222,11 +222,9 @@ void check_keys(const json::Value& obj, std::initializer_list<std::string_view> 
     for (std::string_view k : known) ok = ok || k == key;
     if (ok) continue;
     std::vector<std::string> names(known.begin(), known.end());
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     const std::string shown = key.size() > 40 ? key.substr(0, 40) + "..." : key;
     throw InputError("unknown " + key_name(shown) + cli::did_you_mean(key, names) +
-                     "; known keys: " + list);
+                     "; known keys: " + cli::listed(names));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/args.hpp"
+#include "cli/suggest.hpp"
 #include "protocol/controller_state.hpp"
 #include "tools/json.hpp"
 #include "tools/mcap_writer.hpp"
@@ -220,11 +221,9 @@ std::vector<Signal> signals_named(const protocol::ControllerInfo& info, std::str
     out.push_back({kind, static_cast<int>(i), names[i] + "." + std::string(kind->name)});
   }
   if (out.empty()) {
-    std::string known;
-    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
     throw cli::UsageError("signal '" + std::string(name) + "': no " +
-                     (kind->owner == SignalOwner::kJoint ? "joint" : "motor") + " called '" +
-                     std::string(who) + "' (" + known + ")");
+                          (kind->owner == SignalOwner::kJoint ? "joint" : "motor") + " called '" +
+                          std::string(who) + "' (" + cli::listed(names) + ")");
   }
   return out;
 }

@@ -15,10 +15,9 @@ std::string robot_path(const std::string& robot) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) return path;
   const std::vector<std::string> names = config::shipped_robot_names();
-  std::string listed;
-  for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
-  throw cli::UsageError("--robot: '" + robot + "' is neither a shipped robot (" + listed +
-                        ") nor a readable file" + cli::did_you_mean(robot, names));
+  throw cli::UsageError("--robot: '" + robot + "' is neither a shipped robot (" +
+                        cli::listed(names) + ") nor a readable file" +
+                        cli::did_you_mean(robot, names));
 }
 
 std::string robot_path_option(cli::Args& args) {

@@ -17,5 +17,11 @@ TEST(Suggest, FindsCloseNamesOnly) {
   EXPECT_EQ(did_you_mean("zz", {"version", "fk"}), "");
 }
 
+TEST(Suggest, ListedAsASentenceListsThem) {
+  EXPECT_EQ(listed({"lift", "reach", "wrist"}), "lift, reach, wrist");
+  EXPECT_EQ(listed({"j1"}), "j1");
+  EXPECT_EQ(listed({}), "");
+}
+
 }  // namespace
 }  // namespace jointd::cli

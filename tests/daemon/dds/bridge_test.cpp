@@ -23,6 +23,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "drivers/util/clock.hpp"
 #include "protocol/dds/convert.hpp"
 #include "protocol/dds/topics.hpp"
 #include "protocol/idl/ros2_joint_statePubSubTypes.h"
@@ -120,10 +121,7 @@ TEST_F(DdsBridgeFixture, StatusAndJointStatesArriveWithNamesAndValues) {
   EXPECT_DOUBLE_EQ(js.effort()[2], ref.joints[2].effort);
   // Wall-clock stamp (ROS 2 tools expect it): the snapshot's CLOCK_MONOTONIC stamp moved to
   // CLOCK_REALTIME (the fake loop's stamps are not of now, so not "within a second of now").
-  timespec real, mono;
-  clock_gettime(CLOCK_REALTIME, &real);
-  clock_gettime(CLOCK_MONOTONIC, &mono);
-  const double offset_s = (real.tv_sec - mono.tv_sec) + 1e-9 * (real.tv_nsec - mono.tv_nsec);
+  const double offset_s = 1e-9 * static_cast<double>(util::realtime_minus_monotonic_ns());
   const double stamp_s = js.header().stamp().sec() + 1e-9 * js.header().stamp().nanosec();
   EXPECT_NEAR(stamp_s - offset_s, 1e-9 * static_cast<double>(later.stamp_ns()), 5.0);
   (void)p;

@@ -10,6 +10,7 @@
 #include "drivers/can/loopback_bus.hpp"
 #include "drivers/util/clock.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/wall_clock.hpp"
 
 namespace jointd::trace {
 namespace {
@@ -69,8 +70,7 @@ TEST(TraceRecorder, WallClockTimesFromTheLoopsClock) {
   ASSERT_TRUE(std::getline(in, line));
   ASSERT_EQ(line.front(), '(') << line;
   const double written = std::stod(line.substr(1));
-  const double wall = 1e-9 * static_cast<double>(util::clock_ns(CLOCK_REALTIME));
-  EXPECT_NEAR(written, wall, 2.0) << line;
+  EXPECT_NEAR(written, test::wall_clock_s(), 2.0) << line;
 }
 
 TEST(TraceRecorder, FullRingDropsAndCountsNeverBlocks) {
